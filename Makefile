@@ -1,0 +1,39 @@
+# The few commands people type.  Everything runs inside .venv, created on demand.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+# JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
+
+.PHONY: lab test demo bench lint clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --upgrade pip
+
+# The stamps re-run pip whenever pyproject.toml changes.
+$(VENV)/.installed: pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -e .
+	touch $@
+
+$(VENV)/.installed-test: pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -e ".[test]"
+	touch $(VENV)/.installed $@
+
+lab: $(VENV)/.installed
+	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
+
+test: $(VENV)/.installed-test
+	MPLBACKEND=Agg $(BIN)/python -m pytest
+
+demo: $(VENV)/.installed
+	$(BIN)/voila notebooks/06_lecture_demo.ipynb --Voila.ip=127.0.0.1 --no-browser
+
+bench: $(VENV)/.installed-test
+	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py
+
+lint: $(VENV)/.installed-test
+	$(BIN)/ruff check polar2d tests benchmarks
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis
