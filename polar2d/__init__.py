@@ -1,0 +1,38 @@
+"""polar2d: the 2D polar decomposition, and why it fixes matrix interpolation.
+
+``import polar2d as p2`` loads the mathematics only (numpy, no display needed).
+The figures and apps for the notebooks live in :mod:`polar2d.plotting` and
+:mod:`polar2d.widgets`, imported by name where they are needed.
+"""
+
+from .affine import compose, decompose, decompose_trs
+from .interpolate import interp_polar, lerp
+from .polar import (
+    is_rotation,
+    is_symmetric,
+    knob_angle,
+    knob_residual,
+    polar,
+    polar_newton,
+)
+from .rotation import angle, interp_rotation, rotation, wrap_angle
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "rotation",
+    "angle",
+    "wrap_angle",
+    "interp_rotation",
+    "knob_residual",
+    "knob_angle",
+    "polar",
+    "polar_newton",
+    "is_rotation",
+    "is_symmetric",
+    "decompose",
+    "compose",
+    "decompose_trs",
+    "lerp",
+    "interp_polar",
+]

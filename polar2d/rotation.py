@@ -1,0 +1,150 @@
+"""Rotations of the plane: building them, reading their angle, interpolating them.
+
+A 2D rotation is fixed by one angle, so interpolating rotations means interpolating
+that angle -- along the shorter of the two arcs between the end angles.
+"""
+
+import numpy as np
+
+from ._validate import as_float, as_matrix
+
+__all__ = ["rotation", "angle", "wrap_angle", "interp_rotation"]
+
+_TWO_PI = 2.0 * np.pi
+
+
+def rotation(theta):
+    """Rotation matrices for angles `theta` (radians).
+
+    Parameters
+    ----------
+    theta : array_like, shape (...)
+        Angles in radians, counter-clockwise.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 2, 2)
+        ``[[cos theta, -sin theta], [sin theta, cos theta]]`` for every angle.
+
+    Examples
+    --------
+    >>> rotation(np.pi / 2).round(12)
+    array([[ 0., -1.],
+           [ 1.,  0.]])
+    >>> rotation([0.0, 1.0, 2.0]).shape
+    (3, 2, 2)
+    """
+    theta = as_float(theta, "theta")
+    c = np.cos(theta)
+    s = np.sin(theta)
+    return _rotation_cs(c, s)
+
+
+def _rotation_cs(c, s):
+    """Rotation matrices from cosines `c` and sines `s` of equal shape."""
+    R = np.empty(np.shape(c) + (2, 2))
+    R[..., 0, 0] = c
+    R[..., 0, 1] = -s
+    R[..., 1, 0] = s
+    R[..., 1, 1] = c
+    return R
+
+
+def wrap_angle(a):
+    """Wrap angles to the half-open interval (-pi, pi].
+
+    Angles already in the interval are returned unchanged, bit for bit.
+
+    Parameters
+    ----------
+    a : array_like, shape (...)
+        Angles in radians.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        ``a + 2 pi k`` for the integer ``k`` that puts it in (-pi, pi].
+
+    Notes
+    -----
+    The interval is closed at +pi so that a half turn has one name, pi; this is what
+    makes :func:`interp_rotation` go counter-clockwise between angles exactly pi apart.
+
+    Examples
+    --------
+    >>> wrap_angle([np.pi, -np.pi, 3 * np.pi / 2, np.pi / 4]) / np.pi
+    array([ 1.  ,  1.  , -0.5 ,  0.25])
+    """
+    a = as_float(a, "a")
+    inside = (a > -np.pi) & (a <= np.pi)
+    if inside.all():
+        return a.copy() if a.ndim else a[()]
+    w = np.pi - np.mod(np.pi - a, _TWO_PI)
+    # np.mod can round up to 2 pi for tiny negative inputs, which would give -pi
+    w = np.where(w <= -np.pi, w + _TWO_PI, w)
+    out = np.where(inside, a, w)
+    return out if out.ndim else out[()]
+
+
+def angle(R):
+    """Rotation angle of rotation matrices `R`, in (-pi, pi].
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 2, 2)
+        Rotation matrices. Only the first column ``(cos, sin)`` is read, so a matrix
+        that is not quite a rotation gets the angle of its first column.
+
+    Returns
+    -------
+    theta : ndarray, shape (...)
+
+    Examples
+    --------
+    >>> float(angle(rotation(2.5)))
+    2.5
+    >>> float(angle([[-1, 0], [0, -1]])) == np.pi
+    True
+    """
+    R = as_matrix(R, "R", n=2)
+    # atan2 returns -pi for (-1, -0.0); wrap_angle maps that to +pi
+    return wrap_angle(np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+
+
+def interp_rotation(R0, R1, t):
+    """Interpolate rotations along the shortest arc.
+
+    Parameters
+    ----------
+    R0, R1 : array_like, shape (..., 2, 2)
+        Rotation matrices at ``t = 0`` and ``t = 1``; their batch shapes broadcast.
+    t : array_like, shape (...)
+        Interpolation parameters; broadcasts against the batch shape. A ``(k,)`` array
+        with single matrices gives ``k`` rotations (a whole animation).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 2, 2)
+        ``rotation(theta0 + t * wrap_angle(theta1 - theta0))``.
+
+    Notes
+    -----
+    The angle difference is wrapped to (-pi, pi], so the rotation turns through at
+    most half a turn. When the two ends are exactly pi apart both arcs are equally
+    short; the wrap convention then picks +pi: the interpolation turns
+    counter-clockwise. Values of `t` outside [0, 1] extrapolate.
+
+    Examples
+    --------
+    From +170 degrees to -170 degrees the short way is through 180, not through 0:
+
+    >>> R0, R1 = rotation(np.radians(170)), rotation(np.radians(-170))
+    >>> float(np.degrees(angle(interp_rotation(R0, R1, 0.5))))
+    180.0
+    >>> interp_rotation(np.eye(2), rotation(1.0), [0, 0.5, 1]).shape
+    (3, 2, 2)
+    """
+    theta0 = angle(R0)
+    theta1 = angle(R1)
+    t = as_float(t, "t")
+    return rotation(theta0 + t * wrap_angle(theta1 - theta0))
