@@ -90,7 +90,5 @@ def as_affine(A, name, atol=1e-9):
         if np.any(bad):
             first_bad = last[np.unravel_index(np.argmax(bad), bad.shape)] if bad.ndim else last
             row = [float(v) for v in first_bad]
-            raise ValueError(
-                f"{name} must be affine: its last row must be [0, 0, 1], got {row}"
-            )
+            raise ValueError(f"{name} must be affine: its last row must be [0, 0, 1], got {row}")
     return a

@@ -8,7 +8,7 @@ symmetric stretch linearly and the rotation by its angle, so a rotation stays on
 import numpy as np
 
 from ._validate import as_affine, as_float, as_matrix
-from .polar import knob_angle, polar
+from .polar import polar
 from .rotation import rotation, wrap_angle
 
 __all__ = ["lerp", "interp_polar"]
