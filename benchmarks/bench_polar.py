@@ -25,15 +25,18 @@ import time
 import numpy as np
 
 try:
-    from _common import format_table, time_repeats
+    from _common import format_table
 except ImportError:  # imported as benchmarks.bench_polar
-    from benchmarks._common import format_table, time_repeats
+    from benchmarks._common import format_table
 
 N_DEFAULT = 1_000_000
 SCIPY_SAMPLE = 2000
 SEED = 20261214
 SVD_TARGET = 10.0  # polar2d at least this many times faster than batched SVD
 FLOOR_TARGET = 3.0  # polar2d within this factor of the copy floor
+OURS = "polar2d polar() (atan2)"
+FLOOR = "copy floor (preallocated)"
+SVD = "numpy batched SVD polar"
 
 
 def random_matrices(n: int, seed: int = SEED) -> np.ndarray:
@@ -63,99 +66,110 @@ def _check(M: np.ndarray, R: np.ndarray, S: np.ndarray, what: str) -> None:
     np.testing.assert_allclose(S[k], S[k].swapaxes(-1, -2), atol=1e-9, err_msg=what)
 
 
-def run(n: int = N_DEFAULT, repeats: int = 7, scipy_sample: int = SCIPY_SAMPLE) -> list[dict]:
-    """Time every way on the same ``n`` matrices; return one row per way plus summaries."""
-    M = random_matrices(n)
-    rows: list[dict] = []
-    times: dict[str, float] = {}
-
-    def add(case: str, samples: list[float], note: str = "", scale: float = 1.0) -> None:
-        med = statistics.median(samples) * scale
-        times[case] = med
-        rows.append(
-            {
-                "case": case,
-                "median_ms": 1e3 * med,
-                "min_ms": 1e3 * min(samples) * scale,
-                "ns/matrix": 1e9 * med / n,
-                "repeats": len(samples),
-                "note": note,
-            }
-        )
-
-    # memory-bound floor: read M, write as many bytes as R and S together
+def _cases(M: np.ndarray, scipy_sample: int) -> tuple[list, list[dict]]:
+    """The timed cases ``(name, fn, scale, note)``; rows for the ones that cannot run."""
     R_out, S_out = np.empty_like(M), np.empty_like(M)
 
     def copy_prealloc():
         np.copyto(R_out, M)
         np.copyto(S_out, M)
 
-    add("copy floor (preallocated)", time_repeats(copy_prealloc, repeats), "np.copyto x2")
-    add("copy floor (new arrays)", time_repeats(lambda: (M.copy(), M.copy()), repeats), "")
-
+    cases = [
+        (FLOOR, copy_prealloc, 1.0, "np.copyto into 2 preallocated arrays"),
+        ("copy floor (new arrays)", lambda: (M.copy(), M.copy()), 1.0, "M.copy() twice"),
+    ]
+    skipped: list[dict] = []
     try:
         import polar2d as p2
     except Exception as exc:  # the math is not there yet: say so, time the rest
         p2 = None
-        rows.append({"case": "polar2d", "note": f"not available: {exc!r}"})
+        skipped.append({"case": "polar2d", "note": f"not available: {exc!r}"})
     if p2 is not None:
-        for method in ("atan2", "normalize"):
-            case = f"polar2d polar(method={method!r})"
+        variants = [
+            (OURS, {"method": "atan2"}, "the default"),
+            ("polar2d polar(method='normalize')", {"method": "normalize"}, "no trigonometry"),
+            ("polar2d polar(allow_reflection=True)", {"allow_reflection": True}, "as SVD"),
+        ]
+        for case, kw, note in variants:
             try:
-                R, S = p2.polar(M, method=method)
+                R, S = p2.polar(M, **kw)
                 _check(M, R, S, case)
                 del R, S
-                add(case, time_repeats(lambda m=method: p2.polar(M, method=m), repeats))
             except Exception as exc:
-                rows.append({"case": case, "note": f"failed: {exc!r}"[:120]})
-        case = "polar2d polar(allow_reflection=True)"
-        try:
-            R, S = p2.polar(M, allow_reflection=True)
-            _check(M, R, S, case)
-            del R, S
-            add(
-                case,
-                time_repeats(lambda: p2.polar(M, allow_reflection=True), repeats),
-                "classical form, as SVD/scipy",
-            )
-        except Exception as exc:
-            rows.append({"case": case, "note": f"failed: {exc!r}"[:120]})
-
+                skipped.append({"case": case, "note": f"failed: {exc!r}"[:120]})
+                continue
+            cases.append((case, lambda kw=kw: p2.polar(M, **kw), 1.0, note))
     R, S = svd_polar(M)
-    _check(M, R, S, "svd")
+    _check(M, R, S, SVD)
     del R, S
-    add("numpy batched SVD polar", time_repeats(lambda: svd_polar(M), max(3, repeats // 2)))
-
+    cases.append((SVD, lambda: svd_polar(M), 1.0, "R = U Vt, S = V diag(s) Vt"))
     try:
+        import scipy.linalg  # noqa: F401
+
         sample = M[:scipy_sample]
-        add(
-            f"scipy.linalg.polar loop ({scipy_sample} scaled)",
-            time_repeats(lambda: scipy_loop(sample), 3),
-            f"x{n / scipy_sample:g}",
-            scale=n / scipy_sample,
+        scale = len(M) / scipy_sample
+        cases.append(
+            (
+                f"scipy.linalg.polar loop ({scipy_sample} scaled)",
+                lambda: scipy_loop(sample),
+                scale,
+                f"{scipy_sample} matrices x{scale:g}",
+            )
         )
     except ImportError as exc:
-        rows.append({"case": "scipy.linalg.polar", "note": f"not available: {exc!r}"})
+        skipped.append({"case": "scipy.linalg.polar", "note": f"not available: {exc!r}"})
+    return cases, skipped
 
-    ours = times.get("polar2d polar(method='atan2')")
-    floor = times["copy floor (preallocated)"]
-    svd = times["numpy batched SVD polar"]
-    for row in rows:
-        if "median_ms" in row:
-            row["x polar2d"] = 1e-3 * row["median_ms"] / ours if ours else float("nan")
+
+def run(n: int = N_DEFAULT, repeats: int = 5, scipy_sample: int = SCIPY_SAMPLE) -> list[dict]:
+    """Time every way on the same ``n`` matrices; one row per way, then the two ratios.
+
+    The cases are timed round-robin (one call of each per round, ``repeats`` rounds after
+    a warm-up round), so that load from other processes falls on all of them alike; the
+    ratios are medians of the per-round ratios.
+    """
+    M = random_matrices(n)
+    cases, skipped = _cases(M, scipy_sample)
+    samples: dict[str, list[float]] = {name: [] for name, *_ in cases}
+    for rnd in range(repeats + 1):
+        for name, fn, scale, _note in cases:
+            t0 = time.perf_counter()
+            fn()
+            if rnd:  # round 0 warms up caches, allocator and imports
+                samples[name].append((time.perf_counter() - t0) * scale)
+    ours = samples.get(OURS)
+    rows = []
+    for name, _fn, _scale, note in cases:
+        ts = samples[name]
+        med = statistics.median(ts)
+        rows.append(
+            {
+                "case": name,
+                "median_ms": 1e3 * med,
+                "min_ms": 1e3 * min(ts),
+                "ns/matrix": 1e9 * med / n,
+                "x polar2d": statistics.median(a / b for a, b in zip(ts, ours, strict=True))
+                if ours
+                else float("nan"),
+                "note": note,
+            }
+        )
+    rows.extend(skipped)
     if ours:
+        svd_ratio = statistics.median(a / b for a, b in zip(samples[SVD], ours, strict=True))
+        floor_ratio = statistics.median(a / b for a, b in zip(ours, samples[FLOOR], strict=True))
         rows.append(
             {
                 "case": f"SVD / polar2d (target >= {SVD_TARGET:g})",
-                "ratio": svd / ours,
-                "note": "met" if svd / ours >= SVD_TARGET else "MISSED",
+                "ratio": svd_ratio,
+                "note": "met" if svd_ratio >= SVD_TARGET else "MISSED",
             }
         )
         rows.append(
             {
                 "case": f"polar2d / copy floor (target <= {FLOOR_TARGET:g})",
-                "ratio": ours / floor,
-                "note": "met" if ours / floor <= FLOOR_TARGET else "MISSED",
+                "ratio": floor_ratio,
+                "note": "met" if floor_ratio <= FLOOR_TARGET else "MISSED",
             }
         )
     return rows
@@ -164,7 +178,7 @@ def run(n: int = N_DEFAULT, repeats: int = 7, scipy_sample: int = SCIPY_SAMPLE) 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=N_DEFAULT, help="number of matrices (10⁶)")
-    ap.add_argument("--repeats", type=int, default=7, help="timed repeats per case (7)")
+    ap.add_argument("--repeats", type=int, default=5, help="timed rounds (5)")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     rows = run(args.n, args.repeats)
