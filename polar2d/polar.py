@@ -133,11 +133,19 @@ def _rotation_form_2x2(M, method):
     return R, S
 
 
+def _det_sign(M):
+    """Sign of det M, computed on M scaled by a power of two so that tiny entries
+    cannot underflow to a zero determinant (the scaling is exact)."""
+    big = np.abs(M).max(axis=(-2, -1))
+    _, exponent = np.frexp(np.where(big > 0, big, 1.0))
+    Ms = np.ldexp(M, -exponent[..., None, None])
+    return np.sign(Ms[..., 0, 0] * Ms[..., 1, 1] - Ms[..., 0, 1] * Ms[..., 1, 0])
+
+
 def _reflection_form_2x2(M, method):
     """Classical polar factors: R orthogonal (a reflection where det M < 0), S >= 0."""
     R, S = _rotation_form_2x2(M, method)
-    det = M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0]
-    neg = det < 0
+    neg = _det_sign(M) < 0
     if not np.any(neg):
         return R, S
     # flip the second column, F = diag(1, -1): M F = R' S' with det(M F) > 0, so
