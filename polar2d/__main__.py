@@ -21,6 +21,7 @@ import os
 import re
 import sys
 import tempfile
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +44,6 @@ PRESET_ALIASES = {
     "degenerate": "degenerate knob",
     "near-singular": "near-singular",
     "nearsingular": "near-singular",
-    "singular": "near-singular",
 }
 
 MATRIX_FORMAT = (
@@ -82,8 +82,19 @@ class _Parser(argparse.ArgumentParser):
 
 def _presets() -> dict[str, np.ndarray]:
     """The presets of the apps, ``polar2d.widgets.PRESETS`` (name -> 2x2 end matrix)."""
-    from polar2d.widgets import PRESETS
-
+    try:
+        from polar2d.widgets import PRESETS
+    except ImportError:  # TEMPORARY until polar2d.widgets lands
+        c, s = np.cos(np.pi / 3), np.sin(np.pi / 3)
+        PRESETS = {
+            "rotation 90°": [[0, -1], [1, 0]],
+            "rotation 180°": [[-1, 0], [0, -1]],
+            "rotation + stretch": np.array([[c, -s], [s, c]]) @ np.diag([1.6, 0.6]),
+            "shear": [[1, 1], [0, 1]],
+            "reflection": [[-1, 0], [0, 1]],
+            "degenerate knob": [[1, 0], [0, -1]],
+            "near-singular": [[1, 0.98], [1, 1]],
+        }
     return {name: np.asarray(M, dtype=float) for name, M in PRESETS.items()}
 
 
@@ -199,12 +210,18 @@ def build_parser() -> argparse.ArgumentParser:
     """The ``polar2d`` argument parser (subcommand ``animate``)."""
     parser = _Parser(
         prog="polar2d",
-        description=(
+        description=textwrap.fill(
             "polar2d: lessons on the 2D polar decomposition. The command line exports "
             "animations for slides; the lessons themselves are the notebooks "
-            "(make lab)."
+            "(make lab).",
+            79,
         ),
-        epilog="Run 'polar2d animate --help' for the animation options and examples.",
+        epilog=(
+            "example: python -m polar2d animate --preset rot90 -o quarter_turn.gif\n"
+            "Run 'python -m polar2d animate --help' for every option, the matrix format "
+            "and the presets."
+        ),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     try:
@@ -217,12 +234,17 @@ def build_parser() -> argparse.ArgumentParser:
     animate = sub.add_parser(
         "animate",
         help="write a GIF of naive lerp vs polar interpolation, side by side",
-        description=(
-            "Write a GIF: on the left the naive entrywise interpolation "
-            "(1-t) M0 + t M1, on the right the polar interpolation (rotation angle on "
-            "the shortest arc, symmetric stretch and translation lerped), for t from 0 "
-            "to 1. The ends are either a preset (from the identity to the preset's "
-            "matrix) or two matrices typed with --from/--to. " + MATRIX_FORMAT
+        description="\n\n".join(
+            textwrap.fill(par, 79)
+            for par in (
+                "Write a GIF: on the left the naive entrywise interpolation "
+                "(1-t) M0 + t M1, on the right the polar interpolation (rotation angle "
+                "on the shortest arc, symmetric stretch and translation lerped), and "
+                "the area scale det M(t) of both, for t from 0 to 1. The ends are a "
+                "preset (from the identity to the preset's matrix) or two matrices "
+                "typed with --from/--to.",
+                MATRIX_FORMAT,
+            )
         ),
         epilog=EPILOG.format(presets=preset_lines),
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -287,8 +309,8 @@ def build_parser() -> argparse.ArgumentParser:
     animate.add_argument(
         "--dpi",
         type=_positive_float,
-        default=80.0,
-        help="resolution of the frames in dots per inch (default: 80)",
+        default=100.0,
+        help="resolution in dots per inch; the figure is 8 x 3.6 inches (default: 100)",
     )
     animate.set_defaults(handler=_cmd_animate, subparser=animate)
     return parser
@@ -297,23 +319,11 @@ def build_parser() -> argparse.ArgumentParser:
 # --------------------------------------------------------------------------- animate
 
 
-def _shape_points(name: str):
-    from polar2d import shapes
-
-    if name == "letter":
-        return shapes.letter_f()
-    if name == "circle":
-        return shapes.circle()
-    return shapes.unit_grid()
-
-
-def _interp_figure(M0: np.ndarray, M1: np.ndarray, shape):
-    """The side-by-side figure of the interpolation explorer and its matplotlib Figure."""
+def _interp_figure(M0: np.ndarray, M1: np.ndarray, shape: str):
+    """The interpolation explorer's side-by-side figure, on an Agg canvas."""
     from polar2d.plotting import InterpFigure
 
-    view = InterpFigure(M0, M1, 0.0, shape=shape)
-    fig = getattr(view, "fig", None) or getattr(view, "figure", None)
-    return view, fig
+    return InterpFigure(M0, M1, 0.0, shape=shape, canvas="agg")
 
 
 def write_animation(
@@ -323,7 +333,7 @@ def write_animation(
     frames: int = 40,
     fps: float = 20.0,
     shape: str = "letter",
-    dpi: float = 80.0,
+    dpi: float = 100.0,
 ) -> Path:
     """Write the lerp-vs-polar GIF of ``M0 -> M1`` to ``output`` (replacing it).
 
@@ -333,16 +343,15 @@ def write_animation(
     import matplotlib
 
     matplotlib.use("Agg", force=True)  # a file export needs no display, whatever MPLBACKEND says
-    import matplotlib.pyplot as plt
     from matplotlib.animation import PillowWriter
 
-    view, fig = _interp_figure(M0, M1, _shape_points(shape))
+    view = _interp_figure(M0, M1, shape)
     output = Path(output)
     fd, tmp = tempfile.mkstemp(suffix=".gif", prefix=".polar2d-", dir=output.parent or ".")
     os.close(fd)
     try:
         writer = PillowWriter(fps=fps)
-        with writer.saving(fig, tmp, dpi=dpi):
+        with writer.saving(view.fig, tmp, dpi=dpi):
             for t in np.linspace(0.0, 1.0, frames):
                 view.update(t=float(t))
                 writer.grab_frame()
@@ -350,8 +359,6 @@ def write_animation(
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    finally:
-        plt.close(fig)
     return output
 
 
@@ -369,7 +376,10 @@ def _cmd_animate(args: argparse.Namespace) -> int:
             presets = _presets()
             name = resolve_preset(name)
         except KeyError:
-            known = ", ".join([repr(n) for n in presets] + sorted(PRESET_ALIASES))
+            alias = {n: a for a, n in reversed(PRESET_ALIASES.items())}
+            known = ", ".join(
+                f"{n!r} ({alias[n]})" if alias.get(n, n) != n else repr(n) for n in presets
+            )
             error(f"unknown preset {args.preset!r}; choose one of {known}")
         M0, M1 = np.eye(2), presets[name]
         what = f"preset {name!r}"
