@@ -10,7 +10,6 @@ import warnings
 import numpy as np
 
 from ._validate import as_float, as_matrix
-from .rotation import _rotation_cs
 
 __all__ = [
     "knob_residual",
@@ -103,34 +102,85 @@ def _knob_vector(M):
     return M[..., 0, 0] + M[..., 1, 1], M[..., 1, 0] - M[..., 0, 1]
 
 
-def _cos_sin(M, method):
-    """Cosine and sine of the knob angle, by atan2 or by normalising the knob vector."""
-    x, y = _knob_vector(M)
+# Matrices per block in the closed forms: the dozen temporaries of a block stay in the
+# CPU cache, so the elementwise steps below run at cache speed, not memory speed.
+_BLOCK = 8192
+
+
+def _closed_form_block(M, method, R, S, buf):
+    """Rotation form of one block: write R and S = R^T M for ``M`` of shape (k, 2, 2).
+
+    ``buf`` is scratch space of shape (4, >= k), reused from block to block.
+    """
+    k = len(M)
+    x, y, c, s = buf[0, :k], buf[1, :k], buf[2, :k], buf[3, :k]
+    m11, m12, m21, m22 = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
+    # the knob vector [m11 + m22, m21 - m12]
+    np.add(m11, m22, out=x)
+    np.subtract(m21, m12, out=y)
     if method == "atan2":
-        theta = np.arctan2(y, x)
-        # the degenerate knob: atan2(0, -0) would be pi; the convention is R = I
-        theta = np.where((x == 0) & (y == 0), 0.0, theta)
-        return np.cos(theta), np.sin(theta)
-    h = np.hypot(x, y)
-    degenerate = h == 0
-    h = np.where(degenerate, 1.0, h)
-    c = np.where(degenerate, 1.0, x / h)
-    s = y / h  # y is zero wherever h was
-    return c, s
+        # + 0.0 turns -0.0 into +0.0, so the degenerate knob atan2(0, 0) gives R = I
+        x += 0.0
+        np.arctan2(y, x, out=c)
+        np.sin(c, out=s)
+        np.cos(c, out=c)
+    else:
+        # normalise: (c, s) = (x, y) / |(x, y)|
+        np.multiply(x, x, out=c)
+        np.multiply(y, y, out=s)
+        c += s
+        np.sqrt(c, out=c)
+        with np.errstate(divide="ignore", invalid="ignore"):  # h = 0 is mended below
+            np.divide(x, c, out=x)
+            np.divide(y, c, out=y)
+        # where x^2 + y^2 underflowed or overflowed, or the knob is degenerate
+        if c.min() <= 1e-150 or c.max() >= 1e150:
+            bad = ~((c > 1e-150) & (c < 1e150))
+            xb, yb = m11[bad] + m22[bad], m21[bad] - m12[bad]
+            h = np.hypot(xb, yb)
+            ok = h > 0
+            h[~ok] = 1.0
+            x[bad] = np.where(ok, xb / h, 1.0)
+            y[bad] = np.where(ok, yb / h, 0.0)
+        c[:] = x
+        s[:] = y
+    R[:, 0, 0] = c
+    R[:, 1, 1] = c
+    R[:, 1, 0] = s
+    np.negative(s, out=R[:, 0, 1])
+    # S = R^T M: [[c m11 + s m21, .], [., c m22 - s m12]]; the two off-diagonal entries
+    # agree up to rounding, so take their mean: (c (m12 + m21) + s (m22 - m11)) / 2
+    np.multiply(c, m11, out=S[:, 0, 0])
+    np.multiply(s, m21, out=x)
+    S[:, 0, 0] += x
+    np.multiply(c, m22, out=S[:, 1, 1])
+    np.multiply(s, m12, out=x)
+    S[:, 1, 1] -= x
+    np.add(m12, m21, out=x)
+    x *= c
+    np.subtract(m22, m11, out=y)
+    y *= s
+    x += y
+    x *= 0.5
+    S[:, 0, 1] = x
+    S[:, 1, 0] = x
 
 
 def _rotation_form_2x2(M, method):
-    """``(R, S)`` with R a rotation by the knob angle and S = R^T M symmetrised."""
-    c, s = _cos_sin(M, method)
-    m11, m12, m21, m22 = M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1]
-    R = _rotation_cs(c, s)
-    S = np.empty_like(M)
-    # S = R^T M; the two off-diagonal entries agree up to rounding: use their mean
-    S[..., 0, 0] = c * m11 + s * m21
-    S[..., 1, 1] = c * m22 - s * m12
-    S[..., 0, 1] = 0.5 * ((c * m12 + s * m22) + (c * m21 - s * m11))
-    S[..., 1, 0] = S[..., 0, 1]
-    return R, S
+    """``(R, S)`` with R a rotation by the knob angle and S = R^T M symmetric.
+
+    Vectorized over the batch in blocks of ``_BLOCK`` matrices (see ``_BLOCK``).
+    """
+    batch = M.shape[:-2]
+    flat = M.reshape(-1, 2, 2)
+    R = np.empty(flat.shape)
+    S = np.empty(flat.shape)
+    n = len(flat)
+    buf = np.empty((4, min(n, _BLOCK)))
+    for i in range(0, n, _BLOCK):
+        j = min(i + _BLOCK, n)
+        _closed_form_block(flat[i:j], method, R[i:j], S[i:j], buf)
+    return R.reshape(batch + (2, 2)), S.reshape(batch + (2, 2))
 
 
 def _det_sign(M):
