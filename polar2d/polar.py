@@ -184,26 +184,30 @@ def _rotation_form_2x2(M, method):
 
 
 def _det_sign(M):
-    """Sign of det M, computed on M scaled by a power of two so that tiny entries
-    cannot underflow to a zero determinant (the scaling is exact)."""
-    big = np.abs(M).max(axis=(-2, -1))
-    _, exponent = np.frexp(np.where(big > 0, big, 1.0))
-    Ms = np.ldexp(M, -exponent[..., None, None])
-    return np.sign(Ms[..., 0, 0] * Ms[..., 1, 1] - Ms[..., 0, 1] * Ms[..., 1, 0])
+    """Sign of det M, safe from underflow: where the plain product gives 0, det is
+    recomputed on M scaled by a power of two (an exact scaling)."""
+    det = np.array(M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])
+    zero = det == 0
+    if np.any(zero):
+        Mz = M[zero]
+        big = np.abs(Mz).max(axis=(-2, -1))
+        _, exponent = np.frexp(np.where(big > 0, big, 1.0))
+        Mz = np.ldexp(Mz, -exponent[..., None, None])
+        det[zero] = Mz[..., 0, 0] * Mz[..., 1, 1] - Mz[..., 0, 1] * Mz[..., 1, 0]
+    return np.sign(det)
 
 
 def _reflection_form_2x2(M, method):
     """Classical polar factors: R orthogonal (a reflection where det M < 0), S >= 0."""
-    R, S = _rotation_form_2x2(M, method)
-    neg = _det_sign(M) < 0
-    if not np.any(neg):
-        return R, S
-    # flip the second column, F = diag(1, -1): M F = R' S' with det(M F) > 0, so
-    # M = (R' F) (F S' F): R' F is a reflection and F S' F is positive definite
-    F = np.array([1.0, -1.0])
-    Rf, Sf = _rotation_form_2x2(M[neg] * F, method)
-    R[neg] = Rf * F
-    S[neg] = Sf * F * F[:, None]
+    # where det M < 0 flip the second column, F = diag(1, -1): M F = R' S' has
+    # det > 0, so M = (R' F) (F S' F) with R' F a reflection, F S' F positive definite
+    flip = np.where(_det_sign(M) < 0, -1.0, 1.0)[..., None]
+    col = np.ones(M.shape[:-2] + (1, 2))
+    col[..., 0, 1] = flip[..., 0]  # (..., 1, 2): [1, +-1], scales the second column
+    R, S = _rotation_form_2x2(M * col, method)
+    R *= col
+    S[..., 0, 1] *= flip[..., 0]
+    S[..., 1, 0] *= flip[..., 0]
     return R, S
 
 
