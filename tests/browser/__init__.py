@@ -1,0 +1,1 @@
+"""Real-browser tests: JupyterLab and Voilà in headless Chromium (marker ``browser``)."""

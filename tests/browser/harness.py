@@ -1,0 +1,732 @@
+"""Real-browser harness: a JupyterLab or Voilà server and headless Chromium.
+
+Used by the browser tests (``tests/browser``) and by ``benchmarks/bench_browser.py``.
+Nothing here imports playwright at module level, so the module imports (and its
+doctests run) on machines without a browser.
+
+The servers run on a free localhost port with a token generated here (token auth stays
+on), over a temporary copy of the notebooks, with throw-away Jupyter config, data,
+runtime, settings and workspace directories, so that a developer's own settings cannot
+change what the tests see. JupyterLab's "get notified about Jupyter news?" prompt and
+its update check are switched off through an ``overrides.json``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+INSTALL_HINT = (
+    "install Debian's Chromium with `apt-get install -y chromium` (as root) and the "
+    "Python driver with `pip install -e '.[test]'` (never `playwright install`)"
+)
+
+# Settings the lab server starts with: no news prompt, no update check, no toasts,
+# and every cell attached to the DOM (no windowing), so that the tests can read
+# every output without scrolling.
+LAB_OVERRIDES = {
+    "@jupyterlab/apputils-extension:notification": {
+        "fetchNews": "false",
+        "checkForUpdates": False,
+        "doNotDisturbMode": True,
+    },
+    "@jupyterlab/notebook-extension:tracker": {"windowingMode": "none"},
+}
+
+# Text that must never be left on a page once the widgets have had time to render.
+# (JupyterLab shows "Click to show javascript error." when a widget view fails to load.)
+WIDGET_FAILURE_TEXT = (
+    "Error displaying widget",
+    "Loading widget...",
+    "Click to show javascript error",
+    "Failed to load model class",
+)
+# The plain-text repr a widget falls back to when the front end cannot render it,
+# e.g. ``FloatSlider(value=0.0, ...)``, ``VBox(children=(...))``, ``Canvas(toolbar=...)``.
+WIDGET_REPR = re.compile(
+    r"\b[A-Z][A-Za-z]*\((?:children|value|toolbar|description|layout|options|"
+    r"min|max|step|style|tooltip)="
+)
+TRACEBACK = re.compile(r"Traceback \(most recent call last\)|^\w*(?:Error|Exception)\b", re.M)
+# Console messages that count as widget-manager errors.
+WIDGET_CONSOLE = re.compile(
+    r"widget|jupyter-matplotlib|ipympl|model|comm|Could not create|Class \w+ not found",
+    re.I,
+)
+
+
+def chromium_problem() -> str | None:
+    """Why the browser tests cannot run here, or None when they can."""
+    if not CHROMIUM.exists():
+        return f"{CHROMIUM} not found: {INSTALL_HINT}"
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        return f"python playwright is not installed: {INSTALL_HINT}"
+    return None
+
+
+def free_port() -> int:
+    """A TCP port on 127.0.0.1 that nobody is listening on right now.
+
+    >>> 1024 < free_port() < 65536
+    True
+    """
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def notebooks_dir() -> Path:
+    """The notebooks to test: ``notebooks/``, or ``$POLAR2D_BROWSER_NOTEBOOKS``."""
+    return Path(os.environ.get("POLAR2D_BROWSER_NOTEBOOKS", REPO / "notebooks"))
+
+
+def notebook_names(directory: Path | None = None) -> list[str]:
+    """File names of the notebooks, in teaching order (their numbers sort them)."""
+    directory = notebooks_dir() if directory is None else directory
+    return sorted(p.name for p in directory.glob("*.ipynb"))
+
+
+def write_notebook(path: Path, cells: list[str]) -> Path:
+    """Write a minimal nbformat-4 notebook of code cells (a python3 kernel)."""
+    nb = {
+        "cells": [
+            {
+                "cell_type": "code",
+                "execution_count": None,
+                "id": f"cell-{i}",
+                "metadata": {},
+                "outputs": [],
+                "source": src,
+            }
+            for i, src in enumerate(cells)
+        ],
+        "metadata": {
+            "kernelspec": {"display_name": "Python 3", "language": "python", "name": "python3"},
+            "language_info": {"name": "python"},
+        },
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
+    path.write_text(json.dumps(nb, indent=1), encoding="utf-8")
+    return path
+
+
+def _kernel_env(home: Path) -> dict[str, str]:
+    env = dict(os.environ)
+    # `make test` exports MPLBACKEND=Agg for the unit tests; a kernel must not inherit it.
+    env.pop("MPLBACKEND", None)
+    for var in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR"):
+        env.pop(var, None)
+    env.update(
+        JUPYTER_CONFIG_DIR=str(home / "config"),
+        JUPYTER_RUNTIME_DIR=str(home / "runtime"),
+        JUPYTERLAB_SETTINGS_DIR=str(home / "user-settings"),
+        JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"),
+        IPYTHONDIR=str(home / "ipython"),
+        MPLCONFIGDIR=str(home / "mpl"),
+        PYTHONPATH=os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")])),
+        PYDEVD_DISABLE_FILE_VALIDATION="1",
+    )
+    return env
+
+
+class Server:
+    """A Jupyter server process (lab or voila) in its own process group.
+
+    Use as a context manager; ``url(path)`` adds the token. Stopping sends SIGTERM to
+    the group, waits, then SIGKILL, whatever state the server is in.
+    """
+
+    def __init__(
+        self,
+        kind: str,
+        notebooks: Path,
+        notebook: str | None = None,
+        extra: dict[str, list[str]] | None = None,
+    ):
+        self.kind = kind
+        self.home = Path(tempfile.mkdtemp(prefix=f"polar2d-{kind}-"))
+        self.root = self.home / "notebooks"
+        if Path(notebooks).is_dir():
+            shutil.copytree(
+                notebooks, self.root, ignore=shutil.ignore_patterns(".ipynb_checkpoints")
+            )
+        else:
+            self.root.mkdir()
+        # Notebooks the caller generates (code cells only), added to the copy.
+        for name, cells in (extra or {}).items():
+            write_notebook(self.root / name, cells)
+        self.notebook = notebook
+        self.token = secrets.token_hex(16)
+        self.port = free_port()
+        self.base = f"http://127.0.0.1:{self.port}"
+        self.log_path = self.home / "server.log"
+        self.proc: subprocess.Popen | None = None
+        self.started_in = float("nan")
+
+    # -- command lines -----------------------------------------------------------------
+    def command(self) -> list[str]:
+        bindir = Path(sys.executable).parent
+        if self.kind == "lab":
+            settings = self.home / "app-settings"
+            settings.mkdir(exist_ok=True)
+            (settings / "overrides.json").write_text(json.dumps(LAB_OVERRIDES, indent=1))
+            return [
+                str(bindir / "jupyter"),
+                "lab",
+                "--no-browser",
+                "--allow-root",
+                "--ServerApp.ip=127.0.0.1",
+                f"--ServerApp.port={self.port}",
+                "--ServerApp.port_retries=0",
+                f"--IdentityProvider.token={self.token}",
+                f"--ServerApp.root_dir={self.root}",
+                f"--LabApp.app_settings_dir={settings}",
+                "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+                "--LabApp.news_url=",
+                "--ServerApp.open_browser=False",
+            ]
+        if self.kind == "voila":
+            return voila_command(
+                self.root / self.notebook, port=self.port, token=self.token, bindir=bindir
+            )
+        raise ValueError(f"kind must be 'lab' or 'voila', got {self.kind!r}")
+
+    def url(self, path: str = "/") -> str:
+        sep = "&" if "?" in path else "?"
+        return f"{self.base}{path}{sep}token={self.token}"
+
+    # -- life cycle --------------------------------------------------------------------
+    def start(self, timeout: float = 60.0) -> Server:
+        t0 = time.perf_counter()
+        env = _kernel_env(self.home)
+        for sub in ("config", "runtime", "user-settings", "workspaces", "ipython", "mpl"):
+            (self.home / sub).mkdir(exist_ok=True)
+        self._log = open(self.log_path, "wb")  # noqa: SIM115 - closed in stop()
+        self.proc = subprocess.Popen(
+            self.command(),
+            cwd=self.root,
+            env=env,
+            stdin=subprocess.DEVNULL,
+            stdout=self._log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+        try:
+            self._wait_ready(timeout)
+        except BaseException:
+            self.stop()
+            raise
+        self.started_in = time.perf_counter() - t0
+        return self
+
+    def _wait_ready(self, timeout: float) -> None:
+        # Lab answers /api/status (token required: a 200 also proves the token works);
+        # Voilà serves the notebook page itself.
+        probe = "/api/status" if self.kind == "lab" else "/"
+        deadline = time.monotonic() + timeout
+        last = ""
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise RuntimeError(
+                    f"{self.kind} server exited with {self.proc.returncode}:\n{self.log_tail()}"
+                )
+            try:
+                with urllib.request.urlopen(self.url(probe), timeout=5) as r:
+                    if r.status == 200:
+                        return
+            except (urllib.error.URLError, OSError) as e:
+                last = str(e)
+            time.sleep(0.25)
+        raise TimeoutError(
+            f"{self.kind} server did not answer {probe} in {timeout:.0f}s ({last}):\n"
+            f"{self.log_tail()}"
+        )
+
+    def stop(self) -> None:
+        proc, self.proc = self.proc, None
+        if proc is not None and proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                try:
+                    os.killpg(proc.pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+                proc.wait(timeout=10)
+        if proc is not None:
+            # Kernels live in the same process group; make sure none outlives the server.
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+        log = getattr(self, "_log", None)
+        if log is not None and not log.closed:
+            log.close()
+
+    def api(self, method: str, path: str) -> object:
+        """Call the server's REST API with the token; returns the decoded JSON (or None)."""
+        req = urllib.request.Request(
+            self.base + path, method=method, headers={"Authorization": f"token {self.token}"}
+        )
+        with urllib.request.urlopen(req, timeout=10) as r:
+            body = r.read()
+        return json.loads(body) if body else None
+
+    def shutdown_kernels(self) -> None:
+        """Stop every running kernel (lab only), so finished notebooks cost no CPU."""
+        for k in self.api("GET", "/api/kernels") or []:
+            try:
+                self.api("DELETE", f"/api/kernels/{k['id']}")
+            except urllib.error.HTTPError:
+                pass
+
+    def cleanup(self) -> None:
+        self.stop()
+        shutil.rmtree(self.home, ignore_errors=True)
+
+    def log_tail(self, n: int = 40) -> str:
+        try:
+            lines = self.log_path.read_text(errors="replace").splitlines()
+        except OSError:
+            return "(no log)"
+        return "\n".join(lines[-n:])
+
+    def __enter__(self) -> Server:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.cleanup()
+
+
+def voila_command(notebook: Path, port: int, token: str, bindir: Path | None = None) -> list[str]:
+    """The ``voila`` command line that serves one notebook as an app, no code shown.
+
+    >>> voila_command(Path("n.ipynb"), 8866, "abc", Path("/v"))[1:]  # doctest: +ELLIPSIS
+    ['n.ipynb', '--no-browser', '--Voila.ip=127.0.0.1', '--port=8866', '--token=abc', ...]
+    """
+    bindir = Path(sys.executable).parent if bindir is None else bindir
+    return [
+        str(bindir / "voila"),
+        str(notebook),
+        "--no-browser",
+        "--Voila.ip=127.0.0.1",
+        f"--port={port}",
+        f"--token={token}",
+        "--strip_sources=True",
+        "--show_tracebacks=True",
+    ]
+
+
+# ---------------------------------------------------------------------------------------
+# Browser side (playwright imported lazily)
+
+
+def launch_browser(playwright):
+    return playwright.chromium.launch(
+        executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS
+    )
+
+
+class ConsoleLog:
+    """Collects a page's console errors and uncaught exceptions."""
+
+    def __init__(self, page):
+        self.errors: list[str] = []
+        self.warnings: list[str] = []
+        page.on("console", self._on_console)
+        page.on("pageerror", lambda exc: self.errors.append(f"pageerror: {exc}"))
+
+    def _on_console(self, msg) -> None:
+        if msg.type == "error":
+            self.errors.append(msg.text)
+        elif msg.type == "warning":
+            self.warnings.append(msg.text)
+
+    def widget_errors(self) -> list[str]:
+        return [e for e in self.errors if WIDGET_CONSOLE.search(e)]
+
+
+def open_lab_notebook(page, server: Server, name: str, timeout: float = 60_000) -> None:
+    """Open ``name`` in JupyterLab and wait until its kernel is idle."""
+    # A workspace of its own per notebook, so Lab does not restore other notebooks' tabs.
+    workspace = re.sub(r"[^A-Za-z0-9]+", "-", name)
+    page.goto(
+        server.url(f"/lab/workspaces/{workspace}/tree/{name}"), wait_until="domcontentloaded"
+    )
+    page.wait_for_selector(
+        ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook .jp-Cell", timeout=timeout
+    )
+    accept_kernel_dialog(page)
+    wait_kernel_idle(page, timeout=timeout)
+
+
+def accept_kernel_dialog(page) -> None:
+    """If JupyterLab asks which kernel to start, take its default (Python 3)."""
+    dialog = page.locator(".jp-Dialog")
+    try:
+        dialog.wait_for(state="visible", timeout=1500)
+    except Exception:
+        return
+    page.locator(".jp-Dialog .jp-mod-accept").first.click()
+
+
+def wait_kernel_idle(page, timeout: float = 60_000) -> None:
+    """Wait until the notebook's execution indicator says the kernel is idle."""
+    page.wait_for_function(
+        """() => {
+            const el = document.querySelector(
+                '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator');
+            return el !== null && el.getAttribute('data-status') === 'idle';
+        }""",
+        timeout=timeout,
+    )
+
+
+def run_all_cells(page, timeout: float = 120_000) -> None:
+    """Run > Run All Cells from the menu bar, then wait until every code cell ran."""
+    page.locator(".lm-MenuBar-itemLabel", has_text=re.compile(r"^Run$")).click()
+    page.locator('.lm-Menu-item[data-command="runmenu:run-all"]').click()
+    wait_all_cells_ran(page, timeout=timeout)
+
+
+def wait_all_cells_ran(page, timeout: float = 120_000) -> None:
+    """Every non-empty code cell shows ``[n]:`` and the kernel is idle."""
+    page.wait_for_function(
+        """() => {
+            const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+            if (!panel) return false;
+            const ind = panel.querySelector('.jp-Notebook-ExecutionIndicator');
+            if (!ind || ind.getAttribute('data-status') !== 'idle') return false;
+            // Run All stops at the first error; the cells after it stay "[ ]".
+            const failed = panel.querySelector(
+                '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]');
+            let all = true;
+            for (const cell of panel.querySelectorAll('.jp-CodeCell')) {
+                const src = cell.querySelector('.jp-InputArea-editor');
+                if (src && src.textContent.trim() === '') continue;
+                const p = cell.querySelector('.jp-InputPrompt');
+                const t = p ? p.textContent : '';
+                if (t.includes('*')) return false;
+                if (!/\\[\\d+\\]/.test(t)) all = false;
+            }
+            return all || failed !== null;
+        }""",
+        timeout=timeout,
+        polling=200,
+    )
+
+
+def page_problems(page, root: str = "body", grace: float = 10.0) -> list[str]:
+    """What a student would see go wrong on this page, after a grace period.
+
+    Waits up to ``grace`` seconds for "Loading widget..." to go away, then reports
+    widget failure text, plain-text widget reprs and error outputs.
+    """
+    deadline = time.monotonic() + grace
+    while time.monotonic() < deadline:
+        text = page.locator(root).first.inner_text()
+        if "Loading widget..." not in text:
+            break
+        time.sleep(0.25)
+    problems = []
+    text = page.locator(root).first.inner_text()
+    for bad in WIDGET_FAILURE_TEXT:
+        if bad in text:
+            problems.append(f"page shows {bad!r}")
+    # Plain-text outputs: a widget repr there means the widget did not render.
+    plain = page.eval_on_selector_all(
+        '.jp-OutputArea-output[data-mime-type="text/plain"], '
+        '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stdout"]',
+        "els => els.map(e => e.innerText)",
+    )
+    for out in plain:
+        m = WIDGET_REPR.search(out)
+        if m:
+            problems.append(f"widget shown as text: {out.strip()[:120]!r}")
+    errors = page.eval_on_selector_all(
+        '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], '
+        ".jp-RenderedText[data-mime-type='application/vnd.jupyter.error']",
+        "els => els.map(e => e.innerText)",
+    )
+    for out in errors:
+        if TRACEBACK.search(out):
+            problems.append(f"error output: {out.strip()[:300]!r}")
+    return problems
+
+
+# -- figures and sliders -------------------------------------------------------------------
+
+
+def figure_canvas(scope, cls: str):
+    """The ipympl canvas of the figure carrying CSS class ``cls`` (first match)."""
+    return scope.locator(f"canvas.{cls}, .{cls} canvas").first
+
+
+def png_digest(png: bytes) -> str:
+    """Digest of the *pixels* of a PNG (not its bytes), so encoder noise cannot count."""
+    import io
+
+    from PIL import Image
+
+    with Image.open(io.BytesIO(png)) as im:
+        return hashlib.sha1(im.convert("RGBA").tobytes()).hexdigest()
+
+
+def wait_pixels_change(locator, before: str, timeout: float = 10.0) -> str:
+    """Screenshot ``locator`` until its pixels differ from digest ``before``."""
+    deadline = time.monotonic() + timeout
+    digest = before
+    while time.monotonic() < deadline:
+        digest = png_digest(locator.screenshot())
+        if digest != before:
+            return digest
+        time.sleep(0.15)
+    return digest
+
+
+def press_slider(scope, cls: str, key: str, times: int = 1) -> None:
+    """Focus the handle of the slider with CSS class ``cls`` and press ``key``."""
+    handle = scope.locator(f".{cls} .noUi-handle").first
+    handle.focus()
+    for _ in range(times):
+        handle.press(key)
+
+
+NUMBER = re.compile(r"[-−+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-−+]?\d+|\s*[×x]\s*10[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?")
+_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
+
+
+def parse_number(s: str) -> float:
+    """Parse one displayed number, with unicode minus and ×10⁻ⁿ forms.
+
+    >>> parse_number("−0.25"), parse_number("1.5e-3"), parse_number("2.0 × 10⁻¹⁶")
+    (-0.25, 0.0015, 2e-16)
+    """
+    s = s.strip().replace("−", "-")
+    m = re.match(r"^([-+]?[\d.]+)\s*[×x]\s*10([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)$", s)
+    if m:
+        return float(m.group(1)) * 10 ** int(m.group(2).translate(_SUP))
+    return float(s)
+
+
+def numbers_in(text: str) -> list[float]:
+    """All numbers in a readout.
+
+    >>> numbers_in("r(θ) = −0.50, S = [[1.0, 2e-3]]")
+    [-0.5, 1.0, 0.002]
+    """
+    text = re.sub(r"[A-Za-zθ]\(\s*[A-Za-zθ]\s*\)", " ", text)  # r(θ), R(θ): not numbers
+    return [parse_number(m.group()) for m in NUMBER.finditer(text)]
+
+
+def residual_in(text: str) -> float:
+    """The residual r(θ) shown in a knob readout: the first number after ``r(θ)``.
+
+    >>> residual_in("RᵀM = [[1, 2], [3, 4]]  r(θ) = −1.25")
+    -1.25
+    >>> residual_in("residual r = 3.0e-17")
+    3e-17
+    """
+    m = re.search(r"(?:r\s*\(\s*θ\s*\)|residual|asymmetry)[^0-9−+\-.]*", text, re.I)
+    if m is None:
+        raise ValueError(f"no residual r(θ) in readout {text!r}")
+    rest = text[m.end() :]
+    # a label like "residual r =" : skip a lone variable name before the number
+    rest = re.sub(r"^[A-Za-z]\w*\s*[=:]\s*", "", rest)
+    n = NUMBER.search(rest)
+    if n is None:
+        raise ValueError(f"no number after residual in readout {text!r}")
+    return parse_number(n.group())
+
+
+def screenshots_dir() -> Path:
+    d = Path(os.environ.get("POLAR2D_SCREENSHOTS", REPO / "artifacts" / "screenshots"))
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+# -- what a student does with the apps ------------------------------------------------------
+
+
+def wait_text_change(locator, before: str, timeout: float = 10.0) -> str:
+    """Poll ``locator``'s text until it differs from ``before``; returns the last text."""
+    deadline = time.monotonic() + timeout
+    text = before
+    while time.monotonic() < deadline:
+        text = locator.inner_text()
+        if text != before:
+            return text
+        time.sleep(0.1)
+    return text
+
+
+def app_root(scope, figure_cls: str):
+    """The smallest element around a figure of class ``figure_cls`` that also holds a
+    slider: the app (a VBox) the figure belongs to."""
+    fig = scope.locator(f".{figure_cls}").first
+    return fig.locator(
+        "xpath=ancestor::div[.//*[contains(concat(' ', normalize-space(@class), ' '),"
+        " ' widget-slider ')]][1]"
+    )
+
+
+def settle(page, seconds: float = 0.4) -> None:
+    """Let pending comm messages and redraws arrive."""
+    page.wait_for_timeout(seconds * 1000)
+
+
+def check_slider_moves_figure(
+    page, app, slider_cls: str, figure_cls: str, key="ArrowRight", times=3
+) -> tuple[str, str]:
+    """Press ``key`` on the slider; assert the figure's pixels and the readout change.
+
+    Returns the readout text before and after.
+    """
+    canvas = figure_canvas(app, figure_cls)
+    canvas.wait_for(state="visible")
+    readout = app.locator(".p2-readout").first
+    settle(page)
+    before_px = png_digest(canvas.screenshot())
+    before_txt = readout.inner_text() if readout.count() else ""
+    press_slider(app, slider_cls, key, times)
+    after_px = wait_pixels_change(canvas, before_px)
+    assert after_px != before_px, f"{key} on .{slider_cls} did not change the .{figure_cls} pixels"
+    after_txt = before_txt
+    if before_txt:
+        after_txt = wait_text_change(readout, before_txt)
+        assert numbers_in(after_txt) != numbers_in(before_txt), (
+            f"readout numbers did not change after moving .{slider_cls}: {before_txt!r}"
+        )
+    return before_txt, after_txt
+
+
+def check_bad_entry(page, app, figure_cls: str, bad: str = "1.5x") -> str:
+    """Type a malformed matrix entry + Enter: a message appears, the figure stays put."""
+    canvas = figure_canvas(app, figure_cls)
+    settle(page)
+    before_px = png_digest(canvas.screenshot())
+    entry = app.locator(".p2-matrix-entry input, input.p2-matrix-entry").first
+    entry.click()
+    entry.fill(bad)
+    entry.press("Enter")
+    message = app.locator(".p2-message").first
+    deadline = time.monotonic() + 10
+    text = ""
+    while time.monotonic() < deadline:
+        text = message.inner_text().strip()
+        if text:
+            break
+        time.sleep(0.1)
+    assert text, f"typing {bad!r} + Enter into a matrix entry showed no .p2-message"
+    settle(page, 0.8)
+    assert canvas.is_visible(), f"the .{figure_cls} figure vanished after a bad entry"
+    after_px = png_digest(canvas.screenshot())
+    assert after_px == before_px, f"a bad entry {bad!r} changed the .{figure_cls} figure"
+    return text
+
+
+def check_knob_app(page, app, shoot=None) -> dict:
+    """θ moves the figure and the readout; snap brings the residual to ~0; bad entry."""
+    fig = "p2-knob-figure"
+    if shoot:
+        shoot("start")
+    before, after = check_slider_moves_figure(page, app, "p2-theta", fig, "ArrowRight", 3)
+    check_slider_moves_figure(page, app, "p2-theta", fig, "PageUp", 1)
+    readout = app.locator(".p2-readout").first
+    moved = readout.inner_text()
+    r_moved = residual_in(moved)
+    canvas = figure_canvas(app, fig)
+    px = png_digest(canvas.screenshot())
+    app.locator(".p2-snap").first.click()
+    snapped = wait_text_change(readout, moved)
+    r_snap = residual_in(snapped)
+    assert abs(r_moved) > 1e-3, f"θ moved off the knob but residual shown is {r_moved}: {moved!r}"
+    assert abs(r_snap) <= 1e-3 * max(1.0, abs(r_moved)), (
+        f"after snap the residual shown is {r_snap}, not ~0: {snapped!r}"
+    )
+    assert wait_pixels_change(canvas, px) != px, "snap did not redraw the knob figure"
+    if shoot:
+        shoot("snapped")
+    message = check_bad_entry(page, app, fig)
+    if shoot:
+        shoot("bad-entry")
+    return {"residual_moved": r_moved, "residual_snapped": r_snap, "message": message}
+
+
+def check_interp_app(page, app, shoot=None) -> dict:
+    """t moves the figure and the readout (by arrows, then to the end); bad entry."""
+    fig = "p2-interp-figure"
+    if shoot:
+        shoot("start")
+    check_slider_moves_figure(page, app, "p2-t", fig, "ArrowRight", 5)
+    check_slider_moves_figure(page, app, "p2-t", fig, "PageUp", 2)
+    if shoot:
+        shoot("moved")
+    message = check_bad_entry(page, app, fig)
+    if shoot:
+        shoot("bad-entry")
+    return {"message": message}
+
+
+def check_every_slider(page, scope="body") -> int:
+    """Every θ/t slider on the page (lesson notebooks, Voilà) must move its figure.
+
+    Returns how many sliders were checked.
+    """
+    n = 0
+    for slider_cls in ("p2-theta", "p2-t"):
+        sliders = page.locator(f"{scope} .{slider_cls}")
+        for i in range(sliders.count()):
+            slider = sliders.nth(i)
+            # the app the slider belongs to: the nearest ancestor holding a figure
+            app = slider.locator(
+                "xpath=ancestor::div[.//div[contains(@class,'jupyter-matplotlib')]][1]"
+            )
+            if app.count() == 0:
+                continue
+            canvas = app.locator(".jupyter-matplotlib canvas").first
+            canvas.scroll_into_view_if_needed()
+            settle(page)
+            before = png_digest(canvas.screenshot())
+            handle = slider.locator(".noUi-handle").first
+            handle.focus()
+            for _ in range(3):
+                handle.press("ArrowRight")
+            after = wait_pixels_change(canvas, before)
+            if after == before:  # at the right end already? go the other way
+                for _ in range(3):
+                    handle.press("ArrowLeft")
+                after = wait_pixels_change(canvas, before)
+            assert after != before, f"slider #{i} .{slider_cls} did not change its figure"
+            n += 1
+    return n
