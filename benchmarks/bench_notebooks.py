@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -25,6 +26,7 @@ except ImportError:  # imported as benchmarks.bench_notebooks
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
 TARGET_S = 10.0
+_ANSI = re.compile(r"\x1b\[[0-9;]*m")  # colours in tracebacks from the kernel
 
 
 def execute(path: Path, workdir: Path, timeout: int = 300) -> float:
@@ -60,7 +62,7 @@ def run(paths: list[Path] | None = None) -> list[dict]:
             try:
                 seconds = execute(work / p.name, work)
             except Exception as exc:
-                first = str(exc).strip().splitlines()
+                first = _ANSI.sub("", str(exc)).strip().splitlines()
                 rows.append(
                     {
                         "notebook": p.name,

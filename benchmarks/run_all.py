@@ -96,10 +96,12 @@ def machine() -> str:
         for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
         if k in os.environ
     )
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
     return (
         f"{os.cpu_count()} CPUs, {cpu}; Python {platform.python_version()}, "
         f"numpy {numpy.__version__}, matplotlib {matplotlib.__version__}"
         + (f"; {blas}" if blas else "")
+        + f"; load average {load} at start"
     )
 
 

@@ -82,19 +82,8 @@ class _Parser(argparse.ArgumentParser):
 
 def _presets() -> dict[str, np.ndarray]:
     """The presets of the apps, ``polar2d.widgets.PRESETS`` (name -> 2x2 end matrix)."""
-    try:
-        from polar2d.widgets import PRESETS
-    except ImportError:  # TEMPORARY until polar2d.widgets lands
-        c, s = np.cos(np.pi / 3), np.sin(np.pi / 3)
-        PRESETS = {
-            "rotation 90°": [[0, -1], [1, 0]],
-            "rotation 180°": [[-1, 0], [0, -1]],
-            "rotation + stretch": np.array([[c, -s], [s, c]]) @ np.diag([1.6, 0.6]),
-            "shear": [[1, 1], [0, 1]],
-            "reflection": [[-1, 0], [0, 1]],
-            "degenerate knob": [[1, 0], [0, -1]],
-            "near-singular": [[1, 0.98], [1, 1]],
-        }
+    from polar2d.widgets import PRESETS
+
     return {name: np.asarray(M, dtype=float) for name, M in PRESETS.items()}
 
 
@@ -310,7 +299,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--dpi",
         type=_positive_float,
         default=100.0,
-        help="resolution in dots per inch; the figure is 8 x 3.6 inches (default: 100)",
+        help=(
+            "resolution in dots per inch; the figure is 8 x 3.6 inches, 10 x 4.2 with "
+            "--presentation (default: 100)"
+        ),
+    )
+    animate.add_argument(
+        "--presentation",
+        action="store_true",
+        help="large fonts and thick lines, as in the lecture demo (for projected slides)",
     )
     animate.set_defaults(handler=_cmd_animate, subparser=animate)
     return parser
@@ -334,6 +331,7 @@ def write_animation(
     fps: float = 20.0,
     shape: str = "letter",
     dpi: float = 100.0,
+    presentation: bool = False,
 ) -> Path:
     """Write the lerp-vs-polar GIF of ``M0 -> M1`` to ``output`` (replacing it).
 
@@ -345,7 +343,13 @@ def write_animation(
     matplotlib.use("Agg", force=True)  # a file export needs no display, whatever MPLBACKEND says
     from matplotlib.animation import PillowWriter
 
-    view = _interp_figure(M0, M1, shape)
+    from polar2d import plotting
+
+    old = plotting.set_presentation(presentation)
+    try:
+        view = _interp_figure(M0, M1, shape)
+    finally:
+        plotting.set_presentation(old)
     output = Path(output)
     fd, tmp = tempfile.mkstemp(suffix=".gif", prefix=".polar2d-", dir=output.parent or ".")
     os.close(fd)
@@ -397,7 +401,9 @@ def _cmd_animate(args: argparse.Namespace) -> int:
         error(f"{str(out)!r} exists; pass --force to overwrite it")
 
     try:
-        write_animation(M0, M1, out, args.frames, args.fps, args.shape, args.dpi)
+        write_animation(
+            M0, M1, out, args.frames, args.fps, args.shape, args.dpi, args.presentation
+        )
     except ValueError as exc:  # polar2d's validation, e.g. a bad affine matrix
         error(str(exc).splitlines()[0])
     print(f"wrote {out} ({args.frames} frames at {args.fps:g} fps, {what})")

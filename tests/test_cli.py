@@ -186,6 +186,7 @@ def test_preset_gif_has_the_requested_frames_and_rate(tmp_path):
         ["--preset", "rotation 180°"],
         ["--from", "1,0,-1;0,1,0;0,0,1", "--to", "0,-2,1;2,0,0.5;0,0,1"],
         ["--to", "0,-2,1;2,0,0.5;0,0,1", "--shape", "grid"],  # 2x2 identity start
+        ["--preset", "reflection", "--shape", "circle", "--presentation"],
     ],
 )
 def test_gif_from_matrices(tmp_path, ends):
