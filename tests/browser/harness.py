@@ -246,9 +246,10 @@ class Server:
         return self
 
     def _wait_ready(self, timeout: float) -> None:
-        # Lab answers /api/status (token required: a 200 also proves the token works);
-        # Voilà serves the notebook page itself.
-        probe = "/api/status" if self.kind == "lab" else "/"
+        # Lab answers /api/status (token required: a 200 also proves the token works).
+        # Voilà runs the notebook in a new kernel on every GET of "/", so probe its
+        # login page instead (it exists only when token auth is on).
+        probe = self.url("/api/status") if self.kind == "lab" else self.base + "/login"
         deadline = time.monotonic() + timeout
         last = ""
         while time.monotonic() < deadline:
@@ -257,7 +258,7 @@ class Server:
                     f"{self.kind} server exited with {self.proc.returncode}:\n{self.log_tail()}"
                 )
             try:
-                with urllib.request.urlopen(self.url(probe), timeout=5) as r:
+                with urllib.request.urlopen(probe, timeout=5) as r:
                     if r.status == 200:
                         return
             except (urllib.error.URLError, OSError) as e:
@@ -326,6 +327,19 @@ class Server:
 
     def __exit__(self, *exc) -> None:
         self.cleanup()
+
+
+def open_voila(page, server: Server, timeout: float = 90_000) -> None:
+    """Open the Voilà app and wait until its figures are drawn and no cell is running."""
+    page.goto(server.url("/"), wait_until="domcontentloaded")
+    page.wait_for_selector(".jupyter-matplotlib canvas", timeout=timeout)
+    # Voilà 0.5 renders cell by cell; its spinner / "Executing" text goes when it is done.
+    page.wait_for_function(
+        """() => !document.querySelector('#loading, .voila-spinner')
+                 || getComputedStyle(document.querySelector('#loading, .voila-spinner'))
+                        .display === 'none'""",
+        timeout=timeout,
+    )
 
 
 def voila_command(notebook: Path, port: int, token: str, bindir: Path | None = None) -> list[str]:
