@@ -30,6 +30,7 @@ Read the source with ``polar2d.plotting.KnobFigure??`` in a notebook.
 import io
 import os
 import sys
+import warnings
 
 import matplotlib
 import numpy as np
@@ -81,6 +82,9 @@ _STYLES = {
     False: {
         "figsize": (8.0, 3.6),
         "dpi": 100,
+        "title_lerp": "naive lerp: (1−t) M0 + t M1",
+        "title_polar": "polar: angle and S interpolated",
+        "title_res": "knob residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁",
         "font": 9.5,
         "title": 10.5,
         "legend": 8.5,
@@ -89,8 +93,11 @@ _STYLES = {
         "ms": 7.0,
     },
     True: {
-        "figsize": (10.0, 4.2),
+        "figsize": (9.0, 3.9),
         "dpi": 100,
+        "title_lerp": "naive lerp",
+        "title_polar": "polar interpolation",
+        "title_res": "residual r(θ)",
         "font": 13.0,
         "title": 15.0,
         "legend": 12.0,
@@ -200,7 +207,7 @@ def new_figure(figsize=None, dpi=None, canvas=None):
     Parameters
     ----------
     figsize : (float, float), optional
-        Inches; default from the current style (8 x 3.6, or 10 x 4.2 in presentation).
+        Inches; default from the current style (8 x 3.6, or 9 x 3.9 in presentation).
     dpi : float, optional
         Default 100.
     canvas : {"auto", "ipympl", "agg"}, optional
@@ -228,7 +235,10 @@ def new_figure(figsize=None, dpi=None, canvas=None):
 
         c = Canvas(fig)
         _figure_count[0] += 1
-        manager = FigureManager(c, 1000 + _figure_count[0])
+        with warnings.catch_warnings():
+            # ipympl's own Toolbar trips a traitlets DeprecationWarning; not ours to fix
+            warnings.simplefilter("ignore", DeprecationWarning)
+            manager = FigureManager(c, 1000 + _figure_count[0])
         c.header_visible = False
         c.footer_visible = False
         c.toolbar_visible = False
@@ -629,9 +639,7 @@ class KnobFigure(_FigureView):
         _legend_below(a1, ncols=3)
 
         # 2. the residual over a full turn
-        _style_axes(
-            a2, title="knob residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁", xlabel="θ (degrees)", ylabel="r(θ)"
-        )
+        _style_axes(a2, title=st["title_res"], xlabel="θ (degrees)", ylabel="r(θ)")
         self._grid_deg = np.linspace(-180.0, 180.0, 361)
         a2.set_xlim(-180, 180)
         a2.set_xticks([-180, -90, 0, 90, 180])
@@ -889,8 +897,8 @@ class InterpFigure(_FigureView):
 
         self.panels = {}
         for key, ax_, color, title in (
-            ("lerp", self.ax_lerp, C_LERP, "naive lerp: (1−t) M0 + t M1"),
-            ("polar", self.ax_polar, C_POLAR, "polar: angle and S interpolated"),
+            ("lerp", self.ax_lerp, C_LERP, st["title_lerp"]),
+            ("polar", self.ax_polar, C_POLAR, st["title_polar"]),
         ):
             _style_axes(ax_, title=title)
             p = {

@@ -263,7 +263,8 @@ class MatrixInput(W.VBox):
     entries : list of ipywidgets.Text
         ``m11, m12, m21, m22`` (class ``p2-matrix-entry``).
     preset : ipywidgets.Dropdown
-        Class ``p2-preset``; shows "custom" when the boxes match no preset.
+        Class ``p2-preset``: "custom", "identity" and the presets; shows "custom" when
+        the boxes match no preset.
     message : ipywidgets.HTML
         Class ``p2-message``; a plain message after bad input, ``""`` when fine.
     value : ndarray, shape (2, 2)
@@ -290,7 +291,9 @@ class MatrixInput(W.VBox):
         super().__init__(**kwargs)
         self.description = description
         self._validate = validate
-        self._presets = PRESETS if presets is None else presets
+        presets = PRESETS if presets is None else presets
+        # the menu: the presets, and the identity (a natural start for interpolation)
+        self._presets = {"identity": np.eye(self._shape[0]), **presets}
         self._callbacks = []
         self._quiet = False
         rows, cols = self._shape
@@ -312,8 +315,8 @@ class MatrixInput(W.VBox):
             e.observe(self._on_entry, names="value")
             self.entries.append(e)
         self.preset = W.Dropdown(
-            options=[("custom", None)] + [(k, k) for k in self._presets],
-            value=None,
+            options=["custom", *self._presets],
+            value="custom",
             description="preset",
             layout=W.Layout(width="16em" if big else "14em"),
             style={"description_width": "initial"},
@@ -417,7 +420,7 @@ class MatrixInput(W.VBox):
         self._quiet = True
         try:
             for e, x in zip(self.entries, self._flat(M), strict=True):
-                e.value = _num(x)
+                e.value = _num(x, 4)
         finally:
             self._quiet = False
 
@@ -438,7 +441,7 @@ class MatrixInput(W.VBox):
         return True
 
     def _sync_preset(self):
-        match = None
+        match = "custom"
         for name, P in self._presets.items():
             if np.asarray(P).shape == self._value.shape and np.allclose(
                 P, self._value, atol=1e-12
@@ -478,7 +481,7 @@ class MatrixInput(W.VBox):
             self._say(f"Could not read the entries ({err}). Still using the last good matrix.")
 
     def _on_preset(self, change):
-        if self._quiet or change["new"] is None:
+        if self._quiet or change["new"] not in self._presets:
             return
         try:
             self.set_value(self._presets[change["new"]])
@@ -751,6 +754,7 @@ class InterpExplorer(W.VBox):
             max=1.0,
             step=0.01,
             description="t",
+            style={"description_width": "initial"},
             continuous_update=True,
             readout_format=".2f",
             layout=W.Layout(width="26em" if big else "22em"),
@@ -908,21 +912,26 @@ class TRSExplorer(W.VBox):
             else {(0, 1): "#c8ecd9", (1, 0): "#c8ecd9"}
         )
         verdict = (
-            "≠ I: R_trs is <b>not</b> a rotation (the columns are not perpendicular)"
+            "≠ I: <b>not</b> a rotation (the columns are not perpendicular)"
             if bad
             else "= I: here the read-off is a rotation"
         )
         t = f.A[:2, 2]
+        td = "<td style='padding:4px 14px;vertical-align:middle'>"
+        th = "<th style='padding:4px 14px;text-align:left'>"
+        angle = np.degrees(p2.angle(f.R_polar))
         self.readout.value = (
-            "<div style='line-height:1.7'>"
-            f"translation (last column) t = ({fmt(t[0])}, {fmt(t[1])})<br>"
-            f"<b>column norms</b>: scales = ({fmt(f.scales[0], 3)}, {fmt(f.scales[1], 3)}), "
-            f"R_trs = {_matrix_html(f.R_trs)}, "
-            f"R_trsᵀR_trs = {_matrix_html(G, hl)} {verdict}<br>"
-            f"<b>polar</b>: R = {_matrix_html(f.R_polar)} "
-            f"(angle {np.degrees(p2.angle(f.R_polar)):.1f}°, RᵀR = I), "
-            f"S = {_matrix_html(f.S_polar)}"
-            "</div>"
+            f"<div>translation (the last column): t = ({fmt(t[0])}, {fmt(t[1])}), the same "
+            "for both read-offs</div>"
+            "<table class='p2-trs-table' style='border-collapse:collapse'>"
+            f"<tr>{th}</th>{th}column norms (TRS read-off)</th>{th}polar decomposition</th></tr>"
+            f"<tr>{td}rotation</td>{td}R_trs = {_matrix_html(f.R_trs)}</td>"
+            f"{td}R = {_matrix_html(f.R_polar)} ({angle:.1f}°)</td></tr>"
+            f"<tr>{td}is it a rotation?</td>{td}R_trsᵀR_trs = {_matrix_html(G, hl)}"
+            f"<br>{verdict}</td>{td}RᵀR = I always</td></tr>"
+            f"<tr>{td}stretch</td>{td}scales = ({fmt(f.scales[0], 3)}, "
+            f"{fmt(f.scales[1], 3)})</td>{td}S = {_matrix_html(f.S_polar)}</td></tr>"
+            "</table>"
         )
 
 
@@ -1004,6 +1013,7 @@ class LectureDemo(W.VBox):
             max=1.0,
             step=0.01,
             description="t",
+            style={"description_width": "initial"},
             continuous_update=True,
             readout_format=".2f",
             layout=W.Layout(width="30em"),
