@@ -714,14 +714,14 @@ def check_degenerate_matrix(my_M):
     )
 
 
-def check_shortest_arc(my_angle_deg, theta0_deg=170.0, theta1_deg=-170.0, t=0.25):
+def check_shortest_arc(my_angle_deg, theta0_deg=150.0, theta1_deg=-120.0, t=0.25):
     """Lesson 5: the angle (degrees) of the shortest-arc interpolation at `t`.
 
     Any angle equal to the answer modulo 360 is accepted.
 
     Examples
     --------
-    >>> check_shortest_arc(85.0).ok
+    >>> check_shortest_arc(82.5).ok   # the long way round
     False
     """
     v, bad = _read_number(my_angle_deg, "my_angle_deg = ...")

@@ -68,7 +68,7 @@ CASES = {
         [[2.0, 3.0], [3.0, -2.0]],
         [[1.0, 3.0], [3.0, 1.0]],
     ),
-    "check_shortest_arc": (lambda a: ex.check_shortest_arc(a), 175.0, 85.0),
+    "check_shortest_arc": (lambda a: ex.check_shortest_arc(a), 172.5, 82.5),
 }
 
 
@@ -149,8 +149,8 @@ def _numbers_in(text):
         ),
         (
             lambda a: ex.check_shortest_arc(a),
-            [175.0, -185.0],
-            [0.0, 85.0, 180.0, 170.0, -170.0],
+            [172.5, -187.5],
+            [0.0, 82.5, 180.0, 150.0, -120.0, 175.0],
         ),
     ],
 )
@@ -332,12 +332,15 @@ def test_degenerate_preset_gets_a_nudge():
 
 
 def test_shortest_arc_against_angle_blend():
-    th0, th1, t = math.radians(170), math.radians(-170), 0.25
+    th0, th1, t = math.radians(150), math.radians(-120), 0.25
     d = math.atan2(math.sin(th1 - th0), math.cos(th1 - th0))
     expected = math.degrees(th0 + t * d)
     assert ex.check_shortest_arc(expected).ok
     assert ex.check_shortest_arc(expected - 360).ok
-    assert "long way" in ex.check_shortest_arc(85.0).message
+    assert "long way" in ex.check_shortest_arc(82.5).message
+    kw = dict(theta0_deg=170, theta1_deg=-170, t=0.25)
+    assert ex.check_shortest_arc(175.0, **kw).ok
+    assert "long way" in ex.check_shortest_arc(85.0, **kw).message
     # exactly half a turn apart: the wrap to (-180, 180] makes it counter-clockwise
     assert ex.check_shortest_arc(0.0, theta0_deg=-90, theta1_deg=90, t=0.5).ok
     assert not ex.check_shortest_arc(180.0, theta0_deg=-90, theta1_deg=90, t=0.5).ok

@@ -1,0 +1,285 @@
+"""The lessons are committed clean, and each one has the parts a lesson needs.
+
+Outputs, and the one exception
+------------------------------
+Notebooks are committed without outputs and without execution counts, **except** the
+cells whose first line is ``# NBVAL_CHECK_OUTPUT``. Those keep their stored text
+output and an execution count, and nothing else in the notebook does.
+
+Why: ``pytest --nbval-lax`` compares a ``# NBVAL_CHECK_OUTPUT`` cell's new output with
+the output stored in the notebook -- but only if the stored cell counts as *run*.
+nbval 0.11 (``IPyNbCell.runtest`` in ``nbval/plugin.py``) sets
+``unrun = self.cell.execution_count is None`` and compares only when ``not unrun``;
+an unrun cell that does have outputs is an error ("Unrun reference cell has
+outputs"). So a marked cell stored with no output and no count is not compared with
+anything: the check would pass whatever the cell printed, and the marker would be a
+promise that is never kept. Storing the expected text (and a count) for exactly the
+marked cells makes nbval really compare them; the tests below keep the exception
+that narrow -- text on stdout only, no pictures, no widget state, no errors -- and
+:func:`test_checked_cells_are_really_compared` shows that a wrong stored output fails.
+
+Marked cells print deterministic text only, with ``np.set_printoptions(precision=6,
+suppress=True)`` set in the first marked cell of each notebook and explicit f-string
+formats elsewhere, so their output is the same on every platform.
+
+After editing a marked cell (or to clean a notebook saved from JupyterLab), refresh
+the stored outputs from a fresh kernel and strip everything else::
+
+    .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb
+
+Lesson structure
+----------------
+Lessons 1-5 each have: a title ``# Lesson N · ...``; "After this lesson you will be
+able to"; links to the previous and next lesson; the standard first code cell; at
+least one "Try it" prompt; at least one self-check (a ``my_... = ...`` placeholder and a
+checker from :mod:`polar2d.exercises`); at least one checked numeric cell; a pointer
+to the widget source (``??``); and a "Summary" with what comes next. Lesson 6 is the
+lecture demo, also served by Voila with code hidden: a title, one short markdown cell
+(with a "Try it") and the app cell -- no self-check and no summary, on purpose.
+"""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+NB_DIR = ROOT / "notebooks"
+MARKER = "# NBVAL_CHECK_OUTPUT"
+LESSONS = [
+    "01_the_problem.ipynb",
+    "02_the_knob.ipynb",
+    "03_polar_interpolation.ipynb",
+    "04_affine_and_trs.ipynb",
+    "05_edge_cases_and_3d.ipynb",
+]
+DEMO = "06_lecture_demo.ipynb"
+ALL = [*LESSONS, DEMO]
+SETUP = (
+    "%matplotlib widget\nimport numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
+)
+
+
+def _read(name):
+    return nbformat.read(NB_DIR / name, as_version=4)
+
+
+def _is_checked(cell):
+    return cell.cell_type == "code" and cell.source.lstrip().startswith(MARKER)
+
+
+def _markdown(nb):
+    return "\n\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+
+
+def _code_cells(nb):
+    return [c for c in nb.cells if c.cell_type == "code"]
+
+
+def test_the_six_lessons_are_there():
+    assert sorted(p.name for p in NB_DIR.glob("*.ipynb")) == ALL
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_valid_notebook(name):
+    nb = _read(name)
+    nbformat.validate(nb)
+    assert nb.metadata.get("kernelspec", {}).get("name") == "python3"
+    assert "widgets" not in nb.metadata, "saved widget state: strip it"
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_no_outputs_except_checked_text(name):
+    for i, cell in enumerate(_code_cells(_read(name))):
+        where = f"{name}, code cell {i}: {cell.source[:40]!r}"
+        if MARKER in cell.source and not _is_checked(cell):
+            pytest.fail(f"{where}: {MARKER} must be the first line")
+        if not _is_checked(cell):
+            assert cell.outputs == [], f"{where}: committed with outputs"
+            assert cell.execution_count is None, f"{where}: committed with an execution count"
+            continue
+        # a checked cell: nbval compares it only if it is stored as run, with its text
+        assert cell.execution_count is not None, f"{where}: stored as unrun, nbval skips it"
+        assert cell.outputs, f"{where}: no stored output, nothing to compare"
+        for out in cell.outputs:
+            assert out.output_type == "stream" and out.name == "stdout", (
+                f"{where}: only printed text may be stored, got {out.output_type}"
+            )
+            assert "0x" not in out.text, f"{where}: memory address in output"
+            assert not re.search(r"-0\.0*(?![0-9])", out.text), (
+                f"{where}: a signed zero in the output is not platform-stable"
+            )
+        assert not cell.metadata.get("execution"), f"{where}: timing metadata"
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_printoptions_set_before_checked_output(name):
+    checked = [c for c in _code_cells(_read(name)) if _is_checked(c)]
+    if checked:
+        assert "np.set_printoptions(precision=6, suppress=True)" in checked[0].source
+
+
+@pytest.mark.parametrize("name", LESSONS)
+def test_lesson_structure(name):
+    nb = _read(name)
+    n = int(name[:2])
+    first = nb.cells[0]
+    assert first.cell_type == "markdown"
+    assert first.source.startswith(f"# Lesson {n} · "), "title"
+    assert "After this lesson you will be able to" in first.source
+    if n > 1:
+        assert f"]({LESSONS[n - 2]})" in first.source, "link to the previous lesson"
+    assert f"]({ALL[n]})" in first.source, "link to the next lesson"
+    code = _code_cells(nb)
+    assert code[0].source == SETUP, "the standard first code cell"
+    md = _markdown(nb)
+    assert "**Try it.**" in md
+    assert "??" in md, "tell students where the plumbing lives"
+    assert re.search(r"^## Summary", md, re.M)
+    assert "**Next:**" in md.split("## Summary")[-1]
+    assert any(_is_checked(c) for c in code), "at least one checked numeric cell"
+    # the self-checks: a placeholder and a checker from polar2d.exercises
+    checks = [c.source for c in code if re.search(r"\bcheck_\w+\(", c.source)]
+    assert checks, "no self-check"
+    assert all(re.search(r"^my_\w+ = \.\.\.|= \.\.\., \.\.\.", s, re.M) for s in checks)
+    src = "\n".join(c.source for c in code)
+    assert "from polar2d.exercises import" in src
+
+
+def test_key_formulas_are_visible():
+    # the formula each lesson is about appears in a code cell, computed with numpy
+    expect = {
+        "01_the_problem.ipynb": "M_t = (1 - t) * M0 + t * M1",
+        "02_the_knob.ipynb": "theta = np.arctan2(m21 - m12, m11 + m22)",
+        "03_polar_interpolation.ipynb": "theta_t = theta0 + t * p2.wrap_angle(theta1 - theta0)",
+        "04_affine_and_trs.ipynb": "scales = np.linalg.norm(L, axis=0)",
+        "05_edge_cases_and_3d.ipynb": "X = 0.5 * (X + np.linalg.inv(X).T)",
+    }
+    for name, formula in expect.items():
+        src = "\n".join(c.source for c in _code_cells(_read(name)))
+        assert formula in src, (name, formula)
+
+
+def test_lecture_demo_is_title_markdown_and_app():
+    nb = _read(DEMO)
+    kinds = [c.cell_type for c in nb.cells]
+    assert kinds == ["markdown", "markdown", "code"]
+    assert nb.cells[0].source.startswith("# Lesson 6 · ")
+    assert "Try it" in nb.cells[1].source
+    app = nb.cells[2].source
+    assert app.startswith("%matplotlib widget")
+    assert app.rstrip().endswith("widgets.lecture_demo()")
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_links_point_to_existing_lessons(name):
+    for target in re.findall(r"\]\(([^)]+\.ipynb)\)", _markdown(_read(name))):
+        assert (NB_DIR / target).is_file(), target
+
+
+@pytest.mark.parametrize("name", LESSONS)
+def test_placeholders_are_the_committed_state(name):
+    # every self-check is committed unanswered, so a fresh run says "not answered yet"
+    src = "\n".join(c.source for c in _code_cells(_read(name)))
+    answers = re.findall(r"^(my_\w+) = (.*?)(?:\s*#.*)?$", src, re.M)
+    assert answers, "no placeholders"
+    for a, rhs in answers:
+        assert rhs == "...", f"{a} is committed with an answer: {rhs}"
+
+
+def test_checked_cells_are_really_compared(tmp_path):
+    """A marked cell whose stored output differs from what it prints fails nbval."""
+    nb = nbformat.v4.new_notebook()
+    good = nbformat.v4.new_code_cell(f"{MARKER}\nprint(6 * 7)", execution_count=1)
+    good.outputs = [nbformat.v4.new_output("stream", name="stdout", text="42\n")]
+    bad = nbformat.v4.new_code_cell(f"{MARKER}\nprint(6 * 9)", execution_count=2)
+    bad.outputs = [nbformat.v4.new_output("stream", name="stdout", text="42\n")]
+    unrun = nbformat.v4.new_code_cell(f"{MARKER}\nprint('anything')")
+    nb.cells = [good, bad, unrun]
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
+    path = tmp_path / "probe.ipynb"
+    nbformat.write(nb, path)
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "--nbval-lax",
+            "--nbval-current-env",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "-o",
+            "addopts=",
+            "-rA",
+            str(path),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=120,
+    )
+    out = run.stdout
+    assert "1 failed, 2 passed" in out, out
+    assert "Cell 1" in out.split("FAILED")[-1], out  # the wrong stored output
+    # and the unrun marked cell passed without any comparison: the trap described above
+
+
+# --------------------------------------------------------------------------- refresh
+
+
+def store_checked_outputs(path, timeout=120):
+    """Run `path` in a fresh kernel; keep the outputs of marked cells only.
+
+    Every other cell loses its outputs and execution count; widget state and timing
+    metadata are dropped. Writes the notebook back in place.
+    """
+    from nbclient import NotebookClient
+
+    path = Path(path)
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(
+        nb,
+        timeout=timeout,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(path.parent)}},
+    ).execute()
+    for cell in nb.cells:
+        cell.metadata.pop("execution", None)
+        if cell.cell_type != "code":
+            continue
+        if _is_checked(cell):
+            text = "".join(
+                o.text for o in cell.outputs if o.output_type == "stream" and o.name == "stdout"
+            )
+            others = [
+                o for o in cell.outputs if not (o.output_type == "stream" and o.name == "stdout")
+            ]
+            if others:
+                raise RuntimeError(
+                    f"{path.name}: a checked cell printed more than text: "
+                    f"{others[0].output_type}\n{cell.source}"
+                )
+            cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text=text)]
+        else:
+            cell.outputs = []
+            cell.execution_count = None
+    nb.metadata.pop("widgets", None)
+    nb.metadata["language_info"] = {"name": "python"}
+    nbformat.validate(nb)
+    nbformat.write(nb, path)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit("usage: python tests/test_notebooks_clean.py notebooks/*.ipynb")
+    for arg in sys.argv[1:]:
+        store_checked_outputs(arg)
+        print("stored checked outputs:", arg)
