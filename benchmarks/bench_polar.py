@@ -37,6 +37,7 @@ FLOOR_TARGET = 3.0  # polar2d within this factor of the copy floor
 OURS = "polar2d polar() (atan2)"
 FLOOR = "copy floor (preallocated)"
 SVD = "numpy batched SVD polar"
+NORMALIZE = "polar2d polar(method='normalize')"
 
 
 def random_matrices(n: int, seed: int = SEED) -> np.ndarray:
@@ -87,7 +88,7 @@ def _cases(M: np.ndarray, scipy_sample: int) -> tuple[list, list[dict]]:
     if p2 is not None:
         variants = [
             (OURS, {"method": "atan2"}, "the default"),
-            ("polar2d polar(method='normalize')", {"method": "normalize"}, "no trigonometry"),
+            (NORMALIZE, {"method": "normalize"}, "no trigonometry"),
             ("polar2d polar(allow_reflection=True)", {"allow_reflection": True}, "as SVD"),
         ]
         for case, kw, note in variants:
@@ -158,6 +159,12 @@ def run(n: int = N_DEFAULT, repeats: int = 5, scipy_sample: int = SCIPY_SAMPLE) 
     if ours:
         svd_ratio = statistics.median(a / b for a, b in zip(samples[SVD], ours, strict=True))
         floor_ratio = statistics.median(a / b for a, b in zip(ours, samples[FLOOR], strict=True))
+        norm = samples.get(NORMALIZE)
+        norm_ratio = (
+            statistics.median(a / b for a, b in zip(norm, samples[FLOOR], strict=True))
+            if norm
+            else None
+        )
         rows.append(
             {
                 "case": f"SVD / polar2d (target >= {SVD_TARGET:g})",
@@ -172,6 +179,14 @@ def run(n: int = N_DEFAULT, repeats: int = 5, scipy_sample: int = SCIPY_SAMPLE) 
                 "note": "met" if floor_ratio <= FLOOR_TARGET else "MISSED",
             }
         )
+        if norm_ratio is not None:
+            rows.append(
+                {
+                    "case": f"polar2d normalize / copy floor (target <= {FLOOR_TARGET:g})",
+                    "ratio": norm_ratio,
+                    "note": "met" if norm_ratio <= FLOOR_TARGET else "MISSED",
+                }
+            )
     return rows
 
 

@@ -37,6 +37,7 @@ except ImportError:  # imported as benchmarks.bench_widgets
 
 TARGET = 1 / 3  # ours / common way, medians
 N_DEFAULT = 60
+COMMON = "common: interact + inline PNG"
 
 
 def _values(app: str, n: int) -> np.ndarray:
@@ -60,8 +61,8 @@ def _explorer(app: str):
     return ex, ex.t, ex.figure
 
 
-def time_ours(app: str, n: int, canvas: str) -> list[float]:
-    """Seconds per slider change, each until the end of the figure's draw."""
+def ours_stepper(app: str, canvas: str):
+    """A function ``step(v) -> seconds``: set the slider to v, until the end of the draw."""
     old = os.environ.get("POLAR2D_CANVAS")
     os.environ["POLAR2D_CANVAS"] = canvas
     try:
@@ -78,18 +79,20 @@ def time_ours(app: str, n: int, canvas: str) -> list[float]:
     draws = [0]
     fig.canvas.mpl_connect("draw_event", lambda _e: draws.__setitem__(0, draws[0] + 1))
     fig.canvas.draw()  # the first draw (fonts, caches), as the page load does
-    out = []
-    for v in _values(app, n):
+
+    def step(v: float) -> float:
         before = draws[0]
         t0 = time.perf_counter()
         slider.value = float(v)
         if draws[0] == before:  # draw_idle only asked for a draw (ipympl): draw now
             fig.canvas.draw()
-        out.append(time.perf_counter() - t0)
+        dt = time.perf_counter() - t0
         if draws[0] == before:
             raise RuntimeError("setting the slider did not lead to a draw")
-    _check_moved(app, ex, v)
-    return out
+        _check_moved(app, ex, v)
+        return dt
+
+    return step
 
 
 def _check_moved(app: str, ex, v: float) -> None:
@@ -111,8 +114,8 @@ def _print_png_inline(fig) -> bytes:
     return buf.getvalue()
 
 
-def time_common(app: str, n: int) -> list[float]:
-    """Seconds per change of an interact-style callback that rebuilds the figure."""
+def common_stepper(app: str):
+    """A function ``step(v) -> seconds`` of an interact-style callback that rebuilds."""
     import matplotlib.pyplot as plt
 
     from polar2d import plotting, widgets
@@ -120,74 +123,83 @@ def time_common(app: str, n: int) -> list[float]:
     if app == "knob":
         M = widgets.knob_explorer().matrix.value
 
-        def f(theta_deg):
-            fig = plt.figure(figsize=(8, 3.6), dpi=100)
+        def draw(fig, theta_deg):
             plotting.KnobFigure(M, np.radians(theta_deg), fig=fig)
-            png = _print_png_inline(fig)
-            plt.close(fig)
-            return png
 
     else:
         ex = widgets.interp_explorer()
         M0, M1 = ex.start.value, ex.end.value
 
-        def f(t):
-            fig = plt.figure(figsize=(8, 3.6), dpi=100)
+        def draw(fig, t):
             plotting.InterpFigure(M0, M1, t, fig=fig)
-            png = _print_png_inline(fig)
-            plt.close(fig)
-            return png
+
+    def f(v):
+        fig = plt.figure(figsize=(8, 3.6), dpi=100)
+        draw(fig, v)
+        png = _print_png_inline(fig)
+        plt.close(fig)
+        return png
 
     f(_values(app, 2)[0])  # warm-up: imports, fonts
-    out = []
-    for v in _values(app, n):
+
+    def step(v: float) -> float:
         t0 = time.perf_counter()
         png = f(float(v))
-        out.append(time.perf_counter() - t0)
+        dt = time.perf_counter() - t0
         assert png[:8] == b"\x89PNG\r\n\x1a\n"
-    plt.close("all")
-    return out
+        return dt
+
+    return step
 
 
 # --------------------------------------------------------------------------- run
 
 
 def run(n: int = N_DEFAULT) -> list[dict]:
-    """Rows: ours (ipympl canvas, Agg canvas) and the common way, for both apps."""
+    """Rows: the common way and ours (ipympl canvas, Agg canvas), for both apps.
+
+    The ways are timed interleaved, one change of each in turn, so that load from other
+    processes falls on all of them alike.
+    """
     import matplotlib
 
     if matplotlib.get_backend().lower() != "agg":
         matplotlib.use("Agg")
     rows: list[dict] = []
     for app, label in (("knob", "knob explorer (θ)"), ("interp", "interp explorer (t)")):
-        common = None
-        try:
-            common = time_common(app, n)
-            rows.append(
-                {
-                    "app": label,
-                    "way": "common: interact + inline PNG",
-                    **summary_ms(common),
-                    "n": len(common),
-                    "vs common": 1.0,
-                }
-            )
-        except Exception as exc:
-            rows.append({"app": label, "way": "common", "note": f"failed: {exc!r}"[:140]})
-        for canvas in ("ipympl", "agg"):
-            way = f"ours, {canvas} canvas"
+        steppers = {}
+        for way, make in (
+            (COMMON, lambda app=app: common_stepper(app)),
+            ("ours, ipympl canvas", lambda app=app: ours_stepper(app, "ipympl")),
+            ("ours, agg canvas", lambda app=app: ours_stepper(app, "agg")),
+        ):
             try:
-                ours = time_ours(app, n, canvas)
+                steppers[way] = make()
             except Exception as exc:
                 rows.append({"app": label, "way": way, "note": f"failed: {exc!r}"[:140]})
+        samples: dict[str, list[float]] = {way: [] for way in steppers}
+        failed: dict[str, str] = {}
+        for v in _values(app, n):
+            for way, step in steppers.items():
+                if way in failed:
+                    continue
+                try:
+                    samples[way].append(step(float(v)))
+                except Exception as exc:
+                    failed[way] = f"failed: {exc!r}"[:140]
+        common = samples.get(COMMON) if COMMON not in failed else None
+        for way, ts in samples.items():
+            if way in failed:
+                rows.append({"app": label, "way": way, "note": failed[way]})
                 continue
-            row = {"app": label, "way": way, **summary_ms(ours), "n": len(ours)}
+            row = {"app": label, "way": way, **summary_ms(ts), "n": len(ts)}
             if common:
-                ratio = statistics.median(ours) / statistics.median(common)
+                ratio = statistics.median(ts) / statistics.median(common)
                 row["vs common"] = ratio
-                row["note"] = f"target <= {TARGET:.2f}: " + (
-                    "met" if ratio <= TARGET else "MISSED"
-                )
+                if way != COMMON:
+                    row["note"] = f"target <= {TARGET:.2f}: " + (
+                        "met" if ratio <= TARGET else "MISSED"
+                    )
             rows.append(row)
     return rows
 
