@@ -421,6 +421,61 @@ class _FigureView:
     def draw_idle(self):
         self.fig.canvas.draw_idle()
 
+    # -- fast redraws: the static part is rendered once and kept as a picture
+    _moving = ()
+    _background = None
+    _background_key = None
+    static_dirty = True
+
+    def _install_fast_draw(self, moving):
+        """Redraw only `moving` artists over a saved background (blitting).
+
+        The canvas's ``draw`` (what ``draw_idle`` and ipympl's draw requests end in)
+        is replaced, on this canvas only, by one that restores the saved picture of
+        everything else and draws just the artists a slider moves. Whoever changes
+        a static artist sets ``static_dirty``; the next draw is then a full one, and
+        so is any draw after a change of size or dpi. ``savefig`` is untouched.
+        """
+        canvas = self.fig.canvas
+        if not isinstance(canvas, FigureCanvasAgg):
+            return
+        self._moving = tuple(moving)
+        self.static_dirty = True
+        canvas.draw = self._fast_draw
+        # counters for tests and benchmarks
+        self.draw_counts = {"full": 0, "fast": 0}
+
+    def _fast_draw(self, *args, **kwargs):
+        canvas = self.fig.canvas
+        key = (tuple(canvas.get_width_height(physical=True)), self.fig.dpi)
+        if self.static_dirty or self._background is None or key != self._background_key:
+            shown = [(a, a.get_visible()) for a in self._moving]
+            for a, _ in shown:
+                a.set_visible(False)
+            try:
+                FigureCanvasAgg.draw(canvas)
+            finally:
+                for a, vis in shown:
+                    a.set_visible(vis)
+            self._background = canvas.copy_from_bbox(self.fig.bbox)
+            self._background_key = key
+            self.static_dirty = False
+            self.draw_counts["full"] += 1
+        else:
+            canvas.restore_region(self._background)
+            self.draw_counts["fast"] += 1
+        renderer = canvas.get_renderer()
+        for a in self._moving:
+            if a.get_visible():
+                a.draw(renderer)
+        # hand the new pixels on, as the canvas's own draw would
+        if isinstance(canvas, _ImageCanvas):
+            if canvas._widget is not None:
+                canvas._push()
+        elif hasattr(canvas, "manager") and hasattr(canvas, "_png_is_old"):
+            canvas._png_is_old = True
+            canvas.manager.refresh_all()
+
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
 
@@ -762,9 +817,21 @@ class KnobFigure(_FigureView):
         self._lim = None
         self._set_matrix(M)
         self._set_theta(theta)
+        if ax is None and fig is None:  # our own figure: redraw only what theta moves
+            self._install_fast_draw(
+                [
+                    self.shape_R.artist,
+                    self.res_now_line,
+                    self.res_now,
+                    self.vec_now,
+                    self.vec_now_label,
+                    self.res_text,
+                ]
+            )
 
     # -- updates
     def _set_matrix(self, M):
+        self.static_dirty = True
         M = np.array(M, dtype=float)
         if M.shape != (2, 2) or not np.isfinite(M).all():
             raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
@@ -970,9 +1037,22 @@ class InterpFigure(_FigureView):
         self.t = float(t)
         self._set_ends(M0, M1)
         self._set_t(self.t)
+        if ax is None and fig is None:  # our own figure: redraw only what t moves
+            self._install_fast_draw(
+                [
+                    self.panels["lerp"]["now"].artist,
+                    self.panels["polar"]["now"].artist,
+                    self.panels["lerp"]["text"],
+                    self.panels["polar"]["text"],
+                    self.t_line,
+                    self.det_lerp_dot,
+                    self.det_polar_dot,
+                ]
+            )
 
     # -- updates
     def _set_ends(self, M0, M1):
+        self.static_dirty = True
         M0 = np.array(M0, dtype=float)
         M1 = np.array(M1, dtype=float)
         self.M0, self.M1 = M0, M1
@@ -1030,6 +1110,7 @@ class InterpFigure(_FigureView):
     def set_ghosts(self, on=True):
         """Show or hide the ghost frames."""
         self._ghosts_on = bool(on)
+        self.static_dirty = True
         for p in self.panels.values():
             for g in p["ghosts"]:
                 g.set_visible(self._ghosts_on)
@@ -1053,6 +1134,7 @@ class InterpFigure(_FigureView):
             for p in self.panels.values():
                 for g in p["ghosts"]:
                     g.set_visible(bool(ghosts))
+            self.static_dirty = True
             self._ghosts_on = bool(ghosts)
             changed = True
         if changed:

@@ -296,3 +296,56 @@ def test_presentation_makes_fonts_and_lines_bigger():
     )
     w, h = big.fig.canvas.get_width_height()
     assert w <= 1000 and h <= 450  # still a modest pixel size
+
+
+# --------------------------------------------------------------------------- fast redraws
+
+
+@pytest.mark.parametrize("which", ["knob", "interp"])
+def test_fast_redraw_matches_a_full_redraw(which):
+    if which == "knob":
+        view = plotting.KnobFigure(M_KNOB, 0.0)
+        move = {"theta": 1.1}
+    else:
+        view = plotting.InterpFigure(np.eye(2), R90, 0.0, ghosts=True)
+        move = {"t": 0.6}
+    canvas = view.fig.canvas
+    canvas.draw()
+    first = np.asarray(canvas.buffer_rgba()).copy()
+    full_before = view.draw_counts["full"]
+    view.update(**move)  # Agg: draw_idle draws now, by the fast path
+    assert view.draw_counts["full"] == full_before
+    fast = np.asarray(canvas.buffer_rgba()).copy()
+    view.static_dirty = True
+    canvas.draw()
+    full = np.asarray(canvas.buffer_rgba()).copy()
+    assert (fast != first).any(axis=-1).sum() > 300  # the picture moved
+    # the same picture (up to where a moving artist now lies over a static one)
+    differ = (fast != full).any(axis=-1).mean()
+    assert differ < 0.005
+
+
+def test_changing_the_matrix_triggers_a_full_redraw():
+    view = plotting.KnobFigure(M_KNOB, 0.0)
+    view.fig.canvas.draw()
+    full = view.draw_counts["full"]
+    view.update(theta=0.2)
+    assert view.draw_counts["full"] == full
+    view.update(M=R90)
+    assert view.draw_counts["full"] == full + 1
+    y = view.res_curve.get_ydata()
+    assert_allclose(y, p2.knob_residual(R90, np.radians(view.res_curve.get_xdata())))
+
+
+def test_savefig_still_draws_the_moving_artists(tmp_path):
+    view = plotting.InterpFigure(np.eye(2), R90, 0.5)
+    view.update(t=0.5)
+    from PIL import Image
+
+    view.savefig(tmp_path / "a.png")
+    view.panels["lerp"]["now"].artist.set_visible(False)
+    view.panels["polar"]["now"].artist.set_visible(False)
+    view.savefig(tmp_path / "b.png")
+    a = np.asarray(Image.open(tmp_path / "a.png"))
+    b = np.asarray(Image.open(tmp_path / "b.png"))
+    assert (a != b).any(axis=-1).sum() > 1000
