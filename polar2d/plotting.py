@@ -93,7 +93,7 @@ _STYLES = {
         "ms": 7.0,
     },
     True: {
-        "figsize": (9.0, 3.9),
+        "figsize": (8.6, 3.7),
         "dpi": 100,
         "title_lerp": "naive lerp",
         "title_polar": "polar interpolation",
@@ -207,7 +207,7 @@ def new_figure(figsize=None, dpi=None, canvas=None):
     Parameters
     ----------
     figsize : (float, float), optional
-        Inches; default from the current style (8 x 3.6, or 9 x 3.9 in presentation).
+        Inches; default from the current style (8 x 3.6, or 8.6 x 3.7 in presentation).
     dpi : float, optional
         Default 100.
     canvas : {"auto", "ipympl", "agg"}, optional
@@ -573,6 +573,16 @@ class SymmetricArtist:
             self.ax.figure.canvas.draw_idle()
         return self
 
+    @property
+    def fig(self):
+        return self.ax.figure
+
+    def _repr_mimebundle_(self, **kwargs):
+        # a figure of its own (draw_symmetric without ax) shows itself as the last line
+        if getattr(self, "own_figure", False):
+            return figure_widget(self.fig)._repr_mimebundle_(**kwargs)
+        return {"text/plain": f"<SymmetricArtist eigenvalues={self.eigenvalues.round(3)}>"}
+
 
 def draw_symmetric(S, ax=None, center=(0.0, 0.0), **kwargs):
     """Draw a symmetric 2x2 matrix as an ellipse with its principal axes.
@@ -599,7 +609,8 @@ def draw_symmetric(S, ax=None, center=(0.0, 0.0), **kwargs):
     array([[2.1213, 2.1213],
            [2.1213, 2.1213]])
     """
-    if ax is None:
+    own = ax is None
+    if own:
         fig = new_figure(figsize=(3.6, 3.6))
         ax = fig.add_axes([0.14, 0.12, 0.82, 0.8])
         S_ = np.asarray(S, dtype=float)
@@ -607,6 +618,7 @@ def draw_symmetric(S, ax=None, center=(0.0, 0.0), **kwargs):
         _style_axes(ax, title="symmetric factor S", xlabel="x", ylabel="y")
         _square(ax, lim, center)
     art = SymmetricArtist(S, ax, center=center, **kwargs)
+    art.own_figure = own
     return art
 
 

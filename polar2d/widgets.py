@@ -1062,13 +1062,13 @@ class LectureDemo(W.VBox):
                 [self.preset, self.play, self.t],
                 layout=W.Layout(align_items="center", grid_gap="12px"),
             ),
+            self.readout,
+            self.message,
             c1,
             W.HBox(
                 [self.theta, self.snap], layout=W.Layout(align_items="center", grid_gap="12px")
             ),
             c2,
-            self.readout,
-            self.message,
         ]
         self.add_class("p2-lecture")
         self._refresh_text()
