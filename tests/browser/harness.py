@@ -13,7 +13,6 @@ its update check are switched off through an ``overrides.json``.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import re
@@ -506,26 +505,45 @@ def figure_canvas(scope, cls: str):
     return scope.locator(f"canvas.{cls}, .{cls} canvas").first
 
 
-def png_digest(png: bytes) -> str:
-    """Digest of the *pixels* of a PNG (not its bytes), so encoder noise cannot count."""
-    import io
+CANVAS_HASH_JS = """c => {
+    if (!c.width || !c.height) return 'empty';
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const u = new Uint32Array(d.buffer);
+    let h = 2166136261 >>> 0;
+    for (let i = 0; i < u.length; i++) h = Math.imul(h ^ u[i], 16777619) >>> 0;
+    return c.width + 'x' + c.height + ':' + h.toString(16);
+}"""
 
-    from PIL import Image
 
-    with Image.open(io.BytesIO(png)) as im:
-        return hashlib.sha1(im.convert("RGBA").tobytes()).hexdigest()
+def canvas_digest(locator) -> str:
+    """Hash of a canvas element's own pixels (``getImageData``), not of a screenshot:
+    a layout shift of a fraction of a pixel changes a screenshot but not the canvas."""
+    return locator.evaluate(CANVAS_HASH_JS)
 
 
 def wait_pixels_change(locator, before: str, timeout: float = 10.0) -> str:
-    """Screenshot ``locator`` until its pixels differ from digest ``before``."""
+    """Poll the canvas ``locator`` until its pixels differ from digest ``before``."""
     deadline = time.monotonic() + timeout
     digest = before
     while time.monotonic() < deadline:
-        digest = png_digest(locator.screenshot())
+        digest = canvas_digest(locator)
         if digest != before:
             return digest
         time.sleep(0.15)
     return digest
+
+
+def wait_pixels_stable(locator, quiet: float = 0.3, timeout: float = 8.0) -> str:
+    """Poll until two digests ``quiet`` seconds apart agree (redraws have landed)."""
+    deadline = time.monotonic() + timeout
+    last = canvas_digest(locator)
+    while time.monotonic() < deadline:
+        time.sleep(quiet)
+        now = canvas_digest(locator)
+        if now == last:
+            return now
+        last = now
+    return last
 
 
 def press_slider(scope, cls: str, key: str, times: int = 1) -> None:
@@ -629,8 +647,7 @@ def check_slider_moves_figure(
     canvas = figure_canvas(app, figure_cls)
     canvas.wait_for(state="visible")
     readout = app.locator(".p2-readout").first
-    settle(page)
-    before_px = png_digest(canvas.screenshot())
+    before_px = wait_pixels_stable(canvas)
     before_txt = readout.inner_text() if readout.count() else ""
     press_slider(app, slider_cls, key, times)
     after_px = wait_pixels_change(canvas, before_px)
@@ -647,24 +664,21 @@ def check_slider_moves_figure(
 def check_bad_entry(page, app, figure_cls: str, bad: str = "1.5x") -> str:
     """Type a malformed matrix entry + Enter: a message appears, the figure stays put."""
     canvas = figure_canvas(app, figure_cls)
-    settle(page)
-    before_px = png_digest(canvas.screenshot())
+    before_px = wait_pixels_stable(canvas)
     entry = app.locator(".p2-matrix-entry input, input.p2-matrix-entry").first
     entry.click()
     entry.fill(bad)
     entry.press("Enter")
-    message = app.locator(".p2-message").first
+    messages = app.locator(".p2-message")
     deadline = time.monotonic() + 10
     text = ""
-    while time.monotonic() < deadline:
-        text = message.inner_text().strip()
-        if text:
-            break
+    while time.monotonic() < deadline and not text:
+        text = " ".join(t.strip() for t in messages.all_inner_texts()).strip()
         time.sleep(0.1)
     assert text, f"typing {bad!r} + Enter into a matrix entry showed no .p2-message"
     settle(page, 0.8)
     assert canvas.is_visible(), f"the .{figure_cls} figure vanished after a bad entry"
-    after_px = png_digest(canvas.screenshot())
+    after_px = wait_pixels_stable(canvas)
     assert after_px == before_px, f"a bad entry {bad!r} changed the .{figure_cls} figure"
     return text
 
@@ -677,13 +691,21 @@ def check_knob_app(page, app, shoot=None) -> dict:
     before, after = check_slider_moves_figure(page, app, "p2-theta", fig, "ArrowRight", 3)
     check_slider_moves_figure(page, app, "p2-theta", fig, "PageUp", 1)
     readout = app.locator(".p2-readout").first
+
+    def residual_shown(text: str) -> float:
+        # the number itself sits in a span of class p2-residual; else parse the readout
+        span = app.locator(".p2-residual")
+        return parse_number(span.first.inner_text()) if span.count() else residual_in(text)
+
     moved = readout.inner_text()
-    r_moved = residual_in(moved)
+    r_moved = residual_shown(moved)
     canvas = figure_canvas(app, fig)
-    px = png_digest(canvas.screenshot())
+    px = wait_pixels_stable(canvas)
     app.locator(".p2-snap").first.click()
     snapped = wait_text_change(readout, moved)
-    r_snap = residual_in(snapped)
+    settle(page)
+    snapped = readout.inner_text()
+    r_snap = residual_shown(snapped)
     assert abs(r_moved) > 1e-3, f"θ moved off the knob but residual shown is {r_moved}: {moved!r}"
     assert abs(r_snap) <= 1e-3 * max(1.0, abs(r_moved)), (
         f"after snap the residual shown is {r_snap}, not ~0: {snapped!r}"
@@ -691,6 +713,23 @@ def check_knob_app(page, app, shoot=None) -> dict:
     assert wait_pixels_change(canvas, px) != px, "snap did not redraw the knob figure"
     if shoot:
         shoot("snapped")
+    # The shear's knob angle, atan2(-1, 2) = -26.565°, lies between slider steps: snap
+    # must still show a residual of ~0 (the slider must not round θ away from θ*).
+    preset = app.locator(".p2-preset select").first
+    if preset.count() and "shear" in preset.locator("option").all_inner_texts():
+        shown = readout.inner_text()
+        preset.select_option(label="shear")
+        shown = wait_text_change(readout, shown)
+        app.locator(".p2-snap").first.click()
+        wait_text_change(readout, shown)
+        wait_pixels_stable(canvas)
+        sheared = readout.inner_text()
+        r_shear = residual_shown(sheared)
+        if shoot:
+            shoot("snapped-shear")
+        assert abs(r_shear) <= 1e-3, (
+            f"shear preset: after snap the residual shown is {r_shear}, not ~0: {sheared!r}"
+        )
     message = check_bad_entry(page, app, fig)
     if shoot:
         shoot("bad-entry")
@@ -712,35 +751,46 @@ def check_interp_app(page, app, shoot=None) -> dict:
     return {"message": message}
 
 
-def check_every_slider(page, scope="body") -> int:
-    """Every θ/t slider on the page (lesson notebooks, Voilà) must move its figure.
+SLIDER_FIGURE = {"p2-theta": "p2-knob-figure", "p2-t": "p2-interp-figure"}
 
-    Returns how many sliders were checked.
+
+def check_every_slider(page, scope="body") -> int:
+    """Every θ/t slider on the page (lesson notebooks, Voilà) must move a figure of its app.
+
+    The app of a slider is its nearest ancestor that holds an ipympl figure; when that
+    app has the slider's own figure (``p2-knob-figure`` for θ, ``p2-interp-figure`` for
+    t) that figure must change, otherwise any figure of the app. Returns how many
+    sliders were checked.
     """
     n = 0
-    for slider_cls in ("p2-theta", "p2-t"):
+    for slider_cls, figure_cls in SLIDER_FIGURE.items():
         sliders = page.locator(f"{scope} .{slider_cls}")
         for i in range(sliders.count()):
             slider = sliders.nth(i)
-            # the app the slider belongs to: the nearest ancestor holding a figure
             app = slider.locator(
                 "xpath=ancestor::div[.//div[contains(@class,'jupyter-matplotlib')]][1]"
             )
             if app.count() == 0:
                 continue
-            canvas = app.locator(".jupyter-matplotlib canvas").first
-            canvas.scroll_into_view_if_needed()
-            settle(page)
-            before = png_digest(canvas.screenshot())
+            own = app.locator(f".{figure_cls} canvas")
+            figs = own if own.count() else app.locator(".jupyter-matplotlib canvas")
+            canvases = [figs.nth(j) for j in range(figs.count())]
+            canvases[0].scroll_into_view_if_needed()
+            before = [wait_pixels_stable(c) for c in canvases]
             handle = slider.locator(".noUi-handle").first
-            handle.focus()
-            for _ in range(3):
-                handle.press("ArrowRight")
-            after = wait_pixels_change(canvas, before)
-            if after == before:  # at the right end already? go the other way
+            changed = False
+            for key in ("ArrowRight", "ArrowLeft"):  # at the right end? go the other way
+                handle.focus()
                 for _ in range(3):
-                    handle.press("ArrowLeft")
-                after = wait_pixels_change(canvas, before)
-            assert after != before, f"slider #{i} .{slider_cls} did not change its figure"
+                    handle.press(key)
+                deadline = time.monotonic() + 10
+                while time.monotonic() < deadline and not changed:
+                    changed = any(
+                        canvas_digest(c) != b for c, b in zip(canvases, before, strict=True)
+                    )
+                    time.sleep(0.15)
+                if changed:
+                    break
+            assert changed, f"slider #{i} .{slider_cls} did not change a figure of its app"
             n += 1
     return n

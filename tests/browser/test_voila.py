@@ -48,7 +48,10 @@ def test_lecture_demo_in_voila(browser, voila_server, shots):
         print(f"screenshot: {path}")
         assert not problems, "; ".join(problems)
         # no code: no input areas, no editors, no prompts
-        code = page.locator(".jp-InputArea, .cm-editor, .CodeMirror, .jp-InputPrompt")
+        # (markdown cells render inside .jp-InputArea too: only code cells count)
+        code = page.locator(
+            ".jp-CodeCell .jp-InputArea, .jp-CodeCell .jp-InputPrompt, .cm-editor, .CodeMirror"
+        )
         visible = [code.nth(i) for i in range(code.count()) if code.nth(i).is_visible()]
         assert not visible, f"{len(visible)} code inputs visible in the Voilà app"
         assert "import " not in page.inner_text("body"), "source code text shown in Voilà"
