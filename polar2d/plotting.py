@@ -34,6 +34,7 @@ import warnings
 
 import matplotlib
 import numpy as np
+from matplotlib.backend_bases import DrawEvent
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
@@ -448,7 +449,8 @@ class _FigureView:
     def _fast_draw(self, *args, **kwargs):
         canvas = self.fig.canvas
         key = (tuple(canvas.get_width_height(physical=True)), self.fig.dpi)
-        if self.static_dirty or self._background is None or key != self._background_key:
+        full = self.static_dirty or self._background is None or key != self._background_key
+        if full:
             shown = [(a, a.get_visible()) for a in self._moving]
             for a, _ in shown:
                 a.set_visible(False)
@@ -468,6 +470,8 @@ class _FigureView:
         for a in self._moving:
             if a.get_visible():
                 a.draw(renderer)
+        if not full:  # a full draw has announced itself already
+            DrawEvent("draw_event", canvas, renderer)._process()
         # hand the new pixels on, as the canvas's own draw would
         if isinstance(canvas, _ImageCanvas):
             if canvas._widget is not None:

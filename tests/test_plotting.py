@@ -313,8 +313,11 @@ def test_fast_redraw_matches_a_full_redraw(which):
     canvas.draw()
     first = np.asarray(canvas.buffer_rgba()).copy()
     full_before = view.draw_counts["full"]
+    events = []
+    canvas.mpl_connect("draw_event", events.append)
     view.update(**move)  # Agg: draw_idle draws now, by the fast path
     assert view.draw_counts["full"] == full_before
+    assert len(events) == 1  # a fast draw still announces itself
     fast = np.asarray(canvas.buffer_rgba()).copy()
     view.static_dirty = True
     canvas.draw()
