@@ -479,6 +479,12 @@ class _FigureView:
         elif hasattr(canvas, "manager") and hasattr(canvas, "_png_is_old"):
             canvas._png_is_old = True
             canvas.manager.refresh_all()
+            # before a browser view exists ipympl keeps the picture as bare base64 in
+            # _data_url, which a view created later cannot load; give it its data: prefix
+            url = getattr(canvas, "_data_url", None)
+            if getattr(canvas, "syncing_data_url", False) and isinstance(url, str):
+                if not url.startswith("data:"):
+                    canvas._data_url = "data:image/png;base64," + url
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
@@ -712,7 +718,7 @@ class KnobFigure(_FigureView):
         # 2. the residual over a full turn
         _style_axes(a2, title=st["title_res"], xlabel="θ (degrees)", ylabel="r(θ)")
         self._grid_deg = np.linspace(-180.0, 180.0, 361)
-        a2.set_xlim(-180, 180)
+        a2.set_xlim(-188, 188)  # room for the marks at +-180
         a2.set_xticks([-180, -90, 0, 90, 180])
         a2.axhline(0.0, color="black", lw=0.8, zorder=1)
         (self.res_curve,) = a2.plot(

@@ -272,6 +272,13 @@ def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
     k = plotting.KnobFigure(M_KNOB, 0.0)
     assert isinstance(k.fig.canvas, Canvas)
     k.update(theta=0.5)  # draw_idle only sends a message; no front end needed
+    # a draw before any browser view keeps a picture a later view can load
+    k.fig.canvas.draw()
+    assert k.fig.canvas._data_url.startswith("data:image/png;base64,iVBOR")
+    k.update(theta=0.9)
+    k.fig.canvas.draw()  # the fast path too
+    assert k.fig.canvas._data_url.startswith("data:image/png;base64,iVBOR")
+    assert k.draw_counts == {"full": 1, "fast": 1}
 
 
 def test_agg_canvas_widget_gets_new_pictures():
