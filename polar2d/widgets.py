@@ -19,7 +19,8 @@ a traceback, and the app keeps its last good state.
 What input is usable
 --------------------
 - Entries: a number such as ``0.5``, ``-2``, ``1e-3``, ``1/3`` or ``0,5`` (decimal
-  comma). Empty, non-numeric, NaN or infinite entries are refused with a message.
+  comma). Empty, non-numeric, NaN or infinite entries are refused with a message, and
+  so are entries beyond ``1e6`` in size (the figure could not show them).
 - Knob explorer: any finite matrix. The degenerate knob (``m11 + m22 = m21 - m12 = 0``,
   e.g. the zero matrix or ``[[1, 0], [0, -1]]``) is a lesson, not an error: a note
   explains that every theta makes ``R(theta)^T M`` symmetric.
@@ -95,6 +96,7 @@ TRS_PRESETS = {
 }
 
 _SINGULAR_RTOL = 1e-6
+_MAX_ENTRY = 1e6
 _COL = plotting.COLORS
 _state = {"presentation": False}
 
@@ -412,6 +414,11 @@ class MatrixInput(W.VBox):
         M = np.asarray(M, dtype=float)
         if not np.isfinite(M).all():
             return f"{self.description} has an entry that is not a finite number."
+        if np.abs(M).max() > _MAX_ENTRY:
+            return (
+                f"{self.description} has an entry larger than {_MAX_ENTRY:g}: too large to "
+                "draw. Scale the matrix down."
+            )
         if self._validate is not None:
             return self._validate(M)
         return None
@@ -1056,8 +1063,15 @@ class LectureDemo(W.VBox):
         self.theta.observe(_guarded(say)(self._on_theta), names="value")
         self.snap.on_click(_guarded(say)(self._on_snap))
 
+        self.help = W.HTML(
+            "Pick a matrix <b>M</b>. Slide <b>t</b> (or press ▶): entrywise lerp from I to M "
+            "shrinks the F, polar interpolation keeps its size. Turn <b>θ</b> (or press Snap): "
+            "the residual r(θ) is 0 where R(θ)ᵀM is symmetric."
+        )
+        self.help.add_class("p2-help")
         self.children = [
             W.HTML(_LECTURE_CSS),
+            self.help,
             W.HBox(
                 [self.preset, self.play, self.t],
                 layout=W.Layout(align_items="center", grid_gap="12px"),

@@ -94,6 +94,14 @@ def test_bad_entry_gives_a_message_and_keeps_the_matrix(text, words):
     assert_allclose(seen[-1], [[1, 2], [-3, 4]])
 
 
+def test_huge_entries_are_refused():
+    app = widgets.knob_explorer()
+    good = app.figure.M.copy()
+    app.matrix.entries[0].value = "1e300"
+    assert "too large" in app.matrix.message.value
+    assert_allclose(app.figure.M, good)
+
+
 def test_entries_accept_fractions_and_a_decimal_comma():
     box = widgets.MatrixInput()
     box.entries[0].value = "1/4"
