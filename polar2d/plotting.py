@@ -519,7 +519,7 @@ class SymmetricArtist:
         ax,
         center=(0.0, 0.0),
         color=None,
-        label="S (ellipse)",
+        label="S (unit circle)",
         axis_colors=None,
         show_labels=True,
     ):
@@ -552,6 +552,7 @@ class SymmetricArtist:
                 ha="center",
                 va="center",
                 zorder=6,
+                bbox=dict(fc="white", ec="none", alpha=0.8, pad=1.0),
             )
             txt.set_visible(show_labels)
             self.labels.append(txt)
@@ -576,7 +577,15 @@ class SymmetricArtist:
             a, b = self.center - half, self.center + half
             self.axes[k].set_data([a[0], b[0]], [a[1], b[1]])
             self.axes[k].set_linestyle("-" if lam[k] >= 0 else "--")
-            tip = self.center + (abs(lam[k]) + 0.25) * V[:, k]
+            # beside the outer half of the axis, on its left: inside the picture
+            normal = np.array([-V[1, k], V[0, k]])
+            tip = self.center + 0.65 * abs(lam[k]) * V[:, k] + 0.15 * normal
+            self.labels[k].set_ha(
+                "left" if normal[0] > 0.3 else "right" if normal[0] < -0.3 else "center"
+            )
+            self.labels[k].set_va(
+                "bottom" if normal[1] > 0.3 else "top" if normal[1] < -0.3 else "center"
+            )
             self.labels[k].set_position(tip)
             self.labels[k].set_text(f"λ{k + 1}={lam[k]:.2f}")
         if redraw and self.ax.figure.canvas is not None:
@@ -621,14 +630,16 @@ def draw_symmetric(S, ax=None, center=(0.0, 0.0), **kwargs):
     """
     own = ax is None
     if own:
-        fig = new_figure(figsize=(3.6, 3.6))
-        ax = fig.add_axes([0.14, 0.12, 0.82, 0.8])
+        fig = new_figure(figsize=(3.6, 4.0))
+        ax = fig.add_axes([0.15, 0.26, 0.8, 0.67])
         S_ = np.asarray(S, dtype=float)
         lim = _nice_limit(np.abs(np.linalg.eigvalsh(0.5 * (S_ + S_.T))).max() + 0.3)
         _style_axes(ax, title="symmetric factor S", xlabel="x", ylabel="y")
         _square(ax, lim, center)
     art = SymmetricArtist(S, ax, center=center, **kwargs)
     art.own_figure = own
+    if own:
+        _legend_below(ax, ncols=1, offset=0.12)
     return art
 
 
