@@ -55,6 +55,10 @@ def app_notebooks() -> dict[str, list[str]]:
             "class NoView(w.FloatSlider):\n"
             "    _view_name = Unicode('NoSuchView').tag(sync=True)\n\n"
             "NoView()",
+            "s = w.FloatSlider()\ns.add_class('p2-t')\n\n"
+            "def boom(change):\n"
+            "    raise RuntimeError('p2 callback failed')\n\n"
+            "s.observe(boom, names='value')\ns",
             "1 / 0",
         ],
         "zz_browser_interp.ipynb": [

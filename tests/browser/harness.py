@@ -29,7 +29,8 @@ import urllib.request
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-CHROMIUM = Path("/usr/bin/chromium")
+# Debian's Chromium; $POLAR2D_CHROMIUM points elsewhere (another system's browser).
+CHROMIUM = Path(os.environ.get("POLAR2D_CHROMIUM", "/usr/bin/chromium"))
 CHROMIUM_ARGS = [
     "--no-sandbox",
     "--disable-gpu",
@@ -494,7 +495,32 @@ def page_problems(page, root: str = "body", grace: float = 10.0) -> list[str]:
     for out in errors:
         if TRACEBACK.search(out):
             problems.append(f"error output: {out.strip()[:300]!r}")
+    problems += log_console_problems(page)
     return problems
+
+
+def log_console_problems(page) -> list[str]:
+    """JupyterLab's log console: where output and errors of widget callbacks go.
+
+    A callback that raises shows nothing in the notebook, only a count on the status
+    bar's log item; when there is one, open the log console and report its text.
+    """
+    item = page.locator(".jp-LogConsoleStatusItem")
+    if item.count() == 0 or not item.first.is_visible():
+        return []
+    count = item.first.inner_text().strip()
+    if not count or count == "0":
+        return []
+    item.first.click()
+    panel = page.locator(".jp-LogConsolePanel")
+    try:
+        panel.first.wait_for(state="visible", timeout=5000)
+        page.wait_for_timeout(300)
+        text = panel.first.inner_text()
+    except Exception:
+        text = "(log console did not open)"
+    text = re.sub(r"\s+", " ", text).strip()
+    return [f"log console has {count} message(s) (a widget callback?): {text[-400:]!r}"]
 
 
 # -- figures and sliders -------------------------------------------------------------------

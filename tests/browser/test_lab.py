@@ -76,10 +76,13 @@ def test_harness_sees_broken_widgets(lab_page, lab_server):
     """The checks can fail: a notebook with the three failures must show all three."""
     page = lab_page
     run_notebook(page, lab_server, "zz_browser_broken.ipynb")
+    harness.press_slider(page, "p2-t", "ArrowRight", 2)  # its callback raises
+    page.wait_for_timeout(1500)
     problems = " | ".join(harness.page_problems(page, grace=3))
     assert "widget shown as text: 'FloatSlider(value=0.5" in problems
     assert "Click to show javascript error" in problems
     assert "ZeroDivisionError" in problems
+    assert "p2 callback failed" in problems
     assert page.console.widget_errors(), page.console.errors
 
 
@@ -90,7 +93,10 @@ def test_notebook_renders_in_lab(lab_page, lab_server, shots, name):
     print(f"{name}: opened and ran in {took:.1f}s")
     assert_clean(page, name)
     # one screenshot per figure output, so a person can look at every app
-    figures = page.locator(".jp-OutputArea-output:has(.jupyter-matplotlib)")
+    figures = page.locator(
+        ".jp-OutputArea-output:has(.jupyter-matplotlib), "
+        ".jp-OutputArea-output[data-mime-type='image/png']"
+    )
     for i in range(figures.count()):
         shooter(page, shots, f"lab-{stem(name)}", figures.nth(i))(f"figure{i + 1}")
     shooter(page, shots, f"lab-{stem(name)}")("page")
