@@ -400,18 +400,20 @@ def open_lab_notebook(page, server: Server, name: str, timeout: float = 60_000) 
     page.wait_for_selector(
         ".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook .jp-Cell", timeout=timeout
     )
-    accept_kernel_dialog(page)
-    wait_kernel_idle(page, timeout=timeout)
-
-
-def accept_kernel_dialog(page) -> None:
-    """If JupyterLab asks which kernel to start, take its default (Python 3)."""
-    dialog = page.locator(".jp-Dialog")
-    try:
-        dialog.wait_for(state="visible", timeout=1500)
-    except Exception:
-        return
-    page.locator(".jp-Dialog .jp-mod-accept").first.click()
+    # Either the kernel comes up, or Lab asks which kernel to start (a notebook without
+    # kernelspec metadata): then take its default (Python 3).
+    state = page.wait_for_function(
+        """() => {
+            if (document.querySelector('.jp-Dialog')) return 'dialog';
+            const el = document.querySelector(
+                '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator');
+            return el !== null && el.getAttribute('data-status') === 'idle' ? 'idle' : false;
+        }""",
+        timeout=timeout,
+    ).json_value()
+    if state == "dialog":
+        page.locator(".jp-Dialog .jp-mod-accept").first.click()
+        wait_kernel_idle(page, timeout=timeout)
 
 
 def wait_kernel_idle(page, timeout: float = 60_000) -> None:
