@@ -1189,13 +1189,21 @@ class TRSFigure(_FigureView):
     Parameters
     ----------
     A : array_like, shape (3, 3) or (2, 2)
+    ax : sequence of two Axes, optional
+        Draw into these (the moved shape, the rotation parts).
+    fig : Figure, optional
+        Draw into this figure (two axes are added).
     """
 
-    def __init__(self, A, fig=None, shape=None, canvas=None):
+    def __init__(self, A, ax=None, fig=None, shape=None, canvas=None):
         st = _style()
-        self.fig = fig if fig is not None else new_figure(canvas=canvas)
-        self.ax_A = self.fig.add_axes([0.06, 0.2, 0.40, 0.69])
-        self.ax_R = self.fig.add_axes([0.56, 0.2, 0.40, 0.69])
+        if ax is not None:
+            self.ax_A, self.ax_R = ax
+            self.fig = self.ax_A.figure
+        else:
+            self.fig = fig if fig is not None else new_figure(canvas=canvas)
+            self.ax_A = self.fig.add_axes([0.06, 0.2, 0.40, 0.69])
+            self.ax_R = self.fig.add_axes([0.56, 0.2, 0.40, 0.69])
         kind, base = _as_shape(shape)
         lw = st["lw"]
         _style_axes(self.ax_A, title="A = T · (linear part): the F moved")

@@ -244,6 +244,25 @@ def test_newton_convergence_plot():
 # --------------------------------------------------------------------------- canvases
 
 
+def test_figures_draw_into_given_axes():
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3)
+    k = plotting.KnobFigure(M_KNOB, 0.4, ax=axes)
+    assert k.fig is fig and k.ax_res is axes[1]
+    assert_allclose(k.shape_R.points(), shapes.letter_f() @ p2.rotation(0.4).T)
+    fig2, axes2 = plt.subplots(1, 3)
+    f = plotting.InterpFigure(np.eye(2), R90, 0.5, ax=axes2)
+    assert f.fig is fig2 and len(fig2.axes) == 3
+    fig3, axes3 = plt.subplots(1, 2)
+    t = plotting.TRSFigure(np.eye(3), ax=axes3)
+    assert t.ax_R is axes3[1]
+    fig4, ax4 = plt.subplots()
+    art = plotting.draw_symmetric(np.eye(2), ax=ax4)
+    assert art.fig is fig4 and not art.own_figure
+    plt.close("all")
+
+
 def test_figures_are_not_registered_with_pyplot():
     import matplotlib.pyplot as plt
 
