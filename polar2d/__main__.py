@@ -300,8 +300,8 @@ def build_parser() -> argparse.ArgumentParser:
         type=_positive_float,
         default=100.0,
         help=(
-            "resolution in dots per inch; the figure is 8 x 3.6 inches, 10 x 4.2 with "
-            "--presentation (default: 100)"
+            "resolution in dots per inch; the figure is 8 x 3.6 inches (larger with "
+            "--presentation) (default: 100)"
         ),
     )
     animate.add_argument(
