@@ -1,29 +1,28 @@
 """The lessons are committed clean, and each one has the parts a lesson needs.
 
-Outputs, and the one exception
-------------------------------
-Notebooks are committed without outputs and without execution counts, **except** the
-cells whose first line is ``# NBVAL_CHECK_OUTPUT``. Those keep their stored text
-output and an execution count, and nothing else in the notebook does.
+Outputs
+-------
+Notebooks are committed without any outputs and without execution counts: a student
+opens a pristine lesson. The cells whose first line is ``# NBVAL_CHECK_OUTPUT`` print
+deterministic text, and what they must print is kept beside the tests, in
+``tests/notebook_outputs.json`` (notebook name -> cell id -> expected stdout).
 
-Why: ``pytest --nbval-lax`` compares a ``# NBVAL_CHECK_OUTPUT`` cell's new output with
-the output stored in the notebook -- but only if the stored cell counts as *run*.
-nbval 0.11 (``IPyNbCell.runtest`` in ``nbval/plugin.py``) sets
-``unrun = self.cell.execution_count is None`` and compares only when ``not unrun``;
-an unrun cell that does have outputs is an error ("Unrun reference cell has
-outputs"). So a marked cell stored with no output and no count is not compared with
-anything: the check would pass whatever the cell printed, and the marker would be a
-promise that is never kept. Storing the expected text (and a count) for exactly the
-marked cells makes nbval really compare them; the tests below keep the exception
-that narrow -- text on stdout only, no pictures, no widget state, no errors -- and
-:func:`test_checked_cells_are_really_compared` shows that a wrong stored output fails.
+Why not store it in the notebooks: ``pytest --nbval-lax`` compares a marked cell's new
+output with the output stored in the notebook, but only if the stored cell counts as
+*run*. nbval 0.11 (``IPyNbCell.runtest`` in ``nbval/plugin.py``) sets
+``unrun = self.cell.execution_count is None`` and compares only when ``not unrun``, so
+in a clean notebook the marker would be a promise never kept
+(:func:`test_checked_cells_are_really_compared` shows both halves of this).
+``tests/test_notebooks.py`` therefore runs nbval on temporary copies into which the
+expected outputs are put back, and the tests below keep the expected outputs honest:
+text on stdout only, one entry for every marked cell and none for any other.
 
 Marked cells print deterministic text only, with ``np.set_printoptions(precision=6,
 suppress=True)`` set in the first marked cell of each notebook and explicit f-string
 formats elsewhere, so their output is the same on every platform.
 
-After editing a marked cell (or to clean a notebook saved from JupyterLab), refresh
-the stored outputs from a fresh kernel and strip everything else::
+After editing a marked cell, refresh the expected outputs from a fresh kernel (this
+also strips any outputs a notebook was saved with)::
 
     .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb
 
@@ -38,6 +37,7 @@ lecture demo, also served by Voila with code hidden: a title, one short markdown
 (with a "Try it") and the app cell -- no self-check and no summary, on purpose.
 """
 
+import json
 import re
 import subprocess
 import sys
@@ -49,6 +49,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 NB_DIR = ROOT / "notebooks"
 MARKER = "# NBVAL_CHECK_OUTPUT"
+EXPECTED = ROOT / "tests" / "notebook_outputs.json"
 LESSONS = [
     "01_the_problem.ipynb",
     "02_the_knob.ipynb",
@@ -91,28 +92,41 @@ def test_valid_notebook(name):
     assert "widgets" not in nb.metadata, "saved widget state: strip it"
 
 
+def load_expected():
+    """Expected stdout of the marked cells: {notebook: {cell id: text}}."""
+    return json.loads(EXPECTED.read_text(encoding="utf-8"))
+
+
 @pytest.mark.parametrize("name", ALL)
-def test_no_outputs_except_checked_text(name):
+def test_committed_without_outputs(name):
     for i, cell in enumerate(_code_cells(_read(name))):
         where = f"{name}, code cell {i}: {cell.source[:40]!r}"
+        assert cell.outputs == [], f"{where}: committed with outputs"
+        assert cell.execution_count is None, f"{where}: committed with an execution count"
+        assert not cell.metadata.get("execution"), f"{where}: timing metadata"
         if MARKER in cell.source and not _is_checked(cell):
             pytest.fail(f"{where}: {MARKER} must be the first line")
-        if not _is_checked(cell):
-            assert cell.outputs == [], f"{where}: committed with outputs"
-            assert cell.execution_count is None, f"{where}: committed with an execution count"
-            continue
-        # a checked cell: nbval compares it only if it is stored as run, with its text
-        assert cell.execution_count is not None, f"{where}: stored as unrun, nbval skips it"
-        assert cell.outputs, f"{where}: no stored output, nothing to compare"
-        for out in cell.outputs:
-            assert out.output_type == "stream" and out.name == "stdout", (
-                f"{where}: only printed text may be stored, got {out.output_type}"
-            )
-            assert "0x" not in out.text, f"{where}: memory address in output"
-            assert not re.search(r"-0\.0*(?![0-9])", out.text), (
-                f"{where}: a signed zero in the output is not platform-stable"
-            )
-        assert not cell.metadata.get("execution"), f"{where}: timing metadata"
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_expected_outputs_match_the_marked_cells(name):
+    checked = {c.id for c in _code_cells(_read(name)) if _is_checked(c)}
+    expected = load_expected().get(name, {})
+    assert set(expected) == checked, (
+        f"{name}: marked cells {sorted(checked)} but expected outputs for {sorted(expected)}; "
+        "refresh with: .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb"
+    )
+    for cell_id, text in expected.items():
+        where = f"{name}, cell {cell_id}"
+        assert text.strip(), f"{where}: nothing to compare"
+        assert "0x" not in text, f"{where}: memory address in output"
+        assert not re.search(r"-0\.0*(?![0-9])", text), (
+            f"{where}: a signed zero in the output is not platform-stable"
+        )
+
+
+def test_no_expected_outputs_for_missing_notebooks():
+    assert set(load_expected()) <= set(ALL)
 
 
 @pytest.mark.parametrize("name", ALL)
@@ -235,51 +249,50 @@ def test_checked_cells_are_really_compared(tmp_path):
 # --------------------------------------------------------------------------- refresh
 
 
-def store_checked_outputs(path, timeout=120):
-    """Run `path` in a fresh kernel; keep the outputs of marked cells only.
-
-    Every other cell loses its outputs and execution count; widget state and timing
-    metadata are dropped. Writes the notebook back in place.
-    """
+def refresh_expected_outputs(paths, timeout=120):
+    """Run each notebook in a fresh kernel; store the marked cells' stdout in
+    ``tests/notebook_outputs.json`` and write the notebook back without any outputs."""
     from nbclient import NotebookClient
 
-    path = Path(path)
-    nb = nbformat.read(path, as_version=4)
-    NotebookClient(
-        nb,
-        timeout=timeout,
-        kernel_name="python3",
-        resources={"metadata": {"path": str(path.parent)}},
-    ).execute()
-    for cell in nb.cells:
-        cell.metadata.pop("execution", None)
-        if cell.cell_type != "code":
-            continue
-        if _is_checked(cell):
-            text = "".join(
-                o.text for o in cell.outputs if o.output_type == "stream" and o.name == "stdout"
-            )
-            others = [
-                o for o in cell.outputs if not (o.output_type == "stream" and o.name == "stdout")
-            ]
-            if others:
-                raise RuntimeError(
-                    f"{path.name}: a checked cell printed more than text: "
-                    f"{others[0].output_type}\n{cell.source}"
-                )
-            cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text=text)]
-        else:
+    expected = load_expected() if EXPECTED.exists() else {}
+    for path in map(Path, paths):
+        nb = nbformat.read(path, as_version=4)
+        NotebookClient(
+            nb,
+            timeout=timeout,
+            kernel_name="python3",
+            resources={"metadata": {"path": str(path.parent)}},
+        ).execute()
+        texts = {}
+        for cell in nb.cells:
+            cell.metadata.pop("execution", None)
+            if cell.cell_type != "code":
+                continue
+            if _is_checked(cell):
+                others = [
+                    o
+                    for o in cell.outputs
+                    if not (o.output_type == "stream" and o.name == "stdout")
+                ]
+                if others:
+                    raise RuntimeError(
+                        f"{path.name}: a checked cell printed more than text: "
+                        f"{others[0].output_type}\n{cell.source}"
+                    )
+                texts[cell.id] = "".join(o.text for o in cell.outputs)
             cell.outputs = []
             cell.execution_count = None
-    nb.metadata.pop("widgets", None)
-    nb.metadata["language_info"] = {"name": "python"}
-    nbformat.validate(nb)
-    nbformat.write(nb, path)
+        nb.metadata.pop("widgets", None)
+        nb.metadata["language_info"] = {"name": "python"}
+        nbformat.validate(nb)
+        nbformat.write(nb, path)
+        expected[path.name] = texts
+        print("stored expected outputs:", path.name, f"({len(texts)} cells)")
+    text = json.dumps(expected, indent=1, ensure_ascii=False, sort_keys=True)
+    EXPECTED.write_text(text + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit("usage: python tests/test_notebooks_clean.py notebooks/*.ipynb")
-    for arg in sys.argv[1:]:
-        store_checked_outputs(arg)
-        print("stored checked outputs:", arg)
+    refresh_expected_outputs(sys.argv[1:])
