@@ -435,8 +435,32 @@ def run_all_cells(page, timeout: float = 120_000) -> None:
     wait_all_cells_ran(page, timeout=timeout)
 
 
+def cell_states(page) -> str:
+    """The kernel status and each code cell's prompt, e.g. ``idle: [1] [2] [*] [ ]``."""
+    return page.evaluate(
+        """() => {
+            const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
+            if (!panel) return 'no notebook panel';
+            const ind = panel.querySelector('.jp-Notebook-ExecutionIndicator');
+            const prompts = [...panel.querySelectorAll('.jp-CodeCell .jp-InputPrompt')]
+                .map(p => p.textContent.replace(':', '').trim() || '[ ]');
+            return (ind ? ind.getAttribute('data-status') : 'no indicator') + ': '
+                + prompts.join(' ');
+        }"""
+    )
+
+
 def wait_all_cells_ran(page, timeout: float = 120_000) -> None:
     """Every non-empty code cell shows ``[n]:`` and the kernel is idle."""
+    try:
+        _wait_all_cells_ran(page, timeout)
+    except Exception as exc:
+        raise TimeoutError(
+            f"cells did not all run in {timeout / 1e3:.0f}s: {cell_states(page)}"
+        ) from exc
+
+
+def _wait_all_cells_ran(page, timeout: float) -> None:
     page.wait_for_function(
         """() => {
             const panel = document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden)');
