@@ -27,6 +27,8 @@ pixels); :func:`set_presentation` switches to large fonts and thick lines.
 Read the source with ``polar2d.plotting.KnobFigure??`` in a notebook.
 """
 
+import importlib
+import importlib.util
 import io
 import os
 import sys
@@ -151,11 +153,28 @@ def _canvas_kind(canvas=None):
         ip = sys.modules["IPython"].get_ipython()
     if ip is None or getattr(ip, "kernel", None) is None:
         return "agg"
-    try:
-        import ipympl.backend_nbagg  # noqa: F401
-    except ImportError:
+    if importlib.util.find_spec("ipympl") is None:
         return "agg"
     return "ipympl"
+
+
+def _ipympl_backend():
+    """``ipympl.backend_nbagg``, imported without switching the pyplot backend.
+
+    ``import ipympl`` calls ``matplotlib.use("module://ipympl.backend_nbagg")`` when
+    matplotlib is already imported; with pyplot loaded that switches the student's
+    backend and closes all their open figures. The apps need only ipympl's Canvas
+    class, so ``matplotlib.use`` is made a no-op for the time of the import.
+    """
+    mod = sys.modules.get("ipympl.backend_nbagg")
+    if mod is not None:
+        return mod
+    real_use = matplotlib.use
+    matplotlib.use = lambda *args, **kwargs: None
+    try:
+        return importlib.import_module("ipympl.backend_nbagg")
+    finally:
+        matplotlib.use = real_use
 
 
 class _ImageCanvas(FigureCanvasAgg):
@@ -232,7 +251,8 @@ def new_figure(figsize=None, dpi=None, canvas=None):
     fig = Figure(figsize=figsize or st["figsize"], dpi=dpi or st["dpi"])
     fig.patch.set_facecolor("white")
     if _canvas_kind(canvas) == "ipympl":
-        from ipympl.backend_nbagg import Canvas, FigureManager
+        backend = _ipympl_backend()
+        Canvas, FigureManager = backend.Canvas, backend.FigureManager
 
         c = Canvas(fig)
         _figure_count[0] += 1
@@ -690,6 +710,8 @@ class KnobFigure(_FigureView):
         Draw into this figure (three axes are added).
     shape : optional
         ``"letter"`` (default), ``"circle"``, ``"grid"`` or points.
+    show_answer : bool
+        Mark ``theta*`` (default). False hides the marks until :meth:`set_show_answer`.
 
     Attributes
     ----------
@@ -699,8 +721,9 @@ class KnobFigure(_FigureView):
     degenerate : bool, every theta works
     """
 
-    def __init__(self, M, theta=0.0, ax=None, fig=None, shape=None, canvas=None):
+    def __init__(self, M, theta=0.0, ax=None, fig=None, shape=None, canvas=None, show_answer=True):
         st = _style()
+        self.show_answer = bool(show_answer)
         if ax is not None:
             self.ax_shape, self.ax_res, self.ax_circ = ax
             self.fig = self.ax_shape.figure
@@ -902,8 +925,15 @@ class KnobFigure(_FigureView):
             self.other_label,
             self.vec_star_label,
         ):
-            art.set_visible(not self.degenerate)
+            art.set_visible(self.show_answer and not self.degenerate)
         self.degenerate_text.set_visible(self.degenerate)
+
+    def set_show_answer(self, on=True):
+        """Show or hide the marks of theta* (for exercises: find it first)."""
+        self.show_answer = bool(on)
+        self._set_matrix(self.M)
+        self.draw_idle()
+        return self
 
     def _set_theta(self, theta):
         self.theta = float(theta)

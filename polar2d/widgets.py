@@ -593,9 +593,10 @@ class KnobExplorer(W.VBox):
         Its ``fig.canvas`` has class ``p2-knob-figure``.
     """
 
-    def __init__(self, M=None, theta=0.0, **kwargs):
+    def __init__(self, M=None, theta=0.0, show_answer=True, **kwargs):
         super().__init__(**kwargs)
         big = _state["presentation"]
+        self.show_answer = bool(show_answer)
         M = PRESETS["rotation + stretch"] if M is None else M
         self.matrix = MatrixInput(M, description="M")
         self.theta = W.FloatSlider(
@@ -622,7 +623,9 @@ class KnobExplorer(W.VBox):
         self.note = W.HTML(layout=W.Layout(min_height="1.2em"))
         self.note.add_class("p2-note")
         self.message = self.matrix.message
-        self.figure = plotting.KnobFigure(self.matrix.value, np.radians(self.theta.value))
+        self.figure = plotting.KnobFigure(
+            self.matrix.value, np.radians(self.theta.value), show_answer=self.show_answer
+        )
         canvas = plotting.figure_widget(self.figure.fig)
         canvas.add_class("p2-knob-figure")
         if big:
@@ -656,7 +659,11 @@ class KnobExplorer(W.VBox):
         self._refresh_text()
 
     def _on_snap(self, _button=None):
+        if not self.show_answer:  # snapping gives the answer away: show it all now
+            self.show_answer = True
+            self.figure.set_show_answer(True)
         self.theta.value = float(np.degrees(p2.knob_angle(self.matrix.value)))
+        self._refresh_text()
 
     def snap_to_atan2(self):
         """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
@@ -670,13 +677,22 @@ class KnobExplorer(W.VBox):
         r = float(p2.knob_residual(M, th))
         scale = max(np.abs(M).max(), 1e-300)
         sym = abs(r) <= 5e-4 * scale
+        # how far theta is from the nearer of the two zeros theta*, theta* + 180
+        off = abs((np.degrees(th - p2.knob_angle(M)) + 90.0) % 180.0 - 90.0)
         hl = {(0, 1): "#fbe3b0", (1, 0): "#c9e6f7"}
         star = np.degrees(p2.knob_angle(M))
         m11, m12, m21, m22 = M.ravel()
-        verdict = (
-            "<b style='color:#00795a'>symmetric ✓</b>"
-            if sym
-            else "<span style='color:#A34100'>not symmetric yet</span>"
+        if sym:
+            verdict = "<b style='color:#00795a'>symmetric ✓</b>"
+        elif off <= 2.0 and not self.figure.degenerate:
+            verdict = "<span style='color:#00795a'>almost: within 2° of a zero</span>"
+        else:
+            verdict = "<span style='color:#A34100'>not symmetric yet</span>"
+        answer = (
+            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({plotting._fmt(m21 - m12)}, "
+            f"{plotting._fmt(m11 + m22)}) = <b class='p2-theta-star'>{star:.1f}°</b>"
+            if self.show_answer
+            else "θ* = atan2(m21 − m12, m11 + m22) = ? &nbsp;(turn θ to find it, or Snap)"
         )
         self.readout.value = (
             "<div style='line-height:1.6'>"
@@ -684,9 +700,7 @@ class KnobExplorer(W.VBox):
             f"r(θ) = <span style='background:#fbe3b0'>{plotting._fmt(A[0, 1], 3)}</span> − "
             f"<span style='background:#c9e6f7'>{plotting._fmt(A[1, 0], 3)}</span> = "
             f"<b class='p2-residual'>{plotting._fmt(r, 3)}</b> &nbsp; {verdict}<br>"
-            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({plotting._fmt(m21 - m12)}, "
-            f"{plotting._fmt(m11 + m22)}) = <b class='p2-theta-star'>{star:.1f}°</b>"
-            "</div>"
+            f"{answer}</div>"
         )
         if self.figure.degenerate:
             self.note.value = (
@@ -698,13 +712,16 @@ class KnobExplorer(W.VBox):
             self.note.value = ""
 
 
-def knob_explorer(M=None):
+def knob_explorer(M=None, show_answer=True):
     """The knob explorer: a theta slider, live ``R(theta)^T M``, residual and snap.
 
     Parameters
     ----------
     M : array_like, shape (2, 2), optional
         Start matrix (default the "rotation + stretch" preset).
+    show_answer : bool
+        Show ``theta*`` (its value and marks). ``False`` for an exercise: the student
+        turns theta to find the zero; pressing Snap reveals it.
 
     Returns
     -------
@@ -720,7 +737,7 @@ def knob_explorer(M=None):
     >>> abs(app.figure.residual) < 1e-12
     True
     """
-    return KnobExplorer(M)
+    return KnobExplorer(M, show_answer=show_answer)
 
 
 # --------------------------------------------------------------------------- interpolation

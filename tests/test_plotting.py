@@ -1,5 +1,10 @@
 """The figures: built once, updated in place, showing the right numbers."""
 
+import importlib.util
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -9,6 +14,11 @@ from polar2d import plotting, shapes
 
 R90 = np.array([[0.0, -1.0], [1.0, 0.0]])
 M_KNOB = np.array([[0.8, -1.3], [1.0, 0.5]])
+
+
+def _needs_ipympl():
+    if importlib.util.find_spec("ipympl") is None:
+        pytest.skip("ipympl is not installed")
 
 
 @pytest.fixture(autouse=True)
@@ -273,9 +283,9 @@ def test_figures_are_not_registered_with_pyplot():
 
 
 def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
-    pytest.importorskip("ipympl")
+    _needs_ipympl()
     fig = plotting.new_figure(canvas="ipympl")
-    from ipympl.backend_nbagg import Canvas
+    Canvas = plotting._ipympl_backend().Canvas  # a plain import would switch pyplot's backend
 
     assert isinstance(fig.canvas, Canvas)
     assert plotting.figure_widget(fig) is fig.canvas
@@ -298,6 +308,29 @@ def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
     k.fig.canvas.draw()  # the fast path too
     assert k.fig.canvas._data_url.startswith("data:image/png;base64,iVBOR")
     assert k.draw_counts == {"full": 1, "fast": 1}
+
+
+def test_ipympl_canvas_leaves_the_pyplot_backend_and_figures_alone():
+    _needs_ipympl()
+    code = (
+        "import matplotlib.pyplot as plt\n"
+        "fig = plt.figure()\n"
+        "from polar2d import plotting\n"
+        "f = plotting.new_figure(canvas='ipympl')\n"
+        "import matplotlib, sys\n"
+        "assert 'ipympl' in type(f.canvas).__module__, type(f.canvas)\n"
+        "print(matplotlib.get_backend(), plt.get_fignums())\n"
+    )
+    env = dict(os.environ, MPLBACKEND="Agg")
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env=env,
+        check=True,
+        timeout=120,
+    )
+    assert out.stdout.split() == ["Agg", "[1]"]
 
 
 def test_agg_canvas_widget_gets_new_pictures():

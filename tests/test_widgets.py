@@ -1,5 +1,7 @@
 """The apps without a browser: widget values in, artists and messages out."""
 
+import importlib.util
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -16,6 +18,11 @@ PRESET_NAMES = [
     "degenerate knob",
     "near-singular",
 ]
+
+
+def _needs_ipympl():
+    if importlib.util.find_spec("ipympl") is None:
+        pytest.skip("ipympl is not installed")
 
 
 @pytest.fixture(autouse=True)
@@ -180,6 +187,19 @@ def test_snap_gives_the_atan2_angle(name):
     assert "class='p2-residual'>0.000<" in app.readout.value
 
 
+def test_knob_can_hide_the_answer_until_snap():
+    app = widgets.knob_explorer(widgets.PRESETS["shear"], show_answer=False)
+    star = _atan2_deg(widgets.PRESETS["shear"])
+    assert f"{star:.1f}°" not in app.readout.value
+    assert not app.figure.res_star.get_visible() and not app.figure.vec_star.get_visible()
+    app.theta.value = round(star) + 1.0  # close, by hand
+    assert "almost" in app.readout.value
+    app.snap.click()
+    assert f"{star:.1f}°" in app.readout.value
+    assert app.figure.res_star.get_visible()
+    assert "symmetric ✓" in app.readout.value
+
+
 def test_knob_degenerate_is_explained_not_refused():
     app = widgets.knob_explorer()
     app.matrix.preset.value = "degenerate knob"
@@ -338,8 +358,8 @@ def test_lecture_demo_builds_in_presentation_style_and_restores_it():
 
 
 def test_apps_build_on_the_ipympl_canvas(monkeypatch):
-    pytest.importorskip("ipympl")
-    from ipympl.backend_nbagg import Canvas
+    _needs_ipympl()
+    Canvas = plotting._ipympl_backend().Canvas  # a plain import would switch pyplot's backend
 
     monkeypatch.setenv("POLAR2D_CANVAS", "ipympl")
     knob = widgets.knob_explorer()
