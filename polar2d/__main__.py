@@ -53,6 +53,8 @@ MATRIX_FORMAT = (
     '"1,0,2;0,1,1;0,0,1" translates by (2, 1); its last row must be 0,0,1.'
 )
 
+MATRIX_HINT = 'rows separated by ";", entries by ",", e.g. "0,-1;1,0"'
+
 EPILOG = """\
 examples:
   python -m polar2d animate
@@ -133,7 +135,7 @@ def parse_matrix(text: str) -> np.ndarray:
     if rows and rows[-1] == "":  # allow a trailing ';'
         rows = rows[:-1]
     if not rows or any(r == "" for r in rows):
-        raise argparse.ArgumentTypeError(f"empty row in {text!r}; {MATRIX_FORMAT}")
+        raise argparse.ArgumentTypeError(f"empty row in {text!r}; write {MATRIX_HINT}")
     values = []
     for i, row in enumerate(rows, 1):
         entries = [e for e in re.split(r"[,\s]+", row) if e]
@@ -141,7 +143,7 @@ def parse_matrix(text: str) -> np.ndarray:
             values.append([float(e) for e in entries])
         except ValueError:
             raise argparse.ArgumentTypeError(
-                f"row {i} of {text!r} has a non-number; {MATRIX_FORMAT}"
+                f"row {i} of {text!r} has a non-number; write {MATRIX_HINT}"
             ) from None
         if len(values[-1]) != len(values[0]):
             raise argparse.ArgumentTypeError(
@@ -151,7 +153,7 @@ def parse_matrix(text: str) -> np.ndarray:
     M = np.array(values, dtype=float)
     if M.shape not in ((2, 2), (3, 3)):
         raise argparse.ArgumentTypeError(
-            f"{text!r} is {M.shape[0]}x{M.shape[1]}; expected 2x2 or 3x3. {MATRIX_FORMAT}"
+            f"{text!r} is {M.shape[0]}x{M.shape[1]}; expected 2x2 or 3x3 ({MATRIX_HINT})"
         )
     if not np.all(np.isfinite(M)):
         raise argparse.ArgumentTypeError(f"{text!r} has a NaN or infinite entry")
@@ -410,6 +412,39 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     return 0
 
 
+_MATRIX_OPTIONS = ("--from", "--to")
+_SHORT_OPTIONS = ("-h", "-p", "-n", "-o", "-f")
+
+
+def _join_negative_matrices(argv: list[str]) -> list[str]:
+    """``--to "-1,0;0,-1"`` -> ``--to=-1,0;0,-1``.
+
+    argparse takes a value that starts with ``-`` (and is not a plain number) for an
+    option, so a matrix whose first entry is negative would need the ``=`` form.
+
+    >>> _join_negative_matrices(["animate", "--to", "-1,0;0,-1", "--force"])
+    ['animate', '--to=-1,0;0,-1', '--force']
+    """
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        arg = argv[i]
+        nxt = argv[i + 1] if i + 1 < len(argv) else None
+        if (
+            arg in _MATRIX_OPTIONS
+            and nxt is not None
+            and nxt.startswith("-")
+            and not nxt.startswith("--")
+            and nxt not in _SHORT_OPTIONS
+        ):
+            out.append(f"{arg}={nxt}")
+            i += 2
+        else:
+            out.append(arg)
+            i += 1
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``python -m polar2d`` and the ``polar2d`` console script.
 
@@ -417,7 +452,8 @@ def main(argv: list[str] | None = None) -> int:
     argparse.
     """
     parser = build_parser()
-    args = parser.parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args = parser.parse_args(_join_negative_matrices(argv))
     if args.command is None:
         parser.print_help(sys.stderr)
         return 2

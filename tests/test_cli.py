@@ -108,6 +108,7 @@ def test_no_command_prints_help_and_fails(tmp_path):
         ("nan,0;0,1", ["NaN"]),
         ("1,0,0;0,1,0;1,0,1", ["last row"]),
         ("", ["empty row"]),
+        ("-x,0;0,1", ["non-number"]),  # a leading '-' is read as a matrix, not an option
     ],
 )
 def test_malformed_matrix_is_a_one_line_error(tmp_path, matrix, words):
@@ -183,6 +184,8 @@ def test_preset_gif_has_the_requested_frames_and_rate(tmp_path):
     "ends",
     [
         ["--from", "1,0;0,1", "--to", "0,-1;1,0"],
+        ["--from", "-1,0;0,1", "--to", "-1,0;0,-1"],  # first entry negative
+        ["--to", "[[-1, 0], [0, -1]]"],
         ["--preset", "rotation 180°"],
         ["--from", "1,0,-1;0,1,0;0,0,1", "--to", "0,-2,1;2,0,0.5;0,0,1"],
         ["--to", "0,-2,1;2,0,0.5;0,0,1", "--shape", "grid"],  # 2x2 identity start
