@@ -164,6 +164,30 @@ def _link_play(play, slider, steps, report):
     slider.observe(_guarded(report)(from_slider), names="value")
 
 
+class _ExactAngle:
+    """Keep a snapped angle exact although the browser's slider rounds it to its step.
+
+    A FloatSlider in the browser rounds a value set from Python to its step and sends
+    the rounded value back: snapping to ``atan2(-1, 2) = -26.565`` degrees would come
+    back as -26.6 and leave a residual. A value within half a step of the snapped
+    angle is taken to mean that angle; anything farther is a move of the slider.
+    """
+
+    def __init__(self, slider):
+        self.slider = slider
+        self.exact = None
+
+    def snap(self, degrees):
+        self.exact = float(degrees)
+        self.slider.value = self.exact
+
+    def degrees(self, value):
+        if self.exact is not None and abs(value - self.exact) <= 0.5 * self.slider.step + 1e-9:
+            return self.exact
+        self.exact = None
+        return float(value)
+
+
 def _font(widget, size):
     """Set a widget's font size where its style supports it (ipywidgets 8)."""
     style = getattr(widget, "style", None)
@@ -603,7 +627,7 @@ class KnobExplorer(W.VBox):
             value=float(theta),
             min=-180.0,
             max=180.0,
-            step=0.5,
+            step=0.1,
             description="θ (degrees)",
             continuous_update=True,
             readout_format=".1f",
@@ -633,6 +657,7 @@ class KnobExplorer(W.VBox):
                 _font(w, "18px")
 
         say = self.matrix._say
+        self._angle = _ExactAngle(self.theta)
         self.theta.observe(_guarded(say)(self._on_theta), names="value")
         self.snap.on_click(_guarded(say)(self._on_snap))
         self.matrix.observe_value(self._on_matrix)
@@ -651,7 +676,7 @@ class KnobExplorer(W.VBox):
 
     # -- callbacks
     def _on_theta(self, change):
-        self.figure.update(theta=np.radians(change["new"]))
+        self.figure.update(theta=np.radians(self._angle.degrees(change["new"])))
         self._refresh_text()
 
     def _on_matrix(self, M):
@@ -662,7 +687,9 @@ class KnobExplorer(W.VBox):
         if not self.show_answer:  # snapping gives the answer away: show it all now
             self.show_answer = True
             self.figure.set_show_answer(True)
-        self.theta.value = float(np.degrees(p2.knob_angle(self.matrix.value)))
+        star = float(np.degrees(p2.knob_angle(self.matrix.value)))
+        self._angle.snap(star)
+        self.figure.update(theta=np.radians(star))  # also when the slider did not move
         self._refresh_text()
 
     def snap_to_atan2(self):
@@ -672,7 +699,7 @@ class KnobExplorer(W.VBox):
     # -- text
     def _refresh_text(self):
         M = self.matrix.value
-        th = np.radians(self.theta.value)
+        th = self.figure.theta
         A = p2.rotation(th).T @ M
         r = float(p2.knob_residual(M, th))
         scale = max(np.abs(M).max(), 1e-300)
@@ -1049,7 +1076,7 @@ class LectureDemo(W.VBox):
             value=0.0,
             min=-180.0,
             max=180.0,
-            step=0.5,
+            step=0.1,
             description="θ (degrees)",
             continuous_update=True,
             readout_format=".1f",
@@ -1068,6 +1095,7 @@ class LectureDemo(W.VBox):
         M = PRESETS[preset]
         self.interp = plotting.InterpFigure(np.eye(2), M, 0.0, ghosts=False)
         self.knob = plotting.KnobFigure(M, 0.0)
+        self._angle = _ExactAngle(self.theta)
         c1 = plotting.figure_widget(self.interp.fig)
         c1.add_class("p2-interp-figure")
         c2 = plotting.figure_widget(self.knob.fig)
@@ -1122,11 +1150,14 @@ class LectureDemo(W.VBox):
         self._refresh_text()
 
     def _on_theta(self, change):
-        self.knob.update(theta=np.radians(change["new"]))
+        self.knob.update(theta=np.radians(self._angle.degrees(change["new"])))
         self._refresh_text()
 
     def _on_snap(self, _button=None):
-        self.theta.value = float(np.degrees(p2.knob_angle(self.M)))
+        star = float(np.degrees(p2.knob_angle(self.M)))
+        self._angle.snap(star)
+        self.knob.update(theta=np.radians(star))
+        self._refresh_text()
 
     def _refresh_text(self):
         fmt = plotting._fmt
