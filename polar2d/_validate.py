@@ -38,7 +38,11 @@ def as_float(x, name):
             what = f"dtype {a.dtype}"
         raise ValueError(f"{name} must be numeric, got {what}")
     a = a.astype(np.float64, copy=False)
-    if not np.isfinite(a).all():
+    # one cheap pass: a sum of finite numbers is finite unless it overflows; only
+    # then look entry by entry
+    with np.errstate(over="ignore", invalid="ignore"):
+        finite = np.isfinite(np.add.reduce(a, axis=None))
+    if not finite and not np.isfinite(a).all():
         raise ValueError(f"{name} contains NaN or infinity")
     return a
 

@@ -125,18 +125,23 @@ def _closed_form_block(M, method, R, S, buf):
         np.sin(c, out=s)
         np.cos(c, out=c)
     else:
-        # normalise: (c, s) = (x, y) / |(x, y)|
-        np.multiply(x, x, out=c)
-        np.multiply(y, y, out=s)
-        c += s
-        np.sqrt(c, out=c)
-        with np.errstate(divide="ignore", invalid="ignore"):  # h = 0 is mended below
+        # normalise: (c, s) = (x, y) / |(x, y)|; where x^2 + y^2 leaves the normal
+        # range (or h = 0) the block is mended below
+        with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+            np.multiply(x, x, out=c)
+            np.multiply(y, y, out=s)
+            c += s
+            np.sqrt(c, out=c)
             np.divide(x, c, out=x)
             np.divide(y, c, out=y)
         # where x^2 + y^2 underflowed or overflowed, or the knob is degenerate
         if c.min() <= 1e-150 or c.max() >= 1e150:
             bad = ~((c > 1e-150) & (c < 1e150))
             xb, yb = m11[bad] + m22[bad], m21[bad] - m12[bad]
+            # scale by a power of two (exact, also for subnormals) before hypot
+            big = np.maximum(np.abs(xb), np.abs(yb))
+            _, e = np.frexp(np.where(big > 0, big, 1.0))
+            xb, yb = np.ldexp(xb, -e), np.ldexp(yb, -e)
             h = np.hypot(xb, yb)
             ok = h > 0
             h[~ok] = 1.0
@@ -173,9 +178,11 @@ def _rotation_form_2x2(M, method):
     """
     batch = M.shape[:-2]
     flat = M.reshape(-1, 2, 2)
+    n = len(flat)
+    if n and max(flat.max(), -flat.min()) > _HUGE:
+        return _rotation_form_rescaled(flat, method, batch)
     R = np.empty(flat.shape)
     S = np.empty(flat.shape)
-    n = len(flat)
     buf = np.empty((4, min(n, _BLOCK)))
     for i in range(0, n, _BLOCK):
         j = min(i + _BLOCK, n)
@@ -183,11 +190,27 @@ def _rotation_form_2x2(M, method):
     return R.reshape(batch + (2, 2)), S.reshape(batch + (2, 2))
 
 
+# Entries above this could overflow in m11 + m22 or in S = R^T M.
+_HUGE = 2.0**1000
+
+
+def _rotation_form_rescaled(flat, method, batch):
+    """The rotation form for matrices with huge entries: factor ``2^-k M`` (an exact
+    scaling that does not change R) and scale S back by ``2^k``."""
+    big = np.abs(flat).max(axis=(-2, -1))
+    _, k = np.frexp(np.where(big > 0, big, 1.0))
+    R, S = _rotation_form_2x2(np.ldexp(flat, -k[:, None, None]), method)
+    with np.errstate(over="ignore"):  # an S too large for float64 is inf, honestly
+        S = np.ldexp(S, k[:, None, None])
+    return R.reshape(batch + (2, 2)), S.reshape(batch + (2, 2))
+
+
 def _det_sign(M):
-    """Sign of det M, safe from underflow: where the plain product gives 0, det is
-    recomputed on M scaled by a power of two (an exact scaling)."""
-    det = np.array(M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])
-    zero = det == 0
+    """Sign of det M, safe from underflow and overflow: where the plain product gives
+    0 or inf, det is recomputed on M scaled by a power of two (an exact scaling)."""
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        det = np.array(M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])
+    zero = (det == 0) | ~np.isfinite(det)  # underflowed or overflowed
     if np.any(zero):
         Mz = M[zero]
         big = np.abs(Mz).max(axis=(-2, -1))

@@ -232,3 +232,24 @@ def test_is_rotation_and_is_symmetric():
     assert not p2.is_symmetric([[1.0, 1e-6], [0.0, 1.0]])
     out = p2.is_rotation(p2.rotation(np.zeros((2, 3))))
     assert out.shape == (2, 3) and out.all()
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_huge_entries_near_overflow(method):
+    for M in (np.full((2, 2), 1e308), [[1e308, -5e307], [5e307, 1e308]], [[-1e308, 0], [0, 3.0]]):
+        M = np.asarray(M, dtype=float)
+        R, S = p2.polar(M, method=method)
+        Rr, Sr = svd_polar(M / 1e300)
+        assert p2.is_rotation(R)
+        assert_allclose(R, Rr, atol=1e-14)
+        assert_allclose(S / 1e300, Sr, atol=1e-14 * np.abs(Sr).max())  # relative to S
+    # mixed batch: the huge matrix does not disturb the others
+    batch = np.stack([np.full((2, 2), 1e308), p2.rotation(0.5)])
+    R, S = p2.polar(batch, method=method)
+    assert_allclose(R[1], p2.rotation(0.5), atol=1e-15)
+    assert_allclose(S[1], np.eye(2), atol=1e-15)
+
+
+def test_overflowing_sum_is_not_mistaken_for_nan():
+    R, S = p2.polar([[1.7e308, 1.7e308], [1.7e308, 1.7e308]])
+    assert np.isfinite(R).all()

@@ -63,7 +63,13 @@ def rotation_near_pi(draw):
     return draw(st.floats(0.01, 100)) * p2.rotation(draw(near_pi))
 
 
+# the extremes of float64: subnormal entries, and entries near overflow
+tiny = any_matrix().map(lambda M: M * 1e-312)
+huge = any_matrix().map(lambda M: M * 1e302)
+
 hard = st.one_of(
+    tiny,
+    huge,
     any_matrix(),
     ill_conditioned(),
     near_singular(),
@@ -116,13 +122,14 @@ def test_classical_factors(M):
     assert np.array_equal(S, S.T)
     assert np.linalg.eigvalsh(S).min() >= -16 * EPS * scale_of(M)
     assert np.abs(R @ S - M).max() <= 8 * EPS * scale_of(M)
-    det = np.linalg.det(M)
-    if abs(det) > 1e-6 * scale_of(M) ** 2:
+    Mn = M / scale_of(M)  # scale-free, so det and scipy work at any magnitude
+    det = np.linalg.det(Mn)
+    if abs(det) > 1e-6:
         assert np.sign(np.linalg.det(R)) == np.sign(det)
-        Rs, Ss = scipy.linalg.polar(M)
-        cond = np.linalg.cond(M)
+        Rs, Ss = scipy.linalg.polar(Mn)
+        cond = np.linalg.cond(Mn)
         assert_allclose(R, Rs, atol=1e-13 * cond)
-        assert_allclose(S, Ss, atol=1e-13 * cond * scale_of(M))
+        assert_allclose(S / scale_of(M), Ss, atol=1e-13 * cond)
 
 
 @settings(max_examples=200, deadline=None)
