@@ -245,14 +245,20 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP) -> dict[str, dict]:
                     context = browser.new_context(viewport={"width": 1400, "height": 1000})
                     pages, handles = {}, {}
                     for name in list(runnable):
-                        page = context.new_page()
-                        try:
-                            handles[name] = _open(page, server, CASES[name])
+                        for attempt in (1, 2):  # a busy machine may miss one page load
+                            page = context.new_page()
+                            try:
+                                handles[name] = _open(page, server, CASES[name])
+                            except Exception as exc:
+                                page.close()
+                                server.shutdown_kernels_of(CASES[name]["notebook"])
+                                if attempt == 2:
+                                    results[name] = {"note": f"failed to open: {exc}"[:200]}
+                                    runnable.remove(name)
+                                continue
                             pages[name] = page
                             results[name] = {"samples": [], "timeouts": 0}
-                        except Exception as exc:
-                            results[name] = {"note": f"failed to open: {exc}"[:160]}
-                            runnable.remove(name)
+                            break
                     # right 15 steps, left 15, ... : never runs into the slider's ends
                     for i in range(warmup + n_moves):
                         key = "ArrowRight" if (i // 15) % 2 == 0 else "ArrowLeft"

@@ -311,6 +311,15 @@ class Server:
             except urllib.error.HTTPError:
                 pass
 
+    def shutdown_kernels_of(self, notebook: str) -> None:
+        """Stop the kernels of the sessions open on ``notebook``."""
+        for sess in self.api("GET", "/api/sessions") or []:
+            if sess.get("path", "").endswith(notebook) and sess.get("kernel"):
+                try:
+                    self.api("DELETE", f"/api/kernels/{sess['kernel']['id']}")
+                except urllib.error.HTTPError:
+                    pass
+
     def cleanup(self) -> None:
         self.stop()
         shutil.rmtree(self.home, ignore_errors=True)
@@ -390,6 +399,19 @@ class ConsoleLog:
         return [e for e in self.errors if WIDGET_CONSOLE.search(e)]
 
 
+# The kernel is really idle: the notebook's execution indicator says so *and* the
+# status bar names a kernel ("Python 3 (ipykernel) | Idle"). Right after loading, the
+# indicator already says "idle" while the status bar still reads
+# "No Kernel | Initializing".
+KERNEL_IDLE_JS = """() => {
+    const ind = document.querySelector(
+        '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator');
+    if (ind === null || ind.getAttribute('data-status') !== 'idle') return false;
+    return [...document.querySelectorAll('.jp-StatusBar-Item')].some(
+        e => /\\|\\s*Idle\\s*$/.test(e.innerText) && !/No Kernel/.test(e.innerText));
+}"""
+
+
 def open_lab_notebook(page, server: Server, name: str, timeout: float = 60_000) -> None:
     """Open ``name`` in JupyterLab and wait until its kernel is idle."""
     # A workspace of its own per notebook, so Lab does not restore other notebooks' tabs.
@@ -403,12 +425,8 @@ def open_lab_notebook(page, server: Server, name: str, timeout: float = 60_000) 
     # Either the kernel comes up, or Lab asks which kernel to start (a notebook without
     # kernelspec metadata): then take its default (Python 3).
     state = page.wait_for_function(
-        """() => {
-            if (document.querySelector('.jp-Dialog')) return 'dialog';
-            const el = document.querySelector(
-                '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator');
-            return el !== null && el.getAttribute('data-status') === 'idle' ? 'idle' : false;
-        }""",
+        f"""() => document.querySelector('.jp-Dialog') ? 'dialog'
+                  : (({KERNEL_IDLE_JS})() ? 'idle' : false)""",
         timeout=timeout,
     ).json_value()
     if state == "dialog":
@@ -418,20 +436,37 @@ def open_lab_notebook(page, server: Server, name: str, timeout: float = 60_000) 
 
 def wait_kernel_idle(page, timeout: float = 60_000) -> None:
     """Wait until the notebook's execution indicator says the kernel is idle."""
-    page.wait_for_function(
-        """() => {
-            const el = document.querySelector(
-                '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator');
-            return el !== null && el.getAttribute('data-status') === 'idle';
-        }""",
-        timeout=timeout,
-    )
+    page.wait_for_function(KERNEL_IDLE_JS, timeout=timeout)
 
 
 def run_all_cells(page, timeout: float = 120_000) -> None:
     """Run > Run All Cells from the menu bar, then wait until every code cell ran."""
-    page.locator(".lm-MenuBar-itemLabel", has_text=re.compile(r"^Run$")).click()
-    page.locator('.lm-Menu-item[data-command="runmenu:run-all"]').click()
+    page.bring_to_front()
+    started = """() => [...document.querySelectorAll(
+        '.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell .jp-InputPrompt')]
+        .some(p => /\\[[*\\d]+\\]/.test(p.textContent))"""
+    for attempt in range(3):
+        if attempt:
+            page.keyboard.press("Escape")  # close a menu left open by a missed click
+            page.wait_for_timeout(500)
+        page.locator(".lm-MenuBar-itemLabel", has_text=re.compile(r"^Run$")).click()
+        item = page.locator('.lm-Menu-item[data-command="runmenu:run-all"]')
+        item.wait_for(state="visible")
+        if "lm-mod-disabled" in (item.get_attribute("class") or ""):
+            page.keyboard.press("Escape")
+            page.wait_for_timeout(1000)
+            continue
+        item.click()
+        try:
+            page.wait_for_function(started, timeout=10_000, polling=100)
+            break
+        except Exception:
+            print(
+                f"Run All Cells did not start the cells (attempt {attempt + 1}): "
+                f"{cell_states(page)}"
+            )
+            if attempt == 2:
+                raise
     wait_all_cells_ran(page, timeout=timeout)
 
 
