@@ -33,6 +33,7 @@ import io
 import os
 import sys
 import warnings
+from base64 import b64encode
 
 import matplotlib
 import numpy as np
@@ -276,7 +277,12 @@ def new_figure(figsize=None, dpi=None, canvas=None):
 
 
 def figure_widget(fig):
-    """The ipywidget that shows `fig`: the ipympl canvas itself, or an Image for Agg."""
+    """The ipywidget that shows `fig`: the ipympl canvas itself, or an Image for Agg.
+
+    An ipympl canvas gets its first picture here (``_data_url`` and ``_size``), so a
+    browser view shows the figure as soon as it exists, before its first round trip
+    to the kernel -- and exported notebooks show a picture too.
+    """
     canvas = fig.canvas
     if isinstance(canvas, _ImageCanvas):
         return canvas.widget
@@ -285,10 +291,27 @@ def figure_widget(fig):
     except ImportError:  # pragma: no cover - ipywidgets is a dependency
         DOMWidget = ()
     if isinstance(canvas, DOMWidget):
+        if getattr(canvas, "_data_url", "") is None and hasattr(canvas, "manager"):
+            _first_picture(canvas)
         return canvas
     # a figure made elsewhere (e.g. pyplot with Agg): show a picture of it
     img = _ImageCanvas(fig)
     return img.widget
+
+
+def _first_picture(canvas):
+    """Render an ipympl canvas once and keep the PNG as its initial ``_data_url``."""
+    canvas.draw()
+    url = canvas._data_url
+    if not isinstance(url, str):  # no picture sent (ipympl changed?): make one
+        buf = io.BytesIO()
+        canvas.figure.savefig(buf, format="png", dpi="figure")
+        url = b64encode(buf.getvalue()).decode("ascii")
+    if not url.startswith("data:"):
+        canvas._data_url = "data:image/png;base64," + url
+    w, h = canvas.figure.bbox.size
+    ratio = getattr(canvas, "device_pixel_ratio", 1) or 1
+    canvas._size = (float(w / ratio), float(h / ratio))
 
 
 # --------------------------------------------------------------------------- helpers

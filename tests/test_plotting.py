@@ -300,6 +300,11 @@ def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
     monkeypatch.setenv("POLAR2D_CANVAS", "ipympl")
     k = plotting.KnobFigure(M_KNOB, 0.0)
     assert isinstance(k.fig.canvas, Canvas)
+    assert k.fig.canvas._data_url is None
+    # placed in a layout, it carries a first picture a browser view can show at once
+    assert plotting.figure_widget(k.fig) is k.fig.canvas
+    assert k.fig.canvas._data_url.startswith("data:image/png;base64,iVBOR")
+    assert k.fig.canvas._size == (800.0, 360.0)
     k.update(theta=0.5)  # draw_idle only sends a message; no front end needed
     # a draw before any browser view keeps a picture a later view can load
     k.fig.canvas.draw()
@@ -307,7 +312,7 @@ def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
     k.update(theta=0.9)
     k.fig.canvas.draw()  # the fast path too
     assert k.fig.canvas._data_url.startswith("data:image/png;base64,iVBOR")
-    assert k.draw_counts == {"full": 1, "fast": 1}
+    assert k.draw_counts == {"full": 1, "fast": 2}
 
 
 def test_ipympl_canvas_leaves_the_pyplot_backend_and_figures_alone():
