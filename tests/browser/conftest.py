@@ -97,7 +97,8 @@ def lab_server(browser):
 @pytest.fixture
 def lab_page(browser, lab_server):
     """A fresh browser context and page; the kernels it started are stopped after."""
-    context = browser.new_context(viewport={"width": 1400, "height": 1000})
+    # tall enough that an app (e.g. the lecture demo's two figures) fits in one screenshot
+    context = browser.new_context(viewport={"width": 1400, "height": 1500})
     page = context.new_page()
     page.set_default_timeout(30_000)
     page.console = harness.ConsoleLog(page)
