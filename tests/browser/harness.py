@@ -269,8 +269,22 @@ class Server:
             f"{self.log_tail()}"
         )
 
+    def _children(self, pid: int) -> list[int]:
+        """Direct children of ``pid`` (the kernels: each in a session of its own, so
+        the server's process group does not hold them). Linux /proc; else []."""
+        kids = []
+        for stat in Path("/proc").glob("[0-9]*/stat"):
+            try:
+                fields = stat.read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid and _is_kernel(int(stat.parent.name)):
+                kids.append(int(stat.parent.name))  # fields: state, ppid, ...
+        return kids
+
     def stop(self) -> None:
         proc, self.proc = self.proc, None
+        kernels = self._children(proc.pid) if proc is not None else []
         if proc is not None and proc.poll() is None:
             try:
                 os.killpg(proc.pid, signal.SIGTERM)
@@ -285,11 +299,14 @@ class Server:
                     pass
                 proc.wait(timeout=10)
         if proc is not None:
-            # Kernels live in the same process group; make sure none outlives the server.
-            try:
-                os.killpg(proc.pid, signal.SIGKILL)
-            except (ProcessLookupError, PermissionError):
-                pass
+            # whatever is left of the server's group, and any kernel it did not stop
+            # (still a kernel: the pid has not been reused)
+            alive = [k for k in kernels if _is_kernel(k)]
+            for pgid in (proc.pid, *alive):
+                try:
+                    os.killpg(pgid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    pass
         log = getattr(self, "_log", None)
         if log is not None and not log.closed:
             log.close()
@@ -349,6 +366,13 @@ def open_voila(page, server: Server, timeout: float = 90_000) -> None:
                         .display === 'none'""",
         timeout=timeout,
     )
+
+
+def _is_kernel(pid: int) -> bool:
+    try:
+        return b"ipykernel" in Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
 
 
 def voila_command(notebook: Path, port: int, token: str, bindir: Path | None = None) -> list[str]:
