@@ -26,8 +26,13 @@ lab: $(VENV)/.installed
 test: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 
+# Voila does not print its token, so make one and print the address to open.
+DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
-	$(BIN)/voila notebooks/06_lecture_demo.ipynb --Voila.ip=127.0.0.1 --no-browser
+	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \
+	echo "Lecture demo: open http://127.0.0.1:$(DEMO_PORT)/?token=$$token"; \
+	$(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser --Voila.ip=127.0.0.1 \
+		--port=$(DEMO_PORT) --token=$$token --strip_sources=True
 
 bench: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py

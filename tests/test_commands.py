@@ -1,0 +1,64 @@
+"""The commands the README tells people to type are the ones the project runs.
+
+``make lab`` and ``make demo`` start servers, so they are checked here by their dry
+run (``make -n``): bound to localhost, token authentication on, and, for the demo,
+the same Voila flags the browser tests serve the lecture demo with.
+"""
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from .browser.harness import voila_command
+
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+pytestmark = pytest.mark.skipif(shutil.which("make") is None, reason="needs make")
+
+
+def dry_run(target):
+    out = subprocess.run(
+        ["make", "-n", target], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout
+    return out
+
+
+def test_lab_is_local_with_token():
+    line = next(ln for ln in dry_run("lab").splitlines() if "jupyter lab" in ln)
+    assert "--notebook-dir=notebooks" in line
+    assert "--ServerApp.ip=127.0.0.1" in line
+    assert not re.search(r"token=(''|\"\"|\s|$)", line), "token authentication must stay on"
+    assert "--no-browser" not in line  # a student's browser opens by itself
+
+
+def test_demo_serves_the_lecture_notebook_like_the_browser_tests():
+    text = dry_run("demo").replace("\\\n", " ")  # join continued lines
+    line = next(ln for ln in text.splitlines() if "/voila " in ln)
+    tested = voila_command(Path("notebooks/06_lecture_demo.ipynb"), 8866, "TOKEN")
+    for flag in tested[1:]:
+        if flag.startswith(("--port=", "--token=", "--show_tracebacks")):
+            continue  # port and token vary; tracebacks are shown only to the tests
+        assert flag in line.split(), flag
+    assert "--token=$token" in line and "secrets.token_hex" in text
+
+
+def test_ci_runs_the_readme_test_command():
+    ci = (ROOT / ".ci" / "run").read_text()
+    commands = [ln.strip() for ln in ci.splitlines() if ln.strip() and not ln.startswith("#")]
+    assert "make test" in commands
+    assert "export CI=true" in commands
+    for cmd in ("make lab", "make test", "make demo", "make bench"):
+        assert cmd in README, cmd
+    assert "apt-get install -y chromium" in ci and "apt-get install -y chromium" in README
+
+
+def test_readme_code_runs():
+    # the package example in the README is real code
+    block = README.split("```python", 1)[1].split("```", 1)[0]
+    namespace = {}
+    exec(compile(block, "README.md", "exec"), namespace)
+    assert namespace["frames"].shape == (30, 2, 2)
