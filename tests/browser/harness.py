@@ -72,8 +72,11 @@ WIDGET_REPR = re.compile(
 )
 TRACEBACK = re.compile(r"Traceback \(most recent call last\)|^\w*(?:Error|Exception)\b", re.M)
 # Console messages that count as widget-manager errors.
+# ("Error setting state" is what @jupyter-widgets logs when a view fails to apply a
+# model's state, e.g. ipympl drawing an image that did not load.)
 WIDGET_CONSOLE = re.compile(
-    r"widget|jupyter-matplotlib|ipympl|model|comm|Could not create|Class \w+ not found",
+    r"widget|jupyter-matplotlib|ipympl|model|comm|Could not create|Class \w+ not found|"
+    r"Error setting state",
     re.I,
 )
 
@@ -545,7 +548,13 @@ def _wait_all_cells_ran(page, timeout: float) -> None:
     )
 
 
-def page_problems(page, root: str = "body", grace: float = 10.0) -> list[str]:
+def outputs_text(page) -> str:
+    """The text of every output area (not the lessons' own prose, which may well
+    mention "Error displaying widget" when it explains what can go wrong)."""
+    return "\n".join(page.locator(".jp-OutputArea").all_inner_texts())
+
+
+def page_problems(page, grace: float = 10.0) -> list[str]:
     """What a student would see go wrong on this page, after a grace period.
 
     Waits up to ``grace`` seconds for "Loading widget..." to go away, then reports
@@ -553,12 +562,11 @@ def page_problems(page, root: str = "body", grace: float = 10.0) -> list[str]:
     """
     deadline = time.monotonic() + grace
     while time.monotonic() < deadline:
-        text = page.locator(root).first.inner_text()
-        if "Loading widget..." not in text:
+        if "Loading widget..." not in outputs_text(page):
             break
         time.sleep(0.25)
     problems = []
-    text = page.locator(root).first.inner_text()
+    text = outputs_text(page)
     for bad in WIDGET_FAILURE_TEXT:
         if bad in text:
             problems.append(f"page shows {bad!r}")
