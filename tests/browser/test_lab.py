@@ -47,12 +47,19 @@ def run_notebook(page, server, name: str) -> float:
     return time.perf_counter() - t0
 
 
-def assert_clean(page, name: str) -> None:
+def assert_clean(page, name: str, console: bool = True) -> None:
+    """No visible problem on the page; with ``console``, none in the console either.
+
+    (The console is checked last in each test, so that a console error does not hide
+    what the rest of the test would find.)
+    """
     problems = harness.page_problems(page)
+    assert not problems, f"{name}: " + "; ".join(problems)
+    if not console:
+        return
     widget_console = page.console.widget_errors()
     if page.console.errors:
         print(f"{name}: console errors:\n  " + "\n  ".join(page.console.errors))
-    assert not problems, f"{name}: " + "; ".join(problems)
     assert not widget_console, f"{name}: widget-manager errors in the browser console: " + (
         "; ".join(widget_console)
     )
@@ -91,7 +98,7 @@ def test_notebook_renders_in_lab(lab_page, lab_server, shots, name):
     page = lab_page
     took = run_notebook(page, lab_server, name)
     print(f"{name}: opened and ran in {took:.1f}s")
-    assert_clean(page, name)
+    assert_clean(page, name, console=False)
     # one screenshot per figure output, so a person can look at every app
     figures = page.locator(
         ".jp-OutputArea-output:has(.jupyter-matplotlib), "
@@ -119,7 +126,7 @@ def test_explorer_in_lab(lab_page, lab_server, shots, app_name):
     notebook, figure_cls, check = APPS[app_name]
     page = lab_page
     run_notebook(page, lab_server, notebook)
-    assert_clean(page, f"{app_name} explorer")
+    assert_clean(page, f"{app_name} explorer", console=False)
     app = harness.app_root(page, figure_cls)
     result = check(page, app, shooter(page, shots, f"lab-{app_name}-explorer", app))
     print(f"{app_name} explorer: {result}")
