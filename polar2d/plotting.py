@@ -300,15 +300,18 @@ def figure_widget(fig):
 
 
 def _first_picture(canvas):
-    """Render an ipympl canvas once and keep the PNG as its initial ``_data_url``."""
-    canvas.draw()
-    url = canvas._data_url
-    if not isinstance(url, str):  # no picture sent (ipympl changed?): make one
-        buf = io.BytesIO()
-        canvas.figure.savefig(buf, format="png", dpi="figure")
-        url = b64encode(buf.getvalue()).decode("ascii")
-    if not url.startswith("data:"):
-        canvas._data_url = "data:image/png;base64," + url
+    """Keep a PNG of the figure as the ipympl canvas's initial ``_data_url``.
+
+    The PNG comes from ``savefig``, not from ``canvas.draw()``: a draw before any view
+    exists makes ipympl queue an image message that the browser view later fails to
+    paint ("Error setting state: ... drawImage ... broken"), as the browser tests saw.
+    """
+    buf = io.BytesIO()
+    canvas.figure.savefig(buf, format="png", dpi="figure")
+    canvas._data_url = "data:image/png;base64," + b64encode(buf.getvalue()).decode("ascii")
+    w, h = canvas.figure.bbox.size
+    ratio = getattr(canvas, "device_pixel_ratio", 1) or 1
+    canvas._size = (float(w / ratio), float(h / ratio))
     w, h = canvas.figure.bbox.size
     ratio = getattr(canvas, "device_pixel_ratio", 1) or 1
     canvas._size = (float(w / ratio), float(h / ratio))

@@ -312,7 +312,9 @@ def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
     k.update(theta=0.9)
     k.fig.canvas.draw()  # the fast path too
     assert k.fig.canvas._data_url.startswith("data:image/png;base64,iVBOR")
-    assert k.draw_counts == {"full": 1, "fast": 2}
+    # the first picture came from savefig, not from a canvas draw: the first canvas
+    # draw above was the full one, the second the fast one
+    assert k.draw_counts == {"full": 1, "fast": 1}
 
 
 def test_ipympl_canvas_leaves_the_pyplot_backend_and_figures_alone():
