@@ -102,107 +102,115 @@ def _knob_vector(M):
     return M[..., 0, 0] + M[..., 1, 1], M[..., 1, 0] - M[..., 0, 1]
 
 
-# Matrices per block in the closed forms: the dozen temporaries of a block stay in the
-# CPU cache, so the elementwise steps below run at cache speed, not memory speed.
-_BLOCK = 8192
+# The closed forms run over the batch in blocks of _BLOCK matrices: a block's dozen
+# temporaries stay in the CPU cache, so the elementwise steps run at cache speed, and
+# the batch is read and the factors written once each, by matrix products with the
+# constant matrices below (exact: their entries are 0, +-1 and 1/2).
+_BLOCK = 4096
+# [x, y, u, v] = _TO_KNOB @ [m11, m12, m21, m22]: the knob vector [m11 + m22, m21 - m12]
+# and its partner [m11 - m22, m12 + m21]
+_TO_KNOB = np.array(
+    [[1.0, 0.0, 0.0, 1.0], [0.0, -1.0, 1.0, 0.0], [1.0, 0.0, 0.0, -1.0], [0.0, 1.0, 1.0, 0.0]]
+)
+# R = [[c, -s], [s, c]], flattened, is [c, s] @ _FROM_CS
+_FROM_CS = np.array([[1.0, 0.0, 0.0, 1.0], [0.0, -1.0, 1.0, 0.0]])
+# S = [[(h + p) / 2, q / 2], [q / 2, (h - p) / 2]], flattened, is [h, p, q] @ _FROM_HPQ
+_FROM_HPQ = np.array([[0.5, 0.0, 0.0, 0.5], [0.5, 0.0, 0.0, -0.5], [0.0, 0.5, 0.5, 0.0]])
+# Entries above this could overflow in m11 + m22 or in S = R^T M.
+_HUGE = 2.0**1000
 
 
-def _closed_form_block(M, method, R, S, buf):
-    """Rotation form of one block: write R and S = R^T M for ``M`` of shape (k, 2, 2).
+def _closed_form_block(Mf, method, Rf, Sf, buf):
+    """Rotation form of one block of flattened matrices ``Mf`` (k, 4); writes R and S.
 
-    ``buf`` is scratch space of shape (4, >= k), reused from block to block.
+    With ``c = cos(theta)``, ``s = sin(theta)`` of the knob angle, ``S = R^T M`` is
+    ``[[(h + p) / 2, q / 2], [q / 2, (h - p) / 2]]`` where ``h = c x + s y`` is its trace,
+    ``p = c u + s v`` and ``q = c v - s u``. ``buf`` is scratch space (10, >= k).
     """
-    k = len(M)
-    x, y, c, s = buf[0, :k], buf[1, :k], buf[2, :k], buf[3, :k]
-    m11, m12, m21, m22 = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
-    # the knob vector [m11 + m22, m21 - m12]
-    np.add(m11, m22, out=x)
-    np.subtract(m21, m12, out=y)
+    b = buf[:, : len(Mf)]
+    xyuv, cs, hpq, t = b[0:4], b[4:6], b[6:9], b[9]
+    x, y, u, v = xyuv
+    c, s = cs
+    h, p, q = hpq
+    with np.errstate(over="ignore"):  # entries near overflow: rescaled just below
+        np.matmul(_TO_KNOB, Mf.T, out=xyuv)
+    if xyuv.max() > _HUGE or xyuv.min() < -_HUGE:
+        R, S = _rotation_form_rescaled(Mf.reshape(-1, 2, 2), method)
+        Rf[:] = R.reshape(-1, 4)
+        Sf[:] = S.reshape(-1, 4)
+        return
     if method == "atan2":
         # + 0.0 turns -0.0 into +0.0, so the degenerate knob atan2(0, 0) gives R = I
         x += 0.0
-        np.arctan2(y, x, out=c)
-        np.sin(c, out=s)
-        np.cos(c, out=c)
+        np.arctan2(y, x, out=t)
+        np.cos(t, out=c)
+        np.sin(t, out=s)
+        np.multiply(c, x, out=h)
+        np.multiply(s, y, out=t)
+        h += t
     else:
-        # normalise: (c, s) = (x, y) / |(x, y)|; where x^2 + y^2 leaves the normal
-        # range (or h = 0) the block is mended below
+        # normalise: (c, s) = (x, y) / h with h = |(x, y)|
         with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
-            np.multiply(x, x, out=c)
-            np.multiply(y, y, out=s)
-            c += s
-            np.sqrt(c, out=c)
-            np.divide(x, c, out=x)
-            np.divide(y, c, out=y)
-        # where x^2 + y^2 underflowed or overflowed, or the knob is degenerate
-        if c.min() <= 1e-150 or c.max() >= 1e150:
-            bad = ~((c > 1e-150) & (c < 1e150))
-            xb, yb = m11[bad] + m22[bad], m21[bad] - m12[bad]
-            # scale by a power of two (exact, also for subnormals) before hypot
-            big = np.maximum(np.abs(xb), np.abs(yb))
-            _, e = np.frexp(np.where(big > 0, big, 1.0))
-            xb, yb = np.ldexp(xb, -e), np.ldexp(yb, -e)
-            h = np.hypot(xb, yb)
-            ok = h > 0
-            h[~ok] = 1.0
-            x[bad] = np.where(ok, xb / h, 1.0)
-            y[bad] = np.where(ok, yb / h, 0.0)
-        c[:] = x
-        s[:] = y
-    R[:, 0, 0] = c
-    R[:, 1, 1] = c
-    R[:, 1, 0] = s
-    np.negative(s, out=R[:, 0, 1])
-    # S = R^T M: [[c m11 + s m21, .], [., c m22 - s m12]]; the two off-diagonal entries
-    # agree up to rounding, so take their mean: (c (m12 + m21) + s (m22 - m11)) / 2
-    np.multiply(c, m11, out=S[:, 0, 0])
-    np.multiply(s, m21, out=x)
-    S[:, 0, 0] += x
-    np.multiply(c, m22, out=S[:, 1, 1])
-    np.multiply(s, m12, out=x)
-    S[:, 1, 1] -= x
-    np.add(m12, m21, out=x)
-    x *= c
-    np.subtract(m22, m11, out=y)
-    y *= s
-    x += y
-    x *= 0.5
-    S[:, 0, 1] = x
-    S[:, 1, 0] = x
+            np.multiply(x, x, out=h)
+            np.multiply(y, y, out=t)
+            h += t
+            np.sqrt(h, out=h)
+            np.divide(1.0, h, out=t)
+            np.multiply(x, t, out=c)
+            np.multiply(y, t, out=s)
+        if not (h.min() > 1e-150 and h.max() < 1e150):
+            _mend_normalize(x, y, h, c, s)
+    # S = R^T M
+    np.multiply(c, u, out=p)
+    np.multiply(s, v, out=t)
+    p += t
+    np.multiply(c, v, out=q)
+    np.multiply(s, u, out=t)
+    q -= t
+    np.matmul(cs.T, _FROM_CS, out=Rf)
+    np.matmul(hpq.T, _FROM_HPQ, out=Sf)
+
+
+def _mend_normalize(x, y, h, c, s):
+    """Where ``x^2 + y^2`` under- or overflowed, or the knob is degenerate (h = 0):
+    normalise again after an exact power-of-two scaling; h = 0 gives R = I."""
+    bad = ~((h > 1e-150) & (h < 1e150))
+    xb, yb = x[bad], y[bad]
+    big = np.maximum(np.abs(xb), np.abs(yb))
+    _, e = np.frexp(np.where(big > 0, big, 1.0))
+    xs, ys = np.ldexp(xb, -e), np.ldexp(yb, -e)
+    hs = np.hypot(xs, ys)
+    ok = hs > 0
+    hs[~ok] = 1.0
+    cb = np.where(ok, xs / hs, 1.0)
+    sb = np.where(ok, ys / hs, 0.0)
+    c[bad], s[bad] = cb, sb
+    h[bad] = cb * xb + sb * yb
 
 
 def _rotation_form_2x2(M, method):
-    """``(R, S)`` with R a rotation by the knob angle and S = R^T M symmetric.
-
-    Vectorized over the batch in blocks of ``_BLOCK`` matrices (see ``_BLOCK``).
-    """
+    """``(R, S)`` with R a rotation by the knob angle and S = R^T M symmetric."""
     batch = M.shape[:-2]
-    flat = M.reshape(-1, 2, 2)
+    flat = np.ascontiguousarray(M).reshape(-1, 4)
     n = len(flat)
-    if n and max(flat.max(), -flat.min()) > _HUGE:
-        return _rotation_form_rescaled(flat, method, batch)
-    R = np.empty(flat.shape)
-    S = np.empty(flat.shape)
-    buf = np.empty((4, min(n, _BLOCK)))
+    R = np.empty((n, 4))
+    S = np.empty((n, 4))
+    buf = np.empty((10, min(n, _BLOCK)))
     for i in range(0, n, _BLOCK):
         j = min(i + _BLOCK, n)
         _closed_form_block(flat[i:j], method, R[i:j], S[i:j], buf)
     return R.reshape(batch + (2, 2)), S.reshape(batch + (2, 2))
 
 
-# Entries above this could overflow in m11 + m22 or in S = R^T M.
-_HUGE = 2.0**1000
-
-
-def _rotation_form_rescaled(flat, method, batch):
-    """The rotation form for matrices with huge entries: factor ``2^-k M`` (an exact
-    scaling that does not change R) and scale S back by ``2^k``."""
-    big = np.abs(flat).max(axis=(-2, -1))
-    _, k = np.frexp(np.where(big > 0, big, 1.0))
-    R, S = _rotation_form_2x2(np.ldexp(flat, -k[:, None, None]), method)
+def _rotation_form_rescaled(M, method):
+    """The rotation form of ``(k, 2, 2)`` matrices with huge entries: factor ``2^-e M``
+    (an exact scaling that does not change R) and scale S back by ``2^e``."""
+    big = np.abs(M).max(axis=(-2, -1))
+    _, e = np.frexp(np.where(big > 0, big, 1.0))
+    R, S = _rotation_form_2x2(np.ldexp(M, -e[:, None, None]), method)
     with np.errstate(over="ignore"):  # an S too large for float64 is inf, honestly
-        S = np.ldexp(S, k[:, None, None])
-    return R.reshape(batch + (2, 2)), S.reshape(batch + (2, 2))
+        S = np.ldexp(S, e[:, None, None])
+    return R, S
 
 
 def _det_sign(M):
