@@ -361,6 +361,10 @@ def write_animation(
             for t in np.linspace(0.0, 1.0, frames):
                 view.update(t=float(t))
                 writer.grab_frame()
+        # mkstemp makes the file private (0600); give it the permissions of a new file
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, output)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
