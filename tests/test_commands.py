@@ -6,8 +6,10 @@ the same Voila flags the browser tests serve the lecture demo with.
 """
 
 import re
+import shlex
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -62,3 +64,23 @@ def test_readme_code_runs():
     namespace = {}
     exec(compile(block, "README.md", "exec"), namespace)
     assert namespace["frames"].shape == (30, 2, 2)
+
+
+def test_readme_animate_commands_run(tmp_path):
+    lines = [
+        ln.split("#")[0].strip()
+        for ln in README.splitlines()
+        if ln.startswith(".venv/bin/python -m polar2d animate")
+    ]
+    assert len(lines) >= 3
+    for line in lines:
+        args = shlex.split(line)[1:]  # run with this interpreter instead of .venv's
+        if "--frames" in args:
+            args[args.index("--frames") + 1] = "4"  # the same command, fewer frames
+        run = subprocess.run(
+            [sys.executable, *args], cwd=tmp_path, capture_output=True, text=True, timeout=180
+        )
+        assert run.returncode == 0, (line, run.stderr)
+        if "--help" not in args:
+            out = args[args.index("--output") + 1]
+            assert (tmp_path / out).stat().st_size > 0
