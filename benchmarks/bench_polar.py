@@ -36,6 +36,7 @@ SVD_TARGET = 10.0  # polar2d at least this many times faster than batched SVD
 FLOOR_TARGET = 3.0  # polar2d within this factor of the copy floor
 OURS = "polar2d polar() (atan2)"
 FLOOR = "copy floor (preallocated)"
+FLOOR_NEW = "copy floor (new arrays)"
 SVD = "numpy batched SVD polar"
 NORMALIZE = "polar2d polar(method='normalize')"
 
@@ -77,7 +78,7 @@ def _cases(M: np.ndarray, scipy_sample: int) -> tuple[list, list[dict]]:
 
     cases = [
         (FLOOR, copy_prealloc, 1.0, "np.copyto into 2 preallocated arrays"),
-        ("copy floor (new arrays)", lambda: (M.copy(), M.copy()), 1.0, "M.copy() twice"),
+        (FLOOR_NEW, lambda: (M.copy(), M.copy()), 1.0, "M.copy() twice"),
     ]
     skipped: list[dict] = []
     try:
@@ -158,13 +159,6 @@ def run(n: int = N_DEFAULT, repeats: int = 5, scipy_sample: int = SCIPY_SAMPLE) 
     rows.extend(skipped)
     if ours:
         svd_ratio = statistics.median(a / b for a, b in zip(samples[SVD], ours, strict=True))
-        floor_ratio = statistics.median(a / b for a, b in zip(ours, samples[FLOOR], strict=True))
-        norm = samples.get(NORMALIZE)
-        norm_ratio = (
-            statistics.median(a / b for a, b in zip(norm, samples[FLOOR], strict=True))
-            if norm
-            else None
-        )
         rows.append(
             {
                 "case": f"SVD / polar2d (target >= {SVD_TARGET:g})",
@@ -172,21 +166,22 @@ def run(n: int = N_DEFAULT, repeats: int = 5, scipy_sample: int = SCIPY_SAMPLE) 
                 "note": "met" if svd_ratio >= SVD_TARGET else "MISSED",
             }
         )
-        rows.append(
-            {
-                "case": f"polar2d / copy floor (target <= {FLOOR_TARGET:g})",
-                "ratio": floor_ratio,
-                "note": "met" if floor_ratio <= FLOOR_TARGET else "MISSED",
-            }
-        )
-        if norm_ratio is not None:
-            rows.append(
-                {
-                    "case": f"polar2d normalize / copy floor (target <= {FLOOR_TARGET:g})",
-                    "ratio": norm_ratio,
-                    "note": "met" if norm_ratio <= FLOOR_TARGET else "MISSED",
-                }
-            )
+        # against both floors: the strict one, and the one that, like polar(), returns
+        # new arrays and so also pays for the first touch of their pages
+        for label, key in (("polar2d", OURS), ("polar2d normalize", NORMALIZE)):
+            for floor in (FLOOR, FLOOR_NEW):
+                if key not in samples or floor not in samples:
+                    continue
+                ratio = statistics.median(
+                    a / b for a, b in zip(samples[key], samples[floor], strict=True)
+                )
+                rows.append(
+                    {
+                        "case": f"{label} / {floor} (target <= {FLOOR_TARGET:g})",
+                        "ratio": ratio,
+                        "note": "met" if ratio <= FLOOR_TARGET else "MISSED",
+                    }
+                )
     return rows
 
 
