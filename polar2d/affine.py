@@ -90,7 +90,11 @@ def compose(t, R, S):
         raise ValueError(f"t must have shape (..., 2), got shape {t.shape}")
     R = as_matrix(R, "R", n=2)
     S = as_matrix(S, "S", n=2)
-    L = R @ S
+    return _assemble(t, R @ S)
+
+
+def _assemble(t, L):
+    """``[[L, t], [0, 0, 1]]`` for translations ``(..., 2)`` and linear parts ``(..., 2, 2)``."""
     batch = np.broadcast_shapes(t.shape[:-1], L.shape[:-2])
     A = np.zeros(batch + (3, 3))
     A[..., :2, :2] = L

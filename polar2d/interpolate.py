@@ -8,6 +8,7 @@ symmetric stretch linearly and the rotation by its angle, so a rotation stays on
 import numpy as np
 
 from ._validate import as_affine, as_float, as_matrix
+from .affine import _assemble
 from .polar import polar
 from .rotation import rotation, wrap_angle
 
@@ -125,12 +126,7 @@ def interp_polar(A0, A1, t, method="atan2"):
     if n == 2:
         return L_t
     tr = (1.0 - t[..., None]) * A0[..., :2, 2] + t[..., None] * A1[..., :2, 2]
-    batch = np.broadcast_shapes(L_t.shape[:-2], tr.shape[:-1])
-    out = np.zeros(batch + (3, 3))
-    out[..., :2, :2] = L_t
-    out[..., :2, 2] = tr
-    out[..., 2, 2] = 1.0
-    return out
+    return _assemble(tr, L_t)
 
 
 def _angle_of(R):
