@@ -7,16 +7,13 @@ as stored output, so that nbval really compares those cells (see the docstring o
 figure reprs change from run to run. Any cell that raises fails its notebook.
 """
 
-import os
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import nbformat
 import pytest
 
-from .test_notebooks_clean import ALL, NB_DIR, _is_checked, load_expected
+from .test_notebooks_clean import ALL, NB_DIR, _is_checked, load_expected, run_nbval
 
 
 def with_expected_outputs(src, dst, expected):
@@ -42,28 +39,7 @@ def nbval_run(tmp_path_factory):
     for name in ALL:
         with_expected_outputs(NB_DIR / name, work / name, expected.get(name, {}))
     junit = work / "junit.xml"
-    env = dict(os.environ, MPLBACKEND="Agg")
-    run = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "pytest",
-            "--nbval-lax",
-            "--nbval-current-env",
-            "-p",
-            "no:cacheprovider",
-            "-o",
-            "addopts=",
-            "-q",
-            f"--junitxml={junit}",
-            *[str(work / name) for name in ALL],
-        ],
-        capture_output=True,
-        text=True,
-        cwd=work,
-        env=env,
-        timeout=900,
-    )
+    run = run_nbval([work / name for name in ALL], work, f"--junitxml={junit}")
     cases = {}
     for case in ET.parse(junit).iter("testcase"):
         nb = Path(case.get("file") or case.get("classname", "")).name

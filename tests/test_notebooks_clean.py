@@ -38,6 +38,7 @@ lecture demo, also served by Voila with code hidden: a title, one short markdown
 """
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -62,6 +63,32 @@ ALL = [*LESSONS, DEMO]
 SETUP = (
     "%matplotlib widget\nimport numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
 )
+
+
+def run_nbval(paths, cwd, *options, timeout=900):
+    """Run nbval as the suite does (lax, current environment) on `paths`, in a fresh
+    pytest process with none of this project's pytest options."""
+    return subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "--nbval-lax",
+            "--nbval-current-env",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "-o",
+            "addopts=",
+            *options,
+            *map(str, paths),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env=dict(os.environ, MPLBACKEND="Agg"),
+        timeout=timeout,
+    )
 
 
 def _read(name):
@@ -220,27 +247,7 @@ def test_checked_cells_are_really_compared(tmp_path):
     }
     path = tmp_path / "probe.ipynb"
     nbformat.write(nb, path)
-    run = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "pytest",
-            "--nbval-lax",
-            "--nbval-current-env",
-            "-q",
-            "-p",
-            "no:cacheprovider",
-            "-o",
-            "addopts=",
-            "-rA",
-            str(path),
-        ],
-        capture_output=True,
-        text=True,
-        cwd=tmp_path,
-        timeout=120,
-    )
-    out = run.stdout
+    out = run_nbval([path], tmp_path, "-rA", timeout=120).stdout
     assert "1 failed, 2 passed" in out, out
     assert "Cell 1" in out.split("FAILED")[-1], out  # the wrong stored output
     # and the unrun marked cell passed without any comparison: the trap described above
