@@ -12,12 +12,18 @@ $(BIN)/python:
 	$(BIN)/python -m pip install --upgrade pip
 
 # The stamps re-run pip whenever pyproject.toml changes.
-$(VENV)/.installed: pyproject.toml | $(BIN)/python
+# JupyterLab in .venv asks no "get notified about Jupyter news?" question over a lesson
+# or a projected demo: etc/lab-overrides.json switches the news and update checks off.
+LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings
+
+$(VENV)/.installed: pyproject.toml etc/lab-overrides.json | $(BIN)/python
 	$(BIN)/python -m pip install -e .
+	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
 	touch $@
 
-$(VENV)/.installed-test: pyproject.toml | $(BIN)/python
+$(VENV)/.installed-test: pyproject.toml etc/lab-overrides.json | $(BIN)/python
 	$(BIN)/python -m pip install -e ".[test]"
+	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
 	touch $(VENV)/.installed $@
 
 lab: $(VENV)/.installed
