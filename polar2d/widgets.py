@@ -598,6 +598,40 @@ def _matrix_html(A, highlight=None, cls="p2-table"):
     )
 
 
+def _theta_slider(value, width):
+    """The θ slider of the knob apps, in degrees over a full turn (class "p2-theta")."""
+    slider = W.FloatSlider(
+        value=float(value),
+        min=-180.0,
+        max=180.0,
+        step=0.1,
+        description="θ (degrees)",
+        continuous_update=True,
+        readout_format=".1f",
+        layout=W.Layout(width=width),
+        style={"description_width": "initial"},
+    )
+    slider.add_class("p2-theta")
+    return slider
+
+
+def _t_slider(value, width):
+    """The t slider of the interpolation apps, from 0 to 1 (class "p2-t")."""
+    slider = W.FloatSlider(
+        value=float(value),
+        min=0.0,
+        max=1.0,
+        step=0.01,
+        description="t",
+        style={"description_width": "initial"},
+        continuous_update=True,
+        readout_format=".2f",
+        layout=W.Layout(width=width),
+    )
+    slider.add_class("p2-t")
+    return slider
+
+
 class KnobExplorer(W.VBox):
     """Turn theta until ``R(theta)^T M`` is symmetric (see :func:`knob_explorer`).
 
@@ -623,18 +657,7 @@ class KnobExplorer(W.VBox):
         self.show_answer = bool(show_answer)
         M = PRESETS["rotation + stretch"] if M is None else M
         self.matrix = MatrixInput(M, description="M")
-        self.theta = W.FloatSlider(
-            value=float(theta),
-            min=-180.0,
-            max=180.0,
-            step=0.1,
-            description="θ (degrees)",
-            continuous_update=True,
-            readout_format=".1f",
-            layout=W.Layout(width="28em" if big else "24em"),
-            style={"description_width": "initial"},
-        )
-        self.theta.add_class("p2-theta")
+        self.theta = _theta_slider(theta, "28em" if big else "24em")
         self.snap = W.Button(
             description="Snap to atan2",
             button_style="info",
@@ -799,18 +822,7 @@ class InterpExplorer(W.VBox):
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
         self.end = MatrixInput(M1, "M1", validate=functools.partial(singular_message, name="M1"))
-        self.t = W.FloatSlider(
-            value=float(t),
-            min=0.0,
-            max=1.0,
-            step=0.01,
-            description="t",
-            style={"description_width": "initial"},
-            continuous_update=True,
-            readout_format=".2f",
-            layout=W.Layout(width="26em" if big else "22em"),
-        )
-        self.t.add_class("p2-t")
+        self.t = _t_slider(t, "26em" if big else "22em")
         self.play = W.Play(
             value=int(round(float(t) * self._steps)),
             min=0,
@@ -1058,32 +1070,10 @@ class LectureDemo(W.VBox):
             options=list(PRESETS), value=preset, description="M =", layout=W.Layout(width="22em")
         )
         self.preset.add_class("p2-preset")
-        self.t = W.FloatSlider(
-            value=0.0,
-            min=0.0,
-            max=1.0,
-            step=0.01,
-            description="t",
-            style={"description_width": "initial"},
-            continuous_update=True,
-            readout_format=".2f",
-            layout=W.Layout(width="30em"),
-        )
-        self.t.add_class("p2-t")
+        self.t = _t_slider(0.0, "30em")
         self.play = W.Play(value=0, min=0, max=self._steps, step=1, interval=40, repeat=False)
         self.play.add_class("p2-play")
-        self.theta = W.FloatSlider(
-            value=0.0,
-            min=-180.0,
-            max=180.0,
-            step=0.1,
-            description="θ (degrees)",
-            continuous_update=True,
-            readout_format=".1f",
-            layout=W.Layout(width="30em"),
-            style={"description_width": "initial"},
-        )
-        self.theta.add_class("p2-theta")
+        self.theta = _theta_slider(0.0, "30em")
         self.snap = W.Button(
             description="Snap to atan2", button_style="info", layout=W.Layout(width="auto")
         )
