@@ -5,12 +5,12 @@ blend is a rotation times a shrink. ``interp_polar`` blends the translation and 
 symmetric stretch linearly and the rotation by its angle, so a rotation stays one.
 """
 
-import numpy as np
+import numpy as np  # noqa: F401  (the doctest examples use np)
 
 from ._validate import as_affine, as_float, as_matrix
 from .affine import _assemble
 from .polar import polar
-from .rotation import rotation, wrap_angle
+from .rotation import angle, rotation, wrap_angle
 
 __all__ = ["lerp", "interp_polar"]
 
@@ -119,17 +119,12 @@ def interp_polar(A0, A1, t, method="atan2"):
     L0, L1 = A0[..., :2, :2], A1[..., :2, :2]
     R0, S0 = polar(L0, method=method)
     R1, S1 = polar(L1, method=method)
-    theta0, theta1 = _angle_of(R0), _angle_of(R1)
+    theta0, theta1 = angle(R0), angle(R1)
     # the angle along the shortest arc; S (and the translation) linearly
     theta_t = theta0 + t * wrap_angle(theta1 - theta0)
-    L_t = rotation(theta_t) @ ((1.0 - t[..., None, None]) * S0 + t[..., None, None] * S1)
+    tc = _t_column(t)
+    L_t = rotation(theta_t) @ ((1.0 - tc) * S0 + tc * S1)
     if n == 2:
         return L_t
     tr = (1.0 - t[..., None]) * A0[..., :2, 2] + t[..., None] * A1[..., :2, 2]
     return _assemble(tr, L_t)
-
-
-def _angle_of(R):
-    """Angle of rotation matrices made by :func:`polar`, without re-validating."""
-    theta = np.arctan2(R[..., 1, 0], R[..., 0, 0])
-    return np.where(theta <= -np.pi, np.pi, theta)

@@ -42,15 +42,7 @@ def nbval_run(tmp_path_factory):
     run = run_nbval([work / name for name in ALL], work, f"--junitxml={junit}")
     cases = {}
     for case in ET.parse(junit).iter("testcase"):
-        nb = Path(case.get("file") or case.get("classname", "")).name
-        nb = next(
-            (
-                n
-                for n in ALL
-                if n.removesuffix(".ipynb") in (case.get("classname") or "") or n == nb
-            ),
-            nb,
-        )
+        nb = Path(case.get("classname", "")).name  # nbval's classname is the file name
         problems = [e for e in case if e.tag in ("failure", "error")]
         cases.setdefault(nb, []).append((case.get("name"), problems))
     return cases, run
