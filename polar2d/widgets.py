@@ -98,7 +98,6 @@ TRS_PRESETS = {
 _SINGULAR_RTOL = 1e-6
 _MAX_ENTRY = 1e6
 _COL = plotting.COLORS
-_state = {"presentation": False}
 
 
 def presentation(on=True):
@@ -111,10 +110,7 @@ def presentation(on=True):
     >>> old = presentation(True)
     >>> _ = presentation(old)
     """
-    old = _state["presentation"]
-    _state["presentation"] = bool(on)
-    plotting.set_presentation(on)
-    return old
+    return plotting.set_presentation(on)
 
 
 # --------------------------------------------------------------------------- plumbing
@@ -323,7 +319,7 @@ class MatrixInput(W.VBox):
         self._callbacks = []
         self._quiet = False
         rows, cols = self._shape
-        big = _state["presentation"]
+        big = plotting.presentation_on()
         width = "6.5em" if big else "5.2em"
         self.entries = []
         for name in self._names:
@@ -653,7 +649,7 @@ class KnobExplorer(W.VBox):
 
     def __init__(self, M=None, theta=0.0, show_answer=True, **kwargs):
         super().__init__(**kwargs)
-        big = _state["presentation"]
+        big = plotting.presentation_on()
         self.show_answer = bool(show_answer)
         M = PRESETS["rotation + stretch"] if M is None else M
         self.matrix = MatrixInput(M, description="M")
@@ -817,7 +813,7 @@ class InterpExplorer(W.VBox):
 
     def __init__(self, M0=None, M1=None, t=0.0, shape=None, **kwargs):
         super().__init__(**kwargs)
-        big = _state["presentation"]
+        big = plotting.presentation_on()
         M0 = np.eye(2) if M0 is None else M0
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))

@@ -1,6 +1,5 @@
 """The figures: built once, updated in place, showing the right numbers."""
 
-import importlib.util
 import os
 import subprocess
 import sys
@@ -12,21 +11,13 @@ from numpy.testing import assert_allclose
 import polar2d as p2
 from polar2d import plotting, shapes
 
+from .conftest import needs_ipympl
+
 R90 = np.array([[0.0, -1.0], [1.0, 0.0]])
 M_KNOB = np.array([[0.8, -1.3], [1.0, 0.5]])
 
 
-def _needs_ipympl():
-    if importlib.util.find_spec("ipympl") is None:
-        pytest.skip("ipympl is not installed")
-
-
-@pytest.fixture(autouse=True)
-def _agg(monkeypatch):
-    monkeypatch.setenv("POLAR2D_CANVAS", "agg")
-    old = plotting.set_presentation(False)
-    yield
-    plotting.set_presentation(old)
+pytestmark = pytest.mark.usefixtures("agg_canvas")
 
 
 def _count_draws(fig):
@@ -283,7 +274,7 @@ def test_figures_are_not_registered_with_pyplot():
 
 
 def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
-    _needs_ipympl()
+    needs_ipympl()
     fig = plotting.new_figure(canvas="ipympl")
     Canvas = plotting._ipympl_backend().Canvas  # a plain import would switch pyplot's backend
 
@@ -318,7 +309,7 @@ def test_ipympl_canvas_is_a_quiet_widget(monkeypatch):
 
 
 def test_ipympl_canvas_leaves_the_pyplot_backend_and_figures_alone():
-    _needs_ipympl()
+    needs_ipympl()
     code = (
         "import matplotlib.pyplot as plt\n"
         "fig = plt.figure()\n"

@@ -1,13 +1,13 @@
 """The apps without a browser: widget values in, artists and messages out."""
 
-import importlib.util
-
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
 import polar2d as p2
 from polar2d import plotting, shapes, widgets
+
+from .conftest import needs_ipympl
 
 PRESET_NAMES = [
     "rotation 90°",
@@ -20,17 +20,7 @@ PRESET_NAMES = [
 ]
 
 
-def _needs_ipympl():
-    if importlib.util.find_spec("ipympl") is None:
-        pytest.skip("ipympl is not installed")
-
-
-@pytest.fixture(autouse=True)
-def _agg(monkeypatch):
-    monkeypatch.setenv("POLAR2D_CANVAS", "agg")
-    old = widgets.presentation(False)
-    yield
-    widgets.presentation(old)
+pytestmark = pytest.mark.usefixtures("agg_canvas")
 
 
 def _atan2_deg(M):
@@ -380,7 +370,7 @@ def test_lecture_demo_builds_in_presentation_style_and_restores_it():
 
 
 def test_apps_build_on_the_ipympl_canvas(monkeypatch):
-    _needs_ipympl()
+    needs_ipympl()
     Canvas = plotting._ipympl_backend().Canvas  # a plain import would switch pyplot's backend
 
     monkeypatch.setenv("POLAR2D_CANVAS", "ipympl")
