@@ -29,7 +29,7 @@ import numpy as np
 DEFAULT_PRESET = "rotation 90°"
 DEFAULT_OUTPUT = "polar2d_interpolation.gif"
 
-# ASCII names accepted for the presets of polar2d.widgets.PRESETS (whose names contain
+# ASCII names accepted for the presets of polar2d.presets.PRESETS (whose names contain
 # "°" and spaces, awkward to type in a shell).
 PRESET_ALIASES = {
     "rot90": "rotation 90°",
@@ -83,8 +83,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _presets() -> dict[str, np.ndarray]:
-    """The presets of the apps, ``polar2d.widgets.PRESETS`` (name -> 2x2 end matrix)."""
-    from polar2d.widgets import PRESETS
+    """The presets of the apps, ``polar2d.presets.PRESETS`` (name -> 2x2 end matrix)."""
+    from polar2d.presets import PRESETS
 
     return {name: np.asarray(M, dtype=float) for name, M in PRESETS.items()}
 

@@ -35,7 +35,6 @@ Read the source with ``polar2d.widgets.knob_explorer??`` in a notebook.
 
 import functools
 import html
-from fractions import Fraction
 
 import ipywidgets as W
 import numpy as np
@@ -43,6 +42,8 @@ import numpy as np
 import polar2d as p2
 
 from . import plotting
+from .entry import parse_entry
+from .presets import PRESETS, TRS_PRESETS
 
 __all__ = [
     "PRESETS",
@@ -60,40 +61,6 @@ __all__ = [
     "presentation",
 ]
 
-
-def _rot(deg):
-    return p2.rotation(np.radians(deg))
-
-
-#: The presets of every matrix input, name -> 2x2 matrix.
-PRESETS = {
-    "rotation 90°": np.array([[0.0, -1.0], [1.0, 0.0]]),
-    "rotation 180°": np.array([[-1.0, 0.0], [0.0, -1.0]]),
-    # a rotation by 60 degrees after a stretch by 1.5 along x and 0.6 along y
-    "rotation + stretch": _rot(60.0) @ np.diag([1.5, 0.6]),
-    "shear": np.array([[1.0, 1.0], [0.0, 1.0]]),
-    # a mirror image (det < 0) that is not a pure reflection, so its knob is defined:
-    # mirror in the y axis, scale by 1.2 and 0.8, rotate by 30 degrees
-    "reflection": _rot(30.0) @ np.diag([-1.2, 0.8]),
-    # symmetric with zero trace: every theta makes R(theta)^T M symmetric
-    "degenerate knob": np.array([[1.0, 0.0], [0.0, -1.0]]),
-    # det = 0.0975 against |M|^2 = 3.8: the F is squashed almost onto a line
-    "near-singular": np.array([[1.0, 0.95], [0.95, 1.0]]),
-}
-
-#: Presets of the TRS explorer, name -> 3x3 affine matrix.
-TRS_PRESETS = {
-    "true TRS": np.array(
-        [
-            [*(_rot(30.0) @ np.diag([1.5, 0.7]))[0], 1.0],
-            [*(_rot(30.0) @ np.diag([1.5, 0.7]))[1], 0.5],
-            [0.0, 0.0, 1.0],
-        ]
-    ),
-    "shear + translation": np.array([[1.0, 1.0, 1.5], [0.0, 1.0, 0.5], [0.0, 0.0, 1.0]]),
-    "rotation 90° + translation": np.array([[0.0, -1.0, 2.0], [1.0, 0.0, 0.0], [0, 0, 1.0]]),
-    "stretch, rotate, shear": np.array([[1.2, 0.8, -1.0], [0.4, 0.9, 1.0], [0.0, 0.0, 1.0]]),
-}
 
 _SINGULAR_RTOL = 1e-6
 _MAX_ENTRY = 1e6
@@ -189,46 +156,6 @@ def _font(widget, size):
     style = getattr(widget, "style", None)
     if style is not None and "font_size" in style.keys:
         style.font_size = size
-
-
-def parse_entry(text, name="entry"):
-    """Parse one matrix entry typed by a student.
-
-    Accepts decimals (``0.5``, ``-2``, ``1e-3``, a decimal comma ``0,5``, a Unicode
-    minus) and fractions ``p/q``. Returns ``(value, None)`` or ``(None, message)``.
-
-    Examples
-    --------
-    >>> parse_entry(" 1/4 ")
-    (0.25, None)
-    >>> parse_entry("0,5")
-    (0.5, None)
-    >>> parse_entry("1.5x", "m12")
-    (None, 'm12: "1.5x" is not a number.')
-    >>> parse_entry("nan", "m11")
-    (None, 'm11: "nan" is not a finite number.')
-    >>> parse_entry("", "m21")
-    (None, 'm21 is empty: type a number such as 0.5.')
-    """
-    raw = "" if text is None else str(text)
-    s = raw.strip().replace("−", "-").replace(" ", "")
-    if not s:
-        return None, f"{name} is empty: type a number such as 0.5."
-    if s.count(",") == 1 and "." not in s:
-        s = s.replace(",", ".")
-    try:
-        if "/" in s:
-            num, den = s.split("/")
-            value = float(Fraction(num)) / float(Fraction(den))
-        else:
-            value = float(s)
-    except (ValueError, ZeroDivisionError, OverflowError):
-        if "/" in s and s.split("/")[-1].strip("0.+-") == "":
-            return None, f'{name}: "{raw.strip()}" divides by zero.'
-        return None, f'{name}: "{raw.strip()}" is not a number.'
-    if not np.isfinite(value):
-        return None, f'{name}: "{raw.strip()}" is not a finite number.'
-    return float(value), None
 
 
 def _num(x, digits=6):

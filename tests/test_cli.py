@@ -54,7 +54,7 @@ def test_parse_matrix_formats(text, expected):
 
 
 def test_every_alias_names_an_existing_preset():
-    from polar2d.widgets import PRESETS
+    from polar2d.presets import PRESETS
 
     for alias, name in PRESET_ALIASES.items():
         assert resolve_preset(alias) == name
