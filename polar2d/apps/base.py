@@ -1,0 +1,64 @@
+"""What every app has: a scene, its live canvas, a message line, savefig and hotkeys.
+
+An app is an ``ipywidgets.VBox`` of class ``p2-app``. Its live path is one way:
+a control event calls the mathematics, the scene updates its items, and the
+canvas paints them (:meth:`App.repaint`). ``app.figure`` is the scene model (it
+holds the numbers the picture shows: ``residual``, ``det_lerp``...).
+"""
+
+import ipywidgets as W
+
+from ..controls import Hotkeys, guarded, message_line, say
+from ..paint import mpl
+from ..paint.canvas import LiveCanvas
+
+__all__ = ["App"]
+
+_NOTEBOOK_CSS = """
+<style>
+.p2-app .p2-canvas { max-width: 100%; }
+.p2-app:focus { outline: 2px solid #56B4E9; outline-offset: 2px; }
+</style>
+"""
+
+
+class App(W.VBox):
+    """Base of the apps; subclasses set ``self.figure`` and call :meth:`_finish`."""
+
+    figure = None
+    canvas_class = "p2-canvas"
+
+    def _start(self):
+        self.message = message_line()
+        self.add_class("p2-app")
+
+    def _say(self, text):
+        say(self.message, text)
+
+    def guard(self, fn):
+        return guarded(self._say)(fn)
+
+    def _make_canvas(self):
+        self.live = LiveCanvas(self.figure.scene, css_class=self.canvas_class)
+        return self.live.widget
+
+    def repaint(self):
+        """Paint the scene as it is now (the live layer; the static one if it changed)."""
+        self.live.paint()
+
+    def hotkeys(self, keys, legend, scope="app"):
+        self.hotkey_widget = Hotkeys(
+            {k: self.guard(f) for k, f in keys.items()},
+            legend=legend,
+            scope=scope,
+            report=self._say,
+        )
+        return self.hotkey_widget
+
+    def savefig(self, path, **kwargs):
+        """Write the picture as it is now (the same scene, painted by matplotlib)."""
+        return mpl.savefig(self.figure.scene, path, **kwargs)
+
+    @staticmethod
+    def css():
+        return W.HTML(_NOTEBOOK_CSS)

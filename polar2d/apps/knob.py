@@ -1,0 +1,242 @@
+"""The knob explorer: turn theta until ``R(theta)^T M`` is symmetric.
+
+Controls: the matrix (typed, a preset, or dragged by the tips of its two column
+arrows in the picture), the theta slider (degrees), Snap (theta <- atan2), and
+keys while the pointer is over the app: Up/Down turn theta by 5 degrees, S snaps,
+R resets. The readout shows ``R(theta)^T M`` with the two entries that must agree,
+``r(theta)``, and a verdict that tells the two zeros apart: only at ``theta*``,
+where ``trace(R^T M) >= 0``, is ``R^T M`` the stretch S.
+"""
+
+import ipywidgets as W
+import numpy as np
+
+from ..controls import HIGHLIGHT, ExactAngle, matrix_html, theta_slider
+from ..polar import knob_angle
+from ..presets import PRESETS
+from ..rotation import rotation
+from ..scene.common import fmt
+from ..scene.knob import VERDICTS, KnobScene
+from ..style import NOTEBOOK
+from .base import App
+from .inputs import MatrixInput
+
+__all__ = ["KnobExplorer", "knob_explorer", "MatrixDrag"]
+
+
+class MatrixDrag:
+    """Drag the tips of a matrix's column arrows on a live canvas.
+
+    ``handle_at(x, y)`` finds a tip (picture pixels) and ``to_data`` converts pixels;
+    the new matrix goes to ``set_matrix(M)``. Entries are rounded to 0.05 while
+    dragging, so the matrix shown stays readable.
+    """
+
+    def __init__(self, live, handle_at, panel, get_matrix, set_matrix, step=0.05):
+        self.handle_at, self.panel = handle_at, panel
+        self.get_matrix, self.set_matrix, self.step = get_matrix, set_matrix, float(step)
+        self.column = None
+        live.on_mouse(down=self.down, move=self.move, up=self.up)
+
+    def down(self, x, y):
+        self.column = self.handle_at(x, y)
+
+    def move(self, x, y):
+        if self.column is None:
+            return
+        tip = self.panel().to_data(x, y)
+        tip = np.round(tip / self.step) * self.step
+        M = np.array(self.get_matrix(), dtype=float)
+        if np.allclose(M[:2, self.column], tip):
+            return
+        M[:2, self.column] = tip
+        self.set_matrix(M)
+
+    def up(self, x=None, y=None):
+        self.column = None
+
+
+class KnobExplorer(App):
+    """Turn theta until ``R(theta)^T M`` is symmetric (see :func:`knob_explorer`).
+
+    Attributes
+    ----------
+    matrix : MatrixInput
+    theta : ipywidgets.FloatSlider
+        Degrees, -180 to 180 (class ``p2-theta``).
+    snap : ipywidgets.Button
+        Sets theta to ``degrees(atan2(m21 - m12, m11 + m22))`` (class ``p2-snap``).
+    readout : ipywidgets.HTML
+        ``R(theta)^T M`` with its off-diagonal entries highlighted, ``r(theta)`` (class
+        ``p2-residual``), the verdict (class ``p2-verdict``) and ``theta*``.
+    note : ipywidgets.HTML
+        Explains the degenerate knob when it happens (class ``p2-note``).
+    figure : polar2d.scene.knob.KnobScene
+        Painted live on ``live.widget`` (class ``p2-knob-figure``).
+    """
+
+    canvas_class = "p2-knob-figure"
+
+    def __init__(self, M=None, theta=0.0, show_answer=True, **kwargs):
+        super().__init__(**kwargs)
+        self._start()
+        M = PRESETS["rotation + stretch"] if M is None else M
+        self.show_answer = bool(show_answer)
+        self.matrix = MatrixInput(M, description="M")
+        self.message = self.matrix.message
+        self.theta = theta_slider(theta, "26em")
+        self.snap = W.Button(
+            description="Snap to atan2",
+            button_style="info",
+            tooltip="θ = atan2(m21 − m12, m11 + m22)",
+            layout=W.Layout(width="auto"),
+        )
+        self.snap.add_class("p2-snap")
+        self.readout = W.HTML()
+        self.readout.add_class("p2-readout")
+        self.note = W.HTML(layout=W.Layout(min_height="1.2em"))
+        self.note.add_class("p2-note")
+        self.figure = KnobScene(
+            self.matrix.value, np.radians(theta), NOTEBOOK, show_answer=self.show_answer
+        )
+        canvas = self._make_canvas()
+        self._angle = ExactAngle(self.theta)
+        self.theta.observe(self.guard(self._on_theta), names="value")
+        self.snap.on_click(self.guard(self._on_snap))
+        self.matrix.observe_value(self._on_matrix)
+        self.drag = MatrixDrag(
+            self.live,
+            self.figure.handle_at,
+            lambda: self.figure.p_shape,
+            lambda: self.matrix.value,
+            self.guard(self.matrix.set_value),
+        )
+        keys = self.hotkeys(
+            {
+                "ArrowUp": lambda: self.turn(5.0),
+                "ArrowDown": lambda: self.turn(-5.0),
+                "s": self.snap_to_atan2,
+                "r": self.reset,
+            },
+            "keys (pointer over the app): ↑/↓ turn θ by 5° · S snap · R reset · "
+            "drag the tips of Me₁, Me₂ to change M",
+        )
+        self._start_state = (self.matrix.value, float(theta))
+        self.children = [
+            self.css(),
+            W.HBox(
+                [self.matrix, self.readout],
+                layout=W.Layout(align_items="flex-start", grid_gap="24px"),
+            ),
+            W.HBox([self.theta, self.snap], layout=W.Layout(align_items="center")),
+            self.note,
+            canvas,
+            keys,
+        ]
+        self.add_class("p2-knob-explorer")
+        self._refresh_text()
+        self.repaint()
+
+    # -- actions
+    def turn(self, degrees):
+        """Turn theta by ``degrees`` (wrapping round at +-180)."""
+        value = self.theta.value + degrees
+        self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
+
+    def snap_to_atan2(self):
+        """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
+        self._on_snap()
+
+    def reset(self):
+        """Back to the matrix and angle the app started with."""
+        M, theta = self._start_state
+        self.matrix.set_value(M)
+        self._angle.exact = None
+        self.theta.value = theta
+
+    # -- callbacks
+    def _on_theta(self, change):
+        self.figure.update(theta=np.radians(self._angle.degrees(change["new"])))
+        self._refresh_text()
+        self.repaint()
+
+    def _on_matrix(self, M):
+        self.figure.update(M=M)
+        self._refresh_text()
+        self.repaint()
+
+    def _on_snap(self, _button=None):
+        if not self.show_answer:  # snapping gives the answer away: show it all now
+            self.show_answer = True
+            self.figure.set_show_answer(True)
+        star = float(np.degrees(knob_angle(self.matrix.value)))
+        self._angle.snap(star)
+        self.figure.update(theta=np.radians(star))  # also when the slider did not move
+        self._refresh_text()
+        self.repaint()
+
+    # -- text
+    def _refresh_text(self):
+        f = self.figure
+        M, th = f.M, f.theta
+        A = rotation(th).T @ M
+        m11, m12, m21, m22 = M.ravel()
+        text, color = VERDICTS[f.verdict]
+        star = np.degrees(f.theta_star)
+        answer = (
+            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(m21 - m12)}, "
+            f"{fmt(m11 + m22)}) = <b class='p2-theta-star'>{star:.1f}°</b>"
+            if self.show_answer
+            else "θ* = atan2(m21 − m12, m11 + m22) = ? &nbsp;(turn θ to find it, or Snap)"
+        )
+        self.readout.value = (
+            "<div style='line-height:1.6'>"
+            f"R(θ)ᵀM = {matrix_html(A, HIGHLIGHT)} &nbsp; trace = {fmt(np.trace(A), 3)}<br>"
+            f"r(θ) = <span style='background:{HIGHLIGHT[0, 1]}'>{fmt(A[0, 1], 3)}</span> − "
+            f"<span style='background:{HIGHLIGHT[1, 0]}'>{fmt(A[1, 0], 3)}</span> = "
+            f"<b class='p2-residual'>{fmt(f.residual, 3)}</b> &nbsp; "
+            f"<b class='p2-verdict' style='color:{color}'>{text}</b><br>"
+            f"{answer}</div>"
+        )
+        if f.degenerate:
+            self.note.value = (
+                "<b>Degenerate knob.</b> Here m11 + m22 = 0 and m21 − m12 = 0, so "
+                "R(θ)ᵀM is symmetric for <i>every</i> θ: the residual is 0 all the way "
+                "round. atan2(0, 0) = 0 gives the convention θ* = 0, R = I."
+            )
+        elif f.verdict == "half-turn":
+            self.note.value = (
+                "<b>The other zero.</b> R(θ)ᵀM is symmetric here, but its trace is "
+                "negative: it is −S, a stretch combined with a half turn. The polar "
+                "factor is half a turn away, at θ* (trace ≥ 0)."
+            )
+        else:
+            self.note.value = ""
+
+
+def knob_explorer(M=None, show_answer=True):
+    """The knob explorer: a theta slider, live ``R(theta)^T M``, residual and snap.
+
+    Parameters
+    ----------
+    M : array_like, shape (2, 2), optional
+        Start matrix (default the "rotation + stretch" preset).
+    show_answer : bool
+        Show ``theta*`` (its value and marks). ``False`` for an exercise: the student
+        turns theta to find the zero; pressing Snap reveals it.
+
+    Returns
+    -------
+    KnobExplorer
+        An ``ipywidgets.VBox``; display it (last line of a cell).
+
+    Examples
+    --------
+    >>> app = knob_explorer([[0.0, -2.0], [2.0, 0.0]])
+    >>> app.snap.click()
+    >>> app.theta.value
+    90.0
+    >>> abs(app.figure.residual) < 1e-12, app.figure.verdict
+    (True, 'polar')
+    """
+    return KnobExplorer(M, show_answer=show_answer)

@@ -1,0 +1,309 @@
+"""Controls the apps share: sliders, Play with a hold at each end, hotkeys, messages.
+
+- :func:`guarded` -- a callback whose errors become a one-line message, never a
+  traceback (the app keeps its last good state).
+- :func:`theta_slider`, :func:`t_slider` -- the one theta and one t of every app.
+- :class:`Player` -- a Play that drives t from 0 to 1 at 25 frames per second and
+  holds for a moment at t = 0 and t = 1, so a loop does not jump.
+- :class:`ExactAngle` -- keeps a snapped angle exact although the browser rounds
+  the slider to its step.
+- :class:`Hotkeys` -- keys for the apps: on the whole page (the Voila demo), or while
+  the pointer is over the app or it has focus (JupyterLab; Lab's own shortcuts do
+  not fire then).
+"""
+
+import functools
+import html
+
+import anywidget
+import ipywidgets as W
+import numpy as np
+import traitlets
+
+from .scene.common import fmt
+from .style import ROLE
+
+__all__ = [
+    "guarded",
+    "theta_slider",
+    "t_slider",
+    "Player",
+    "ExactAngle",
+    "Hotkeys",
+    "message_line",
+    "matrix_html",
+    "font",
+]
+
+
+def guarded(report):
+    """Decorate a callback so that any exception becomes a message via ``report(text)``."""
+
+    def deco(fn):
+        @functools.wraps(fn)
+        def wrapper(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except Exception as err:  # noqa: BLE001 - the app must never show a traceback
+                report(
+                    f"Something went wrong ({type(err).__name__}: {err}). "
+                    "The app keeps its last good state."
+                )
+                return None
+
+        return wrapper
+
+    return deco
+
+
+def font(widget, size):
+    """Set a widget's font size where its style supports it (ipywidgets 8)."""
+    style = getattr(widget, "style", None)
+    if style is not None and "font_size" in style.keys:
+        style.font_size = size
+
+
+def _slider(value, lo, hi, step, description, fmt, cls, width):
+    slider = W.FloatSlider(
+        value=float(value),
+        min=lo,
+        max=hi,
+        step=step,
+        description=description,
+        continuous_update=True,
+        readout_format=fmt,
+        layout=W.Layout(width=width),
+        style={"description_width": "initial"},
+    )
+    slider.add_class(cls)
+    return slider
+
+
+def theta_slider(value=0.0, width="26em"):
+    """The theta slider: degrees over a full turn (class ``p2-theta``)."""
+    return _slider(value, -180.0, 180.0, 0.1, "θ (degrees)", ".1f", "p2-theta", width)
+
+
+def t_slider(value=0.0, width="24em"):
+    """The t slider: 0 to 1 (class ``p2-t``)."""
+    return _slider(value, 0.0, 1.0, 0.01, "t", ".2f", "p2-t", width)
+
+
+class Player:
+    """A Play button (class ``p2-play``) that runs ``slider`` (0..1) and holds at the ends.
+
+    The Play counts frames ``0 .. steps + 2 * hold`` every ``interval`` ms; the first
+    and last ``hold`` frames keep t at 0 and at 1. Dragging the slider moves the Play
+    along, so Play continues from where t is.
+    """
+
+    def __init__(self, slider, report, steps=50, hold=12, interval=40, repeat=False):
+        self.slider, self.steps, self.hold = slider, int(steps), int(hold)
+        self.widget = W.Play(
+            value=self._frame(slider.value),
+            min=0,
+            max=self.steps + 2 * self.hold,
+            step=1,
+            interval=int(interval),
+            repeat=bool(repeat),
+            description="play",
+        )
+        self.widget.add_class("p2-play")
+        self._busy = False
+        self.widget.observe(guarded(report)(self._from_play), names="value")
+        slider.observe(guarded(report)(self._from_slider), names="value")
+
+    def _frame(self, t):
+        return self.hold + int(round(float(t) * self.steps))
+
+    def t_of(self, frame):
+        """The t that Play frame ``frame`` shows."""
+        return min(max((frame - self.hold) / self.steps, 0.0), 1.0)
+
+    def _from_play(self, change):
+        if self._busy:
+            return
+        self._busy = True
+        try:
+            self.slider.value = self.t_of(change["new"])
+        finally:
+            self._busy = False
+
+    def _from_slider(self, change):
+        if self._busy:
+            return
+        self._busy = True
+        try:
+            frame = self._frame(change["new"])
+            if self.t_of(self.widget.value) != self.t_of(frame):
+                self.widget.value = frame
+        finally:
+            self._busy = False
+
+    def toggle(self):
+        """Play or pause (what Space does); a finished run starts again from t = 0."""
+        play = self.widget
+        if not play.playing and play.value >= play.max and not play.repeat:
+            play.value = 0
+        play.playing = not play.playing
+
+
+class ExactAngle:
+    """Keep a snapped angle exact although the browser's slider rounds it to its step.
+
+    A FloatSlider in the browser rounds a value set from Python to its step and sends
+    the rounded value back: snapping to ``atan2(-1, 2) = -26.565`` degrees would come
+    back as -26.6 and leave a residual. A value within half a step of the snapped
+    angle is taken to mean that angle; anything farther is a move of the slider.
+    """
+
+    def __init__(self, slider):
+        self.slider = slider
+        self.exact = None
+
+    def snap(self, degrees):
+        self.exact = float(degrees)
+        self.slider.value = self.exact
+
+    def degrees(self, value):
+        if self.exact is not None and abs(value - self.exact) <= 0.5 * self.slider.step + 1e-9:
+            return self.exact
+        self.exact = None
+        return float(value)
+
+
+_HOTKEYS_ESM = r"""
+function render({ model, el }) {
+  el.classList.add("p2-hotkeys");
+  const legend = document.createElement("div");
+  legend.className = "p2-keys-legend";
+  legend.textContent = model.get("legend");
+  el.appendChild(legend);
+  model.on("change:legend", () => { legend.textContent = model.get("legend"); });
+  const keys = new Set(model.get("key_names"));
+  let host = null, hover = false;
+  const enter = () => { hover = true; };
+  const leave = () => { hover = false; };
+  function attach() {
+    if (host) return host;
+    host = el.closest(".p2-app");
+    if (host) {
+      host.addEventListener("mouseenter", enter);
+      host.addEventListener("mouseleave", leave);
+      if (host.tabIndex < 0) host.tabIndex = -1;  // focusable by a click
+      host.addEventListener("mousedown", (e) => {
+        const t = e.target;
+        const form = "input, textarea, select, button, .widget-slider";
+        if (!(t.closest && t.closest(form))) host.focus({ preventScroll: true });
+      });
+    }
+    return host;
+  }
+  requestAnimationFrame(attach);
+  function onKey(e) {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const t = e.target;
+    if (t && (t.isContentEditable || /^(INPUT|TEXTAREA|SELECT)$/.test(t.tagName))) return;
+    if (t && t.closest && t.closest(".widget-slider")) return;  // a focused slider keeps its keys
+    let key = e.key === " " ? "Space" : e.key;
+    if (key.length === 1) key = key.toLowerCase();
+    if (!keys.has(key)) return;
+    if (model.get("scope") !== "page") {
+      const h = attach();
+      if (!h || !(hover || h.contains(document.activeElement))) return;
+    }
+    if (!el.isConnected) return;
+    e.preventDefault();
+    e.stopImmediatePropagation();
+    model.send({ key: key });
+  }
+  window.addEventListener("keydown", onKey, true);
+  return () => window.removeEventListener("keydown", onKey, true);
+}
+export default { render };
+"""
+
+
+class Hotkeys(anywidget.AnyWidget):
+    """Keyboard shortcuts for one app, with a one-line legend of them.
+
+    Parameters
+    ----------
+    keys : dict
+        Key name (``"Space"``, ``"ArrowLeft"``, ``"s"``, ``"1"``...) -> callback().
+    legend : str
+        The line shown to the audience.
+    scope : {"app", "page"}
+        ``"page"``: the keys work anywhere on the page with nothing focused (a Voila
+        slide). ``"app"``: only while the pointer is over the app (the element of
+        class ``p2-app`` around this widget) or it has focus. Keys typed into an entry
+        box, a menu or a focused slider are left to them.
+    """
+
+    _esm = _HOTKEYS_ESM
+    _css = (
+        ".p2-keys-legend { color: #444; font-size: var(--p2-legend-size, 14px);"
+        " padding: 2px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }"
+    )
+    key_names = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    legend = traitlets.Unicode("").tag(sync=True)
+    scope = traitlets.Unicode("app").tag(sync=True)
+
+    def __init__(self, keys, legend="", scope="app", report=None, **kwargs):
+        if scope not in ("app", "page"):
+            raise ValueError(f"scope must be 'app' or 'page', got {scope!r}")
+        super().__init__(key_names=list(keys), legend=legend, scope=scope, **kwargs)
+        self._callbacks = dict(keys)
+        self.pressed = []
+        report = report or (lambda text: None)
+        self.on_msg(guarded(report)(self._on_msg))
+
+    def _on_msg(self, _widget, content, _buffers):
+        key = content.get("key") if isinstance(content, dict) else None
+        if key in self._callbacks:
+            self.pressed.append(key)
+            self._callbacks[key]()
+
+    def press(self, key):
+        """What the browser does on a key press (for tests and scripts)."""
+        self._on_msg(self, {"key": key}, [])
+
+
+def message_line():
+    """An HTML line for messages (class ``p2-message``), dark vermillion on white."""
+    msg = W.HTML(value="", layout=W.Layout(min_height="1.4em"))
+    msg.add_class("p2-message")
+    msg.style.text_color = "#A34100"
+    return msg
+
+
+def say(widget, text):
+    widget.value = html.escape(text, quote=False)
+
+
+def _cell(x, bg=None, bold=False):
+    style = "padding:2px 10px;text-align:right;font-family:monospace;"
+    if bg:
+        style += f"background:{bg};"
+    if bold:
+        style += "font-weight:bold;"
+    return f"<td style='{style}'>{fmt(x, 3)}</td>"
+
+
+def matrix_html(A, highlight=None, cls="p2-table"):
+    """A small matrix as an HTML table; ``highlight`` maps (i, j) -> background."""
+    highlight = highlight or {}
+    rows = []
+    for i, row in enumerate(np.asarray(A)):
+        cells = "".join(
+            _cell(x, highlight.get((i, j)), (i, j) in highlight) for j, x in enumerate(row)
+        )
+        rows.append(f"<tr>{cells}</tr>")
+    return (
+        f"<table class='{cls}' style='border-left:2px solid #444;"
+        f"border-right:2px solid #444;border-collapse:separate;display:inline-table;"
+        f"vertical-align:middle'>{''.join(rows)}</table>"
+    )
+
+
+HIGHLIGHT = {(0, 1): ROLE["highlight0"], (1, 0): ROLE["highlight1"]}

@@ -1,0 +1,174 @@
+"""The browser painter: a scene on an ipycanvas ``MultiCanvas``, painted live.
+
+Layer 0 holds the static picture (matplotlib's axes, ticks, labels and static
+items, as one PNG from :func:`polar2d.paint.mpl.background_png`); it is painted
+again only when the scene's :meth:`~polar2d.scene.core.Scene.static_key` changes.
+Layer 1 holds the live items and is cleared and painted on every :meth:`paint`, in
+one message (``hold_canvas``), from the same primitives as the matplotlib painter.
+
+The canvas is ``scene.width x scene.height`` pixels and the browser scales it to
+the width of its box (CSS), so it is crisp at device scale 2 and fills the page.
+A browser view that appears later (a second tab, Voila's page) starts blank, so
+everything is painted again from ``on_client_ready``.
+"""
+
+import ipywidgets as W
+from ipycanvas import MultiCanvas, hold_canvas
+
+from ..scene.core import primitives, text_line_positions
+from ..style import FONT_FAMILY
+from . import mpl
+
+__all__ = ["LiveCanvas"]
+
+
+class LiveCanvas:
+    """Paint ``scene`` in the browser; ``widget`` is what a layout shows.
+
+    Parameters
+    ----------
+    scene : Scene
+    css_class : str
+        Added to the canvas widget (tests and styles find it by this class).
+
+    Attributes
+    ----------
+    widget : ipycanvas.MultiCanvas
+    paints : dict
+        How often each layer was painted (tests and benchmarks read it).
+    """
+
+    def __init__(self, scene, css_class="p2-canvas"):
+        self.scene = scene
+        self.widget = MultiCanvas(
+            2,
+            width=scene.width,
+            height=scene.height,
+            layout=W.Layout(width="100%", height="auto"),
+        )
+        self.widget.add_class("p2-canvas")
+        if css_class != "p2-canvas":
+            self.widget.add_class(css_class)
+        self._image = W.Image(format="png")
+        self._static_key = None
+        self.paints = {"static": 0, "live": 0}
+        self.widget.on_client_ready(self._on_client_ready)
+
+    # -- painting
+    def paint(self):
+        """Paint what changed: the static layer if its key changed, the live layer always."""
+        with hold_canvas():
+            key = self.scene.static_key()
+            if key != self._static_key:
+                self._paint_static()
+            self._paint_live()
+
+    def _on_client_ready(self):
+        with hold_canvas():
+            self._paint_static(render=self._image.value == b"")
+            self._paint_live()
+
+    def _paint_static(self, render=True):
+        key = self.scene.static_key()
+        if render or key != self._static_key:
+            self._image.value = mpl.background_png(self.scene)
+        self._static_key = key
+        bg = self.widget[0]
+        bg.clear()
+        bg.draw_image(self._image, 0, 0, self.scene.width, self.scene.height)
+        self.paints["static"] += 1
+
+    def _paint_live(self):
+        layer = self.widget[1]
+        layer.clear()
+        paint_primitives(layer, primitives(self.scene, "live"))
+        self.paints["live"] += 1
+
+    # -- events
+    def on_mouse(self, down=None, move=None, up=None):
+        """Register callbacks ``f(x, y)`` in picture pixels."""
+        if down is not None:
+            self.widget.on_mouse_down(down)
+        if move is not None:
+            self.widget.on_mouse_move(move)
+        if up is not None:
+            self.widget.on_mouse_up(up)
+            self.widget.on_mouse_out(up)
+
+
+def _font(size, bold):
+    return f"{'bold ' if bold else ''}{size:.0f}px {FONT_FAMILY}"
+
+
+def paint_primitives(c, prims):
+    """Issue the canvas commands for ``prims`` (see :func:`~polar2d.scene.core.primitives`)."""
+    c.line_cap = "round"
+    c.line_join = "round"
+    clip = None
+    for p in prims:
+        want = p.get("clip")
+        if want != clip:
+            if clip is not None:
+                c.restore()
+            if want is not None:
+                c.save()
+                c.begin_path()
+                c.rect(*want)
+                c.clip()
+            clip = want
+        kind = p["kind"]
+        if kind == "poly":
+            if p["face"] is not None:
+                c.global_alpha = p["alpha"]
+                c.fill_style = p["face"]
+                c.fill_polygon(p["pts"])
+                c.global_alpha = 1.0
+            if p["edge"] is not None and p["lw"] > 0:
+                c.set_line_dash(list(p["dash"] or []))
+                c.stroke_style = p["edge"]
+                c.line_width = p["lw"]
+                c.stroke_polygon(p["pts"])
+        elif kind == "path":
+            c.set_line_dash(list(p["dash"] or []))
+            c.global_alpha = p["alpha"]
+            c.stroke_style = p["color"]
+            c.line_width = p["lw"]
+            c.stroke_lines(p["pts"])
+            c.global_alpha = 1.0
+        elif kind == "dots":
+            c.set_line_dash([])
+            _dots(c, p)
+        elif kind == "text":
+            c.fill_style = p["color"]
+            c.font = _font(p["size"], p["bold"])
+            c.text_align = p["ha"]
+            c.text_baseline = p["va"]
+            for line, y in zip(p["lines"], text_line_positions(p), strict=True):
+                c.fill_text(line, p["x"], y)
+    if clip is not None:
+        c.restore()
+    c.set_line_dash([])
+
+
+def _dots(c, p):
+    import numpy as np
+
+    P, r = p["pts"], p["r"]
+    face = "white" if p["face"] is None else p["face"]
+    edge = p["edge"] or p["face"]
+    c.fill_style = face
+    if p["marker"] == "o":
+        c.fill_circles(P[:, 0], P[:, 1], r)
+        if edge is not None and p["lw"] > 0:
+            c.stroke_style = edge
+            c.line_width = p["lw"]
+            c.stroke_circles(P[:, 0], P[:, 1], r)
+        return
+    d = 1.25 * r
+    for x, y in P:
+        poly = np.array([[x, y - d], [x + d, y], [x, y + d], [x - d, y]])
+        c.fill_polygon(poly)
+        if edge is not None and p["lw"] > 0:
+            c.stroke_style = edge
+            c.line_width = p["lw"]
+            c.stroke_polygon(poly)

@@ -1,0 +1,112 @@
+"""Pieces that several scenes use: shapes as items, limits, legends, number formats."""
+
+import numpy as np
+
+from .. import shapes
+from ..rotation import wrap_angle
+from ..style import ROLE
+from .core import Path, Poly, Text
+
+__all__ = [
+    "as_shape",
+    "shape_items",
+    "nice_limit",
+    "fmt",
+    "legend",
+    "wrap_degrees",
+    "det2",
+    "knob_vector",
+]
+
+
+def knob_vector(M):
+    """``[m11 + m22, m21 - m12]`` of ``(..., 2, 2)`` M: its direction is ``theta*``."""
+    M = np.asarray(M, dtype=float)
+    return np.stack([M[..., 0, 0] + M[..., 1, 1], M[..., 1, 0] - M[..., 0, 1]], axis=-1)
+
+
+def det2(M):
+    """Determinant of the ``(..., 2, 2)`` linear part (of a 2x2 or 3x3 matrix)."""
+    M = np.asarray(M, dtype=float)
+    return M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0]
+
+
+def wrap_degrees(deg):
+    """An angle in degrees to (-180, 180], as :func:`polar2d.wrap_angle` does radians."""
+    return float(np.degrees(wrap_angle(np.radians(float(deg)))))
+
+
+def as_shape(shape):
+    """A shape argument as ``("polygon", (N, 2))`` or ``("lines", [(k, 2), ...])``."""
+    if shape is None:
+        shape = "letter"
+    if isinstance(shape, str):
+        name = shape.lower()
+        if name in ("letter", "f", "letter_f"):
+            return "polygon", shapes.letter_f()
+        if name == "circle":
+            return "polygon", shapes.circle()
+        if name == "grid":
+            return "lines", shapes.unit_grid()
+        raise ValueError(f"shape must be 'letter', 'circle', 'grid' or points, got {shape!r}")
+    if isinstance(shape, (list, tuple)) and shape and np.ndim(shape[0]) == 2:
+        return "lines", [np.asarray(p, dtype=float) for p in shape]
+    P = np.asarray(shape, dtype=float)
+    if P.ndim != 2 or P.shape[1] != 2 or len(P) < 2:
+        raise ValueError(f"shape points must have shape (N, 2), got {P.shape}")
+    return "polygon", P
+
+
+def shape_items(shape, A, color, lw, fill_alpha=None, dash=None):
+    """The items that draw ``shape`` (from :func:`as_shape`) mapped by ``A``.
+
+    ``fill_alpha`` fills a polygon shape (None: outline only).
+    """
+    kind, base = shape
+    if kind == "polygon":
+        P = shapes.transform(A, base)
+        face = None if fill_alpha is None else color
+        return [Poly(P, face=face, edge=color, alpha=fill_alpha or 1.0, lw=lw, dash=dash)]
+    return [Path(shapes.transform(A, p), color, lw, dash=dash) for p in base]
+
+
+def shape_extent(shape, A):
+    kind, base = shape
+    pts = base if kind == "polygon" else np.vstack(base)
+    return float(np.abs(shapes.transform(A, pts)).max(initial=0.0))
+
+
+def nice_limit(r, step=0.5, minimum=1.2):
+    """A half-width with room to spare, rounded up to ``step`` (limits rarely change)."""
+    r = max(float(r) * 1.12, minimum)
+    return step * np.ceil(r / step - 1e-9)
+
+
+def tick_step(half):
+    return 0.5 if half <= 1.6 else (1.0 if half <= 4 else 2.0 if half <= 8 else 5.0)
+
+
+def fmt(x, digits=2):
+    """A readout number: fixed digits, no ``-0.00``."""
+    x = float(x)
+    if abs(x) < 0.5 * 10.0**-digits:
+        x = 0.0
+    return f"{x:.{digits}f}"
+
+
+def legend(panel, entries, size, y=-0.10, x=0.0, gap=0.06):
+    """Static legend texts below a panel: ``entries`` is ``[(text, colour), ...]``.
+
+    Each entry starts with a coloured mark, so colour and words say the same thing.
+    """
+    items, pos = [], x
+    width = panel.rect[2]
+    for text, color in entries:
+        items.append(Text(pos, y, text, color, size, ha="left", va="top", frame=True))
+        pos += (0.56 * size * (len(text) + 1)) / width + gap
+    panel.static.extend(items)
+    return items
+
+
+def grey_text(x, y, text, size, **kw):
+    return Text(x, y, text, ROLE["ref"], size, **kw)

@@ -1,0 +1,275 @@
+"""Naive lerp against polar interpolation, as a scene.
+
+Four panels: the F under the naive blend ``(1 - t) M0 + t M1``; the F under polar
+interpolation (angle on the shorter arc, S blended) with the angle ``theta_t``
+drawn as an arc; the area ``det`` of both against t; and the blended stretch
+``S_t`` as an ellipse with its principal axes. Where the naive blend collapses the
+F (to a point, or onto a line) the scene marks it and says so.
+"""
+
+import numpy as np
+
+from ..interpolate import interp_polar, lerp
+from ..polar import polar
+from ..rotation import angle, interp_rotation
+from ..style import ROLE
+from .common import as_shape, det2, fmt, legend, nice_limit, shape_extent, shape_items, tick_step
+from .core import Dots, Panel, Path, Scene, Text
+
+__all__ = ["InterpScene", "INTERP_LAYOUT", "collapse_kind", "ellipse_items"]
+
+_TS = np.linspace(0.0, 1.0, 101)
+_GHOSTS = (0.25, 0.5, 0.75)
+_UNIT = np.column_stack(
+    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
+)
+
+#: panel rectangles (pixels) of the lesson explorer, 1800 x 720
+INTERP_LAYOUT = {
+    "size": (1800, 720),
+    "lerp": (80, 60, 480, 480),
+    "polar": (650, 60, 480, 480),
+    "det": (1290, 60, 470, 230),
+    "stretch": (1260, 420, 200, 200),
+    "readout": (1490, 400),  # left end and top of the readout lines
+}
+
+
+def collapse_kind(L, rtol=1e-9):
+    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to."""
+    L = np.asarray(L, dtype=float)[:2, :2]
+    s = np.linalg.svd(L, compute_uv=False)
+    scale = max(float(s[0]), 1e-300)
+    if s[0] <= 1e-9:
+        return "point"
+    if s[1] <= rtol * scale:
+        return "line"
+    return None
+
+
+def ellipse_items(S, color, lw, center=(0.0, 0.0)):
+    """S as the image of the unit circle, with its eigenvectors scaled by ``|lambda|``.
+
+    An axis with a negative eigenvalue (a flip) is dashed.
+    """
+    S = np.asarray(S, dtype=float)
+    c = np.asarray(center, dtype=float)
+    lam, V = np.linalg.eigh(0.5 * (S + S.T))
+    items = [Path(_UNIT @ S.T + c, color, lw)]
+    for k in range(2):
+        v = V[:, k] * abs(lam[k])
+        dash = (3 * lw, 2 * lw) if lam[k] < 0 else None
+        items.append(Path(np.array([c - v, c + v]), color, 0.8 * lw, dash=dash))
+    return items, lam
+
+
+class InterpScene:
+    """The interpolation picture from ``M0`` to ``M1`` at ``t``.
+
+    Attributes
+    ----------
+    scene : Scene
+    M0, M1, t, ghosts
+    det_lerp, det_polar : float
+        Areas of both blends at t.
+    theta_t : float
+        The polar angle at t (radians); ``S_t`` the blended stretch.
+    collapsed : str or None
+        What the naive blend squashes the F to at t ("point", "line" or None).
+    """
+
+    def __init__(
+        self,
+        M0,
+        M1,
+        t,
+        style,
+        layout=INTERP_LAYOUT,
+        shape=None,
+        ghosts=False,
+        scene=None,
+        stretch=True,
+    ):
+        self.style = style
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        self.shape = as_shape(shape)
+        s = self.scene
+        self.p_lerp = s.add("lerp", Panel(layout["lerp"], title="naive lerp: (1−t) M0 + t M1"))
+        self.p_polar = s.add(
+            "polar", Panel(layout["polar"], title="polar: angle and S interpolated")
+        )
+        self.p_det = s.add(
+            "det",
+            Panel(
+                layout["det"],
+                xlim=(-0.04, 1.04),
+                title="area: det against t",
+                xlabel="t",
+                xticks=(0, 0.25, 0.5, 0.75, 1),
+                tick_format="{:g}",
+            ),
+        )
+        self.p_stretch = None
+        if stretch and "stretch" in layout:
+            self.p_stretch = s.add("stretch", Panel(layout["stretch"], title="S_t"))
+        st = style
+        legend(
+            self.p_lerp,
+            [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
+            st.label,
+            y=-0.1,
+        )
+        legend(
+            self.p_polar,
+            [("■ polar F", ROLE["polar"]), ("◠ θ_t", ROLE["stretch"])],
+            st.label,
+            y=-0.1,
+        )
+        self.ghosts = bool(ghosts)
+        self.layout = layout
+        self.t = float(t)
+        self._half = self._dlim = self._shalf = None
+        self.set_ends(M0, M1)
+
+    def set_ends(self, M0=None, M1=None):
+        if M0 is not None:
+            self.M0 = np.array(M0, dtype=float)
+        if M1 is not None:
+            self.M1 = np.array(M1, dtype=float)
+        self._lerp = lerp(self.M0, self.M1, _TS)
+        self._polar = interp_polar(self.M0, self.M1, _TS)
+        (R0, S0), (R1, S1) = polar(self.M0[:2, :2]), polar(self.M1[:2, :2])
+        self._R, self._S = (R0, R1), (S0, S1)
+        ext = max(shape_extent(self.shape, A) for A in (*self._lerp[::10], *self._polar[::10]))
+        half = nice_limit(ext)
+        if half != self._half:
+            self._half = half
+            for p in (self.p_lerp, self.p_polar):
+                p.square(half, step=tick_step(half))
+        d = np.concatenate([det2(self._lerp), det2(self._polar)])
+        lo = min(0.0, float(d.min()))
+        hi = max(float(d.max()), 0.1)
+        dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
+        if dlim != self._dlim:
+            self._dlim = dlim
+            self.p_det.ylim = dlim
+            step = tick_step(0.5 * (hi - lo))
+            self.p_det.yticks = tuple(
+                np.arange(np.ceil(dlim[0] / step) * step, dlim[1], step).round(6)
+            )
+            self.p_det.zero_line = lo < 0 < hi or lo == 0.0
+        if self.p_stretch is not None:
+            ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
+            shalf = nice_limit(float(ev.max()), minimum=1.1)
+            if shalf != self._shalf:
+                self._shalf = shalf
+                self.p_stretch.square(shalf, step=tick_step(shalf) * 2)
+        self.set_t(self.t)
+
+    def set_ghosts(self, on=True):
+        self.ghosts = bool(on)
+        self.set_t(self.t)
+
+    def set_t(self, t):
+        self.t = float(t)
+        self.M_lerp = lerp(self.M0, self.M1, self.t)
+        self.M_polar = interp_polar(self.M0, self.M1, self.t)
+        self.det_lerp = float(det2(self.M_lerp))
+        self.det_polar = float(det2(self.M_polar))
+        R_t = interp_rotation(*self._R, self.t)
+        self.theta_t = float(angle(R_t))
+        self.S_t = (1 - self.t) * self._S[0] + self.t * self._S[1]
+        self.collapsed = collapse_kind(self.M_lerp)
+        self._build_live()
+
+    def update(self, t=None, M0=None, M1=None, ghosts=None):
+        if ghosts is not None:
+            self.ghosts = bool(ghosts)
+        if t is not None:
+            self.t = float(t)
+        if M0 is not None or M1 is not None:
+            self.set_ends(M0, M1)
+        else:
+            self.set_t(self.t)
+        return self
+
+    # -- items
+    def _ends_and_ghosts(self, panel, frames, color):
+        st = self.style
+        panel.live[:] = []
+        for A in (self.M0, self.M1):
+            panel.live += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
+        if self.ghosts:
+            for g in _GHOSTS:
+                A = frames[int(round(g * (len(_TS) - 1)))]
+                panel.live += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
+
+    def _build_live(self):
+        st = self.style
+        lw = st.lw
+        a, b, d = self.p_lerp, self.p_polar, self.p_det
+        self._ends_and_ghosts(a, self._lerp, ROLE["lerp"])
+        a.live += shape_items(self.shape, self.M_lerp, ROLE["lerp"], lw, fill_alpha=0.35)
+        if self.collapsed:
+            c = np.asarray(self.M_lerp, dtype=float)
+            at = c[:2, 2] if c.shape == (3, 3) else np.zeros(2)
+            if self.collapsed == "point":
+                a.live.append(Dots([at], ROLE["lerp"], 1.3 * st.dot))
+            word = "collapsed to a point" if self.collapsed == "point" else "collapsed onto a line"
+            a.live.append(
+                Text(
+                    at[0],
+                    at[1],
+                    word,
+                    ROLE["lerp"],
+                    st.readout,
+                    ha="center",
+                    va="bottom",
+                    bold=True,
+                    offset=(0, 22),
+                )
+            )
+        self._ends_and_ghosts(b, self._polar, ROLE["polar"])
+        b.live += shape_items(self.shape, self.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
+        # theta_t as an arc from the x axis
+        th = self.theta_t
+        r = 0.3 * self._half
+        arc = r * np.column_stack([np.cos(np.linspace(0, th, 40)), np.sin(np.linspace(0, th, 40))])
+        o = self.M_polar[:2, 2] if np.shape(self.M_polar) == (3, 3) else np.zeros(2)
+        b.live.append(Path(arc + o, ROLE["stretch"], 0.7 * lw))
+        b.live.append(
+            Path(np.array([o, o + [1.15 * r, 0]]), ROLE["stretch"], 0.4 * lw, dash=(8, 6))
+        )
+
+        d.live[:] = [
+            Path(np.column_stack([_TS, det2(self._lerp)]), ROLE["lerp"], 0.8 * lw),
+            Path(np.column_stack([_TS, det2(self._polar)]), ROLE["polar"], 0.8 * lw),
+            Path([[self.t, d.ylim[0]], [self.t, d.ylim[1]]], ROLE["ref"], 0.5 * lw),
+            Dots([[self.t, self.det_lerp]], ROLE["lerp"], st.dot),
+            Dots([[self.t, self.det_polar]], ROLE["polar"], st.dot),
+        ]
+        if self.p_stretch is not None:
+            p = self.p_stretch
+            items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.8 * lw)
+            p.live[:] = items
+        rows = [
+            (f"t = {self.t:.2f}", "black", False),
+            (f"lerp det = {fmt(self.det_lerp, 3)}", ROLE["lerp"], True),
+            (f"polar det = {fmt(self.det_polar, 3)}", ROLE["polar"], True),
+            (f"θ_t = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], False),
+            (f"det S_t = {fmt(np.linalg.det(self.S_t), 3)}", ROLE["stretch"], False),
+        ]
+        if "readout" in self.layout:
+            x0, y0 = self.layout["readout"]
+            box = self.p_det
+            for k, (text, color, bold) in enumerate(rows):
+                fx, fy = _frame_of(box, x0, y0 + k * 1.45 * st.readout)
+                box.live.append(
+                    Text(fx, fy, text, color, st.readout, va="top", bold=bold, frame=True)
+                )
+
+
+def _frame_of(panel, px, py):
+    """Picture pixels as fractions of ``panel`` (for text placed outside it)."""
+    x, y, w, h = panel.rect
+    return (px - x) / w, 1.0 - (py - y) / h

@@ -1,0 +1,328 @@
+"""The knob, as a scene: turn theta until ``R(theta)^T M`` is symmetric.
+
+Three panels: the F under M (filled, with M's two columns as arrows that can be
+dragged) and under ``R(theta)`` (outline); the residual
+``r(theta) = (R^T M)[0, 1] - (R^T M)[1, 0]`` over a full turn with the current theta
+and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12]``
+(that is ``theta*``) and the current ``(cos theta, sin theta)``.
+
+:func:`knob_verdict` tells the zeros apart: ``r`` vanishes at ``theta*`` and at
+``theta* + 180``, but only at ``theta*`` (where ``trace(R^T M) >= 0``) is
+``R(theta)^T M`` the stretch S of the polar decomposition.
+"""
+
+import numpy as np
+
+from ..polar import knob_angle, knob_residual
+from ..rotation import rotation
+from ..style import ROLE
+from .common import (
+    as_shape,
+    fmt,
+    knob_vector,
+    legend,
+    nice_limit,
+    shape_extent,
+    shape_items,
+    tick_step,
+    wrap_degrees,
+)
+from .core import Arrow, Dots, Panel, Path, Text
+
+__all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT"]
+
+_GRID_DEG = np.linspace(-180.0, 180.0, 361)
+_CIRCLE = np.column_stack([np.cos(np.radians(_GRID_DEG)), np.sin(np.radians(_GRID_DEG))])
+
+#: panel rectangles (pixels) of the lesson explorer, 1800 x 720
+KNOB_LAYOUT = {
+    "size": (1800, 720),
+    "shape": (95, 60, 520, 520),
+    "residual": (760, 60, 640, 520),
+    "circle": (1480, 95, 300, 300),
+}
+
+
+def is_degenerate_knob(M, rtol=1e-12):
+    """True when ``m11 + m22 = m21 - m12 = 0`` (to ``rtol`` of the size of M).
+
+    Then ``R(theta)^T M`` is symmetric for every theta.
+
+    Examples
+    --------
+    >>> is_degenerate_knob([[1, 0], [0, -1]]), is_degenerate_knob([[0, -1], [1, 0]])
+    (True, False)
+    """
+    M = np.asarray(M, dtype=float)
+    scale = max(float(np.abs(M).max(initial=0.0)), 1e-300)
+    v = knob_vector(M / scale)
+    return bool(np.hypot(*v) <= rtol * max(np.linalg.norm(M / scale), 1e-300))
+
+
+def knob_verdict(M, theta, rtol=5e-4, near_deg=2.0):
+    """What ``R(theta)^T M`` is at this theta, as one of five words.
+
+    - ``"polar"`` -- symmetric with ``trace >= 0``: theta is ``theta*``, the polar factor;
+    - ``"half-turn"`` -- symmetric but ``trace < 0``: the other zero, ``theta* + 180``;
+      the "stretch" there is negative (``-S``), half a turn off;
+    - ``"degenerate"`` -- every theta makes it symmetric (the degenerate knob);
+    - ``"almost"`` -- within ``near_deg`` degrees of ``theta*``;
+    - ``"no"`` -- not symmetric yet.
+
+    Examples
+    --------
+    >>> knob_verdict(-np.eye(2), 0.0), knob_verdict(-np.eye(2), np.pi)
+    ('half-turn', 'polar')
+    >>> knob_verdict([[1, 0], [0, -1]], 0.3)
+    'degenerate'
+    """
+    M = np.asarray(M, dtype=float)
+    if is_degenerate_knob(M):
+        return "degenerate"
+    scale = max(float(np.abs(M).max()), 1e-300)
+    r = float(knob_residual(M / scale, theta))
+    A = rotation(theta).T @ (M / scale)
+    if abs(r) <= rtol:
+        return "polar" if np.trace(A) >= 0 else "half-turn"
+    off = abs(wrap_degrees(np.degrees(theta - knob_angle(M))))
+    return "almost" if off <= near_deg else "no"
+
+
+class KnobScene:
+    """The knob picture for matrix ``M`` at angle ``theta`` (radians).
+
+    Parameters
+    ----------
+    M : array_like, shape (2, 2)
+    theta : float
+    style : polar2d.style.Style
+    layout : dict
+        ``size`` and the rectangles of ``shape``, ``residual`` and ``circle``.
+    show_answer : bool
+        Mark ``theta*``; False hides it (an exercise: find the zero first).
+    shape : optional
+        ``"letter"`` (default), ``"circle"``, ``"grid"`` or points.
+    scene : Scene, optional
+        Add the panels to this scene (the lecture slide) instead of a new one.
+
+    Attributes
+    ----------
+    scene : Scene
+    M, theta, theta_star, residual, degenerate, verdict
+    """
+
+    def __init__(
+        self, M, theta, style, layout=KNOB_LAYOUT, show_answer=True, shape=None, scene=None
+    ):
+        from .core import Scene
+
+        self.style = style
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        self.show_answer = bool(show_answer)
+        self.shape = as_shape(shape)
+        s = self.scene
+        self.p_shape = s.add(
+            "knob_shape", Panel(layout["shape"], title="F under M and under R(θ)")
+        )
+        self.p_res = s.add(
+            "knob_residual",
+            Panel(
+                layout["residual"],
+                xlim=(-198, 198),
+                title="residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁",
+                xlabel="θ (degrees)",
+                xticks=(-180, -90, 0, 90, 180),
+                zero_line=True,
+            ),
+        )
+        self.p_circ = s.add(
+            "knob_circle",
+            Panel(layout["circle"], title="direction of\n(m11+m22, m21−m12)").square(
+                1.35, step=1.0
+            ),
+        )
+        self.p_circ.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
+        self._half = None
+        self._top = None
+        self.M = None
+        self.theta = float(theta)
+        st = style
+        legend(
+            self.p_shape,
+            [("■ F", ROLE["ref"]), ("■ M F", ROLE["M"]), ("□ R(θ) F", ROLE["rot"])],
+            st.label,
+            y=-0.1,
+        )
+        legend(
+            self.p_res,
+            [
+                ("● current θ", ROLE["rot"]),
+                ("◆ θ* = atan2", ROLE["star"]),
+                ("◇ θ*±180°", ROLE["star"]),
+            ],
+            st.label,
+            y=-0.17,
+        )
+        self.set_matrix(M)
+
+    # -- state
+    def set_matrix(self, M):
+        M = np.array(M, dtype=float)
+        if M.shape != (2, 2) or not np.isfinite(M).all():
+            raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
+        self.M = M
+        self.theta_star = float(knob_angle(M))
+        self.degenerate = is_degenerate_knob(M)
+        # limits: rounded, changed only when M needs more room
+        half = nice_limit(max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2))))
+        if half != self._half:
+            self._half = half
+            self.p_shape.square(half, step=tick_step(half))
+        amp = float(np.hypot(*knob_vector(M)))
+        top = nice_limit(amp, step=0.5, minimum=0.5)
+        if top != self._top:
+            self._top = top
+            p = self.p_res
+            p.ylim = (-top, top)
+            step = tick_step(top) if top > 1 else 0.5
+            p.yticks = tuple(v for v in np.arange(-top, top + 1e-9, step) if abs(v) <= top)
+        self.set_theta(self.theta)
+
+    def set_show_answer(self, on=True):
+        self.show_answer = bool(on)
+        self.set_theta(self.theta)
+
+    def set_theta(self, theta):
+        self.theta = float(theta)
+        self.residual = float(knob_residual(self.M, self.theta))
+        self.verdict = knob_verdict(self.M, self.theta)
+        self._build_live()
+
+    def update(self, M=None, theta=None):
+        if M is not None:
+            if theta is not None:
+                self.theta = float(theta)
+            self.set_matrix(M)
+        elif theta is not None:
+            self.set_theta(theta)
+        return self
+
+    # -- items
+    def _build_live(self):
+        st, M = self.style, self.M
+        lw = st.lw
+        a, r, c = self.p_shape, self.p_res, self.p_circ
+        a.live[:] = shape_items(self.shape, np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
+        a.live += shape_items(self.shape, M, ROLE["M"], lw, fill_alpha=0.35)
+        a.live += shape_items(self.shape, rotation(self.theta), ROLE["rot"], lw)
+        # M's columns: where M sends e1 and e2 (drag their tips to change M)
+        for j, name in enumerate(("Me₁", "Me₂")):
+            tip = M[:, j]
+            a.live.append(Arrow((0, 0), tip, ROLE["M"], 0.7 * lw, head=5 * lw))
+            a.live.append(Dots([tip], "white", 1.1 * st.dot, edge=ROLE["M"], lw=0.5 * lw))
+            a.live.append(
+                Text(*tip, name, ROLE["M"], st.label, ha="left", va="bottom", offset=(10, 8))
+            )
+
+        deg = wrap_degrees(np.degrees(self.theta))
+        star = np.degrees(self.theta_star)
+        other = star - 180.0 if star > 0 else star + 180.0
+        show = self.show_answer and not self.degenerate
+        r.live[:] = [
+            Path(
+                np.column_stack([_GRID_DEG, knob_residual(M, np.radians(_GRID_DEG))]),
+                "black",
+                0.8 * lw,
+            )
+        ]
+        r.live.append(Path([[deg, r.ylim[0]], [deg, r.ylim[1]]], ROLE["rot"], 0.6 * lw))
+        if show:
+            r.live.append(Dots([[star, 0.0]], ROLE["star"], 1.2 * st.dot, marker="D"))
+            r.live.append(
+                Dots(
+                    [[other, 0.0]], None, 1.2 * st.dot, marker="D", edge=ROLE["star"], lw=0.6 * lw
+                )
+            )
+            for x, label in ((star, f"θ* = {star:.1f}°"), (other, "θ*±180°")):
+                ha = "right" if x > 120 else ("left" if x < -120 else "center")
+                dx = 12 if ha == "left" else (-12 if ha == "right" else 0)
+                r.live.append(
+                    Text(
+                        x,
+                        0,
+                        label,
+                        ROLE["star"],
+                        st.label,
+                        ha=ha,
+                        va="bottom",
+                        bold=True,
+                        offset=(dx, 16),
+                    )
+                )
+        r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
+        r.live.append(
+            Text(
+                0.02,
+                0.97,
+                f"θ = {deg:.1f}°   r(θ) = {fmt(self.residual, 3)}",
+                "black",
+                st.readout,
+                va="top",
+                frame=True,
+            )
+        )
+        r.live.append(
+            Text(0.02, 0.84, *_verdict_text(self.verdict), st.readout, va="top", frame=True)
+        )
+
+        c.live[:] = []
+        if show:
+            u = np.array([np.cos(self.theta_star), np.sin(self.theta_star)])
+            c.live.append(Arrow((0, 0), u, ROLE["star"], lw, head=5 * lw))
+            c.live.append(
+                Text(
+                    *(0.55 * u + 0.25 * np.array([-u[1], u[0]])),
+                    "θ*",
+                    ROLE["star"],
+                    st.title,
+                    ha="center",
+                    bold=True,
+                )
+            )
+        v = np.array([np.cos(self.theta), np.sin(self.theta)])
+        c.live.append(Arrow((0, 0), v, ROLE["rot"], lw, head=5 * lw))
+        c.live.append(Text(*(1.2 * v), "θ", ROLE["rot"], st.title, ha="center", bold=True))
+        if self.degenerate:
+            r.live.append(
+                Text(
+                    0.5,
+                    0.3,
+                    "degenerate knob:\nr(θ) = 0 for every θ",
+                    ROLE["bad"],
+                    st.title,
+                    ha="center",
+                    bold=True,
+                    frame=True,
+                )
+            )
+
+    # -- handles
+    def handle_at(self, px, py, radius=40.0):
+        """The column (0 or 1) whose arrow tip is within ``radius`` pixels, or None."""
+        tips = self.p_shape.to_pixels(self.M.T)
+        d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
+        j = int(np.argmin(d))
+        return j if d[j] <= radius else None
+
+
+VERDICTS = {
+    "polar": ("symmetric, trace ≥ 0 ✓  θ = θ*: this is S", ROLE["good"]),
+    "half-turn": ("symmetric, but trace < 0: half a turn off (θ* ± 180°)", ROLE["bad"]),
+    "degenerate": ("symmetric for every θ (degenerate knob)", ROLE["good"]),
+    "almost": ("almost: within 2° of θ*", ROLE["good"]),
+    "no": ("not symmetric yet", ROLE["bad"]),
+}
+
+
+def _verdict_text(verdict):
+    return VERDICTS[verdict]
