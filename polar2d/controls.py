@@ -200,6 +200,8 @@ function render({ model, el }) {
     return host;
   }
   requestAnimationFrame(attach);
+  const inVoila = document.body.hasAttribute("data-voila");  // Voila's page says so
+  if (model.get("scope") === "auto" && inVoila) document.body.classList.add("p2-voila");
   function onKey(e) {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     const t = e.target;
@@ -208,7 +210,9 @@ function render({ model, el }) {
     let key = e.key === " " ? "Space" : e.key;
     if (key.length === 1) key = key.toLowerCase();
     if (!keys.has(key)) return;
-    if (model.get("scope") !== "page") {
+    const scope = model.get("scope");
+    const page = scope === "page" || (scope === "auto" && inVoila);
+    if (!page) {
       const h = attach();
       if (!h || !(hover || h.contains(document.activeElement))) return;
     }
@@ -233,10 +237,11 @@ class Hotkeys(anywidget.AnyWidget):
         Key name (``"Space"``, ``"ArrowLeft"``, ``"s"``, ``"1"``...) -> callback().
     legend : str
         The line shown to the audience.
-    scope : {"app", "page"}
+    scope : {"app", "page", "auto"}
         ``"page"``: the keys work anywhere on the page with nothing focused (a Voila
         slide). ``"app"``: only while the pointer is over the app (the element of
-        class ``p2-app`` around this widget) or it has focus. Keys typed into an entry
+        class ``p2-app`` around this widget) or it has focus. ``"auto"``: "page"
+        in a Voila page (its body has ``data-voila``), else "app". Keys typed into an entry
         box, a menu or a focused slider are left to them.
     """
 
@@ -250,8 +255,8 @@ class Hotkeys(anywidget.AnyWidget):
     scope = traitlets.Unicode("app").tag(sync=True)
 
     def __init__(self, keys, legend="", scope="app", report=None, **kwargs):
-        if scope not in ("app", "page"):
-            raise ValueError(f"scope must be 'app' or 'page', got {scope!r}")
+        if scope not in ("app", "page", "auto"):
+            raise ValueError(f"scope must be 'app', 'page' or 'auto', got {scope!r}")
         super().__init__(key_names=list(keys), legend=legend, scope=scope, **kwargs)
         self._callbacks = dict(keys)
         self.pressed = []

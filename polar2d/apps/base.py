@@ -7,12 +7,13 @@ holds the numbers the picture shows: ``residual``, ``det_lerp``...).
 """
 
 import ipywidgets as W
+import numpy as np
 
 from ..controls import Hotkeys, guarded, message_line, say
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
 
-__all__ = ["App"]
+__all__ = ["App", "MatrixDrag"]
 
 _NOTEBOOK_CSS = """
 <style>
@@ -62,3 +63,37 @@ class App(W.VBox):
     @staticmethod
     def css():
         return W.HTML(_NOTEBOOK_CSS)
+
+
+class MatrixDrag:
+    """Drag the tips of a matrix's column arrows on a live canvas.
+
+    ``handle_at(x, y)`` finds a tip (picture pixels) and ``to_data`` converts pixels;
+    the new matrix goes to ``set_matrix(M)``. Entries are rounded to 0.05 while
+    dragging, so the matrix shown stays readable.
+    """
+
+    def __init__(self, live, handle_at, panel, get_matrix, set_matrix, step=0.05):
+        self.handle_at, self.panel = handle_at, panel
+        self.get_matrix, self.set_matrix, self.step = get_matrix, set_matrix, float(step)
+        self.column = None
+        live.on_mouse(down=self.down, move=self.move, up=self.up)
+
+    def down(self, x, y):
+        self.column = self.handle_at(x, y)
+
+    def move(self, x, y):
+        if self.column is None:
+            return
+        tip = self.panel().to_data(x, y)
+        tip = np.round(tip / self.step) * self.step
+        M = np.array(self.get_matrix(), dtype=float)
+        if M.shape == (3, 3):  # the arrows start at the translation
+            tip = tip - M[:2, 2]
+        if np.allclose(M[:2, self.column], tip):
+            return
+        M[:2, self.column] = tip
+        self.set_matrix(M)
+
+    def up(self, x=None, y=None):
+        self.column = None

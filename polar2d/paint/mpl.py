@@ -44,7 +44,7 @@ def _axes_for(fig, scene, panel):
         ax.set_xticks(panel.xticks)
         ax.set_yticks(panel.yticks)
         ax.set_xticklabels([panel.tick_format.format(v + 0.0) for v in panel.xticks])
-        ax.set_yticklabels([panel.tick_format.format(v + 0.0) for v in panel.yticks])
+        ax.set_yticklabels([panel.ytick_format.format(v + 0.0) for v in panel.yticks])
         ax.tick_params(labelsize=st.tick * _PT, width=1.5, length=6, pad=4)
         for spine in ax.spines.values():
             spine.set_linewidth(1.5)

@@ -110,3 +110,9 @@ def legend(panel, entries, size, y=-0.10, x=0.0, gap=0.06):
 
 def grey_text(x, y, text, size, **kw):
     return Text(x, y, text, ROLE["ref"], size, **kw)
+
+
+def frame_of(panel, px, py):
+    """Picture pixels as fractions of ``panel`` (for text placed outside it)."""
+    x, y, w, h = panel.rect
+    return (px - x) / w, 1.0 - (py - y) / h

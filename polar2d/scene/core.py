@@ -168,6 +168,7 @@ class Panel:
         self.title, self.xlabel, self.ylabel = title, xlabel, ylabel
         self.xticks, self.yticks = tuple(map(float, xticks)), tuple(map(float, yticks))
         self.tick_format, self.frame, self.zero_line = tick_format, bool(frame), bool(zero_line)
+        self.ytick_format = "{:g}"
         self.static = []
         self.live = []
 

@@ -13,8 +13,18 @@ from ..interpolate import interp_polar, lerp
 from ..polar import polar
 from ..rotation import angle, interp_rotation
 from ..style import ROLE
-from .common import as_shape, det2, fmt, legend, nice_limit, shape_extent, shape_items, tick_step
-from .core import Dots, Panel, Path, Scene, Text
+from .common import (
+    as_shape,
+    det2,
+    fmt,
+    frame_of,
+    legend,
+    nice_limit,
+    shape_extent,
+    shape_items,
+    tick_step,
+)
+from .core import Arrow, Dots, Panel, Path, Scene, Text
 
 __all__ = ["InterpScene", "INTERP_LAYOUT", "collapse_kind", "ellipse_items"]
 
@@ -94,9 +104,15 @@ class InterpScene:
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.shape = as_shape(shape)
         s = self.scene
-        self.p_lerp = s.add("lerp", Panel(layout["lerp"], title="naive lerp: (1−t) M0 + t M1"))
+        self.p_lerp = s.add(
+            "lerp",
+            Panel(layout["lerp"], title=layout.get("title_lerp", "naive lerp: (1−t) M0 + t M1")),
+        )
         self.p_polar = s.add(
-            "polar", Panel(layout["polar"], title="polar: angle and S interpolated")
+            "polar",
+            Panel(
+                layout["polar"], title=layout.get("title_polar", "polar: angle and S interpolated")
+            ),
         )
         self.p_det = s.add(
             "det",
@@ -163,7 +179,7 @@ class InterpScene:
             shalf = nice_limit(float(ev.max()), minimum=1.1)
             if shalf != self._shalf:
                 self._shalf = shalf
-                self.p_stretch.square(shalf, step=tick_step(shalf) * 2)
+                self.p_stretch.square(shalf)
         self.set_t(self.t)
 
     def set_ghosts(self, on=True):
@@ -240,6 +256,15 @@ class InterpScene:
         b.live.append(
             Path(np.array([o, o + [1.15 * r, 0]]), ROLE["stretch"], 0.4 * lw, dash=(8, 6))
         )
+        # M1's columns: drag their tips to change the end keyframe
+        o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
+        for j, name in enumerate(("M1e₁", "M1e₂")):
+            tip = o1 + self.M1[:2, j]
+            b.live.append(Arrow(o1, tip, ROLE["ref"], 0.5 * lw, head=4 * lw))
+            b.live.append(Dots([tip], "white", st.dot, edge=ROLE["ref"], lw=0.45 * lw))
+            b.live.append(
+                Text(*tip, name, ROLE["ref"], st.label, ha="left", va="bottom", offset=(8, 6))
+            )
 
         d.live[:] = [
             Path(np.column_stack([_TS, det2(self._lerp)]), ROLE["lerp"], 0.8 * lw),
@@ -263,13 +288,15 @@ class InterpScene:
             x0, y0 = self.layout["readout"]
             box = self.p_det
             for k, (text, color, bold) in enumerate(rows):
-                fx, fy = _frame_of(box, x0, y0 + k * 1.45 * st.readout)
+                fx, fy = frame_of(box, x0, y0 + k * 1.45 * st.readout)
                 box.live.append(
                     Text(fx, fy, text, color, st.readout, va="top", bold=bold, frame=True)
                 )
 
-
-def _frame_of(panel, px, py):
-    """Picture pixels as fractions of ``panel`` (for text placed outside it)."""
-    x, y, w, h = panel.rect
-    return (px - x) / w, 1.0 - (py - y) / h
+    def handle_at(self, px, py, radius=40.0):
+        """The column (0 or 1) of M1 whose arrow tip is within ``radius`` pixels, or None."""
+        o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
+        tips = self.p_polar.to_pixels(o1 + self.M1[:2, :2].T)
+        d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
+        j = int(np.argmin(d))
+        return j if d[j] <= radius else None

@@ -19,6 +19,7 @@ from ..style import ROLE
 from .common import (
     as_shape,
     fmt,
+    frame_of,
     knob_vector,
     legend,
     nice_limit,
@@ -37,9 +38,10 @@ _CIRCLE = np.column_stack([np.cos(np.radians(_GRID_DEG)), np.sin(np.radians(_GRI
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 KNOB_LAYOUT = {
     "size": (1800, 720),
-    "shape": (95, 60, 520, 520),
-    "residual": (760, 60, 640, 520),
-    "circle": (1480, 95, 300, 300),
+    "shape": (95, 60, 480, 480),
+    "residual": (720, 60, 600, 480),
+    "circle": (1450, 80, 260, 260),
+    "readout": (1390, 420),  # left end and top of the readout lines
 }
 
 
@@ -119,19 +121,21 @@ class KnobScene:
         self.style = style
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.show_answer = bool(show_answer)
+        self.layout = layout
         self.shape = as_shape(shape)
         s = self.scene
         self.p_shape = s.add(
-            "knob_shape", Panel(layout["shape"], title="F under M and under R(θ)")
+            "knob_shape",
+            Panel(layout["shape"], title=layout.get("title_shape", "F under M and under R(θ)")),
         )
         self.p_res = s.add(
             "knob_residual",
             Panel(
                 layout["residual"],
                 xlim=(-198, 198),
-                title="residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁",
-                xlabel="θ (degrees)",
+                title=layout.get("title_residual", "residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁"),
                 xticks=(-180, -90, 0, 90, 180),
+                tick_format="{:g}°",
                 zero_line=True,
             ),
         )
@@ -161,7 +165,7 @@ class KnobScene:
                 ("◇ θ*±180°", ROLE["star"]),
             ],
             st.label,
-            y=-0.17,
+            y=-0.12,
         )
         self.set_matrix(M)
 
@@ -260,20 +264,13 @@ class KnobScene:
                     )
                 )
         r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
-        r.live.append(
-            Text(
-                0.02,
-                0.97,
-                f"θ = {deg:.1f}°   r(θ) = {fmt(self.residual, 3)}",
-                "black",
-                st.readout,
-                va="top",
-                frame=True,
-            )
-        )
-        r.live.append(
-            Text(0.02, 0.84, *_verdict_text(self.verdict), st.readout, va="top", frame=True)
-        )
+        text, color = VERDICTS[self.verdict]
+        x0, y0 = self.layout["readout"]
+        rows = [(f"θ = {deg:.1f}°", "black"), (f"r(θ) = {fmt(self.residual, 3)}", "black")]
+        rows += [(line, color) for line in text.split("\n")]
+        for k, (line, col) in enumerate(rows):
+            fx, fy = frame_of(r, x0, y0 + k * 1.45 * st.readout)
+            r.live.append(Text(fx, fy, line, col, st.readout, va="top", frame=True, bold=k >= 2))
 
         c.live[:] = []
         if show:
@@ -316,13 +313,9 @@ class KnobScene:
 
 
 VERDICTS = {
-    "polar": ("symmetric, trace ≥ 0 ✓  θ = θ*: this is S", ROLE["good"]),
-    "half-turn": ("symmetric, but trace < 0: half a turn off (θ* ± 180°)", ROLE["bad"]),
-    "degenerate": ("symmetric for every θ (degenerate knob)", ROLE["good"]),
+    "polar": ("symmetric, trace ≥ 0 ✓\nθ = θ*: this is S", ROLE["good"]),
+    "half-turn": ("symmetric, but trace < 0:\nhalf a turn off (θ*±180°)", ROLE["bad"]),
+    "degenerate": ("symmetric for every θ\n(degenerate knob)", ROLE["good"]),
     "almost": ("almost: within 2° of θ*", ROLE["good"]),
     "no": ("not symmetric yet", ROLE["bad"]),
 }
-
-
-def _verdict_text(verdict):
-    return VERDICTS[verdict]

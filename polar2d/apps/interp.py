@@ -1,0 +1,182 @@
+"""The interpolation explorer: naive lerp against polar interpolation.
+
+Controls: both ends (typed or a preset; the end M1 also by dragging the tips of its
+column arrows in the polar panel), t with Play (25 frames per second, a short hold
+at each end), ghost frames, and keys while the pointer is over the app:
+Space plays or pauses, Left/Right step t by 0.05, R resets. The picture shows the
+polar angle theta_t and the blended stretch S_t at the current t, and says when the
+naive blend collapses the F.
+"""
+
+import functools
+
+import ipywidgets as W
+import numpy as np
+
+from ..controls import Player, t_slider
+from ..presets import PRESETS
+from ..scene.common import det2, fmt
+from ..scene.interp import InterpScene
+from ..style import NOTEBOOK, ROLE
+from .base import App, MatrixDrag
+from .inputs import MatrixInput, singular_message
+
+__all__ = ["InterpExplorer", "interp_explorer"]
+
+COLLAPSED = {
+    "point": "the naive blend collapsed the F to a point",
+    "line": "the naive blend collapsed the F onto a line",
+}
+
+
+class InterpExplorer(App):
+    """Naive lerp against polar interpolation (see :func:`interp_explorer`).
+
+    Attributes
+    ----------
+    start, end : MatrixInput
+        ``M0`` and ``M1``; singular ends are refused with a message.
+    t : ipywidgets.FloatSlider
+        0 to 1 (class ``p2-t``).
+    play : ipywidgets.Play
+        Runs t from 0 to 1 (class ``p2-play``); ``player`` holds it.
+    ghosts : ipywidgets.Checkbox
+        Ghost frames at t = 0.25, 0.5, 0.75 (class ``p2-ghosts``).
+    readout : ipywidgets.HTML
+        det of both ends and of both blends at t (spans of class ``p2-det-lerp`` and
+        ``p2-det-polar``), theta_t and S_t (class ``p2-readout``).
+    figure : polar2d.scene.interp.InterpScene
+        Painted live on ``live.widget`` (class ``p2-interp-figure``).
+    """
+
+    canvas_class = "p2-interp-figure"
+
+    def __init__(self, M0=None, M1=None, t=0.0, shape=None, **kwargs):
+        super().__init__(**kwargs)
+        self._start()
+        M0 = np.eye(2) if M0 is None else M0
+        M1 = PRESETS["rotation 90°"] if M1 is None else M1
+        self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
+        self.end = MatrixInput(M1, "M1", validate=functools.partial(singular_message, name="M1"))
+        self.t = t_slider(t, "24em")
+        self.player = Player(self.t, self._say)
+        self.play = self.player.widget
+        self.ghosts = W.Checkbox(
+            value=False, description="ghost frames", indent=False, layout=W.Layout(width="auto")
+        )
+        self.ghosts.add_class("p2-ghosts")
+        self.readout = W.HTML()
+        self.readout.add_class("p2-readout")
+        self.figure = InterpScene(self.start.value, self.end.value, t, NOTEBOOK, shape=shape)
+        canvas = self._make_canvas()
+        self.t.observe(self.guard(self._on_t), names="value")
+        self.ghosts.observe(self.guard(self._on_ghosts), names="value")
+        self.start.observe_value(lambda M: self._on_ends(M0=M))
+        self.end.observe_value(lambda M: self._on_ends(M1=M))
+        self.drag = MatrixDrag(
+            self.live,
+            self.figure.handle_at,
+            lambda: self.figure.p_polar,
+            lambda: self.end.value,
+            self.guard(self.end.set_value),
+        )
+        keys = self.hotkeys(
+            {
+                "Space": self.player.toggle,
+                "ArrowLeft": lambda: self.step(-0.05),
+                "ArrowRight": lambda: self.step(0.05),
+                "r": self.reset,
+            },
+            "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset · "
+            "drag the tips of M1e₁, M1e₂ to change M1",
+        )
+        self._start_state = (self.start.value, self.end.value, float(t))
+        self.children = [
+            self.css(),
+            W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
+            W.HBox(
+                [self.play, self.t, self.ghosts],
+                layout=W.Layout(align_items="center", grid_gap="8px"),
+            ),
+            self.readout,
+            self.message,
+            canvas,
+            keys,
+        ]
+        self.add_class("p2-interp-explorer")
+        self._refresh_text()
+        self.repaint()
+
+    # -- actions
+    def step(self, dt):
+        """Move t by ``dt``, staying in [0, 1]."""
+        self.t.value = float(np.clip(round(self.t.value + dt, 6), 0.0, 1.0))
+
+    def reset(self):
+        """Back to the ends and t the app started with."""
+        M0, M1, t = self._start_state
+        self.play.playing = False
+        self.start.set_value(M0)
+        self.end.set_value(M1)
+        self.t.value = t
+
+    # -- callbacks
+    def _on_t(self, change):
+        self.figure.update(t=change["new"])
+        self._refresh_text()
+        self.repaint()
+
+    def _on_ghosts(self, change):
+        self.figure.update(ghosts=change["new"])
+        self.repaint()
+
+    def _on_ends(self, M0=None, M1=None):
+        self.figure.update(M0=M0, M1=M1)
+        self._refresh_text()
+        self.repaint()
+
+    def _refresh_text(self):
+        f = self.figure
+        S = f.S_t
+        self.readout.value = (
+            "<div style='line-height:1.6'>"
+            f"det M0 = {fmt(det2(f.M0))}, det M1 = {fmt(det2(f.M1))} &nbsp;|&nbsp; "
+            f"at t = {f.t:.2f}: "
+            f"<span style='color:{ROLE['lerp']}'>lerp det = "
+            f"<b class='p2-det-lerp'>{fmt(f.det_lerp, 3)}</b></span>, "
+            f"<span style='color:{ROLE['polar']}'>polar det = "
+            f"<b class='p2-det-polar'>{fmt(f.det_polar, 3)}</b></span> &nbsp;|&nbsp; "
+            f"θ_t = {np.degrees(f.theta_t):.1f}°, S_t = [[{fmt(S[0, 0])}, {fmt(S[0, 1])}], "
+            f"[{fmt(S[1, 0])}, {fmt(S[1, 1])}]]"
+            + (
+                f" &nbsp; <b class='p2-collapsed'>{COLLAPSED[f.collapsed]}</b>"
+                if f.collapsed
+                else ""
+            )
+            + "</div>"
+        )
+
+
+def interp_explorer(M0=None, M1=None):
+    """The interpolation explorer: t slider, Play, ghosts, both ends editable.
+
+    Parameters
+    ----------
+    M0, M1 : array_like, shape (2, 2), optional
+        The ends (default the identity and a quarter turn).
+
+    Returns
+    -------
+    InterpExplorer
+
+    Examples
+    --------
+    >>> app = interp_explorer()
+    >>> app.t.value = 0.5
+    >>> round(app.figure.det_lerp, 3), round(app.figure.det_polar, 3)
+    (0.5, 1.0)
+    >>> app.end.entries[0].value = "0"; app.end.entries[1].value = "0"
+    >>> app.end.message.value[:24]
+    'M1 is singular (det = 0)'
+    """
+    return InterpExplorer(M0, M1)

@@ -1,0 +1,105 @@
+"""The lecture slide: interpolation and knob on one 2560 x 1120 picture.
+
+Top row: naive lerp, polar interpolation, the area against t, S_t and the readouts
+of t. Bottom row: the knob (F under M and R(theta)), the residual over a full turn,
+the unit vector, and the matrices ``R(theta)^T M`` and ``S`` as numbers. The slide is
+painted at this fixed size and scaled by the browser to fill the window.
+"""
+
+from ..rotation import rotation
+from ..style import ROLE, SLIDE
+from .common import fmt
+from .core import Panel, Scene, Text
+from .interp import InterpScene
+from .knob import KnobScene
+
+__all__ = ["LectureScene", "SLIDE_SIZE"]
+
+SLIDE_SIZE = (2560, 1120)
+
+_INTERP = {
+    "size": SLIDE_SIZE,
+    "title_lerp": "naive lerp",
+    "title_polar": "polar interpolation",
+    "lerp": (120, 60, 420, 420),
+    "polar": (680, 60, 420, 420),
+    "det": (1250, 60, 560, 260),
+    "stretch": (1290, 410, 170, 170),
+    "readout": (1900, 70),
+}
+_KNOB = {
+    "size": SLIDE_SIZE,
+    "title_shape": "F under M and R(θ)",
+    "title_residual": "residual r(θ)",
+    "shape": (120, 620, 400, 400),
+    "residual": (680, 620, 780, 380),
+    "circle": (1590, 650, 270, 270),
+    "readout": (1960, 575),
+}
+_MATRICES = (1960, 790, 580, 320)
+
+
+class LectureScene:
+    """Both scenes on one slide; ``interp`` and ``knob`` are their models."""
+
+    def __init__(self, M0, M1, t=0.0, theta=0.0, show_answer=True):
+        self.scene = Scene(*SLIDE_SIZE, SLIDE)
+        self.interp = InterpScene(M0, M1, t, SLIDE, layout=_INTERP, scene=self.scene)
+        self.knob = KnobScene(
+            M1, theta, SLIDE, layout=_KNOB, scene=self.scene, show_answer=show_answer
+        )
+        self.p_mats = self.scene.add("matrices", Panel(_MATRICES, frame=False))
+        self._matrices()
+
+    def update(self, M0=None, M1=None, t=None, theta=None):
+        if M0 is not None or M1 is not None or t is not None:
+            self.interp.update(t=t, M0=M0, M1=M1)
+        if M1 is not None or theta is not None:
+            self.knob.update(M=M1, theta=theta)
+        self._matrices()
+        return self
+
+    def set_show_answer(self, on):
+        self.knob.set_show_answer(on)
+        self._matrices()
+
+    def _matrices(self):
+        st, k = SLIDE, self.knob
+        p = self.p_mats
+        A = rotation(k.theta).T @ k.M
+        S = rotation(k.theta_star).T @ k.M
+        p.live[:] = []
+        _matrix(p, 0.0, 1.0, "R(θ)ᵀM =", A, st, {(0, 1): ROLE["rot"], (1, 0): ROLE["rot"]})
+        if k.show_answer:
+            _matrix(p, 0.0, 0.48, "S = R(θ*)ᵀM =", S, st, {}, color=ROLE["star"])
+        else:
+            p.live.append(
+                Text(0.0, 0.5, "S = R(θ*)ᵀM = ?", ROLE["star"], st.readout, va="top", frame=True)
+            )
+
+
+def _matrix(panel, fx, fy, label, A, st, colors, color="black"):
+    """A labelled 2x2 matrix as text: label on one line, two rows of entries below."""
+    size = st.readout
+    h = panel.rect[3]
+    panel.live.append(Text(fx, fy, label, color, size, va="top", frame=True, bold=True))
+    for i in range(2):
+        y = fy - (1.35 + 1.25 * i) * size / h
+        panel.live.append(Text(fx + 0.02, y, "[", "black", 1.2 * size, va="top", frame=True))
+        for j in range(2):
+            x = fx + 0.40 + 0.33 * j
+            c = colors.get((i, j), color)
+            panel.live.append(
+                Text(
+                    x,
+                    y,
+                    fmt(A[i, j], 3),
+                    c,
+                    size,
+                    ha="right",
+                    va="top",
+                    frame=True,
+                    bold=c != color,
+                )
+            )
+        panel.live.append(Text(fx + 0.80, y, "]", "black", 1.2 * size, va="top", frame=True))
