@@ -143,8 +143,8 @@ class Player:
     def toggle(self):
         """Play or pause (what Space does); a finished run starts again from t = 0."""
         play = self.widget
-        if not play.playing and play.value >= play.max and not play.repeat:
-            play.value = 0
+        if not play.playing and self.t_of(play.value) >= 1.0:
+            play.value = 0  # a finished run (or t at 1) starts again from t = 0
         play.playing = not play.playing
 
 

@@ -1,0 +1,200 @@
+"""The TRS explorer: the notes' pipeline, animated, and the column-norm read-off.
+
+Each keyframe ``A0``, ``A1`` (3x3 affine ``[[L, t], [0, 0, 1]]``) is decomposed as
+``T R S``; the translation is blended linearly, the angle along the shorter arc and
+``S`` entrywise; the parts are composed again. Beside it, the naive affine blend
+``(1 - t) A0 + t A1``. Controls: the end keyframe ``A1`` (and the start ``A0``,
+the identity by default), t with Play, ghost frames; keys while the pointer is over
+the app: Space plays or pauses, Left/Right move t by 0.05, R resets.
+
+The readout compares two ways of reading R and S off ``A1``: the column norms (a
+rotation only when ``A1`` really is ``T R diag(s)``) and the polar decomposition
+(always a rotation).
+"""
+
+import functools
+
+import ipywidgets as W
+import numpy as np
+
+from ..controls import Player, matrix_html, t_slider
+from ..presets import TRS_PRESETS
+from ..rotation import angle
+from ..scene.common import fmt
+from ..scene.trs import TRSScene
+from ..style import NOTEBOOK
+from .base import App
+from .inputs import AffineInput, singular_message
+
+__all__ = ["TRSExplorer", "trs_explorer"]
+
+_BAD = {(0, 1): "#f6c7a8", (1, 0): "#f6c7a8"}
+_GOOD = {(0, 1): "#c8ecd9", (1, 0): "#c8ecd9"}
+_STEP = 0.05
+
+
+class TRSExplorer(App):
+    """Decompose, interpolate the parts, compose (see :func:`trs_explorer`).
+
+    Attributes
+    ----------
+    matrix : AffineInput
+        The end keyframe ``A1`` (presets :data:`polar2d.presets.TRS_PRESETS`).
+    start : AffineInput
+        The start keyframe ``A0`` (default the identity).
+    t : ipywidgets.FloatSlider
+        0 to 1 (class ``p2-t``); ``player`` is its Play (class ``p2-play``).
+    ghosts : ipywidgets.Checkbox
+        Ghost frames at t = 0.25, 0.5, 0.75 (class ``p2-ghosts``).
+    readout : ipywidgets.HTML
+        The column-norm read-off of ``A1`` against its polar factors (class
+        ``p2-readout``).
+    figure : polar2d.scene.trs.TRSScene
+        Painted live on ``live.widget`` (class ``p2-trs-figure``).
+    """
+
+    canvas_class = "p2-trs-figure"
+
+    def __init__(self, A=None, A0=None, t=0.0, **kwargs):
+        super().__init__(**kwargs)
+        self._start()
+        A = TRS_PRESETS["shear + translation"] if A is None else A
+        A0 = np.eye(3) if A0 is None else A0
+        self.matrix = AffineInput(A, "A1", validate=functools.partial(singular_message, name="A1"))
+        self.start = AffineInput(A0, "A0", validate=functools.partial(singular_message, name="A0"))
+        self.message = self.matrix.message
+        self.t = t_slider(t)
+        self.player = Player(self.t, self._say, repeat=False)
+        self.ghosts = W.Checkbox(
+            value=False, description="ghost frames", indent=False, layout=W.Layout(width="auto")
+        )
+        self.ghosts.add_class("p2-ghosts")
+        self.readout = W.HTML()
+        self.readout.add_class("p2-readout")
+        self.figure = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
+        canvas = self._make_canvas()
+        self.t.observe(self.guard(self._on_t), names="value")
+        self.ghosts.observe(self.guard(self._on_ghosts), names="value")
+        self.matrix.observe_value(lambda A: self._on_ends(A1=A))
+        self.start.observe_value(lambda A: self._on_ends(A0=A))
+        keys = self.hotkeys(
+            {
+                "Space": self.player.toggle,
+                "ArrowLeft": lambda: self.step(-_STEP),
+                "ArrowRight": lambda: self.step(_STEP),
+                "r": self.reset,
+            },
+            "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset",
+        )
+        self._start_state = (self.start.value, self.matrix.value, float(t))
+        self.children = [
+            self.css(),
+            W.HBox(
+                [self.matrix, self.start],
+                layout=W.Layout(align_items="flex-start", grid_gap="32px", flex_flow="row wrap"),
+            ),
+            W.HBox(
+                [self.player.widget, self.t, self.ghosts],
+                layout=W.Layout(align_items="center", grid_gap="12px"),
+            ),
+            canvas,
+            keys,
+            self.readout,
+        ]
+        self.add_class("p2-trs-explorer")
+        self._refresh_text()
+        self.repaint()
+
+    # -- actions
+    def step(self, dt):
+        """Move t by ``dt`` (kept in 0..1)."""
+        self.t.value = round(min(max(self.t.value + dt, 0.0), 1.0), 6)
+
+    def reset(self):
+        """Back to the keyframes and t the app started with (Play stops)."""
+        A0, A1, t = self._start_state
+        self.player.widget.playing = False
+        self.start.set_value(A0)
+        self.matrix.set_value(A1)
+        self.t.value = t
+
+    # -- callbacks
+    def _on_t(self, change):
+        self.figure.update(t=change["new"])
+        self.repaint()
+
+    def _on_ghosts(self, change):
+        self.figure.set_ghosts(change["new"])
+        self.repaint()
+
+    def _on_ends(self, A0=None, A1=None):
+        # an error goes back to the input, which keeps its last good matrix; so does the picture
+        old = (self.figure.A0, self.figure.A1)
+        try:
+            self.figure.update(A0=A0, A1=A1)
+        except Exception:
+            self.figure.update(A0=old[0], A1=old[1])
+            raise
+        self._refresh_text()
+        self.repaint()
+
+    # -- text
+    def _refresh_text(self):
+        f = self.figure
+        G = f.R_trs.T @ f.R_trs
+        bad = abs(G[0, 1]) > 1e-9
+        verdict = (
+            "≠ I: <b>not</b> a rotation (the columns are not perpendicular)"
+            if bad
+            else "= I: here the read-off is a rotation"
+        )
+        t = f.A[:2, 2]
+        td = "<td style='padding:4px 14px;vertical-align:middle'>"
+        th = "<th style='padding:4px 14px;text-align:left'>"
+        deg = np.degrees(angle(f.R_polar))
+        self.readout.value = (
+            "<div><b>Reading R and S off the end keyframe A1.</b> Translation (the last "
+            f"column): t = ({fmt(t[0])}, {fmt(t[1])}), the same for both read-offs</div>"
+            "<table class='p2-trs-table' style='border-collapse:collapse'>"
+            f"<tr>{th}</th>{th}column norms (TRS read-off)</th>{th}polar decomposition</th></tr>"
+            f"<tr>{td}rotation</td>{td}R_trs = {matrix_html(f.R_trs)}</td>"
+            f"{td}R = {matrix_html(f.R_polar)} ({deg:.1f}°)</td></tr>"
+            f"<tr>{td}is it a rotation?</td>{td}R_trsᵀR_trs = "
+            f"{matrix_html(G, _BAD if bad else _GOOD)}"
+            f"<br>{verdict}</td>{td}RᵀR = I always</td></tr>"
+            f"<tr>{td}stretch</td>{td}scales = ({fmt(f.scales[0], 3)}, "
+            f"{fmt(f.scales[1], 3)})</td>{td}S = {matrix_html(f.S_polar)}</td></tr>"
+            "</table>"
+        )
+
+
+def trs_explorer(A=None, A0=None):
+    """Lesson 4: decompose T, R, S, interpolate each part, compose -- animated.
+
+    Parameters
+    ----------
+    A : array_like, shape (3, 3), optional
+        The end keyframe ``A1``. Default: a shear with a translation, where the
+        column-norm read-off fails.
+    A0 : array_like, shape (3, 3), optional
+        The start keyframe (default the identity).
+
+    Returns
+    -------
+    TRSExplorer
+        An ``ipywidgets.VBox``; display it (last line of a cell).
+
+    Examples
+    --------
+    >>> app = trs_explorer()
+    >>> bool(abs((app.figure.R_trs.T @ app.figure.R_trs)[0, 1]) > 0.5)   # a shear
+    True
+    >>> app.matrix.preset.value = "true TRS"
+    >>> bool(abs((app.figure.R_trs.T @ app.figure.R_trs)[0, 1]) < 1e-12)
+    True
+    >>> app.matrix.preset.value = "rotation 90° + translation"
+    >>> app.t.value = 0.5
+    >>> round(app.figure.det_lerp, 3), round(app.figure.det_polar, 3)
+    (0.5, 1.0)
+    """
+    return TRSExplorer(A, A0)

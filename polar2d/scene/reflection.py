@@ -1,0 +1,197 @@
+"""A mirror image (det M < 0), as a scene: the rotation form against the classical one.
+
+Two ways to factor a matrix that flips the F:
+
+- the rotation form ``M = R S`` (:func:`polar2d.polar`): ``R`` is a rotation
+  (det +1), and the flip goes into the symmetric ``S``, which has one negative
+  eigenvalue -- its ellipse has one axis dashed;
+- the classical form ``M = Q P`` (``polar(M, allow_reflection=True)``): ``Q`` is a
+  reflection (det -1) and ``P`` is positive semidefinite, a pure stretch.
+
+Each form shows the F under its orthogonal factor and under the whole M, the
+symmetric factor as an ellipse with its axes, and the determinant and
+eigenvalues read out. For det M > 0 the two forms agree, and the scene says so.
+"""
+
+import numpy as np
+
+from ..polar import polar
+from ..rotation import angle
+from ..style import ROLE
+from .common import as_shape, fmt, legend, nice_limit, shape_extent, shape_items, tick_step
+from .core import Panel, Path, Scene, Text
+from .interp import ellipse_items
+
+__all__ = ["ReflectionScene", "REFLECTION_LAYOUT"]
+
+_CIRCLE = np.column_stack(
+    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
+)
+
+#: panel rectangles (pixels) of the explorer, 1800 x 720; ``*_text`` are text anchors
+REFLECTION_LAYOUT = {
+    "size": (1800, 720),
+    "rot": (75, 60, 480, 480),
+    "S": (615, 60, 260, 260),
+    "rot_text": (605, 365),
+    "refl": (975, 60, 480, 480),
+    "P": (1515, 60, 260, 260),
+    "refl_text": (1505, 365),
+}
+
+
+class ReflectionScene:
+    """Both factorisations of a 2x2 ``M``, side by side.
+
+    Attributes
+    ----------
+    scene : Scene
+    M : ndarray
+    R, S : ndarray
+        The rotation form ``M = R S`` (det R = +1; S has a negative eigenvalue when
+        det M < 0).
+    Q, P : ndarray
+        The classical form ``M = Q P`` (det Q = sign(det M), P positive semidefinite).
+    det_M, det_R, det_Q : float
+    eig_S, eig_P : ndarray
+        Eigenvalues, largest first.
+    theta_R : float
+        The angle of R (degrees); ``mirror_deg`` the direction of Q's mirror line
+        (degrees in [0, 180)), or None when Q is a rotation.
+    """
+
+    def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None):
+        self.style, self.layout = style, layout
+        self.scene = Scene(*layout["size"], style)
+        self.shape = as_shape(shape)
+        s, st = self.scene, style
+        self.p_rot = s.add("refl_rot", Panel(layout["rot"], title="M = R S, R a rotation"))
+        self.p_S = s.add("refl_S", Panel(layout["S"], title="S (symmetric)"))
+        self.p_refl = s.add("refl_refl", Panel(layout["refl"], title="M = Q P, Q a reflection"))
+        self.p_P = s.add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
+        for p in (self.p_S, self.p_P):
+            p.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
+        for p, name in ((self.p_rot, "R F"), (self.p_refl, "Q F")):
+            legend(
+                p,
+                [("■ F", ROLE["ref"]), (f"□ {name}", ROLE["rot"]), ("■ M F", ROLE["M"])],
+                st.label,
+                y=-0.1,
+            )
+        self._half = self._shalf = None
+        self.set_matrix(M)
+
+    def set_matrix(self, M):
+        M = np.array(M, dtype=float)
+        if M.shape != (2, 2) or not np.isfinite(M).all():
+            raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
+        R, S = polar(M)
+        Q, P = polar(M, allow_reflection=True)
+        self.M, self.R, self.S, self.Q, self.P = M, R, S, Q, P
+        self.det_M = float(np.linalg.det(M))
+        self.det_R, self.det_Q = float(np.linalg.det(R)), float(np.linalg.det(Q))
+        self.eig_S = np.linalg.eigvalsh(0.5 * (S + S.T))[::-1]
+        self.eig_P = np.linalg.eigvalsh(0.5 * (P + P.T))[::-1]
+        self.theta_R = float(np.degrees(angle(R)))
+        self.mirror_deg = None
+        if self.det_Q < 0:  # the mirror line: the eigenvector of Q with eigenvalue +1
+            w, V = np.linalg.eigh(0.5 * (Q + Q.T))
+            v = V[:, int(np.argmax(w))]
+            self.mirror_deg = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
+        ext = max(shape_extent(self.shape, A) for A in (M, R, Q, np.eye(2)))
+        half = nice_limit(ext)
+        if half != self._half:
+            self._half = half
+            for p in (self.p_rot, self.p_refl):
+                p.square(half, step=tick_step(half))
+        ev = np.abs(np.concatenate([self.eig_S, self.eig_P]))
+        shalf = nice_limit(float(ev.max()), minimum=1.1)
+        if shalf != self._shalf:
+            self._shalf = shalf
+            for p in (self.p_S, self.p_P):
+                p.square(shalf)
+        self._build_live()
+        return self
+
+    def update(self, M=None):
+        if M is not None:
+            self.set_matrix(M)
+        return self
+
+    # -- items
+    def _shapes(self, panel, U):
+        st = self.style
+        items = shape_items(self.shape, np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
+        items += shape_items(self.shape, self.M, ROLE["M"], st.lw, fill_alpha=0.35)
+        items += shape_items(self.shape, U, ROLE["rot"], st.lw)
+        panel.live[:] = items
+
+    def _build_live(self):
+        st = self.style
+        self._shapes(self.p_rot, self.R)
+        self._shapes(self.p_refl, self.Q)
+        if self.mirror_deg is not None:
+            a = np.radians(self.mirror_deg)
+            u = 2 * self._half * np.array([np.cos(a), np.sin(a)])
+            self.p_refl.live.insert(
+                0, Path(np.array([-u, u]), ROLE["rot"], 0.5 * st.lw, dash=(10, 8))
+            )
+        for p, X in ((self.p_S, self.S), (self.p_P, self.P)):
+            # the F under the stretch, faint: a flip in S shows as a mirrored F
+            items = shape_items(self.shape, X, ROLE["stretch"], 0.4 * st.lw, fill_alpha=0.12)
+            p.live[:] = items + ellipse_items(X, ROLE["stretch"], 0.7 * st.lw)[0]
+        flip = self.det_M < 0
+        rot_rows = [
+            (f"det R = {fmt(self.det_R, 3)}", ROLE["rot"], True),
+            (f"rotation by {self.theta_R:.1f}°", ROLE["rot"], False),
+            ("eigenvalues of S:", ROLE["stretch"], True),
+            (_pair(self.eig_S), ROLE["stretch"], False),
+            ("one < 0: S flips" if flip else "both ≥ 0: no flip", ROLE["stretch"], False),
+        ]
+        if self.mirror_deg is not None:
+            what = f"mirror line: {self.mirror_deg:.1f}°"
+        else:
+            what = "a rotation (det M > 0)"
+        refl_rows = [
+            (f"det Q = {fmt(self.det_Q, 3)}", ROLE["rot"], True),
+            (what, ROLE["rot"], False),
+            ("eigenvalues of P:", ROLE["stretch"], True),
+            (_pair(self.eig_P), ROLE["stretch"], False),
+            ("both ≥ 0: no flip", ROLE["stretch"], False),
+        ]
+        self._rows(self.p_S, self.layout["rot_text"], rot_rows)
+        self._rows(self.p_P, self.layout["refl_text"], refl_rows)
+        if flip:
+            left = "M F = R (S F): S stretches and flips, R turns"
+            right = "M F = Q (P F): P stretches, Q mirrors"
+        else:
+            left = "M F = R (S F): S stretches, R turns"
+            right = "det M > 0: Q = R and P = S, one factorisation"
+        for p, text in ((self.p_rot, left), (self.p_refl, right)):
+            p.live.append(Text(0.0, -0.2, text, ROLE["text"], st.label, va="top", frame=True))
+        title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
+        if title != self.p_refl.title:
+            self.p_refl.title = title
+
+    def _rows(self, panel, anchor, rows):
+        """Readout lines placed at picture pixel ``anchor``, as text of ``panel``."""
+        size = self.style.readout
+        x, y, w, h = panel.rect
+        for k, (text, color, bold) in enumerate(rows):
+            px, py = anchor[0], anchor[1] + k * 1.45 * size
+            panel.live.append(
+                Text(
+                    (px - x) / w,
+                    1.0 - (py - y) / h,
+                    text,
+                    color,
+                    size,
+                    va="top",
+                    bold=bold,
+                    frame=True,
+                )
+            )
+
+
+def _pair(ev):
+    return f"{fmt(ev[0], 3)}, {fmt(ev[1], 3)}"

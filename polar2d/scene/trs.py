@@ -1,0 +1,280 @@
+"""The notes' pipeline, as a scene: decompose T, R, S, interpolate each part, compose.
+
+Three areas: the F under the naive affine blend ``(1 - t) A0 + t A1``; the F under
+the TRS pipeline (each keyframe decomposed as ``T R S``, the translation blended
+linearly, the angle on the shorter arc, ``S`` entrywise, then composed); and a
+readout of the three parts at t with the area (``det``) of both blends.
+
+Both F panels share one fixed square view that covers both ends and every frame in
+between, so the F never leaves the picture and the view does not jump while t
+moves. The translation path (the straight segment from ``t0`` to ``t1``) is drawn
+faintly in both panels, with a dot at ``T_t``: both blends move the origin the same
+way; only the linear part differs.
+"""
+
+import numpy as np
+
+from .. import shapes
+from ..affine import decompose, decompose_trs
+from ..interpolate import interp_polar, lerp
+from ..rotation import wrap_angle
+from ..style import ROLE
+from .common import as_shape, det2, fmt, legend, nice_limit, shape_items, tick_step
+from .core import Arrow, Dots, Panel, Path, Scene, Text
+from .interp import collapse_kind, ellipse_items
+
+__all__ = ["TRSScene", "TRS_LAYOUT", "trs_parts"]
+
+_TS = np.linspace(0.0, 1.0, 101)
+_GHOSTS = (0.25, 0.5, 0.75)
+_CIRCLE = np.column_stack(
+    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
+)
+
+#: panel rectangles (pixels) of the lesson explorer, 1800 x 720
+TRS_LAYOUT = {
+    "size": (1800, 720),
+    "lerp": (85, 60, 560, 520),
+    "trs": (735, 60, 560, 520),
+    "parts": (1385, 60, 400, 330),  # the readout text
+    "dial": (1395, 450, 170, 170),  # R(theta_t) on the unit circle
+    "stretch": (1605, 450, 170, 170),  # S_t as an ellipse
+}
+
+
+def trs_parts(A0, A1, t):
+    """The three parts of the pipeline at ``t``: ``(T_t, theta_t, S_t)``.
+
+    ``T_t`` is the blended translation, ``theta_t`` the angle (radians, in
+    ``(-pi, pi]``) moved along the shorter arc from the angle of ``R0`` to that of
+    ``R1``, and ``S_t`` the entrywise blend of the stretches. Composing them gives
+    :func:`polar2d.interp_polar`.
+
+    Examples
+    --------
+    >>> A1 = [[0, -1, 2], [1, 0, 0], [0, 0, 1]]        # a quarter turn, moved by (2, 0)
+    >>> T, theta, S = trs_parts(np.eye(3), A1, 0.5)
+    >>> T, round(float(np.degrees(theta)), 6), S.round(12) + 0.0
+    (array([1., 0.]), 45.0, array([[1., 0.],
+           [0., 1.]]))
+    """
+    (t0, R0, S0), (t1, R1, S1) = decompose(A0), decompose(A1)
+    a0 = float(np.arctan2(R0[1, 0], R0[0, 0]))
+    a1 = float(np.arctan2(R1[1, 0], R1[0, 0]))
+    t = float(t)
+    theta = float(wrap_angle(a0 + t * wrap_angle(a1 - a0)))
+    return (1 - t) * t0 + t * t1, theta, (1 - t) * S0 + t * S1
+
+
+class TRSScene:
+    """The TRS pipeline picture from ``A0`` to ``A1`` (3x3 affine) at ``t``.
+
+    Attributes
+    ----------
+    scene : Scene
+    A0, A1, t, ghosts
+    A : ndarray
+        ``A1``, the end matrix that the column-norm read-off is about.
+    R_trs, scales : ndarray
+        The column-norm read-off of ``A1`` (:func:`polar2d.decompose_trs`).
+    R_polar, S_polar : ndarray
+        The polar factors of ``A1``'s linear part.
+    M_lerp, M_polar : ndarray
+        The naive blend and the pipeline at t; ``det_lerp``, ``det_polar`` their areas.
+    T_t, theta_t, S_t
+        The three parts at t (:func:`trs_parts`); ``theta_t`` in radians.
+    collapsed : str or None
+        What the naive blend squashes the F to at t ("point", "line" or None).
+    """
+
+    def __init__(self, A0, A1, t, style, layout=TRS_LAYOUT, shape=None, ghosts=False):
+        self.style = style
+        self.layout = layout
+        self.scene = Scene(*layout["size"], style)
+        self.shape = as_shape(shape)
+        s, st = self.scene, style
+        self.p_lerp = s.add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
+        self.p_trs = s.add("trs_pipeline", Panel(layout["trs"], title="TRS: T_t · R(θ_t) · S_t"))
+        x, y, w, h = layout["parts"]
+        self.p_parts = s.add(
+            "trs_parts", Panel(layout["parts"], xlim=(0, w), ylim=(0, h), frame=False)
+        )
+        self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θ_t)").square(1.25))
+        self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
+        self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="S_t"))
+        self.p_S.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
+        self._shalf = None
+        legend(
+            self.p_lerp,
+            [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● T_t", "black")],
+            st.label,
+            y=-0.1,
+        )
+        legend(
+            self.p_trs,
+            [("■ TRS F", ROLE["polar"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● T_t", "black")],
+            st.label,
+            y=-0.1,
+        )
+        self.ghosts = bool(ghosts)
+        self.t = float(t)
+        self._view = None
+        self.A0 = self.A1 = None
+        self.set_ends(_affine(A0), _affine(A1))
+
+    # -- state
+    def set_ends(self, A0=None, A1=None):
+        """New keyframes (either or both); on an error nothing changes."""
+        A0 = self.A0 if A0 is None else _affine(A0)
+        A1 = self.A1 if A1 is None else _affine(A1)
+        (_, R0, S0), (_, R1, S1) = decompose(A0), decompose(A1)
+        new = dict(
+            A0=A0,
+            A1=A1,
+            A=A1,
+            R_polar=R1,
+            S_polar=S1,
+            _lerp=lerp(A0, A1, _TS),
+            _polar=interp_polar(A0, A1, _TS),
+            _angles=tuple(float(np.arctan2(R[1, 0], R[0, 0])) for R in (R0, R1)),
+        )
+        _, new["R_trs"], new["scales"] = decompose_trs(A1)
+        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
+        shalf = nice_limit(float(ev.max()), minimum=1.1)
+        self.__dict__.update(new)
+        self._set_view()
+        if shalf != self._shalf:
+            self._shalf = shalf
+            self.p_S.square(shalf)
+        self.set_t(self.t)
+
+    def _set_view(self):
+        kind, base = self.shape
+        pts = base if kind == "polygon" else np.vstack(base)
+        frames = np.concatenate([self._lerp, self._polar])
+        P = np.concatenate([shapes.transform(A, pts) for A in frames])
+        P = np.vstack([P, [[0.0, 0.0]], self.A0[:2, 2], self.A1[:2, 2]])
+        center = np.round(0.5 * (P.min(0) + P.max(0)) / 0.25) * 0.25
+        dx, dy = np.abs(P - center).max(axis=0)
+        _, _, w, h = self.p_lerp.rect
+        half = nice_limit(max(dy, dx * h / w) if w >= h else max(dx, dy * w / h), step=0.25)
+        view = (float(half), tuple(center))
+        if view != self._view:
+            self._view = view
+            for p in (self.p_lerp, self.p_trs):
+                p.square(half, center=center, step=tick_step(half))
+
+    def set_ghosts(self, on=True):
+        self.ghosts = bool(on)
+        self.set_t(self.t)
+
+    def set_t(self, t):
+        self.t = min(max(float(t), 0.0), 1.0)
+        self.M_lerp = lerp(self.A0, self.A1, self.t)
+        self.M_polar = interp_polar(self.A0, self.A1, self.t)
+        self.det_lerp = float(det2(self.M_lerp))
+        self.det_polar = float(det2(self.M_polar))
+        self.T_t, self.theta_t, self.S_t = trs_parts(self.A0, self.A1, self.t)
+        self.collapsed = collapse_kind(self.M_lerp)
+        self._build_live()
+
+    def update(self, t=None, A0=None, A1=None, ghosts=None):
+        if ghosts is not None:
+            self.ghosts = bool(ghosts)
+        if t is not None:
+            self.t = float(t)
+        if A0 is not None or A1 is not None:
+            self.set_ends(A0, A1)
+        else:
+            self.set_t(self.t)
+        return self
+
+    # -- items
+    def _frame_items(self, panel, frames, current, color):
+        st = self.style
+        items = [Path(np.array([self.A0[:2, 2], self.A1[:2, 2]]), "black", 0.5 * st.lw, alpha=0.3)]
+        for A in (self.A0, self.A1):
+            items += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
+        if self.ghosts:
+            for g in _GHOSTS:
+                A = frames[int(round(g * (len(_TS) - 1)))]
+                items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
+        items += shape_items(self.shape, current, color, st.lw, fill_alpha=0.35)
+        items.append(Dots([self.T_t], "black", 0.8 * st.dot))
+        panel.live[:] = items
+
+    def _build_live(self):
+        st = self.style
+        a, b = self.p_lerp, self.p_trs
+        self._frame_items(a, self._lerp, self.M_lerp, ROLE["lerp"])
+        if self.collapsed:
+            word = "collapsed to a point" if self.collapsed == "point" else "collapsed onto a line"
+            a.live.append(
+                Text(
+                    *self.M_lerp[:2, 2],
+                    word,
+                    ROLE["lerp"],
+                    st.readout,
+                    ha="center",
+                    va="bottom",
+                    bold=True,
+                    offset=(0, 22),
+                )
+            )
+        self._frame_items(b, self._polar, self.M_polar, ROLE["polar"])
+        self._parts_items()
+        self._dial_items()
+        items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.7 * st.lw)
+        self.p_S.live[:] = items
+
+    def _dial_items(self):
+        """R(theta_t): its direction on the unit circle, the arc from 0, both ends grey."""
+        st, th = self.style, self.theta_t
+        items = []
+        for a in self._angles:
+            u = np.array([np.cos(a), np.sin(a)])
+            items.append(Path(np.array([[0.0, 0.0], u]), ROLE["ref"], 0.5 * st.lw, dash=(8, 6)))
+        arc = np.linspace(0.0, th, 40)
+        items.append(Path(0.45 * np.column_stack([np.cos(arc), np.sin(arc)]), ROLE["rot"], 3.0))
+        items.append(Arrow((0, 0), (np.cos(th), np.sin(th)), ROLE["rot"], 0.8 * st.lw))
+        self.p_dial.live[:] = items
+
+    def _parts_items(self):
+        st, p = self.style, self.p_parts
+        size = st.readout
+        h = p.rect[3]
+        T, S = self.T_t, self.S_t
+        items = []
+
+        def line(y, text, color, bold=False):
+            items.append(Text(0, h - y, text, color, size, va="middle", bold=bold))
+
+        line(18, f"t = {self.t:.2f}", "black", bold=True)
+        line(60, f"T_t = ({fmt(T[0])}, {fmt(T[1])})", "black")
+        line(100, f"θ_t = {np.degrees(self.theta_t):.1f}°", ROLE["rot"])
+        # S_t as a 2x2 matrix: two rows of numbers between brackets
+        line(158, "S_t =", ROLE["stretch"])
+        for i, y in enumerate((140, 176)):
+            for j, x in enumerate((200.0, 300.0)):
+                items.append(
+                    Text(x, h - y, fmt(S[i, j]), ROLE["stretch"], size, ha="right", va="middle")
+                )
+        top, bot = h - 120, h - 196
+        for x0, d in ((95.0, 10.0), (312.0, -10.0)):
+            pts = np.array([[x0 + d, top], [x0, top], [x0, bot], [x0 + d, bot]])
+            items.append(Path(pts, ROLE["stretch"], 2.5))
+        line(232, "area (det):", "black")
+        line(270, f"naive blend  {fmt(self.det_lerp, 3)}", ROLE["lerp"], bold=True)
+        line(308, f"TRS pipeline  {fmt(self.det_polar, 3)}", ROLE["polar"], bold=True)
+        p.live[:] = items
+
+
+def _affine(A):
+    A = np.array(A, dtype=float)
+    if A.shape == (2, 2):
+        B = np.eye(3)
+        B[:2, :2] = A
+        A = B
+    if A.shape != (3, 3) or not np.isfinite(A).all():
+        raise ValueError(f"A must be a finite 3x3 affine matrix, got {A!r}")
+    return A
