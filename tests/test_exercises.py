@@ -1,4 +1,4 @@
-"""Tests of the self-check checkers in polar2d.exercises.
+"""Tests of the self-check checkers in polar2d.exercises (one module per lesson).
 
 The expected answers are computed here in a different way from the checkers (SVD
 polar factors, explicit formulas, scipy when it helps), so a wrong checker fails.
@@ -15,7 +15,19 @@ import pytest
 from polar2d import exercises as ex
 
 # A few things a student might type instead of a number.
-WEIRD = ["0.5", "", True, 1 + 2j, [1, 2, 3], {"a": 1}, float("nan"), float("inf"), print]
+WEIRD = [
+    "half",
+    "",
+    "1/0",
+    "nan",
+    True,
+    1 + 2j,
+    [1, 2, 3],
+    {"a": 1},
+    float("nan"),
+    float("inf"),
+    print,
+]
 
 M_KNOB = np.array([[1.0, -2.0], [3.0, 1.0]])
 A_TRS = np.array(
@@ -326,9 +338,99 @@ def test_degenerate_matrix_random(seed):
     assert not ex.check_degenerate_matrix(M + np.array([[0, 0.1], [0, 0]])).ok
 
 
-def test_degenerate_preset_gets_a_nudge():
-    fb = ex.check_degenerate_matrix([[1, 0], [0, -1]])
-    assert fb.ok and "m12" in fb.message
+def test_degenerate_matrix_refuses_the_lessons_own_example():
+    # the question asks for a matrix *other than* [[1, 0], [0, -1]]
+    for M in ([[1, 0], [0, -1]], [[1.0, 0.0], [0.0, -1.0]], [["1", "0"], ["0", "-1"]]):
+        fb = ex.check_degenerate_matrix(M)
+        assert fb.answered and not fb.ok, fb.message
+        assert "lesson's own example" in fb.message
+    # ... and its hint does not hand over another answer
+    assert "[[" not in ex.check_degenerate_matrix([[1, 0], [0, -1]]).message
+    # its multiples and its negative are other matrices, and degenerate
+    assert ex.check_degenerate_matrix([[2, 0], [0, -2]]).ok
+    assert ex.check_degenerate_matrix([[-1, 0], [0, 1]]).ok
+    assert ex.check_degenerate_matrix([[0, 1], [1, 0]]).ok
+
+
+@pytest.mark.parametrize(
+    "wrong, words",
+    [
+        ([[1, 1], [1, 1]], "m21 = m12, good"),
+        ([[1, 2], [0, -1]], "m11 + m22 = 0, good"),
+        ([[1, 2], [3, 4]], "two brackets"),
+        ([[0, 0], [0, 0]], "zero matrix"),
+        ([1, 0, 0, -1], "shape"),
+        ("[[1, 0], [0, -1]]", "piece of text"),
+    ],
+)
+def test_degenerate_matrix_typical_wrong_answers(wrong, words):
+    fb = ex.check_degenerate_matrix(wrong)
+    assert fb.answered and not fb.ok
+    assert words in fb.message, fb.message
+
+
+# The right answers of the number checkers, typed as text the apps accept.
+AS_TEXT = {
+    "check_halfway_area": ["1/2", "0.5", " 0,5 ", "2/4"],
+    "check_collapse_t": ["1/2", "0.5", "0,5", " 1/2 "],
+    "check_knob_angle": [repr(_theta_star(M_KNOB))],
+    "check_polar_halfway_area": ["9/4", "2.25", "2,25"],
+    "check_column_angle": ["45", "90/2", "45.0"],
+    "check_negative_eigenvalues": ["1", "2/2"],
+    "check_shortest_arc": ["345/2", "172.5", "−187.5"],  # a Unicode minus, too
+}
+
+
+@pytest.mark.parametrize("name", sorted(AS_TEXT))
+def test_numbers_typed_as_text_are_read_like_the_apps_do(name):
+    call, _, wrong = CASES[name]
+    for text in AS_TEXT[name]:
+        fb = call(text)
+        assert fb.ok and fb.answered, (text, fb.message)
+    fb = call(str(wrong))
+    assert fb.answered and not fb.ok, fb.message
+    for text, words in [("1/x", "Could not read"), ("", "empty"), ("1/0", "Could not read")]:
+        fb = call(text)
+        assert fb.answered and not fb.ok
+        assert words in fb.message, (text, fb.message)
+
+
+def test_every_number_checker_reads_text():
+    numeric = {n for n, (_, right, _) in CASES.items() if isinstance(right, (int, float))}
+    assert numeric == set(AS_TEXT)
+
+
+def test_collapse_t_fraction_wrong_answers():
+    assert "rotation" in ex.check_collapse_t("0/1").message
+    assert "rotation" in ex.check_collapse_t("1").message
+    assert "between" in ex.check_collapse_t("3/2").message
+    assert "Which t" in ex.check_collapse_t("1/4").message
+
+
+def test_array_checkers_read_text_entries():
+    assert ex.check_translation(A_TRS, ["3", "-3/2"]).ok
+    assert ex.check_column_scales(A_TRS, ["2", "1/2"]).ok
+    assert "order" in ex.check_column_scales(A_TRS, ["1/2", "2"]).message
+    fb = ex.check_translation(A_TRS, ["3", "one"])
+    assert fb.answered and not fb.ok and "Could not read 'one'" in fb.message
+    fb = ex.check_degenerate_matrix([["1/2", "2"], ["2", "-1/2"]])
+    assert fb.ok, fb.message
+
+
+def test_knob_function_messages_show_each_matrix_once():
+    def nan_knob(M):
+        return float("nan"), 0.0
+
+    def degenerate_nan(M):
+        c, s = _knob_no_degenerate(M)
+        return c, s
+
+    for fn in (nan_knob, degenerate_nan, _knob_swapped, _knob_not_normalised, _knob_atan):
+        text = ex.check_knob_function(fn).message
+        assert text.count("[[") == 1, text
+        assert "\n" not in text, text
+    text = ex.check_knob_function(degenerate_nan).message
+    assert "the degenerate matrix [[1, 0], [0, -1]]," in text, text
 
 
 def test_shortest_arc_against_angle_blend():
@@ -353,6 +455,40 @@ def test_feedback_display():
     assert "&lt;b&gt;" in fb._repr_html_()
     assert repr(fb) == str(fb) == "✘ Not yet: a <b> & c"
     assert bool(ex.Feedback(True, "x"))
+
+
+def test_one_module_per_lesson_each_small():
+    from pathlib import Path
+
+    pkg = Path(ex.__file__).parent
+    names = sorted(p.name for p in pkg.glob("*.py"))
+    assert names == [
+        "__init__.py",
+        "_feedback.py",
+        "lesson1.py",
+        "lesson2.py",
+        "lesson3.py",
+        "lesson4.py",
+        "lesson5.py",
+    ]
+    for p in pkg.glob("*.py"):
+        n = len(p.read_text(encoding="utf-8").splitlines())
+        assert n < 400, f"{p.name} has {n} lines"
+
+
+def test_every_checker_name_imports_from_the_package():
+    import importlib
+
+    for name in ex.__all__:
+        assert hasattr(ex, name), name
+    # and each lesson module lists what the package re-exports from it
+    found = []
+    for n in range(1, 6):
+        mod = importlib.import_module(f"polar2d.exercises.lesson{n}")
+        for name in mod.__all__:
+            assert getattr(ex, name) is getattr(mod, name), name
+        found += mod.__all__
+    assert sorted(found) == sorted(set(ex.__all__) - {"Feedback"})
 
 
 def test_imports_numpy_only():

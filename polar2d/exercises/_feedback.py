@@ -1,0 +1,211 @@
+"""Shared machinery of the self-checks: the :class:`Feedback` box and readers that turn
+whatever a student typed into a number or an array without ever raising.
+
+Every lesson module (``lesson1`` ... ``lesson5``) builds its checkers from these.
+Numbers may also be typed as text, as in the apps' entry boxes (``"1/2"``, ``"0,5"``):
+:func:`polar2d.entry.parse_entry` reads them.
+"""
+
+import html
+import math
+import numbers
+
+import numpy as np
+
+from ..entry import parse_entry
+
+__all__ = [
+    "Feedback",
+    "not_answered",
+    "is_placeholder",
+    "contains_placeholder",
+    "read_number",
+    "read_array",
+    "read_matrix",
+    "rot",
+    "close",
+    "angle_close",
+]
+
+
+class Feedback:
+    """The result of a self-check.
+
+    Attributes
+    ----------
+    ok : bool
+        True when the answer is right.
+    answered : bool
+        False while the placeholder (``...``) is still in place.
+    message : str
+        The feedback text shown to the student.
+
+    ``bool(feedback)`` is ``feedback.ok``; in a notebook the object displays as its
+    message (plain text, or a coloured box in JupyterLab).
+    """
+
+    _MARK = {"ok": "✔ Correct:", "wrong": "✘ Not yet:", "todo": "…"}
+    _COLOUR = {"ok": "#0072B2", "wrong": "#D55E00", "todo": "#777777"}  # Okabe-Ito
+
+    def __init__(self, ok, message, answered=True):
+        self.ok = bool(ok)
+        self.answered = bool(answered)
+        self.message = str(message)
+
+    @property
+    def _kind(self):
+        if not self.answered:
+            return "todo"
+        return "ok" if self.ok else "wrong"
+
+    def __bool__(self):
+        return self.ok
+
+    def __str__(self):
+        return f"{self._MARK[self._kind]} {self.message}"
+
+    def __repr__(self):
+        return str(self)
+
+    def _repr_html_(self):
+        colour = self._COLOUR[self._kind]
+        return (
+            f'<div class="p2-feedback" style="border-left: 6px solid {colour}; '
+            f'padding: 4px 10px; margin: 4px 0;">{html.escape(str(self))}</div>'
+        )
+
+
+# ---------------------------------------------------------------------------
+# helpers: reading what a student typed, without ever raising
+# ---------------------------------------------------------------------------
+
+
+def not_answered(what, placeholder):
+    return Feedback(
+        False,
+        f"Not answered yet: replace the ... in `{placeholder}` with {what}, "
+        "then run the cell again.",
+        answered=False,
+    )
+
+
+def is_placeholder(x):
+    return x is Ellipsis or x is None
+
+
+def contains_placeholder(x):
+    """True for ``...`` or ``None`` anywhere in nested lists/tuples, e.g. ``[..., ...]``."""
+    if is_placeholder(x):
+        return True
+    if isinstance(x, (list, tuple)):
+        return any(contains_placeholder(v) for v in x)
+    return False
+
+
+def read_number(x, placeholder):
+    """Return ``(value, None)`` or ``(None, Feedback)`` explaining what is wrong."""
+    if is_placeholder(x):
+        return None, not_answered("a number", placeholder)
+    if isinstance(x, bool) or isinstance(x, np.bool_):
+        return None, Feedback(False, "That is True/False; this question wants a number.")
+    if isinstance(x, str):  # as typed into an app's entry box: "1/2", "0,5", "-3"
+        x, problem = _parse_text(x)
+        if problem is not None:
+            return None, problem
+    if isinstance(x, numbers.Complex) and not isinstance(x, numbers.Real):
+        return None, Feedback(False, "That is a complex number; the answer is a real number.")
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        return None, Feedback(False, f"Could not read {type(x).__name__} as a number.")
+    if a.size != 1:
+        return None, Feedback(
+            False, f"That has {a.size} numbers (shape {a.shape}); the answer is one number."
+        )
+    v = float(a.reshape(()))
+    if not math.isfinite(v):
+        return None, Feedback(False, "That is NaN or infinite; the answer is a finite number.")
+    return v, None
+
+
+def _parse_text(text):
+    """Read a number typed as text, as the apps' entry boxes do (:func:`parse_entry`).
+
+    Returns ``(value, None)`` or ``(None, Feedback)``.
+    """
+    if not text.strip():
+        return None, Feedback(False, "That is empty text: type a number (no quotes needed).")
+    value, problem = parse_entry(text)
+    if problem is not None:
+        return None, Feedback(
+            False,
+            f"Could not read {text.strip()!r} as a number: type a decimal such as 0.25 "
+            "or a fraction such as 1/4.",
+        )
+    return value, None
+
+
+def _parse_strings(x):
+    """Replace the text entries of nested lists/tuples by numbers (``"1/2"`` -> 0.5).
+
+    Returns ``(x, None)`` or ``(None, Feedback)``.
+    """
+    if isinstance(x, str):
+        return _parse_text(x)
+    if isinstance(x, (list, tuple)):
+        out = []
+        for v in x:
+            v, problem = _parse_strings(v)
+            if problem is not None:
+                return None, problem
+            out.append(v)
+        return out, None
+    return x, None
+
+
+def read_array(x, shape, placeholder, what):
+    """Return ``(array, None)`` or ``(None, Feedback)``."""
+    if is_placeholder(x):
+        return None, not_answered(what, placeholder)
+    if contains_placeholder(x):
+        return None, not_answered(what, placeholder)
+    if isinstance(x, str):
+        return None, Feedback(
+            False, f"That is one piece of text ({x!r}); type a list of numbers, e.g. {what}."
+        )
+    x, problem = _parse_strings(x)
+    if problem is not None:
+        return None, problem
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        return None, Feedback(False, f"Could not read that as numbers; the answer is {what}.")
+    if a.shape != shape:
+        return None, Feedback(
+            False, f"That has shape {a.shape}; the answer is {what} (shape {shape})."
+        )
+    if not np.isfinite(a).all():
+        return None, Feedback(False, "That contains NaN or infinity.")
+    return a, None
+
+
+def read_matrix(M, name="M"):
+    a = np.asarray(M, dtype=float)
+    if a.shape != (2, 2):
+        raise ValueError(f"{name} must be a 2x2 matrix, got shape {a.shape}")
+    return a
+
+
+def rot(theta):
+    c, s = math.cos(theta), math.sin(theta)
+    return np.array([[c, -s], [s, c]])
+
+
+def close(a, b, atol):
+    return abs(a - b) <= atol
+
+
+def angle_close(a, b, atol):
+    """Angles equal modulo 2 pi (radians)."""
+    d = (a - b + math.pi) % (2 * math.pi) - math.pi
+    return abs(d) <= atol

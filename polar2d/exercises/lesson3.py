@@ -1,0 +1,98 @@
+"""Self-checks of lesson 3: polar interpolation."""
+
+import math
+
+import numpy as np
+
+from ._feedback import Feedback, close, is_placeholder, not_answered, read_number, rot
+
+__all__ = [
+    "check_polar_halfway_area",
+    "WHY_LERP_S_CHOICES",
+    "check_why_lerp_s",
+]
+
+
+def check_polar_halfway_area(my_area):
+    """Lesson 3: area of the polar interpolation at t = 0.5 from I to 2 R(90 deg).
+
+    Examples
+    --------
+    >>> check_polar_halfway_area(2.5).ok
+    False
+    """
+    v, bad = read_number(my_area, "my_area = ...")
+    if bad is not None:
+        return bad
+    # polar factors: M0 = I * I, M1 = R(90) * 2I; halfway S = 1.5 I, R = R(45)
+    S_half = 0.5 * np.eye(2) + 0.5 * (2 * np.eye(2))
+    expected = float(np.linalg.det(S_half))
+    lerp_area = float(np.linalg.det(0.5 * np.eye(2) + 0.5 * 2 * rot(math.pi / 2)))
+    if close(v, expected, 5e-3):
+        return Feedback(
+            True,
+            "the rotation contributes area 1, so only the lerped stretch S counts.",
+        )
+    if close(v, lerp_area, 5e-3):
+        return Feedback(
+            False,
+            "That is the area of the naive lerp, which shrinks. Polar interpolation "
+            "lerps S and turns R separately.",
+        )
+    if close(v, 2.5, 5e-3):
+        return Feedback(
+            False,
+            "That is the average of the two areas (1 and 4). But it is S that is "
+            "lerped, not its determinant: find S at t = 0.5 first.",
+        )
+    if close(v, 2.0, 5e-3):
+        return Feedback(
+            False, "Not the geometric mean of the areas: find S at t = 0.5, then its det."
+        )
+    if close(v, 1.5, 5e-3):
+        return Feedback(
+            False,
+            "That is the scale factor along each axis. Area multiplies the two scales.",
+        )
+    return Feedback(
+        False,
+        "Not quite. Split both ends into R and S, lerp S, then det(R_t S_t) = det(S_t).",
+    )
+
+
+#: The choices offered in lesson 3 for "why may S be interpolated linearly?".
+WHY_LERP_S_CHOICES = {
+    "a": "Lerping any matrix keeps its determinant.",
+    "b": "A blend of two symmetric matrices is again symmetric: a stretch along "
+    "two perpendicular axes, with no rotation hidden in it.",
+    "c": "Symmetric matrices commute with every rotation.",
+    "d": "S is always a diagonal matrix.",
+}
+
+_WHY_LERP_S_FEEDBACK = {
+    "a": "Lesson 1 showed the opposite: the lerp of two rotations loses area.",
+    "b": "(1 - t) S0 + t S1 is symmetric because each term is; it never contains "
+    "a rotation that the lerp could shrink.",
+    "c": "Try S = [[2, 0], [0, 1]] and a 90° rotation: R S and S R differ. "
+    "Only multiples of I commute with every rotation.",
+    "d": "Only when the stretch axes are the coordinate axes. In general S has "
+    "off-diagonal entries; it is symmetric, not diagonal.",
+}
+
+
+def check_why_lerp_s(my_choice):
+    """Lesson 3: multiple choice, one of the letters in :data:`WHY_LERP_S_CHOICES`.
+
+    Examples
+    --------
+    >>> check_why_lerp_s("a").ok
+    False
+    >>> check_why_lerp_s("z").ok
+    False
+    """
+    if is_placeholder(my_choice):
+        return not_answered('a letter in quotes, e.g. "a"', "my_choice = ...")
+    letter = str(my_choice).strip().strip("()").lower()
+    if letter not in WHY_LERP_S_CHOICES:
+        return Feedback(False, f"Choose one of {', '.join(repr(k) for k in WHY_LERP_S_CHOICES)}.")
+    return Feedback(letter == "b", _WHY_LERP_S_FEEDBACK[letter])

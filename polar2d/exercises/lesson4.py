@@ -1,0 +1,120 @@
+"""Self-checks of lesson 4: affine matrices and TRS."""
+
+import math
+
+import numpy as np
+
+from ._feedback import Feedback, close, read_array, read_matrix, read_number
+
+__all__ = [
+    "check_translation",
+    "check_column_scales",
+    "check_column_angle",
+]
+
+
+def _affine(A):
+    a = np.asarray(A, dtype=float)
+    if a.shape != (3, 3):
+        raise ValueError(f"A must be a 3x3 affine matrix, got shape {a.shape}")
+    return a
+
+
+def check_translation(A, my_t):
+    """Lesson 4: the translation ``[tx, ty]`` of a 3x3 affine matrix `A`.
+
+    Examples
+    --------
+    >>> A = [[0.0, -2.0, 3.0], [1.0, 0.0, -1.0], [0.0, 0.0, 1.0]]
+    >>> check_translation(A, [0.0, 1.0]).ok
+    False
+    """
+    A = _affine(A)
+    v, bad = read_array(my_t, (2,), "my_t = ...", "two numbers [tx, ty]")
+    if bad is not None:
+        return bad
+    expected = A[:2, 2]
+    if np.allclose(v, expected, atol=5e-3):
+        return Feedback(True, "translation is the top of the last column.")
+    if np.allclose(v, expected[::-1], atol=5e-3):
+        return Feedback(False, "Right numbers, wrong order: tx comes first.")
+    for j, what in ((0, "first"), (1, "second")):
+        if np.allclose(v, A[:2, j], atol=5e-3):
+            return Feedback(
+                False,
+                f"That is the {what} column: where the linear part sends an axis. "
+                "Translation is the column that multiplies the homogeneous 1.",
+            )
+    if np.allclose(v, A[2, :2], atol=5e-3):
+        return Feedback(False, "That is the bottom row, which is [0, 0, 1] for every affine A.")
+    return Feedback(False, "Not quite. Where does A put the homogeneous 1 of [x, y, 1]?")
+
+
+def check_column_scales(A, my_scales):
+    """Lesson 4: the two scales of a true TRS matrix, read off as column norms.
+
+    Examples
+    --------
+    >>> A = [[0.0, -2.0, 3.0], [1.0, 0.0, -1.0], [0.0, 0.0, 1.0]]
+    >>> check_column_scales(A, [0.0, 0.0]).ok
+    False
+    """
+    L = _affine(A)[:2, :2]
+    v, bad = read_array(my_scales, (2,), "my_scales = ...", "two numbers [s1, s2]")
+    if bad is not None:
+        return bad
+    expected = np.linalg.norm(L, axis=0)
+    if np.allclose(v, expected, atol=5e-3):
+        return Feedback(True, "each column of R S is a column of R stretched by its scale.")
+    if np.allclose(v, expected[::-1], atol=5e-3):
+        return Feedback(False, "Right numbers, wrong order: s1 belongs to the first column.")
+    if np.allclose(v, expected**2, atol=5e-3):
+        return Feedback(False, "Those are squared lengths: take the square root.")
+    if np.allclose(v, np.linalg.norm(L, axis=1), atol=5e-3):
+        return Feedback(False, "Those are the lengths of the rows; use the columns.")
+    if np.allclose(v, np.diag(L), atol=5e-3):
+        return Feedback(
+            False,
+            "Those are the diagonal entries. With a rotation in front they are not the "
+            "scales: use the lengths of the columns (np.linalg.norm(..., axis=0)).",
+        )
+    if np.any(v < 0):
+        return Feedback(False, "A length cannot be negative.")
+    return Feedback(False, "Not quite. Take the length of each column of the 2x2 part.")
+
+
+def check_column_angle(L, my_angle_deg):
+    """Lesson 4: the angle between the two columns of `L`, in degrees.
+
+    Examples
+    --------
+    >>> check_column_angle([[1.0, 1.0], [0.0, 1.0]], 90).ok
+    False
+    """
+    L = read_matrix(L, "L")
+    v, bad = read_number(my_angle_deg, "my_angle_deg = ...")
+    if bad is not None:
+        return bad
+    a, b = L[:, 0], L[:, 1]
+    expected = math.degrees(
+        math.acos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1))
+    )
+    if close(v, expected, 0.5):
+        if abs(expected - 90) <= 0.5:
+            return Feedback(True, "the columns are orthogonal, so the read-off works here.")
+        return Feedback(
+            True,
+            "the columns are not perpendicular, so normalising them cannot give a "
+            "rotation: the column-norm read-off fails on this matrix.",
+        )
+    if close(v, 90.0, 0.5):
+        return Feedback(
+            False,
+            "90° would mean the read-off works. Compute it: the cosine of the angle is "
+            "a·b / (|a| |b|) for the two columns a and b.",
+        )
+    if close(math.degrees(v), expected, 0.5):
+        return Feedback(False, "That looks like radians; the question asks for degrees.")
+    return Feedback(
+        False, "Not quite. Use cos(angle) = a·b / (|a| |b|) with the two columns a and b."
+    )
