@@ -1,10 +1,11 @@
 """Every lesson runs top to bottom in a fresh kernel under nbval.
 
 nbval runs on temporary copies of ``notebooks/*.ipynb`` into which the expected text
-of the ``# NBVAL_CHECK_OUTPUT`` cells (``tests/notebook_outputs.json``) is put back
-as stored output, so that nbval really compares those cells (see the docstring of
-``tests/test_notebooks_clean.py``). ``--nbval-lax`` checks no other output: widget and
-figure reprs change from run to run. Any cell that raises fails its notebook.
+of the checked cells (cell tag ``nbval-check-output``), kept in
+``tests/notebook_outputs.json``, is put back as stored output, so that nbval really
+compares those cells (see the docstring of ``tests/test_notebooks_clean.py``).
+``--nbval-lax`` checks no other output: widget and figure reprs change from run to run.
+Any cell that raises fails its notebook.
 """
 
 import xml.etree.ElementTree as ET
@@ -17,7 +18,7 @@ from .test_notebooks_clean import ALL, NB_DIR, _is_checked, load_expected, run_n
 
 
 def with_expected_outputs(src, dst, expected):
-    """Copy notebook `src` to `dst`, marked cells stored as run with their expected text."""
+    """Copy notebook `src` to `dst`, checked cells stored as run with their expected text."""
     nb = nbformat.read(src, as_version=4)
     count = 0
     for cell in nb.cells:

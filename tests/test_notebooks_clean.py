@@ -3,25 +3,32 @@
 Outputs
 -------
 Notebooks are committed without any outputs and without execution counts: a student
-opens a pristine lesson. The cells whose first line is ``# NBVAL_CHECK_OUTPUT`` print
-deterministic text, and what they must print is kept beside the tests, in
-``tests/notebook_outputs.json`` (notebook name -> cell id -> expected stdout).
+opens a pristine lesson. The *checked* cells print deterministic text, and what they
+must print is kept beside the tests, in ``tests/notebook_outputs.json`` (notebook name
+-> cell id -> expected stdout).
 
-Why not store it in the notebooks: ``pytest --nbval-lax`` compares a marked cell's new
+A checked cell carries the cell tag ``nbval-check-output`` in its metadata
+(``"metadata": {"tags": ["nbval-check-output"]}``; in JupyterLab: the property
+inspector, "Cell Tags"). nbval 0.11 reads it like the ``# NBVAL_CHECK_OUTPUT`` comment
+(``find_metadata_tags`` in ``nbval/plugin.py`` lower-cases the comment markers and
+turns ``_`` into ``-``), but a student never sees it in the code; the comment form is
+refused below.
+
+Why not store it in the notebooks: ``pytest --nbval-lax`` compares a checked cell's new
 output with the output stored in the notebook, but only if the stored cell counts as
 *run*. nbval 0.11 (``IPyNbCell.runtest`` in ``nbval/plugin.py``) sets
 ``unrun = self.cell.execution_count is None`` and compares only when ``not unrun``, so
-in a clean notebook the marker would be a promise never kept
+in a clean notebook the tag would be a promise never kept
 (:func:`test_checked_cells_are_really_compared` shows both halves of this).
 ``tests/test_notebooks.py`` therefore runs nbval on temporary copies into which the
 expected outputs are put back, and the tests below keep the expected outputs honest:
-text on stdout only, one entry for every marked cell and none for any other.
+text on stdout only, one entry for every checked cell and none for any other.
 
-Marked cells print deterministic text only, with ``np.set_printoptions(precision=6,
-suppress=True)`` set in the first marked cell of each notebook and explicit f-string
+Checked cells print deterministic text only, with ``np.set_printoptions(precision=6,
+suppress=True)`` set in the first checked cell of each notebook and explicit f-string
 formats elsewhere, so their output is the same on every platform.
 
-After editing a marked cell, refresh the expected outputs from a fresh kernel (this
+After editing a checked cell, refresh the expected outputs from a fresh kernel (this
 also strips any outputs a notebook was saved with)::
 
     .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb
@@ -49,7 +56,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 NB_DIR = ROOT / "notebooks"
-MARKER = "# NBVAL_CHECK_OUTPUT"
+TAG = "nbval-check-output"  # the cell tag that makes nbval compare a cell's output
+COMMENT_MARKER = "NBVAL_CHECK_OUTPUT"  # the same mark as a code comment: not in lessons
 EXPECTED = ROOT / "tests" / "notebook_outputs.json"
 LESSONS = [
     "01_the_problem.ipynb",
@@ -59,7 +67,10 @@ LESSONS = [
     "05_edge_cases_and_3d.ipynb",
 ]
 DEMO = "06_lecture_demo.ipynb"
-ALL = [*LESSONS, DEMO]
+# Lesson 7 (3D) is written on another branch: lesson 5 already links to it, and once it
+# is here every test over ALL (nbval included) takes it in.
+LESSON_7 = "07_polar_in_3d.ipynb"
+ALL = [*LESSONS, DEMO, *([LESSON_7] if (NB_DIR / LESSON_7).is_file() else [])]
 SETUP = (
     "%matplotlib widget\nimport numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
 )
@@ -96,7 +107,7 @@ def _read(name):
 
 
 def _is_checked(cell):
-    return cell.cell_type == "code" and cell.source.lstrip().startswith(MARKER)
+    return cell.cell_type == "code" and TAG in cell.metadata.get("tags", [])
 
 
 def _markdown(nb):
@@ -107,8 +118,9 @@ def _code_cells(nb):
     return [c for c in nb.cells if c.cell_type == "code"]
 
 
-def test_the_six_lessons_are_there():
+def test_the_lessons_are_there():
     assert sorted(p.name for p in NB_DIR.glob("*.ipynb")) == ALL
+    assert ALL[:6] == [*LESSONS, DEMO]
 
 
 @pytest.mark.parametrize("name", ALL)
@@ -120,7 +132,7 @@ def test_valid_notebook(name):
 
 
 def load_expected():
-    """Expected stdout of the marked cells: {notebook: {cell id: text}}."""
+    """Expected stdout of the checked cells: {notebook: {cell id: text}}."""
     return json.loads(EXPECTED.read_text(encoding="utf-8"))
 
 
@@ -131,16 +143,19 @@ def test_committed_without_outputs(name):
         assert cell.outputs == [], f"{where}: committed with outputs"
         assert cell.execution_count is None, f"{where}: committed with an execution count"
         assert not cell.metadata.get("execution"), f"{where}: timing metadata"
-        if MARKER in cell.source and not _is_checked(cell):
-            pytest.fail(f"{where}: {MARKER} must be the first line")
+        if COMMENT_MARKER in cell.source:
+            pytest.fail(
+                f"{where}: a student would see the # {COMMENT_MARKER} comment; "
+                f'remove it and tag the cell "{TAG}" instead'
+            )
 
 
 @pytest.mark.parametrize("name", ALL)
-def test_expected_outputs_match_the_marked_cells(name):
+def test_expected_outputs_match_the_checked_cells(name):
     checked = {c.id for c in _code_cells(_read(name)) if _is_checked(c)}
     expected = load_expected().get(name, {})
     assert set(expected) == checked, (
-        f"{name}: marked cells {sorted(checked)} but expected outputs for {sorted(expected)}; "
+        f"{name}: checked cells {sorted(checked)} but expected outputs for {sorted(expected)}; "
         "refresh with: .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb"
     )
     for cell_id, text in expected.items():
@@ -218,7 +233,12 @@ def test_lecture_demo_is_title_markdown_and_app():
 @pytest.mark.parametrize("name", ALL)
 def test_links_point_to_existing_lessons(name):
     for target in re.findall(r"\]\(([^)]+\.ipynb)\)", _markdown(_read(name))):
-        assert (NB_DIR / target).is_file(), target
+        # lesson 7 may not be merged yet; it is the one link allowed to point ahead
+        assert (NB_DIR / target).is_file() or target == LESSON_7, target
+
+
+def test_lesson_5_links_to_lesson_7():
+    assert f"]({LESSON_7})" in _markdown(_read("05_edge_cases_and_3d.ipynb"))
 
 
 @pytest.mark.parametrize("name", LESSONS)
@@ -232,14 +252,19 @@ def test_placeholders_are_the_committed_state(name):
 
 
 def test_checked_cells_are_really_compared(tmp_path):
-    """A marked cell whose stored output differs from what it prints fails nbval."""
+    """A tagged cell whose stored output differs from what it prints fails nbval;
+    the same cell without the tag is not compared (``--nbval-lax``)."""
     nb = nbformat.v4.new_notebook()
-    good = nbformat.v4.new_code_cell(f"{MARKER}\nprint(6 * 7)", execution_count=1)
+    tagged = {"tags": [TAG]}
+    good = nbformat.v4.new_code_cell("print(6 * 7)", execution_count=1, metadata=tagged)
     good.outputs = [nbformat.v4.new_output("stream", name="stdout", text="42\n")]
-    bad = nbformat.v4.new_code_cell(f"{MARKER}\nprint(6 * 9)", execution_count=2)
+    bad = nbformat.v4.new_code_cell("print(6 * 9)", execution_count=2, metadata=tagged)
     bad.outputs = [nbformat.v4.new_output("stream", name="stdout", text="42\n")]
-    unrun = nbformat.v4.new_code_cell(f"{MARKER}\nprint('anything')")
-    nb.cells = [good, bad, unrun]
+    untagged = nbformat.v4.new_code_cell("print(6 * 9)", execution_count=3)
+    untagged.outputs = [nbformat.v4.new_output("stream", name="stdout", text="42\n")]
+    unrun = nbformat.v4.new_code_cell("print('anything')", metadata=tagged)
+    nb.cells = [good, bad, untagged, unrun]
+    assert [_is_checked(c) for c in nb.cells] == [True, True, False, True]
     nb.metadata["kernelspec"] = {
         "name": "python3",
         "display_name": "Python 3",
@@ -248,16 +273,17 @@ def test_checked_cells_are_really_compared(tmp_path):
     path = tmp_path / "probe.ipynb"
     nbformat.write(nb, path)
     out = run_nbval([path], tmp_path, "-rA", timeout=120).stdout
-    assert "1 failed, 2 passed" in out, out
+    assert "1 failed, 3 passed" in out, out
     assert "Cell 1" in out.split("FAILED")[-1], out  # the wrong stored output
-    # and the unrun marked cell passed without any comparison: the trap described above
+    # the untagged cell with the same wrong output passed: only the tag makes nbval
+    # compare; and the unrun tagged cell passed without any comparison: the trap above
 
 
 # --------------------------------------------------------------------------- refresh
 
 
 def refresh_expected_outputs(paths, timeout=120):
-    """Run each notebook in a fresh kernel; store the marked cells' stdout in
+    """Run each notebook in a fresh kernel; store the checked cells' stdout in
     ``tests/notebook_outputs.json`` and write the notebook back without any outputs."""
     from nbclient import NotebookClient
 
