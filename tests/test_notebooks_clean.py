@@ -219,6 +219,15 @@ def test_key_formulas_are_visible():
         assert formula in src, (name, formula)
 
 
+def test_lesson_2_hides_the_knob_angle_until_snap():
+    # the explorer must not give theta* away before the student turns the knob and
+    # before section 3 derives it; Snap reveals it
+    nb = _read("02_the_knob.ipynb")
+    apps = [c.source for c in _code_cells(nb) if "knob_explorer(" in c.source]
+    assert apps and all("show_answer=False" in a for a in apps), apps
+    assert "Snap to atan2" in _markdown(nb)
+
+
 def test_lecture_demo_is_title_markdown_and_app():
     nb = _read(DEMO)
     kinds = [c.cell_type for c in nb.cells]
