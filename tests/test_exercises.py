@@ -67,6 +67,7 @@ CASES = {
     ),
     "check_polar_halfway_area": (lambda a: ex.check_polar_halfway_area(a), 2.25, 1.25),
     "check_why_lerp_s": (lambda a: ex.check_why_lerp_s(a), "b", "c"),
+    "check_stretch_blend_area": (lambda a: ex.check_stretch_blend_area(a), 1.125, 1.0),
     "check_translation": (lambda a: ex.check_translation(A_TRS, a), [3.0, -1.5], [1.0, 1.0]),
     "check_column_scales": (
         lambda a: ex.check_column_scales(A_TRS, a),
@@ -143,6 +144,11 @@ def _numbers_in(text):
             lambda a: ex.check_polar_halfway_area(a),
             [2.25],
             [0.0, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, -1.0],
+        ),
+        (
+            lambda a: ex.check_stretch_blend_area(a),
+            [1.125],
+            [0.0, 1.0, 1.25, 1.5, 0.75, 0.9, 2.0, 1.0607],
         ),
         (
             lambda a: ex.check_column_scales(A_TRS, a),
@@ -293,6 +299,19 @@ def test_polar_halfway_area_against_svd_reference():
     assert "naive lerp" in ex.check_polar_halfway_area(np.linalg.det(0.5 * (M0 + M1))).message
 
 
+def test_stretch_blend_area_against_eigenvalues_and_minkowski():
+    S0, S1 = np.eye(2), np.diag([2.0, 0.5])
+    # the eigenvalues of a blend of two diagonal matrices are the blends of the diagonals
+    area = math.prod(np.linalg.eigvalsh(0.5 * S0 + 0.5 * S1))
+    assert ex.check_stretch_blend_area(area).ok
+    # Minkowski: sqrt(det) of the blend >= blend of sqrt(det) = 1
+    assert math.sqrt(area) >= 1.0
+    assert "blend of the areas" in ex.check_stretch_blend_area(1.0).message
+    assert "average of the two stretch factors" in ex.check_stretch_blend_area(1.25).message
+    assert "one axis" in ex.check_stretch_blend_area(0.75).message
+    assert "Minkowski" in ex.check_stretch_blend_area(0.9).message
+
+
 def test_why_lerp_s_has_exactly_one_right_choice():
     right = [k for k in ex.WHY_LERP_S_CHOICES if ex.check_why_lerp_s(k).ok]
     assert right == ["b"]
@@ -375,6 +394,7 @@ AS_TEXT = {
     "check_collapse_t": ["1/2", "0.5", "0,5", " 1/2 "],
     "check_knob_angle": [repr(_theta_star(M_KNOB))],
     "check_polar_halfway_area": ["9/4", "2.25", "2,25"],
+    "check_stretch_blend_area": ["9/8", "1.125", "1,125"],
     "check_column_angle": ["45", "90/2", "45.0"],
     "check_negative_eigenvalues": ["1", "2/2"],
     "check_shortest_arc": ["345/2", "172.5", "−187.5"],  # a Unicode minus, too

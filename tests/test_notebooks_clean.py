@@ -228,6 +228,27 @@ def test_lesson_2_hides_the_knob_angle_until_snap():
     assert "Snap to atan2" in _markdown(nb)
 
 
+def test_self_checks_are_not_answered_above_them():
+    # the prose before a question must not state its answer
+    nb = _read("05_edge_cases_and_3d.ipynb")
+    before = []
+    for cell in nb.cells:
+        if "check_negative_eigenvalues(" in cell.source:
+            break
+        before.append(cell.source)
+    text = "\n".join(before[:-1]).lower()  # all but the question itself
+    assert "self-check 1" in before[-1].lower()
+    assert "eigenvector" not in text and "negative eigenvalue" not in text, "gives it away"
+    assert "one of" not in text
+
+
+def test_lesson_2_says_what_turns_nothing():
+    md = _markdown(_read("02_the_knob.ipynb"))
+    first = md.split("## 2.")[0]
+    assert "positive semi-definite" in first and "-I" in first
+    assert "trace" in md and "half a turn off" in md
+
+
 def test_lecture_demo_is_title_markdown_and_app():
     nb = _read(DEMO)
     kinds = [c.cell_type for c in nb.cells]

@@ -17,7 +17,8 @@ module                      checkers
 ==========================  ==============================================
 :mod:`.lesson1`             ``check_halfway_area``, ``check_collapse_t``
 :mod:`.lesson2`             ``check_knob_angle``, ``check_knob_function``
-:mod:`.lesson3`             ``check_polar_halfway_area``, ``check_why_lerp_s``
+:mod:`.lesson3`             ``check_polar_halfway_area``, ``check_why_lerp_s``,
+                            ``check_stretch_blend_area``
 :mod:`.lesson4`             ``check_translation``, ``check_column_scales``,
                             ``check_column_angle``
 :mod:`.lesson5`             ``check_negative_eigenvalues``,
@@ -39,7 +40,12 @@ True
 from ._feedback import Feedback
 from .lesson1 import check_collapse_t, check_halfway_area
 from .lesson2 import check_knob_angle, check_knob_function
-from .lesson3 import WHY_LERP_S_CHOICES, check_polar_halfway_area, check_why_lerp_s
+from .lesson3 import (
+    WHY_LERP_S_CHOICES,
+    check_polar_halfway_area,
+    check_stretch_blend_area,
+    check_why_lerp_s,
+)
 from .lesson4 import check_column_angle, check_column_scales, check_translation
 from .lesson5 import check_degenerate_matrix, check_negative_eigenvalues, check_shortest_arc
 
@@ -52,6 +58,7 @@ __all__ = [
     "check_polar_halfway_area",
     "WHY_LERP_S_CHOICES",
     "check_why_lerp_s",
+    "check_stretch_blend_area",
     "check_translation",
     "check_column_scales",
     "check_column_angle",

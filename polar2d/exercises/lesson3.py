@@ -10,6 +10,7 @@ __all__ = [
     "check_polar_halfway_area",
     "WHY_LERP_S_CHOICES",
     "check_why_lerp_s",
+    "check_stretch_blend_area",
 ]
 
 
@@ -96,3 +97,57 @@ def check_why_lerp_s(my_choice):
     if letter not in WHY_LERP_S_CHOICES:
         return Feedback(False, f"Choose one of {', '.join(repr(k) for k in WHY_LERP_S_CHOICES)}.")
     return Feedback(letter == "b", _WHY_LERP_S_FEEDBACK[letter])
+
+
+def check_stretch_blend_area(my_blend_area):
+    """Lesson 3: area of the blend halfway from S0 = I to S1 = diag(2, 0.5).
+
+    Both ends have area 1; the halfway stretch has more (Minkowski, lesson 3 §4).
+
+    Examples
+    --------
+    >>> check_stretch_blend_area(1.0).ok
+    False
+    >>> check_stretch_blend_area("9/8").ok
+    True
+    """
+    v, bad = read_number(my_blend_area, "my_blend_area = ...")
+    if bad is not None:
+        return bad
+    S0, S1 = np.eye(2), np.diag([2.0, 0.5])
+    expected = float(np.linalg.det(0.5 * S0 + 0.5 * S1))
+    if close(v, expected, 5e-3):
+        return Feedback(
+            True,
+            "the stretch factors move to 1.5 and 0.75, and their product is more than 1: "
+            "blending two different stretches of the same area adds area in between.",
+        )
+    if close(v, 1.0, 5e-3):
+        return Feedback(
+            False,
+            "Both ends have area 1, but the area of the blend is not the blend of the "
+            "areas. Blend S first, entry by entry, then take its determinant.",
+        )
+    if close(v, 1.25, 5e-3):
+        return Feedback(
+            False,
+            "That is the average of the two stretch factors of S1, which is not an area. "
+            "Each axis has its own factor halfway; the area multiplies them.",
+        )
+    if close(v, 1.5, 5e-3) or close(v, 0.75, 5e-3):
+        return Feedback(
+            False,
+            "That is the stretch factor along one axis halfway. The area multiplies the "
+            "factors of both axes.",
+        )
+    if v < 1:
+        return Feedback(
+            False,
+            "Less than 1? Minkowski's inequality says that with both end areas 1, every "
+            "blend of the two stretches has area at least 1.",
+        )
+    return Feedback(
+        False,
+        "Not quite. S_t at t = 0.5 is diagonal: halfway between 1 and 2, and between 1 and "
+        "0.5. Its determinant is the product of the diagonal entries.",
+    )
