@@ -256,8 +256,13 @@ def test_lecture_demo_is_title_markdown_and_app():
     assert nb.cells[0].source.startswith("# Lesson 6 · ")
     assert "Try it" in nb.cells[1].source
     app = nb.cells[2].source
-    assert app.startswith("%matplotlib widget")
     assert app.rstrip().endswith("widgets.lecture_demo()")
+    # served by Voila too: no links (relative notebook links are forbidden there) and
+    # no instructions for whoever runs the notebook
+    text = _markdown(nb)
+    assert not re.findall(r"\]\(([^)]+)\)", text), "links break under Voila"
+    for words in ("Run All", "make demo", "Run ▸"):
+        assert words not in text
 
 
 @pytest.mark.parametrize("name", ALL)
