@@ -11,7 +11,7 @@ from polar2d.apps.reflection import ReflectionExplorer, reflection_explorer  # n
 from polar2d.paint import canvas as canvas_painter  # noqa: E402
 from polar2d.paint import mpl  # noqa: E402
 from polar2d.presets import PRESETS  # noqa: E402
-from polar2d.scene.core import primitives  # noqa: E402
+from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.reflection import ReflectionScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 

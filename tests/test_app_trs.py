@@ -13,7 +13,7 @@ from polar2d.apps.trs import TRSExplorer, trs_explorer  # noqa: E402
 from polar2d.paint import canvas as canvas_painter  # noqa: E402
 from polar2d.paint import mpl  # noqa: E402
 from polar2d.presets import TRS_PRESETS  # noqa: E402
-from polar2d.scene.core import primitives  # noqa: E402
+from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.trs import TRSScene, trs_parts  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 

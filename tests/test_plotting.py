@@ -9,7 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import polar2d as p2
-from polar2d import plotting
+from polar2d import _figure_canvas, plotting
 
 from .conftest import needs_ipympl
 
@@ -101,7 +101,9 @@ def test_figures_are_not_registered_with_pyplot():
 def test_ipympl_canvas_is_a_quiet_widget_with_a_first_picture():
     needs_ipympl()
     fig = plotting.new_figure(canvas="ipympl")
-    Canvas = plotting._ipympl_backend().Canvas  # a plain import would switch pyplot's backend
+    Canvas = (
+        _figure_canvas._ipympl_backend().Canvas
+    )  # a plain import would switch pyplot's backend
 
     c = fig.canvas
     assert isinstance(c, Canvas)

@@ -8,10 +8,11 @@ import polar2d as p2
 from polar2d.paint import canvas as canvas_paint
 from polar2d.paint import mpl
 from polar2d.presets import PRESETS
-from polar2d.scene.core import Arrow, Dots, Panel, Path, Poly, Scene, Text, primitives
+from polar2d.scene.core import Arrow, Dots, Panel, Path, Poly, Scene, Text
 from polar2d.scene.interp import InterpScene, collapse_kind
 from polar2d.scene.knob import KnobScene, is_degenerate_knob, knob_verdict
 from polar2d.scene.lecture import LectureScene
+from polar2d.scene.primitives import primitives
 from polar2d.style import NOTEBOOK, SLIDE
 
 

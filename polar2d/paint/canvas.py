@@ -15,7 +15,7 @@ everything is painted again from ``on_client_ready``.
 import ipywidgets as W
 from ipycanvas import MultiCanvas, hold_canvas
 
-from ..scene.core import primitives, text_line_positions
+from ..scene.primitives import primitives, text_line_positions
 from ..style import FONT_FAMILY
 from . import mpl
 
@@ -101,7 +101,7 @@ def _font(size, bold):
 
 
 def paint_primitives(c, prims):
-    """Issue the canvas commands for ``prims`` (see :func:`~polar2d.scene.core.primitives`)."""
+    """Issue the canvas commands for ``prims`` (see :func:`~polar2d.scene.primitives.primitives`)."""
     c.line_cap = "round"
     c.line_join = "round"
     clip = None

@@ -18,7 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon, Rectangle
 
-from ..scene.core import primitives, text_line_positions
+from ..scene.primitives import primitives, text_line_positions
 from ..style import ROLE
 
 __all__ = ["figure", "paint_live", "background_png", "savefig", "DPI"]

@@ -4,6 +4,7 @@
 builds its items from the mathematics (:mod:`.knob`, :mod:`.interp`, ...).
 """
 
-from .core import Arrow, Dots, Panel, Path, Poly, Scene, Text, primitives
+from .core import Arrow, Dots, Panel, Path, Poly, Scene, Text
+from .primitives import primitives
 
 __all__ = ["Arrow", "Dots", "Panel", "Path", "Poly", "Scene", "Text", "primitives"]
