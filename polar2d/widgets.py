@@ -4,6 +4,7 @@
 - :func:`interp_explorer` -- naive lerp against polar interpolation;
 - :func:`trs_explorer` -- the notes' pipeline, animated: decompose, interpolate, compose;
 - :func:`reflection_explorer` -- det < 0: rotation form against reflection form;
+- :func:`knob_jump_explorer` -- slide a keyframe across a jump of its polar factors;
 - :func:`lecture_demo` -- one projector slide with hotkeys;
 - :class:`MatrixInput` -- four number boxes and a preset menu.
 
@@ -18,6 +19,7 @@ Read an app's source with ``polar2d.apps.knob??`` in a notebook.
 
 from .apps.inputs import AffineInput, MatrixInput, singular_message
 from .apps.interp import InterpExplorer, interp_explorer
+from .apps.jump import KnobJumpExplorer, knob_jump_explorer
 from .apps.knob import KnobExplorer, knob_explorer
 from .apps.lecture import LectureDemo, lecture_demo
 from .apps.reflection import ReflectionExplorer, reflection_explorer
@@ -40,6 +42,8 @@ __all__ = [
     "trs_explorer",
     "ReflectionExplorer",
     "reflection_explorer",
+    "KnobJumpExplorer",
+    "knob_jump_explorer",
     "LectureDemo",
     "lecture_demo",
 ]

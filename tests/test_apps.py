@@ -6,6 +6,7 @@ from numpy.testing import assert_allclose
 
 import polar2d as p2
 from polar2d import shapes, widgets
+from polar2d.apps.jump import FAMILIES
 from polar2d.scene.core import Dots, Path, Poly, Text
 from polar2d.style import ROLE
 
@@ -569,3 +570,31 @@ def test_lecture_slide_is_big_and_its_text_readable():
     assert s.style.tick >= 0.025 * s.height  # the smallest text: 2.5 % of the height
     assert min(s.style.title, s.style.readout) > s.style.tick
     assert "p2-lecture-figure" in app.live.widget._dom_classes
+
+
+# --------------------------------------------------------------------------- the jump
+
+
+def test_knob_jump_explorer_finds_the_half_turn():
+    app = widgets.knob_jump_explorer(value=0.999)
+    assert_allclose(np.degrees(app.figure.theta_star), 180.0)
+    assert_allclose(app.halfway_angle(), 135.0)
+    assert "180.0°" in app.readout.value
+    painted = app.live.paints["live"]
+    app.entry.value = 1.001
+    assert_allclose(np.degrees(app.figure.theta_star), 0.0, atol=1e-12)
+    assert_allclose(app.halfway_angle(), 45.0)  # the spin reversed
+    assert app.figure.verdict == "polar"  # the knob stays snapped
+    assert app.live.paints["live"] == painted + 1
+    app.entry.value = 1.0
+    assert app.figure.degenerate
+    # near det = 0 the rotation form stays put, the reflection form jumps
+    app.family.value = list(FAMILIES)[1]
+    assert app.entry.description == "m22"
+    app.entry.value = 0.05
+    q_pos = p2.polar(app.M, allow_reflection=True)[0]
+    app.entry.value = -0.05
+    q_neg = p2.polar(app.M, allow_reflection=True)[0]
+    assert np.linalg.det(q_pos) > 0 > np.linalg.det(q_neg)
+    assert_allclose(app.figure.theta_star, 0.0)
+    assert "det -1" in app.readout.value
