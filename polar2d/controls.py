@@ -247,8 +247,8 @@ class Hotkeys(anywidget.AnyWidget):
 
     _esm = _HOTKEYS_ESM
     _css = (
-        ".p2-keys-legend { color: #444; font-size: var(--p2-legend-size, 14px);"
-        " padding: 2px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }"
+        f".p2-keys-legend {{ color: {ROLE['ink']}; font-size: var(--p2-legend-size, 14px);"
+        " padding: 2px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }}"
     )
     key_names = traitlets.List(traitlets.Unicode()).tag(sync=True)
     legend = traitlets.Unicode("").tag(sync=True)
@@ -278,7 +278,7 @@ def message_line():
     """An HTML line for messages (class ``p2-message``), dark vermillion on white."""
     msg = W.HTML(value="", layout=W.Layout(min_height="1.4em"))
     msg.add_class("p2-message")
-    msg.style.text_color = "#A34100"
+    msg.style.text_color = ROLE["message"]
     return msg
 
 
@@ -305,8 +305,8 @@ def matrix_html(A, highlight=None, cls="p2-table"):
         )
         rows.append(f"<tr>{cells}</tr>")
     return (
-        f"<table class='{cls}' style='border-left:2px solid #444;"
-        f"border-right:2px solid #444;border-collapse:separate;display:inline-table;"
+        f"<table class='{cls}' style='border-left:2px solid {ROLE['ink']};"
+        f"border-right:2px solid {ROLE['ink']};border-collapse:separate;display:inline-table;"
         f"vertical-align:middle'>{''.join(rows)}</table>"
     )
 

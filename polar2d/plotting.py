@@ -104,7 +104,7 @@ def _style_axes(ax, title=None, xlabel=None, ylabel=None):
     if ylabel:
         ax.set_ylabel(ylabel, fontsize=st["font"], labelpad=1)
     ax.set_autoscale_on(False)
-    ax.grid(True, color="#e6e6e6", lw=0.8, zorder=0)
+    ax.grid(True, color=_style_module.ROLE["grid"], lw=0.8, zorder=0)
     ax.set_axisbelow(True)
 
 

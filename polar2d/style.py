@@ -37,6 +37,12 @@ ROLE = {
     "highlight1": "#A9D4F0",  # (R^T M)[1, 0] in readouts (sky, light)
     "good": COLORS["green"],
     "bad": COLORS["vermillion"],
+    "message": "#A34100",  # dark vermillion: messages readable on white
+    "muted": "#777777",  # fixed entries (the 0 0 1 row), hints
+    "ink": "#444444",  # matrix brackets, legends
+    "tint_bad": "#F6C7A8",  # a readout entry that should be 0 and is not
+    "tint_good": "#C8ECD9",  # ... and is
+    "focus": COLORS["sky"],
 }
 
 #: matplotlib's own font, and the same family in the browser

@@ -12,13 +12,14 @@ import numpy as np
 from ..controls import Hotkeys, guarded, message_line, say
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
+from ..style import ROLE
 
 __all__ = ["App", "MatrixDrag"]
 
-_NOTEBOOK_CSS = """
+_NOTEBOOK_CSS = f"""
 <style>
-.p2-app .p2-canvas { max-width: 100%; }
-.p2-app:focus { outline: 2px solid #56B4E9; outline-offset: 2px; }
+.p2-app .p2-canvas {{ max-width: 100%; }}
+.p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
 </style>
 """
 

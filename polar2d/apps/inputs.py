@@ -14,6 +14,7 @@ import numpy as np
 from ..controls import font
 from ..entry import parse_entry
 from ..presets import PRESETS, TRS_PRESETS
+from ..style import ROLE
 
 __all__ = ["MatrixInput", "AffineInput", "singular_message"]
 
@@ -140,7 +141,7 @@ class MatrixInput(W.VBox):
         self.preset.observe(self._on_preset, names="value")
         self.message = W.HTML(value="", layout=W.Layout(min_height="1.5em"))
         self.message.add_class("p2-message")
-        self.message.style.text_color = "#A34100"  # dark vermillion: readable on white
+        self.message.style.text_color = ROLE["message"]
         label = W.HTML(
             f"<b>{html.escape(description)}</b> =",
             layout=W.Layout(width="auto", margin="0 4px 0 0"),
@@ -322,11 +323,11 @@ class AffineInput(MatrixInput):
         cells = []
         for _ in range(3):
             c = W.HTML(
-                "<span style='color:#777'>0</span>",
+                f"<span style='color:{ROLE['muted']}'>0</span>",
                 layout=W.Layout(width=width, justify_content="center"),
             )
             cells.append(c)
-        cells[-1].value = "<span style='color:#777'>1</span>"
+        cells[-1].value = f"<span style='color:{ROLE['muted']}'>1</span>"
         return cells
 
     def __init__(self, value=None, description="A", validate=None, presets=None, **kwargs):

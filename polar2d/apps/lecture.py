@@ -20,6 +20,7 @@ from ..controls import ExactAngle, Hotkeys, Player, t_slider, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
+from ..style import ROLE
 from .base import App, MatrixDrag
 from .inputs import singular_message
 
@@ -47,8 +48,8 @@ _CSS = f"""
 .p2-lecture select, .p2-lecture input, .p2-lecture .widget-html-content
 {{ font-size: 1.15rem !important; }}
 .p2-lecture .p2-keys-legend {{ font-size: 1.05rem; text-align: center; }}
-.p2-lecture .widget-slider .noUi-base {{ background: #8C8C8C; height: 6px; }}
-.p2-lecture .widget-slider .noUi-handle {{ border: 2px solid #333; }}
+.p2-lecture .widget-slider .noUi-base {{ background: {ROLE["ref"]}; height: 6px; }}
+.p2-lecture .widget-slider .noUi-handle {{ border: 2px solid {ROLE["ink"]}; }}
 .p2-lecture .p2-controls {{ flex-wrap: wrap; justify-content: center; }}
 body.p2-voila {{ overflow: hidden; }}
 body.p2-voila .jp-MarkdownCell {{ display: none; }}

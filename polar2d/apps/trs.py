@@ -22,14 +22,14 @@ from ..presets import TRS_PRESETS
 from ..rotation import angle
 from ..scene.common import fmt
 from ..scene.trs import TRSScene
-from ..style import NOTEBOOK
+from ..style import NOTEBOOK, ROLE
 from .base import App
 from .inputs import AffineInput, singular_message
 
 __all__ = ["TRSExplorer", "trs_explorer"]
 
-_BAD = {(0, 1): "#f6c7a8", (1, 0): "#f6c7a8"}
-_GOOD = {(0, 1): "#c8ecd9", (1, 0): "#c8ecd9"}
+_BAD = {(0, 1): ROLE["tint_bad"], (1, 0): ROLE["tint_bad"]}
+_GOOD = {(0, 1): ROLE["tint_good"], (1, 0): ROLE["tint_good"]}
 _STEP = 0.05
 
 

@@ -13,6 +13,7 @@ import numbers
 import numpy as np
 
 from ..entry import parse_entry
+from ..style import ROLE
 
 __all__ = [
     "Feedback",
@@ -45,7 +46,7 @@ class Feedback:
     """
 
     _MARK = {"ok": "✔ Correct:", "wrong": "✘ Not yet:", "todo": "…"}
-    _COLOUR = {"ok": "#0072B2", "wrong": "#D55E00", "todo": "#777777"}  # Okabe-Ito
+    _COLOUR = {"ok": ROLE["polar"], "wrong": ROLE["lerp"], "todo": ROLE["muted"]}  # Okabe-Ito
 
     def __init__(self, ok, message, answered=True):
         self.ok = bool(ok)

@@ -101,7 +101,7 @@ def _font(size, bold):
 
 
 def paint_primitives(c, prims):
-    """Issue the canvas commands for ``prims`` (see :func:`~polar2d.scene.primitives.primitives`)."""
+    """Issue the canvas commands for ``prims`` (from :mod:`polar2d.scene.primitives`)."""
     c.line_cap = "round"
     c.line_join = "round"
     clip = None
