@@ -1,8 +1,14 @@
-"""Command line for polar2d: ``python -m polar2d animate`` exports a GIF for slides.
+"""Command line for polar2d: ``python -m polar2d animate`` exports a GIF or an HTML page.
 
-The GIF shows the naive entrywise interpolation ``(1 - t) M0 + t M1`` next to the
-polar interpolation (angle on the shortest arc, stretch lerped) of the same two
-matrices, one frame per value of ``t``.
+The animation shows the naive entrywise interpolation ``(1 - t) M0 + t M1`` next to
+the polar interpolation (angle on the shortest arc, stretch lerped) of the same two
+matrices, one frame per value of ``t``. The frames are drawn and written by
+:mod:`polar2d.export`; this module reads the command line and reports.
+
+Every refusal is one line on stderr and a non-zero exit status: 2 for a usage error
+(found before anything is drawn), 1 when the file cannot be written, 128 + the
+signal number when interrupted (130 for Ctrl-C, 143 for SIGTERM); an interrupted
+export leaves no file behind.
 
 Examples
 --------
@@ -12,56 +18,52 @@ Examples
     $ python -m polar2d animate --preset rot180 --frames 60 --fps 30
     $ python -m polar2d animate --from "1,0;0,1" --to "0,-1;1,0" -o quarter_turn.gif
     $ python -m polar2d animate --to "2,-1,3;1,2,0;0,0,1" --force   # 3x3 affine
+    $ python -m polar2d animate --preset rot180 -o half_turn.html     # a web page
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import os
-import re
+import signal
 import sys
-import tempfile
 import textwrap
 from pathlib import Path
 
 import numpy as np
 
-DEFAULT_PRESET = "rotation 90°"
-DEFAULT_OUTPUT = "polar2d_interpolation.gif"
-
-# ASCII names accepted for the presets of polar2d.presets.PRESETS (whose names contain
-# "°" and spaces, awkward to type in a shell).
-PRESET_ALIASES = {
-    "rot90": "rotation 90°",
-    "rotation90": "rotation 90°",
-    "rot180": "rotation 180°",
-    "rotation180": "rotation 180°",
-    "stretch": "rotation + stretch",
-    "rotstretch": "rotation + stretch",
-    "shear": "shear",
-    "reflection": "reflection",
-    "reflect": "reflection",
-    "degenerate": "degenerate knob",
-    "near-singular": "near-singular",
-    "nearsingular": "near-singular",
-}
-
-MATRIX_FORMAT = (
-    "Matrix format: rows separated by ';', entries by ',' or spaces, e.g. "
-    '"1,0;0,1" (identity), "0 -1; 1 0" (rotation by 90°), or numpy style '
-    '"[[0,-1],[1,0]]". A 3x3 matrix is a homogeneous affine [[L, t], [0, 0, 1]]: '
-    '"1,0,2;0,1,1;0,0,1" translates by (2, 1); its last row must be 0,0,1.'
+from polar2d import export
+from polar2d.cli import (
+    MATRIX_FORMAT,
+    PRESET_ALIASES,
+    embed_linear,
+    frame_count,
+    join_negative_matrices,
+    number_in,
+    parse_matrix,
+    presets,
+    resolve_preset,
+    shown,
 )
 
-MATRIX_HINT = 'rows separated by ";", entries by ",", e.g. "0,-1;1,0"'
+__all__ = ["PRESET_ALIASES", "build_parser", "main", "parse_matrix", "resolve_preset"]
+
+DEFAULT_PRESET = "rotation 90°"
+DEFAULT_OUTPUT = "polar2d_interpolation.gif"
+DEFAULT_FRAMES = 41  # odd, so that t = 0.5 is a frame
 
 EPILOG = """\
 examples:
   python -m polar2d animate
-      rotation 90° preset (identity -> quarter turn), 40 frames at 20 fps,
+      rotation 90° preset (identity -> quarter turn), 41 frames at 20 fps,
       written to polar2d_interpolation.gif
-  python -m polar2d animate --preset rot180 --frames 60 --fps 30 -o half_turn.gif
-      a half turn: the lerp side collapses to a point halfway
+  python -m polar2d animate --preset rot180 --frames 61 --fps 30 -o half_turn.gif
+      a half turn: the lerp side collapses to a point halfway (t = 0.5, the
+      middle frame)
+  python -m polar2d animate --preset rot180 -o half_turn.html
+      the same as one web page (slider and play button) that opens in any
+      browser, with no Python and no network
   python -m polar2d animate --from "1,0;0,1" --to "0,-1;1,0" --force
       two matrices typed out (overwrites an existing GIF)
   python -m polar2d animate --to "0,-2,3;2,0,1;0,0,1" --shape grid
@@ -77,121 +79,6 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str):  # noqa: D401 - argparse API
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
-
-
-# --------------------------------------------------------------------------- presets
-
-
-def _presets() -> dict[str, np.ndarray]:
-    """The presets of the apps, ``polar2d.presets.PRESETS`` (name -> 2x2 end matrix)."""
-    from polar2d.presets import PRESETS
-
-    return {name: np.asarray(M, dtype=float) for name, M in PRESETS.items()}
-
-
-def _normalise_name(name: str) -> str:
-    return re.sub(r"[\s_+°-]+", "", name.lower())
-
-
-def resolve_preset(name: str) -> str:
-    """Return the preset name that ``name`` (exact, case-insensitive or alias) means.
-
-    Raises
-    ------
-    KeyError
-        When ``name`` matches no preset.
-    """
-    presets = _presets()
-    if name in presets:
-        return name
-    by_key = {_normalise_name(n): n for n in presets}
-    by_key.update({_normalise_name(a): n for a, n in PRESET_ALIASES.items() if n in presets})
-    try:
-        return by_key[_normalise_name(name)]
-    except KeyError:
-        raise KeyError(name) from None
-
-
-# --------------------------------------------------------------------------- matrices
-
-
-def parse_matrix(text: str) -> np.ndarray:
-    """Parse ``"a,b;c,d"`` (or 3x3, or ``"[[a,b],[c,d]]"``) into a float array.
-
-    Examples
-    --------
-    >>> parse_matrix("1,0;0,1")
-    array([[1., 0.],
-           [0., 1.]])
-    >>> parse_matrix("[[0, -1], [1, 0]]").tolist()
-    [[0.0, -1.0], [1.0, 0.0]]
-    >>> parse_matrix("1 2; 3")  # doctest: +ELLIPSIS
-    Traceback (most recent call last):
-    ...
-    argparse.ArgumentTypeError: rows have different lengths in '1 2; 3' (row 2 has 1 ...
-    """
-    flat = text.replace("],", ";").replace("[", "").replace("]", "").strip()
-    rows = [r.strip() for r in flat.split(";")]
-    if rows and rows[-1] == "":  # allow a trailing ';'
-        rows = rows[:-1]
-    if not rows or any(r == "" for r in rows):
-        raise argparse.ArgumentTypeError(f"empty row in {text!r}; write {MATRIX_HINT}")
-    values = []
-    for i, row in enumerate(rows, 1):
-        entries = [e for e in re.split(r"[,\s]+", row) if e]
-        try:
-            values.append([float(e) for e in entries])
-        except ValueError:
-            raise argparse.ArgumentTypeError(
-                f"row {i} of {text!r} has a non-number; write {MATRIX_HINT}"
-            ) from None
-        if len(values[-1]) != len(values[0]):
-            raise argparse.ArgumentTypeError(
-                f"rows have different lengths in {text!r} "
-                f"(row {i} has {len(values[-1])} entries, row 1 has {len(values[0])})"
-            )
-    M = np.array(values, dtype=float)
-    if M.shape not in ((2, 2), (3, 3)):
-        raise argparse.ArgumentTypeError(
-            f"{text!r} is {M.shape[0]}x{M.shape[1]}; expected 2x2 or 3x3 ({MATRIX_HINT})"
-        )
-    if not np.all(np.isfinite(M)):
-        raise argparse.ArgumentTypeError(f"{text!r} has a NaN or infinite entry")
-    if M.shape == (3, 3) and not np.array_equal(M[2], [0.0, 0.0, 1.0]):
-        raise argparse.ArgumentTypeError(
-            f"{text!r}: the last row of a 3x3 affine matrix must be 0,0,1 "
-            f"(got {','.join(f'{v:g}' for v in M[2])})"
-        )
-    return M
-
-
-def _as_affine(M: np.ndarray) -> np.ndarray:
-    """Embed a 2x2 linear map in a 3x3 homogeneous matrix (3x3 passes through)."""
-    if M.shape == (3, 3):
-        return M
-    A = np.eye(3)
-    A[:2, :2] = M
-    return A
-
-
-def _positive_int(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if n < 2:
-        raise argparse.ArgumentTypeError(f"{n} is too few; need at least 2 frames")
-    return n
-
-
-def _positive_float(text: str) -> float:
-    try:
-        x = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not (np.isfinite(x) and x > 0):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number")
-    return x
 
 
 # --------------------------------------------------------------------------- parser
@@ -218,7 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
     try:
         preset_lines = "\n".join(
             f"  {name!r:24} " + ", ".join(a for a, n in PRESET_ALIASES.items() if n == name)
-            for name in _presets()
+            for name in presets()
         )
     except Exception as exc:  # widgets missing: the help still works
         preset_lines = f"  (presets unavailable: {exc})"
@@ -267,15 +154,32 @@ def build_parser() -> argparse.ArgumentParser:
     animate.add_argument(
         "--frames",
         "-n",
-        type=_positive_int,
-        default=40,
-        help="number of frames, t evenly spaced from 0 to 1 inclusive (default: 40)",
+        type=frame_count,
+        default=DEFAULT_FRAMES,
+        help=(
+            "number of frames, t evenly spaced from 0 to 1 inclusive, from 2 to "
+            f"{export.MAX_FRAMES}; an even number gets one frame more, so that t = 0.5 "
+            f"is drawn (default: {DEFAULT_FRAMES})"
+        ),
     )
     animate.add_argument(
         "--fps",
-        type=_positive_float,
+        type=number_in(export.MIN_FPS, export.MAX_FPS),
         default=20.0,
-        help="frames per second of the GIF (default: 20, so 40 frames last 2 s)",
+        help=(
+            f"frames per second, from {export.MIN_FPS:g} to {export.MAX_FPS:g} "
+            f"(default: 20, so {DEFAULT_FRAMES} frames last about 2 s)"
+        ),
+    )
+    animate.add_argument(
+        "--hold",
+        type=number_in(0.0, export.MAX_HOLD, " seconds"),
+        default=0.5,
+        metavar="SECONDS",
+        help=(
+            "how long the first and the last frame stay up, so that a looping "
+            f"animation does not jump, from 0 to {export.MAX_HOLD:g} (default: 0.5)"
+        ),
     )
     animate.add_argument(
         "--output",
@@ -283,7 +187,11 @@ def build_parser() -> argparse.ArgumentParser:
         type=Path,
         default=Path(DEFAULT_OUTPUT),
         metavar="PATH",
-        help=f"GIF file to write (default: {DEFAULT_OUTPUT}); must end in .gif",
+        help=(
+            f"file to write (default: {DEFAULT_OUTPUT}); the extension picks the format: "
+            ".gif, or .html for one self-contained web page with a t slider and a play "
+            "button that needs no Python and no network"
+        ),
     )
     animate.add_argument(
         "--force",
@@ -299,11 +207,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     animate.add_argument(
         "--dpi",
-        type=_positive_float,
+        type=number_in(export.MIN_DPI, export.MAX_DPI),
         default=100.0,
         help=(
-            "resolution in dots per inch; the figure is 8 x 3.6 inches (larger with "
-            "--presentation) (default: 100)"
+            f"resolution in dots per inch, from {export.MIN_DPI:g} to {export.MAX_DPI:g}; "
+            "the figure is 8 x 3.6 inches (larger with --presentation) (default: 100)"
         ),
     )
     animate.add_argument(
@@ -318,135 +226,119 @@ def build_parser() -> argparse.ArgumentParser:
 # --------------------------------------------------------------------------- animate
 
 
-def _interp_figure(M0: np.ndarray, M1: np.ndarray, shape: str):
-    """The interpolation explorer's side-by-side figure, on an Agg canvas."""
-    from polar2d.plotting import InterpFigure
-
-    return InterpFigure(M0, M1, 0.0, shape=shape, canvas="agg")
-
-
-def write_animation(
-    M0: np.ndarray,
-    M1: np.ndarray,
-    output: Path,
-    frames: int = 40,
-    fps: float = 20.0,
-    shape: str = "letter",
-    dpi: float = 100.0,
-    presentation: bool = False,
-) -> Path:
-    """Write the lerp-vs-polar GIF of ``M0 -> M1`` to ``output`` (replacing it).
-
-    The file is written to a temporary name next to ``output`` and moved into place
-    at the end, so a failure never leaves a half-written GIF behind.
-    """
-    import matplotlib
-
-    matplotlib.use("Agg", force=True)  # a file export needs no display, whatever MPLBACKEND says
-    from matplotlib.animation import PillowWriter
-
-    from polar2d import plotting
-
-    old = plotting.set_presentation(presentation)
+def _check_output(out: Path, force: bool, error) -> None:
+    """Refuse (through ``error``, one line) an output path that cannot be written."""
+    where = shown(str(out), 80)
+    if export.output_format(out) is None:
+        error(f"--output {where} must end in .gif or .html (the extension chooses the format)")
     try:
-        view = _interp_figure(M0, M1, shape)
-    finally:
-        plotting.set_presentation(old)
-    output = Path(output)
-    fd, tmp = tempfile.mkstemp(suffix=".gif", prefix=".polar2d-", dir=output.parent or ".")
-    os.close(fd)
+        name_max = os.pathconf(out.parent, "PC_NAME_MAX")
+    except (OSError, ValueError, AttributeError):
+        name_max = 255
+    if len(os.fsencode(out.name)) > name_max:
+        error(f"the file name of --output {where} is too long (at most {name_max} bytes)")
     try:
-        writer = PillowWriter(fps=fps)
-        with writer.saving(view.fig, tmp, dpi=dpi):
-            for t in np.linspace(0.0, 1.0, frames):
-                view.update(t=float(t))
-                writer.grab_frame()
-        # mkstemp makes the file private (0600); give it the permissions of a new file
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, output)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return output
+        if out.is_dir():
+            error(f"--output {where} is a directory")
+        if not out.parent.is_dir():
+            error(f"the folder of --output {where} does not exist")
+        if out.exists() and not force:
+            error(f"{where} exists; pass --force to overwrite it")
+    except OSError as exc:
+        error(f"cannot use --output {where}: {exc.strerror or exc}")
+    if not os.access(out.parent, os.W_OK | os.X_OK):
+        error(f"cannot write to the folder of --output {where} (permission denied)")
 
 
-def _cmd_animate(args: argparse.Namespace) -> int:
-    error = args.subparser.error
+def _ends(args: argparse.Namespace, error) -> tuple[np.ndarray, np.ndarray, str]:
+    """The two end matrices the arguments ask for, and how to say where they came from."""
     if args.M0 is not None and args.M1 is None:
         error("--from needs --to (the end matrix)")
     if args.M1 is not None:
         M0 = np.eye(args.M1.shape[0]) if args.M0 is None else args.M0
-        M1 = args.M1
-        what = "the matrices given"
-    else:
-        name = args.preset or DEFAULT_PRESET
-        try:
-            presets = _presets()
-            name = resolve_preset(name)
-        except KeyError:
-            alias = {n: a for a, n in reversed(PRESET_ALIASES.items())}
-            known = ", ".join(
-                f"{n!r} ({alias[n]})" if alias.get(n, n) != n else repr(n) for n in presets
-            )
-            error(f"unknown preset {args.preset!r}; choose one of {known}")
-        M0, M1 = np.eye(2), presets[name]
-        what = f"preset {name!r}"
-    if M0.shape != M1.shape:  # one 2x2 linear map and one 3x3 affine: compare as affine
-        M0, M1 = _as_affine(M0), _as_affine(M1)
-
-    out = args.output
-    if out.suffix.lower() != ".gif":
-        error(f"--output {str(out)!r} must end in .gif")
-    if out.is_dir():
-        error(f"--output {str(out)!r} is a directory")
-    if not out.parent.is_dir():
-        error(f"the folder of --output {str(out)!r} does not exist")
-    if out.exists() and not args.force:
-        error(f"{str(out)!r} exists; pass --force to overwrite it")
-
+        return M0, args.M1, "the matrices given"
+    name = DEFAULT_PRESET if args.preset is None else args.preset
+    known_presets = presets()
     try:
-        write_animation(
-            M0, M1, out, args.frames, args.fps, args.shape, args.dpi, args.presentation
+        name = resolve_preset(name)
+    except KeyError:
+        alias = {n: a for a, n in reversed(PRESET_ALIASES.items())}
+        known = ", ".join(
+            f"{n!r} ({alias[n]})" if alias.get(n, n) != n else repr(n) for n in known_presets
+        )
+        error(f"unknown preset {shown(args.preset)}; choose one of {known}")
+    return np.eye(2), known_presets[name], f"preset {name!r}"
+
+
+def _caption(M0: np.ndarray, M1: np.ndarray, what: str) -> str:
+    def rows(M):
+        return "; ".join(", ".join(f"{v:g}" for v in row) for row in M)
+
+    return (
+        f"From M0 = [{rows(M0)}] to M1 = [{rows(M1)}] ({what}). Left: the naive "
+        "entrywise interpolation (1−t) M0 + t M1, which shrinks the shape. Right: the "
+        "polar interpolation (rotation angle on the shortest arc, stretch S lerped), "
+        "which keeps its size. Far right: the area scale det M(t) of both."
+    )
+
+
+def _cmd_animate(args: argparse.Namespace) -> int:
+    error = args.subparser.error
+    M0, M1, what = _ends(args, error)
+    if M0.shape != M1.shape:  # one 2x2 linear map and one 3x3 affine: compare as affine
+        M0, M1 = embed_linear(M0), embed_linear(M1)
+    out = args.output
+    _check_output(out, args.force, error)
+    try:
+        n = export.export_animation(
+            M0,
+            M1,
+            out,
+            frames=args.frames,
+            fps=args.fps,
+            shape=args.shape,
+            dpi=args.dpi,
+            presentation=args.presentation,
+            hold=args.hold,
+            caption=_caption(M0, M1, what),
         )
     except ValueError as exc:  # polar2d's validation, e.g. a bad affine matrix
         error(str(exc).splitlines()[0])
-    print(f"wrote {out} ({args.frames} frames at {args.fps:g} fps, {what})")
+    except OSError as exc:
+        reason = exc.strerror or errno.errorcode.get(exc.errno or 0) or str(exc)
+        _fail(f"cannot write {shown(str(out), 80)}: {reason}")
+        return 1
+    except MemoryError:
+        _fail("out of memory; ask for fewer frames (--frames) or a lower --dpi")
+        return 1
+    more = ", one more than asked so that t = 0.5 is drawn" if n != args.frames else ""
+    print(f"wrote {out} ({n} frames{more}, at {args.fps:g} fps, {what})")
     return 0
 
 
-_MATRIX_OPTIONS = ("--from", "--to")
-_SHORT_OPTIONS = ("-h", "-p", "-n", "-o", "-f")
+def _fail(message: str) -> None:
+    print(f"polar2d animate: error: {message}", file=sys.stderr)
 
 
-def _join_negative_matrices(argv: list[str]) -> list[str]:
-    """``--to "-1,0;0,-1"`` -> ``--to=-1,0;0,-1``.
+class Interrupted(BaseException):
+    """Raised by the SIGINT/SIGTERM handler; a BaseException, as KeyboardInterrupt is,
+    so that no ``except Exception`` on the way swallows it."""
 
-    argparse takes a value that starts with ``-`` (and is not a plain number) for an
-    option, so a matrix whose first entry is negative would need the ``=`` form.
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
 
-    >>> _join_negative_matrices(["animate", "--to", "-1,0;0,-1", "--force"])
-    ['animate', '--to=-1,0;0,-1', '--force']
-    """
-    out: list[str] = []
-    i = 0
-    while i < len(argv):
-        arg = argv[i]
-        nxt = argv[i + 1] if i + 1 < len(argv) else None
-        if (
-            arg in _MATRIX_OPTIONS
-            and nxt is not None
-            and nxt.startswith("-")
-            and not nxt.startswith("--")
-            and nxt not in _SHORT_OPTIONS
-        ):
-            out.append(f"{arg}={nxt}")
-            i += 2
-        else:
-            out.append(arg)
-            i += 1
-    return out
+
+def _on_signal(signum, frame):
+    # one interruption is enough: let the clean-up after it run undisturbed
+    for s in _SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+    raise Interrupted(signum)
+
+
+_SIGNALS = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -455,13 +347,30 @@ def main(argv: list[str] | None = None) -> int:
     Returns the exit status (0 on success); usage errors exit with status 2 through
     argparse.
     """
-    parser = build_parser()
-    argv = sys.argv[1:] if argv is None else list(argv)
-    args = parser.parse_args(_join_negative_matrices(argv))
-    if args.command is None:
-        parser.print_help(sys.stderr)
-        return 2
-    return args.handler(args)
+    old = {}
+    try:
+        for s in _SIGNALS:
+            old[s] = signal.signal(s, _on_signal)
+    except ValueError:  # not the main thread: leave the signals alone
+        pass
+    try:
+        parser = build_parser()
+        argv = sys.argv[1:] if argv is None else list(argv)
+        args = parser.parse_args(join_negative_matrices(argv))
+        if args.command is None:
+            parser.print_help(sys.stderr)
+            return 2
+        return args.handler(args)
+    except (Interrupted, KeyboardInterrupt) as exc:
+        signum = getattr(exc, "signum", signal.SIGINT)
+        print(
+            f"polar2d: interrupted ({signal.Signals(signum).name}); nothing written",
+            file=sys.stderr,
+        )
+        return 128 + signum
+    finally:
+        for s, handler in old.items():
+            signal.signal(s, handler)
 
 
 if __name__ == "__main__":

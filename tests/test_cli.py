@@ -26,6 +26,15 @@ def run_cli(*args, cwd, env_extra=None):
     )
 
 
+def gif_durations(im):
+    """The display time of each frame of an open GIF, in milliseconds."""
+    out = []
+    for i in range(im.n_frames):
+        im.seek(i)
+        out.append(im.info["duration"])
+    return out
+
+
 def assert_usage_error(proc, *words):
     """Exit status 2, a single line on stderr that says what was wrong, no traceback."""
     assert proc.returncode == 2, proc
@@ -164,20 +173,24 @@ def test_preset_gif_has_the_requested_frames_and_rate(tmp_path):
         "--preset",
         "rot90",
         "--frames",
-        "12",
+        "13",
         "--fps",
         "10",
+        "--hold",
+        "0.3",
         "-o",
         "quarter.gif",
         cwd=tmp_path,
         env_extra={"MPLBACKEND": "TkAgg", "DISPLAY": ""},
     )
     assert proc.returncode == 0, proc.stderr
-    assert "quarter.gif" in proc.stdout and "12 frames" in proc.stdout
+    assert "quarter.gif" in proc.stdout and "13 frames" in proc.stdout
     with PIL_Image.open(tmp_path / "quarter.gif") as im:
-        assert im.n_frames == 12
-        assert im.info["duration"] == pytest.approx(100, abs=10)  # 10 fps
+        assert im.n_frames == 13
         assert min(im.size) >= 200
+        durations = gif_durations(im)
+    assert durations[1:-1] == [100] * 11  # 10 fps
+    assert durations[0] == durations[-1] == 100 + 300  # the ends held 0.3 s longer
 
 
 @pytest.mark.parametrize(
@@ -205,15 +218,27 @@ def test_main_in_process_returns_zero(tmp_path):
     out = tmp_path / "a.gif"
     assert main(["animate", "--preset", "shear", "--frames", "2", "-o", str(out)]) == 0
     with PIL_Image.open(out) as im:
-        assert im.n_frames == 2
+        assert im.n_frames == 3  # an even count gets t = 0.5 too
 
 
 def test_gif_gets_ordinary_file_permissions(tmp_path):
     out = tmp_path / "perm.gif"
     run = subprocess.run(
-        [sys.executable, "-m", "polar2d", "animate", "--preset", "rot90", "--frames", "3",
-         "--output", str(out)],
-        capture_output=True, text=True, timeout=120,
+        [
+            sys.executable,
+            "-m",
+            "polar2d",
+            "animate",
+            "--preset",
+            "rot90",
+            "--frames",
+            "3",
+            "--output",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert run.returncode == 0, run.stderr
     assert out.stat().st_mode & 0o044, "the GIF must be readable by others, like any new file"

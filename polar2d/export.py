@@ -1,0 +1,268 @@
+"""Export the lerp-vs-polar animation to a file: a GIF, or one self-contained HTML page.
+
+Both formats show the same frames: on the left the naive entrywise interpolation
+``(1 - t) M0 + t M1``, on the right the polar interpolation of the same two matrices,
+and the area scale ``det M(t)`` of both. Frames are drawn one at a time and written
+to the file as they are drawn (never all held in memory), into a temporary file next
+to the output that replaces the output only once it is complete.
+
+All drawing goes through :func:`render_frame_figure`, the one function here that
+knows the figure layer (:mod:`polar2d.plotting`).
+
+Examples
+--------
+>>> frame_times(5).tolist()
+[0.0, 0.25, 0.5, 0.75, 1.0]
+>>> len(frame_times(4)), 0.5 in frame_times(4)  # an even count gets one more frame
+(5, True)
+"""
+
+from __future__ import annotations
+
+import base64
+import contextlib
+import io
+import os
+import signal
+import tempfile
+from collections.abc import Callable, Iterable, Iterator
+from pathlib import Path
+
+import numpy as np
+
+from polar2d._html_player import html_page
+
+# Bounds of what an export may ask for: a few minutes of drawing and a file that
+# still opens on a course page. The figure is 8 x 3.6 in (8.6 x 3.7 in presentation).
+MAX_FRAMES = 600  # frames asked for (an even count is drawn with one more, see frame_times)
+MIN_DPI, MAX_DPI = 30.0, 300.0  # 240 x 108 px .. 2580 x 1110 px
+MIN_FPS, MAX_FPS = 0.1, 50.0  # a GIF frame lasts a whole number of 1/100 s: 2 .. 1000
+MAX_HOLD = 10.0  # seconds the first and the last frame stay up
+
+# Output format by file extension.
+FORMATS = {".gif": "gif", ".html": "html", ".htm": "html"}
+
+
+def frame_times(frames: int) -> np.ndarray:
+    """The values of ``t`` drawn: evenly spaced from 0 to 1, always including 0.5.
+
+    An even ``frames`` cannot hit ``t = 0.5`` (the collapse of the half turn), so it
+    is drawn with one frame more.
+    """
+    n = int(frames) + (int(frames) % 2 == 0)
+    return np.linspace(0.0, 1.0, n)
+
+
+def render_frame_figure(
+    M0: np.ndarray,
+    M1: np.ndarray,
+    shape: str = "letter",
+    presentation: bool = False,
+    dpi: float = 100.0,
+) -> tuple[object, Callable[[float], None]]:
+    """The side-by-side figure on an Agg canvas, and ``update(t)`` that moves it to t.
+
+    The only use of the figure layer in the exports: a new painter replaces this.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)  # a file export needs no display
+    from polar2d import plotting
+
+    old = plotting.set_presentation(presentation)
+    try:
+        view = plotting.InterpFigure(M0, M1, 0.0, shape=shape, canvas="agg")
+    finally:
+        plotting.set_presentation(old)
+    view.fig.set_dpi(dpi)
+
+    def update(t: float) -> None:
+        view.update(t=float(t))
+
+    return view.fig, update
+
+
+def render_frames(
+    M0: np.ndarray,
+    M1: np.ndarray,
+    times: Iterable[float],
+    shape: str = "letter",
+    presentation: bool = False,
+    dpi: float = 100.0,
+) -> Iterator:
+    """Yield one RGB ``PIL.Image`` per ``t``, drawn only when it is asked for."""
+    from PIL import Image
+
+    fig, update = render_frame_figure(M0, M1, shape, presentation, dpi)
+    for t in times:
+        update(t)
+        fig.canvas.draw()
+        rgba = np.asarray(fig.canvas.buffer_rgba())
+        yield Image.fromarray(rgba[..., :3].copy(), "RGB")
+
+
+def _palette_image(im):
+    """``im`` with an adaptive palette of 256 colours (the GIF and the PNG frames)."""
+    return im.quantize(colors=256)
+
+
+def write_gif(frames: Iterable, fp, fps: float, hold: float = 0.5) -> int:
+    """Write ``frames`` (RGB images of one size) to the binary file ``fp`` as a looping GIF.
+
+    Frames are encoded as they come: each after the first is stored as the rectangle
+    that changed since the frame before, with its own palette. The first and the last
+    frame stay up ``hold`` seconds longer. Returns the number of frames.
+    """
+    from PIL import GifImagePlugin, ImageChops
+
+    step = 1000.0 / fps  # milliseconds; GIF keeps hundredths of a second
+    n = 0
+    previous = pending = None  # the last RGB frame; the last encoded one, not yet written
+    for im in frames:
+        if previous is None:  # the header (size, loop forever) from the first frame
+            patch, offset = _palette_image(im), (0, 0)
+            header, _ = GifImagePlugin.getheader(patch, info={"loop": 0, "duration": step})
+            fp.write(b"".join(header))
+            duration = step + 1000.0 * hold
+        else:
+            _write_gif_frame(fp, *pending)
+            box = ImageChops.difference(previous, im).getbbox() or (0, 0, 1, 1)
+            patch, offset = _palette_image(im.crop(box)), box[:2]
+            duration = step
+        previous, pending, n = im, (patch, offset, duration), n + 1
+    if pending is not None:
+        patch, offset, duration = pending
+        _write_gif_frame(fp, patch, offset, duration + (1000.0 * hold if n > 1 else 0.0))
+    fp.write(b";")
+    return n
+
+
+def _write_gif_frame(fp, im, offset, duration: float) -> None:
+    from PIL import GifImagePlugin
+
+    data = GifImagePlugin.getdata(
+        im, offset, duration=round(duration), include_color_table=True, disposal=1
+    )
+    fp.write(b"".join(data))
+
+
+def _png_data_url(im) -> str:
+    buf = io.BytesIO()
+    _palette_image(im).save(buf, format="PNG", optimize=True)
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def write_html(
+    frames: Iterable,
+    times: np.ndarray,
+    fp,
+    fps: float,
+    hold: float = 0.5,
+    title: str = "polar2d",
+    caption: str = "",
+) -> int:
+    """Write one self-contained HTML page that plays ``frames`` to the text file ``fp``.
+
+    The frames are embedded as base64 PNG ``data:`` URLs, the player is a few lines
+    of inline JavaScript: a slider scrubs ``t``, a button plays and pauses. Nothing
+    is fetched from anywhere. Returns the number of frames.
+    """
+    n = 0
+    tail = ""
+    for im in frames:
+        if n == 0:  # the page around the frames, sized by the first frame
+            head, tail = html_page(title, caption, times, fps, hold, size=im.size)
+            fp.write(head)
+        fp.write(f'{"," if n else ""}\n"{_png_data_url(im)}"')
+        n += 1
+    fp.write(tail)
+    return n
+
+
+def output_format(path: Path) -> str | None:
+    """``"gif"`` or ``"html"`` by the extension of ``path``; None for anything else."""
+    return FORMATS.get(Path(path).suffix.lower())
+
+
+def export_animation(
+    M0: np.ndarray,
+    M1: np.ndarray,
+    output: Path,
+    frames: int = 41,
+    fps: float = 20.0,
+    shape: str = "letter",
+    dpi: float = 100.0,
+    presentation: bool = False,
+    hold: float = 0.5,
+    caption: str = "",
+) -> int:
+    """Write the lerp-vs-polar animation of ``M0 -> M1`` to ``output`` (replacing it).
+
+    The format follows the extension (``.gif``, ``.html``). The file is written to a
+    hidden temporary name next to ``output`` and moved into place when complete, so a
+    failure or an interruption never leaves a half-written file behind. Returns the
+    number of frames written.
+
+    Raises
+    ------
+    ValueError
+        An unknown extension, or bounds exceeded (frames, fps, dpi, hold).
+    OSError
+        When the file cannot be written.
+    """
+    output = Path(output)
+    fmt = output_format(output)
+    if fmt is None:
+        raise ValueError(f"{str(output)!r}: the extension must be one of {', '.join(FORMATS)}")
+    _check_bounds(frames, fps, dpi, hold)
+    times = frame_times(frames)
+    images = render_frames(M0, M1, times, shape, presentation, dpi)
+    tmp = None
+    try:
+        with _signals_held():
+            fd, tmp = tempfile.mkstemp(suffix=output.suffix, prefix=".polar2d-", dir=output.parent)
+        if fmt == "gif":
+            with os.fdopen(fd, "wb") as fp:
+                n = write_gif(images, fp, fps, hold)
+        else:
+            with os.fdopen(fd, "w", encoding="utf-8") as fp:
+                n = write_html(images, times, fp, fps, hold, "polar2d: " + output.stem, caption)
+        # mkstemp makes the file private (0600); give it the permissions of a new file
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, output)
+        tmp = None
+    finally:
+        images.close()
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+    return n
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """Hold SIGINT and SIGTERM back for the block (delivered when it ends).
+
+    Around the creation of the temporary file: a signal handler that raises (as the
+    command line's does) then always finds the file's name set, and removes the file.
+    """
+    if not hasattr(signal, "pthread_sigmask"):  # Windows
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _check_bounds(frames: int, fps: float, dpi: float, hold: float) -> None:
+    if not 2 <= frames <= MAX_FRAMES:
+        raise ValueError(f"frames must be from 2 to {MAX_FRAMES}, not {frames}")
+    if not MIN_FPS <= fps <= MAX_FPS:
+        raise ValueError(f"fps must be from {MIN_FPS:g} to {MAX_FPS:g}, not {fps:g}")
+    if not MIN_DPI <= dpi <= MAX_DPI:
+        raise ValueError(f"dpi must be from {MIN_DPI:g} to {MAX_DPI:g}, not {dpi:g}")
+    if not 0 <= hold <= MAX_HOLD:
+        raise ValueError(f"hold must be from 0 to {MAX_HOLD:g} seconds, not {hold:g}")
