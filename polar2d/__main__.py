@@ -350,7 +350,8 @@ def main(argv: list[str] | None = None) -> int:
     old = {}
     try:
         for s in _SIGNALS:
-            old[s] = signal.signal(s, _on_signal)
+            if signal.getsignal(s) is not signal.SIG_IGN:  # e.g. nohup: leave it ignored
+                old[s] = signal.signal(s, _on_signal)
     except ValueError:  # not the main thread: leave the signals alone
         pass
     try:

@@ -148,7 +148,7 @@ def _write_gif_frame(fp, im, offset, duration: float) -> None:
 
 def _png_data_url(im) -> str:
     buf = io.BytesIO()
-    _palette_image(im).save(buf, format="PNG", optimize=True)
+    _palette_image(im).save(buf, format="PNG")
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 

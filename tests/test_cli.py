@@ -1,8 +1,14 @@
 """The command line ``python -m polar2d animate``: its errors, its help and its GIF."""
 
+import base64
+import io
+import json
 import os
+import re
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -242,3 +248,173 @@ def test_gif_gets_ordinary_file_permissions(tmp_path):
     )
     assert run.returncode == 0, run.stderr
     assert out.stat().st_mode & 0o044, "the GIF must be readable by others, like any new file"
+
+
+# ---------------------------------------------------------------- refusals, never a traceback
+
+
+def assert_refused(proc, *words, status):
+    """A non-zero exit ``status``, one line on stderr naming the problem, no traceback."""
+    assert proc.returncode == status, proc
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert "error" in lines[0] and "Traceback" not in proc.stderr
+    assert len(lines[0]) < 400, lines[0]  # a huge argument is not echoed back whole
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--frames", "10**30"], ["--frames", "whole number", "600"]),
+        (["--frames", str(10**30)], ["--frames", "too many", "600"]),
+        (["--frames", "601"], ["--frames", "too many"]),
+        (["--frames", "9" * 5000], ["--frames", "5000 chars"]),
+        (["--dpi", "1e-9"], ["--dpi", "30 to 300"]),
+        (["--dpi", "1e6"], ["--dpi", "30 to 300"]),
+        (["--dpi", "nan"], ["--dpi", "30 to 300"]),
+        (["--fps", "1e-9"], ["--fps", "0.1 to 50"]),
+        (["--fps", "inf"], ["--fps", "0.1 to 50"]),
+        (["--hold", "-1"], ["--hold", "0 to 10 seconds"]),
+        (["--preset", ""], ["unknown preset ''", "rot90"]),
+        (["--preset", "   "], ["unknown preset"]),
+        (["--output", "anim.mp4"], [".gif or .html"]),
+        (["--output", "anim"], [".gif or .html"]),
+        (["--output", "a" * 300 + ".gif"], ["too long", "304 chars"]),
+        (["--output", "a" * 5000 + ".html"], ["too long"]),
+    ],
+)
+def test_refusals_are_one_line(tmp_path, args, words):
+    proc = run_cli("animate", *args, cwd=tmp_path)
+    assert_refused(proc, *words, status=2)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_output_that_is_a_directory(tmp_path):
+    (tmp_path / "slides.gif").mkdir()
+    proc = run_cli("animate", "-o", "slides.gif", "--force", cwd=tmp_path)
+    assert_refused(proc, "is a directory", status=2)
+    assert [p.name for p in tmp_path.iterdir()] == ["slides.gif"]
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
+@pytest.mark.parametrize("name", ["/proc/x.gif", "/proc/x.html"])
+def test_impossible_output_path_is_one_line(tmp_path, name):
+    proc = run_cli("animate", "-o", name, cwd=tmp_path)
+    assert_refused(proc, "cannot write", repr(name), status=1)
+
+
+@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() == 0, reason="root writes anyway")
+def test_unwritable_folder_is_one_line(tmp_path):
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o555)
+    try:
+        proc = run_cli("animate", "-o", "locked/a.gif", cwd=tmp_path)
+        assert_refused(proc, "cannot write", status=2)
+        assert list(locked.iterdir()) == []
+    finally:
+        locked.chmod(0o755)
+
+
+@pytest.mark.parametrize("suffix", [".gif", ".html"])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_signal_while_writing_leaves_no_file_behind(tmp_path, sig, suffix):
+    out = tmp_path / f"slide{suffix}"
+    out.write_bytes(b"the old slide")
+    env = dict(os.environ, MPLBACKEND="Agg")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "polar2d", "animate", "--frames", "600", "--force",
+         "-o", out.name],
+        cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        # wait until it writes: the temporary file is there and has its first frame
+        deadline = time.monotonic() + 120
+        while not any(p.stat().st_size > 0 for p in tmp_path.glob(".polar2d-*")):
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "the CLI never started writing"
+            time.sleep(0.05)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 128 + sig, err  # 130 for Ctrl-C, 143 for SIGTERM
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    assert "interrupted" in err and signal.Signals(sig).name in err
+    assert [p.name for p in tmp_path.iterdir()] == [out.name]  # no temporary file
+    assert out.read_bytes() == b"the old slide"  # and the old file untouched
+
+
+# ---------------------------------------------------------------- GIF: t = 0.5 and the hold
+
+
+def gif_frames(path):
+    with PIL_Image.open(path) as im:
+        durations = gif_durations(im)
+        frames = []
+        for i in range(im.n_frames):
+            im.seek(i)
+            frames.append(np.asarray(im.convert("RGB"), dtype=float))
+    return frames, durations
+
+
+def test_rot180_gif_middle_frame_is_the_collapse(tmp_path):
+    from polar2d import export
+
+    proc = run_cli("animate", "--preset", "rot180", "-o", "half.gif", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    frames, durations = gif_frames(tmp_path / "half.gif")
+    n = len(frames)
+    assert n == 41 and n % 2 == 1  # the default frame count is odd
+    assert durations[1:-1] == [50] * (n - 2)  # 20 fps
+    assert durations[0] == durations[-1] == 50 + 500  # both ends held 0.5 s
+    # frame k of the GIF is the figure drawn at t = k / (n - 1): compare with fresh ones
+    ts = [0.0, 0.45, 0.5, 0.55, 1.0]
+    R180 = np.array([[-1.0, 0.0], [0.0, -1.0]])
+    refs = [np.asarray(f, dtype=float) for f in export.render_frames(np.eye(2), R180, ts)]
+    for k, expected_t in [(0, 0.0), (n // 2, 0.5), (n - 1, 1.0)]:
+        diffs = [np.abs(frames[k] - r).mean() for r in refs]
+        assert ts[int(np.argmin(diffs))] == expected_t, (k, diffs)
+        assert min(diffs) < 1.0, diffs  # only palette rounding apart
+    # at t = 0.5 the naive lerp of a half turn is the zero matrix: the shape is gone
+    np.testing.assert_allclose((1 - 0.5) * np.eye(2) + 0.5 * R180, 0)
+
+
+# ---------------------------------------------------------------- HTML: one file, no network
+
+
+def test_html_export_is_one_self_contained_file(tmp_path):
+    proc = run_cli("animate", "--preset", "rot180", "--frames", "9", "-o", "demo.html",
+                   cwd=tmp_path)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    assert "wrote demo.html (9 frames" in proc.stdout
+    assert [p.name for p in tmp_path.iterdir()] == ["demo.html"]
+    text = (tmp_path / "demo.html").read_text(encoding="utf-8")
+    # nothing outside the file: no URL, no linked resource, no request from script
+    assert not re.search(r"https?:|ftp:|<link|@import|url\(|fetch\(|XMLHttpRequest", text)
+    for ref in re.findall(r"""<\w[^>]*?\b(?:src|href)\s*=\s*["']?([^"'\s>]*)""", text):
+        assert ref.startswith("data:"), ref  # (the page's own tags link nothing today)
+    assert "img.src = P2_FRAMES[i]" in text  # the frames come from the file itself
+    frames = re.findall(r'"data:image/png;base64,([A-Za-z0-9+/=]+)"', text)
+    assert len(frames) == 9
+    sizes = set()
+    for b64 in frames:
+        with PIL_Image.open(io.BytesIO(base64.b64decode(b64))) as im:
+            assert im.format == "PNG"
+            sizes.add(im.size)
+    assert sizes == {(800, 360)}
+    times = json.loads(re.search(r"P2_TIMES = (\[[^\]]*\]);", text).group(1))
+    assert times[0] == 0 and times[4] == 0.5 and times[-1] == 1 and len(times) == 9
+    assert re.search(r'<input id="p2-t" type="range" min="0" max="8"', text)
+    assert '<button id="p2-play"' in text
+    assert "rotation 180°" in text  # the caption says what is shown
+
+
+def test_htm_is_html_too(tmp_path):
+    proc = run_cli("animate", "--frames", "3", "-o", "a.HTM", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "a.HTM").read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
