@@ -300,6 +300,7 @@ def _cmd_animate(args: argparse.Namespace) -> int:
             dpi=args.dpi,
             presentation=args.presentation,
             hold=args.hold,
+            title=f"Naive lerp vs polar interpolation: {what}",
             caption=_caption(M0, M1, what),
         )
     except ValueError as exc:  # polar2d's validation, e.g. a bad affine matrix

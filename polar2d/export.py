@@ -194,6 +194,7 @@ def export_animation(
     dpi: float = 100.0,
     presentation: bool = False,
     hold: float = 0.5,
+    title: str = "polar2d: naive lerp vs polar interpolation",
     caption: str = "",
 ) -> int:
     """Write the lerp-vs-polar animation of ``M0 -> M1`` to ``output`` (replacing it).
@@ -201,7 +202,7 @@ def export_animation(
     The format follows the extension (``.gif``, ``.html``). The file is written to a
     hidden temporary name next to ``output`` and moved into place when complete, so a
     failure or an interruption never leaves a half-written file behind. Returns the
-    number of frames written.
+    number of frames written. ``title`` and ``caption`` head the HTML page.
 
     Raises
     ------
@@ -226,7 +227,7 @@ def export_animation(
                 n = write_gif(images, fp, fps, hold)
         else:
             with os.fdopen(fd, "w", encoding="utf-8") as fp:
-                n = write_html(images, times, fp, fps, hold, "polar2d: " + output.stem, caption)
+                n = write_html(images, times, fp, fps, hold, title, caption)
         # mkstemp makes the file private (0600); give it the permissions of a new file
         umask = os.umask(0)
         os.umask(umask)

@@ -1,0 +1,140 @@
+"""The HTML export in a real browser: opened from a file:// URL with the network cut.
+
+The page must show a frame, scrub when the slider moves, play when Play is pressed,
+and ask for nothing outside the file (any request that is not file: or data: fails
+the test).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from . import harness
+
+pytestmark = pytest.mark.browser
+
+FRAMES = 21  # t = 0, 0.05, ..., 1; frame 10 is t = 0.5
+
+
+@pytest.fixture(scope="module")
+def export_page(tmp_path_factory):
+    """The rot180 HTML export, written by the command line as a user would."""
+    out = tmp_path_factory.mktemp("export") / "half_turn.html"
+    run = subprocess.run(
+        [sys.executable, "-m", "polar2d", "animate", "--preset", "rot180",
+         "--frames", str(FRAMES), "--fps", "10", "--hold", "0.3", "-o", str(out)],
+        capture_output=True, text=True, timeout=300, env=dict(os.environ, MPLBACKEND="Agg"),
+    )  # fmt: skip
+    assert run.returncode == 0, run.stderr
+    return out
+
+
+@pytest.fixture
+def offline_page(browser):
+    """A page whose every request other than file: and data: is aborted and recorded."""
+    context = browser.new_context(viewport={"width": 1200, "height": 800})
+    outside: list[str] = []
+
+    def route(r):
+        url = r.request.url
+        if url.startswith(("file:", "data:")):
+            r.continue_()
+        else:
+            outside.append(url)
+            r.abort()
+
+    context.route("**/*", route)
+    page = context.new_page()
+    page.on("request", lambda req: None if req.url.startswith(("file:", "data:"))
+            else outside.append(req.url))  # fmt: skip
+    page.set_default_timeout(15_000)
+    page.console = harness.ConsoleLog(page)
+    page.outside = outside
+    try:
+        yield page
+    finally:
+        context.close()
+
+
+def shown_frame(page) -> str:
+    """A digest of the picture the page shows now (its data: URL)."""
+    src = page.locator("#p2-frame").get_attribute("src") or ""
+    assert src.startswith("data:image/png;base64,"), src[:40]
+    return hashlib.sha1(src.encode()).hexdigest()
+
+
+def label(page) -> str:
+    return page.locator("#p2-label").inner_text()
+
+
+def wait_for(predicate, timeout=10.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def test_html_export_scrubs_and_plays_offline(offline_page, export_page, shots):
+    page = offline_page
+    page.goto(export_page.resolve().as_uri())
+    img = page.locator("#p2-frame")
+    page.wait_for_function("() => document.getElementById('p2-frame').complete")
+    # the frame is shown: a decoded picture of the export's size, drawn at t = 0
+    natural = page.evaluate(
+        "() => { const i = document.getElementById('p2-frame');"
+        " return [i.naturalWidth, i.naturalHeight]; }"
+    )
+    assert natural == [800, 360]
+    assert img.bounding_box()["width"] > 600  # visible, not collapsed
+    assert label(page) == "t = 0.000"
+    first = shown_frame(page)
+
+    # scrub: the slider moves to the middle, the picture and the label follow
+    slider = page.locator("#p2-t")
+    slider.focus()
+    for _ in range(FRAMES // 2):
+        page.keyboard.press("ArrowRight")
+    assert label(page) == "t = 0.500"
+    middle = shown_frame(page)
+    assert middle != first
+    slider.evaluate("(s) => { s.value = '3'; s.dispatchEvent(new Event('input')); }")
+    assert label(page) == "t = 0.150" and shown_frame(page) not in (first, middle)
+    slider.evaluate("(s) => { s.value = '10'; s.dispatchEvent(new Event('input')); }")
+    assert shown_frame(page) == middle  # the same t, the same picture
+    page.wait_for_timeout(200)
+    img.screenshot(path=str(shots / "export_html_t050.png"))
+    slider.evaluate("(s) => { s.value = '6'; s.dispatchEvent(new Event('input')); }")
+    assert label(page) == "t = 0.300"
+    page.screenshot(path=str(shots / "export_html_t030_page.png"), full_page=True)
+
+    # play: the frames advance by themselves; pause stops them
+    page.locator("#p2-play").click()
+    assert wait_for(lambda: label(page) != "t = 0.500", 5.0), "Play did not advance"
+    seen = {label(page)}
+    wait_for(lambda: len(seen.add(label(page)) or seen) >= 4, 5.0)
+    assert len(seen) >= 4, seen
+    assert "Pause" in page.locator("#p2-play").inner_text()
+    page.locator("#p2-play").click()
+    stopped = label(page)
+    page.wait_for_timeout(600)
+    assert label(page) == stopped and "Play" in page.locator("#p2-play").inner_text()
+
+    assert page.outside == [], f"the page asked the network for {page.outside}"
+    assert page.console.errors == [], page.console.errors
+
+
+def test_the_network_guard_sees_requests(offline_page, tmp_path):
+    """The guard above is real: a page that asks the network is caught."""
+    page = tmp_path / "leaky.html"
+    page.write_text('<!DOCTYPE html><img src="https://example.invalid/x.png">')
+    offline_page.goto(page.as_uri())
+    assert wait_for(lambda: offline_page.outside, 5.0)
+    assert offline_page.outside[0].startswith("https://example.invalid/")
