@@ -15,7 +15,7 @@ Examples
 .. code-block:: console
 
     $ python -m polar2d animate                       # rotation 90° preset
-    $ python -m polar2d animate --preset rot180 --frames 60 --fps 30
+    $ python -m polar2d animate --preset rot180 --frames 61 --fps 30
     $ python -m polar2d animate --from "1,0;0,1" --to "0,-1;1,0" -o quarter_turn.gif
     $ python -m polar2d animate --to "2,-1,3;1,2,0;0,0,1" --force   # 3x3 affine
     $ python -m polar2d animate --preset rot180 -o half_turn.html     # a web page
@@ -71,6 +71,10 @@ examples:
 
 presets (use the quoted name or the ASCII alias):
 {presets}
+
+exit status: 0 when the file is written; 2 for a usage error; 1 when the file
+cannot be written; 130 (Ctrl-C) or 143 (SIGTERM) when interrupted. A failed or
+interrupted export leaves no file behind and an existing file untouched.
 """
 
 
@@ -107,15 +111,17 @@ def build_parser() -> argparse.ArgumentParser:
             f"  {name!r:24} " + ", ".join(a for a, n in PRESET_ALIASES.items() if n == name)
             for name in presets()
         )
-    except Exception as exc:  # widgets missing: the help still works
+    except Exception as exc:  # a broken presets module: the help still works
         preset_lines = f"  (presets unavailable: {exc})"
     animate = sub.add_parser(
         "animate",
-        help="write a GIF of naive lerp vs polar interpolation, side by side",
+        help="write a GIF or an HTML page of naive lerp vs polar interpolation",
         description="\n\n".join(
             textwrap.fill(par, 79)
             for par in (
-                "Write a GIF: on the left the naive entrywise interpolation "
+                "Write a GIF, or one self-contained HTML page with a t slider and a "
+                "play button (chosen by the extension of --output): on the left the "
+                "naive entrywise interpolation "
                 "(1-t) M0 + t M1, on the right the polar interpolation (rotation angle "
                 "on the shortest arc, symmetric stretch and translation lerped), and "
                 "the area scale det M(t) of both, for t from 0 to 1. The ends are a "
