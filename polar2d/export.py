@@ -109,41 +109,56 @@ def _palette_image(im):
 def write_gif(frames: Iterable, fp, fps: float, hold: float = 0.5) -> int:
     """Write ``frames`` (RGB images of one size) to the binary file ``fp`` as a looping GIF.
 
-    Frames are encoded as they come: each after the first is stored as the rectangle
-    that changed since the frame before, with its own palette. The first and the last
-    frame stay up ``hold`` seconds longer. Returns the number of frames.
+    Frames are encoded as they come. Each after the first is stored as the rectangle
+    that changed since the frame before, with its own palette, and the pixels in it
+    that did not change are transparent (they compress to almost nothing). The first
+    and the last frame stay up ``hold`` seconds longer. Returns the number of frames.
     """
-    from PIL import GifImagePlugin, ImageChops
+    from PIL import GifImagePlugin
 
     step = 1000.0 / fps  # milliseconds; GIF keeps hundredths of a second
     n = 0
     previous = pending = None  # the last RGB frame; the last encoded one, not yet written
     for im in frames:
         if previous is None:  # the header (size, loop forever) from the first frame
-            patch, offset = _palette_image(im), (0, 0)
-            header, _ = GifImagePlugin.getheader(patch, info={"loop": 0, "duration": step})
-            fp.write(b"".join(header))
+            patch = (_palette_image(im), (0, 0), None)
+            info = {"loop": 0, "duration": step}
+            fp.write(b"".join(GifImagePlugin.getheader(patch[0], info=info)[0]))
             duration = step + 1000.0 * hold
         else:
             _write_gif_frame(fp, *pending)
-            box = ImageChops.difference(previous, im).getbbox() or (0, 0, 1, 1)
-            patch, offset = _palette_image(im.crop(box)), box[:2]
-            duration = step
-        previous, pending, n = im, (patch, offset, duration), n + 1
+            patch, duration = _changed_patch(previous, im), step
+        previous, pending, n = im, (*patch, duration), n + 1
     if pending is not None:
-        patch, offset, duration = pending
-        _write_gif_frame(fp, patch, offset, duration + (1000.0 * hold if n > 1 else 0.0))
+        *patch, duration = pending
+        _write_gif_frame(fp, *patch, duration + (1000.0 * hold if n > 1 else 0.0))
     fp.write(b";")
     return n
 
 
-def _write_gif_frame(fp, im, offset, duration: float) -> None:
+_TRANSPARENT = 255  # the palette index of "as in the frame before" (patches use 0..254)
+
+
+def _changed_patch(previous, im):
+    """(palette image, offset, transparent index) of what changed from ``previous``."""
+    from PIL import ImageChops
+
+    delta = ImageChops.difference(previous, im)
+    box = delta.getbbox() or (0, 0, 1, 1)  # an unchanged frame: one unchanged pixel
+    patch = im.crop(box).quantize(colors=_TRANSPARENT)
+    r, g, b = delta.crop(box).split()
+    changed = ImageChops.lighter(ImageChops.lighter(r, g), b)  # 0 where all bands equal
+    patch.paste(_TRANSPARENT, mask=changed.point([255] + [0] * 255, "1"))
+    return patch, box[:2], _TRANSPARENT
+
+
+def _write_gif_frame(fp, im, offset, transparency, duration: float) -> None:
     from PIL import GifImagePlugin
 
-    data = GifImagePlugin.getdata(
-        im, offset, duration=round(duration), include_color_table=True, disposal=1
-    )
-    fp.write(b"".join(data))
+    params = {"duration": round(duration), "include_color_table": True, "disposal": 1}
+    if transparency is not None:
+        params["transparency"] = transparency
+    fp.write(b"".join(GifImagePlugin.getdata(im, offset, **params)))
 
 
 def _png_data_url(im) -> str:

@@ -7,6 +7,7 @@ the test).
 
 from __future__ import annotations
 
+import base64
 import hashlib
 import os
 import subprocess
@@ -138,3 +139,60 @@ def test_the_network_guard_sees_requests(offline_page, tmp_path):
     offline_page.goto(page.as_uri())
     assert wait_for(lambda: offline_page.outside, 5.0)
     assert offline_page.outside[0].startswith("https://example.invalid/")
+
+
+# A second decoder: Chromium's own (WebCodecs ImageDecoder), frames composited as a
+# browser shows them; pixels returned as base64, durations in microseconds.
+DECODE_GIF_JS = """async ([b64, wanted]) => {
+  const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+  const dec = new ImageDecoder({ data: bytes, type: "image/gif" });
+  await dec.tracks.ready;
+  const n = dec.tracks.selectedTrack.frameCount;
+  const durations = [], pixels = [];
+  for (let i = 0; i < n; i++) {
+    const { image } = await dec.decode({ frameIndex: i });
+    durations.push(image.duration);
+    if (wanted.includes(i)) {
+      const c = new OffscreenCanvas(image.displayWidth, image.displayHeight);
+      const ctx = c.getContext("2d");
+      ctx.drawImage(image, 0, 0);
+      const px = ctx.getImageData(0, 0, c.width, c.height).data;
+      let s = "";
+      for (let k = 0; k < px.length; k += 0x8000) {
+        s += String.fromCharCode.apply(null, px.subarray(k, k + 0x8000));
+      }
+      pixels.push([c.width, c.height, btoa(s)]);
+    }
+    image.close();
+  }
+  return { n, durations, pixels };
+}"""
+
+
+def test_gif_export_plays_in_chromium_as_pillow_decodes_it(offline_page, tmp_path):
+    """The delta-coded GIF (changed rectangle, transparent unchanged pixels) composites
+    in the browser to exactly the frames Pillow decodes, with the held ends."""
+    np = pytest.importorskip("numpy")
+    from PIL import Image
+
+    out = tmp_path / "half_turn.gif"
+    run = subprocess.run(
+        [sys.executable, "-m", "polar2d", "animate", "--preset", "rot180", "--frames", "21",
+         "--fps", "10", "--hold", "0.3", "-o", str(out)],
+        capture_output=True, text=True, timeout=300, env=dict(os.environ, MPLBACKEND="Agg"),
+    )  # fmt: skip
+    assert run.returncode == 0, run.stderr
+    wanted = [0, 1, 10, 19, 20]
+    offline_page.goto(out.as_uri())
+    got = offline_page.evaluate(
+        DECODE_GIF_JS, [base64.b64encode(out.read_bytes()).decode("ascii"), wanted]
+    )
+    assert got["n"] == 21
+    assert got["durations"] == [400_000] + [100_000] * 19 + [400_000]
+    with Image.open(out) as im:
+        for (w, h, b64), i in zip(got["pixels"], wanted, strict=True):
+            im.seek(i)
+            pillow = np.asarray(im.convert("RGB"))
+            chromium = np.frombuffer(base64.b64decode(b64), np.uint8).reshape(h, w, 4)
+            np.testing.assert_array_equal(chromium[..., :3], pillow, err_msg=f"frame {i}")
+    assert offline_page.outside == []
