@@ -258,7 +258,7 @@ def export_animation(
 
 @contextlib.contextmanager
 def _signals_held():
-    """Hold SIGINT and SIGTERM back for the block (delivered when it ends).
+    """Hold SIGINT, SIGTERM and SIGHUP back for the block (delivered when it ends).
 
     Around the creation of the temporary file: a signal handler that raises (as the
     command line's does) then always finds the file's name set, and removes the file.
@@ -266,7 +266,8 @@ def _signals_held():
     if not hasattr(signal, "pthread_sigmask"):  # Windows
         yield
         return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    held = {signal.SIGINT, signal.SIGTERM, signal.SIGHUP}
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, held)
     try:
         yield
     finally:

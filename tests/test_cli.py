@@ -319,8 +319,14 @@ def test_unwritable_folder_is_one_line(tmp_path):
 
 
 @pytest.mark.parametrize("suffix", [".gif", ".html"])
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize(
+    "sig",
+    [signal.SIGINT, signal.SIGTERM, getattr(signal, "SIGHUP", None)],
+    ids=["SIGINT", "SIGTERM", "SIGHUP"],
+)
 def test_signal_while_writing_leaves_no_file_behind(tmp_path, sig, suffix):
+    if sig is None:
+        pytest.skip("no SIGHUP here")
     out = tmp_path / f"slide{suffix}"
     out.write_bytes(b"the old slide")
     env = dict(os.environ, MPLBACKEND="Agg")
@@ -342,7 +348,7 @@ def test_signal_while_writing_leaves_no_file_behind(tmp_path, sig, suffix):
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    assert proc.returncode == 128 + sig, err  # 130 for Ctrl-C, 143 for SIGTERM
+    assert proc.returncode == 128 + sig, err  # 130 Ctrl-C, 143 SIGTERM, 129 SIGHUP
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     assert "interrupted" in err and signal.Signals(sig).name in err
     assert [p.name for p in tmp_path.iterdir()] == [out.name]  # no temporary file
