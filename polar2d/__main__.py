@@ -217,7 +217,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=100.0,
         help=(
             f"resolution in dots per inch, from {export.MIN_DPI:g} to {export.MAX_DPI:g}; "
-            "the figure is 8 x 3.6 inches (larger with --presentation) (default: 100)"
+            "the picture is 8 x 3.2 inches (default: 100)"
         ),
     )
     animate.add_argument(

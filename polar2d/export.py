@@ -6,8 +6,8 @@ and the area scale ``det M(t)`` of both. Frames are drawn one at a time and writ
 to the file as they are drawn (never all held in memory), into a temporary file next
 to the output that replaces the output only once it is complete.
 
-All drawing goes through :func:`render_frame_figure`, the one function here that
-knows the figure layer (:mod:`polar2d.plotting`).
+All drawing goes through :func:`render_frame_figure`: the interpolation explorer's
+scene painted by the matplotlib painter (:mod:`polar2d.paint.mpl`).
 
 Examples
 --------
@@ -33,9 +33,10 @@ import numpy as np
 from polar2d._html_player import html_page
 
 # Bounds of what an export may ask for: a few minutes of drawing and a file that
-# still opens on a course page. The figure is 8 x 3.6 in (8.6 x 3.7 in presentation).
+# still opens on a course page. The picture is FIGURE_WIDTH inches wide (aspect 2.5).
+FIGURE_WIDTH = 8.0
 MAX_FRAMES = 600  # frames asked for (an even count is drawn with one more, see frame_times)
-MIN_DPI, MAX_DPI = 30.0, 300.0  # 240 x 108 px .. 2580 x 1110 px
+MIN_DPI, MAX_DPI = 30.0, 300.0  # 240 x 96 px .. 2400 x 960 px
 MIN_FPS, MAX_FPS = 0.1, 50.0  # a GIF frame lasts a whole number of 1/100 s: 2 .. 1000
 MAX_HOLD = 10.0  # seconds the first and the last frame stay up
 
@@ -60,26 +61,28 @@ def render_frame_figure(
     presentation: bool = False,
     dpi: float = 100.0,
 ) -> tuple[object, Callable[[float], None]]:
-    """The side-by-side figure on an Agg canvas, and ``update(t)`` that moves it to t.
+    """The side-by-side picture on an Agg figure, and ``update(t)`` that moves it to t.
 
-    The only use of the figure layer in the exports: a new painter replaces this.
+    It is the interpolation explorer's scene (:class:`polar2d.scene.interp.InterpScene`)
+    painted by the matplotlib painter, so a file shows what the live app shows. The
+    picture is ``FIGURE_WIDTH`` inches wide at ``dpi``; ``presentation`` uses the
+    lecture slide's larger text and thicker lines.
     """
-    import matplotlib
+    from polar2d.paint import mpl
+    from polar2d.scene.interp import InterpScene
+    from polar2d.style import NOTEBOOK, SLIDE
 
-    matplotlib.use("Agg", force=True)  # a file export needs no display
-    from polar2d import plotting
-
-    old = plotting.set_presentation(presentation)
-    try:
-        view = plotting.InterpFigure(M0, M1, 0.0, shape=shape, canvas="agg")
-    finally:
-        plotting.set_presentation(old)
-    view.fig.set_dpi(dpi)
+    scene = InterpScene(
+        M0, M1, 0.0, SLIDE if presentation else NOTEBOOK, shape=shape, handles=False
+    )
+    fig = mpl.figure(scene.scene, live=True)
+    fig.set_dpi(dpi * FIGURE_WIDTH / (scene.scene.width / mpl.DPI))
 
     def update(t: float) -> None:
-        view.update(t=float(t))
+        scene.update(t=float(t))
+        mpl.paint_live(fig, scene.scene)
 
-    return view.fig, update
+    return fig, update
 
 
 def render_frames(

@@ -412,7 +412,7 @@ def test_html_export_is_one_self_contained_file(tmp_path):
         with PIL_Image.open(io.BytesIO(base64.b64decode(b64))) as im:
             assert im.format == "PNG"
             sizes.add(im.size)
-    assert sizes == {(800, 360)}
+    assert sizes == {(800, 320)}
     times = json.loads(re.search(r"P2_TIMES = (\[[^\]]*\]);", text).group(1))
     assert times[0] == 0 and times[4] == 0.5 and times[-1] == 1 and len(times) == 9
     assert re.search(r'<input id="p2-t" type="range" min="0" max="8"', text)

@@ -77,7 +77,7 @@ def test_render_frame_figure_size_follows_dpi():
     fig, update = export.render_frame_figure(np.eye(2), R90, dpi=50)
     update(0.5)
     fig.canvas.draw()
-    assert fig.canvas.get_width_height() == (400, 180)  # 8 x 3.6 in
+    assert fig.canvas.get_width_height() == (400, 160)  # 8 x 3.2 in
 
 
 @pytest.mark.parametrize(
@@ -120,5 +120,5 @@ def test_export_writes_a_readable_file(tmp_path):
     out = tmp_path / "q.gif"
     assert export.export_animation(np.eye(2), R90, out, frames=4, dpi=40) == 5
     with Image.open(out) as im:
-        assert im.n_frames == 5 and im.size == (320, 144)
+        assert im.n_frames == 5 and im.size == (320, 128)
     assert out.stat().st_mode & 0o044  # readable by others, like any new file

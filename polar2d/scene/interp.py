@@ -99,6 +99,7 @@ class InterpScene:
         ghosts=False,
         scene=None,
         stretch=True,
+        handles=True,
     ):
         self.style = style
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
@@ -142,6 +143,7 @@ class InterpScene:
             y=-0.1,
         )
         self.ghosts = bool(ghosts)
+        self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
         self.layout = layout
         self.t = float(t)
         self._half = self._dlim = self._shalf = None
@@ -258,7 +260,7 @@ class InterpScene:
         )
         # M1's columns: drag their tips to change the end keyframe
         o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
-        for j, name in enumerate(("M1e₁", "M1e₂")):
+        for j, name in enumerate(("M1e₁", "M1e₂") if self.handles else ()):
             tip = o1 + self.M1[:2, j]
             b.live.append(Arrow(o1, tip, ROLE["ref"], 0.5 * lw, head=4 * lw))
             b.live.append(Dots([tip], "white", st.dot, edge=ROLE["ref"], lw=0.45 * lw))

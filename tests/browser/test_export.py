@@ -93,7 +93,7 @@ def test_html_export_scrubs_and_plays_offline(offline_page, export_page, shots):
         "() => { const i = document.getElementById('p2-frame');"
         " return [i.naturalWidth, i.naturalHeight]; }"
     )
-    assert natural == [800, 360]
+    assert natural == [800, 320]
     assert img.bounding_box()["width"] > 600  # visible, not collapsed
     assert label(page) == "t = 0.000"
     first = shown_frame(page)
