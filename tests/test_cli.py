@@ -211,9 +211,21 @@ def test_main_in_process_returns_zero(tmp_path):
 def test_gif_gets_ordinary_file_permissions(tmp_path):
     out = tmp_path / "perm.gif"
     run = subprocess.run(
-        [sys.executable, "-m", "polar2d", "animate", "--preset", "rot90", "--frames", "3",
-         "--output", str(out)],
-        capture_output=True, text=True, timeout=120,
+        [
+            sys.executable,
+            "-m",
+            "polar2d",
+            "animate",
+            "--preset",
+            "rot90",
+            "--frames",
+            "3",
+            "--output",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert run.returncode == 0, run.stderr
     assert out.stat().st_mode & 0o044, "the GIF must be readable by others, like any new file"
