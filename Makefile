@@ -29,22 +29,31 @@ $(VENV)/.installed-test: pyproject.toml etc/lab-overrides.json | $(BIN)/python
 lab: $(VENV)/.installed
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
 
+# Lint and format are checked first, so CI fails on either.
+RUFF_PATHS := polar2d tests benchmarks
+
 test: $(VENV)/.installed-test
+	$(BIN)/ruff check $(RUFF_PATHS)
+	$(BIN)/ruff format --check $(RUFF_PATHS)
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 
 # Voila does not print its token, so make one and print the address to open.
+# The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's
+# identity provider reads when Voila.auto_token is on), not on the command line,
+# where `ps` would show it to every local user.
 DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
 	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \
 	echo "Lecture demo: open http://127.0.0.1:$(DEMO_PORT)/?token=$$token"; \
-	$(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser --Voila.ip=127.0.0.1 \
-		--port=$(DEMO_PORT) --token=$$token --strip_sources=True
+	JUPYTER_TOKEN=$$token $(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser \
+		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True --strip_sources=True
 
 bench: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py
 
 lint: $(VENV)/.installed-test
-	$(BIN)/ruff check polar2d tests benchmarks
+	$(BIN)/ruff check $(RUFF_PATHS)
+	$(BIN)/ruff format --check $(RUFF_PATHS)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

@@ -16,6 +16,10 @@ dependencies:
   - matplotlib>=3.7
   - ipywidgets>=8,<9
   - ipympl>=0.9.4
-  - jupyterlab>=4,<5
+  # floors that shut out known vulnerabilities (see pyproject.toml)
+  - jupyterlab>=4.2.5,<5
+  - jupyter_server>=2.14.1
   - pillow>=9
-  - voila>=0.5
+  - voila>=0.5.6
+  - ipycanvas>=0.13
+  - anywidget>=0.9

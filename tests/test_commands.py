@@ -45,7 +45,12 @@ def test_demo_serves_the_lecture_notebook_like_the_browser_tests():
         if flag.startswith(("--port=", "--token=", "--show_tracebacks")):
             continue  # port and token vary; tracebacks are shown only to the tests
         assert flag in line.split(), flag
-    assert "--token=$token" in line and "secrets.token_hex" in text
+    # the token reaches Voila through the environment, never the command line (ps)
+    assert "secrets.token_hex" in text
+    assert "JUPYTER_TOKEN=$token" in line and "--Voila.auto_token=True" in line.split()
+    assert "--token" not in line and "token=$token" not in line.split("JUPYTER_TOKEN=")[-1]
+    # the address to open is printed, token included
+    assert "http://127.0.0.1:8866/?token=$token" in text
 
 
 def test_ci_runs_the_readme_test_command():

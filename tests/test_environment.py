@@ -57,3 +57,11 @@ def test_binder_installs_the_package():
     post = (ROOT / "postBuild").read_text()
     assert "pip install" in post and "-e ." in post
     assert "-e ." not in (ROOT / "environment.yml").read_text().split("name:")[1]
+
+
+def test_floors_shut_out_known_vulnerabilities():
+    # CVE-2024-43805 (jupyterlab), CVE-2024-35178 (jupyter_server), CVE-2024-30265 (voila)
+    deps = pyproject_deps()
+    assert deps["jupyterlab"] == parse("jupyterlab>=4.2.5,<5")[1]
+    assert deps["jupyter-server"] == ">=2.14.1"
+    assert deps["voila"] == ">=0.5.6"
