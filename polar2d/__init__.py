@@ -5,13 +5,15 @@ The figures and apps for the notebooks live in :mod:`polar2d.plotting` and
 :mod:`polar2d.widgets`, imported by name where they are needed.
 """
 
-from .affine import compose, decompose, decompose_trs
+from .affine import compose, decompose, decompose_trs, to_homogeneous
 from .interpolate import interp_polar, lerp
+from .linalg2 import det2
 from .polar import (
     is_rotation,
     is_symmetric,
     knob_angle,
     knob_residual,
+    knob_vector,
     polar,
     polar_newton,
 )
@@ -24,6 +26,7 @@ __all__ = [
     "angle",
     "wrap_angle",
     "interp_rotation",
+    "knob_vector",
     "knob_residual",
     "knob_angle",
     "polar",
@@ -33,6 +36,8 @@ __all__ = [
     "decompose",
     "compose",
     "decompose_trs",
+    "to_homogeneous",
+    "det2",
     "lerp",
     "interp_polar",
 ]

@@ -2,16 +2,31 @@
 
 Every public function turns its array-like arguments into float arrays here, so that
 bad input fails early with a ``ValueError`` that names the argument and says what was
-wrong with it, instead of a numpy error from deep inside a computation.
+wrong with it, instead of a numpy error (or warning) from deep inside a computation.
 """
+
+import numbers
 
 import numpy as np
 
-__all__ = ["as_float", "as_matrix", "as_affine"]
+__all__ = [
+    "as_float",
+    "as_matrix",
+    "as_affine",
+    "batch_shape",
+    "check_bool",
+    "check_choice",
+    "check_max_iter",
+    "check_tolerance",
+]
 
 
 def as_float(x, name):
-    """Return `x` as a finite float ndarray, or raise ``ValueError`` naming `name`.
+    """Return `x` as a finite float64 ndarray, or raise ``ValueError`` naming `name`.
+
+    Subclasses of ndarray (``np.matrix``) become plain arrays, so that ``@`` and
+    indexing mean what they mean for arrays; masked arrays are refused, since their
+    mask would be silently dropped.
 
     Examples
     --------
@@ -21,14 +36,19 @@ def as_float(x, name):
     Traceback (most recent call last):
     ...
     ValueError: t must be numeric, got a str
+    >>> as_float(np.ma.masked_array([1.0, 2.0], mask=[0, 1]), "t")
+    Traceback (most recent call last):
+    ...
+    ValueError: t is a masked array: fill or drop the masked entries first (t.filled(...))
     """
-    if isinstance(x, np.ndarray):
-        a = x
-    else:
-        try:
-            a = np.asarray(x)
-        except ValueError as err:  # ragged nested sequences
-            raise ValueError(f"{name} must be a numeric array, got a ragged sequence") from err
+    if isinstance(x, np.ma.MaskedArray):
+        raise ValueError(
+            f"{name} is a masked array: fill or drop the masked entries first ({name}.filled(...))"
+        )
+    try:
+        a = np.asarray(x)  # a plain ndarray, also for subclasses such as np.matrix
+    except ValueError as err:  # ragged nested sequences
+        raise ValueError(f"{name} must be a numeric array, got a ragged sequence") from err
     if a.dtype.kind not in "biuf":
         if a.dtype.kind == "c":
             what = "complex numbers"
@@ -37,14 +57,17 @@ def as_float(x, name):
         else:
             what = f"dtype {a.dtype}"
         raise ValueError(f"{name} must be numeric, got {what}")
-    a = a.astype(np.float64, copy=False)
-    # one cheap pass: a sum of finite numbers is finite unless it overflows; only
-    # then look entry by entry
+    wide = a.dtype.kind == "f" and a.dtype.itemsize > 8  # longdouble
     with np.errstate(over="ignore", invalid="ignore"):
-        finite = np.isfinite(np.add.reduce(a, axis=None))
-    if not finite and not np.isfinite(a).all():
+        f = a.astype(np.float64, copy=False)
+        # one cheap pass: a sum of finite numbers is finite unless it overflows; only
+        # then look entry by entry
+        finite = np.isfinite(np.add.reduce(f, axis=None))
+    if not finite and not np.isfinite(f).all():
+        if wide and np.isfinite(a).all():
+            raise ValueError(f"{name} has entries beyond the float64 range (about 1.8e308)")
         raise ValueError(f"{name} contains NaN or infinity")
-    return a
+    return f
 
 
 def as_matrix(M, name, n=None):
@@ -96,3 +119,99 @@ def as_affine(A, name, atol=1e-9):
             row = [float(v) for v in first_bad]
             raise ValueError(f"{name} must be affine: its last row must be [0, 0, 1], got {row}")
     return a
+
+
+def batch_shape(**shapes):
+    """The broadcast of the named batch shapes, or a ``ValueError`` that names them.
+
+    Examples
+    --------
+    >>> batch_shape(A0=(3,), t=(1,))
+    (3,)
+    >>> batch_shape(A0=(3,), A1=(), t=(4,))
+    Traceback (most recent call last):
+    ...
+    ValueError: the batch shapes of A0 (3,), A1 () and t (4,) do not broadcast together
+    """
+    try:
+        return np.broadcast_shapes(*shapes.values())
+    except ValueError:
+        parts = [f"{name} {tuple(shape)}" for name, shape in shapes.items()]
+        listed = ", ".join(parts[:-1]) + " and " + parts[-1]
+        raise ValueError(f"the batch shapes of {listed} do not broadcast together") from None
+
+
+def check_bool(value, name):
+    """`value` as a Python bool; only ``True``/``False`` (or numpy bools) are accepted.
+
+    Examples
+    --------
+    >>> check_bool(np.True_, "allow_reflection")
+    True
+    >>> check_bool("no", "allow_reflection")
+    Traceback (most recent call last):
+    ...
+    ValueError: allow_reflection must be True or False, got 'no'
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {_short(value)}")
+    return bool(value)
+
+
+def check_tolerance(value, name):
+    """`value` as a float: a real, finite, non-negative number (not a bool or a str).
+
+    Examples
+    --------
+    >>> check_tolerance(1e-12, "tol")
+    1e-12
+    >>> check_tolerance("1e-12", "tol")
+    Traceback (most recent call last):
+    ...
+    ValueError: tol must be a finite number >= 0, got '1e-12'
+    """
+    ok = isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    if ok:
+        with np.errstate(over="ignore", invalid="ignore"):
+            f = float(value)
+        ok = np.isfinite(f) and f >= 0
+    if not ok:
+        raise ValueError(f"{name} must be a finite number >= 0, got {_short(value)}")
+    return f
+
+
+def check_max_iter(value, name="max_iter"):
+    """`value` as an int >= 1 (a bool is not accepted).
+
+    Examples
+    --------
+    >>> check_max_iter(True)
+    Traceback (most recent call last):
+    ...
+    ValueError: max_iter must be a positive integer, got True
+    """
+    ok = isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
+    if not (ok and value >= 1):
+        raise ValueError(f"{name} must be a positive integer, got {_short(value)}")
+    return int(value)
+
+
+def check_choice(value, name, choices):
+    """`value`, which must be one of the strings `choices`.
+
+    Examples
+    --------
+    >>> check_choice("svd", "method", ("atan2", "normalize"))
+    Traceback (most recent call last):
+    ...
+    ValueError: method must be one of ('atan2', 'normalize'), got 'svd'
+    """
+    if not (isinstance(value, str) and value in choices):
+        raise ValueError(f"{name} must be one of {choices}, got {_short(value)}")
+    return value
+
+
+def _short(value, limit=60):
+    """``repr(value)``, cut to `limit` characters, for an error message."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."

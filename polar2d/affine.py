@@ -7,10 +7,11 @@ off directly and the polar decomposition acts on the linear part ``L``.
 
 import numpy as np
 
-from ._validate import as_affine, as_float, as_matrix
-from .polar import polar
+from ._validate import as_affine, as_float, as_matrix, batch_shape, check_bool, check_choice
+from .linalg2 import SQUARE_SAFE_MAX, pow2_exponent, scale_back
+from .polar import _polar
 
-__all__ = ["decompose", "compose", "decompose_trs"]
+__all__ = ["decompose", "compose", "decompose_trs", "to_homogeneous"]
 
 
 def _split(A):
@@ -57,9 +58,11 @@ def decompose(A, method="atan2", allow_reflection=False):
     >>> np.allclose(compose(t, R, S), A)
     True
     """
+    method = check_choice(method, "method", ("atan2", "normalize"))
+    allow_reflection = check_bool(allow_reflection, "allow_reflection")
     A = as_affine(A, "A")
     t, L = _split(A)
-    R, S = polar(L, method=method, allow_reflection=allow_reflection)
+    R, S = _polar(L, method, allow_reflection)
     return t, R, S
 
 
@@ -78,6 +81,12 @@ def compose(t, R, S):
     A : ndarray, shape (..., 3, 3)
         ``[[R @ S, t], [0, 0, 1]]``; the batch shapes of the three parts broadcast.
 
+    Raises
+    ------
+    ValueError
+        For a wrong shape or bad entries, batch shapes that do not broadcast, or a
+        product ``R @ S`` beyond the float64 range.
+
     Examples
     --------
     >>> compose([1, 2], np.eye(2), np.diag([3, 4]))
@@ -90,12 +99,53 @@ def compose(t, R, S):
         raise ValueError(f"t must have shape (..., 2), got shape {t.shape}")
     R = as_matrix(R, "R", n=2)
     S = as_matrix(S, "S", n=2)
-    return _assemble(t, R @ S)
+    batch_shape(t=t.shape[:-1], R=R.shape[:-2], S=S.shape[:-2])
+    return to_homogeneous(_product(R, S), t)
 
 
-def _assemble(t, L):
-    """``[[L, t], [0, 0, 1]]`` for translations ``(..., 2)`` and linear parts ``(..., 2, 2)``."""
-    batch = np.broadcast_shapes(t.shape[:-1], L.shape[:-2])
+def _product(R, S):
+    """``R @ S`` without a spurious overflow: factors with entries beyond
+    SQUARE_SAFE_MAX are multiplied after an exact power-of-two scaling."""
+    big = max(np.abs(R).max(initial=0.0), np.abs(S).max(initial=0.0))
+    if big <= SQUARE_SAFE_MAX:
+        return R @ S
+    a, b = pow2_exponent(R)[..., None, None], pow2_exponent(S)[..., None, None]
+    return scale_back(np.ldexp(R, -a) @ np.ldexp(S, -b), a + b, "R @ S")
+
+
+def to_homogeneous(L, t=None):
+    """Embed linear maps and translations in 3x3 homogeneous matrices ``[[L, t], [0, 0, 1]]``.
+
+    Parameters
+    ----------
+    L : array_like, shape (..., 2, 2)
+        Linear parts.
+    t : array_like, shape (..., 2), optional
+        Translations; zero when omitted. The batch shapes of `L` and `t` broadcast.
+
+    Returns
+    -------
+    A : ndarray, shape (..., 3, 3)
+        ``A @ [x, y, 1] = [L @ [x, y] + t, 1]``: the affine map as one matrix, so that
+        composing maps is multiplying matrices.
+
+    Examples
+    --------
+    >>> to_homogeneous([[0, -1], [1, 0]], [2, 3])
+    array([[ 0., -1.,  2.],
+           [ 1.,  0.,  3.],
+           [ 0.,  0.,  1.]])
+    >>> to_homogeneous(np.eye(2)[None].repeat(4, axis=0)).shape
+    (4, 3, 3)
+    """
+    L = as_matrix(L, "L", n=2)
+    if t is None:
+        t = np.zeros(2)
+    else:
+        t = as_float(t, "t")
+        if t.ndim < 1 or t.shape[-1] != 2:
+            raise ValueError(f"t must have shape (..., 2), got shape {t.shape}")
+    batch = batch_shape(L=L.shape[:-2], t=t.shape[:-1])
     A = np.zeros(batch + (3, 3))
     A[..., :2, :2] = L
     A[..., :2, 2] = t
@@ -118,7 +168,7 @@ def decompose_trs(A):
         The columns of the linear part, each divided by its length. A zero column
         is replaced by the coordinate axis it stands for.
     scales : ndarray, shape (..., 2)
-        The column lengths.
+        The column lengths (a length beyond the float64 range raises ``ValueError``).
 
     Notes
     -----
@@ -128,7 +178,9 @@ def decompose_trs(A):
     rotation. This is exact only when the matrix really is ``T R diag(s)``: for a
     shear the columns are not orthogonal, and the ``R`` returned here is not a
     rotation (``R^T R != I``) -- compare with :func:`decompose`, which always is.
-    A negative scale comes back as a positive one with a reflected ``R``.
+    A negative scale comes back as a positive one with a reflected ``R``. Each
+    column is scaled by a power of two before its length is taken (``hypot``), so
+    columns near 1e-200 or 1e200 neither underflow nor overflow.
 
     Examples
     --------
@@ -145,9 +197,11 @@ def decompose_trs(A):
     """
     A = as_affine(A, "A")
     t, L = _split(A)
-    scales = np.sqrt((L * L).sum(axis=-2))
-    zero = scales == 0
-    R = L / np.where(zero, 1.0, scales)[..., None, :]
-    if np.any(zero):
-        R = np.where(zero[..., None, :], np.eye(2), R)
+    # each column scaled exactly by a power of two, largest entry in [0.5, 1)
+    e = pow2_exponent(L, axes=-2)[..., None, :]
+    Ls = np.ldexp(L, -e)
+    norms = np.hypot(Ls[..., 0, :], Ls[..., 1, :])[..., None, :]
+    zero = norms == 0
+    R = np.where(zero, np.eye(2), Ls / np.where(zero, 1.0, norms))
+    scales = scale_back(norms, e, "the column lengths of A")[..., 0, :]
     return t, R, scales

@@ -7,10 +7,10 @@ symmetric stretch linearly and the rotation by its angle, so a rotation stays on
 
 import numpy as np  # noqa: F401  (the doctest examples use np)
 
-from ._validate import as_affine, as_float, as_matrix
-from .affine import _assemble
-from .polar import polar
-from .rotation import angle, rotation, wrap_angle
+from ._validate import as_affine, as_float, as_matrix, batch_shape, check_choice
+from .affine import to_homogeneous
+from .polar import _polar
+from .rotation import _angle, _rotation, _wrap
 
 __all__ = ["lerp", "interp_polar"]
 
@@ -36,6 +36,12 @@ def lerp(A0, A1, t):
     ndarray, shape (..., n, n)
         Exactly `A0` at ``t = 0`` and exactly `A1` at ``t = 1``.
 
+    Raises
+    ------
+    ValueError
+        For bad input, batch shapes of `A0`, `A1` and `t` that do not broadcast, or a
+        result beyond the float64 range (a `t` far outside [0, 1]).
+
     Notes
     -----
     Halfway between the identity and a rotation by ``phi`` this is
@@ -60,8 +66,22 @@ def lerp(A0, A1, t):
         raise ValueError(
             f"A0 and A1 must have the same matrix size, got {A0.shape[-2:]} and {A1.shape[-2:]}"
         )
-    t = _t_column(as_float(t, "t"))
-    return (1.0 - t) * A0 + t * A1
+    t = as_float(t, "t")
+    batch_shape(A0=A0.shape[:-2], A1=A1.shape[:-2], t=t.shape)
+    tc = _t_column(t)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = (1.0 - tc) * A0 + tc * A1
+    return _finite(out)
+
+
+def _finite(out):
+    """`out`, or a ``ValueError`` where extrapolating far (large ``|t|``) overflowed."""
+    if not np.isfinite(out).all():
+        raise ValueError(
+            "the interpolated matrices overflow float64 (entries beyond 1.8e308): "
+            "is t far outside [0, 1]?"
+        )
+    return out
 
 
 def interp_polar(A0, A1, t, method="atan2"):
@@ -106,8 +126,7 @@ def interp_polar(A0, A1, t, method="atan2"):
     >>> interp_polar(A0, A1, [0, 0.5, 1]).shape
     (3, 3, 3)
     """
-    if method not in ("atan2", "normalize"):
-        raise ValueError(f"method must be 'atan2' or 'normalize', got {method!r}")
+    method = check_choice(method, "method", ("atan2", "normalize"))
     A0 = as_affine(A0, "A0")
     A1 = as_affine(A1, "A1")
     if A0.shape[-1] != A1.shape[-1]:
@@ -115,16 +134,18 @@ def interp_polar(A0, A1, t, method="atan2"):
             f"A0 and A1 must have the same matrix size, got {A0.shape[-2:]} and {A1.shape[-2:]}"
         )
     t = as_float(t, "t")
+    batch_shape(A0=A0.shape[:-2], A1=A1.shape[:-2], t=t.shape)
     n = A0.shape[-1]
-    L0, L1 = A0[..., :2, :2], A1[..., :2, :2]
-    R0, S0 = polar(L0, method=method)
-    R1, S1 = polar(L1, method=method)
-    theta0, theta1 = angle(R0), angle(R1)
-    # the angle along the shortest arc; S (and the translation) linearly
-    theta_t = theta0 + t * wrap_angle(theta1 - theta0)
+    # the two ends are factored once, whatever the number of frames in t
+    R0, S0 = _polar(A0[..., :2, :2], method, False)
+    R1, S1 = _polar(A1[..., :2, :2], method, False)
+    theta0, theta1 = _angle(R0), _angle(R1)
     tc = _t_column(t)
-    L_t = rotation(theta_t) @ ((1.0 - tc) * S0 + tc * S1)
-    if n == 2:
-        return L_t
-    tr = (1.0 - t[..., None]) * A0[..., :2, 2] + t[..., None] * A1[..., :2, 2]
-    return _assemble(tr, L_t)
+    with np.errstate(over="ignore", invalid="ignore"):
+        # the angle along the shortest arc; S (and the translation) linearly
+        theta_t = _finite(theta0 + t * _wrap(theta1 - theta0))
+        L_t = _finite(_rotation(theta_t) @ ((1.0 - tc) * S0 + tc * S1))
+        if n == 2:
+            return L_t
+        tr = _finite((1.0 - t[..., None]) * A0[..., :2, 2] + t[..., None] * A1[..., :2, 2])
+    return to_homogeneous(L_t, tr)

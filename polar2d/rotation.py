@@ -6,7 +6,7 @@ that angle -- along the shorter of the two arcs between the end angles.
 
 import numpy as np
 
-from ._validate import as_float, as_matrix
+from ._validate import as_float, as_matrix, batch_shape
 
 __all__ = ["rotation", "angle", "wrap_angle", "interp_rotation"]
 
@@ -34,10 +34,12 @@ def rotation(theta):
     >>> rotation([0.0, 1.0, 2.0]).shape
     (3, 2, 2)
     """
-    theta = as_float(theta, "theta")
-    c = np.cos(theta)
-    s = np.sin(theta)
-    return _rotation_cs(c, s)
+    return _rotation(as_float(theta, "theta"))
+
+
+def _rotation(theta):
+    """:func:`rotation` for a validated float array `theta`."""
+    return _rotation_cs(np.cos(theta), np.sin(theta))
 
 
 def _rotation_cs(c, s):
@@ -75,7 +77,11 @@ def wrap_angle(a):
     >>> wrap_angle([np.pi, -np.pi, 3 * np.pi / 2, np.pi / 4]) / np.pi
     array([ 1.  ,  1.  , -0.5 ,  0.25])
     """
-    a = as_float(a, "a")
+    return _wrap(as_float(a, "a"))
+
+
+def _wrap(a):
+    """:func:`wrap_angle` for a validated float array `a`."""
     inside = (a > -np.pi) & (a <= np.pi)
     if inside.all():
         return a.copy() if a.ndim else a[()]
@@ -106,9 +112,13 @@ def angle(R):
     >>> float(angle([[-1, 0], [0, -1]])) == np.pi
     True
     """
-    R = as_matrix(R, "R", n=2)
-    # atan2 returns -pi for (-1, -0.0); wrap_angle maps that to +pi
-    return wrap_angle(np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    return _angle(as_matrix(R, "R", n=2))
+
+
+def _angle(R):
+    """:func:`angle` for validated ``(..., 2, 2)`` `R`."""
+    # atan2 returns -pi for (-1, -0.0); the wrap maps that to +pi
+    return _wrap(np.arctan2(R[..., 1, 0], R[..., 0, 0]))
 
 
 def interp_rotation(R0, R1, t):
@@ -144,7 +154,13 @@ def interp_rotation(R0, R1, t):
     >>> interp_rotation(np.eye(2), rotation(1.0), [0, 0.5, 1]).shape
     (3, 2, 2)
     """
-    theta0 = angle(R0)
-    theta1 = angle(R1)
+    R0 = as_matrix(R0, "R0", n=2)
+    R1 = as_matrix(R1, "R1", n=2)
     t = as_float(t, "t")
-    return rotation(theta0 + t * wrap_angle(theta1 - theta0))
+    batch_shape(R0=R0.shape[:-2], R1=R1.shape[:-2], t=t.shape)
+    theta0, theta1 = _angle(R0), _angle(R1)
+    with np.errstate(over="ignore", invalid="ignore"):
+        theta_t = theta0 + t * _wrap(theta1 - theta0)
+    if not np.isfinite(theta_t).all():
+        raise ValueError("t is too large: t times the angle overflows float64")
+    return _rotation(theta_t)
