@@ -100,7 +100,7 @@ def compose(t, R, S):
     R = as_matrix(R, "R", n=2)
     S = as_matrix(S, "S", n=2)
     batch_shape(t=t.shape[:-1], R=R.shape[:-2], S=S.shape[:-2])
-    return to_homogeneous(_product(R, S), t)
+    return _embed(_product(R, S), t)
 
 
 def _product(R, S):
@@ -145,7 +145,13 @@ def to_homogeneous(L, t=None):
         t = as_float(t, "t")
         if t.ndim < 1 or t.shape[-1] != 2:
             raise ValueError(f"t must have shape (..., 2), got shape {t.shape}")
-    batch = batch_shape(L=L.shape[:-2], t=t.shape[:-1])
+    batch_shape(L=L.shape[:-2], t=t.shape[:-1])
+    return _embed(L, t)
+
+
+def _embed(L, t):
+    """:func:`to_homogeneous` for validated `L` and `t` whose batch shapes broadcast."""
+    batch = np.broadcast_shapes(L.shape[:-2], t.shape[:-1])
     A = np.zeros(batch + (3, 3))
     A[..., :2, :2] = L
     A[..., :2, 2] = t

@@ -54,9 +54,10 @@ def det2(M):
     Notes
     -----
     The determinant is the signed area scale of ``M``: the unit square goes to a
-    parallelogram of area ``|det M|``, mirrored when ``det M < 0``. It is computed on
-    ``2^-e M`` (largest entry in [0.5, 1)) and scaled back by ``2^(2e)``, so entries
-    near ``1e200`` or ``1e-200``, whose products overflow or underflow, are fine.
+    parallelogram of area ``|det M|``, mirrored when ``det M < 0``. Each row is first
+    scaled by a power of two (largest entry in [0.5, 1)) and the result scaled back,
+    so entries near ``1e200`` or ``1e-200``, whose products overflow or underflow,
+    are fine, even in one matrix.
 
     Examples
     --------
@@ -77,15 +78,16 @@ def det2_sign(M):
 
 
 def _det2_scaled(M):
-    """``(d, e)`` with ``det M = 2^(2e) d``, ``|d| <= 2``."""
-    e = pow2_exponent(M)
-    Ms = np.ldexp(M, -e[..., None, None])
-    return Ms[..., 0, 0] * Ms[..., 1, 1] - Ms[..., 0, 1] * Ms[..., 1, 0], e
+    """``(d, e)`` with ``det M = 2^e d``, ``|d| <= 2``: each row of `M` is scaled by its
+    own power of two (``det`` scales by the product of the row factors)."""
+    e = pow2_exponent(M, axes=-1)  # (..., 2): one exponent per row
+    Ms = np.ldexp(M, -e[..., :, None])
+    return Ms[..., 0, 0] * Ms[..., 1, 1] - Ms[..., 0, 1] * Ms[..., 1, 0], e.sum(axis=-1)
 
 
 def _det2(M):
     """:func:`det2` for validated `M`."""
     d, e = _det2_scaled(M)
     with np.errstate(over="ignore", under="ignore"):
-        out = np.ldexp(d, 2 * e)
+        out = np.ldexp(d, e)
     return out if out.ndim else out[()]
