@@ -6,6 +6,8 @@ SVD reference with a tolerance that grows as the knob vector [m11 + m22, m21 - m
 shrinks, because near the degenerate knob the angle itself is ill-conditioned.
 """
 
+import warnings
+
 import numpy as np
 import scipy.linalg
 from hypothesis import assume, given, settings
@@ -176,3 +178,183 @@ def test_compose_decompose_round_trip(L, a, t):
     t2, R2, S2 = p2.decompose(A)
     assert_allclose(t2, t)
     assert np.abs(R2 @ S2 - R @ B).max() <= 16 * EPS * scale_of(B)
+
+
+# --------------------------------------------------------------------------------------
+# The edges of float64 (issue 9): entries 2^-1074 .. 2^1023, alone or mixed in a matrix.
+
+edge_exponent = st.integers(-1074, 1023)
+unit = st.floats(-1, 1)
+
+
+@st.composite
+def edge_matrix(draw):
+    m = np.array([[draw(unit), draw(unit)], [draw(unit), draw(unit)]])
+    if draw(st.booleans()):
+        return np.ldexp(m, draw(edge_exponent))
+    return np.ldexp(m, np.array([draw(edge_exponent) for _ in range(4)]).reshape(2, 2))
+
+
+def normalised(M, *others):
+    """``M`` and `others` divided by the same power of two, M's largest entry in [0.5, 1)."""
+    _, e = np.frexp(max(np.abs(M).max(), 5e-324))
+    return [np.ldexp(A, -e) for A in (M, *others)]
+
+
+def subnormal_floor(M):
+    """One unit of 2^-1074 on the scale of ``normalised(M)``: the rounding that no answer
+    beyond the subnormal range can avoid."""
+    return np.ldexp(5e-324, -np.frexp(max(np.abs(M).max(), 5e-324))[1])
+
+
+def factor_or_overflow(M, **kw):
+    """polar(M), or None when S is beyond float64 (only possible near 2^1023)."""
+    try:
+        return p2.polar(M, **kw)
+    except ValueError as err:
+        assert "overflows float64" in str(err)
+        assert np.abs(M).max() >= 2.0**1022
+        return None
+
+
+@settings(max_examples=200, deadline=None)
+@given(edge_matrix(), st.sampled_from(["atan2", "normalize"]), st.booleans())
+def test_edges_factors_multiply_back(M, method, allow_reflection):
+    out = factor_or_overflow(M, method=method, allow_reflection=allow_reflection)
+    if out is None:
+        return
+    R, S = out
+    assert np.abs(R.T @ R - np.eye(2)).max() <= 4 * EPS
+    assert np.array_equal(S, S.T)
+    if not allow_reflection:
+        assert p2.is_rotation(R, atol=1e-14)
+    Mn, Sn = normalised(M, S)
+    # subnormal S entries carry at most half a unit of 2^-1074 of rounding each
+    assert np.abs(R @ Sn - Mn).max() <= 8 * EPS + 4 * subnormal_floor(M)
+
+
+@settings(max_examples=100, deadline=None)
+@given(any_matrix(), edge_exponent)
+def test_scaling_by_a_power_of_two_changes_only_the_scale_of_S(M, k):
+    assume(np.abs(M).max() > 0)
+    Mk = np.ldexp(M / 1024, k)  # |entries| < 1, so 2^k M stays finite
+    assume(np.all((M == 0) | (np.abs(Mk) >= 2.0**-1022)))  # no digit lost to subnormals
+    R, S = p2.polar(M / 1024)
+    Rk, Sk = p2.polar(Mk)
+    assert_allclose(Rk, R, rtol=0, atol=1e-15)
+    assert_allclose(np.ldexp(Sk, -k), S, rtol=0, atol=8 * EPS * np.abs(M / 1024).max())
+
+
+@settings(max_examples=100, deadline=None)
+@given(ill_conditioned(), edge_exponent, st.booleans())
+def test_newton_across_exponents(M, k, scale):
+    Mk = np.ldexp(M / np.abs(M).max(), min(k, 1022))
+    (Mn,) = normalised(Mk)  # exact: the same matrix at a scale SVD handles
+    cond = np.linalg.cond(Mn)
+    assume(cond < 1e8)  # subnormal digits can make 2^k M nearly singular
+    R, S = p2.polar_newton(Mk, scale=scale)
+    Rr, Sr = svd_polar(Mn, rotation_form=False)
+    assert_allclose(R, Rr, rtol=0, atol=1e-12 * cond)
+    floor = subnormal_floor(Mk)
+    assert_allclose(normalised(Mk, S)[1], Sr, rtol=0, atol=1e-12 * cond + floor)
+
+
+# subclasses and empty batches
+
+
+@settings(max_examples=100, deadline=None)
+@given(hard, st.sampled_from(["atan2", "normalize", "newton"]))
+def test_np_matrix_gives_the_same_bits_as_an_array(M, method):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", PendingDeprecationWarning)
+        m = np.matrix(M)
+    try:
+        expected = p2.polar(M, method=method)
+    except ValueError as err:  # newton on a singular matrix
+        assert "invertible" in str(err)
+        return
+    got = p2.polar(m, method=method)
+    for a, b in zip(got, expected, strict=True):
+        assert type(a) is np.ndarray and np.array_equal(a, b)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.integers(0, 3), min_size=1, max_size=3).filter(lambda s: 0 in s))
+def test_empty_batches_give_empty_answers(batch):
+    batch = tuple(batch)
+    M = np.zeros(batch + (2, 2))
+    for kw in ({}, {"method": "normalize"}, {"allow_reflection": True}, {"method": "newton"}):
+        R, S = p2.polar(M, **kw)
+        assert R.shape == S.shape == M.shape
+    assert p2.knob_angle(M).shape == batch
+    assert p2.knob_vector(M).shape == batch + (2,)
+    assert p2.det2(M).shape == batch
+    assert p2.is_rotation(M).shape == batch
+    assert p2.lerp(M, M, 0.5).shape == M.shape
+    assert p2.interp_polar(M, M, 0.5).shape == M.shape
+    assert p2.decompose_trs(M)[2].shape == batch + (2,)
+    assert p2.to_homogeneous(M).shape == batch + (3, 3)
+    assert p2.rotation(np.zeros(batch)).shape == M.shape
+
+
+# every option's type
+
+anything = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-3, 200),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=4),
+    st.complex_numbers(max_magnitude=2),
+    st.lists(st.integers(0, 2), max_size=2),
+    st.sampled_from(
+        [np.bool_(True), np.float64(1e-9), np.float32(0.5), np.int64(5), np.array([1.0])]
+    ),
+)
+
+
+def is_real(x):
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(
+        x, (bool, np.bool_)
+    )
+
+
+def is_tolerance(x):
+    return is_real(x) and np.isfinite(float(x)) and float(x) >= 0
+
+
+def is_max_iter(x):
+    return isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_)) and x >= 1
+
+
+def is_bool(x):
+    return isinstance(x, (bool, np.bool_))
+
+
+def refused_iff(valid, call, name):
+    try:
+        call()
+    except ValueError as err:
+        assert not valid and name in str(err), err
+    else:
+        assert valid
+
+
+@settings(max_examples=100, deadline=None)
+@given(anything)
+def test_every_option_is_checked(value):
+    M = np.array([[2.0, 1.0], [0.0, 1.0]])
+    refused_iff(is_bool(value), lambda: p2.polar(M, allow_reflection=value), "allow_reflection")
+    refused_iff(
+        is_bool(value), lambda: p2.decompose(M, allow_reflection=value), "allow_reflection"
+    )
+    refused_iff(is_bool(value), lambda: p2.polar_newton(M, scale=value), "scale")
+    refused_iff(is_bool(value), lambda: p2.polar_newton(M, history=value), "history")
+    refused_iff(is_tolerance(value), lambda: p2.polar_newton(M, tol=value), "tol")
+    refused_iff(is_tolerance(value), lambda: p2.is_rotation(M, atol=value), "atol")
+    refused_iff(is_tolerance(value), lambda: p2.is_symmetric(M, atol=value), "atol")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a small max_iter may not converge
+        refused_iff(is_max_iter(value), lambda: p2.polar_newton(M, max_iter=value), "max_iter")
+    valid_method = isinstance(value, str) and value in ("atan2", "normalize", "newton")
+    refused_iff(valid_method, lambda: p2.polar(M, method=value), "method")
