@@ -9,6 +9,7 @@ shrinks, because near the degenerate knob the angle itself is ill-conditioned.
 import warnings
 
 import numpy as np
+import pytest
 import scipy.linalg
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -358,3 +359,43 @@ def test_every_option_is_checked(value):
         refused_iff(is_max_iter(value), lambda: p2.polar_newton(M, max_iter=value), "max_iter")
     valid_method = isinstance(value, str) and value in ("atan2", "normalize", "newton")
     refused_iff(valid_method, lambda: p2.polar(M, method=value), "method")
+
+
+# no public call warns, for input it accepts or refuses
+
+angle_or_t = st.one_of(st.floats(-10, 10), st.floats(allow_nan=False), st.just(1e308))
+
+
+@pytest.mark.filterwarnings("error")
+@pytest.mark.filterwarnings("ignore:polar_newton. no convergence:RuntimeWarning")
+@settings(max_examples=200, deadline=None)
+@given(edge_matrix(), edge_matrix(), angle_or_t)
+def test_no_public_call_warns(M0, M1, t):
+    A = p2.to_homogeneous(M0, M1[0])
+    calls = [
+        lambda: p2.rotation(t),
+        lambda: p2.wrap_angle(t),
+        lambda: p2.angle(M0),
+        lambda: p2.interp_rotation(p2.rotation(0.3), M0, t),
+        lambda: p2.knob_vector(M0),
+        lambda: p2.knob_angle(M0),
+        lambda: p2.knob_residual(M0, t),
+        lambda: p2.det2(M0),
+        lambda: p2.polar(M0),
+        lambda: p2.polar(M0, method="normalize", allow_reflection=True),
+        lambda: p2.polar(M0, method="newton"),
+        lambda: p2.polar_newton(M0, scale=True),
+        lambda: p2.decompose(A),
+        lambda: p2.decompose_trs(A),
+        lambda: p2.compose(M1[1], M0, M1),
+        lambda: p2.lerp(M0, M1, t),
+        lambda: p2.interp_polar(M0, M1, t),
+        lambda: p2.interp_polar(A, np.eye(3), t),
+        lambda: p2.is_rotation(M0),
+        lambda: p2.is_symmetric(M0),
+    ]
+    for call in calls:
+        try:
+            call()
+        except ValueError:
+            pass  # a clear refusal is fine; a warning or another exception is not
