@@ -64,10 +64,17 @@ def _closed_form_block(Mf, method, Rf, Sf, buf):
     h, p, q = hpq
     with np.errstate(over="ignore", invalid="ignore"):  # out of range: rescaled below
         np.matmul(_TO_KNOB, Mf.T, out=xyuv)
-        # max(|x|, |y|, |u|, |v|) is within a factor 2 of the largest entry of M
-        np.abs(xyuv).max(axis=0, out=t)
-    odd = ~((t >= SQUARE_SAFE_MIN) & (t <= SQUARE_SAFE_MAX)) & (t != 0)
-    if odd.any():
+        # t = max(|x|, |y|, |u|, |v|) is within a factor 2 of the largest entry of M
+        # (h is free scratch space until the closed form below)
+        np.abs(x, out=t)
+        for w in (y, u, v):
+            np.abs(w, out=h)
+            np.maximum(t, h, out=t)
+    if t.min() >= SQUARE_SAFE_MIN and t.max() <= SQUARE_SAFE_MAX:
+        odd = None
+    else:
+        odd = ~((t >= SQUARE_SAFE_MIN) & (t <= SQUARE_SAFE_MAX)) & (t != 0)
+    if odd is not None and odd.any():
         _rescaled(Mf, odd, method, Rf, Sf)
         keep = ~odd
         if keep.any():

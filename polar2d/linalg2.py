@@ -74,7 +74,14 @@ def det2(M):
 
 def det2_sign(M):
     """Sign of det M (-1, 0 or 1) for validated `M`, even where det M underflows."""
-    return np.sign(_det2_scaled(M)[0])
+    # the plain products first: their sign is right wherever they neither underflow
+    # to 0 nor overflow; only those matrices are scaled
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        d = np.array(M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0])
+    odd = ~np.isfinite(d) | (d == 0)
+    if odd.any():
+        d[odd] = _det2_scaled(M[odd])[0]
+    return np.sign(d)
 
 
 def _det2_scaled(M):
