@@ -1,10 +1,11 @@
 """Newton's iteration for the orthogonal polar factor, in any dimension.
 
 ``X <- (X + X^-T) / 2`` converges quadratically to the orthogonal factor ``U`` of
-``M = U H``. The iteration starts from ``2^-e M``, scaled exactly by a power of two
-so that its largest entry is in [0.5, 1): the orthogonal factor of ``c M`` (``c > 0``)
-is that of ``M``, and from there the iteration needs the same few steps for entries
-near 1e-300 or 1e300 as for entries near 1.
+``M = U H``. It starts from ``X_0 = M``, as in the notes, when the largest entry of
+``M`` is between ``2^-8`` and ``2^8``; otherwise from ``2^-e M``, scaled exactly by a
+power of two so that its largest entry is in [0.5, 1). The orthogonal factor of
+``c M`` (``c > 0``) is that of ``M``, and so the iteration needs the same few steps
+for entries near 1e-300 or 1e300 as for entries near 1.
 """
 
 import warnings
@@ -16,6 +17,8 @@ from .linalg2 import pow2_exponent, scale_back
 
 __all__ = ["polar_newton"]
 
+# Matrices whose largest entry is within [1 / _PLAIN, _PLAIN] start from M itself.
+_PLAIN = 2.0**8
 # Higham's norm scaling is switched off once the relative change is below this: near
 # convergence it only slows the quadratic phase down.
 _SCALING_OFF = 1e-2
@@ -48,8 +51,8 @@ def polar_newton(M, tol=1e-12, max_iter=100, history=False, scale=False):
     S : ndarray, shape (..., n, n)
         Symmetric positive definite, ``R^T M`` symmetrised.
     iterates : ndarray, shape (k + 1, ..., n, n)
-        Only with ``history=True``: ``M`` itself, then the iterates ``X_1, ..., X_k = R``
-        (which start from ``2^-e M``, see Notes).
+        Only with ``history=True``: ``X_0 = M, X_1, ..., X_k = R`` (for entries
+        outside ``[2^-8, 2^8]``, ``X_1, ...`` start from ``2^-e M``, see Notes).
 
     Raises
     ------
@@ -64,9 +67,10 @@ def polar_newton(M, tol=1e-12, max_iter=100, history=False, scale=False):
     ``X``, each singular value ``sigma`` replaced by ``(sigma + 1/sigma) / 2``. That map
     sends every positive ``sigma`` to 1 quadratically, so ``X`` converges to
     ``U V^T`` from the SVD ``M = U Sigma V^T``: the orthogonal polar factor [1]_.
-    A huge ``sigma`` only halves at each step, so the iteration starts from
-    ``X_0 = 2^-e M``, whose largest entry is in [0.5, 1) (an exact scaling with the
-    same orthogonal factor); ``S = 2^e (R^T X_0)``.
+    A huge ``sigma`` only halves at each step, so where the largest entry of ``M``
+    is outside ``[2^-8, 2^8]`` the iteration starts from ``X_0 = 2^-e M``, whose
+    largest entry is in [0.5, 1) (an exact scaling with the same orthogonal factor),
+    and ``S = 2^e (R^T X_0)``.
 
     References
     ----------
@@ -101,8 +105,10 @@ def _polar_newton(M, tol, max_iter, scale, history=False, rotation_form=False):
         R, S = M.copy(), M.copy()
         return (R, S, M[None].copy()) if history else (R, S)
     n = M.shape[-1]
-    # the exact power-of-two scaling: largest entry of X_0 in [0.5, 1)
-    e = pow2_exponent(M)[..., None, None]
+    # the exact power-of-two scaling: largest entry of X_0 in [0.5, 1), where M's is
+    # outside [1 / _PLAIN, _PLAIN]
+    big = np.abs(M).max(axis=(-2, -1))
+    e = np.where((big >= 1 / _PLAIN) & (big <= _PLAIN), 0, pow2_exponent(M))[..., None, None]
     X0 = np.ldexp(M, -e)
     # singular to working precision: Newton needs X^-1
     sv = np.linalg.svd(X0, compute_uv=False)

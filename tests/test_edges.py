@@ -50,7 +50,15 @@ def test_newton_on_subnormal_input():
 
 def test_newton_takes_as_few_steps_at_any_scale():
     steps = [len(p2.polar_newton(k * BIG, history=True)[2]) for k in (1e-200, 1.0, 1e200)]
-    assert max(steps) - min(steps) <= 1 and max(steps) <= 10, steps
+    assert max(steps) - min(steps) <= 2 and max(steps) <= 10, steps
+
+
+def test_newton_starts_from_m_itself_for_ordinary_entries():
+    # X_1 = (M + M^-T) / 2, as the notes and lesson 5 write it
+    M = np.array([[2.0, 1.0], [0.0, 1.0]])
+    _, _, its = p2.polar_newton(M, history=True)
+    assert np.array_equal(its[0], M)
+    assert_allclose(its[1], 0.5 * (M + np.linalg.inv(M).T), rtol=1e-15)
 
 
 def test_polar_passes_newton_options():
