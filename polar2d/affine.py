@@ -58,7 +58,7 @@ def decompose(A, method="atan2", allow_reflection=False):
     >>> np.allclose(compose(t, R, S), A)
     True
     """
-    method = check_choice(method, "method", ("atan2", "normalize"))
+    method = check_choice(method, "method", ("atan2", "normalize", "newton"))
     allow_reflection = check_bool(allow_reflection, "allow_reflection")
     A = as_affine(A, "A")
     t, L = _split(A)

@@ -187,7 +187,9 @@ def _reflection_form(M, method, rotation_form):
 
 
 def _polar(M, method, allow_reflection):
-    """:func:`polar` (closed forms) for validated ``(..., 2, 2)`` M."""
+    """:func:`polar` with its defaults for validated ``(..., 2, 2)`` M."""
+    if method == "newton":
+        return _polar_newton(M, 1e-12, 100, False, rotation_form=not allow_reflection)
     big = M[..., 0, 0].size >= _FAST_BATCH
     rotation_form = _polar_fast.rotation_form if big else _rotation_form
     if allow_reflection:

@@ -251,6 +251,16 @@ def test_allow_reflection_must_be_a_bool(value):
         p2.decompose(np.eye(2), allow_reflection=value)
 
 
+def test_decompose_keeps_every_method_of_polar():
+    A = p2.compose([1.0, 2.0], p2.rotation(0.5), np.diag([2.0, -1.0]))
+    for method in ("atan2", "normalize", "newton"):
+        for allow_reflection in (False, True):
+            t, R, S = p2.decompose(A, method=method, allow_reflection=allow_reflection)
+            R0, S0 = p2.polar(A[:2, :2], allow_reflection=allow_reflection)
+            assert_allclose(R, R0, atol=1e-12)
+            assert_allclose(S, S0, atol=1e-12)
+
+
 def test_numpy_bools_are_bools():
     M = np.diag([1.0, -2.0])
     R, _ = p2.polar(M, allow_reflection=np.bool_(True))
