@@ -49,6 +49,8 @@ def as_float(x, name):
         a = np.asarray(x)  # a plain ndarray, also for subclasses such as np.matrix
     except ValueError as err:  # ragged nested sequences
         raise ValueError(f"{name} must be a numeric array, got a ragged sequence") from err
+    if a.dtype == object:
+        a = _real_objects(a, name)
     if a.dtype.kind not in "biuf":
         if a.dtype.kind == "c":
             what = "complex numbers"
@@ -68,6 +70,18 @@ def as_float(x, name):
             raise ValueError(f"{name} has entries beyond the float64 range (about 1.8e308)")
         raise ValueError(f"{name} contains NaN or infinity")
     return f
+
+
+def _real_objects(a, name):
+    """An object array of Python numbers (ints beyond int64, Fractions) as float64; any
+    other object array is returned as it is, for the dtype message."""
+    items = a.ravel().tolist()
+    if not all(isinstance(v, numbers.Real) for v in items):
+        return a
+    try:
+        return np.array([float(v) for v in items], dtype=np.float64).reshape(a.shape)
+    except OverflowError:
+        raise ValueError(f"{name} has entries beyond the float64 range (about 1.8e308)") from None
 
 
 def as_matrix(M, name, n=None):
@@ -172,8 +186,11 @@ def check_tolerance(value, name):
     """
     ok = isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
     if ok:
-        with np.errstate(over="ignore", invalid="ignore"):
-            f = float(value)
+        try:
+            with np.errstate(over="ignore", invalid="ignore"):
+                f = float(value)
+        except OverflowError:  # an int beyond the float range
+            f = np.inf
         ok = np.isfinite(f) and f >= 0
     if not ok:
         raise ValueError(f"{name} must be a finite number >= 0, got {_short(value)}")

@@ -364,6 +364,20 @@ def test_longdouble_beyond_float64_is_refused_without_warning():
     assert_allclose(p2.polar(np.eye(2, dtype=np.longdouble) * 3)[1], 3 * np.eye(2))
 
 
+def test_python_numbers_beyond_int64_and_float64():
+    from fractions import Fraction
+
+    R, S = p2.polar([[10**20, 0], [0, 1]])  # an object array: int beyond int64
+    assert_allclose(S, np.diag([1e20, 1.0]))
+    assert_allclose(p2.polar([[Fraction(1, 3), 0], [0, 1]])[1], np.diag([1 / 3, 1.0]))
+    with pytest.raises(ValueError, match="M has entries beyond the float64 range"):
+        p2.polar([[10**400, 0], [0, 1]])
+    with pytest.raises(ValueError, match="tol must be a finite number >= 0, got 1000"):
+        p2.polar_newton(np.eye(2), tol=10**400)
+    with pytest.raises(ValueError, match="M must be numeric, got dtype object"):
+        p2.polar([[None, 0], [0, 1]])
+
+
 def test_extrapolating_to_overflow_is_a_clear_error():
     with pytest.raises(ValueError, match="overflow float64"):
         p2.lerp(np.eye(2), 1e308 * np.eye(2), 1e10)
