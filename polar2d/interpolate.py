@@ -5,7 +5,7 @@ blend is a rotation times a shrink. ``interp_polar`` blends the translation and 
 symmetric stretch linearly and the rotation by its angle, so a rotation stays one.
 """
 
-import numpy as np  # noqa: F401  (the doctest examples use np)
+import numpy as np
 
 from ._validate import as_affine, as_float, as_matrix, batch_shape, check_choice
 from .affine import to_homogeneous
