@@ -34,10 +34,10 @@ from pathlib import Path
 import numpy as np
 
 from polar2d import export
+from polar2d.affine import to_homogeneous
 from polar2d.cli import (
     MATRIX_FORMAT,
     PRESET_ALIASES,
-    embed_linear,
     frame_count,
     join_negative_matrices,
     number_in,
@@ -292,7 +292,7 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     error = args.subparser.error
     M0, M1, what = _ends(args, error)
     if M0.shape != M1.shape:  # one 2x2 linear map and one 3x3 affine: compare as affine
-        M0, M1 = embed_linear(M0), embed_linear(M1)
+        M0, M1 = (M if M.shape == (3, 3) else to_homogeneous(M) for M in (M0, M1))
     out = args.output
     _check_output(out, args.force, error)
     try:

@@ -126,21 +126,6 @@ def parse_matrix(text: str) -> np.ndarray:
     return M
 
 
-def embed_linear(M: np.ndarray) -> np.ndarray:
-    """A 2x2 linear map as the 3x3 homogeneous affine ``[[M, 0], [0, 0, 1]]``.
-
-    A 3x3 matrix is returned unchanged. Used when one end is 2x2 and the other 3x3.
-
-    >>> embed_linear(np.array([[0.0, -1.0], [1.0, 0.0]])).tolist()
-    [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
-    """
-    if M.shape == (3, 3):
-        return M
-    A = np.eye(3)
-    A[:2, :2] = M
-    return A
-
-
 def shown(text: str, limit: int = 40) -> str:
     """``text`` quoted for a message, cut short if long (never echo a huge argument)."""
     return repr(text) if len(text) <= limit else repr(text[:limit]) + f"... ({len(text)} chars)"

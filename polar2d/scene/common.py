@@ -3,6 +3,8 @@
 import numpy as np
 
 from .. import shapes
+from ..linalg2 import det2 as _det2
+from ..polar import knob_vector
 from ..rotation import wrap_angle
 from ..style import ROLE
 from .core import Path, Poly, Text
@@ -19,16 +21,9 @@ __all__ = [
 ]
 
 
-def knob_vector(M):
-    """``[m11 + m22, m21 - m12]`` of ``(..., 2, 2)`` M: its direction is ``theta*``."""
-    M = np.asarray(M, dtype=float)
-    return np.stack([M[..., 0, 0] + M[..., 1, 1], M[..., 1, 0] - M[..., 0, 1]], axis=-1)
-
-
 def det2(M):
-    """Determinant of the ``(..., 2, 2)`` linear part (of a 2x2 or 3x3 matrix)."""
-    M = np.asarray(M, dtype=float)
-    return M[..., 0, 0] * M[..., 1, 1] - M[..., 0, 1] * M[..., 1, 0]
+    """Determinant of the linear part of ``(..., 2, 2)`` or ``(..., 3, 3)`` matrices."""
+    return _det2(np.asarray(M, dtype=float)[..., :2, :2])
 
 
 def wrap_degrees(deg):

@@ -284,7 +284,7 @@ class InterpScene:
             (f"lerp det = {fmt(self.det_lerp, 3)}", ROLE["lerp"], True),
             (f"polar det = {fmt(self.det_polar, 3)}", ROLE["polar"], True),
             (f"θ_t = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], False),
-            (f"det S_t = {fmt(np.linalg.det(self.S_t), 3)}", ROLE["stretch"], False),
+            (f"det S_t = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], False),
         ]
         if "readout" in self.layout:
             x0, y0 = self.layout["readout"]

@@ -18,7 +18,7 @@ import numpy as np
 from ..polar import polar
 from ..rotation import angle
 from ..style import ROLE
-from .common import as_shape, fmt, legend, nice_limit, shape_extent, shape_items, tick_step
+from .common import as_shape, det2, fmt, legend, nice_limit, shape_extent, shape_items, tick_step
 from .core import Panel, Path, Scene, Text
 from .interp import ellipse_items
 
@@ -88,8 +88,8 @@ class ReflectionScene:
         R, S = polar(M)
         Q, P = polar(M, allow_reflection=True)
         self.M, self.R, self.S, self.Q, self.P = M, R, S, Q, P
-        self.det_M = float(np.linalg.det(M))
-        self.det_R, self.det_Q = float(np.linalg.det(R)), float(np.linalg.det(Q))
+        self.det_M = float(det2(M))
+        self.det_R, self.det_Q = float(det2(R)), float(det2(Q))
         self.eig_S = np.linalg.eigvalsh(0.5 * (S + S.T))[::-1]
         self.eig_P = np.linalg.eigvalsh(0.5 * (P + P.T))[::-1]
         self.theta_R = float(np.degrees(angle(R)))
