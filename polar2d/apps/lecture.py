@@ -111,10 +111,11 @@ class LectureDemo(App):
         self._M1 = PRESETS[preset] if M1 is None else M1
         self.preset = W.Dropdown(options=options, value=preset, layout=W.Layout(width="13em"))
         self.preset.add_class("p2-preset")
-        self.t = t_slider(0.0, "19em")
+        self.t = t_slider(0.0, "20em")
         self.player = Player(self.t, self._say, repeat=True)
         self.play = self.player.widget
-        self.theta = theta_slider(0.0, "21em")
+        self.theta = theta_slider(0.0, "23em")
+        self.theta.description = "θ (°)"
         self.snap = W.Button(description="Snap θ", button_style="info")
         self.snap.add_class("p2-snap")
         self.reset_button = W.Button(description="Reset")

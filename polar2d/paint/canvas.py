@@ -12,7 +12,9 @@ A browser view that appears later (a second tab, Voila's page) starts blank, so
 everything is painted again from ``on_client_ready``.
 """
 
+import ipycanvas.canvas as _ipycanvas
 import ipywidgets as W
+import numpy as np
 from ipycanvas import MultiCanvas, hold_canvas
 
 from ..scene.primitives import primitives, text_line_positions
@@ -100,18 +102,59 @@ def _font(size, bold):
     return f"{'bold ' if bold else ''}{size:.0f}px {FONT_FAMILY}"
 
 
+class _Pen:
+    """A canvas layer that sends a style only when it changes (each one is a command).
+
+    ``save``/``restore`` keep the remembered styles in step with the browser's own
+    state stack.
+    """
+
+    def __init__(self, c):
+        self.c, self.style, self._stack = c, {}, []
+        # ipycanvas validates and records a style on the Python side before it sends
+        # it (most of a paint's time); the pen sends the same "set" command directly
+        self._send = getattr(getattr(c, "_canvas_manager", None), "send_command", None)
+        self._attrs = getattr(c, "ATTRS", None)
+
+    def set(self, name, value):
+        if self.style.get(name, _UNSET) == value:
+            return
+        self.style[name] = value
+        if name == "line_dash":
+            self.c.set_line_dash(list(value))
+        elif self._send is not None and self._attrs and name in self._attrs:
+            self._send(self.c, [_SET, [self._attrs[name], value]])
+        else:
+            setattr(self.c, name, value)
+
+    def save(self):
+        self._stack.append(dict(self.style))
+        self.c.save()
+
+    def restore(self):
+        self.style = self._stack.pop()
+        self.c.restore()
+
+
+_UNSET = object()
+_SET = _ipycanvas.COMMANDS["set"]
+
+
 def paint_primitives(c, prims):
     """Issue the canvas commands for ``prims`` (from :mod:`polar2d.scene.primitives`)."""
-    c.line_cap = "round"
-    c.line_join = "round"
+    pen = _Pen(c)
+    pen.set("line_cap", "round")
+    pen.set("line_join", "round")
+    pen.set("line_dash", ())
+    pen.set("global_alpha", 1.0)
     clip = None
     for p in prims:
         want = p.get("clip")
         if want != clip:
             if clip is not None:
-                c.restore()
+                pen.restore()
             if want is not None:
-                c.save()
+                pen.save()
                 c.begin_path()
                 c.rect(*want)
                 c.clip()
@@ -119,56 +162,56 @@ def paint_primitives(c, prims):
         kind = p["kind"]
         if kind == "poly":
             if p["face"] is not None:
-                c.global_alpha = p["alpha"]
-                c.fill_style = p["face"]
+                pen.set("global_alpha", p["alpha"])
+                pen.set("fill_style", p["face"])
                 c.fill_polygon(p["pts"])
-                c.global_alpha = 1.0
             if p["edge"] is not None and p["lw"] > 0:
-                c.set_line_dash(list(p["dash"] or []))
-                c.stroke_style = p["edge"]
-                c.line_width = p["lw"]
+                pen.set("global_alpha", 1.0)
+                pen.set("line_dash", tuple(p["dash"] or ()))
+                pen.set("stroke_style", p["edge"])
+                pen.set("line_width", p["lw"])
                 c.stroke_polygon(p["pts"])
         elif kind == "path":
-            c.set_line_dash(list(p["dash"] or []))
-            c.global_alpha = p["alpha"]
-            c.stroke_style = p["color"]
-            c.line_width = p["lw"]
+            pen.set("line_dash", tuple(p["dash"] or ()))
+            pen.set("global_alpha", p["alpha"])
+            pen.set("stroke_style", p["color"])
+            pen.set("line_width", p["lw"])
             c.stroke_lines(p["pts"])
-            c.global_alpha = 1.0
         elif kind == "dots":
-            c.set_line_dash([])
-            _dots(c, p)
+            pen.set("line_dash", ())
+            pen.set("global_alpha", 1.0)
+            _dots(c, pen, p)
         elif kind == "text":
-            c.fill_style = p["color"]
-            c.font = _font(p["size"], p["bold"])
-            c.text_align = p["ha"]
-            c.text_baseline = p["va"]
+            pen.set("global_alpha", 1.0)
+            pen.set("fill_style", p["color"])
+            pen.set("font", _font(p["size"], p["bold"]))
+            pen.set("text_align", p["ha"])
+            pen.set("text_baseline", p["va"])
             for line, y in zip(p["lines"], text_line_positions(p), strict=True):
                 c.fill_text(line, p["x"], y)
     if clip is not None:
-        c.restore()
-    c.set_line_dash([])
+        pen.restore()
+    pen.set("line_dash", ())
+    pen.set("global_alpha", 1.0)
 
 
-def _dots(c, p):
-    import numpy as np
-
+def _dots(c, pen, p):
     P, r = p["pts"], p["r"]
     face = "white" if p["face"] is None else p["face"]
     edge = p["edge"] or p["face"]
-    c.fill_style = face
+    pen.set("fill_style", face)
+    stroke = edge is not None and p["lw"] > 0
+    if stroke:
+        pen.set("stroke_style", edge)
+        pen.set("line_width", p["lw"])
     if p["marker"] == "o":
         c.fill_circles(P[:, 0], P[:, 1], r)
-        if edge is not None and p["lw"] > 0:
-            c.stroke_style = edge
-            c.line_width = p["lw"]
+        if stroke:
             c.stroke_circles(P[:, 0], P[:, 1], r)
         return
     d = 1.25 * r
     for x, y in P:
         poly = np.array([[x, y - d], [x + d, y], [x, y + d], [x - d, y]])
         c.fill_polygon(poly)
-        if edge is not None and p["lw"] > 0:
-            c.stroke_style = edge
-            c.line_width = p["lw"]
+        if stroke:
             c.stroke_polygon(poly)

@@ -278,7 +278,7 @@ class KnobScene:
             c.live.append(Arrow((0, 0), u, ROLE["star"], lw, head=5 * lw))
             c.live.append(
                 Text(
-                    *(0.55 * u + 0.25 * np.array([-u[1], u[0]])),
+                    *(0.55 * u + 0.4 * np.array([-u[1], u[0]])),
                     "θ*",
                     ROLE["star"],
                     st.title,
