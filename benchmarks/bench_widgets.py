@@ -1,20 +1,22 @@
-"""Kernel side: from setting a slider's value to the end of the figure's draw.
+"""Kernel side: one slider step of each app, from setting the value to the last message.
 
-Issue 5, benchmark 1. For the knob explorer (``theta``) and the interpolation explorer
-(``t``) of :mod:`polar2d.widgets`, in the same run:
+Round 2 (issue 8): the apps of :mod:`polar2d.apps` paint on an ipycanvas MultiCanvas.
+A step is ``app.theta.value = v`` (or ``app.t.value``): the observer runs the
+mathematics, updates the scene and generates the canvas commands for the live layer
+(one ``hold_canvas`` message of binary point arrays). That is what is timed here, in
+this process, with no kernel: every message the widgets would send is serialised as
+the kernel would (``json.dumps`` of the message, buffers counted) and dropped, so the
+time includes serialising and the bytes column says what would cross to the browser.
 
-* **ours** -- ``app.theta.value = v`` (or ``app.t.value``): the observer updates the
-  artists in place; then the figure is drawn (``fig.canvas.draw()``; nothing more when
-  the callback already drew synchronously). Timed on the canvas the notebooks get in a
-  kernel, ipympl's (its ``draw`` renders with Agg and encodes the changed pixels as a
-  PNG for the browser), and on the plain Agg canvas used outside a kernel.
-* **the common way** -- an ``ipywidgets.interact``-style function under the inline
-  backend: a new pyplot figure of the same size, the same panels and artists
-  (drawn from scratch by the same plotting code), rendered to PNG the way the inline
-  backend does (``bbox_inches="tight"``), then closed.
+Cases, timed interleaved (one step of each in turn, so that load from other processes
+falls on all alike), over ``n`` steps (a drag across the slider's range):
 
-Median and 95th percentile over ``n`` changes (a drag across the slider's range).
-Target: ours at most a third of the common way's median.
+* knob explorer θ; interp explorer t; lecture demo t and θ; TRS explorer t;
+  reflection explorer (no slider: ``matrix.set_value`` of a slightly changed matrix);
+* **the old ipympl figures**, if :mod:`polar2d.plotting` still has them:
+  ``KnobFigure.update(theta=...)`` / ``InterpFigure.update(t=...)`` on an ipympl canvas,
+  then ``canvas.draw()`` -- round 1's blitting draw, Agg render and PNG diff included
+  (round 1's "ours, ipympl canvas").
 
 Run: ``MPLBACKEND=Agg .venv/bin/python benchmarks/bench_widgets.py [--n 60]``.
 """
@@ -22,9 +24,9 @@ Run: ``MPLBACKEND=Agg .venv/bin/python benchmarks/bench_widgets.py [--n 60]``.
 from __future__ import annotations
 
 import argparse
-import io
+import importlib
+import json
 import os
-import statistics
 import sys
 import time
 
@@ -35,186 +37,267 @@ try:
 except ImportError:  # imported as benchmarks.bench_widgets
     from benchmarks._common import format_table, summary_ms
 
-TARGET = 1 / 3  # ours / common way, medians
 N_DEFAULT = 60
-COMMON = "common: interact + inline PNG"
 
 
-def _values(app: str, n: int) -> np.ndarray:
-    """A drag across the slider: ``n`` distinct values, none equal to the start value."""
-    if app == "knob":
-        return np.linspace(-175.0, 175.0, n) + 0.37  # degrees
-    return np.linspace(0.0, 1.0, n + 1)[1:] - 0.5 / n  # t
+class Wire:
+    """Counts what ``ipywidgets.Widget._send`` would put on the wire (and serialises it)."""
+
+    def __init__(self):
+        import ipywidgets
+
+        self.bytes = 0
+        self.messages = 0
+        self._orig = ipywidgets.Widget._send
+        wire = self
+
+        def _send(widget, msg, buffers=None):
+            wire.messages += 1
+            wire.bytes += len(json.dumps(msg, default=str))
+            for b in buffers or ():
+                wire.bytes += memoryview(b).nbytes
+            return wire._orig(widget, msg, buffers)
+
+        ipywidgets.Widget._send = _send
+
+    def close(self):
+        import ipywidgets
+
+        ipywidgets.Widget._send = self._orig
 
 
-# --------------------------------------------------------------------------- ours
+def _degrees(n):
+    return np.linspace(-175.0, 175.0, n) + 0.37
 
 
-def _explorer(app: str):
-    """(widget app, its slider, figure view) from polar2d.widgets, built as in a lesson."""
-    from polar2d import widgets
-
-    if app == "knob":
-        ex = widgets.knob_explorer()
-        return ex, ex.theta, ex.figure
-    ex = widgets.interp_explorer()
-    return ex, ex.t, ex.figure
+def _ts(n):
+    return np.linspace(0.0, 1.0, n + 1)[1:] - 0.5 / n
 
 
-def ours_stepper(app: str, canvas: str):
-    """A function ``step(v) -> seconds``: set the slider to v, until the end of the draw."""
-    old = os.environ.get("POLAR2D_CANVAS")
-    os.environ["POLAR2D_CANVAS"] = canvas
-    try:
-        ex, slider, view = _explorer(app)
-    finally:
-        if old is None:
-            os.environ.pop("POLAR2D_CANVAS", None)
-        else:
-            os.environ["POLAR2D_CANVAS"] = old
-    fig = view.fig
-    got = type(fig.canvas).__module__
-    if canvas == "ipympl" and "ipympl" not in got:
-        raise RuntimeError(f"asked for an ipympl canvas, got {type(fig.canvas).__name__}")
+def _app(module, factory):
+    return getattr(importlib.import_module(f"polar2d.apps.{module}"), factory)()
+
+
+def _slider_case(module, factory, slider, values, check):
+    """A ``step(i)`` that sets ``app.<slider>.value`` to ``values[i]`` (and checks it)."""
+    app = _app(module, factory)
+    widget = getattr(app, slider)
+
+    def step(i):
+        v = float(values[i])
+        before = app.live.paints["live"]
+        t0 = time.perf_counter()
+        widget.value = v
+        dt = time.perf_counter() - t0
+        if app.live.paints["live"] == before:
+            raise RuntimeError("the step did not paint")
+        check(app, v)
+        return dt
+
+    return step
+
+
+def _reflection_case(n):
+    app = _app("reflection", "reflection_explorer")
+    M = np.array(app.matrix.value, dtype=float)
+    mats = [
+        M + np.array([[0.3 * np.sin(a), 0.0], [0.0, 0.2 * np.cos(a)]])
+        for a in np.linspace(0, 2 * np.pi, n, endpoint=False) + 0.1
+    ]
+
+    def step(i):
+        before = app.live.paints["live"]
+        t0 = time.perf_counter()
+        app.matrix.set_value(mats[i])
+        dt = time.perf_counter() - t0
+        if app.live.paints["live"] == before:
+            raise RuntimeError("the step did not paint")
+        assert np.allclose(app.figure.M, mats[i]), "the figure did not follow"
+        return dt
+
+    return step
+
+
+# The last commit whose polar2d/plotting.py has round 1's KnobFigure and InterpFigure
+# (the view-layer rewrite kept them for a while): read with ``git show`` when the
+# working tree's plotting.py no longer has them.
+OLD_PLOTTING_COMMIT = "436e36d147b57947897dd1e2a86ffdd6e38cba1a"
+_OLD = {}
+
+
+def _old_plotting():
+    """(module with KnobFigure and InterpFigure, where it came from)."""
+    from polar2d import plotting
+
+    if hasattr(plotting, "KnobFigure") and hasattr(plotting, "InterpFigure"):
+        return plotting, "polar2d.plotting"
+    if "mod" not in _OLD:
+        import importlib.util
+        import subprocess
+        from pathlib import Path
+
+        repo = Path(__file__).resolve().parents[1]
+        src = subprocess.run(
+            ["git", "show", f"{OLD_PLOTTING_COMMIT}:polar2d/plotting.py"],
+            cwd=repo,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+        name = "polar2d._bench_round1_plotting"
+        spec = importlib.util.spec_from_loader(name, loader=None)
+        mod = importlib.util.module_from_spec(spec)
+        mod.__package__ = "polar2d"
+        sys.modules[name] = mod
+        exec(
+            compile(src, f"<{OLD_PLOTTING_COMMIT[:7]}:polar2d/plotting.py>", "exec"), mod.__dict__
+        )
+        _OLD["mod"] = mod
+    return _OLD["mod"], f"plotting.py at {OLD_PLOTTING_COMMIT[:7]}"
+
+
+def _old_case(kind, n):
+    """Round 1's figure on an ipympl canvas: update the artists, then draw (blitting)."""
+    plotting, _where = _old_plotting()
+    from polar2d.presets import PRESETS
+
+    if kind == "knob":
+        fig = plotting.KnobFigure(PRESETS["rotation + stretch"], 0.0, canvas="ipympl")
+        values = _degrees(n)
+
+        def update(i):
+            fig.update(theta=np.radians(values[i]))
+    else:
+        fig = plotting.InterpFigure(np.eye(2), PRESETS["rotation 90°"], 0.0, canvas="ipympl")
+        values = _ts(n)
+
+        def update(i):
+            fig.update(t=float(values[i]))
+
+    canvas = fig.fig.canvas
+    if "ipympl" not in type(canvas).__module__:
+        raise RuntimeError(f"asked for an ipympl canvas, got {type(canvas).__name__}")
     draws = [0]
-    fig.canvas.mpl_connect("draw_event", lambda _e: draws.__setitem__(0, draws[0] + 1))
-    fig.canvas.draw()  # the first draw (fonts, caches), as the page load does
+    canvas.mpl_connect("draw_event", lambda _e: draws.__setitem__(0, draws[0] + 1))
+    canvas.draw()  # the first, full draw, as the page load does
 
-    def step(v: float) -> float:
+    def step(i):
         before = draws[0]
         t0 = time.perf_counter()
-        slider.value = float(v)
-        if draws[0] == before:  # draw_idle only asked for a draw (ipympl): draw now
-            fig.canvas.draw()
+        update(i)
+        if draws[0] == before:
+            canvas.draw()
         dt = time.perf_counter() - t0
         if draws[0] == before:
-            raise RuntimeError("setting the slider did not lead to a draw")
-        _check_moved(app, ex, v)
+            raise RuntimeError("no draw happened")
         return dt
 
     return step
 
 
-def _check_moved(app: str, ex, v: float) -> None:
-    """Guard: the figure really followed the slider (else we timed nothing)."""
-    view = ex.figure
-    if app == "knob":
-        assert abs(np.degrees(view.theta) - v) < 1e-6, (view.theta, v)
-    else:
-        assert abs(view.t - v) < 1e-9, (view.t, v)
+def _cases(n):
+    deg, ts = _degrees(n), _ts(n)
 
+    def knob_ok(app, v):
+        assert abs(np.degrees(app.figure.theta) - v) < 1e-6
 
-# --------------------------------------------------------------------------- common way
+    def t_ok(app, v):
+        assert abs(app.figure.t - v) < 1e-9
 
+    def lec_t_ok(app, v):
+        assert abs(app.figure.interp.t - v) < 1e-9
 
-def _print_png_inline(fig) -> bytes:
-    """Render as the inline backend does after each interact call (tight bbox PNG)."""
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight", facecolor="white")
-    return buf.getvalue()
+    def lec_theta_ok(app, v):
+        assert abs(np.degrees(app.figure.knob.theta) - v) < 1e-6
 
-
-def common_stepper(app: str):
-    """A function ``step(v) -> seconds`` of an interact-style callback that rebuilds."""
-    import matplotlib.pyplot as plt
-
-    from polar2d import plotting, widgets
-
-    if app == "knob":
-        M = widgets.knob_explorer().matrix.value
-
-        def draw(fig, theta_deg):
-            plotting.KnobFigure(M, np.radians(theta_deg), fig=fig)
-
-    else:
-        ex = widgets.interp_explorer()
-        M0, M1 = ex.start.value, ex.end.value
-
-        def draw(fig, t):
-            plotting.InterpFigure(M0, M1, t, fig=fig)
-
-    def f(v):
-        fig = plt.figure(figsize=(8, 3.6), dpi=100)
-        draw(fig, v)
-        png = _print_png_inline(fig)
-        plt.close(fig)
-        return png
-
-    f(_values(app, 2)[0])  # warm-up: imports, fonts
-
-    def step(v: float) -> float:
-        t0 = time.perf_counter()
-        png = f(float(v))
-        dt = time.perf_counter() - t0
-        assert png[:8] == b"\x89PNG\r\n\x1a\n"
-        return dt
-
-    return step
-
-
-# --------------------------------------------------------------------------- run
+    return {
+        "knob explorer θ (canvas)": lambda: _slider_case(
+            "knob", "knob_explorer", "theta", deg, knob_ok
+        ),
+        "knob: old KnobFigure, ipympl draw": lambda: _old_case("knob", n),
+        "interp explorer t (canvas)": lambda: _slider_case(
+            "interp", "interp_explorer", "t", ts, t_ok
+        ),
+        "interp: old InterpFigure, ipympl draw": lambda: _old_case("interp", n),
+        "lecture demo t (canvas)": lambda: _slider_case(
+            "lecture", "lecture_demo", "t", ts, lec_t_ok
+        ),
+        "lecture demo θ (canvas)": lambda: _slider_case(
+            "lecture", "lecture_demo", "theta", deg, lec_theta_ok
+        ),
+        "TRS explorer t (canvas)": lambda: _slider_case("trs", "trs_explorer", "t", ts, t_ok),
+        "reflection explorer M (canvas)": lambda: _reflection_case(n),
+    }
 
 
 def run(n: int = N_DEFAULT) -> list[dict]:
-    """Rows: the common way and ours (ipympl canvas, Agg canvas), for both apps.
-
-    The ways are timed interleaved, one change of each in turn, so that load from other
-    processes falls on all of them alike.
-    """
+    """Rows: per case, median and p95 ms per step and the bytes sent per step."""
     import matplotlib
 
     if matplotlib.get_backend().lower() != "agg":
         matplotlib.use("Agg")
+    load0 = os.getloadavg()
     rows: list[dict] = []
-    for app, label in (("knob", "knob explorer (θ)"), ("interp", "interp explorer (t)")):
-        steppers = {}
-        for way, make in (
-            (COMMON, lambda app=app: common_stepper(app)),
-            ("ours, ipympl canvas", lambda app=app: ours_stepper(app, "ipympl")),
-            ("ours, agg canvas", lambda app=app: ours_stepper(app, "agg")),
-        ):
-            try:
-                steppers[way] = make()
-            except Exception as exc:
-                rows.append({"app": label, "way": way, "note": f"failed: {exc!r}"[:140]})
-        samples: dict[str, list[float]] = {way: [] for way in steppers}
-        failed: dict[str, str] = {}
-        for v in _values(app, n):
-            for way, step in steppers.items():
-                if way in failed:
+    steppers, notes = {}, {}
+    for name, make in _cases(n).items():
+        try:
+            steppers[name] = make()
+        except Exception as exc:  # noqa: BLE001 - a missing app skips its row
+            notes[name] = f"skipped: {type(exc).__name__}: {exc}"[:150]
+    wire = Wire()
+    samples = {k: [] for k in steppers}
+    sent = {k: [0, 0] for k in steppers}
+    try:
+        for i in range(n):
+            for name, step in list(steppers.items()):
+                if name in notes:
                     continue
+                b0, m0 = wire.bytes, wire.messages
                 try:
-                    samples[way].append(step(float(v)))
-                except Exception as exc:
-                    failed[way] = f"failed: {exc!r}"[:140]
-        common = samples.get(COMMON) if COMMON not in failed else None
-        for way, ts in samples.items():
-            if way in failed:
-                rows.append({"app": label, "way": way, "note": failed[way]})
-                continue
-            row = {"app": label, "way": way, **summary_ms(ts), "n": len(ts)}
-            if common:
-                ratio = statistics.median(ts) / statistics.median(common)
-                row["vs common"] = ratio
-                if way != COMMON:
-                    row["note"] = f"target <= {TARGET:.2f}: " + (
-                        "met" if ratio <= TARGET else "MISSED"
-                    )
-            rows.append(row)
+                    samples[name].append(step(i))
+                except Exception as exc:  # noqa: BLE001
+                    notes[name] = f"failed: {type(exc).__name__}: {exc}"[:150]
+                    continue
+                sent[name][0] += wire.bytes - b0
+                sent[name][1] += wire.messages - m0
+    finally:
+        wire.close()
+    for name in _cases(n):
+        if samples.get(name) and name not in notes:
+            k = len(samples[name])
+            rows.append(
+                {
+                    "case": name,
+                    **summary_ms(samples[name]),
+                    "kB/step": sent[name][0] / k / 1e3,
+                    "msgs/step": sent[name][1] / k,
+                    "n": k,
+                }
+            )
+        else:
+            rows.append({"case": name, "note": notes.get(name, "no samples")})
+    old = {
+        r["case"].split(":")[0]: r["median_ms"]
+        for r in rows
+        if "old" in r["case"] and "median_ms" in r
+    }
+    for r in rows:
+        app = r["case"].split()[0]
+        if "median_ms" in r and "old" not in r["case"] and app in old:
+            r["vs old ipympl"] = r["median_ms"] / old[app]
+    rows.append(
+        {"case": f"(load average {load0[0]:.1f} at start, {os.getloadavg()[0]:.1f} at end)"}
+    )
     return rows
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=N_DEFAULT, help="slider changes per case (60)")
+    ap.add_argument("--n", type=int, default=N_DEFAULT, help="steps per case (60)")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     rows = run(args.n)
-    print(
-        format_table(
-            rows, "Kernel side: slider set -> end of figure draw (ms; vs common = medians)"
-        )
-    )
+    print(format_table(rows, "Kernel side: one slider step -> canvas commands sent (ms per step)"))
     print(f"({time.perf_counter() - t0:.1f} s)")
     return 0
 

@@ -1,11 +1,17 @@
-"""``make bench``: run the four benchmarks of issue 5 and print one combined table.
+"""``make bench``: run the benchmarks of issues 2, 5 and 8 and print one combined table.
 
 Sections, in this order (each one's own table is printed as soon as it finishes):
 
 1. ``polar``     -- batch polar decomposition of 10⁶ matrices (bench_polar.py)
-2. ``widgets``   -- kernel side, slider set -> end of draw (bench_widgets.py)
-3. ``browser``   -- JupyterLab in headless Chromium, key press -> pixels (bench_browser.py)
-4. ``notebooks`` -- each lesson executed from a fresh kernel (bench_notebooks.py)
+2. ``widgets``   -- kernel side, one slider step of each app -> canvas commands sent,
+                    against round 1's ipympl figure draw (bench_widgets.py)
+3. ``browser``   -- JupyterLab in headless Chromium, every app at device scale 1 and 2,
+                    key press -> canvas pixels, against a one-line ipympl floor
+                    (bench_browser.py)
+4. ``lecture``   -- the lecture demo under Voilà at 1280x720, 1920x1080 and 1440x900 @2x:
+                    fit, width share, hotkey press -> pixels for t and θ against the
+                    ipympl floor served the same way (bench_lecture.py)
+5. ``notebooks`` -- each lesson executed from a fresh kernel (bench_notebooks.py)
 
 A section that fails (or whose script is missing) prints one error line and the others
 still run. The exit status is 0 when every section printed its table, 1 otherwise.
@@ -34,21 +40,33 @@ from _common import format_table  # noqa: E402
 SECTIONS = {
     # name: (module, title, kwargs for run(), kwargs for run() with --quick)
     "polar": ("bench_polar", "Batch polar decomposition (10⁶ 2x2 matrices)", {}, {"n": 200_000}),
-    "widgets": ("bench_widgets", "Kernel side: slider -> end of draw", {}, {"n": 50}),
+    "widgets": ("bench_widgets", "Kernel side: one slider step -> canvas commands", {}, {"n": 20}),
     "browser": (
         "bench_browser",
-        "Browser: key press -> canvas pixels change",
+        "JupyterLab: key press -> canvas pixels change, every app, scale 1 and 2",
         {"n_moves": 30},
+        {"n_moves": 10},
+    ),
+    "lecture": (
+        "bench_lecture",
+        "Lecture demo in Voilà: fit, width, hotkey -> pixels at three screens",
         {"n_moves": 30},
+        {"n_moves": 10},
     ),
     "notebooks": ("bench_notebooks", "Notebook execution, fresh kernel", {}, {}),
 }
 
 # keys of a row, looked up in this order for the combined table's columns
-_MEDIAN = (("median_ms", "ms"), ("median", ""), ("seconds", "s"), ("median_s", "s"))
+_MEDIAN = (
+    ("median_ms", "ms"),
+    ("p50_ms", "ms"),
+    ("median", ""),
+    ("seconds", "s"),
+    ("median_s", "s"),
+)
 _P95 = (("p95_ms", "ms"), ("p95", ""), ("p95_s", "s"))
-_RATIO = ("ratio", "vs common", "vs floor", "vs_common", "vs_floor", "x polar2d")
-_NAMES = ("case", "app", "way", "notebook", "name", "figure", "what")
+_RATIO = ("ratio", "vs common", "vs floor", "vs old ipympl", "vs_common", "vs_floor", "x polar2d")
+_NAMES = ("screen", "scale", "case", "app", "way", "notebook", "name", "figure", "what")
 
 
 def _first(row: dict, keys) -> str:

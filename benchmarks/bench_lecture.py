@@ -1,0 +1,285 @@
+"""Lecture demo under Voilà: does the slide fit, and how fast does a key press show?
+
+Issue 8, "Measures". Two Voilà servers run side by side, one per notebook:
+
+* ``ours``  -- ``from polar2d.apps.lecture import lecture_demo; lecture_demo()``: its
+  one ``<canvas class="p2-canvas p2-lecture-figure">``; the keys are the page-wide
+  hotkeys, pressed with nothing focused (ArrowRight/ArrowLeft alternating for t,
+  ArrowUp/ArrowDown for theta);
+* ``floor`` -- a one-line ipympl figure (800 x 360) and a FloatSlider whose observer
+  moves the line, served the same way; its slider handle is focused and pressed
+  (ArrowRight/ArrowLeft alternating). ipympl's render-and-send round trip: the least an
+  ipympl app pays.
+
+For each screen -- 1280x720, 1920x1080 (device scale 1) and 1440x900 at device scale 2 --
+one browser context opens both pages, reports whether the demo fits (nothing of the app
+below or right of the window, no scrolling), the share of the window's width the
+canvas takes and how many of the canvas's pixels land on each device pixel, then
+measures ``n_moves`` (+3 discarded) moves of each case round-robin (t, theta, floor, t,
+...), so that load from other processes falls on all alike. Latency: key press to the
+first changed frame, both stamped in the page (see ``_browser.py``).
+
+Targets (issue 8): ours at most 0.5x the floor (medians) at every size, and under 50 ms.
+
+Run: ``.venv/bin/python benchmarks/bench_lecture.py [--n-moves 30] [--sizes 1280x720x1,...]``;
+``run(n_moves=30)`` returns the rows (used by ``benchmarks/run_all.py``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+for p in (str(HERE), str(REPO)):
+    if p not in sys.path:
+        sys.path.insert(0, p)
+
+import _browser as B  # noqa: E402
+from _common import format_table  # noqa: E402
+
+from tests.browser import harness  # noqa: E402
+
+N_MOVES = 30
+WARMUP = 3
+TARGET_RATIO = 0.5
+TARGET_MS = 50.0
+SIZES = ((1280, 720, 1), (1920, 1080, 1), (1440, 900, 2))
+
+OURS_NB = "lecture_bench.ipynb"
+FLOOR_NB = "floor_bench.ipynb"
+OURS_CELLS = ["from polar2d.apps.lecture import lecture_demo\nlecture_demo()"]
+OURS_TARGET = "canvas.p2-lecture-figure"
+
+FIT_JS = """() => {
+  const app = document.querySelector('.p2-lecture');
+  const c = document.querySelector('canvas.p2-lecture-figure');
+  if (!app || !c) return null;
+  let bottom = 0, right = 0;
+  for (const el of [app, ...app.querySelectorAll('*')]) {
+    const r = el.getBoundingClientRect();
+    if (r.width > 0 && r.height > 0) {
+      bottom = Math.max(bottom, r.bottom); right = Math.max(right, r.right);
+    }
+  }
+  const cr = c.getBoundingClientRect();
+  const se = document.scrollingElement || document.documentElement;
+  return {iw: innerWidth, ih: innerHeight, dpr: devicePixelRatio,
+          bottom, right, scrollW: se.scrollWidth, scrollH: se.scrollHeight,
+          cw: cr.width, ch: cr.height, cbottom: cr.bottom,
+          backing: c.width, overflow: getComputedStyle(document.body).overflowY};
+}"""
+
+
+def _fit(page) -> dict:
+    f = page.evaluate(FIT_JS)
+    if f is None:
+        return {"fits": False, "fit_note": "no .p2-lecture / canvas on the page"}
+    # body overflow is hidden on the slide, so scrollHeight alone would not show what
+    # is cut off: the lowest element of the app must be inside the window too
+    fits = (
+        f["bottom"] <= f["ih"] + 0.5
+        and f["right"] <= f["iw"] + 0.5
+        and f["scrollW"] <= f["iw"]
+        and f["scrollH"] <= f["ih"]
+    )
+    return {
+        "fits": fits,
+        "width_share": f["cw"] / f["iw"],
+        "px_per_device_px": f["backing"] / (f["cw"] * f["dpr"]),
+        "fit_note": (
+            f"app bottom {f['bottom']:.0f}/{f['ih']} px, "
+            f"canvas {f['cw']:.0f}x{f['ch']:.0f} css px, "
+            f"scroll {f['scrollW']}x{f['scrollH']}"
+        ),
+    }
+
+
+def _open_voila(page, server, target: str) -> None:
+    page.goto(server.url("/"), wait_until="domcontentloaded")
+    B.wait_painted(page, target, timeout_s=90)
+    page.wait_for_timeout(500)
+
+
+def _press_page(page, key: str):
+    def press():
+        page.evaluate("() => document.activeElement && document.activeElement.blur()")
+        page.keyboard.press(key)
+
+    return press
+
+
+def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES) -> dict:
+    """``{(w, h, scale): {"fit": {...}, "t": [...], "theta": [...], "floor": [...],
+    "timeouts": {...}, "errors": [...]}}``."""
+    problem = harness.chromium_problem()
+    if problem:
+        raise RuntimeError(problem)
+    from playwright.sync_api import sync_playwright
+
+    out: dict = {}
+    ours = harness.Server(
+        "voila", Path("/nonexistent"), notebook=OURS_NB, extra={OURS_NB: OURS_CELLS}
+    )
+    floor = harness.Server(
+        "voila", Path("/nonexistent"), notebook=FLOOR_NB, extra={FLOOR_NB: B.FLOOR_CELLS}
+    )
+    try:
+        ours.start()
+        floor.start()
+        with sync_playwright() as pw:
+            browser = harness.launch_browser(pw)
+            try:
+                for w, h, scale in sizes:
+                    res = out[(w, h, scale)] = {
+                        "t": [],
+                        "theta": [],
+                        "floor": [],
+                        "trips": {"t": [], "theta": [], "floor": []},
+                        "timeouts": {"t": 0, "theta": 0, "floor": 0},
+                        "errors": [],
+                    }
+                    ctx = B.new_context(browser, w, h, scale)
+                    try:
+                        p_ours, p_floor = ctx.new_page(), ctx.new_page()
+                        log = harness.ConsoleLog(p_ours)
+                        _open_voila(p_ours, ours, OURS_TARGET)
+                        _open_voila(p_floor, floor, B.FLOOR_TARGET)
+                        p_ours.bring_to_front()
+                        res["fit"] = _fit(p_ours)
+                        handle = p_floor.locator(B.FLOOR_SLIDER).first
+                        cases = {
+                            "t": (p_ours, OURS_TARGET, ("ArrowRight", "ArrowLeft")),
+                            "theta": (p_ours, OURS_TARGET, ("ArrowUp", "ArrowDown")),
+                            "floor": (p_floor, B.FLOOR_TARGET, ("ArrowRight", "ArrowLeft")),
+                        }
+                        for i in range(warmup + n_moves):
+                            for name, (page, target, keys) in cases.items():
+                                key = keys[i % 2]
+                                press = (
+                                    (lambda k=key, h=handle: h.press(k))
+                                    if name == "floor"
+                                    else _press_page(page, key)
+                                )
+                                got = B.one_move_split(page, target, press)
+                                if i < warmup:
+                                    continue
+                                if got is None:
+                                    res["timeouts"][name] += 1
+                                else:
+                                    res[name].append(got[0])
+                                    res["trips"][name].append(got[1])
+                        res["errors"] = [e for e in log.errors if "ERR_NAME_NOT_RESOLVED" not in e]
+                    except Exception as exc:  # one size failing leaves the others
+                        res["errors"].append(f"{type(exc).__name__}: {exc}"[:300])
+                    finally:
+                        ctx.close()
+            finally:
+                browser.close()
+    finally:
+        ours.cleanup()
+        floor.cleanup()
+    return out
+
+
+def run(n_moves: int = N_MOVES, sizes=SIZES) -> list[dict]:
+    """Rows: per screen, ours (t, theta) and the floor, with ratios and the fit."""
+    t0 = time.perf_counter()
+    load0 = os.getloadavg()
+    results = measure(n_moves, sizes=sizes)
+    rows: list[dict] = []
+    for (w, h, scale), res in results.items():
+        screen = f"{w}x{h} @{scale}x"
+        fit = res.get("fit", {})
+        floor_med = statistics.median(res["floor"]) if res["floor"] else None
+        rows.append(
+            {
+                "screen": screen,
+                "case": "floor: one-line ipympl (slider keys)",
+                **B.stats(res["floor"]),
+                "vs floor": 1.0 if floor_med else None,
+                **B.split_p50(res["floor"], res["trips"]["floor"]),
+                "n": len(res["floor"]),
+                "timeouts": res["timeouts"]["floor"],
+                "note": "; ".join(res["errors"])[:200],
+            }
+        )
+        for name, label in (
+            ("t", "ours: t (←/→, page-wide)"),
+            ("theta", "ours: θ (↑/↓, page-wide)"),
+        ):
+            s = res[name]
+            row = {
+                "screen": screen,
+                "case": label,
+                **B.stats(s),
+                "vs floor": None,
+                **B.split_p50(s, res["trips"][name]),
+                "n": len(s),
+                "timeouts": res["timeouts"][name],
+            }
+            if s and floor_med:
+                ratio = statistics.median(s) / floor_med
+                row["vs floor"] = ratio
+                p50 = 1e3 * statistics.median(s)
+                row["note"] = (
+                    f"≤ {TARGET_RATIO}x floor: {'met' if ratio <= TARGET_RATIO else 'MISSED'}; "
+                    f"< {TARGET_MS:.0f} ms: {'met' if p50 < TARGET_MS else 'MISSED'}"
+                )
+            rows.append(row)
+        if fit:
+            rows.append(
+                {
+                    "screen": screen,
+                    "case": "fit: "
+                    + ("fits, no scrolling" if fit.get("fits") else "DOES NOT FIT"),
+                    "note": (
+                        f"canvas {100 * fit.get('width_share', float('nan')):.1f}% of the width "
+                        f"(≥ 75%: {'met' if fit.get('width_share', 0) >= 0.75 else 'MISSED'}); "
+                        f"{fit.get('px_per_device_px', float('nan')):.2f} canvas px "
+                        "per device px; "
+                        f"{fit.get('fit_note', '')}"
+                    ),
+                }
+            )
+    load1 = os.getloadavg()
+    rows.append(
+        {
+            "case": f"(whole run {time.perf_counter() - t0:.0f} s; load average "
+            f"{load0[0]:.1f} at start, {load1[0]:.1f} at end)",
+        }
+    )
+    return rows
+
+
+def _sizes(text: str):
+    out = []
+    for part in text.split(","):
+        w, h, *s = part.lower().split("x")
+        out.append((int(w), int(h), float(s[0]) if s else 1))
+    return tuple(out)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n-moves", type=int, default=N_MOVES, help="key presses per case (30)")
+    ap.add_argument(
+        "--sizes",
+        type=_sizes,
+        default=SIZES,
+        help="e.g. 1280x720x1,1440x900x2 (default: the three of issue 8)",
+    )
+    args = ap.parse_args(argv)
+    print(f"load average {', '.join(f'{x:.1f}' for x in os.getloadavg())} at start")
+    rows = run(args.n_moves, sizes=args.sizes)
+    print(format_table(rows, "Lecture demo in Voilà: key press -> canvas pixels (ms)"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
