@@ -17,7 +17,9 @@ from .polar import (
     polar,
     polar_newton,
 )
+from .quaternion import quat_from_matrix, quat_to_matrix, slerp
 from .rotation import angle, interp_rotation, rotation, wrap_angle
+from .space import interp_polar3, polar3
 
 __version__ = "0.1.0"
 
@@ -40,4 +42,9 @@ __all__ = [
     "det2",
     "lerp",
     "interp_polar",
+    "quat_from_matrix",
+    "quat_to_matrix",
+    "slerp",
+    "interp_polar3",
+    "polar3",
 ]

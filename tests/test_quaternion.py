@@ -1,0 +1,185 @@
+"""Quaternions: matrix -> quaternion -> matrix round trips, the sign of q, and slerp.
+
+The references are written differently from the code under test: Rodrigues' formula
+from an axis and an angle, and ``scipy.spatial.transform.Rotation`` (scalar last).
+"""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+from scipy.spatial.transform import Rotation
+
+import polar2d as p2
+
+TOL = 1e-12
+
+
+def rodrigues(axis, phi):
+    """Rotation by `phi` about `axis`: ``I + sin(phi) K + (1 - cos(phi)) K^2``."""
+    n = np.asarray(axis, dtype=float)
+    n = n / np.linalg.norm(n)
+    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    return np.eye(3) + np.sin(phi) * K + (1 - np.cos(phi)) * K @ K
+
+
+def random_rotations(rng, k):
+    axes = rng.normal(size=(k, 3))
+    phis = rng.uniform(-np.pi, np.pi, size=k)
+    return np.stack([rodrigues(a, p) for a, p in zip(axes, phis, strict=True)]), axes, phis
+
+
+def rotation_angle(q):
+    """The rotation angle of a unit quaternion, in [0, pi]."""
+    q = np.asarray(q)
+    return 2 * np.arctan2(np.linalg.norm(q[..., 1:], axis=-1), np.abs(q[..., 0]))
+
+
+def test_round_trip_matrix_quaternion_matrix():
+    R, _, _ = random_rotations(np.random.default_rng(7), 200)
+    q = p2.quat_from_matrix(R)
+    assert q.shape == (200, 4)
+    assert_allclose(np.linalg.norm(q, axis=-1), 1.0, atol=TOL)
+    assert np.all(q[:, 0] >= 0), "canonical sign w >= 0"
+    assert_allclose(p2.quat_to_matrix(q), R, atol=TOL)
+
+
+def test_round_trip_quaternion_matrix_quaternion():
+    rng = np.random.default_rng(8)
+    q = rng.normal(size=(200, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    q = np.where(q[:, :1] < 0, -q, q)
+    assert_allclose(p2.quat_from_matrix(p2.quat_to_matrix(q)), q, atol=TOL)
+
+
+def test_agrees_with_axis_angle_and_scipy():
+    R, axes, phis = random_rotations(np.random.default_rng(9), 50)
+    n = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+    expected = np.concatenate([np.cos(phis / 2)[:, None], np.sin(phis / 2)[:, None] * n], -1)
+    expected = np.where(expected[:, :1] < 0, -expected, expected)
+    q = p2.quat_from_matrix(R)
+    assert_allclose(q, expected, atol=TOL)
+    xyzw = Rotation.from_matrix(R).as_quat()
+    assert_allclose(np.abs(np.sum(q * np.roll(xyzw, 1, axis=-1), axis=-1)), 1.0, atol=TOL)
+    assert_allclose(p2.quat_to_matrix(np.roll(xyzw, 1, axis=-1)), R, atol=TOL)
+
+
+def test_q_and_minus_q_are_the_same_rotation():
+    q = np.random.default_rng(10).normal(size=(20, 4))
+    assert_allclose(p2.quat_to_matrix(-q), p2.quat_to_matrix(q), atol=TOL)
+    # and not normalised on input: any nonzero length
+    assert_allclose(p2.quat_to_matrix(3 * q), p2.quat_to_matrix(q), atol=TOL)
+
+
+@pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -2, 3]])
+@pytest.mark.parametrize("eps", [0.0, 1e-9, 1e-6, 1e-3])
+def test_near_half_turns(axis, eps):
+    """Near 180 degrees w is tiny: w from the trace would divide by almost zero, and
+    Shepperd's branch must take x, y or z instead."""
+    phi = np.pi - eps
+    R = rodrigues(axis, phi)
+    q = p2.quat_from_matrix(R)
+    n = np.asarray(axis, float) / np.linalg.norm(axis)
+    expected = np.concatenate([[np.cos(phi / 2)], np.sin(phi / 2) * n])
+    assert_allclose(q, expected, atol=1e-12)
+    assert_allclose(p2.quat_to_matrix(q), R, atol=1e-12)
+
+
+def test_trace_only_formula_fails_where_shepperd_does_not():
+    """Why the branch matters: from the trace alone, w and then x = (r32 - r23) / 4w
+    lose their accuracy near a half turn."""
+    phi = np.pi - 1e-7
+    R = rodrigues([1, 2, 2], phi)
+    w = 0.5 * np.sqrt(1 + np.trace(R))
+    x_trace = (R[2, 1] - R[1, 2]) / (4 * w)
+    x_true = np.sin(phi / 2) / 3
+    assert abs(x_trace - x_true) > 1e-9  # the naive route is visibly off ...
+    assert abs(p2.quat_from_matrix(R)[1] - x_true) < 1e-14  # ... Shepperd's is not
+
+
+def test_batched_shapes():
+    R, _, _ = random_rotations(np.random.default_rng(11), 6)
+    R = R.reshape(2, 3, 3, 3)
+    assert p2.quat_from_matrix(R).shape == (2, 3, 4)
+    assert p2.quat_to_matrix(p2.quat_from_matrix(R)).shape == (2, 3, 3, 3)
+
+
+def test_bad_input_names_the_argument():
+    with pytest.raises(ValueError, match="R must have shape"):
+        p2.quat_from_matrix(np.eye(2))
+    with pytest.raises(ValueError, match="reflection"):
+        p2.quat_from_matrix(np.diag([1.0, 1.0, -1.0]))
+    with pytest.raises(ValueError, match="R must be a rotation"):
+        p2.quat_from_matrix(2 * np.eye(3))
+    with pytest.raises(ValueError, match="q must have shape"):
+        p2.quat_to_matrix([1, 0, 0])
+    with pytest.raises(ValueError, match="zero quaternion"):
+        p2.quat_to_matrix([0, 0, 0, 0])
+    with pytest.raises(ValueError, match="t must be numeric"):
+        p2.slerp([1, 0, 0, 0], [0, 1, 0, 0], "half")
+
+
+# ------------------------------------------------------------------------------ slerp
+
+
+def test_slerp_endpoints_exact():
+    rng = np.random.default_rng(12)
+    q0, q1 = p2.quat_from_matrix(random_rotations(rng, 2)[0])
+    assert_allclose(p2.slerp(q0, q1, 0.0), q0, atol=1e-15)
+    end = p2.slerp(q0, q1, 1.0)
+    assert_allclose(np.abs(end), np.abs(q1), atol=1e-15)
+    assert_allclose(p2.quat_to_matrix(end), p2.quat_to_matrix(q1), atol=1e-14)
+
+
+@pytest.mark.parametrize("deg", [10.0, 90.0, 170.0, 190.0, 300.0, 359.0])
+def test_slerp_halfway_is_half_the_smaller_angle(deg):
+    axis = [1, 2, -1]
+    q0 = np.array([1.0, 0, 0, 0])
+    q1 = p2.quat_from_matrix(rodrigues(axis, np.radians(deg)))
+    smaller = min(deg, 360 - deg)
+    half = p2.slerp(q0, q1, 0.5)
+    assert_allclose(np.degrees(rotation_angle(half)), smaller / 2, atol=1e-9)
+    # and the long way round, by hand, would be the other half
+    assert abs(np.degrees(rotation_angle(half)) - (360 - smaller) / 2) > 1
+
+
+def test_slerp_shorter_arc_whichever_sign_is_given():
+    rng = np.random.default_rng(13)
+    q0, q1 = p2.quat_from_matrix(random_rotations(rng, 2)[0])
+    t = np.linspace(0, 1, 11)
+    a = p2.quat_to_matrix(p2.slerp(q0, q1, t))
+    b = p2.quat_to_matrix(p2.slerp(q0, -q1, t))
+    c = p2.quat_to_matrix(p2.slerp(-q0, q1, t))
+    assert_allclose(a, b, atol=1e-12)
+    assert_allclose(a, c, atol=1e-12)
+
+
+def test_slerp_constant_angular_speed():
+    rng = np.random.default_rng(14)
+    q0, q1 = p2.quat_from_matrix(random_rotations(rng, 2)[0])
+    R = p2.quat_to_matrix(p2.slerp(q0, q1, np.linspace(0, 1, 21)))
+    # the angle turned between consecutive frames: the same every step
+    step = np.swapaxes(R[:-1], -1, -2) @ R[1:]
+    angles = np.arccos(np.clip((np.trace(step, axis1=-2, axis2=-1) - 1) / 2, -1, 1))
+    assert_allclose(angles, angles[0], atol=1e-10)
+    # and they add up to the angle between the ends, on the shorter arc
+    total = rotation_angle(p2.quat_from_matrix(R[0].T @ R[-1]))
+    assert_allclose(angles.sum(), total, atol=1e-9)
+    assert total <= np.pi
+
+
+def test_slerp_unit_length_and_nearly_equal_ends():
+    q0 = np.array([1.0, 0, 0, 0])
+    for eps in (0.0, 1e-12, 1e-8, 1e-5):
+        q1 = np.array([np.cos(eps), np.sin(eps), 0, 0])
+        q = p2.slerp(q0, q1, np.linspace(0, 1, 9))
+        assert np.all(np.isfinite(q))
+        assert_allclose(np.linalg.norm(q, axis=-1), 1.0, atol=1e-15)
+        assert_allclose(q[4], [np.cos(eps / 2), np.sin(eps / 2), 0, 0], atol=1e-12)
+
+
+def test_slerp_t_shape_rule():
+    q0, q1 = [1.0, 0, 0, 0], [0, 0, 0, 1.0]
+    assert p2.slerp(q0, q1, 0.3).shape == (4,)
+    assert p2.slerp(q0, q1, np.linspace(0, 1, 7)).shape == (7, 4)
+    qs = np.tile(q0, (5, 1))
+    assert p2.slerp(qs, q1, np.linspace(0, 1, 5)).shape == (5, 4)
