@@ -1,0 +1,241 @@
+"""Self-checks for lesson 7 (the same story in 3D), with feedback.
+
+Each checker reads what a student typed in place of a placeholder such as
+``my_det = ...`` and returns a :class:`~polar2d.exercises.Feedback`: right, not
+answered yet, or what kind of mistake it looks like -- never the expected value.
+A checker never raises on what a student types. The expected answers are computed
+here with plain numpy from the lesson's formulas (no :mod:`polar2d` math), so a
+checker doubles as a second implementation. Numpy only.
+
+Examples
+--------
+>>> check_halfway_det_3d(...)
+… Not answered yet: replace the ... in `my_det = ...` with a number, then run the cell again.
+>>> check_halfway_det_3d(1.0).ok
+False
+"""
+
+import math
+import numbers
+
+import numpy as np
+
+from .exercises import Feedback  # the one feedback type every lesson shows
+
+__all__ = ["check_halfway_det_3d", "check_quaternion", "check_degrees_of_freedom"]
+
+
+# ---------------------------------------------------------------------------
+# reading what a student typed, without ever raising
+# ---------------------------------------------------------------------------
+
+
+def _not_answered(what, placeholder):
+    return Feedback(
+        False,
+        f"Not answered yet: replace the ... in `{placeholder}` with {what}, "
+        "then run the cell again.",
+        answered=False,
+    )
+
+
+def _has_placeholder(x):
+    if x is Ellipsis or x is None:
+        return True
+    if isinstance(x, (list, tuple)):
+        return any(_has_placeholder(v) for v in x)
+    return False
+
+
+def _read(x, shape, placeholder, what):
+    """``(float array of `shape`, None)`` or ``(None, Feedback)``."""
+    if _has_placeholder(x):
+        return None, _not_answered(what, placeholder)
+    if isinstance(x, (bool, np.bool_)):
+        return None, Feedback(False, f"That is True/False; the answer is {what}.")
+    if isinstance(x, str):
+        return None, Feedback(False, f"That is text ({x!r}); type numbers without quotes.")
+    if isinstance(x, numbers.Complex) and not isinstance(x, numbers.Real):
+        return None, Feedback(False, "That is a complex number; the answer is real.")
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        return None, Feedback(False, f"Could not read {type(x).__name__} as {what}.")
+    if a.shape != shape:
+        return None, Feedback(False, f"That has shape {a.shape}; the answer is {what}.")
+    if not np.isfinite(a).all():
+        return None, Feedback(False, "That contains NaN or infinity.")
+    return a, None
+
+
+def _turn(axis, phi):
+    """Rodrigues' formula: the rotation by `phi` (radians) about `axis`."""
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    return np.eye(3) + math.sin(phi) * K + (1 - math.cos(phi)) * K @ K
+
+
+def _close(a, b, atol):
+    return abs(a - b) <= atol
+
+
+# ---------------------------------------------------------------------------
+# the checks
+# ---------------------------------------------------------------------------
+
+
+def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
+    """det of the naive blend halfway between ``I`` and a turn by `angle_deg`.
+
+    Examples
+    --------
+    >>> check_halfway_det_3d(1.0).message.startswith("1 is what the polar")
+    True
+    """
+    v, bad = _read(my_det, (), "my_det = ...", "a number")
+    if bad is not None:
+        return bad
+    v = float(v)
+    expected = float(np.linalg.det(0.5 * np.eye(3) + 0.5 * _turn(axis, math.radians(angle_deg))))
+    c = math.cos(math.radians(angle_deg) / 2)  # the shrink of lengths across the axis
+    if _close(v, expected, 5e-3):
+        return Feedback(
+            True,
+            "along the axis nothing shrinks; across it both directions shrink by "
+            "cos(φ/2), so the volume scales by cos²(φ/2).",
+        )
+    if _close(v, 1.0, 5e-3):
+        return Feedback(
+            False,
+            "1 is what the polar blend keeps. The naive blend 0.5 I + 0.5 R is not a "
+            "rotation: compute its determinant with np.linalg.det.",
+        )
+    if _close(v, c, 5e-3):
+        return Feedback(
+            False,
+            "That is how much lengths across the axis shrink. A volume has three "
+            "directions: how much does each one shrink?",
+        )
+    if _close(v, c**3, 5e-3):
+        return Feedback(
+            False,
+            "Close in spirit, but a vector along the rotation axis is not moved by R "
+            "at all, so that direction does not shrink.",
+        )
+    if _close(v, 0.25, 5e-3):
+        return Feedback(
+            False,
+            f"0.25 is the answer for 120°. This question is about a turn of {angle_deg:g}°.",
+        )
+    if v < 0 or v > 1:
+        return Feedback(
+            False,
+            "The naive blend of two rotations neither flips nor grows the F: its det "
+            "is between 0 and 1.",
+        )
+    return Feedback(
+        False,
+        "Not quite. Build R for the turn, then take np.linalg.det(0.5 * np.eye(3) + 0.5 * R).",
+    )
+
+
+def check_quaternion(my_q, angle_deg=120.0, axis=(1.0, 1.0, 1.0)):
+    """The unit quaternion ``(w, x, y, z)`` of the turn by `angle_deg` about `axis`.
+
+    ``q`` and ``-q`` are both right: they are the same rotation.
+
+    Examples
+    --------
+    >>> check_quaternion([0.5, 0.5, 0.5, 0.5]).ok
+    True
+    >>> check_quaternion([-0.5, -0.5, -0.5, -0.5]).ok
+    True
+    """
+    q, bad = _read(my_q, (4,), "my_q = ...", "four numbers (w, x, y, z)")
+    if bad is not None:
+        return bad
+    n = np.asarray(axis, dtype=float)
+    n_unit = n / np.linalg.norm(n)
+    half = math.radians(angle_deg) / 2
+
+    def quat(h, direction):
+        return np.r_[math.cos(h), math.sin(h) * direction]
+
+    def same(a, b):
+        return np.allclose(a, b, atol=5e-3) or np.allclose(a, -b, atol=5e-3)
+
+    expected = quat(half, n_unit)
+    if same(q, expected):
+        sign = " (−q is the same rotation as q, so either sign is right)" if q[0] < 0 else ""
+        return Feedback(True, f"w = cos(φ/2) and (x, y, z) = sin(φ/2) n{sign}.")
+    if same(q, quat(2 * half, n_unit)):
+        return Feedback(
+            False, "That uses the full angle φ. A quaternion holds half of it: cos(φ/2), sin(φ/2)."
+        )
+    if same(q, quat(half, n)):
+        return Feedback(
+            False,
+            "Normalise the axis first: n must have length 1, and so must q "
+            f"(yours has length {np.linalg.norm(q):.3f}).",
+        )
+    if same(q, np.r_[expected[1:], expected[0]]):
+        return Feedback(
+            False, "That is scalar-last (x, y, z, w). This package writes w first: (w, x, y, z)."
+        )
+    if same(q, np.r_[expected[0], -expected[1:]]):
+        return Feedback(False, "That turns the other way: the vector part is +sin(φ/2) n.")
+    if not _close(float(np.linalg.norm(q)), 1.0, 5e-3):
+        return Feedback(
+            False,
+            f"A rotation is a unit quaternion; yours has length {np.linalg.norm(q):.3f}.",
+        )
+    return Feedback(
+        False,
+        "Not quite. Normalise the axis to n, then q = (cos(φ/2), sin(φ/2) n) with φ in radians.",
+    )
+
+
+def check_degrees_of_freedom(my_dof_R, my_dof_S):
+    """How many numbers a 3x3 rotation and a 3x3 symmetric matrix each need.
+
+    Examples
+    --------
+    >>> check_degrees_of_freedom(3, 3).ok
+    False
+    """
+    placeholder = "my_dof_R, my_dof_S = ..., ..."
+    r, bad = _read(my_dof_R, (), placeholder, "a whole number")
+    if bad is not None:
+        return bad
+    s, bad = _read(my_dof_S, (), placeholder, "a whole number")
+    if bad is not None:
+        return bad
+    r, s = float(r), float(s)
+    n = 3
+    dof_R, dof_S = n * (n - 1) // 2, n * (n + 1) // 2
+    if r == dof_R and s == dof_S:
+        return Feedback(
+            True,
+            "3 + 6 = 9, every entry of a 3x3 matrix: the polar form loses nothing, "
+            "unlike rotation times an axis-aligned scale (3 + 3).",
+        )
+    if r + s != n * n and s == dof_S:
+        return Feedback(False, "S is right. R and S together must account for all 9 entries.")
+    if s == 3:
+        return Feedback(
+            False,
+            "3 would be an axis-aligned scale (a diagonal). A symmetric S also chooses "
+            "its own three perpendicular axes: count the entries on and above the diagonal.",
+        )
+    if r == 9 or r == 4:
+        return Feedback(
+            False,
+            "A rotation is fixed by an axis (2 numbers: a direction) and an angle (1), "
+            "or by a unit quaternion (4 numbers, 1 constraint).",
+        )
+    if r + s != n * n:
+        return Feedback(False, f"Those add up to {r + s:g}; a 3x3 matrix has 9 entries.")
+    return Feedback(
+        False,
+        "Not quite. For S count the entries on and above the diagonal; R gets what is left.",
+    )
