@@ -107,7 +107,7 @@ def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
     if _close(v, 1.0, 5e-3):
         return Feedback(
             False,
-            "1 is what the polar blend keeps. The naive blend 0.5 I + 0.5 R is not a "
+            "1 is what the polar blend keeps. The naive blend (I + R) / 2 is not a "
             "rotation: compute its determinant with np.linalg.det.",
         )
     if _close(v, c, 5e-3):
