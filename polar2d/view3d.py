@@ -167,7 +167,8 @@ def _add_solid(scene, solid, M, colour, centre):
     # the painter's algorithm: farthest first
     faces.sort(key=lambda f: f[0])
     for _, face, fill in faces:
-        scene.polygon(xy[face], fill=fill, stroke=edge, width=2.5)
+        # a flattened F is only its edges: draw them thick enough to see from the back
+        scene.polygon(xy[face], fill=fill, stroke=edge, width=7.0 if flat else 2.5)
     return det
 
 
@@ -214,9 +215,10 @@ def build_scene(M0, M1, t, axis=None, solid=None):
         scene.text(centre[0], 100, formula, size=30, colour="#333333")
         if axis is not None:
             n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-            ends, _ = _project(np.array([-1.6 * n, 1.6 * n]), centre)
+            ends, _ = _project(np.array([-1.5 * n, 1.5 * n]), centre)
             scene.polygon(ends, stroke="#555555", width=2, dash=[18, 6, 3, 6])
-            scene.text(*(ends[1] + [0, -12]), "axis", size=24, colour="#555555")
+            top = ends[np.argmin(ends[:, 1])]
+            scene.text(top[0] + 12, top[1] + 20, "axis", size=24, colour="#555555", align="left")
         # faint reference outlines: the front of the F at the start and the end
         for Mk in (M0, M1):
             outline, _ = _project(solid.vertices[solid.outline] @ Mk.T, centre)
