@@ -247,6 +247,12 @@ def paint_canvas(canvas, scene):
     """Send `scene` to an ipycanvas ``Canvas`` in one message (``hold_canvas``)."""
     from ipycanvas import hold_canvas
 
+    # ipycanvas sends "draw on this canvas now" only when the target changes, and a
+    # browser that connects later (Voila runs the notebook before the page exists)
+    # never hears it: then every later command is dropped. Say it again every time.
+    manager = getattr(canvas, "_canvas_manager", None)
+    if hasattr(manager, "_current_canvas"):
+        manager._current_canvas = None
     with hold_canvas():
         canvas.clear()
         for it in scene.items:

@@ -172,3 +172,25 @@ def test_errors_become_a_message(monkeypatch):
 def test_bad_preset_is_refused():
     with pytest.raises(ValueError, match="preset must be one of"):
         view3d.interp3d_view(preset="nope")
+
+
+def test_every_paint_names_its_canvas_again():
+    """ipycanvas says which canvas to draw on only when the target changes; a browser
+    view that connected later (Voila) missed it, so every paint must say it again."""
+    from ipycanvas import Canvas
+    from ipycanvas.canvas import COMMANDS
+
+    canvas = Canvas(width=view3d.WIDTH, height=view3d.HEIGHT)
+    manager = canvas._canvas_manager
+    sent = []
+    original = manager._send_custom
+    manager._send_custom = lambda command, buffers=(): sent.append(command)
+    try:
+        M0, M1, axis = view3d.PRESETS_3D["pose to pose"]
+        for t in (0.2, 0.4):
+            view3d.paint_canvas(canvas, view3d.build_scene(M0, M1, t, axis))
+    finally:
+        manager._send_custom = original
+    assert len(sent) == 2  # one message per paint (hold_canvas)
+    for batch in sent:
+        assert batch[0][0] == COMMANDS["switchCanvas"]

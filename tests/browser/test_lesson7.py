@@ -184,3 +184,32 @@ def test_lesson7_view_moves_with_t(lab_page, lab_server, shots):
     assert view.locator(".p2-message").first.inner_text().strip() == ""
     shooter(page, shots, "lab-lesson7")("page")
     assert_clean(page, NAME)
+
+
+def test_lesson7_view_paints_under_voila(browser, shots):
+    """Under Voilà the canvas drops what the kernel drew before the browser view existed:
+    the view must paint itself again when its client says it is ready."""
+    server = harness.Server("voila", harness.notebooks_dir(), notebook=NAME)
+    context = browser.new_context(viewport={"width": 1400, "height": 1000})
+    page = context.new_page()
+    page.set_default_timeout(30_000)
+    console = harness.ConsoleLog(page)
+    try:
+        server.start()
+        page.goto(server.url("/"), wait_until="domcontentloaded")
+        view = page.locator(VIEW).first
+        view.wait_for(state="visible", timeout=120_000)
+        canvas = view.locator(CANVAS).first
+        canvas.scroll_into_view_if_needed()
+        start = wait_painted(canvas)
+        harness.press_slider(view, "p2-t", "ArrowRight", 10)
+        _, seconds = wait_change(canvas, start)
+        assert seconds < 10, "under Voilà, ArrowRight on t did not change the canvas"
+        path = shots / "voila-lesson7-view.png"
+        view.screenshot(path=str(path))
+        print(f"voila: t moved the canvas after {1000 * seconds:.0f} ms; screenshot: {path}")
+        assert not harness.page_problems(page, grace=2)
+        assert not console.widget_errors(), console.widget_errors()
+    finally:
+        context.close()
+        server.cleanup()
