@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from polar2d import shapes3d, view3d
+from polar2d import scene3d, shapes3d, view3d
 
 pytestmark = pytest.mark.usefixtures("agg_canvas")
 
@@ -50,19 +50,19 @@ def test_halfway_determinants(preset, naive_det):
 
 def test_faces_culled_and_sorted_at_the_start():
     f = shapes3d.block_f()
-    scene = view3d.Scene()
-    view3d._add_solid(scene, f, np.eye(3), "#0072B2", (400, 350))
+    scene = scene3d.Scene()
+    scene3d._add_solid(scene, f, np.eye(3), "#0072B2", (400, 350))
     # the camera looks from the front, a little from the right and above: the front,
     # some sides, never the back
     assert 3 <= len(scene.items) < len(f.faces)
-    front, _ = view3d._project(f.vertices[f.faces[0]], (400, 350))
+    front, _ = scene3d._project(f.vertices[f.faces[0]], (400, 350))
     assert any(np.array_equal(it["points"], front) for it in scene.items)
-    back, _ = view3d._project(f.vertices[f.faces[1]], (400, 350))
+    back, _ = scene3d._project(f.vertices[f.faces[1]], (400, 350))
     assert not any(np.array_equal(it["points"], back) for it in scene.items)
     # half a turn about the vertical: now the back shows and the front is culled
-    scene = view3d.Scene()
-    view3d._add_solid(scene, f, np.diag([-1.0, 1.0, -1.0]), "#0072B2", (400, 350))
-    back, _ = view3d._project(f.vertices[f.faces[1]] * [-1, 1, -1], (400, 350))
+    scene = scene3d.Scene()
+    scene3d._add_solid(scene, f, np.diag([-1.0, 1.0, -1.0]), "#0072B2", (400, 350))
+    back, _ = scene3d._project(f.vertices[f.faces[1]] * [-1, 1, -1], (400, 350))
     assert any(
         it["points"].shape == back.shape and np.allclose(it["points"], back) for it in scene.items
     )
@@ -194,3 +194,24 @@ def test_every_paint_names_its_canvas_again():
     assert len(sent) == 2  # one message per paint (hold_canvas)
     for batch in sent:
         assert batch[0][0] == COMMANDS["switchCanvas"]
+
+
+def test_scene_colours_are_the_plotting_colours():
+    from polar2d import plotting
+
+    assert scene3d.VERMILLION == plotting.COLORS["vermillion"]
+    assert scene3d.BLUE == plotting.COLORS["blue"]
+    assert scene3d.GREY == plotting.COLORS["grey"]
+
+
+def test_scene_module_is_numpy_only():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, polar2d.scene3d; "
+        "bad = [m for m in ('matplotlib', 'ipywidgets', 'ipycanvas') if m in sys.modules]; "
+        "print(bad)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", out.stdout
