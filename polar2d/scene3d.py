@@ -37,7 +37,7 @@ def _turn(axis, degrees):
     return p2.quat_to_matrix(np.r_[np.cos(half), np.sin(half) * n / np.linalg.norm(n)])
 
 
-_TILTED = (1.0, 2.0, 0.6)
+_TILTED = (0.3, 0.5, 1.0)  # out of the page, leaning: the F stays readable all the way
 _S1 = np.array([[1.35, 0.25, 0.0], [0.25, 0.8, 0.1], [0.0, 0.1, 1.0]])  # stretch, tilted axes
 
 # name -> (M0, M1, rotation axis to draw or None)
