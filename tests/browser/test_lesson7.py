@@ -182,6 +182,19 @@ def test_lesson7_view_moves_with_t(lab_page, lab_server, shots):
     harness.wait_pixels_stable(canvas)
     shoot("stretch-t050")
     assert view.locator(".p2-message").first.inner_text().strip() == ""
+
+    # Play runs t on to 1, where both blends are back at the end pose
+    before = small(canvas)
+    view.locator(".p2-play button").first.click()
+    page.wait_for_function(
+        """() => /at t = 1\\.00/.test(
+            document.querySelector('.p2-view3d .p2-readout').innerText)""",
+        timeout=30_000,
+    )
+    after, _ = wait_change(canvas, before)
+    assert changed_fraction(after, before) > 0.002
+    assert dets(view) == (pytest.approx(1.004, abs=1e-3), pytest.approx(1.004, abs=1e-3))
+    shoot("stretch-played")
     shooter(page, shots, "lab-lesson7")("page")
     assert_clean(page, NAME)
 
