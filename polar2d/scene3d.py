@@ -44,7 +44,7 @@ _S1 = np.array([[1.35, 0.25, 0.0], [0.25, 0.8, 0.1], [0.0, 0.1, 1.0]])  # stretc
 PRESETS_3D = {
     "120° about a tilted axis": (np.eye(3), _turn(_TILTED, 120), _TILTED),
     "180° about the vertical axis": (np.eye(3), _turn((0, 1, 0), 180), (0, 1, 0)),
-    "rotation + stretch": (np.diag([0.8, 1.2, 1.0]), _turn((0.3, 1, 0.2), 150) @ _S1, None),
+    "rotation + stretch": (np.diag([0.8, 1.2, 1.0]), _turn((0.5, 0.3, 1), 150) @ _S1, None),
     "pose to pose": (_turn((1, 0, 0), -50), _turn((0.2, 1, 1), 140), None),
 }
 
@@ -205,7 +205,10 @@ def build_scene(M0, M1, t, axis=None, solid=None):
         scene.text(centre[0], 100, formula, size=30, colour="#333333")
         if axis is not None:
             n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-            ends, _ = _project(np.array([-1.5 * n, 1.5 * n]), centre)
+            # long enough to stand out of the F on the screen, however it leans
+            reach = np.linalg.norm(_project(n, centre)[0] - centre)
+            half = min(3.0, 215.0 / max(reach, 1e-9))
+            ends, _ = _project(np.array([-half * n, half * n]), centre)
             scene.polygon(ends, stroke="#555555", width=2, dash=[18, 6, 3, 6])
             top = ends[np.argmin(ends[:, 1])]
             scene.text(top[0] + 12, top[1] + 20, "axis", size=24, colour="#555555", align="left")
