@@ -6,6 +6,8 @@ from an axis and an angle, and ``scipy.spatial.transform.Rotation`` (scalar last
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.spatial.transform import Rotation
 
@@ -183,3 +185,43 @@ def test_slerp_t_shape_rule():
     assert p2.slerp(q0, q1, np.linspace(0, 1, 7)).shape == (7, 4)
     qs = np.tile(q0, (5, 1))
     assert p2.slerp(qs, q1, np.linspace(0, 1, 5)).shape == (5, 4)
+
+
+# ------------------------------------------------------------------------ properties
+
+unit = st.floats(-1, 1, allow_nan=False)
+axes = st.tuples(unit, unit, unit).filter(lambda v: np.linalg.norm(v) > 1e-3)
+# every angle, with extra weight right next to a half turn (where w -> 0)
+turns = st.one_of(
+    st.floats(-np.pi, np.pi),
+    st.floats(np.pi - 1e-6, np.pi).flatmap(lambda a: st.sampled_from([a, -a])),
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(axes, turns)
+def test_property_round_trip(axis, phi):
+    R = rodrigues(axis, phi)
+    q = p2.quat_from_matrix(R)
+    assert abs(np.linalg.norm(q) - 1) < 1e-14
+    assert q[0] >= 0
+    assert_allclose(p2.quat_to_matrix(q), R, atol=1e-13)
+    # the angle of the quaternion is the angle of the turn (up to its sign)
+    assert_allclose(rotation_angle(q), abs(phi), atol=1e-7)
+
+
+@settings(max_examples=200, deadline=None)
+@given(axes, turns, axes, turns, st.floats(0, 1))
+def test_property_slerp_stays_on_the_shorter_arc(a0, phi0, a1, phi1, t):
+    q0 = p2.quat_from_matrix(rodrigues(a0, phi0))
+    q1 = p2.quat_from_matrix(rodrigues(a1, phi1))
+    total = rotation_angle(p2.quat_from_matrix(rodrigues(a0, phi0).T @ rodrigues(a1, phi1)))
+    assume(total < np.pi - 1e-6)  # exactly opposite: both arcs are as short
+    qt = p2.slerp(q0, q1, t)
+    assert abs(np.linalg.norm(qt) - 1) < 1e-12
+    R0, Rt, R1 = (p2.quat_to_matrix(q) for q in (q0, qt, q1))
+    # the angle turned so far is t of the whole (shorter) turn, and the rest is left
+    done = rotation_angle(p2.quat_from_matrix(R0.T @ Rt))
+    left = rotation_angle(p2.quat_from_matrix(Rt.T @ R1))
+    assert_allclose(done, t * total, atol=1e-6)
+    assert_allclose(left, (1 - t) * total, atol=1e-6)
