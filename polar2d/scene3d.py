@@ -17,11 +17,10 @@ import numpy as np
 import polar2d as p2
 
 from .shapes3d import block_f
+from .style import ROLE
 
 __all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "Scene", "build_scene"]
 
-# Okabe-Ito, as in polar2d.plotting.COLORS (a test keeps them equal): naive, polar, reference
-VERMILLION, BLUE, GREY = "#D55E00", "#0072B2", "#8C8C8C"
 
 WIDTH, HEIGHT = 1600, 700  # canvas pixels; CSS scales the canvas to the page width
 _SCALE = 150.0  # pixels per unit at the origin
@@ -192,26 +191,28 @@ def build_scene(M0, M1, t, axis=None, solid=None):
     M1 = np.asarray(M1, dtype=float)
     t = float(t)
     panels = [
-        ("naive lerp", "(1 − t) · M0 + t · M1", VERMILLION, p2.lerp(M0, M1, t)),
-        ("polar: slerp R, lerp S", "R(t) · S(t)", BLUE, p2.interp_polar3(M0, M1, t)),
+        ("naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"], p2.lerp(M0, M1, t)),
+        ("polar: slerp R, lerp S", "R(t) · S(t)", ROLE["polar"], p2.interp_polar3(M0, M1, t)),
     ]
-    grey = GREY
+    grey = ROLE["ref"]
     scene = Scene()
     scene.polygon([[0, 0], [WIDTH, 0], [WIDTH, HEIGHT], [0, HEIGHT]], fill="#ffffff")
-    scene.polygon([[WIDTH / 2, 20], [WIDTH / 2, HEIGHT - 90]], stroke="#d0d0d0", width=2)
+    scene.polygon([[WIDTH / 2, 20], [WIDTH / 2, HEIGHT - 90]], stroke=ROLE["grid"], width=2)
     for k, (title, formula, colour, M) in enumerate(panels):
         centre = (WIDTH / 4 + k * WIDTH / 2, 375.0)
         scene.text(centre[0], 58, title, size=44, colour=colour, bold=True)
-        scene.text(centre[0], 100, formula, size=30, colour="#333333")
+        scene.text(centre[0], 100, formula, size=30, colour=ROLE["ink"])
         if axis is not None:
             n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
             # long enough to stand out of the F on the screen, however it leans
             reach = np.linalg.norm(_project(n, centre)[0] - centre)
             half = min(3.0, 215.0 / max(reach, 1e-9))
             ends, _ = _project(np.array([-half * n, half * n]), centre)
-            scene.polygon(ends, stroke="#555555", width=2, dash=[18, 6, 3, 6])
+            scene.polygon(ends, stroke=ROLE["muted"], width=2, dash=[18, 6, 3, 6])
             top = ends[np.argmin(ends[:, 1])]
-            scene.text(top[0] + 12, top[1] + 20, "axis", size=24, colour="#555555", align="left")
+            scene.text(
+                top[0] + 12, top[1] + 20, "axis", size=24, colour=ROLE["muted"], align="left"
+            )
         # faint reference outlines: the front of the F at the start and the end
         for Mk in (M0, M1):
             outline, _ = _project(solid.vertices[solid.outline] @ Mk.T, centre)
@@ -221,13 +222,13 @@ def build_scene(M0, M1, t, axis=None, solid=None):
         scene.text(
             centre[0], HEIGHT - 34, f"det = {det + 0.0:.3f}", size=44, colour=colour, bold=True
         )
-    scene.text(WIDTH / 2, HEIGHT - 38, f"t = {t:.2f}", size=30, colour="#333333")
+    scene.text(WIDTH / 2, HEIGHT - 38, f"t = {t:.2f}", size=30, colour=ROLE["ink"])
     scene.text(
         12,
         HEIGHT - 10,
         "dashed: the F at t = 0 and t = 1",
         size=26,
-        colour="#555555",
+        colour=ROLE["muted"],
         align="left",
     )
     return scene

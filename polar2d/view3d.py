@@ -11,13 +11,11 @@ so a saved file and the live view agree.
 Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 """
 
-import html
-
 import ipywidgets as W
 
-from .plotting import COLORS
+from .controls import Player, guarded, message_line, say, t_slider
 from .scene3d import HEIGHT, PRESETS_3D, WIDTH, Scene, build_scene
-from .widgets import _guarded, _link_play, _t_slider
+from .style import FONT_FAMILY, ROLE
 
 __all__ = ["PRESETS_3D", "Scene", "build_scene", "paint_canvas", "paint_matplotlib"]
 __all__ += ["save_scene", "Interp3DView", "interp3d_view"]
@@ -55,7 +53,7 @@ def paint_canvas(canvas, scene):
                         canvas.stroke_polygon(it["points"])
             else:
                 canvas.global_alpha = 1.0
-                canvas.font = f"{'bold ' if it['bold'] else ''}{it['size']}px sans-serif"
+                canvas.font = f"{'bold ' if it['bold'] else ''}{it['size']}px {FONT_FAMILY}"
                 canvas.text_align = it["align"]
                 canvas.fill_style = it["colour"]
                 canvas.fill_text(it["text"], it["x"], it["y"])
@@ -111,8 +109,9 @@ class Interp3DView(W.VBox):
     ----------
     t : ipywidgets.FloatSlider
         0 to 1 (class ``p2-t``).
-    play : ipywidgets.Play
-        Runs t from 0 to 1 (class ``p2-play``).
+    player : controls.Player
+        Its ``widget`` (also ``play``) runs t from 0 to 1 with a hold at each end
+        (class ``p2-play``).
     preset : ipywidgets.Dropdown
         The key frame pairs of :data:`PRESETS_3D` (class ``p2-preset``).
     canvas : ipycanvas.Canvas
@@ -121,8 +120,6 @@ class Interp3DView(W.VBox):
         Both determinants at t (class ``p2-readout``; the numbers in spans of class
         ``p2-det-lerp`` and ``p2-det-polar``).
     """
-
-    _steps = 100
 
     def __init__(self, preset="120° about a tilted axis", t=0.0, **kwargs):
         from ipycanvas import Canvas
@@ -134,17 +131,9 @@ class Interp3DView(W.VBox):
             width=WIDTH, height=HEIGHT, layout=W.Layout(width="100%", height="auto")
         )
         self.canvas.add_class("p2-view3d-canvas")
-        self.t = _t_slider(t, "24em")
-        self.play = W.Play(
-            value=int(round(float(t) * self._steps)),
-            min=0,
-            max=self._steps,
-            step=1,
-            interval=40,
-            description="play",
-            repeat=False,
-        )
-        self.play.add_class("p2-play")
+        self.t = t_slider(t, "24em")
+        self.player = Player(self.t, self._say)
+        self.play = self.player.widget
         self.preset = W.Dropdown(
             options=list(PRESETS_3D),
             value=preset,
@@ -154,18 +143,15 @@ class Interp3DView(W.VBox):
         self.preset.add_class("p2-preset")
         self.readout = W.HTML()
         self.readout.add_class("p2-readout")
-        self.message = W.HTML(layout=W.Layout(min_height="0"))
-        self.message.add_class("p2-message")
-        self.message.style.text_color = "#A34100"
+        self.message = message_line()
         self.M0, self.M1, self.axis = PRESETS_3D[preset]
 
-        say = self._say
-        self.t.observe(_guarded(say)(self._on_t), names="value")
-        _link_play(self.play, self.t, self._steps, say)
-        self.preset.observe(_guarded(say)(self._on_preset), names="value")
+        report = self._say
+        self.t.observe(guarded(report)(self._on_t), names="value")
+        self.preset.observe(guarded(report)(self._on_preset), names="value")
         # under Voila a canvas drops what was sent before the browser view existed:
         # paint again whenever a view says it is ready
-        self.canvas.on_client_ready(_guarded(say)(self.paint))
+        self.canvas.on_client_ready(guarded(report)(self.paint))
 
         self.children = [
             W.HBox(
@@ -180,7 +166,7 @@ class Interp3DView(W.VBox):
         self.paint()
 
     def _say(self, text):
-        self.message.value = html.escape(text, quote=False)
+        say(self.message, text)
 
     def _on_t(self, change):
         self.paint()
@@ -197,12 +183,11 @@ class Interp3DView(W.VBox):
         """Build the scene at the current t and send it to the canvas."""
         scene = self.scene()
         paint_canvas(self.canvas, scene)
-        col = COLORS
         self.readout.value = (
             f"at t = {self.t.value:.2f}: "
-            f"<span style='color:{col['vermillion']}'>naive det = "
+            f"<span style='color:{ROLE['lerp']}'>naive det = "
             f"<b class='p2-det-lerp'>{scene.info['det_lerp'] + 0.0:.3f}</b></span>, "
-            f"<span style='color:{col['blue']}'>polar det = "
+            f"<span style='color:{ROLE['polar']}'>polar det = "
             f"<b class='p2-det-polar'>{scene.info['det_polar'] + 0.0:.3f}</b></span>"
         )
         self.message.value = ""

@@ -490,6 +490,7 @@ def test_one_module_per_lesson_each_small():
         "lesson3.py",
         "lesson4.py",
         "lesson5.py",
+        "lesson7.py",
     ]
     for p in pkg.glob("*.py"):
         n = len(p.read_text(encoding="utf-8").splitlines())

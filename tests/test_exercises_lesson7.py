@@ -4,8 +4,8 @@ nothing a student types raises, and no message gives the answer away."""
 import numpy as np
 import pytest
 
-from polar2d import exercises_lesson7 as ex7
 from polar2d.exercises import Feedback
+from polar2d.exercises import lesson7 as ex7
 
 ODD_INPUTS = [..., None, "0.5", True, 1j, [1, 2], np.nan, object(), [[1]], [..., 1]]
 

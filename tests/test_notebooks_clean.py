@@ -35,8 +35,9 @@ also strips any outputs a notebook was saved with)::
 
 Lesson structure
 ----------------
-Lessons 1-5 each have: a title ``# Lesson N · ...``; "After this lesson you will be
-able to"; links to the previous and next lesson; the standard first code cell; at
+Lessons 1-5 and 7 each have: a title ``# Lesson N · ...``; "After this lesson you will
+be able to"; links to the previous lesson and to the next notebook (if any); the
+standard first code cell (lesson 7 imports its 3D view instead of the 2D apps); at
 least one "Try it" prompt; at least one self-check (a ``my_... = ...`` placeholder and a
 checker from :mod:`polar2d.exercises`); at least one checked numeric cell; a pointer
 to the widget source (``??``); and a "Summary" with what comes next. Lesson 6 is the
@@ -74,6 +75,10 @@ ALL = [*LESSONS, DEMO, *([LESSON_7] if (NB_DIR / LESSON_7).is_file() else [])]
 SETUP = (
     "%matplotlib widget\nimport numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
 )
+# the lessons with the full structure: 1-5, and 7 once it is here
+STRUCTURED = [*LESSONS, *([LESSON_7] if LESSON_7 in ALL else [])]
+# lesson 7 shows the 3D view, not the 2D apps
+SETUP_3D = SETUP.replace("import widgets", "import view3d")
 
 
 def run_nbval(paths, cwd, *options, timeout=900):
@@ -178,7 +183,7 @@ def test_printoptions_set_before_checked_output(name):
         assert "np.set_printoptions(precision=6, suppress=True)" in checked[0].source
 
 
-@pytest.mark.parametrize("name", LESSONS)
+@pytest.mark.parametrize("name", STRUCTURED)
 def test_lesson_structure(name):
     nb = _read(name)
     n = int(name[:2])
@@ -186,11 +191,14 @@ def test_lesson_structure(name):
     assert first.cell_type == "markdown"
     assert first.source.startswith(f"# Lesson {n} · "), "title"
     assert "After this lesson you will be able to" in first.source
-    if n > 1:
-        assert f"]({LESSONS[n - 2]})" in first.source, "link to the previous lesson"
-    assert f"]({ALL[n]})" in first.source, "link to the next lesson"
+    i, k = STRUCTURED.index(name), ALL.index(name)
+    if i > 0:
+        assert f"]({STRUCTURED[i - 1]})" in first.source, "link to the previous lesson"
+    if k + 1 < len(ALL):
+        assert f"]({ALL[k + 1]})" in first.source, "link to the next lesson"
     code = _code_cells(nb)
-    assert code[0].source == SETUP, "the standard first code cell"
+    setup = SETUP_3D if name == LESSON_7 else SETUP
+    assert code[0].source == setup, "the standard first code cell"
     md = _markdown(nb)
     assert "**Try it.**" in md
     assert "??" in md, "tell students where the plumbing lives"
@@ -202,7 +210,7 @@ def test_lesson_structure(name):
     assert checks, "no self-check"
     assert all(re.search(r"^my_\w+ = \.\.\.|= \.\.\., \.\.\.", s, re.M) for s in checks)
     src = "\n".join(c.source for c in code)
-    assert "from polar2d.exercises import" in src
+    assert re.search(r"from polar2d\.exercises(\.lesson\d+)? import", src)
 
 
 def test_key_formulas_are_visible():
@@ -213,8 +221,11 @@ def test_key_formulas_are_visible():
         "03_polar_interpolation.ipynb": "theta_t = theta0 + t * p2.wrap_angle(theta1 - theta0)",
         "04_affine_and_trs.ipynb": "scales = np.linalg.norm(L, axis=0)",
         "05_edge_cases_and_3d.ipynb": "X = 0.5 * (X + np.linalg.inv(X).T)",
+        LESSON_7: "q_t = (np.sin((1 - t) * Omega) * q0 + np.sin(t * Omega) * q1s) / np.sin(Omega)",
     }
     for name, formula in expect.items():
+        if name not in ALL:
+            continue
         src = "\n".join(c.source for c in _code_cells(_read(name)))
         assert formula in src, (name, formula)
 
@@ -276,7 +287,7 @@ def test_lesson_5_links_to_lesson_7():
     assert f"]({LESSON_7})" in _markdown(_read("05_edge_cases_and_3d.ipynb"))
 
 
-@pytest.mark.parametrize("name", LESSONS)
+@pytest.mark.parametrize("name", STRUCTURED)
 def test_placeholders_are_the_committed_state(name):
     # every self-check is committed unanswered, so a fresh run says "not answered yet"
     src = "\n".join(c.source for c in _code_cells(_read(name)))

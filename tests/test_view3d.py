@@ -31,8 +31,9 @@ def test_view_builds_and_moves_with_t_in_every_preset():
         for t in np.linspace(0, 1, 11):
             view.t.value = float(t)
             assert view.message.value == "", (name, t, view.message.value)
-    view.play.value = 50  # Play drives t
+    view.play.value = view.player.hold + view.player.steps // 2  # Play drives t
     assert view.t.value == pytest.approx(0.5)
+    assert view.scene().info["det_polar"] == pytest.approx(1.0)
 
 
 @pytest.mark.parametrize(
@@ -196,12 +197,16 @@ def test_every_paint_names_its_canvas_again():
         assert batch[0][0] == COMMANDS["switchCanvas"]
 
 
-def test_scene_colours_are_the_plotting_colours():
-    from polar2d import plotting
+def test_scene_colours_are_the_style_roles():
+    from polar2d.style import ROLE
 
-    assert scene3d.VERMILLION == plotting.COLORS["vermillion"]
-    assert scene3d.BLUE == plotting.COLORS["blue"]
-    assert scene3d.GREY == plotting.COLORS["grey"]
+    M0, M1, axis = view3d.PRESETS_3D["pose to pose"]
+    scene = view3d.build_scene(M0, M1, 0.5, axis)
+    titles = {it["text"]: it["colour"] for it in scene.items if it["kind"] == "text"}
+    assert titles["naive lerp"] == ROLE["lerp"]
+    assert titles["polar: slerp R, lerp S"] == ROLE["polar"]
+    refs = [it for it in scene.items if it["kind"] == "polygon" and it["dash"] == [10, 8]]
+    assert len(refs) == 4 and all(it["stroke"] == ROLE["ref"] for it in refs)
 
 
 def test_scene_module_is_numpy_only():

@@ -20,7 +20,7 @@ import numbers
 
 import numpy as np
 
-from .exercises import Feedback  # the one feedback type every lesson shows
+from ._feedback import Feedback
 
 __all__ = ["check_halfway_det_3d", "check_quaternion", "check_degrees_of_freedom"]
 
