@@ -1,7 +1,9 @@
 """What lesson 7's 3D view shows, as data: the block F under two interpolations.
 
-Numpy only; no drawing here. :func:`build_scene` returns a :class:`Scene`: projected
-polygons in canvas pixels with their colours, and text. It is made in three steps:
+Numpy only; no drawing here. :class:`Interp3DScene` keeps a
+:class:`polar2d.scene.core.Scene` -- the same kind of scene the 2D apps and the
+exports paint -- with two panels, naive lerp and polar, whose data coordinates are
+the camera's picture plane. Each update makes the frame in three steps:
 
 1. each face of the F is moved by ``M_t`` and seen by a fixed camera (a gentle
    perspective from the front, a little from the right and above);
@@ -9,21 +11,23 @@ polygons in canvas pixels with their colours, and text. It is made in three step
    (the painter's algorithm: a nearer face is painted over a farther one);
 3. each face is shaded by how squarely it faces a fixed light.
 
-The painters in :mod:`polar2d.view3d` read a scene; neither computes anything.
+The faces and the determinants are *live* items; the titles, the dashed start and end
+outlines and the rotation axis are *static*: painted once, as the picture behind.
 """
 
 import numpy as np
 
 import polar2d as p2
 
+from .scene.core import Panel, Path, Poly, Scene, Text
 from .shapes3d import block_f
-from .style import ROLE
+from .style import NOTEBOOK, ROLE
 
-__all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "Scene", "build_scene"]
+__all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "Interp3DScene", "build_scene"]
 
-
-WIDTH, HEIGHT = 1600, 700  # canvas pixels; CSS scales the canvas to the page width
-_SCALE = 150.0  # pixels per unit at the origin
+WIDTH, HEIGHT = 1600, 700  # picture pixels; CSS scales the canvas to the page width
+_SCALE = 150.0  # pixels per unit in the picture plane
+_CENTRE_Y = 375.0  # pixel row of the origin
 _CAMERA_DISTANCE = 9.0  # units from the origin: a gentle perspective
 _LIGHT = np.array([-0.35, 0.45, 0.82]) / np.linalg.norm([-0.35, 0.45, 0.82])  # view frame
 _FLAT = 1e-6  # |det M| below this: the F is flat or a stick, no face is "turned away"
@@ -73,12 +77,11 @@ def _mix(a, b, w):
     return (1 - w) * a + w * b
 
 
-def _project(points, centre):
-    """World points (..., 3) to canvas pixels (..., 2) and depth (larger is nearer)."""
+def _project(points):
+    """World points (..., 3) to the picture plane (..., 2), and the camera frame."""
     pv = points @ _VIEW.T
     f = _CAMERA_DISTANCE / (_CAMERA_DISTANCE - pv[..., 2])
-    xy = np.stack([centre[0] + _SCALE * f * pv[..., 0], centre[1] - _SCALE * f * pv[..., 1]], -1)
-    return xy, pv
+    return np.stack([f * pv[..., 0], f * pv[..., 1]], -1), pv
 
 
 def _cofactor(M):
@@ -87,49 +90,14 @@ def _cofactor(M):
     return np.column_stack([np.cross(b, c), np.cross(c, a), np.cross(a, b)])
 
 
-class Scene:
-    """What one frame shows, as data: a list of items painted in order.
+def solid_faces(solid, M, colour):
+    """The faces of `solid` under `M`: culled, sorted back to front, shaded.
 
-    Each item is a dict. ``kind="polygon"``: ``points`` (N, 2) canvas pixels, ``fill``
-    and ``stroke`` colours (or None), ``width`` in pixels, ``alpha``, ``dash`` (a list
-    of pixel lengths or None). ``kind="text"``: ``x``, ``y`` (baseline), ``text``,
-    ``size`` in pixels, ``colour``, ``align`` ("left", "center", "right"), ``bold``.
+    Returns ``(polys, det)``: :class:`~polar2d.scene.core.Poly` items in
+    picture-plane coordinates, farthest first, and ``det M``.
     """
-
-    def __init__(self, width=WIDTH, height=HEIGHT):
-        self.width, self.height = width, height
-        self.items = []
-        self.info = {}
-
-    def polygon(self, points, fill=None, stroke=None, width=2.0, alpha=1.0, dash=None):
-        self.items.append(
-            dict(
-                kind="polygon",
-                points=np.asarray(points, dtype=float),
-                fill=fill,
-                stroke=stroke,
-                width=float(width),
-                alpha=float(alpha),
-                dash=dash,
-            )
-        )
-
-    def text(self, x, y, text, size=32, colour="#000000", align="center", bold=False):
-        self.items.append(
-            dict(
-                kind="text", x=x, y=y, text=text, size=size, colour=colour, align=align, bold=bold
-            )
-        )
-
-    def polygons(self):
-        """The polygon items' points: what both painters must receive."""
-        return [it["points"] for it in self.items if it["kind"] == "polygon"]
-
-
-def _add_solid(scene, solid, M, colour, centre):
-    """The faces of `solid` under `M`: culled, sorted back to front, shaded."""
     P = solid.vertices @ M.T
-    xy, pv = _project(P, centre)
+    xy, pv = _project(P)
     det = float(np.linalg.det(M))
     flat = abs(det) < _FLAT
     # outward normals move with the cofactor matrix (the inverse transpose, scaled);
@@ -155,80 +123,127 @@ def _add_solid(scene, solid, M, colour, centre):
         faces.append((centroid[2], face, _hex(tint[kind] * (0.7 + 0.3 * light))))
     # the painter's algorithm: farthest first
     faces.sort(key=lambda f: f[0])
-    for _, face, fill in faces:
-        # a flattened F is only its edges: draw them thick enough to see from the back
-        scene.polygon(xy[face], fill=fill, stroke=edge, width=7.0 if flat else 2.5)
-    return det
+    # a flattened F is only its edges: draw them thick enough to see from the back
+    lw = 7.0 if flat else 2.5
+    return [Poly(xy[face], face=fill, edge=edge, lw=lw) for _, face, fill in faces], det
+
+
+class Interp3DScene:
+    """The two panels of the 3D view and what they show at `t`.
+
+    Attributes
+    ----------
+    scene : polar2d.scene.core.Scene
+        Panels ``"frame"`` (the whole picture, in pixels from the bottom left),
+        ``"lerp"`` and ``"polar"`` (picture-plane units, the origin in the middle).
+    det_lerp, det_polar : float
+        The determinants (volume factors) at the current t.
+    """
+
+    def __init__(self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK):
+        self.solid = block_f() if solid is None else solid
+        self.scene = Scene(WIDTH, HEIGHT, style)
+        half_w = WIDTH / 4 / _SCALE
+        ylim = (-(HEIGHT - _CENTRE_Y) / _SCALE, _CENTRE_Y / _SCALE)
+        self.p_frame = self.scene.add(
+            "frame", Panel((0, 0, WIDTH, HEIGHT), (0, WIDTH), (0, HEIGHT), frame=False)
+        )
+        self.p_lerp = self.scene.add(
+            "lerp", Panel((0, 0, WIDTH / 2, HEIGHT), (-half_w, half_w), ylim, frame=False)
+        )
+        self.p_polar = self.scene.add(
+            "polar", Panel((WIDTH / 2, 0, WIDTH / 2, HEIGHT), (-half_w, half_w), ylim, frame=False)
+        )
+        self.t = 0.0
+        self.update(M0=M0, M1=M1, t=t, axis=axis)
+
+    def update(self, M0=None, M1=None, t=None, axis=False):
+        """Move to `t`; new key frames (or ``axis``, None for none) repaint the statics."""
+        ends = M0 is not None or M1 is not None or axis is not False
+        if M0 is not None:
+            self.M0 = np.asarray(M0, dtype=float)
+        if M1 is not None:
+            self.M1 = np.asarray(M1, dtype=float)
+        if axis is not False:
+            self.axis = axis
+        if t is not None:
+            self.t = float(t)
+        if ends:
+            self._static()
+        self._live()
+        return self
+
+    def _static(self):
+        muted, ink = ROLE["muted"], ROLE["ink"]
+        fr = self.p_frame
+        fr.static[:] = [
+            Path([[WIDTH / 2, 90], [WIDTH / 2, HEIGHT - 20]], ROLE["grid"], 2),
+            Text(12, 14, "dashed: the F at t = 0 and t = 1", muted, 26, va="bottom"),
+        ]
+        panels = (
+            (self.p_lerp, "naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"]),
+            (self.p_polar, "polar: slerp R, lerp S", "R(t) · S(t)", ROLE["polar"]),
+        )
+        for panel, title, formula, colour in panels:
+            items = [
+                Text(0.5, 1 - 42 / HEIGHT, title, colour, 44, ha="center", bold=True, frame=True),
+                Text(0.5, 1 - 90 / HEIGHT, formula, ink, 30, ha="center", frame=True),
+            ]
+            if self.axis is not None:
+                n = np.asarray(self.axis, dtype=float) / np.linalg.norm(self.axis)
+                # long enough to stand out of the F on the screen, however it leans
+                reach = _SCALE * np.linalg.norm(_project(n)[0])
+                half = min(3.0, 215.0 / max(reach, 1e-9))
+                ends, _ = _project(np.array([-half * n, half * n]))
+                top = ends[np.argmax(ends[:, 1])]
+                items += [
+                    Path(ends, muted, 2, dash=(18, 6, 3, 6)),
+                    Text(*top, "axis", muted, 24, va="top", offset=(12, -8)),
+                ]
+            # faint reference outlines: the front of the F at the start and the end
+            for Mk in (self.M0, self.M1):
+                outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T)
+                items.append(Poly(outline, edge=ROLE["ref"], lw=2.5, alpha=0.8, dash=(10, 8)))
+            panel.static[:] = items
+        self.scene.restatic()
+
+    def _live(self):
+        t = self.t
+        M_lerp = p2.lerp(self.M0, self.M1, t)
+        M_polar = p2.interp_polar3(self.M0, self.M1, t)
+        self.p_frame.live[:] = [
+            Text(WIDTH / 2, 38, f"t = {t:.2f}", ROLE["ink"], 30, ha="center", va="bottom")
+        ]
+        for panel, M, colour, name in (
+            (self.p_lerp, M_lerp, ROLE["lerp"], "det_lerp"),
+            (self.p_polar, M_polar, ROLE["polar"], "det_polar"),
+        ):
+            faces, det = solid_faces(self.solid, M, colour)
+            setattr(self, name, det)
+            label = Text(
+                0.5,
+                34 / HEIGHT,
+                f"det = {det + 0.0:.3f}",
+                colour,
+                44,
+                ha="center",
+                va="bottom",
+                bold=True,
+                frame=True,
+            )
+            panel.live[:] = [*faces, label]
 
 
 def build_scene(M0, M1, t, axis=None, solid=None):
-    """The two panels at `t`: naive ``lerp`` on the left, ``interp_polar3`` on the right.
-
-    Parameters
-    ----------
-    M0, M1 : array_like, shape (3, 3)
-        The key frames.
-    t : float
-    axis : array_like, shape (3,), optional
-        A rotation axis to draw (dashed) through the origin.
-    solid : shapes3d.Solid, optional
-        Default: :func:`polar2d.shapes3d.block_f`.
-
-    Returns
-    -------
-    Scene
-        ``scene.info`` holds ``det_lerp`` and ``det_polar``.
+    """The 3D view's picture at `t` as an :class:`Interp3DScene` (see there).
 
     Examples
     --------
     >>> M0, M1, axis = PRESETS_3D["180° about the vertical axis"]
     >>> s = build_scene(M0, M1, 0.5, axis)
-    >>> round(s.info["det_lerp"], 6) + 0.0, round(s.info["det_polar"], 6)
+    >>> round(s.det_lerp, 6) + 0.0, round(s.det_polar, 6)
     (0.0, 1.0)
+    >>> sorted(s.scene.panels)
+    ['frame', 'lerp', 'polar']
     """
-    solid = block_f() if solid is None else solid
-    M0 = np.asarray(M0, dtype=float)
-    M1 = np.asarray(M1, dtype=float)
-    t = float(t)
-    panels = [
-        ("naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"], p2.lerp(M0, M1, t)),
-        ("polar: slerp R, lerp S", "R(t) · S(t)", ROLE["polar"], p2.interp_polar3(M0, M1, t)),
-    ]
-    grey = ROLE["ref"]
-    scene = Scene()
-    scene.polygon([[0, 0], [WIDTH, 0], [WIDTH, HEIGHT], [0, HEIGHT]], fill="#ffffff")
-    scene.polygon([[WIDTH / 2, 20], [WIDTH / 2, HEIGHT - 90]], stroke=ROLE["grid"], width=2)
-    for k, (title, formula, colour, M) in enumerate(panels):
-        centre = (WIDTH / 4 + k * WIDTH / 2, 375.0)
-        scene.text(centre[0], 58, title, size=44, colour=colour, bold=True)
-        scene.text(centre[0], 100, formula, size=30, colour=ROLE["ink"])
-        if axis is not None:
-            n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-            # long enough to stand out of the F on the screen, however it leans
-            reach = np.linalg.norm(_project(n, centre)[0] - centre)
-            half = min(3.0, 215.0 / max(reach, 1e-9))
-            ends, _ = _project(np.array([-half * n, half * n]), centre)
-            scene.polygon(ends, stroke=ROLE["muted"], width=2, dash=[18, 6, 3, 6])
-            top = ends[np.argmin(ends[:, 1])]
-            scene.text(
-                top[0] + 12, top[1] + 20, "axis", size=24, colour=ROLE["muted"], align="left"
-            )
-        # faint reference outlines: the front of the F at the start and the end
-        for Mk in (M0, M1):
-            outline, _ = _project(solid.vertices[solid.outline] @ Mk.T, centre)
-            scene.polygon(outline, stroke=grey, width=2.5, alpha=0.8, dash=[10, 8])
-        det = _add_solid(scene, solid, M, colour, centre)
-        scene.info["det_lerp" if k == 0 else "det_polar"] = det
-        scene.text(
-            centre[0], HEIGHT - 34, f"det = {det + 0.0:.3f}", size=44, colour=colour, bold=True
-        )
-    scene.text(WIDTH / 2, HEIGHT - 38, f"t = {t:.2f}", size=30, colour=ROLE["ink"])
-    scene.text(
-        12,
-        HEIGHT - 10,
-        "dashed: the F at t = 0 and t = 1",
-        size=26,
-        colour=ROLE["muted"],
-        align="left",
-    )
-    return scene
+    return Interp3DScene(M0, M1, t, axis=axis, solid=solid)

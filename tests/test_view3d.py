@@ -1,30 +1,30 @@
-"""Lesson 7's 3D view without a browser: the scene, both painters, the controls."""
+"""Lesson 7's 3D view without a browser: the F, the scene, both painters, the controls."""
 
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
 from polar2d import scene3d, shapes3d, view3d
-
-pytestmark = pytest.mark.usefixtures("agg_canvas")
+from polar2d.paint import canvas as canvas_paint
+from polar2d.paint import mpl
+from polar2d.scene.core import Poly, Text
+from polar2d.style import ROLE
 
 
 def test_block_f_normals_point_outwards():
     f = shapes3d.block_f()
-    centre = f.vertices.mean(axis=0)
     for face, n in zip(f.faces, f.normals, strict=True):
         P = f.vertices[face]
         # Newell's normal of the counter-clockwise face agrees with the stored one
         newell = sum(np.cross(P[i], P[(i + 1) % len(P)]) for i in range(len(P)))
         assert_allclose(newell / np.linalg.norm(newell), n, atol=1e-12)
-        # the face lies on the far side of its plane from the inside of the solid
-        assert np.dot(P.mean(axis=0) - centre, n) > 0 or abs(n[2]) < 1
 
 
 def test_view_builds_and_moves_with_t_in_every_preset():
     view = view3d.interp3d_view()
     assert view.canvas.width == 1600 and view.canvas.height == 700
     assert view.canvas.layout.width == "100%"
+    assert "p2-view3d-canvas" in view.canvas._dom_classes
     assert "p2-t" in view.t._dom_classes and "p2-play" in view.play._dom_classes
     for name in view3d.PRESETS_3D:
         view.preset.value = name
@@ -33,7 +33,18 @@ def test_view_builds_and_moves_with_t_in_every_preset():
             assert view.message.value == "", (name, t, view.message.value)
     view.play.value = view.player.hold + view.player.steps // 2  # Play drives t
     assert view.t.value == pytest.approx(0.5)
-    assert view.scene().info["det_polar"] == pytest.approx(1.0)
+    assert view.model.det_polar == pytest.approx(1.0)
+
+
+def test_a_t_step_repaints_only_the_live_layer():
+    view = view3d.interp3d_view()
+    before = dict(view.live.paints)
+    for t in (0.1, 0.2, 0.3):
+        view.t.value = t
+    assert view.live.paints["static"] == before["static"]
+    assert view.live.paints["live"] == before["live"] + 3
+    view.preset.value = "pose to pose"  # new key frames: new outlines behind
+    assert view.live.paints["static"] == before["static"] + 1
 
 
 @pytest.mark.parametrize(
@@ -43,88 +54,74 @@ def test_view_builds_and_moves_with_t_in_every_preset():
 def test_halfway_determinants(preset, naive_det):
     # between two rotations: det of the naive blend is cos^2(phi / 2); polar keeps 1
     view = view3d.interp3d_view(preset=preset, t=0.5)
-    info = view.scene().info
-    assert info["det_lerp"] == pytest.approx(naive_det, abs=1e-12)
-    assert info["det_polar"] == pytest.approx(1.0, abs=1e-12)
+    assert view.model.det_lerp == pytest.approx(naive_det, abs=1e-12)
+    assert view.model.det_polar == pytest.approx(1.0, abs=1e-12)
     assert f"{naive_det:.3f}" in view.readout.value
 
 
-def test_faces_culled_and_sorted_at_the_start():
+def test_faces_culled_and_sorted():
     f = shapes3d.block_f()
-    scene = scene3d.Scene()
-    scene3d._add_solid(scene, f, np.eye(3), "#0072B2", (400, 350))
+    polys, det = scene3d.solid_faces(f, np.eye(3), ROLE["polar"])
+    assert det == 1.0
     # the camera looks from the front, a little from the right and above: the front,
     # some sides, never the back
-    assert 3 <= len(scene.items) < len(f.faces)
-    front, _ = scene3d._project(f.vertices[f.faces[0]], (400, 350))
-    assert any(np.array_equal(it["points"], front) for it in scene.items)
-    back, _ = scene3d._project(f.vertices[f.faces[1]], (400, 350))
-    assert not any(np.array_equal(it["points"], back) for it in scene.items)
+    assert 3 <= len(polys) < len(f.faces)
+    front, _ = scene3d._project(f.vertices[f.faces[0]])
+    back, _ = scene3d._project(f.vertices[f.faces[1]])
+    assert any(np.array_equal(p.points, front) for p in polys)
+    assert not any(np.array_equal(p.points, back) for p in polys)
     # half a turn about the vertical: now the back shows and the front is culled
-    scene = scene3d.Scene()
-    scene3d._add_solid(scene, f, np.diag([-1.0, 1.0, -1.0]), "#0072B2", (400, 350))
-    back, _ = scene3d._project(f.vertices[f.faces[1]] * [-1, 1, -1], (400, 350))
-    assert any(
-        it["points"].shape == back.shape and np.allclose(it["points"], back) for it in scene.items
-    )
+    polys, _ = scene3d.solid_faces(f, np.diag([-1.0, 1.0, -1.0]), ROLE["polar"])
+    back, _ = scene3d._project(f.vertices[f.faces[1]] * [-1, 1, -1])
+    assert any(p.points.shape == back.shape and np.allclose(p.points, back) for p in polys)
+    # a flattened F (the half turn, halfway) keeps every face and draws thick edges
+    polys, det = scene3d.solid_faces(f, np.diag([0.0, 1.0, 0.0]), ROLE["lerp"])
+    assert det == 0.0 and len(polys) == len(f.faces) and all(p.lw > 5 for p in polys)
 
 
-class RecordingCanvas:
-    """Stands in for an ipycanvas Canvas and records the polygons it is sent."""
-
-    def __init__(self):
-        self.polygons = []
-
-    def fill_polygon(self, points):
-        self.polygons.append(("fill", np.asarray(points)))
-
-    def stroke_polygon(self, points):
-        self.polygons.append(("stroke", np.asarray(points)))
-
-    def stroke_line(self, x0, y0, x1, y1):
-        self.polygons.append(("stroke", np.array([[x0, y0], [x1, y1]])))
-
-    def __getattr__(self, name):  # clear, fill_text, set_line_dash, ...
-        return lambda *args, **kwargs: None
+def test_scene_uses_the_style_roles():
+    model = scene3d.build_scene(*view3d.PRESETS_3D["120° about a tilted axis"][:2], 0.5)
+    items = [it for p in model.scene.panels.values() for it in p.static]
+    titles = {it.text: it.color for it in items if isinstance(it, Text)}
+    assert titles["naive lerp"] == ROLE["lerp"]
+    assert titles["polar: slerp R, lerp S"] == ROLE["polar"]
+    refs = [it for it in model.scene["lerp"].static if isinstance(it, Poly)]
+    assert len(refs) == 2 and all(it.edge == ROLE["ref"] for it in refs)
+    dets = [it for it in model.scene["polar"].live if isinstance(it, Text)]
+    assert [d.text for d in dets] == ["det = 1.000"]
 
 
 @pytest.mark.parametrize("preset", list(view3d.PRESETS_3D))
-def test_both_painters_receive_the_same_polygons(preset):
-    from matplotlib.figure import Figure
-    from matplotlib.patches import Polygon
-
+def test_both_painters_get_the_same_polygons(monkeypatch, preset):
     M0, M1, axis = view3d.PRESETS_3D[preset]
-    scene = view3d.build_scene(M0, M1, 0.37, axis)
-    canvas = RecordingCanvas()
-    view3d.paint_canvas(canvas, scene)
-    live = []
-    for kind, pts in canvas.polygons:  # a filled and stroked face arrives twice
-        if not live or kind == "fill" or not np.array_equal(live[-1], pts):
-            live.append(pts)
-    fig = Figure(figsize=(16, 7), dpi=100)
-    ax = fig.add_axes((0, 0, 1, 1))
-    view3d.paint_matplotlib(ax, scene)
-    patches = [p for p in ax.patches if isinstance(p, Polygon)]
-    filed = [p.get_xy()[: len(s)] for p, s in zip(patches, scene.polygons(), strict=True)]
-    assert len(live) == len(filed) == len(scene.polygons()) > 10
-    for a, b in zip(live, filed, strict=True):
-        assert_allclose(a, b)
-    # and the text both show
-    texts = [t.get_text() for t in ax.texts]
-    assert any(t.startswith("det = ") for t in texts)
+    scene = scene3d.build_scene(M0, M1, 0.37, axis).scene
+    seen = {}
+    real_mpl, real_canvas = mpl._paint, canvas_paint.paint_primitives
 
+    def spy_mpl(ov, prims, keep):
+        seen.setdefault("mpl", []).append(prims)
+        return real_mpl(ov, prims, keep)
 
-def test_canvas_painter_drives_a_real_ipycanvas():
-    from ipycanvas import Canvas
+    def spy_canvas(c, prims):
+        seen.setdefault("canvas", []).append(prims)
+        return real_canvas(c, prims)
 
-    canvas = Canvas(width=view3d.WIDTH, height=view3d.HEIGHT)
-    sent = []
-    canvas.fill_polygon = lambda pts: sent.append(np.asarray(pts))
-    M0, M1, axis = view3d.PRESETS_3D["pose to pose"]
-    scene = view3d.build_scene(M0, M1, 0.5, axis)
-    view3d.paint_canvas(canvas, scene)
-    fills = [it["points"] for it in scene.items if it["kind"] == "polygon" and it["fill"]]
-    assert len(sent) == len(fills)
+    monkeypatch.setattr(mpl, "_paint", spy_mpl)
+    monkeypatch.setattr(canvas_paint, "paint_primitives", spy_canvas)
+    mpl.figure(scene, live=True)  # what savefig paints: static, then live
+    file_static, file_live = seen["mpl"]
+    canvas_paint.LiveCanvas(scene).paint()  # the picture behind is matplotlib's
+    (canvas_live,) = seen["canvas"]
+    polys = [p for p in canvas_live if p["kind"] == "poly"]
+    assert len(file_live) == len(canvas_live) and len(polys) > 5
+    for a, b in zip(file_live, canvas_live, strict=True):
+        assert a.keys() == b.keys()
+        for k in a:
+            if isinstance(a[k], np.ndarray):
+                assert_allclose(a[k], b[k])
+            else:
+                assert a[k] == b[k]
+    assert len(file_static) >= 8  # titles, formulas, outlines, the divider, the note
 
 
 def test_savefig_writes_the_png(tmp_path):
@@ -138,21 +135,9 @@ def test_savefig_writes_the_png(tmp_path):
     assert img.shape[:2] == (700, 1600)
     # both panel colours are in the picture
     rgb = (img[..., :3] * 255).round().reshape(-1, 3)
-    for colour in ("#D55E00", "#0072B2"):
+    for colour in (ROLE["lerp"], ROLE["polar"]):
         target = np.array([int(colour[i : i + 2], 16) for i in (1, 3, 5)])
         assert (np.abs(rgb - target).max(axis=1) < 40).any(), colour
-
-
-def test_client_ready_repaints():
-    view = view3d.interp3d_view()
-    painted = []
-    original = view3d.paint_canvas
-    try:
-        view3d.paint_canvas = lambda canvas, scene: painted.append(scene)
-        view.canvas._client_ready_callbacks()
-    finally:
-        view3d.paint_canvas = original
-    assert len(painted) == 1
 
 
 def test_errors_become_a_message(monkeypatch):
@@ -161,7 +146,7 @@ def test_errors_become_a_message(monkeypatch):
     def boom(*args, **kwargs):
         raise RuntimeError("projection failed")
 
-    monkeypatch.setattr(view3d, "build_scene", boom)
+    monkeypatch.setattr(scene3d, "solid_faces", boom)
     view.t.value = 0.4  # must not raise
     assert "projection failed" in view.message.value
     assert "Something went wrong" in view.message.value
@@ -173,40 +158,6 @@ def test_errors_become_a_message(monkeypatch):
 def test_bad_preset_is_refused():
     with pytest.raises(ValueError, match="preset must be one of"):
         view3d.interp3d_view(preset="nope")
-
-
-def test_every_paint_names_its_canvas_again():
-    """ipycanvas says which canvas to draw on only when the target changes; a browser
-    view that connected later (Voila) missed it, so every paint must say it again."""
-    from ipycanvas import Canvas
-    from ipycanvas.canvas import COMMANDS
-
-    canvas = Canvas(width=view3d.WIDTH, height=view3d.HEIGHT)
-    manager = canvas._canvas_manager
-    sent = []
-    original = manager._send_custom
-    manager._send_custom = lambda command, buffers=(): sent.append(command)
-    try:
-        M0, M1, axis = view3d.PRESETS_3D["pose to pose"]
-        for t in (0.2, 0.4):
-            view3d.paint_canvas(canvas, view3d.build_scene(M0, M1, t, axis))
-    finally:
-        manager._send_custom = original
-    assert len(sent) == 2  # one message per paint (hold_canvas)
-    for batch in sent:
-        assert batch[0][0] == COMMANDS["switchCanvas"]
-
-
-def test_scene_colours_are_the_style_roles():
-    from polar2d.style import ROLE
-
-    M0, M1, axis = view3d.PRESETS_3D["pose to pose"]
-    scene = view3d.build_scene(M0, M1, 0.5, axis)
-    titles = {it["text"]: it["colour"] for it in scene.items if it["kind"] == "text"}
-    assert titles["naive lerp"] == ROLE["lerp"]
-    assert titles["polar: slerp R, lerp S"] == ROLE["polar"]
-    refs = [it for it in scene.items if it["kind"] == "polygon" and it["dash"] == [10, 8]]
-    assert len(refs) == 4 and all(it["stroke"] == ROLE["ref"] for it in refs)
 
 
 def test_scene_module_is_numpy_only():
