@@ -178,8 +178,11 @@ def test_lesson7_view_moves_with_t(lab_page, lab_server, shots):
     harness.wait_pixels_stable(canvas)
     assert dets(view) == (pytest.approx(0.0, abs=1e-3), pytest.approx(1.0, abs=1e-3))
     shoot("180-t050")
+    collapsed = small(canvas)
     view.locator(".p2-preset select").first.select_option("rotation + stretch")
+    wait_change(canvas, collapsed)
     harness.wait_pixels_stable(canvas)
+    assert dets(view) == (pytest.approx(0.008, abs=1e-3), pytest.approx(1.057, abs=1e-3))
     shoot("stretch-t050")
     assert view.locator(".p2-message").first.inner_text().strip() == ""
 
