@@ -82,6 +82,10 @@ CASES = {
         [[1.0, 3.0], [3.0, 1.0]],
     ),
     "check_shortest_arc": (lambda a: ex.check_shortest_arc(a), 172.5, 82.5),
+    # lesson 7: a quarter turn about x halves the volume halfway (cos^2 45 deg)
+    "check_halfway_det_3d": (lambda a: ex.check_halfway_det_3d(a), 0.5, 1.0),
+    "check_quaternion": (lambda a: ex.check_quaternion(a), [0.5, 0.5, 0.5, 0.5], [1, 0, 0, 0]),
+    "check_degrees_of_freedom": (lambda a: ex.check_degrees_of_freedom(a, 6), 3, 9),
 }
 
 
@@ -398,6 +402,8 @@ AS_TEXT = {
     "check_column_angle": ["45", "90/2", "45.0"],
     "check_negative_eigenvalues": ["1", "2/2"],
     "check_shortest_arc": ["345/2", "172.5", "−187.5"],  # a Unicode minus, too
+    "check_halfway_det_3d": ["1/2", "0.5", "0,5"],
+    "check_degrees_of_freedom": ["3", "6/2"],
 }
 
 
@@ -504,7 +510,7 @@ def test_every_checker_name_imports_from_the_package():
         assert hasattr(ex, name), name
     # and each lesson module lists what the package re-exports from it
     found = []
-    for n in range(1, 6):
+    for n in (1, 2, 3, 4, 5, 7):
         mod = importlib.import_module(f"polar2d.exercises.lesson{n}")
         for name in mod.__all__:
             assert getattr(ex, name) is getattr(mod, name), name

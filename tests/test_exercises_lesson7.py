@@ -7,7 +7,7 @@ import pytest
 from polar2d.exercises import Feedback
 from polar2d.exercises import lesson7 as ex7
 
-ODD_INPUTS = [..., None, "0.5", True, 1j, [1, 2], np.nan, object(), [[1]], [..., 1]]
+ODD_INPUTS = [..., None, "0.5x", True, 1j, [1, 2], np.nan, object(), [[1]], [..., 1]]
 
 
 @pytest.mark.parametrize("x", ODD_INPUTS)

@@ -23,6 +23,8 @@ module                      checkers
                             ``check_column_angle``
 :mod:`.lesson5`             ``check_negative_eigenvalues``,
                             ``check_degenerate_matrix``, ``check_shortest_arc``
+:mod:`.lesson7`             ``check_halfway_det_3d``, ``check_quaternion``,
+                            ``check_degrees_of_freedom``
 :mod:`._feedback`           :class:`Feedback` and the readers they share
 ==========================  ==============================================
 
@@ -48,6 +50,7 @@ from .lesson3 import (
 )
 from .lesson4 import check_column_angle, check_column_scales, check_translation
 from .lesson5 import check_degenerate_matrix, check_negative_eigenvalues, check_shortest_arc
+from .lesson7 import check_degrees_of_freedom, check_halfway_det_3d, check_quaternion
 
 __all__ = [
     "Feedback",
@@ -65,4 +68,7 @@ __all__ = [
     "check_negative_eigenvalues",
     "check_degenerate_matrix",
     "check_shortest_arc",
+    "check_halfway_det_3d",
+    "check_quaternion",
+    "check_degrees_of_freedom",
 ]

@@ -16,56 +16,15 @@ False
 """
 
 import math
-import numbers
 
 import numpy as np
 
-from ._feedback import Feedback
+from ._feedback import Feedback, close, read_array, read_number
 
 __all__ = ["check_halfway_det_3d", "check_quaternion", "check_degrees_of_freedom"]
 
 
-# ---------------------------------------------------------------------------
-# reading what a student typed, without ever raising
-# ---------------------------------------------------------------------------
-
-
-def _not_answered(what, placeholder):
-    return Feedback(
-        False,
-        f"Not answered yet: replace the ... in `{placeholder}` with {what}, "
-        "then run the cell again.",
-        answered=False,
-    )
-
-
-def _has_placeholder(x):
-    if x is Ellipsis or x is None:
-        return True
-    if isinstance(x, (list, tuple)):
-        return any(_has_placeholder(v) for v in x)
-    return False
-
-
-def _read(x, shape, placeholder, what):
-    """``(float array of `shape`, None)`` or ``(None, Feedback)``."""
-    if _has_placeholder(x):
-        return None, _not_answered(what, placeholder)
-    if isinstance(x, (bool, np.bool_)):
-        return None, Feedback(False, f"That is True/False; the answer is {what}.")
-    if isinstance(x, str):
-        return None, Feedback(False, f"That is text ({x!r}); type numbers without quotes.")
-    if isinstance(x, numbers.Complex) and not isinstance(x, numbers.Real):
-        return None, Feedback(False, "That is a complex number; the answer is real.")
-    try:
-        a = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        return None, Feedback(False, f"Could not read {type(x).__name__} as {what}.")
-    if a.shape != shape:
-        return None, Feedback(False, f"That has shape {a.shape}; the answer is {what}.")
-    if not np.isfinite(a).all():
-        return None, Feedback(False, "That contains NaN or infinity.")
-    return a, None
+# reading what a student typed is shared with the other lessons (._feedback)
 
 
 def _turn(axis, phi):
@@ -73,10 +32,6 @@ def _turn(axis, phi):
     n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
     K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
     return np.eye(3) + math.sin(phi) * K + (1 - math.cos(phi)) * K @ K
-
-
-def _close(a, b, atol):
-    return abs(a - b) <= atol
 
 
 # ---------------------------------------------------------------------------
@@ -92,37 +47,37 @@ def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
     >>> check_halfway_det_3d(1.0).message.startswith("1 is what the polar")
     True
     """
-    v, bad = _read(my_det, (), "my_det = ...", "a number")
+    v, bad = read_number(my_det, "my_det = ...")
     if bad is not None:
         return bad
     v = float(v)
     expected = float(np.linalg.det(0.5 * np.eye(3) + 0.5 * _turn(axis, math.radians(angle_deg))))
     c = math.cos(math.radians(angle_deg) / 2)  # the shrink of lengths across the axis
-    if _close(v, expected, 5e-3):
+    if close(v, expected, 5e-3):
         return Feedback(
             True,
             "along the axis nothing shrinks; across it both directions shrink by "
             "cos(φ/2), so the volume scales by cos²(φ/2).",
         )
-    if _close(v, 1.0, 5e-3):
+    if close(v, 1.0, 5e-3):
         return Feedback(
             False,
             "1 is what the polar blend keeps. The naive blend (I + R) / 2 is not a "
             "rotation: compute its determinant with np.linalg.det.",
         )
-    if _close(v, c, 5e-3):
+    if close(v, c, 5e-3):
         return Feedback(
             False,
             "That is how much lengths across the axis shrink. A volume has three "
             "directions: how much does each one shrink?",
         )
-    if _close(v, c**3, 5e-3):
+    if close(v, c**3, 5e-3):
         return Feedback(
             False,
             "Close in spirit, but a vector along the rotation axis is not moved by R "
             "at all, so that direction does not shrink.",
         )
-    if _close(v, 0.25, 5e-3):
+    if close(v, 0.25, 5e-3):
         return Feedback(
             False,
             f"0.25 is the answer for 120°. This question is about a turn of {angle_deg:g}°.",
@@ -151,7 +106,7 @@ def check_quaternion(my_q, angle_deg=120.0, axis=(1.0, 1.0, 1.0)):
     >>> check_quaternion([-0.5, -0.5, -0.5, -0.5]).ok
     True
     """
-    q, bad = _read(my_q, (4,), "my_q = ...", "four numbers (w, x, y, z)")
+    q, bad = read_array(my_q, (4,), "my_q = ...", "four numbers (w, x, y, z)")
     if bad is not None:
         return bad
     n = np.asarray(axis, dtype=float)
@@ -184,7 +139,7 @@ def check_quaternion(my_q, angle_deg=120.0, axis=(1.0, 1.0, 1.0)):
         )
     if same(q, np.r_[expected[0], -expected[1:]]):
         return Feedback(False, "That turns the other way: the vector part is +sin(φ/2) n.")
-    if not _close(float(np.linalg.norm(q)), 1.0, 5e-3):
+    if not close(float(np.linalg.norm(q)), 1.0, 5e-3):
         return Feedback(
             False,
             f"A rotation is a unit quaternion; yours has length {np.linalg.norm(q):.3f}.",
@@ -204,10 +159,10 @@ def check_degrees_of_freedom(my_dof_R, my_dof_S):
     False
     """
     placeholder = "my_dof_R, my_dof_S = ..., ..."
-    r, bad = _read(my_dof_R, (), placeholder, "a whole number")
+    r, bad = read_number(my_dof_R, placeholder)
     if bad is not None:
         return bad
-    s, bad = _read(my_dof_S, (), placeholder, "a whole number")
+    s, bad = read_number(my_dof_S, placeholder)
     if bad is not None:
         return bad
     r, s = float(r), float(s)
