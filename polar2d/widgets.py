@@ -5,6 +5,7 @@
 - :func:`trs_explorer` -- the notes' pipeline, animated: decompose, interpolate, compose;
 - :func:`reflection_explorer` -- det < 0: rotation form against reflection form;
 - :func:`knob_jump_explorer` -- slide a keyframe across a jump of its polar factors;
+- :func:`interp3d_view` -- lesson 7: naive against polar interpolation in 3D;
 - :func:`lecture_demo` -- one projector slide with hotkeys;
 - :class:`MatrixInput` -- four number boxes and a preset menu.
 
@@ -24,6 +25,7 @@ from .apps.knob import KnobExplorer, knob_explorer
 from .apps.lecture import LectureDemo, lecture_demo
 from .apps.reflection import ReflectionExplorer, reflection_explorer
 from .apps.trs import TRSExplorer, trs_explorer
+from .apps.view3d import Interp3DView, interp3d_view
 from .entry import parse_entry
 from .presets import PRESETS, TRS_PRESETS
 
@@ -44,6 +46,8 @@ __all__ = [
     "reflection_explorer",
     "KnobJumpExplorer",
     "knob_jump_explorer",
+    "Interp3DView",
+    "interp3d_view",
     "LectureDemo",
     "lecture_demo",
 ]

@@ -77,8 +77,6 @@ SETUP = (
 )
 # the lessons with the full structure: 1-5, and 7 once it is here
 STRUCTURED = [*LESSONS, *([LESSON_7] if LESSON_7 in ALL else [])]
-# lesson 7 shows the 3D view, not the 2D apps
-SETUP_3D = SETUP.replace("import widgets", "import view3d")
 
 
 def run_nbval(paths, cwd, *options, timeout=900):
@@ -197,7 +195,7 @@ def test_lesson_structure(name):
     if k + 1 < len(ALL):
         assert f"]({ALL[k + 1]})" in first.source, "link to the next lesson"
     code = _code_cells(nb)
-    setup = SETUP_3D if name == LESSON_7 else SETUP
+    setup = SETUP
     assert code[0].source == setup, "the standard first code cell"
     md = _markdown(nb)
     assert "**Try it.**" in md

@@ -4,9 +4,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from polar2d import scene3d, shapes3d, view3d
+from polar2d import shapes3d
+from polar2d.apps import view3d
 from polar2d.paint import canvas as canvas_paint
 from polar2d.paint import mpl
+from polar2d.scene import solid as scene3d
 from polar2d.scene.core import Poly, Text
 from polar2d.style import ROLE
 
@@ -165,7 +167,7 @@ def test_scene_module_is_numpy_only():
     import sys
 
     code = (
-        "import sys, polar2d.scene3d; "
+        "import sys, polar2d.scene.solid; "
         "bad = [m for m in ('matplotlib', 'ipywidgets', 'ipycanvas') if m in sys.modules]; "
         "print(bad)"
     )

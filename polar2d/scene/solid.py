@@ -19,9 +19,9 @@ import numpy as np
 
 import polar2d as p2
 
-from .scene.core import Panel, Path, Poly, Scene, Text
-from .shapes3d import block_f
-from .style import NOTEBOOK, ROLE
+from ..shapes3d import block_f
+from ..style import NOTEBOOK, ROLE
+from .core import Panel, Path, Poly, Scene, Text
 
 __all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "Interp3DScene", "build_scene"]
 

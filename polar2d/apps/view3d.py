@@ -14,11 +14,11 @@ Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 
 import ipywidgets as W
 
-from .controls import Player, guarded, message_line, say, t_slider
-from .paint import mpl
-from .paint.canvas import LiveCanvas
-from .scene3d import PRESETS_3D, Interp3DScene
-from .style import ROLE
+from ..controls import Player, guarded, message_line, say, t_slider
+from ..paint import mpl
+from ..paint.canvas import LiveCanvas
+from ..scene.solid import PRESETS_3D, Interp3DScene
+from ..style import ROLE
 
 __all__ = ["PRESETS_3D", "Interp3DView", "interp3d_view"]
 
