@@ -65,6 +65,11 @@ def app_notebooks() -> dict[str, list[str]]:
             f"%matplotlib widget\nfrom {mod} import interp_explorer",
             "app = interp_explorer()\napp",
         ],
+        # the lecture demo in Lab: its keys work while the pointer is over it
+        "zz_browser_lecture.ipynb": [
+            "from polar2d.apps.lecture import lecture_demo",
+            "demo = lecture_demo()\ndemo",
+        ],
     }
 
 

@@ -361,13 +361,29 @@ class Server:
 def open_voila(page, server: Server, timeout: float = 90_000) -> None:
     """Open the Voilà app and wait until its figures are drawn and no cell is running."""
     page.goto(server.url("/"), wait_until="domcontentloaded")
-    page.wait_for_selector(".jupyter-matplotlib canvas", timeout=timeout)
+    # the apps paint on an ipycanvas canvas (class p2-canvas); students' own figures
+    # (ipympl) are not in the demo
+    page.wait_for_selector("canvas.p2-canvas", timeout=timeout)
     # Voilà 0.5 renders cell by cell; its spinner / "Executing" text goes when it is done.
     page.wait_for_function(
         """() => !document.querySelector('#loading, .voila-spinner')
                  || getComputedStyle(document.querySelector('#loading, .voila-spinner'))
                         .display === 'none'""",
         timeout=timeout,
+    )
+    # Under Voilà ipycanvas drops what was drawn before the view existed: the app
+    # repaints from on_client_ready. Wait until every app canvas shows something.
+    wait_canvases_painted(page, timeout=timeout)
+
+
+def wait_canvases_painted(page, selector: str = "canvas.p2-canvas", timeout: float = 30_000):
+    """Wait until every canvas matching ``selector`` has non-transparent pixels."""
+    page.wait_for_function(
+        f"""sel => [...document.querySelectorAll(sel)].length > 0
+                 && [...document.querySelectorAll(sel)].every(c => ({CANVAS_INK_JS})(c) > 0)""",
+        arg=selector,
+        timeout=timeout,
+        polling=250,
     )
 
 
@@ -592,6 +608,20 @@ def page_problems(page, grace: float = 10.0) -> list[str]:
     return problems
 
 
+def wait_log_console_count(page, timeout: float = 20.0) -> str:
+    """Wait until the status bar's log item counts a message; returns its count."""
+    item = page.locator(".jp-LogConsoleStatusItem")
+    deadline = time.monotonic() + timeout
+    count = ""
+    while time.monotonic() < deadline:
+        if item.count() and item.first.is_visible():
+            count = item.first.inner_text().strip()
+            if count and count != "0":
+                return count
+        time.sleep(0.25)
+    return count
+
+
 def log_console_problems(page) -> list[str]:
     """JupyterLab's log console: where output and errors of widget callbacks go.
 
@@ -619,25 +649,65 @@ def log_console_problems(page) -> list[str]:
 # -- figures and sliders -------------------------------------------------------------------
 
 
+# Where a figure is drawn: an app's live canvas (ipycanvas, one <canvas> of class
+# p2-canvas) or a student's own ipympl figure.
+FIGURE_CANVAS = "canvas.p2-canvas, .jupyter-matplotlib canvas"
+
+
 def figure_canvas(scope, cls: str):
-    """The ipympl canvas of the figure carrying CSS class ``cls`` (first match)."""
+    """The canvas of the figure carrying CSS class ``cls`` (first match): the app's
+    ``<canvas class="p2-canvas cls">`` or the canvas inside an ipympl figure of that class."""
     return scope.locator(f"canvas.{cls}, .{cls} canvas").first
 
 
-CANVAS_HASH_JS = """c => {
+# Pixels are compared on a small copy: reading back a whole 2560x1120 slide with
+# getImageData costs tens of ms per poll. The copy is drawn with high-quality
+# smoothing, so that a change of a few source pixels still changes the copy.
+DIGEST_WIDTH = 256
+CANVAS_HASH_JS = (
+    """c => {
     if (!c.width || !c.height) return 'empty';
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const W = Math.min(c.width, %d), H = Math.max(1, Math.round(c.height * W / c.width));
+    const small = (window.__p2_digest_canvas ||= document.createElement('canvas'));
+    small.width = W; small.height = H;
+    const ctx = small.getContext('2d', { willReadFrequently: true });
+    ctx.imageSmoothingEnabled = true;
+    ctx.imageSmoothingQuality = 'high';
+    ctx.clearRect(0, 0, W, H);
+    ctx.drawImage(c, 0, 0, W, H);
+    const d = ctx.getImageData(0, 0, W, H).data;
     const u = new Uint32Array(d.buffer);
     let h = 2166136261 >>> 0;
     for (let i = 0; i < u.length; i++) h = Math.imul(h ^ u[i], 16777619) >>> 0;
     return c.width + 'x' + c.height + ':' + h.toString(16);
 }"""
+    % DIGEST_WIDTH
+)
+# How many pixels of a (small copy of a) canvas are not transparent.
+CANVAS_INK_JS = """c => {
+    if (!c.width || !c.height) return 0;
+    const W = Math.min(c.width, 128), H = Math.max(1, Math.round(c.height * W / c.width));
+    const small = document.createElement('canvas');
+    small.width = W; small.height = H;
+    const ctx = small.getContext('2d');
+    ctx.drawImage(c, 0, 0, W, H);
+    const d = ctx.getImageData(0, 0, W, H).data;
+    let n = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) n++;
+    return n;
+}"""
 
 
 def canvas_digest(locator) -> str:
-    """Hash of a canvas element's own pixels (``getImageData``), not of a screenshot:
-    a layout shift of a fraction of a pixel changes a screenshot but not the canvas."""
+    """Hash of a small copy of a canvas element's own pixels (``drawImage`` into a
+    ~256-pixel-wide canvas, then ``getImageData``), not of a screenshot: a layout shift
+    of a fraction of a pixel changes a screenshot but not the canvas."""
     return locator.evaluate(CANVAS_HASH_JS)
+
+
+def canvas_ink(locator) -> int:
+    """How many pixels of a small copy of the canvas are painted (0: blank)."""
+    return locator.evaluate(CANVAS_INK_JS)
 
 
 def wait_pixels_change(locator, before: str, timeout: float = 10.0) -> str:
@@ -876,10 +946,11 @@ SLIDER_FIGURE = {"p2-theta": "p2-knob-figure", "p2-t": "p2-interp-figure"}
 def check_every_slider(page, scope="body") -> int:
     """Every θ/t slider on the page (lesson notebooks, Voilà) must move a figure of its app.
 
-    The app of a slider is its nearest ancestor that holds an ipympl figure; when that
-    app has the slider's own figure (``p2-knob-figure`` for θ, ``p2-interp-figure`` for
-    t) that figure must change, otherwise any figure of the app. Returns how many
-    sliders were checked.
+    The app of a slider is its nearest ancestor that holds a figure: an app canvas
+    (``canvas.p2-canvas``) or an ipympl figure (lessons 3 and 5 have students' own);
+    when that app has the slider's own figure (``p2-knob-figure`` for θ,
+    ``p2-interp-figure`` for t) that figure must change, otherwise any figure of the
+    app. Returns how many sliders were checked.
     """
     n = 0
     for slider_cls, figure_cls in SLIDER_FIGURE.items():
@@ -887,12 +958,14 @@ def check_every_slider(page, scope="body") -> int:
         for i in range(sliders.count()):
             slider = sliders.nth(i)
             app = slider.locator(
-                "xpath=ancestor::div[.//div[contains(@class,'jupyter-matplotlib')]][1]"
+                "xpath=ancestor::div[.//canvas[contains(concat(' ', normalize-space(@class),"
+                " ' '), ' p2-canvas ')] or .//div[contains(concat(' ',"
+                " normalize-space(@class), ' '), ' jupyter-matplotlib ')]][1]"
             )
             if app.count() == 0:
                 continue
-            own = app.locator(f".{figure_cls} canvas")
-            figs = own if own.count() else app.locator(".jupyter-matplotlib canvas")
+            own = app.locator(f"canvas.{figure_cls}, .{figure_cls} canvas")
+            figs = own if own.count() else app.locator(FIGURE_CANVAS)
             canvases = [figs.nth(j) for j in range(figs.count())]
             canvases[0].scroll_into_view_if_needed()
             before = [wait_pixels_stable(c) for c in canvases]
@@ -913,3 +986,109 @@ def check_every_slider(page, scope="body") -> int:
             assert changed, f"slider #{i} .{slider_cls} did not change a figure of its app"
             n += 1
     return n
+
+
+# -- hands on the picture: dragging on an app canvas ------------------------------------------
+
+
+def canvas_to_page(canvas, px: float, py: float) -> tuple[float, float]:
+    """Picture pixels of an app canvas (its own width x height) to page CSS pixels.
+
+    The browser scales the canvas to its box, so go through the bounding rect:
+    ``x = rect.left + px * rect.width / canvas.width``.
+    """
+    canvas.scroll_into_view_if_needed()
+    return tuple(
+        canvas.evaluate(
+            """(c, p) => { const r = c.getBoundingClientRect();
+                return [r.left + p[0] * r.width / c.width,
+                        r.top + p[1] * r.height / c.height]; }""",
+            [float(px), float(py)],
+        )
+    )
+
+
+def drag_on_canvas(page, canvas, start, end, steps: int = 12) -> None:
+    """Press the mouse at picture pixel ``start``, move to ``end`` in ``steps``, release."""
+    x0, y0 = canvas_to_page(canvas, *start)
+    x1, y1 = canvas_to_page(canvas, *end)
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    for k in range(1, steps + 1):
+        f = k / steps
+        page.mouse.move(x0 + f * (x1 - x0), y0 + f * (y1 - y0))
+        page.wait_for_timeout(30)
+    page.mouse.up()
+
+
+def matrix_entries(scope) -> list[float]:
+    """The values of the ``.p2-matrix-entry`` boxes in ``scope``, in page order."""
+    boxes = scope.locator(".p2-matrix-entry input, input.p2-matrix-entry")
+    return [parse_number(boxes.nth(i).input_value()) for i in range(boxes.count())]
+
+
+def wait_change_then_still(read, before, quiet: float = 1.0, timeout: float = 15.0):
+    """Poll ``read()`` until it differs from ``before``, then until it holds still for
+    ``quiet`` seconds (the rest of a drag's messages have landed); returns the last value.
+    """
+    deadline = time.monotonic() + timeout
+    now = before
+    while time.monotonic() < deadline:
+        now = read()
+        if now != before:
+            break
+        time.sleep(0.1)
+    still = time.monotonic()
+    while time.monotonic() < deadline and time.monotonic() - still < quiet:
+        time.sleep(0.2)
+        later = read()
+        if later != now:
+            now, still = later, time.monotonic()
+    return now
+
+
+def wait_entries_change(scope, before: list[float], timeout: float = 15.0) -> list[float]:
+    """Poll the matrix entries until they differ from ``before`` and hold still."""
+    return wait_change_then_still(lambda: matrix_entries(scope), before, timeout=timeout)
+
+
+def wait_kernel_quiet(page, quiet: float = 1.5, timeout: float = 90.0) -> float:
+    """JupyterLab: wait until the kernel has been idle for ``quiet`` seconds in a row
+    (it shows "busy" while it handles a widget's messages, e.g. a drag's mouse moves).
+    Returns how long it took."""
+    t0 = time.monotonic()
+    deadline = t0 + timeout
+    idle_since = None
+    while time.monotonic() < deadline:
+        if page.evaluate(KERNEL_IDLE_JS):
+            idle_since = idle_since or time.monotonic()
+            if time.monotonic() - idle_since >= quiet:
+                break
+        else:
+            idle_since = None
+        time.sleep(0.1)
+    return time.monotonic() - t0
+
+
+def wait_until(read, ok, timeout: float = 60.0, quiet: float = 3.0):
+    """Poll ``read()`` until ``ok(value)``, or until ``timeout``; returns the last value.
+
+    Without ``ok`` ever holding, it returns once the value has not changed for
+    ``quiet`` seconds after ``timeout / 2`` (a drag whose last steps were lost). A
+    drag step can take the kernel a good part of a second when the app paints its
+    static picture again, so the timeout is generous.
+    """
+    deadline = time.monotonic() + timeout
+    half = time.monotonic() + timeout / 2
+    value = read()
+    still = time.monotonic()
+    while time.monotonic() < deadline:
+        if ok(value):
+            return value
+        time.sleep(0.2)
+        later = read()
+        if later != value:
+            value, still = later, time.monotonic()
+        elif time.monotonic() > half and time.monotonic() - still > quiet:
+            return value
+    return value

@@ -84,7 +84,9 @@ def test_harness_sees_broken_widgets(lab_page, lab_server):
     page = lab_page
     run_notebook(page, lab_server, "zz_browser_broken.ipynb")
     harness.press_slider(page, "p2-t", "ArrowRight", 2)  # its callback raises
-    page.wait_for_timeout(1500)
+    # the kernel's report of the failed callback reaches Lab's log console; on a busy
+    # machine that takes more than a second or two
+    harness.wait_log_console_count(page, timeout=20)
     problems = " | ".join(harness.page_problems(page, grace=3))
     assert "widget shown as text: 'FloatSlider(value=0.5" in problems
     assert "Click to show javascript error" in problems
@@ -101,6 +103,7 @@ def test_notebook_renders_in_lab(lab_page, lab_server, shots, name):
     assert_clean(page, name, console=False)
     # one screenshot per figure output, so a person can look at every app
     figures = page.locator(
+        ".jp-OutputArea-output:has(canvas.p2-canvas), "
         ".jp-OutputArea-output:has(.jupyter-matplotlib), "
         ".jp-OutputArea-output[data-mime-type='image/png']"
     )
