@@ -354,7 +354,7 @@ def test_interp_slider_moves_the_shapes_and_the_numbers():
     assert "class='p2-det-lerp'>0.500<" in app.readout.value
     assert "class='p2-det-polar'>1.000<" in app.readout.value
     assert "lerp det = 0.500" in texts(f.p_det)
-    assert "θ_t = 45.0°" in texts(f.p_det)
+    assert "θₜ = 45.0°" in texts(f.p_det)
 
 
 def test_interp_shows_theta_t_and_the_stretch_ellipse():
@@ -367,8 +367,8 @@ def test_interp_shows_theta_t_and_the_stretch_ellipse():
     assert_allclose(f.S_t, 0.5 * (np.eye(2) + S1))
     ellipse = [it for it in f.p_stretch.live if isinstance(it, Path)][0]
     assert_allclose(ellipse.points[0], f.S_t @ [1.0, 0.0])
-    assert "θ_t = 30.0°" in app.readout.value
-    assert f"det S_t = {np.linalg.det(f.S_t):.3f}" in texts(f.p_det)
+    assert "θₜ = 30.0°" in app.readout.value
+    assert f"det Sₜ = {np.linalg.det(f.S_t):.3f}" in texts(f.p_det)
 
 
 def test_interp_collapse_is_drawn_and_said():
@@ -598,3 +598,37 @@ def test_knob_jump_explorer_finds_the_half_turn():
     assert np.linalg.det(q_pos) > 0 > np.linalg.det(q_neg)
     assert_allclose(app.figure.theta_star, 0.0)
     assert "det -1" in app.readout.value
+
+
+def test_a_drag_holds_the_axes_and_fits_them_when_let_go():
+    app = widgets.interp_explorer()
+    f = app.figure
+    lim = f.p_polar.xlim
+    start, drop = f.p_polar.to_pixels([0.0, 1.0]), f.p_polar.to_pixels([0.6, 1.2])
+    static = app.live.paints["static"]
+    app.drag.down(*start)
+    for a in np.linspace(0.0, 1.0, 8):
+        app.drag.move(*((1 - a) * start + a * drop))
+    assert f.p_polar.xlim == lim  # nothing rescaled while dragging ...
+    assert app.live.paints["static"] == static  # ... so no static repaint per move
+    assert_allclose(app.end.value[:, 0], [0.6, 1.2])  # the tip is where it was dropped
+    app.drag.up(*drop)
+    assert f.p_polar.xlim != lim  # the F under the new M1 needs more room: fitted now
+    assert app.live.paints["static"] == static + 1
+
+
+def test_lecture_drag_says_custom_and_keeps_theta():
+    app = widgets.lecture_demo("rotation 90°")
+    app.theta.value = 30.0
+    k = app.knob
+    app.drag.down(*k.p_shape.to_pixels([0.0, 1.0]))
+    app.drag.move(*k.p_shape.to_pixels([0.0, 1.5]))
+    assert app.preset.value == "custom…" and app.custom.layout.display == "flex"
+    assert app.theta.value == 30.0  # a drag is not a preset change
+    assert_allclose(app.M, [[0.0, -1.0], [1.5, 0.0]])
+    painted = app.live.paints["live"]
+    app.drag.move(*k.p_shape.to_pixels([0.0, 0.0]))  # onto the origin: singular
+    assert "singular" in app.message.value
+    assert_allclose(app.M, [[0.0, -1.0], [1.5, 0.0]])
+    assert app.live.paints["live"] == painted
+    app.drag.up()

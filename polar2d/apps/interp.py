@@ -79,6 +79,7 @@ class InterpExplorer(App):
             lambda: self.figure.p_polar,
             lambda: self.end.value,
             self.guard(self.end.set_value),
+            scenes=[self.figure],
         )
         keys = self.hotkeys(
             {
@@ -146,7 +147,7 @@ class InterpExplorer(App):
             f"<b class='p2-det-lerp'>{fmt(f.det_lerp, 3)}</b></span>, "
             f"<span style='color:{ROLE['polar']}'>polar det = "
             f"<b class='p2-det-polar'>{fmt(f.det_polar, 3)}</b></span> &nbsp;|&nbsp; "
-            f"θ_t = {np.degrees(f.theta_t):.1f}°, S_t = [[{fmt(S[0, 0])}, {fmt(S[0, 1])}], "
+            f"θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = [[{fmt(S[0, 0])}, {fmt(S[0, 1])}], "
             f"[{fmt(S[1, 0])}, {fmt(S[1, 1])}]]"
             + (
                 f" &nbsp; <b class='p2-collapsed'>{COLLAPSED[f.collapsed]}</b>"

@@ -78,6 +78,7 @@ class KnobExplorer(App):
             lambda: self.figure.p_shape,
             lambda: self.matrix.value,
             self.guard(self.matrix.set_value),
+            scenes=[self.figure],
         )
         keys = self.hotkeys(
             {

@@ -46,8 +46,8 @@ _CSS = f"""
 }}
 .p2-lecture .widget-label, .p2-lecture .widget-readout, .p2-lecture button,
 .p2-lecture select, .p2-lecture input, .p2-lecture .widget-html-content
-{{ font-size: 1.15rem !important; }}
-.p2-lecture .p2-keys-legend {{ font-size: 1.05rem; text-align: center; }}
+{{ font-size: clamp(15px, 1.05vw, 30px) !important; }}
+.p2-lecture .p2-keys-legend {{ font-size: clamp(14px, 0.95vw, 28px); text-align: center; }}
 .p2-lecture .widget-slider .noUi-base {{ background: {ROLE["ref"]}; height: 6px; }}
 .p2-lecture .widget-slider .noUi-handle {{ border: 2px solid {ROLE["ink"]}; }}
 .p2-lecture .p2-controls {{ flex-wrap: wrap; justify-content: center; }}
@@ -140,15 +140,17 @@ class LectureDemo(App):
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
         self.reset_button.on_click(self.guard(lambda _b: self.reset()))
         self.apply.on_click(self.guard(lambda _b: self.show_custom()))
+        self._quiet = False  # set while the app itself writes the menu or the boxes
         for box in (self.custom_m0, self.custom_m1):  # Enter or leaving the box
             box.continuous_update = False
-            box.observe(self.guard(lambda _c: self.show_custom()), names="value")
+            box.observe(self.guard(self._on_custom_box), names="value")
         self.drag = MatrixDrag(
             self.live,
             self.figure.knob.handle_at,
             lambda: self.figure.knob.p_shape,
             lambda: self._M1,
             self.guard(self._dragged),
+            scenes=[self.figure.knob, self.figure.interp],
         )
         keymap = {
             "Space": self.player.toggle,
@@ -250,19 +252,41 @@ class LectureDemo(App):
             self.figure.update(theta=np.radians(degrees))
             self.repaint()
 
+    def _quietly(self, widget, value):
+        """Set a menu or box without its callback (the app already did the work)."""
+        self._quiet = True
+        try:
+            widget.value = value
+        finally:
+            self._quiet = False
+
     def _dragged(self, M):
-        self.custom_m1.value = _text(M)
+        msg = singular_message(M, "M1")
+        if msg:  # the interpolation needs an invertible end: keep the last good one
+            self._say(msg + " The slide keeps the last good matrix.")
+            return
+        self._quietly(self.custom_m1, _text(M))
+        self._quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M
+        self._show_custom_row(True)
         self._set_ends(self.M0, M)
+
+    def _show_custom_row(self, on):
+        self.custom.layout.display = "flex" if on else "none"
+        (self.add_class if on else self.remove_class)("p2-custom-open")
+
+    def _on_custom_box(self, _change):
+        if not self._quiet:
+            self.show_custom()
 
     def _on_preset(self, change):
         name = change["new"]
-        custom = name == CUSTOM
-        self.custom.layout.display = "flex" if custom else "none"
-        (self.add_class if custom else self.remove_class)("p2-custom-open")
-        if custom:
+        self._show_custom_row(name == CUSTOM)
+        if self._quiet:
+            return
+        if name == CUSTOM:
             self.show_custom()
             return
-        self.custom_m1.value = _text(PRESETS[name])
+        self._quietly(self.custom_m1, _text(PRESETS[name]))
         self._set_ends(self.M0, PRESETS[name])
         self._set_theta(0.0)  # a preset change resets theta
 

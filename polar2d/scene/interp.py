@@ -128,7 +128,7 @@ class InterpScene:
         )
         self.p_stretch = None
         if stretch and "stretch" in layout:
-            self.p_stretch = s.add("stretch", Panel(layout["stretch"], title="S_t"))
+            self.p_stretch = s.add("stretch", Panel(layout["stretch"], title="Sₜ"))
         st = style
         legend(
             self.p_lerp,
@@ -138,7 +138,7 @@ class InterpScene:
         )
         legend(
             self.p_polar,
-            [("■ polar F", ROLE["polar"]), ("◠ θ_t", ROLE["stretch"])],
+            [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
             st.label,
             y=-0.1,
         )
@@ -147,6 +147,7 @@ class InterpScene:
         self.layout = layout
         self.t = float(t)
         self._half = self._dlim = self._shalf = None
+        self.hold_limits = False  # True while a drag changes M1: the axes stay put
         self.set_ends(M0, M1)
 
     def set_ends(self, M0=None, M1=None):
@@ -160,15 +161,17 @@ class InterpScene:
         self._R, self._S = (R0, R1), (S0, S1)
         ext = max(shape_extent(self.shape, A) for A in (*self._lerp[::10], *self._polar[::10]))
         half = nice_limit(ext)
-        if half != self._half:
+        hold = self.hold_limits and self._half is not None
+        if half != self._half and not hold:
             self._half = half
             for p in (self.p_lerp, self.p_polar):
                 p.square(half, step=tick_step(half))
         d = np.concatenate([det2(self._lerp), det2(self._polar)])
-        lo = min(0.0, float(d.min()))
-        hi = max(float(d.max()), 0.1)
+        # limits rounded to a quarter, so a drag of M1 rarely changes the axes
+        lo = min(0.0, np.floor(float(d.min()) * 4.0) / 4.0)
+        hi = max(np.ceil(float(d.max()) * 4.0) / 4.0, 0.25)
         dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
-        if dlim != self._dlim:
+        if dlim != self._dlim and not hold:
             self._dlim = dlim
             self.p_det.ylim = dlim
             step = tick_step(0.5 * (hi - lo))
@@ -179,10 +182,15 @@ class InterpScene:
         if self.p_stretch is not None:
             ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
             shalf = nice_limit(float(ev.max()), minimum=1.1)
-            if shalf != self._shalf:
+            if shalf != self._shalf and not hold:
                 self._shalf = shalf
                 self.p_stretch.square(shalf)
         self.set_t(self.t)
+
+    def release_limits(self):
+        """After a drag: fit the axes to the ends again."""
+        self.hold_limits = False
+        self.set_ends()
 
     def set_ghosts(self, on=True):
         self.ghosts = bool(on)
@@ -283,8 +291,8 @@ class InterpScene:
             (f"t = {self.t:.2f}", "black", False),
             (f"lerp det = {fmt(self.det_lerp, 3)}", ROLE["lerp"], True),
             (f"polar det = {fmt(self.det_polar, 3)}", ROLE["polar"], True),
-            (f"θ_t = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], False),
-            (f"det S_t = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], False),
+            (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], False),
+            (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], False),
         ]
         if "readout" in self.layout:
             x0, y0 = self.layout["readout"]

@@ -148,6 +148,7 @@ class KnobScene:
         self.p_circ.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
         self._half = None
         self._top = None
+        self.hold_limits = False  # True while a drag changes M: the axes stay put
         self.M = None
         self.theta = float(theta)
         st = style
@@ -157,16 +158,7 @@ class KnobScene:
             st.label,
             y=-0.1,
         )
-        legend(
-            self.p_res,
-            [
-                ("● current θ", ROLE["rot"]),
-                ("◆ θ* = atan2", ROLE["star"]),
-                ("◇ θ*±180°", ROLE["star"]),
-            ],
-            st.label,
-            y=-0.12,
-        )
+        legend(self.p_res, [("● current θ", ROLE["rot"])], st.label, y=-0.12)
         self.set_matrix(M)
 
     # -- state
@@ -179,18 +171,24 @@ class KnobScene:
         self.degenerate = is_degenerate_knob(M)
         # limits: rounded, changed only when M needs more room
         half = nice_limit(max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2))))
-        if half != self._half:
+        if half != self._half and not (self.hold_limits and self._half):
             self._half = half
             self.p_shape.square(half, step=tick_step(half))
         amp = float(np.hypot(*knob_vector(M)))
         top = nice_limit(amp, step=0.5, minimum=0.5)
-        if top != self._top:
+        if top != self._top and not (self.hold_limits and self._top):
             self._top = top
             p = self.p_res
             p.ylim = (-top, top)
             step = tick_step(top) if top > 1 else 0.5
-            p.yticks = tuple(v for v in np.arange(-top, top + 1e-9, step) if abs(v) <= top)
+            k = int(np.floor(top / step + 1e-9))  # ticks from 0 outwards: 0 is labelled
+            p.yticks = tuple(round(j * step, 10) for j in range(-k, k + 1))
         self.set_theta(self.theta)
+
+    def release_limits(self):
+        """After a drag: fit the axes to M again."""
+        self.hold_limits = False
+        self.set_matrix(self.M)
 
     def set_show_answer(self, on=True):
         self.show_answer = bool(on)
@@ -263,6 +261,9 @@ class KnobScene:
                         offset=(dx, 16),
                     )
                 )
+        if show:  # the legend of theta*'s marks, only when they are shown
+            for x, text in ((0.36, "◆ θ* = atan2"), (0.68, "◇ θ*±180°")):
+                r.live.append(Text(x, -0.12, text, ROLE["star"], st.label, va="top", frame=True))
         r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
         text, color = VERDICTS[self.verdict]
         x0, y0 = self.layout["readout"]

@@ -94,25 +94,25 @@ class TRSScene:
         self.shape = as_shape(shape)
         s, st = self.scene, style
         self.p_lerp = s.add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
-        self.p_trs = s.add("trs_pipeline", Panel(layout["trs"], title="TRS: T_t · R(θ_t) · S_t"))
+        self.p_trs = s.add("trs_pipeline", Panel(layout["trs"], title="TRS: Tₜ · R(θₜ) · Sₜ"))
         x, y, w, h = layout["parts"]
         self.p_parts = s.add(
             "trs_parts", Panel(layout["parts"], xlim=(0, w), ylim=(0, h), frame=False)
         )
-        self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θ_t)").square(1.25))
+        self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
         self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
-        self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="S_t"))
+        self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
         self.p_S.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
         self._shalf = None
         legend(
             self.p_lerp,
-            [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● T_t", "black")],
+            [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
             st.label,
             y=-0.1,
         )
         legend(
             self.p_trs,
-            [("■ TRS F", ROLE["polar"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● T_t", "black")],
+            [("■ TRS F", ROLE["polar"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
             st.label,
             y=-0.1,
         )
@@ -250,10 +250,10 @@ class TRSScene:
             items.append(Text(0, h - y, text, color, size, va="middle", bold=bold))
 
         line(18, f"t = {self.t:.2f}", "black", bold=True)
-        line(60, f"T_t = ({fmt(T[0])}, {fmt(T[1])})", "black")
-        line(100, f"θ_t = {np.degrees(self.theta_t):.1f}°", ROLE["rot"])
+        line(60, f"Tₜ = ({fmt(T[0])}, {fmt(T[1])})", "black")
+        line(100, f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["rot"])
         # S_t as a 2x2 matrix: two rows of numbers between brackets
-        line(158, "S_t =", ROLE["stretch"])
+        line(158, "Sₜ =", ROLE["stretch"])
         for i, y in enumerate((140, 176)):
             for j, x in enumerate((200.0, 300.0)):
                 items.append(

@@ -249,14 +249,9 @@ def test_drag_interp_explorer(lab_page, lab_server, shots):
     assert_clean(lab_page, "interp explorer drag")
 
 
-@pytest.mark.xfail(
-    reason="app bug: the polar panel rescales (±1.5 -> ±2) during the drag, so the tip "
-    "runs ahead of the pointer (dropped at (0.6, 1.2), M1e₁ ends at ~(0.8, 1.6))",
-    raises=AssertionError,  # only the wrong drop point: a missing browser still fails
-    strict=False,
-)
 def test_drag_interp_tip_stays_under_the_pointer(lab_page, lab_server, shots):
-    """A drag that needs more room: the tip must still end where it was dropped."""
+    """A drag that needs more room: the tip must still end where it was dropped (the
+    axes hold still during a drag and fit the new matrix when the button is let go)."""
     target = np.array([0.6, 1.2])  # the F under this M1 needs limits ±2
     _, _, _, A1, *_ = drag_interp_m1(lab_page, lab_server, shots, target, "far")
     assert np.allclose(A1[:, 0], target, atol=0.051), (
