@@ -25,6 +25,47 @@ def _arrow_parts(tail, tip, head):
     return np.array([tail, base + 0.2 * head * u]), tri
 
 
+# Each point-shaped item: its primitive kind and the primitive key -> item attribute.
+_SHAPES = {
+    Poly: ("poly", dict(face="face", edge="edge", alpha="alpha", lw="lw", dash="dash")),
+    Path: ("path", dict(color="color", lw="lw", dash="dash", alpha="alpha")),
+    Dots: ("dots", dict(face="face", edge="edge", r="size", marker="marker", lw="lw")),
+}
+
+
+def _shaft(pts, arrow, clip):
+    """An arrow's shaft: a solid opaque path in the arrow's colour."""
+    return dict(
+        kind="path", pts=pts, color=arrow.color, lw=arrow.lw, dash=None, alpha=1.0, clip=clip
+    )
+
+
+def _arrow_head(tri, arrow, clip):
+    """An arrow's head: a filled triangle with no edge."""
+    return dict(
+        kind="poly", pts=tri, face=arrow.color, edge=None, alpha=1.0, lw=0.0, dash=None, clip=clip
+    )
+
+
+def _text(panel, it):
+    """A text item at its pixel anchor (frame or data coordinates, plus its offset)."""
+    if it.frame:
+        x, y = panel.frame_to_pixels(it.x, it.y)
+    else:
+        x, y = panel.to_pixels([it.x, it.y])
+    return dict(
+        kind="text",
+        x=float(x) + it.offset[0],
+        y=float(y) - it.offset[1],
+        lines=it.text.split("\n"),
+        color=it.color,
+        size=it.size,
+        ha=it.ha,
+        va=it.va,
+        bold=it.bold,
+    )
+
+
 def primitives(scene, layer):
     """What a painter paints for ``layer`` ("static" or "live"), in picture pixels.
 
@@ -37,91 +78,19 @@ def primitives(scene, layer):
     for panel in scene.panels.values():
         clip = panel.rect
         for it in getattr(panel, layer):
-            if isinstance(it, Poly):
-                out.append(
-                    dict(
-                        kind="poly",
-                        pts=panel.to_pixels(it.points),
-                        face=it.face,
-                        edge=it.edge,
-                        alpha=it.alpha,
-                        lw=it.lw,
-                        dash=it.dash,
-                        clip=clip,
-                    )
-                )
-            elif isinstance(it, Path):
-                out.append(
-                    dict(
-                        kind="path",
-                        pts=panel.to_pixels(it.points),
-                        color=it.color,
-                        lw=it.lw,
-                        dash=it.dash,
-                        alpha=it.alpha,
-                        clip=clip,
-                    )
-                )
-            elif isinstance(it, Dots):
-                out.append(
-                    dict(
-                        kind="dots",
-                        pts=panel.to_pixels(it.points),
-                        face=it.face,
-                        edge=it.edge,
-                        r=it.size,
-                        marker=it.marker,
-                        lw=it.lw,
-                        clip=clip,
-                    )
-                )
-            elif isinstance(it, Arrow):
+            if isinstance(it, Arrow):
                 shaft, tri = _arrow_parts(
                     panel.to_pixels(it.tail), panel.to_pixels(it.tip), it.head
                 )
-                if shaft is None:
-                    continue
-                out.append(
-                    dict(
-                        kind="path",
-                        pts=shaft,
-                        color=it.color,
-                        lw=it.lw,
-                        dash=None,
-                        alpha=1.0,
-                        clip=clip,
-                    )
-                )
-                out.append(
-                    dict(
-                        kind="poly",
-                        pts=tri,
-                        face=it.color,
-                        edge=None,
-                        alpha=1.0,
-                        lw=0.0,
-                        dash=None,
-                        clip=clip,
-                    )
-                )
+                if shaft is not None:
+                    out += [_shaft(shaft, it, clip), _arrow_head(tri, it, clip)]
             elif isinstance(it, Text):
-                if it.frame:
-                    x, y = panel.frame_to_pixels(it.x, it.y)
-                else:
-                    x, y = panel.to_pixels([it.x, it.y])
-                out.append(
-                    dict(
-                        kind="text",
-                        x=float(x) + it.offset[0],
-                        y=float(y) - it.offset[1],
-                        lines=it.text.split("\n"),
-                        color=it.color,
-                        size=it.size,
-                        ha=it.ha,
-                        va=it.va,
-                        bold=it.bold,
-                    )
-                )
+                out.append(_text(panel, it))
+            elif type(it) in _SHAPES:
+                kind, fields = _SHAPES[type(it)]
+                prim = dict(kind=kind, pts=panel.to_pixels(it.points))
+                prim.update({key: getattr(it, attr) for key, attr in fields.items()})
+                out.append(dict(prim, clip=clip))
             else:  # pragma: no cover - only the item classes above are made
                 raise TypeError(f"unknown scene item {it!r}")
     return out
