@@ -7,7 +7,7 @@ from ..linalg2 import det2 as _det2
 from ..polar import knob_vector
 from ..rotation import wrap_angle
 from ..style import ROLE
-from .core import Path, Poly, Text
+from .core import Panel, Path, Poly, Text
 
 __all__ = [
     "as_shape",
@@ -18,7 +18,17 @@ __all__ = [
     "wrap_degrees",
     "det2",
     "knob_vector",
+    "UNIT_CIRCLE",
+    "BlendScene",
 ]
+
+#: the unit circle as a closed (97, 2) path
+UNIT_CIRCLE = np.column_stack(
+    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
+)
+#: the blend's sample times, and the times of the faint ghost frames among them
+BLEND_TS = np.linspace(0.0, 1.0, 101)
+GHOSTS = (0.25, 0.5, 0.75)
 
 
 def det2(M):
@@ -111,3 +121,58 @@ def frame_of(panel, px, py):
     """Picture pixels as fractions of ``panel`` (for text placed outside it)."""
     x, y, w, h = panel.rect
     return (px - x) / w, 1.0 - (py - y) / h
+
+
+def titled_panel(scene, name, layout, key, title, **kw):
+    """Add panel ``name`` at ``layout[key]``, titled ``layout["title_" + key]`` or ``title``."""
+    return scene.add(name, Panel(layout[key], title=layout.get("title_" + key, title), **kw))
+
+
+def collapsed_text(x, y, kind, style):
+    """The bold label over where a blend squashed the F (``kind`` "point" or "line")."""
+    word = "collapsed to a point" if kind == "point" else "collapsed onto a line"
+    return Text(
+        x,
+        y,
+        word,
+        ROLE["lerp"],
+        style.readout,
+        ha="center",
+        va="bottom",
+        bold=True,
+        offset=(0, 22),
+    )
+
+
+class BlendScene:
+    """What the two blend scenes (interpolation, TRS) share: ends, ghosts, ``update``.
+
+    A subclass sets ``shape``, ``style``, ``ghosts`` and ``t`` and defines
+    ``set_ends(E0, E1)`` and ``set_t(t)``.
+    """
+
+    def set_ghosts(self, on=True):
+        self.ghosts = bool(on)
+        self.set_t(self.t)
+
+    def _update(self, t, ends, ghosts):
+        if ghosts is not None:
+            self.ghosts = bool(ghosts)
+        if t is not None:
+            self.t = float(t)
+        if any(e is not None for e in ends):
+            self.set_ends(*ends)
+        else:
+            self.set_t(self.t)
+        return self
+
+    def ends_and_ghosts(self, ends, frames, color):
+        """Both ends dashed grey and, with ghosts on, faint frames of the blend."""
+        st, items = self.style, []
+        for A in ends:
+            items += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
+        if self.ghosts:
+            for g in GHOSTS:
+                A = frames[int(round(g * (len(BLEND_TS) - 1)))]
+                items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
+        return items

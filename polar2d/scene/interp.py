@@ -14,7 +14,11 @@ from ..polar import polar
 from ..rotation import angle, interp_rotation
 from ..style import ROLE
 from .common import (
+    BLEND_TS,
+    UNIT_CIRCLE,
+    BlendScene,
     as_shape,
+    collapsed_text,
     det2,
     fmt,
     frame_of,
@@ -23,16 +27,13 @@ from .common import (
     shape_extent,
     shape_items,
     tick_step,
+    titled_panel,
 )
 from .core import Arrow, Dots, Panel, Path, Scene, Text
 
 __all__ = ["InterpScene", "INTERP_LAYOUT", "collapse_kind", "ellipse_items"]
 
-_TS = np.linspace(0.0, 1.0, 101)
-_GHOSTS = (0.25, 0.5, 0.75)
-_UNIT = np.column_stack(
-    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
-)
+_TS = BLEND_TS
 
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 INTERP_LAYOUT = {
@@ -65,7 +66,7 @@ def ellipse_items(S, color, lw, center=(0.0, 0.0)):
     S = np.asarray(S, dtype=float)
     c = np.asarray(center, dtype=float)
     lam, V = np.linalg.eigh(0.5 * (S + S.T))
-    items = [Path(_UNIT @ S.T + c, color, lw)]
+    items = [Path(UNIT_CIRCLE @ S.T + c, color, lw)]
     for k in range(2):
         v = V[:, k] * abs(lam[k])
         dash = (3 * lw, 2 * lw) if lam[k] < 0 else None
@@ -73,7 +74,7 @@ def ellipse_items(S, color, lw, center=(0.0, 0.0)):
     return items, lam
 
 
-class InterpScene:
+class InterpScene(BlendScene):
     """The interpolation picture from ``M0`` to ``M1`` at ``t``.
 
     Attributes
@@ -105,16 +106,8 @@ class InterpScene:
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.shape = as_shape(shape)
         s = self.scene
-        self.p_lerp = s.add(
-            "lerp",
-            Panel(layout["lerp"], title=layout.get("title_lerp", "naive lerp: (1−t) M0 + t M1")),
-        )
-        self.p_polar = s.add(
-            "polar",
-            Panel(
-                layout["polar"], title=layout.get("title_polar", "polar: angle and S interpolated")
-            ),
-        )
+        self.p_lerp = titled_panel(s, "lerp", layout, "lerp", "naive lerp: (1−t) M0 + t M1")
+        self.p_polar = titled_panel(s, "polar", layout, "polar", "polar: angle and S interpolated")
         self.p_det = s.add(
             "det",
             Panel(
@@ -192,10 +185,6 @@ class InterpScene:
         self.hold_limits = False
         self.set_ends()
 
-    def set_ghosts(self, on=True):
-        self.ghosts = bool(on)
-        self.set_t(self.t)
-
     def set_t(self, t):
         self.t = float(t)
         self.M_lerp = lerp(self.M0, self.M1, self.t)
@@ -209,26 +198,11 @@ class InterpScene:
         self._build_live()
 
     def update(self, t=None, M0=None, M1=None, ghosts=None):
-        if ghosts is not None:
-            self.ghosts = bool(ghosts)
-        if t is not None:
-            self.t = float(t)
-        if M0 is not None or M1 is not None:
-            self.set_ends(M0, M1)
-        else:
-            self.set_t(self.t)
-        return self
+        return self._update(t, (M0, M1), ghosts)
 
     # -- items
     def _ends_and_ghosts(self, panel, frames, color):
-        st = self.style
-        panel.live[:] = []
-        for A in (self.M0, self.M1):
-            panel.live += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
-        if self.ghosts:
-            for g in _GHOSTS:
-                A = frames[int(round(g * (len(_TS) - 1)))]
-                panel.live += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
+        panel.live[:] = self.ends_and_ghosts((self.M0, self.M1), frames, color)
 
     def _build_live(self):
         st = self.style
@@ -241,20 +215,7 @@ class InterpScene:
             at = c[:2, 2] if c.shape == (3, 3) else np.zeros(2)
             if self.collapsed == "point":
                 a.live.append(Dots([at], ROLE["lerp"], 1.3 * st.dot))
-            word = "collapsed to a point" if self.collapsed == "point" else "collapsed onto a line"
-            a.live.append(
-                Text(
-                    at[0],
-                    at[1],
-                    word,
-                    ROLE["lerp"],
-                    st.readout,
-                    ha="center",
-                    va="bottom",
-                    bold=True,
-                    offset=(0, 22),
-                )
-            )
+            a.live.append(collapsed_text(at[0], at[1], self.collapsed, st))
         self._ends_and_ghosts(b, self._polar, ROLE["polar"])
         b.live += shape_items(self.shape, self.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
         # theta_t as an arc from the x axis

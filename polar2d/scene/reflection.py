@@ -18,15 +18,23 @@ import numpy as np
 from ..polar import polar
 from ..rotation import angle
 from ..style import ROLE
-from .common import as_shape, det2, fmt, legend, nice_limit, shape_extent, shape_items, tick_step
+from .common import (
+    UNIT_CIRCLE,
+    as_shape,
+    det2,
+    fmt,
+    legend,
+    nice_limit,
+    shape_extent,
+    shape_items,
+    tick_step,
+)
 from .core import Panel, Path, Scene, Text
 from .interp import ellipse_items
 
 __all__ = ["ReflectionScene", "REFLECTION_LAYOUT"]
 
-_CIRCLE = np.column_stack(
-    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
-)
+_CIRCLE = UNIT_CIRCLE
 
 #: panel rectangles (pixels) of the explorer, 1800 x 720; ``*_text`` are text anchors
 REFLECTION_LAYOUT = {

@@ -19,17 +19,24 @@ from ..affine import decompose, decompose_trs
 from ..interpolate import interp_polar, lerp
 from ..rotation import wrap_angle
 from ..style import ROLE
-from .common import as_shape, det2, fmt, legend, nice_limit, shape_items, tick_step
+from . import common
+from .common import (
+    BlendScene,
+    as_shape,
+    collapsed_text,
+    det2,
+    fmt,
+    legend,
+    nice_limit,
+    shape_items,
+)
 from .core import Arrow, Dots, Panel, Path, Scene, Text
 from .interp import collapse_kind, ellipse_items
 
 __all__ = ["TRSScene", "TRS_LAYOUT", "trs_parts"]
 
-_TS = np.linspace(0.0, 1.0, 101)
-_GHOSTS = (0.25, 0.5, 0.75)
-_CIRCLE = np.column_stack(
-    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
-)
+_TS = common.BLEND_TS
+_CIRCLE = common.UNIT_CIRCLE
 
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 TRS_LAYOUT = {
@@ -66,7 +73,7 @@ def trs_parts(A0, A1, t):
     return (1 - t) * t0 + t * t1, theta, (1 - t) * S0 + t * S1
 
 
-class TRSScene:
+class TRSScene(BlendScene):
     """The TRS pipeline picture from ``A0`` to ``A1`` (3x3 affine) at ``t``.
 
     Attributes
@@ -162,11 +169,7 @@ class TRSScene:
         if view != self._view:
             self._view = view
             for p in (self.p_lerp, self.p_trs):
-                p.square(half, center=center, step=tick_step(half))
-
-    def set_ghosts(self, on=True):
-        self.ghosts = bool(on)
-        self.set_t(self.t)
+                p.square(half, center=center, step=common.tick_step(half))
 
     def set_t(self, t):
         self.t = min(max(float(t), 0.0), 1.0)
@@ -179,26 +182,13 @@ class TRSScene:
         self._build_live()
 
     def update(self, t=None, A0=None, A1=None, ghosts=None):
-        if ghosts is not None:
-            self.ghosts = bool(ghosts)
-        if t is not None:
-            self.t = float(t)
-        if A0 is not None or A1 is not None:
-            self.set_ends(A0, A1)
-        else:
-            self.set_t(self.t)
-        return self
+        return self._update(t, (A0, A1), ghosts)
 
     # -- items
     def _frame_items(self, panel, frames, current, color):
         st = self.style
         items = [Path(np.array([self.A0[:2, 2], self.A1[:2, 2]]), "black", 0.5 * st.lw, alpha=0.3)]
-        for A in (self.A0, self.A1):
-            items += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
-        if self.ghosts:
-            for g in _GHOSTS:
-                A = frames[int(round(g * (len(_TS) - 1)))]
-                items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
+        items += self.ends_and_ghosts((self.A0, self.A1), frames, color)
         items += shape_items(self.shape, current, color, st.lw, fill_alpha=0.35)
         items.append(Dots([self.T_t], "black", 0.8 * st.dot))
         panel.live[:] = items
@@ -208,19 +198,7 @@ class TRSScene:
         a, b = self.p_lerp, self.p_trs
         self._frame_items(a, self._lerp, self.M_lerp, ROLE["lerp"])
         if self.collapsed:
-            word = "collapsed to a point" if self.collapsed == "point" else "collapsed onto a line"
-            a.live.append(
-                Text(
-                    *self.M_lerp[:2, 2],
-                    word,
-                    ROLE["lerp"],
-                    st.readout,
-                    ha="center",
-                    va="bottom",
-                    bold=True,
-                    offset=(0, 22),
-                )
-            )
+            a.live.append(collapsed_text(*self.M_lerp[:2, 2], self.collapsed, st))
         self._frame_items(b, self._polar, self.M_polar, ROLE["polar"])
         self._parts_items()
         self._dial_items()
