@@ -63,6 +63,10 @@ def font(widget, size):
         style.font_size = size
 
 
+#: what the theta and t sliders share: live updates, the label at its natural width
+_SLIDER_LOOK = dict(continuous_update=True, style={"description_width": "initial"})
+
+
 def _slider(value, lo, hi, step, description, fmt, cls, width):
     slider = W.FloatSlider(
         value=float(value),
@@ -70,10 +74,9 @@ def _slider(value, lo, hi, step, description, fmt, cls, width):
         max=hi,
         step=step,
         description=description,
-        continuous_update=True,
         readout_format=fmt,
         layout=W.Layout(width=width),
-        style={"description_width": "initial"},
+        **_SLIDER_LOOK,
     )
     slider.add_class(cls)
     return slider
