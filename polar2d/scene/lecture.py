@@ -20,21 +20,21 @@ SLIDE_SIZE = (2560, 1120)
 _INTERP = {
     "size": SLIDE_SIZE,
     "title_lerp": "naive lerp",
-    "title_polar": "polar interpolation",
     "lerp": (120, 60, 420, 420),
+    "title_polar": "polar interpolation",
     "polar": (680, 60, 420, 420),
     "det": (1250, 60, 560, 260),
     "stretch": (1290, 410, 170, 170),
     "readout": (1900, 70),
 }
 _KNOB = {
-    "size": SLIDE_SIZE,
     "title_shape": "F under M and R(θ)",
-    "title_residual": "residual r(θ)",
     "shape": (120, 620, 400, 400),
+    "title_residual": "residual r(θ)",
     "residual": (680, 620, 780, 380),
     "circle": (1590, 650, 270, 270),
     "readout": (1960, 575),
+    "size": SLIDE_SIZE,
 }
 _MATRICES = (1960, 790, 580, 320)
 
