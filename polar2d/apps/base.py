@@ -9,7 +9,7 @@ holds the numbers the picture shows: ``residual``, ``det_lerp``...).
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Hotkeys, guarded, message_line, say
+from ..controls import Hotkeys, Player, guarded, message_line, say, t_slider
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
 from ..scene.core import Panel
@@ -57,6 +57,62 @@ class App(W.VBox):
             report=self._say,
         )
         return self.hotkey_widget
+
+    # -- pieces several apps have
+    def _make_readout(self):
+        """The readout line ``self.readout`` (class ``p2-readout``)."""
+        self.readout = W.HTML()
+        self.readout.add_class("p2-readout")
+        return self.readout
+
+    def _make_t_controls(self, t, width="24em", repeat=False, ghosts=True):
+        """The t slider ``self.t``, its ``player`` (``play`` its widget), and ``ghosts``.
+
+        ``ghosts`` is the ghost-frames checkbox (class ``p2-ghosts``); with
+        ``ghosts=False`` there is none.
+        """
+        self.t = t_slider(t, width)
+        self.player = Player(self.t, self._say, repeat=repeat)
+        self.play = self.player.widget
+        if ghosts:
+            self.ghosts = W.Checkbox(
+                value=False,
+                description="ghost frames",
+                indent=False,
+                layout=W.Layout(width="auto"),
+            )
+            self.ghosts.add_class("p2-ghosts")
+
+    def _t_keys(self):
+        """The keys of the t controls: Space plays or pauses, Left/Right step t by 0.05."""
+        return {
+            "Space": self.player.toggle,
+            "ArrowLeft": lambda: self.step(-0.05),
+            "ArrowRight": lambda: self.step(0.05),
+        }
+
+    def step(self, dt):
+        """Move t by ``dt``, staying in [0, 1] (apps with a t slider)."""
+        self.t.value = float(np.clip(round(self.t.value + dt, 6), 0.0, 1.0))
+
+    def turn(self, degrees):
+        """Turn theta by ``degrees``, wrapping round at +-180 (apps with a theta slider)."""
+        value = self.theta.value + degrees
+        self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
+
+    def _drag_input(self, panel, matrix_input):
+        """Dragging the column tips in the scene's panel ``panel`` (a name) sets the input.
+
+        The scene's axes hold still during a drag (see :class:`MatrixDrag`).
+        """
+        self.drag = MatrixDrag(
+            self.live,
+            self.figure.handle_at,
+            lambda: getattr(self.figure, panel),
+            lambda: matrix_input.value,
+            self.guard(matrix_input.set_value),
+            scenes=[self.figure],
+        )
 
     def savefig(self, path, **kwargs):
         """Write the picture as it is now (the same scene, painted by matplotlib)."""

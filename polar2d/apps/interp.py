@@ -13,12 +13,11 @@ import functools
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Player, t_slider
 from ..presets import PRESETS
 from ..scene.common import det2, fmt
 from ..scene.interp import InterpScene
 from ..style import NOTEBOOK, ROLE
-from .base import App, MatrixDrag
+from .base import App
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["InterpExplorer", "interp_explorer"]
@@ -58,36 +57,17 @@ class InterpExplorer(App):
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
         self.end = MatrixInput(M1, "M1", validate=functools.partial(singular_message, name="M1"))
-        self.t = t_slider(t, "24em")
-        self.player = Player(self.t, self._say)
-        self.play = self.player.widget
-        self.ghosts = W.Checkbox(
-            value=False, description="ghost frames", indent=False, layout=W.Layout(width="auto")
-        )
-        self.ghosts.add_class("p2-ghosts")
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
+        self._make_t_controls(t, "24em")
+        self._make_readout()
         self.figure = InterpScene(self.start.value, self.end.value, t, NOTEBOOK, shape=shape)
         canvas = self._make_canvas()
         self.t.observe(self.guard(self._on_t), names="value")
         self.ghosts.observe(self.guard(self._on_ghosts), names="value")
         self.start.observe_value(lambda M: self._on_ends(M0=M))
         self.end.observe_value(lambda M: self._on_ends(M1=M))
-        self.drag = MatrixDrag(
-            self.live,
-            self.figure.handle_at,
-            lambda: self.figure.p_polar,
-            lambda: self.end.value,
-            self.guard(self.end.set_value),
-            scenes=[self.figure],
-        )
+        self._drag_input("p_polar", self.end)
         keys = self.hotkeys(
-            {
-                "Space": self.player.toggle,
-                "ArrowLeft": lambda: self.step(-0.05),
-                "ArrowRight": lambda: self.step(0.05),
-                "r": self.reset,
-            },
+            {**self._t_keys(), "r": self.reset},
             "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset · "
             "drag the tips of M1e₁, M1e₂ to change M1",
         )
@@ -109,10 +89,6 @@ class InterpExplorer(App):
         self.repaint()
 
     # -- actions
-    def step(self, dt):
-        """Move t by ``dt``, staying in [0, 1]."""
-        self.t.value = float(np.clip(round(self.t.value + dt, 6), 0.0, 1.0))
-
     def reset(self):
         """Back to the ends and t the app started with."""
         M0, M1, t = self._start_state

@@ -81,8 +81,7 @@ class KnobJumpExplorer(App):
             layout=W.Layout(width="30em"),
         )
         self.entry.add_class("p2-entry-slider")
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
+        self._make_readout()
         M = self.M
         self.figure = KnobScene(M, knob_angle(M), NOTEBOOK)
         canvas = self._make_canvas()

@@ -18,7 +18,7 @@ from ..rotation import rotation
 from ..scene.common import fmt
 from ..scene.knob import VERDICTS, KnobScene
 from ..style import NOTEBOOK
-from .base import App, MatrixDrag
+from .base import App
 from .inputs import MatrixInput
 
 __all__ = ["KnobExplorer", "knob_explorer"]
@@ -60,8 +60,7 @@ class KnobExplorer(App):
             layout=W.Layout(width="auto"),
         )
         self.snap.add_class("p2-snap")
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
+        self._make_readout()
         self.note = W.HTML(layout=W.Layout(min_height="1.2em"))
         self.note.add_class("p2-note")
         self.figure = KnobScene(
@@ -72,14 +71,7 @@ class KnobExplorer(App):
         self.theta.observe(self.guard(self._on_theta), names="value")
         self.snap.on_click(self.guard(self._on_snap))
         self.matrix.observe_value(self._on_matrix)
-        self.drag = MatrixDrag(
-            self.live,
-            self.figure.handle_at,
-            lambda: self.figure.p_shape,
-            lambda: self.matrix.value,
-            self.guard(self.matrix.set_value),
-            scenes=[self.figure],
-        )
+        self._drag_input("p_shape", self.matrix)
         keys = self.hotkeys(
             {
                 "ArrowUp": lambda: self.turn(5.0),
@@ -107,11 +99,6 @@ class KnobExplorer(App):
         self.repaint()
 
     # -- actions
-    def turn(self, degrees):
-        """Turn theta by ``degrees`` (wrapping round at +-180)."""
-        value = self.theta.value + degrees
-        self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
-
     def snap_to_atan2(self):
         """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
         self._on_snap()

@@ -16,7 +16,7 @@ the pointer is over the demo (Lab's own shortcuts then stay quiet). The menu's
 import ipywidgets as W
 import numpy as np
 
-from ..controls import ExactAngle, Hotkeys, Player, t_slider, theta_slider
+from ..controls import ExactAngle, Hotkeys, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
@@ -111,9 +111,7 @@ class LectureDemo(App):
         self._M1 = PRESETS[preset] if M1 is None else M1
         self.preset = W.Dropdown(options=options, value=preset, layout=W.Layout(width="13em"))
         self.preset.add_class("p2-preset")
-        self.t = t_slider(0.0, "20em")
-        self.player = Player(self.t, self._say, repeat=True)
-        self.play = self.player.widget
+        self._make_t_controls(0.0, "20em", repeat=True, ghosts=False)
         self.theta = theta_slider(0.0, "23em")
         self.theta.description = "θ (°)"
         self.snap = W.Button(description="Snap θ", button_style="info")
@@ -153,9 +151,7 @@ class LectureDemo(App):
             scenes=[self.figure.knob, self.figure.interp],
         )
         keymap = {
-            "Space": self.player.toggle,
-            "ArrowLeft": lambda: self.step(-0.05),
-            "ArrowRight": lambda: self.step(0.05),
+            **self._t_keys(),
             "ArrowUp": lambda: self.turn(5.0),
             "ArrowDown": lambda: self.turn(-5.0),
             "s": self.snap_to_atan2,
@@ -200,13 +196,6 @@ class LectureDemo(App):
         return self.figure.knob
 
     # -- actions
-    def step(self, dt):
-        self.t.value = float(np.clip(round(self.t.value + dt, 6), 0.0, 1.0))
-
-    def turn(self, degrees):
-        value = self.theta.value + degrees
-        self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
-
     def snap_to_atan2(self):
         star = float(np.degrees(knob_angle(self._M1)))
         self._angle.snap(star)

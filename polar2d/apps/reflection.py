@@ -8,8 +8,6 @@ reflection and P a pure stretch. Type M or choose a preset; R resets (key).
 
 import functools
 
-import ipywidgets as W
-
 from ..controls import matrix_html
 from ..presets import PRESETS
 from ..scene.reflection import ReflectionScene
@@ -40,8 +38,7 @@ class ReflectionExplorer(App):
         M = PRESETS["reflection"] if M is None else M
         self.matrix = MatrixInput(M, "M", validate=functools.partial(singular_message, name="M"))
         self.message = self.matrix.message
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
+        self._make_readout()
         self.figure = ReflectionScene(self.matrix.value, NOTEBOOK)
         canvas = self._make_canvas()
         self.matrix.observe_value(self._on_matrix)

@@ -17,7 +17,7 @@ import functools
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Player, matrix_html, t_slider
+from ..controls import matrix_html
 from ..presets import TRS_PRESETS
 from ..rotation import angle
 from ..scene.common import fmt
@@ -30,7 +30,6 @@ __all__ = ["TRSExplorer", "trs_explorer"]
 
 _BAD = {(0, 1): ROLE["tint_bad"], (1, 0): ROLE["tint_bad"]}
 _GOOD = {(0, 1): ROLE["tint_good"], (1, 0): ROLE["tint_good"]}
-_STEP = 0.05
 
 
 class TRSExplorer(App):
@@ -63,14 +62,8 @@ class TRSExplorer(App):
         self.matrix = AffineInput(A, "A1", validate=functools.partial(singular_message, name="A1"))
         self.start = AffineInput(A0, "A0", validate=functools.partial(singular_message, name="A0"))
         self.message = self.matrix.message
-        self.t = t_slider(t)
-        self.player = Player(self.t, self._say, repeat=False)
-        self.ghosts = W.Checkbox(
-            value=False, description="ghost frames", indent=False, layout=W.Layout(width="auto")
-        )
-        self.ghosts.add_class("p2-ghosts")
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
+        self._make_t_controls(t)
+        self._make_readout()
         self.figure = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
         canvas = self._make_canvas()
         self.t.observe(self.guard(self._on_t), names="value")
@@ -78,12 +71,7 @@ class TRSExplorer(App):
         self.matrix.observe_value(lambda A: self._on_ends(A1=A))
         self.start.observe_value(lambda A: self._on_ends(A0=A))
         keys = self.hotkeys(
-            {
-                "Space": self.player.toggle,
-                "ArrowLeft": lambda: self.step(-_STEP),
-                "ArrowRight": lambda: self.step(_STEP),
-                "r": self.reset,
-            },
+            {**self._t_keys(), "r": self.reset},
             "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset",
         )
         self._start_state = (self.start.value, self.matrix.value, float(t))
@@ -106,10 +94,6 @@ class TRSExplorer(App):
         self.repaint()
 
     # -- actions
-    def step(self, dt):
-        """Move t by ``dt`` (kept in 0..1)."""
-        self.t.value = round(min(max(self.t.value + dt, 0.0), 1.0), 6)
-
     def reset(self):
         """Back to the keyframes and t the app started with (Play stops)."""
         A0, A1, t = self._start_state
