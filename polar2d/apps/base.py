@@ -100,6 +100,22 @@ class App(W.VBox):
         value = self.theta.value + degrees
         self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
 
+    def _reset_ends(self, first, second):
+        """Play stops; ``first``, ``second`` and t go back to ``self._start_state``."""
+        E0, E1, t = self._start_state
+        self.play.playing = False
+        first.set_value(E0)
+        second.set_value(E1)
+        self.t.value = t
+
+    def _on_t(self, change):
+        self.figure.update(t=change["new"])
+        self.repaint()
+
+    def _on_ghosts(self, change):
+        self.figure.set_ghosts(change["new"])
+        self.repaint()
+
     def _drag_input(self, panel, matrix_input):
         """Dragging the column tips in the scene's panel ``panel`` (a name) sets the input.
 

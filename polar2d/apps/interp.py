@@ -91,20 +91,12 @@ class InterpExplorer(App):
     # -- actions
     def reset(self):
         """Back to the ends and t the app started with."""
-        M0, M1, t = self._start_state
-        self.play.playing = False
-        self.start.set_value(M0)
-        self.end.set_value(M1)
-        self.t.value = t
+        self._reset_ends(self.start, self.end)
 
     # -- callbacks
     def _on_t(self, change):
         self.figure.update(t=change["new"])
-        self._refresh_text()
-        self.repaint()
-
-    def _on_ghosts(self, change):
-        self.figure.update(ghosts=change["new"])
+        self._refresh_text()  # the readout shows the numbers at t
         self.repaint()
 
     def _on_ends(self, M0=None, M1=None):

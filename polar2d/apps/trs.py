@@ -96,20 +96,9 @@ class TRSExplorer(App):
     # -- actions
     def reset(self):
         """Back to the keyframes and t the app started with (Play stops)."""
-        A0, A1, t = self._start_state
-        self.player.widget.playing = False
-        self.start.set_value(A0)
-        self.matrix.set_value(A1)
-        self.t.value = t
+        self._reset_ends(self.start, self.matrix)
 
-    # -- callbacks
-    def _on_t(self, change):
-        self.figure.update(t=change["new"])
-        self.repaint()
-
-    def _on_ghosts(self, change):
-        self.figure.set_ghosts(change["new"])
-        self.repaint()
+    # -- callbacks (t and ghosts: App's)
 
     def _on_ends(self, A0=None, A1=None):
         # an error goes back to the input, which keeps its last good matrix; so does the picture
