@@ -129,14 +129,12 @@ class InterpExplorer(App):
 def interp_explorer(M0=None, M1=None):
     """The interpolation explorer: t slider, Play, ghosts, both ends editable.
 
+    Returns a :class:`InterpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
+
     Parameters
     ----------
     M0, M1 : array_like, shape (2, 2), optional
         The ends (default the identity and a quarter turn).
-
-    Returns
-    -------
-    InterpExplorer
 
     Examples
     --------

@@ -30,6 +30,7 @@ class KnobExplorer(App):
     Attributes
     ----------
     matrix : MatrixInput
+        M: typed, a preset, or dragged by the tips of its column arrows.
     theta : ipywidgets.FloatSlider
         Degrees, -180 to 180 (class ``p2-theta``).
     snap : ipywidgets.Button
@@ -173,6 +174,8 @@ class KnobExplorer(App):
 def knob_explorer(M=None, show_answer=True):
     """The knob explorer: a theta slider, live ``R(theta)^T M``, residual and snap.
 
+    Returns a :class:`KnobExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
+
     Parameters
     ----------
     M : array_like, shape (2, 2), optional
@@ -180,11 +183,6 @@ def knob_explorer(M=None, show_answer=True):
     show_answer : bool
         Show ``theta*`` (its value and marks). ``False`` for an exercise: the student
         turns theta to find the zero; pressing Snap reveals it.
-
-    Returns
-    -------
-    KnobExplorer
-        An ``ipywidgets.VBox``; display it (last line of a cell).
 
     Examples
     --------

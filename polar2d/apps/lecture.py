@@ -298,6 +298,8 @@ def _text(M):
 def lecture_demo(preset="rotation 180°", M0=None, M1=None, keys="auto"):
     """The lecture demo: one slide that fills the window, with hotkeys.
 
+    Returns a :class:`LectureDemo`, an ``ipywidgets.VBox``: display it last in a cell.
+
     Parameters
     ----------
     preset : str
@@ -307,10 +309,6 @@ def lecture_demo(preset="rotation 180°", M0=None, M1=None, keys="auto"):
     keys : {"auto", "page", "app"}
         Where the hotkeys listen: the whole page in Voila ("auto" finds out), or
         while the pointer is over the demo in JupyterLab.
-
-    Returns
-    -------
-    LectureDemo
 
     Examples
     --------

@@ -24,6 +24,7 @@ class ReflectionExplorer(App):
     Attributes
     ----------
     matrix : MatrixInput
+        M, typed or a preset; singular matrices are refused with a message.
     readout : ipywidgets.HTML
         The four factors as matrices (class ``p2-readout``).
     figure : polar2d.scene.reflection.ReflectionScene
@@ -79,15 +80,12 @@ class ReflectionExplorer(App):
 def reflection_explorer(M=None):
     """A matrix with det < 0 as ``R S`` (R a rotation) and as ``Q P`` (Q a reflection).
 
+    Returns a :class:`ReflectionExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
+
     Parameters
     ----------
     M : array_like, shape (2, 2), optional
         Default: the "reflection" preset (a mirror, scaled and rotated).
-
-    Returns
-    -------
-    ReflectionExplorer
-        An ``ipywidgets.VBox``; display it (last line of a cell).
 
     Examples
     --------

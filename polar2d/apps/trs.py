@@ -144,6 +144,8 @@ class TRSExplorer(App):
 def trs_explorer(A=None, A0=None):
     """Lesson 4: decompose T, R, S, interpolate each part, compose -- animated.
 
+    Returns a :class:`TRSExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
+
     Parameters
     ----------
     A : array_like, shape (3, 3), optional
@@ -151,11 +153,6 @@ def trs_explorer(A=None, A0=None):
         column-norm read-off fails.
     A0 : array_like, shape (3, 3), optional
         The start keyframe (default the identity).
-
-    Returns
-    -------
-    TRSExplorer
-        An ``ipywidgets.VBox``; display it (last line of a cell).
 
     Examples
     --------
