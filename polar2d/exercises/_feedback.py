@@ -202,6 +202,30 @@ def rot(theta):
     return np.array([[c, -s], [s, c]])
 
 
+def check_answer(read, cases, otherwise, atol=5e-3):
+    """The :class:`Feedback` for an answer, from a table of the mistakes it may show.
+
+    ``read`` is what :func:`read_number` or :func:`read_array` returned: a bad answer's
+    feedback is passed on. Otherwise the first of ``cases``, ``(test, ok, message)``,
+    that the value meets gives the feedback: ``test`` is a value (met within ``atol``:
+    :func:`close` for a number, ``np.allclose`` for an array) or a predicate of the
+    value. No case met: ``otherwise``, the message of a wrong answer.
+    """
+    v, bad = read
+    if bad is not None:
+        return bad
+    for test, ok, message in cases:
+        if callable(test):
+            met = test(v)
+        elif np.ndim(v) == 0:
+            met = close(v, test, atol)
+        else:
+            met = np.allclose(v, test, atol=atol)
+        if met:
+            return Feedback(ok, message)
+    return Feedback(False, otherwise)
+
+
 def close(a, b, atol):
     return abs(a - b) <= atol
 

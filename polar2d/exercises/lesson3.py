@@ -4,7 +4,15 @@ import math
 
 import numpy as np
 
-from ._feedback import Feedback, close, is_placeholder, not_answered, read_number, rot
+from ._feedback import (
+    Feedback,
+    check_answer,
+    close,
+    is_placeholder,
+    not_answered,
+    read_number,
+    rot,
+)
 
 __all__ = [
     "check_polar_halfway_area",
@@ -22,41 +30,36 @@ def check_polar_halfway_area(my_area):
     >>> check_polar_halfway_area(2.5).ok
     False
     """
-    v, bad = read_number(my_area, "my_area = ...")
-    if bad is not None:
-        return bad
-    # polar factors: M0 = I * I, M1 = R(90) * 2I; halfway S = 1.5 I, R = R(45)
     S_half = 0.5 * np.eye(2) + 0.5 * (2 * np.eye(2))
     expected = float(np.linalg.det(S_half))
     lerp_area = float(np.linalg.det(0.5 * np.eye(2) + 0.5 * 2 * rot(math.pi / 2)))
-    if close(v, expected, 5e-3):
-        return Feedback(
-            True,
-            "the rotation contributes area 1, so only the lerped stretch S counts.",
-        )
-    if close(v, lerp_area, 5e-3):
-        return Feedback(
-            False,
-            "That is the area of the naive lerp, which shrinks. Polar interpolation "
-            "lerps S and turns R separately.",
-        )
-    if close(v, 2.5, 5e-3):
-        return Feedback(
-            False,
-            "That is the average of the two areas (1 and 4). But it is S that is "
-            "lerped, not its determinant: find S at t = 0.5 first.",
-        )
-    if close(v, 2.0, 5e-3):
-        return Feedback(
-            False, "Not the geometric mean of the areas: find S at t = 0.5, then its det."
-        )
-    if close(v, 1.5, 5e-3):
-        return Feedback(
-            False,
-            "That is the scale factor along each axis. Area multiplies the two scales.",
-        )
-    return Feedback(
-        False,
+    return check_answer(
+        read_number(my_area, "my_area = ..."),
+        [
+            (
+                expected,
+                True,
+                "the rotation contributes area 1, so only the lerped stretch S counts.",
+            ),
+            (
+                lerp_area,
+                False,
+                "That is the area of the naive lerp, which shrinks. Polar interpolation "
+                "lerps S and turns R separately.",
+            ),
+            (
+                2.5,
+                False,
+                "That is the average of the two areas (1 and 4). But it is S that is "
+                "lerped, not its determinant: find S at t = 0.5 first.",
+            ),
+            (2.0, False, "Not the geometric mean of the areas: find S at t = 0.5, then its det."),
+            (
+                1.5,
+                False,
+                "That is the scale factor along each axis. Area multiplies the two scales.",
+            ),
+        ],
         "Not quite. Split both ends into R and S, lerp S, then det(R_t S_t) = det(S_t).",
     )
 
@@ -111,43 +114,42 @@ def check_stretch_blend_area(my_blend_area):
     >>> check_stretch_blend_area("9/8").ok
     True
     """
-    v, bad = read_number(my_blend_area, "my_blend_area = ...")
-    if bad is not None:
-        return bad
     S0, S1 = np.eye(2), np.diag([2.0, 0.5])
     expected = float(np.linalg.det(0.5 * S0 + 0.5 * S1))
-    if close(v, expected, 5e-3):
-        return Feedback(
-            True,
-            "the stretch factors move to 1.5 and 0.75, and their product is more than 1: "
-            "blending two different stretches of the same area adds area in between.",
-        )
-    if close(v, 1.0, 5e-3):
-        return Feedback(
-            False,
-            "Both ends have area 1, but the area of the blend is not the blend of the "
-            "areas. Blend S first, entry by entry, then take its determinant.",
-        )
-    if close(v, 1.25, 5e-3):
-        return Feedback(
-            False,
-            "That is the average of the two stretch factors of S1, which is not an area. "
-            "Each axis has its own factor halfway; the area multiplies them.",
-        )
-    if close(v, 1.5, 5e-3) or close(v, 0.75, 5e-3):
-        return Feedback(
-            False,
-            "That is the stretch factor along one axis halfway. The area multiplies the "
-            "factors of both axes.",
-        )
-    if v < 1:
-        return Feedback(
-            False,
-            "Less than 1? Minkowski's inequality says that with both end areas 1, every "
-            "blend of the two stretches has area at least 1.",
-        )
-    return Feedback(
-        False,
+    return check_answer(
+        read_number(my_blend_area, "my_blend_area = ..."),
+        [
+            (
+                expected,
+                True,
+                "the stretch factors move to 1.5 and 0.75, and their product is more than 1: "
+                "blending two different stretches of the same area adds area in between.",
+            ),
+            (
+                1.0,
+                False,
+                "Both ends have area 1, but the area of the blend is not the blend of the "
+                "areas. Blend S first, entry by entry, then take its determinant.",
+            ),
+            (
+                1.25,
+                False,
+                "That is the average of the two stretch factors of S1, which is not an area. "
+                "Each axis has its own factor halfway; the area multiplies them.",
+            ),
+            (
+                lambda v: close(v, 1.5, 5e-3) or close(v, 0.75, 5e-3),
+                False,
+                "That is the stretch factor along one axis halfway. The area multiplies the "
+                "factors of both axes.",
+            ),
+            (
+                lambda v: v < 1,
+                False,
+                "Less than 1? Minkowski's inequality says that with both end areas 1, every "
+                "blend of the two stretches has area at least 1.",
+            ),
+        ],
         "Not quite. S_t at t = 0.5 is diagonal: halfway between 1 and 2, and between 1 and "
         "0.5. Its determinant is the product of the diagonal entries.",
     )

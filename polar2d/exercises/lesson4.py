@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from ._feedback import Feedback, close, read_array, read_matrix, read_number
+from ._feedback import Feedback, check_answer, close, read_array, read_matrix, read_number
 
 __all__ = [
     "check_translation",
@@ -60,27 +60,28 @@ def check_column_scales(A, my_scales):
     False
     """
     L = _affine(A)[:2, :2]
-    v, bad = read_array(my_scales, (2,), "my_scales = ...", "two numbers [s1, s2]")
-    if bad is not None:
-        return bad
     expected = np.linalg.norm(L, axis=0)
-    if np.allclose(v, expected, atol=5e-3):
-        return Feedback(True, "each column of R S is a column of R stretched by its scale.")
-    if np.allclose(v, expected[::-1], atol=5e-3):
-        return Feedback(False, "Right numbers, wrong order: s1 belongs to the first column.")
-    if np.allclose(v, expected**2, atol=5e-3):
-        return Feedback(False, "Those are squared lengths: take the square root.")
-    if np.allclose(v, np.linalg.norm(L, axis=1), atol=5e-3):
-        return Feedback(False, "Those are the lengths of the rows; use the columns.")
-    if np.allclose(v, np.diag(L), atol=5e-3):
-        return Feedback(
-            False,
-            "Those are the diagonal entries. With a rotation in front they are not the "
-            "scales: use the lengths of the columns (np.linalg.norm(..., axis=0)).",
-        )
-    if np.any(v < 0):
-        return Feedback(False, "A length cannot be negative.")
-    return Feedback(False, "Not quite. Take the length of each column of the 2x2 part.")
+    return check_answer(
+        read_array(my_scales, (2,), "my_scales = ...", "two numbers [s1, s2]"),
+        [
+            (expected, True, "each column of R S is a column of R stretched by its scale."),
+            (expected[::-1], False, "Right numbers, wrong order: s1 belongs to the first column."),
+            (expected**2, False, "Those are squared lengths: take the square root."),
+            (
+                np.linalg.norm(L, axis=1),
+                False,
+                "Those are the lengths of the rows; use the columns.",
+            ),
+            (
+                np.diag(L),
+                False,
+                "Those are the diagonal entries. With a rotation in front they are not the "
+                "scales: use the lengths of the columns (np.linalg.norm(..., axis=0)).",
+            ),
+            (lambda v: np.any(v < 0), False, "A length cannot be negative."),
+        ],
+        "Not quite. Take the length of each column of the 2x2 part.",
+    )
 
 
 def check_column_angle(L, my_angle_deg):
