@@ -6,10 +6,7 @@ import numpy as np
 
 from ._feedback import check_answer, close, read_number, rot
 
-__all__ = [
-    "check_halfway_area",
-    "check_collapse_t",
-]
+__all__ = ["check_halfway_area", "check_collapse_t"]
 
 
 def check_halfway_area(my_area):

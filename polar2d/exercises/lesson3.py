@@ -25,6 +25,8 @@ __all__ = [
 def check_polar_halfway_area(my_area):
     """Lesson 3: area of the polar interpolation at t = 0.5 from I to 2 R(90 deg).
 
+    The answer is one number; text as the apps read it, such as ``"1/2"``, works too.
+
     Examples
     --------
     >>> check_polar_halfway_area(2.5).ok

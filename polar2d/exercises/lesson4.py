@@ -6,11 +6,7 @@ import numpy as np
 
 from ._feedback import Feedback, check_answer, close, read_array, read_matrix, read_number
 
-__all__ = [
-    "check_translation",
-    "check_column_scales",
-    "check_column_angle",
-]
+__all__ = ["check_translation", "check_column_scales", "check_column_angle"]
 
 
 def _affine(A):
@@ -30,24 +26,26 @@ def check_translation(A, my_t):
     False
     """
     A = _affine(A)
-    v, bad = read_array(my_t, (2,), "my_t = ...", "two numbers [tx, ty]")
-    if bad is not None:
-        return bad
     expected = A[:2, 2]
-    if np.allclose(v, expected, atol=5e-3):
-        return Feedback(True, "translation is the top of the last column.")
-    if np.allclose(v, expected[::-1], atol=5e-3):
-        return Feedback(False, "Right numbers, wrong order: tx comes first.")
-    for j, what in ((0, "first"), (1, "second")):
-        if np.allclose(v, A[:2, j], atol=5e-3):
-            return Feedback(
-                False,
-                f"That is the {what} column: where the linear part sends an axis. "
-                "Translation is the column that multiplies the homogeneous 1.",
-            )
-    if np.allclose(v, A[2, :2], atol=5e-3):
-        return Feedback(False, "That is the bottom row, which is [0, 0, 1] for every affine A.")
-    return Feedback(False, "Not quite. Where does A put the homogeneous 1 of [x, y, 1]?")
+    columns = [
+        (
+            A[:2, j],
+            False,
+            f"That is the {what} column: where the linear part sends an axis. "
+            "Translation is the column that multiplies the homogeneous 1.",
+        )
+        for j, what in ((0, "first"), (1, "second"))
+    ]
+    return check_answer(
+        read_array(my_t, (2,), "my_t = ...", "two numbers [tx, ty]"),
+        [
+            (expected, True, "translation is the top of the last column."),
+            (expected[::-1], False, "Right numbers, wrong order: tx comes first."),
+            *columns,
+            (A[2, :2], False, "That is the bottom row, which is [0, 0, 1] for every affine A."),
+        ],
+        "Not quite. Where does A put the homogeneous 1 of [x, y, 1]?",
+    )
 
 
 def check_column_scales(A, my_scales):
@@ -55,8 +53,7 @@ def check_column_scales(A, my_scales):
 
     Examples
     --------
-    >>> A = [[0.0, -2.0, 3.0], [1.0, 0.0, -1.0], [0.0, 0.0, 1.0]]
-    >>> check_column_scales(A, [0.0, 0.0]).ok
+    >>> check_column_scales([[0, -2, 3], [1, 0, -1], [0, 0, 1]], [0, 0]).ok
     False
     """
     L = _affine(A)[:2, :2]

@@ -6,11 +6,7 @@ import numpy as np
 
 from ._feedback import Feedback, angle_close, read_array, read_number
 
-__all__ = [
-    "check_negative_eigenvalues",
-    "check_degenerate_matrix",
-    "check_shortest_arc",
-]
+__all__ = ["check_negative_eigenvalues", "check_degenerate_matrix", "check_shortest_arc"]
 
 
 def check_negative_eigenvalues(my_count):
