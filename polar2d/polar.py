@@ -19,11 +19,11 @@ from .linalg2 import det2_sign, pow2_exponent, scale_back
 from .newton import _polar_newton, polar_newton
 
 __all__ = [
-    "knob_vector",
-    "knob_residual",
-    "knob_angle",
     "polar",
     "polar_newton",
+    "knob_angle",
+    "knob_vector",
+    "knob_residual",
     "is_rotation",
     "is_symmetric",
 ]
@@ -116,6 +116,7 @@ def knob_angle(M):
     Parameters
     ----------
     M : array_like, shape (..., 2, 2)
+        One matrix or a stack of them, as :func:`polar` takes.
 
     Returns
     -------
@@ -326,17 +327,9 @@ def is_symmetric(S, atol=1e-10):
     """True where ``S == S^T`` to within ``atol * max(1, max|S|)``.
 
     The tolerance grows with the size of the entries, so rounding in large matrices
-    is not mistaken for asymmetry.
-
-    Parameters
-    ----------
-    S : array_like, shape (..., n, n)
-    atol : float
-        A finite number >= 0.
-
-    Returns
-    -------
-    bool or ndarray of bool, shape (...)
+    is not mistaken for asymmetry. `S` is array_like, shape ``(..., n, n)``; `atol`
+    and the result are as in :func:`is_rotation` (``atol`` a finite number >= 0; a
+    bool, or an ndarray of bool of shape ``(...)``).
 
     Examples
     --------
