@@ -20,6 +20,22 @@ def _t_column(t):
     return t[..., None, None]
 
 
+def _ends_and_t(A0, A1, t, read):
+    """Both ends read by ``read`` (``as_matrix`` or ``as_affine``), of one size, and t.
+
+    Raises ValueError for bad input, ends of different sizes, or batch shapes of the
+    ends and ``t`` that do not broadcast.
+    """
+    A0, A1 = read(A0, "A0"), read(A1, "A1")
+    if A0.shape[-1] != A1.shape[-1]:
+        raise ValueError(
+            f"A0 and A1 must have the same matrix size, got {A0.shape[-2:]} and {A1.shape[-2:]}"
+        )
+    t = as_float(t, "t")
+    batch_shape(A0=A0.shape[:-2], A1=A1.shape[:-2], t=t.shape)
+    return A0, A1, t
+
+
 def lerp(A0, A1, t):
     """Entrywise linear interpolation ``(1 - t) A0 + t A1``.
 
@@ -60,14 +76,7 @@ def lerp(A0, A1, t):
     >>> lerp(np.eye(2), R90, np.linspace(0, 1, 5)).shape
     (5, 2, 2)
     """
-    A0 = as_matrix(A0, "A0")
-    A1 = as_matrix(A1, "A1")
-    if A0.shape[-1] != A1.shape[-1]:
-        raise ValueError(
-            f"A0 and A1 must have the same matrix size, got {A0.shape[-2:]} and {A1.shape[-2:]}"
-        )
-    t = as_float(t, "t")
-    batch_shape(A0=A0.shape[:-2], A1=A1.shape[:-2], t=t.shape)
+    A0, A1, t = _ends_and_t(A0, A1, t, as_matrix)
     tc = _t_column(t)
     with np.errstate(over="ignore", invalid="ignore"):
         out = (1.0 - tc) * A0 + tc * A1
@@ -127,14 +136,7 @@ def interp_polar(A0, A1, t, method="atan2"):
     (3, 3, 3)
     """
     method = check_choice(method, "method", ("atan2", "normalize"))
-    A0 = as_affine(A0, "A0")
-    A1 = as_affine(A1, "A1")
-    if A0.shape[-1] != A1.shape[-1]:
-        raise ValueError(
-            f"A0 and A1 must have the same matrix size, got {A0.shape[-2:]} and {A1.shape[-2:]}"
-        )
-    t = as_float(t, "t")
-    batch_shape(A0=A0.shape[:-2], A1=A1.shape[:-2], t=t.shape)
+    A0, A1, t = _ends_and_t(A0, A1, t, as_affine)
     n = A0.shape[-1]
     # the two ends are factored once, whatever the number of frames in t
     R0, S0 = _polar(A0[..., :2, :2], method, False)
