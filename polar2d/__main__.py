@@ -88,6 +88,16 @@ class _Parser(argparse.ArgumentParser):
 # --------------------------------------------------------------------------- parser
 
 
+def _range_option(parser, flag, lo, hi, default, what, more):
+    """An option that takes a number from ``lo`` to ``hi``; its help says so after ``what``."""
+    parser.add_argument(
+        flag,
+        type=number_in(lo, hi),
+        default=default,
+        help=f"{what}, from {lo:g} to {hi:g}{more}",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``polar2d`` argument parser (subcommand ``animate``)."""
     parser = _Parser(
@@ -168,14 +178,14 @@ def build_parser() -> argparse.ArgumentParser:
             f"is drawn (default: {DEFAULT_FRAMES})"
         ),
     )
-    animate.add_argument(
+    _range_option(
+        animate,
         "--fps",
-        type=number_in(export.MIN_FPS, export.MAX_FPS),
-        default=20.0,
-        help=(
-            f"frames per second, from {export.MIN_FPS:g} to {export.MAX_FPS:g} "
-            f"(default: 20, so {DEFAULT_FRAMES} frames last about 2 s)"
-        ),
+        export.MIN_FPS,
+        export.MAX_FPS,
+        20.0,
+        "frames per second",
+        f" (default: 20, so {DEFAULT_FRAMES} frames last about 2 s)",
     )
     animate.add_argument(
         "--hold",
@@ -211,14 +221,14 @@ def build_parser() -> argparse.ArgumentParser:
         default="letter",
         help="what the matrices act on: the letter F, a grid or a circle (default: letter)",
     )
-    animate.add_argument(
+    _range_option(
+        animate,
         "--dpi",
-        type=number_in(export.MIN_DPI, export.MAX_DPI),
-        default=100.0,
-        help=(
-            f"resolution in dots per inch, from {export.MIN_DPI:g} to {export.MAX_DPI:g}; "
-            "the picture is 8 x 3.2 inches (default: 100)"
-        ),
+        export.MIN_DPI,
+        export.MAX_DPI,
+        100.0,
+        "resolution in dots per inch",
+        "; the picture is 8 x 3.2 inches (default: 100)",
     )
     animate.add_argument(
         "--presentation",
