@@ -49,7 +49,7 @@ def knob_vector(M):
 
     Parameters
     ----------
-    M : array_like, shape (..., 2, 2)
+    M : array_like, shape (..., 2, 2) -- one matrix or a stack, as in :func:`polar`
 
     Returns
     -------
