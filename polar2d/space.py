@@ -20,7 +20,7 @@ def polar3(M):
 
     Parameters
     ----------
-    M : array_like, shape (..., 3, 3)
+    M : array_like, shape (..., 3, 3) -- one 3x3 matrix or a stack of them
 
     Returns
     -------
