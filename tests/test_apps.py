@@ -623,7 +623,8 @@ def test_lecture_drag_says_custom_and_keeps_theta():
     k = app.knob
     app.drag.down(*k.p_shape.to_pixels([0.0, 1.0]))
     app.drag.move(*k.p_shape.to_pixels([0.0, 1.5]))
-    assert app.preset.value == "custom…" and app.custom.layout.display == "flex"
+    assert app.preset.value == "custom…"
+    assert app.custom.layout.display == "none"  # no layout change under the pointer
     assert app.theta.value == 30.0  # a drag is not a preset change
     assert_allclose(app.M, [[0.0, -1.0], [1.5, 0.0]])
     painted = app.live.paints["live"]
@@ -632,3 +633,5 @@ def test_lecture_drag_says_custom_and_keeps_theta():
     assert_allclose(app.M, [[0.0, -1.0], [1.5, 0.0]])
     assert app.live.paints["live"] == painted
     app.drag.up()
+    assert app.custom.layout.display == "flex"  # the typed pair, shown after the drag
+    assert app.custom_m1.value == "0, -1; 1.5, 0"

@@ -146,10 +146,14 @@ class MatrixDrag:
     map *as it was at mouse-down* converts the pointer, so the tip stays under the
     pointer even when the new matrix widens the axes. The new matrix goes to
     ``set_matrix(M)``. Entries are rounded to 0.05, so the matrix shown stays readable.
+    ``released()`` is called when the button is let go (an app may change its layout
+    then, not during the drag: that would move the canvas under the pointer).
     """
 
-    def __init__(self, live, handle_at, panel, get_matrix, set_matrix, scenes=(), step=0.05):
-        self.handle_at, self.panel = handle_at, panel
+    def __init__(
+        self, live, handle_at, panel, get_matrix, set_matrix, scenes=(), step=0.05, released=None
+    ):
+        self.handle_at, self.panel, self.released = handle_at, panel, released
         self.get_matrix, self.set_matrix, self.step = get_matrix, set_matrix, float(step)
         self.live, self.scenes = live, tuple(scenes)
         self.column = None
@@ -185,3 +189,5 @@ class MatrixDrag:
         for s in self.scenes:  # now fit the axes to the new matrix
             s.release_limits()
         self.live.paint()
+        if self.released is not None:
+            self.released()

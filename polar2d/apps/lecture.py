@@ -149,6 +149,7 @@ class LectureDemo(App):
             lambda: self._M1,
             self.guard(self._dragged),
             scenes=[self.figure.knob, self.figure.interp],
+            released=self.guard(lambda: self._show_custom_row(self.preset.value == CUSTOM)),
         )
         keymap = {
             **self._t_keys(),
@@ -256,8 +257,7 @@ class LectureDemo(App):
             return
         self._quietly(self.custom_m1, _text(M))
         self._quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M
-        self._show_custom_row(True)
-        self._set_ends(self.M0, M)
+        self._set_ends(self.M0, M)  # (its entry row opens when the button is let go)
 
     def _show_custom_row(self, on):
         self.custom.layout.display = "flex" if on else "none"
@@ -269,9 +269,9 @@ class LectureDemo(App):
 
     def _on_preset(self, change):
         name = change["new"]
-        self._show_custom_row(name == CUSTOM)
-        if self._quiet:
+        if self._quiet:  # the app set the menu itself (a drag): it did the work already
             return
+        self._show_custom_row(name == CUSTOM)
         if name == CUSTOM:
             self.show_custom()
             return
