@@ -8,12 +8,12 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from polar2d.apps.reflection import ReflectionExplorer, reflection_explorer  # noqa: E402
-from polar2d.paint import canvas as canvas_painter  # noqa: E402
-from polar2d.paint import mpl  # noqa: E402
 from polar2d.presets import PRESETS  # noqa: E402
 from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.reflection import ReflectionScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
+
+from .painters import assert_same_primitives, paint_both_ways  # noqa: E402
 
 
 @pytest.fixture
@@ -102,27 +102,10 @@ def test_savefig_writes_a_png(app, tmp_path):
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_both_painters_paint_the_same_scene(app, monkeypatch, tmp_path):
-    got, mpl_calls = [], []
-    real = mpl._paint
-    monkeypatch.setattr(canvas_painter, "paint_primitives", lambda c, prims: got.append(prims))
-
-    def spy(ov, prims, keep):
-        mpl_calls.append(prims)
-        return real(ov, prims, keep)
-
-    monkeypatch.setattr(mpl, "_paint", spy)
-    app.repaint()
-    mpl.savefig(app.figure.scene, tmp_path / "same.png")
-    want = primitives(app.figure.scene, "live")
-    for prims in (got[0], mpl_calls[-1]):
-        assert len(prims) == len(want)
-        for p, q in zip(prims, want, strict=True):
-            for k in p:
-                if isinstance(p[k], np.ndarray):
-                    assert np.array_equal(p[k], q[k])
-                else:
-                    assert p[k] == q[k]
+def test_both_painters_paint_the_same_scene(app, monkeypatch):
+    _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.figure.scene)
+    assert_same_primitives(file_live, canvas_live)
+    assert_same_primitives(canvas_live, primitives(app.figure.scene, "live"))
 
 
 def test_a_failing_matrix_keeps_the_picture(app, monkeypatch):

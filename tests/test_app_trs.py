@@ -10,12 +10,12 @@ import pytest  # noqa: E402
 import polar2d as p2  # noqa: E402
 from polar2d import shapes  # noqa: E402
 from polar2d.apps.trs import TRSExplorer, trs_explorer  # noqa: E402
-from polar2d.paint import canvas as canvas_painter  # noqa: E402
-from polar2d.paint import mpl  # noqa: E402
 from polar2d.presets import TRS_PRESETS  # noqa: E402
 from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.trs import TRSScene, trs_parts  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
+
+from .painters import assert_same_primitives, paint_both_ways  # noqa: E402
 
 ROT90 = TRS_PRESETS["rotation 90° + translation"]
 
@@ -193,38 +193,13 @@ def test_savefig_writes_a_png(app, tmp_path):
     assert len(data) > 10_000
 
 
-def test_both_painters_paint_the_same_scene(app, monkeypatch, tmp_path):
+def test_both_painters_paint_the_same_scene(app, monkeypatch):
     app.matrix.preset.value = "rotation 90° + translation"
     app.ghosts.value = True
     app.t.value = 0.35
-    canvas_prims, mpl_calls = [], []
-    real_paint = mpl._paint
-    monkeypatch.setattr(
-        canvas_painter, "paint_primitives", lambda c, prims: canvas_prims.append(prims)
-    )
-
-    def spy(ov, prims, keep):
-        mpl_calls.append(prims)
-        return real_paint(ov, prims, keep)
-
-    monkeypatch.setattr(mpl, "_paint", spy)
-    app.repaint()
-    mpl.savefig(app.figure.scene, tmp_path / "same.png")
-    expected = primitives(app.figure.scene, "live")
-    assert len(canvas_prims) == 1
-    _same(canvas_prims[0], expected)
-    _same(mpl_calls[-1], expected)  # the live layer, after the static one
-
-
-def _same(a, b):
-    assert len(a) == len(b)
-    for p, q in zip(a, b, strict=True):
-        assert p.keys() == q.keys()
-        for k in p:
-            if isinstance(p[k], np.ndarray):
-                assert np.array_equal(p[k], q[k])
-            else:
-                assert p[k] == q[k]
+    _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.figure.scene)
+    assert_same_primitives(file_live, canvas_live)
+    assert_same_primitives(canvas_live, primitives(app.figure.scene, "live"))
 
 
 def test_a_failing_end_keeps_the_picture(app, monkeypatch):

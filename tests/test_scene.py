@@ -15,6 +15,8 @@ from polar2d.scene.lecture import LectureScene
 from polar2d.scene.primitives import primitives
 from polar2d.style import NOTEBOOK, SLIDE
 
+from .painters import assert_same_primitives, paint_both_ways
+
 
 def _scenes():
     knob = KnobScene(PRESETS["rotation + stretch"], 0.4, NOTEBOOK)
@@ -63,33 +65,11 @@ def test_primitives_are_pixels_clipped_to_their_panel():
 @pytest.mark.parametrize("name", ["knob", "interp", "lecture"])
 def test_both_painters_get_the_same_scene(monkeypatch, name):
     scene = _scenes()[name]
-    seen = {}
-    real_mpl, real_canvas = mpl._paint, canvas_paint.paint_primitives
-
-    def spy_mpl(ov, prims, keep):
-        seen.setdefault("mpl", []).append(prims)
-        return real_mpl(ov, prims, keep)
-
-    def spy_canvas(c, prims):
-        seen.setdefault("canvas", []).append(prims)
-        return real_canvas(c, prims)
-
-    monkeypatch.setattr(mpl, "_paint", spy_mpl)
-    monkeypatch.setattr(canvas_paint, "paint_primitives", spy_canvas)
-    mpl.figure(scene, live=True)  # static, then live
-    file_static, file_live = seen["mpl"]
-    live = canvas_paint.LiveCanvas(scene)
-    live.paint()  # its static picture is matplotlib's, painted from the same items
-    assert len(seen["mpl"]) == 3 and len(seen["mpl"][2]) == len(file_static)
-    (canvas_live,) = seen["canvas"]
-    assert len(file_live) == len(canvas_live) > 10
-    for a, b in zip(file_live, canvas_live, strict=True):
-        assert a.keys() == b.keys()
-        for k in a:
-            if isinstance(a[k], np.ndarray):
-                assert_allclose(a[k], b[k])
-            else:
-                assert a[k] == b[k]
+    file_static, file_live, canvas_live, background = paint_both_ways(monkeypatch, scene)
+    assert len(canvas_live) > 10
+    assert_same_primitives(file_live, canvas_live)
+    assert_same_primitives(background, file_static)
+    assert_same_primitives(canvas_live, primitives(scene, "live"))
 
 
 class _Recorder:

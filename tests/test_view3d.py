@@ -6,11 +6,11 @@ from numpy.testing import assert_allclose
 
 from polar2d import shapes3d
 from polar2d.apps import view3d
-from polar2d.paint import canvas as canvas_paint
-from polar2d.paint import mpl
 from polar2d.scene import solid as scene3d
 from polar2d.scene.core import Poly, Text
 from polar2d.style import ROLE
+
+from .painters import assert_same_primitives, paint_both_ways
 
 
 def test_block_f_normals_point_outwards():
@@ -97,32 +97,10 @@ def test_scene_uses_the_style_roles():
 def test_both_painters_get_the_same_polygons(monkeypatch, preset):
     M0, M1, axis = view3d.PRESETS_3D[preset]
     scene = scene3d.build_scene(M0, M1, 0.37, axis).scene
-    seen = {}
-    real_mpl, real_canvas = mpl._paint, canvas_paint.paint_primitives
-
-    def spy_mpl(ov, prims, keep):
-        seen.setdefault("mpl", []).append(prims)
-        return real_mpl(ov, prims, keep)
-
-    def spy_canvas(c, prims):
-        seen.setdefault("canvas", []).append(prims)
-        return real_canvas(c, prims)
-
-    monkeypatch.setattr(mpl, "_paint", spy_mpl)
-    monkeypatch.setattr(canvas_paint, "paint_primitives", spy_canvas)
-    mpl.figure(scene, live=True)  # what savefig paints: static, then live
-    file_static, file_live = seen["mpl"]
-    canvas_paint.LiveCanvas(scene).paint()  # the picture behind is matplotlib's
-    (canvas_live,) = seen["canvas"]
+    file_static, file_live, canvas_live, _ = paint_both_ways(monkeypatch, scene)
     polys = [p for p in canvas_live if p["kind"] == "poly"]
-    assert len(file_live) == len(canvas_live) and len(polys) > 5
-    for a, b in zip(file_live, canvas_live, strict=True):
-        assert a.keys() == b.keys()
-        for k in a:
-            if isinstance(a[k], np.ndarray):
-                assert_allclose(a[k], b[k])
-            else:
-                assert a[k] == b[k]
+    assert len(polys) > 5
+    assert_same_primitives(file_live, canvas_live)
     assert len(file_static) >= 8  # titles, formulas, outlines, the divider, the note
 
 
