@@ -27,3 +27,18 @@ def agg_canvas(monkeypatch):
     old = plotting.set_presentation(False)
     yield
     plotting.set_presentation(old)
+
+
+def fail_once(monkeypatch, module, name, message="flaky"):
+    """Make ``module.name`` raise ``RuntimeError(message)`` on its first call only."""
+    real = getattr(module, name)
+    calls = []
+
+    def flaky(*args, **kw):
+        calls.append(1)
+        if len(calls) == 1:
+            raise RuntimeError(message)
+        return real(*args, **kw)
+
+    monkeypatch.setattr(module, name, flaky)
+    return calls

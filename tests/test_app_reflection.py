@@ -13,6 +13,7 @@ from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.reflection import ReflectionScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 
+from .conftest import fail_once  # noqa: E402
 from .painters import assert_same_primitives, paint_both_ways  # noqa: E402
 
 
@@ -112,16 +113,7 @@ def test_a_failing_matrix_keeps_the_picture(app, monkeypatch):
     import polar2d.scene.reflection as scene_refl
 
     M = app.figure.M.copy()
-    real = scene_refl.polar
-    calls = []
-
-    def flaky(*args, **kw):
-        calls.append(1)
-        if len(calls) == 1:
-            raise RuntimeError("flaky")
-        return real(*args, **kw)
-
-    monkeypatch.setattr(scene_refl, "polar", flaky)
+    fail_once(monkeypatch, scene_refl, "polar")
     app.matrix.preset.value = "shear"
     assert "flaky" in app.matrix.message.value
     assert np.allclose(app.figure.M, M)

@@ -15,6 +15,7 @@ from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.trs import TRSScene, trs_parts  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 
+from .conftest import fail_once  # noqa: E402
 from .painters import assert_same_primitives, paint_both_ways  # noqa: E402
 
 ROT90 = TRS_PRESETS["rotation 90° + translation"]
@@ -206,16 +207,7 @@ def test_a_failing_end_keeps_the_picture(app, monkeypatch):
     import polar2d.scene.trs as scene_trs
 
     A = app.figure.A1.copy()
-    real = scene_trs.interp_polar
-    calls = []
-
-    def flaky(*args, **kw):
-        calls.append(1)
-        if len(calls) == 1:
-            raise RuntimeError("flaky")
-        return real(*args, **kw)
-
-    monkeypatch.setattr(scene_trs, "interp_polar", flaky)
+    fail_once(monkeypatch, scene_trs, "interp_polar")
     app.matrix.preset.value = "true TRS"
     assert "flaky" in app.matrix.message.value
     assert np.allclose(app.figure.A1, A)
