@@ -252,8 +252,8 @@ class InterpScene(BlendScene):
             (f"t = {self.t:.2f}", "black", False),
             (f"lerp det = {fmt(self.det_lerp, 3)}", ROLE["lerp"], True),
             (f"polar det = {fmt(self.det_polar, 3)}", ROLE["polar"], True),
-            (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], False),
-            (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], False),
+            (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], True),
+            (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], True),
         ]
         if "readout" in self.layout:
             x0, y0 = self.layout["readout"]
