@@ -11,6 +11,8 @@ from __future__ import annotations
 import html
 import json
 
+from polar2d.style import ROLE
+
 _HEAD = """<!DOCTYPE html>
 <html lang="en">
 <head>
@@ -19,10 +21,10 @@ _HEAD = """<!DOCTYPE html>
 <title>{title}</title>
 <style>
   body {{ font-family: system-ui, sans-serif; margin: 1.5em auto; max-width: 72em;
-         padding: 0 1em; color: #222; background: #fff; }}
+         padding: 0 1em; color: {ink}; background: white; }}
   h1 {{ font-size: 1.4em; margin: 0 0 0.3em; }}
   p.caption {{ margin: 0 0 1em; font-size: 1.05em; }}
-  #p2-frame {{ width: 100%; height: auto; border: 1px solid #ccc; display: block; }}
+  #p2-frame {{ width: 100%; height: auto; border: 1px solid {frame}; display: block; }}
   .p2-controls {{ display: flex; align-items: center; gap: 1em; margin-top: 0.8em;
                   font-size: 1.2em; }}
   #p2-play {{ font-size: 1em; min-width: 5.5em; padding: 0.3em 0.8em; }}
@@ -115,5 +117,7 @@ def html_page(title: str, caption: str, times, fps: float, hold: float, size=(80
         times=json.dumps([round(float(t), 6) for t in times]),
         step_ms=round(1000.0 / fps, 3),
         hold_ms=round(1000.0 * hold, 3),
+        ink=ROLE["ink"],
+        frame=ROLE["grid"],
     )
     return head, _TAIL
