@@ -850,6 +850,17 @@ def check_slider_moves_figure(
     return before_txt, after_txt
 
 
+def wait_message(scope, timeout: float = 10.0) -> str:
+    """Poll until the ``.p2-message`` lines in ``scope`` say something; their text."""
+    messages = scope.locator(".p2-message")
+    deadline = time.monotonic() + timeout
+    text = ""
+    while time.monotonic() < deadline and not text:
+        text = " ".join(t.strip() for t in messages.all_inner_texts()).strip()
+        time.sleep(0.1)
+    return text
+
+
 def check_bad_entry(page, app, figure_cls: str, bad: str = "1.5x") -> str:
     """Type a malformed matrix entry + Enter: a message appears, the figure stays put."""
     canvas = figure_canvas(app, figure_cls)
@@ -858,12 +869,7 @@ def check_bad_entry(page, app, figure_cls: str, bad: str = "1.5x") -> str:
     entry.click()
     entry.fill(bad)
     entry.press("Enter")
-    messages = app.locator(".p2-message")
-    deadline = time.monotonic() + 10
-    text = ""
-    while time.monotonic() < deadline and not text:
-        text = " ".join(t.strip() for t in messages.all_inner_texts()).strip()
-        time.sleep(0.1)
+    text = wait_message(app)
     assert text, f"typing {bad!r} + Enter into a matrix entry showed no .p2-message"
     settle(page, 0.8)
     assert canvas.is_visible(), f"the .{figure_cls} figure vanished after a bad entry"

@@ -150,18 +150,26 @@ def drag_tip(page, canvas, panel, tip, target) -> None:
     harness.drag_on_canvas(page, canvas, start, end)
 
 
+def open_app(page, lab_server, notebook, figure_cls, name):
+    """Run ``notebook`` in Lab; the app holding ``figure_cls`` and its painted canvas."""
+    run_notebook(page, lab_server, notebook)
+    assert_clean(page, name, console=False)
+    app = harness.app_root(page, figure_cls)
+    canvas = harness.figure_canvas(app, figure_cls)
+    canvas.scroll_into_view_if_needed()
+    harness.wait_canvases_painted(page)
+    return app, canvas
+
+
 def test_drag_knob_explorer(lab_page, lab_server, shots):
     """Drag the tip of Me₁: m11 and m21 follow, m12 and m22 stay, r(θ) changes."""
     require_widgets()
     from polar2d.apps.knob import knob_explorer
 
     page = lab_page
-    run_notebook(page, lab_server, "zz_browser_knob.ipynb")
-    assert_clean(page, "knob explorer", console=False)
-    app = harness.app_root(page, "p2-knob-figure")
-    canvas = harness.figure_canvas(app, "p2-knob-figure")
-    canvas.scroll_into_view_if_needed()
-    harness.wait_canvases_painted(page)
+    app, canvas = open_app(
+        page, lab_server, "zz_browser_knob.ipynb", "p2-knob-figure", "knob explorer"
+    )
     shoot = shooter(page, shots, "lab-knob-drag", app)
     M = read_matrix(harness.matrix_entries(app))
     scene = knob_explorer(M).figure  # the same picture, in Python: where the tips are
@@ -204,12 +212,9 @@ def drag_interp_m1(page, lab_server, shots, target, label) -> tuple:
     require_widgets()
     from polar2d.apps.interp import interp_explorer
 
-    run_notebook(page, lab_server, "zz_browser_interp.ipynb")
-    assert_clean(page, "interp explorer", console=False)
-    app = harness.app_root(page, "p2-interp-figure")
-    canvas = harness.figure_canvas(app, "p2-interp-figure")
-    canvas.scroll_into_view_if_needed()
-    harness.wait_canvases_painted(page)
+    app, canvas = open_app(
+        page, lab_server, "zz_browser_interp.ipynb", "p2-interp-figure", "interp explorer"
+    )
     shoot = shooter(page, shots, f"lab-interp-drag-{label}", app)
     values = harness.matrix_entries(app)
     assert len(values) == 8, f"expected M0 and M1 boxes (8), found {len(values)}"

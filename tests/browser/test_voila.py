@@ -318,12 +318,7 @@ def test_custom_matrices_show(demo, shots):
     good = demo.digest()
     box.fill("1, x; 0, 1")
     box.press("Enter")
-    messages = page.locator(".p2-message")
-    deadline = time.monotonic() + 10
-    text = ""
-    while time.monotonic() < deadline and not text:
-        text = " ".join(t.strip() for t in messages.all_inner_texts()).strip()
-        time.sleep(0.1)
+    text = harness.wait_message(page)
     assert text, 'a bad custom M1 "1, x; 0, 1" showed no .p2-message'
     print(f"[{demo.screen}] bad custom M1 says: {text!r}")
     harness.settle(page, 0.8)
