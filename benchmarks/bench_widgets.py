@@ -112,7 +112,7 @@ def _reflection_case(n):
         dt = time.perf_counter() - t0
         if app.live.paints["live"] == before:
             raise RuntimeError("the step did not paint")
-        assert np.allclose(app.figure.M, mats[i]), "the figure did not follow"
+        assert np.allclose(app.model.M, mats[i]), "the figure did not follow"
         return dt
 
     return step
@@ -199,16 +199,16 @@ def _cases(n):
     deg, ts = _degrees(n), _ts(n)
 
     def knob_ok(app, v):
-        assert abs(np.degrees(app.figure.theta) - v) < 1e-6
+        assert abs(np.degrees(app.model.theta) - v) < 1e-6
 
     def t_ok(app, v):
-        assert abs(app.figure.t - v) < 1e-9
+        assert abs(app.model.t - v) < 1e-9
 
     def lec_t_ok(app, v):
-        assert abs(app.figure.interp.t - v) < 1e-9
+        assert abs(app.model.interp.t - v) < 1e-9
 
     def lec_theta_ok(app, v):
-        assert abs(np.degrees(app.figure.knob.theta) - v) < 1e-6
+        assert abs(np.degrees(app.model.knob.theta) - v) < 1e-6
 
     return {
         "knob explorer θ (canvas)": lambda: _slider_case(

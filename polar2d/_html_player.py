@@ -35,19 +35,19 @@ _HEAD = """<!DOCTYPE html>
 <body>
 <h1>{title}</h1>
 <p class="caption">{caption}</p>
-<img id="p2-frame" alt="frame of the animation: naive lerp (left) and polar interpolation
- (right)" width="{width}" height="{height}">
+<img id="p2-frame" alt="{alt}" width="{width}" height="{height}">
 <div class="p2-controls">
   <button id="p2-play" type="button">&#9654; Play</button>
   <input id="p2-t" type="range" min="0" max="{last}" step="1" value="0"
-         aria-label="t, the interpolation parameter">
-  <output id="p2-label" for="p2-t">t = 0.000</output>
+         aria-label="{what}">
+  <output id="p2-label" for="p2-t">{first}</output>
 </div>
-<p>Drag the slider (or use the arrow keys on it) to scrub t from 0 to 1; the space
+<p>Drag the slider (or use the arrow keys on it) to scrub {what}; the space
 bar plays and pauses.</p>
 <script>
 "use strict";
 const P2_TIMES = {times};
+const P2_LABELS = {labels};
 const P2_STEP_MS = {step_ms};
 const P2_HOLD_MS = {hold_ms};
 const P2_FRAMES = ["""
@@ -66,7 +66,7 @@ _TAIL = """
     i = Math.max(0, Math.min(last, i));
     img.src = P2_FRAMES[i];
     slider.value = String(i);
-    label.textContent = "t = " + P2_TIMES[i].toFixed(3);
+    label.textContent = P2_LABELS[i];
   }
   function tick() {
     let i = Number(slider.value) + 1;
@@ -97,8 +97,22 @@ _TAIL = """
 """
 
 
-def html_page(title: str, caption: str, times, fps: float, hold: float, size=(800, 360)):
+def html_page(
+    title: str,
+    caption: str,
+    times,
+    fps: float,
+    hold: float,
+    size=(800, 360),
+    labels=None,
+    what: str = "t from 0 to 1",
+    alt: str = "frame of the animation: naive lerp (left) and polar interpolation (right)",
+):
     """The text before and after the frame list of an HTML export.
+
+    ``labels`` are the texts shown beside the slider, one per frame (default
+    ``"t = 0.000"`` from ``times``); ``what`` names what the slider scrubs, ``alt``
+    describes the picture.
 
     Examples
     --------
@@ -107,7 +121,14 @@ def html_page(title: str, caption: str, times, fps: float, hold: float, size=(80
     True
     >>> "http" in head + tail
     False
+    >>> '"θ = 90.0°"' in html_page("knob", "", [0, 1], 20, 0, labels=["θ = 0.0°", "θ = 90.0°"])[0]
+    True
     """
+    if labels is None:
+        labels = [f"t = {float(t):.3f}" for t in times]
+    labels = [str(x) for x in labels]
+    if len(labels) != len(times):
+        raise ValueError(f"labels: {len(labels)} for {len(times)} frames")
     head = _HEAD.format(
         title=html.escape(title),
         caption=html.escape(caption),
@@ -115,6 +136,10 @@ def html_page(title: str, caption: str, times, fps: float, hold: float, size=(80
         height=int(size[1]),
         last=len(times) - 1,
         times=json.dumps([round(float(t), 6) for t in times]),
+        labels=json.dumps(labels, ensure_ascii=False).replace("</", "<\\/"),
+        first=html.escape(labels[0]),
+        what=html.escape(what),
+        alt=html.escape(alt),
         step_ms=round(1000.0 / fps, 3),
         hold_ms=round(1000.0 * hold, 3),
         ink=ROLE["ink"],

@@ -202,7 +202,29 @@ function render({ model, el }) {
     }
     return host;
   }
-  requestAnimationFrame(attach);
+  // the canvas is a picture with a name, the readouts are announced when they change
+  function decorate() {
+    const h = attach();
+    if (!h) return;
+    for (const c of h.querySelectorAll(".p2-canvas")) {
+      c.setAttribute("role", "img");
+      c.setAttribute("aria-label", model.get("label"));
+    }
+    for (const r of h.querySelectorAll(".p2-readout, .p2-message")) {
+      r.setAttribute("aria-live", "polite");
+    }
+  }
+  requestAnimationFrame(decorate);
+  model.on("change:label", decorate);
+  // ipycanvas keeps every key a focused canvas gets, Tab included: let Tab leave it
+  function onTab(e) {
+    if (e.key !== "Tab" || e.ctrlKey || e.metaKey || e.altKey) return;
+    const h = attach();
+    const t = e.target;
+    if (!h || !t || !t.closest || !h.contains(t) || !t.closest(".p2-canvas")) return;
+    e.stopImmediatePropagation();  // the browser moves the focus (the default is kept)
+  }
+  window.addEventListener("keydown", onTab, true);
   const inVoila = document.body.hasAttribute("data-voila");  // Voila's page says so
   if (model.get("scope") === "auto" && inVoila) document.body.classList.add("p2-voila");
   function onKey(e) {
@@ -225,7 +247,10 @@ function render({ model, el }) {
     model.send({ key: key });
   }
   window.addEventListener("keydown", onKey, true);
-  return () => window.removeEventListener("keydown", onKey, true);
+  return () => {
+    window.removeEventListener("keydown", onKey, true);
+    window.removeEventListener("keydown", onTab, true);
+  };
 }
 export default { render };
 """
@@ -233,6 +258,10 @@ export default { render };
 
 class Hotkeys(anywidget.AnyWidget):
     """Keyboard shortcuts for one app, with a one-line legend of them.
+
+    It also gives the app's canvas its accessible name (``label``, as ``aria-label``
+    with ``role="img"``), marks the readouts and the message line ``aria-live``, and
+    lets Tab and Shift+Tab leave a focused canvas (ipycanvas keeps every key).
 
     Parameters
     ----------
@@ -254,6 +283,8 @@ class Hotkeys(anywidget.AnyWidget):
         " padding: 2px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }}"
     )
     key_names = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    #: the accessible name of the app's canvas (its ``aria-label``)
+    label = traitlets.Unicode("").tag(sync=True)
     legend = traitlets.Unicode("").tag(sync=True)
     scope = traitlets.Unicode("app").tag(sync=True)
 

@@ -40,6 +40,9 @@ MIN_DPI, MAX_DPI = 30.0, 300.0  # 240 x 96 px .. 2400 x 960 px
 MIN_FPS, MAX_FPS = 0.1, 50.0  # a GIF frame lasts a whole number of 1/100 s: 2 .. 1000
 MAX_HOLD = 10.0  # seconds the first and the last frame stay up
 
+#: an app's HTML page shows its scene at this fraction of its pixels (1800 -> 1200 wide)
+APP_PAGE_SCALE = 2.0 / 3.0
+
 # Output format by file extension.
 FORMATS = {".gif": "gif", ".html": "html", ".htm": "html"}
 
@@ -104,9 +107,16 @@ def render_frames(
         yield Image.fromarray(rgba[..., :3].copy(), "RGB")
 
 
-def _palette_image(im):
-    """``im`` with an adaptive palette of 256 colours (the GIF and the PNG frames)."""
-    return im.quantize(colors=256)
+def _palette_image(im, fast=False):
+    """``im`` with an adaptive palette of 256 colours (the GIF and the PNG frames).
+
+    ``fast`` takes the fast octree palette (app pages: many large frames) instead of
+    median cut, a little less exact.
+    """
+    from PIL import Image
+
+    method = Image.Quantize.FASTOCTREE if fast else Image.Quantize.MEDIANCUT
+    return im.quantize(colors=256, method=method)
 
 
 def write_gif(frames: Iterable, fp, fps: float, hold: float = 0.5) -> int:
@@ -164,9 +174,9 @@ def _write_gif_frame(fp, im, offset, transparency, duration: float) -> None:
     fp.write(b"".join(GifImagePlugin.getdata(im, offset, **params)))
 
 
-def _png_data_url(im) -> str:
+def _png_data_url(im, fast=False) -> str:
     buf = io.BytesIO()
-    _palette_image(im).save(buf, format="PNG")
+    _palette_image(im, fast).save(buf, format="PNG")
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 
@@ -236,16 +246,84 @@ def export_animation(
     _check_bounds(frames, fps, dpi, hold)
     times = frame_times(frames)
     images = render_frames(M0, M1, times, shape, presentation, dpi)
+    try:
+        if fmt == "gif":
+            with _replacing(output, "wb") as fp:
+                return write_gif(images, fp, fps, hold)
+        with _replacing(output, "w") as fp:
+            return write_html(images, times, fp, fps, hold, title, caption)
+    finally:
+        images.close()
+
+
+def write_app_html(app, path, frames: int = 41, fps: float = 20.0, hold: float = 0.5) -> Path:
+    """One self-contained page that sweeps ``app`` over its own sweep (no kernel needed).
+
+    The frames are the app's scene painted by matplotlib at each step of
+    :meth:`polar2d.apps.base.App.sweep_frames` (t, or theta for the knob); the app's
+    model is put back where it was afterwards. Returns the path written.
+    """
+    output = Path(path)
+    _check_bounds(max(int(frames), 2), fps, 100.0, hold)
+    plan = app.sweep_frames(frames)
+    labels = [label for label, _ in plan]
+    images = _app_frames(app, [changes for _, changes in plan])
+    try:
+        with _replacing(output, "w") as fp:
+            n = 0
+            tail = ""
+            for im in images:
+                if n == 0:
+                    head, tail = html_page(
+                        app.title,
+                        app.describe().split(":")[0] + ".",
+                        np.linspace(0.0, 1.0, len(plan)),
+                        fps,
+                        hold,
+                        size=im.size,
+                        labels=labels,
+                        what=app.sweep_what,
+                        alt=f"{app.title}: the picture at each step of the slider",
+                    )
+                    fp.write(head)
+                fp.write(f'{"," if n else ""}\n"{_png_data_url(im, fast=True)}"')
+                n += 1
+            fp.write(tail)
+    finally:
+        images.close()
+    return output
+
+
+def _app_frames(app, steps, scale=APP_PAGE_SCALE):
+    """Yield an RGB image of ``app``'s scene after each change in ``steps``; then restore."""
+    from PIL import Image
+
+    from polar2d.paint import mpl
+
+    model, good = app.model, app.model.state()
+    painter = mpl.FramePainter(model.scene, scale)
+    try:
+        for changes in steps:
+            model.update(**changes)
+            yield Image.fromarray(painter.frame(), "RGB")
+    finally:
+        model.update(**good)
+
+
+@contextlib.contextmanager
+def _replacing(output: Path, mode: str):
+    """A file object that replaces ``output`` only once the block has written it all.
+
+    It writes to a hidden temporary name next to ``output`` and moves it into place at
+    the end, so a failure or an interruption never leaves a half-written file behind.
+    """
     tmp = None
     try:
         with _signals_held():
             fd, tmp = tempfile.mkstemp(suffix=output.suffix, prefix=".polar2d-", dir=output.parent)
-        if fmt == "gif":
-            with os.fdopen(fd, "wb") as fp:
-                n = write_gif(images, fp, fps, hold)
-        else:
-            with os.fdopen(fd, "w", encoding="utf-8") as fp:
-                n = write_html(images, times, fp, fps, hold, title, caption)
+        kw = {} if "b" in mode else {"encoding": "utf-8"}
+        with os.fdopen(fd, mode, **kw) as fp:
+            yield fp
         # mkstemp makes the file private (0600); give it the permissions of a new file
         umask = os.umask(0)
         os.umask(umask)
@@ -253,10 +331,8 @@ def export_animation(
         os.replace(tmp, output)
         tmp = None
     finally:
-        images.close()
         if tmp is not None:
             Path(tmp).unlink(missing_ok=True)
-    return n
 
 
 @contextlib.contextmanager

@@ -24,7 +24,7 @@ def app():
 
 def test_defaults(app):
     assert isinstance(app, ReflectionExplorer)
-    assert np.allclose(app.figure.M, PRESETS["reflection"])
+    assert np.allclose(app.model.M, PRESETS["reflection"])
     assert "p2-reflection-figure" in app.live.widget._dom_classes
     assert "p2-readout" in app.readout._dom_classes
     assert (app.live.widget.width, app.live.widget.height) == (1800, 720)
@@ -62,40 +62,40 @@ def test_the_negative_axis_is_dashed():
 
 def test_det_positive_forms_agree(app):
     app.matrix.preset.value = "rotation + stretch"
-    f = app.figure
+    f = app.model
     assert f.det_M > 0
     assert np.allclose(f.Q, f.R) and np.allclose(f.P, f.S)
     assert f.mirror_deg is None
     assert f.p_refl.title == "M = Q P, Q orthogonal"
     app.matrix.preset.value = "reflection"
-    assert app.figure.p_refl.title == "M = Q P, Q a reflection"
+    assert app.model.p_refl.title == "M = Q P, Q a reflection"
 
 
 def test_presets_change_the_scene(app):
-    before = [it.points.copy() for it in app.figure.p_rot.live if hasattr(it, "points")]
+    before = [it.points.copy() for it in app.model.p_rot.live if hasattr(it, "points")]
     app.matrix.preset.value = "degenerate knob"
-    after = [it.points for it in app.figure.p_rot.live if hasattr(it, "points")]
+    after = [it.points for it in app.model.p_rot.live if hasattr(it, "points")]
     assert not all(np.allclose(a, b) for a, b in zip(before, after, strict=False))
-    assert np.allclose(app.figure.M, PRESETS["degenerate knob"])
+    assert np.allclose(app.model.M, PRESETS["degenerate knob"])
 
 
 def test_bad_entry_keeps_the_state(app):
-    M = app.figure.M.copy()
+    M = app.model.M.copy()
     app.matrix.entries[0].value = "x"
     assert "not a number" in app.matrix.message.value
-    assert np.allclose(app.figure.M, M)
+    assert np.allclose(app.model.M, M)
     app.matrix.set_value([[1, 2], [2, 4]])
     assert app.matrix.message.value.startswith("M is singular")
-    assert np.allclose(app.figure.M, M)
+    assert np.allclose(app.model.M, M)
 
 
 def test_typed_matrix_and_reset(app):
     app.matrix.set_value([[0, 2], [1, 0]])  # det -2
-    assert app.figure.det_M == pytest.approx(-2.0)
-    assert np.allclose(app.figure.Q @ app.figure.P, [[0, 2], [1, 0]])
+    assert app.model.det_M == pytest.approx(-2.0)
+    assert np.allclose(app.model.Q @ app.model.P, [[0, 2], [1, 0]])
     assert "Q = " in app.readout.value
     app.hotkey_widget.press("r")
-    assert np.allclose(app.figure.M, PRESETS["reflection"])
+    assert np.allclose(app.model.M, PRESETS["reflection"])
 
 
 def test_savefig_writes_a_png(app, tmp_path):
@@ -104,16 +104,16 @@ def test_savefig_writes_a_png(app, tmp_path):
 
 
 def test_both_painters_paint_the_same_scene(app, monkeypatch):
-    _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.figure.scene)
+    _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.model.scene)
     assert_same_primitives(file_live, canvas_live)
-    assert_same_primitives(canvas_live, primitives(app.figure.scene, "live"))
+    assert_same_primitives(canvas_live, primitives(app.model.scene, "live"))
 
 
 def test_a_failing_matrix_keeps_the_picture(app, monkeypatch):
     import polar2d.scene.reflection as scene_refl
 
-    M = app.figure.M.copy()
+    M = app.model.M.copy()
     fail_once(monkeypatch, scene_refl, "polar")
     app.matrix.preset.value = "shear"
     assert "flaky" in app.matrix.message.value
-    assert np.allclose(app.figure.M, M)
+    assert np.allclose(app.model.M, M)

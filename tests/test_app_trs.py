@@ -28,8 +28,8 @@ def app():
 
 def test_defaults(app):
     assert isinstance(app, TRSExplorer)
-    assert np.allclose(app.figure.A, TRS_PRESETS["shear + translation"])
-    assert np.allclose(app.figure.A0, np.eye(3))
+    assert np.allclose(app.model.A, TRS_PRESETS["shear + translation"])
+    assert np.allclose(app.model.A0, np.eye(3))
     assert app.matrix.preset.value == "shear + translation"
     assert "p2-trs-explorer" in app._dom_classes
     assert "p2-trs-figure" in app.live.widget._dom_classes
@@ -37,14 +37,14 @@ def test_defaults(app):
     assert "p2-readout" in app.readout._dom_classes
     assert app.player.widget.repeat is False
     assert (app.live.widget.width, app.live.widget.height) == (1800, 720)
-    assert app.figure.t == 0.0
-    assert np.allclose(app.figure.M_polar, np.eye(3))
+    assert app.model.t == 0.0
+    assert np.allclose(app.model.M_polar, np.eye(3))
 
 
 def test_rotation_90_halfway(app):
     app.matrix.preset.value = "rotation 90° + translation"
     app.t.value = 0.5
-    f = app.figure
+    f = app.model
     assert f.t == 0.5
     assert f.det_polar == pytest.approx(1.0)
     assert f.det_lerp == pytest.approx(0.5)
@@ -81,15 +81,15 @@ def test_view_covers_every_frame(name):
 
 
 def test_end_readout_and_old_doctest(app):
-    G = app.figure.R_trs.T @ app.figure.R_trs
+    G = app.model.R_trs.T @ app.model.R_trs
     assert abs(G[0, 1]) > 0.5
     assert "not</b> a rotation" in app.readout.value
     app.matrix.preset.value = "true TRS"
-    G = app.figure.R_trs.T @ app.figure.R_trs
+    G = app.model.R_trs.T @ app.model.R_trs
     assert abs(G[0, 1]) < 1e-12
     assert "here the read-off is a rotation" in app.readout.value
-    assert np.allclose(app.figure.scales, [1.5, 0.7])
-    assert np.allclose(app.figure.R_polar @ app.figure.S_polar, TRS_PRESETS["true TRS"][:2, :2])
+    assert np.allclose(app.model.scales, [1.5, 0.7])
+    assert np.allclose(app.model.R_polar @ app.model.S_polar, TRS_PRESETS["true TRS"][:2, :2])
     assert "p2-trs-table" in app.readout.value
 
 
@@ -99,57 +99,57 @@ def _current_f(panel):
 
 def test_presets_change_the_scene(app):
     app.t.value = 0.5
-    seen = [_current_f(app.figure.p_trs)]
-    texts = {tuple(getattr(it, "text", "") for it in app.figure.p_parts.live)}
+    seen = [_current_f(app.model.p_trs)]
+    texts = {tuple(getattr(it, "text", "") for it in app.model.p_parts.live)}
     for name in ["true TRS", "rotation 90° + translation", "stretch, rotate, shear"]:
         app.matrix.preset.value = name
-        assert np.allclose(app.figure.A1, TRS_PRESETS[name])
-        F = _current_f(app.figure.p_trs)
+        assert np.allclose(app.model.A1, TRS_PRESETS[name])
+        F = _current_f(app.model.p_trs)
         assert not any(np.allclose(F, G) for G in seen)
         seen.append(F)
-        texts.add(tuple(getattr(it, "text", "") for it in app.figure.p_parts.live))
+        texts.add(tuple(getattr(it, "text", "") for it in app.model.p_parts.live))
     assert len(texts) == 4
 
 
 def test_start_keyframe(app):
     app.start.preset.value = "true TRS"
-    assert np.allclose(app.figure.A0, TRS_PRESETS["true TRS"])
+    assert np.allclose(app.model.A0, TRS_PRESETS["true TRS"])
     app.t.value = 0.0
-    assert np.allclose(app.figure.M_polar, TRS_PRESETS["true TRS"])
-    assert np.allclose(app.figure.T_t, TRS_PRESETS["true TRS"][:2, 2])
+    assert np.allclose(app.model.M_polar, TRS_PRESETS["true TRS"])
+    assert np.allclose(app.model.T_t, TRS_PRESETS["true TRS"][:2, 2])
 
 
 def test_bad_entry_keeps_the_state(app):
     app.t.value = 0.4
-    A = app.figure.A1.copy()
+    A = app.model.A1.copy()
     app.matrix.entries[0].value = "abc"
     assert "not a number" in app.matrix.message.value
-    assert np.allclose(app.figure.A1, A)
+    assert np.allclose(app.model.A1, A)
     # a singular end is refused with the input's message
     app.matrix.entries[0].value = "0"
     app.matrix.entries[1].value = "0"
     assert app.matrix.message.value.startswith("A1 is")
-    assert np.allclose(app.figure.A1, A)
-    assert app.figure.t == 0.4
+    assert np.allclose(app.model.A1, A)
+    assert app.model.t == 0.4
     app.start.set_value([[1, 2, 0], [2, 4, 0], [0, 0, 1]])
     assert app.start.message.value.startswith("A0 is singular")
-    assert np.allclose(app.figure.A0, np.eye(3))
+    assert np.allclose(app.model.A0, np.eye(3))
 
 
 def test_ghosts_add_frames(app):
-    n = len(app.figure.p_trs.live)
+    n = len(app.model.p_trs.live)
     app.ghosts.value = True
-    assert app.figure.ghosts
-    assert len(app.figure.p_trs.live) == n + 3
+    assert app.model.ghosts
+    assert len(app.model.p_trs.live) == n + 3
     app.ghosts.value = False
-    assert len(app.figure.p_trs.live) == n
+    assert len(app.model.p_trs.live) == n
 
 
 def test_hotkeys(app):
     keys = app.hotkey_widget
     keys.press("ArrowRight")
     assert app.t.value == pytest.approx(0.05)
-    assert app.figure.t == pytest.approx(0.05)
+    assert app.model.t == pytest.approx(0.05)
     keys.press("ArrowRight")
     keys.press("ArrowLeft")
     assert app.t.value == pytest.approx(0.05)
@@ -164,23 +164,23 @@ def test_hotkeys(app):
     app.t.value = 0.7
     keys.press("r")
     assert app.t.value == 0.0
-    assert np.allclose(app.figure.A1, TRS_PRESETS["shear + translation"])
+    assert np.allclose(app.model.A1, TRS_PRESETS["shear + translation"])
     assert keys.pressed == ["ArrowRight"] * 2 + ["ArrowLeft"] * 3 + ["Space"] * 2 + ["r"]
 
 
 def test_player_drives_t(app):
     play = app.player
     play.widget.value = play.hold + play.steps // 2
-    assert app.figure.t == pytest.approx(0.5)
+    assert app.model.t == pytest.approx(0.5)
     play.widget.value = play.widget.max
-    assert app.figure.t == 1.0
+    assert app.model.t == 1.0
 
 
 def test_callback_errors_become_messages(app, monkeypatch):
     def boom(**kw):
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(app.figure, "update", boom)
+    monkeypatch.setattr(app.model, "update", boom)
     app.t.value = 0.3
     assert "boom" in app.message.value
 
@@ -198,17 +198,17 @@ def test_both_painters_paint_the_same_scene(app, monkeypatch):
     app.matrix.preset.value = "rotation 90° + translation"
     app.ghosts.value = True
     app.t.value = 0.35
-    _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.figure.scene)
+    _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.model.scene)
     assert_same_primitives(file_live, canvas_live)
-    assert_same_primitives(canvas_live, primitives(app.figure.scene, "live"))
+    assert_same_primitives(canvas_live, primitives(app.model.scene, "live"))
 
 
 def test_a_failing_end_keeps_the_picture(app, monkeypatch):
     import polar2d.scene.trs as scene_trs
 
-    A = app.figure.A1.copy()
+    A = app.model.A1.copy()
     fail_once(monkeypatch, scene_trs, "interp_polar")
     app.matrix.preset.value = "true TRS"
     assert "flaky" in app.matrix.message.value
-    assert np.allclose(app.figure.A1, A)
+    assert np.allclose(app.model.A1, A)
     assert np.allclose(app.matrix.value, A)

@@ -100,10 +100,10 @@ def test_bad_entry_gives_a_message_and_keeps_the_matrix(text, words):
 
 def test_huge_entries_are_refused():
     app = widgets.knob_explorer()
-    good = app.figure.M.copy()
+    good = app.model.M.copy()
     app.matrix.entries[0].value = "1e300"
     assert "too large" in app.matrix.message.value
-    assert_allclose(app.figure.M, good)
+    assert_allclose(app.model.M, good)
 
 
 def test_entries_accept_fractions_and_a_decimal_comma():
@@ -159,7 +159,7 @@ def test_css_classes_for_the_browser_tests():
 
 def test_knob_slider_moves_the_shapes_and_the_readout():
     app = widgets.knob_explorer()
-    f = app.figure
+    f = app.model
     (before,) = polys(f.p_shape, ROLE["rot"])
     painted = app.live.paints["live"]
     text = app.readout.value
@@ -183,46 +183,46 @@ def test_snap_gives_the_atan2_angle(name):
     app.snap.click()
     M = widgets.PRESETS[name]
     assert_allclose(app.theta.value, _atan2_deg(M), atol=1e-9)
-    assert abs(app.figure.residual) < 1e-12
+    assert abs(app.model.residual) < 1e-12
     assert "class='p2-residual'>0.000<" in app.readout.value
     if name == "degenerate knob":
-        assert app.figure.verdict == "degenerate"
+        assert app.model.verdict == "degenerate"
     else:
-        assert app.figure.verdict == "polar"
+        assert app.model.verdict == "polar"
         assert "trace ≥ 0 ✓" in app.readout.value
 
 
 def test_the_two_zeros_are_told_apart():
     # rotation 180° at theta = 0: R^T M = -I is symmetric, but it is not the polar S
     app = widgets.knob_explorer(widgets.PRESETS["rotation 180°"])
-    assert abs(app.figure.residual) < 1e-12
-    assert app.figure.verdict == "half-turn"
+    assert abs(app.model.residual) < 1e-12
+    assert app.model.verdict == "half-turn"
     assert "✓" not in app.readout.value
     assert "half a turn" in app.readout.value and "other zero" in app.note.value
-    assert "half a turn" in texts(app.figure.p_res)
+    assert "half a turn" in texts(app.model.p_res)
     app.theta.value = 180.0
-    assert app.figure.verdict == "polar" and "✓" in app.readout.value
+    assert app.model.verdict == "polar" and "✓" in app.readout.value
     assert app.note.value == ""
     # a stretch too: the other zero of rotation + stretch is theta* - 180
     app.matrix.preset.value = "rotation + stretch"
     app.theta.value = 60.0 - 180.0
-    assert app.figure.verdict == "half-turn"
+    assert app.model.verdict == "half-turn"
     app.theta.value = 60.0
-    assert app.figure.verdict == "polar"
+    assert app.model.verdict == "polar"
 
 
 def test_knob_can_hide_the_answer_until_snap():
     app = widgets.knob_explorer(widgets.PRESETS["shear"], show_answer=False)
     star = _atan2_deg(widgets.PRESETS["shear"])
     assert f"{star:.1f}°" not in app.readout.value
-    assert f"{star:.1f}" not in texts(app.figure.p_res)
-    assert not [it for it in app.figure.p_res.live if isinstance(it, Dots) and it.marker == "D"]
-    assert len([it for it in app.figure.p_circ.live if it.color == ROLE["star"]]) == 0
+    assert f"{star:.1f}" not in texts(app.model.p_res)
+    assert not [it for it in app.model.p_res.live if isinstance(it, Dots) and it.marker == "D"]
+    assert len([it for it in app.model.p_circ.live if it.color == ROLE["star"]]) == 0
     app.theta.value = round(star) + 1.0  # close, by hand
     assert "almost" in app.readout.value
     app.snap.click()
     assert f"{star:.1f}°" in app.readout.value
-    assert [it for it in app.figure.p_res.live if isinstance(it, Dots) and it.marker == "D"]
+    assert [it for it in app.model.p_res.live if isinstance(it, Dots) and it.marker == "D"]
     assert "✓" in app.readout.value
 
 
@@ -231,7 +231,7 @@ def test_snap_survives_the_browser_rounding_the_slider(make):
     # the browser rounds a value set from Python to the slider step and sends it back
     if make == "knob":
         app = widgets.knob_explorer(widgets.PRESETS["shear"])
-        view = app.figure
+        view = app.model
     else:
         app = widgets.lecture_demo("shear")
         view = app.knob
@@ -253,22 +253,22 @@ def test_knob_degenerate_is_explained_not_refused():
     assert app.matrix.message.value == ""
     assert "every" in app.note.value and "θ" in app.note.value
     app.theta.value = 77.0
-    assert abs(app.figure.residual) < 1e-12  # any theta works
-    assert "degenerate knob" in texts(app.figure.p_res)
+    assert abs(app.model.residual) < 1e-12  # any theta works
+    assert "degenerate knob" in texts(app.model.p_res)
     app.matrix.set_value(np.zeros((2, 2)))  # the zero matrix is degenerate too
-    assert app.figure.degenerate and "Degenerate" in app.note.value
+    assert app.model.degenerate and "Degenerate" in app.note.value
     app.matrix.preset.value = "shear"
     assert app.note.value == ""
 
 
 def test_knob_bad_entry_keeps_the_picture():
     app = widgets.knob_explorer([[0.0, -2.0], [2.0, 0.0]])
-    (before,) = polys(app.figure.p_shape, ROLE["M"])
+    (before,) = polys(app.model.p_shape, ROLE["M"])
     painted = app.live.paints["live"]
     app.matrix.entries[0].value = "two"
     assert "not a number" in app.matrix.message.value
-    assert_allclose(app.figure.M, [[0.0, -2.0], [2.0, 0.0]])
-    assert_allclose(polys(app.figure.p_shape, ROLE["M"])[0], before)
+    assert_allclose(app.model.M, [[0.0, -2.0], [2.0, 0.0]])
+    assert_allclose(polys(app.model.p_shape, ROLE["M"])[0], before)
     assert app.live.paints["live"] == painted
 
 
@@ -278,14 +278,14 @@ def test_knob_callback_errors_become_messages(monkeypatch):
     def broken(**kwargs):
         raise RuntimeError("draw failed")
 
-    monkeypatch.setattr(app.figure, "update", broken)
+    monkeypatch.setattr(app.model, "update", broken)
     app.theta.value = 10.0  # must not raise
     assert "draw failed" in app.matrix.message.value
 
 
 def test_knob_drag_moves_a_column_of_M():
     app = widgets.knob_explorer([[1.0, 0.0], [0.0, 1.0]])
-    f = app.figure
+    f = app.model
     tip = f.p_shape.to_pixels([1.0, 0.0])  # the tip of M e1
     assert f.handle_at(*tip) == 0
     assert f.handle_at(*(tip + 200)) is None
@@ -339,7 +339,7 @@ def test_knob_classes():
 
 def test_interp_slider_moves_the_shapes_and_the_numbers():
     app = widgets.interp_explorer()
-    f = app.figure
+    f = app.model
     (lerp0,) = polys(f.p_lerp, ROLE["lerp"])
     (polar0,) = polys(f.p_polar, ROLE["polar"])
     text = app.readout.value
@@ -361,7 +361,7 @@ def test_interp_shows_theta_t_and_the_stretch_ellipse():
     M1 = widgets.PRESETS["rotation + stretch"]
     app = widgets.interp_explorer(np.eye(2), M1)
     app.t.value = 0.5
-    f = app.figure
+    f = app.model
     assert_allclose(np.degrees(f.theta_t), 30.0)
     S1 = p2.polar(M1)[1]
     assert_allclose(f.S_t, 0.5 * (np.eye(2) + S1))
@@ -374,7 +374,7 @@ def test_interp_shows_theta_t_and_the_stretch_ellipse():
 def test_interp_collapse_is_drawn_and_said():
     app = widgets.interp_explorer(np.eye(2), widgets.PRESETS["rotation 180°"])
     app.t.value = 0.5
-    f = app.figure
+    f = app.model
     assert f.collapsed == "point"
     assert "collapsed to a point" in texts(f.p_lerp)
     dots = [it for it in f.p_lerp.live if isinstance(it, Dots)]
@@ -394,7 +394,7 @@ def test_interp_play_drives_t_with_holds_at_both_ends():
     assert app.t.value == 0.0
     app.play.value = p.hold + p.steps // 2
     assert_allclose(app.t.value, 0.5)
-    assert_allclose(app.figure.t, 0.5)
+    assert_allclose(app.model.t, 0.5)
     app.play.value = app.play.max
     assert app.t.value == 1.0
     app.play.value = app.play.max - p.hold  # the hold at the end
@@ -426,7 +426,7 @@ def test_interp_hotkeys_step_play_and_reset():
 
 def test_interp_drag_moves_a_column_of_M1():
     app = widgets.interp_explorer()
-    f = app.figure
+    f = app.model
     tip = f.p_polar.to_pixels([0.0, 1.0])  # M1 e1 of the quarter turn
     assert f.handle_at(*tip) == 0
     app.drag.down(*tip)
@@ -441,10 +441,10 @@ def test_interp_drag_moves_a_column_of_M1():
 
 def test_interp_ghosts_checkbox():
     app = widgets.interp_explorer()
-    n = len(app.figure.p_polar.live)
+    n = len(app.model.p_polar.live)
     app.ghosts.value = True
-    ghosts = [it for it in app.figure.p_polar.live if isinstance(it, Poly) and it.alpha < 0.1]
-    assert len(ghosts) == 3 and len(app.figure.p_polar.live) == n + 3
+    ghosts = [it for it in app.model.p_polar.live if isinstance(it, Poly) and it.alpha < 0.1]
+    assert len(ghosts) == 3 and len(app.model.p_polar.live) == n + 3
 
 
 @pytest.mark.parametrize(
@@ -459,10 +459,10 @@ def test_interp_singular_end_is_refused(entries):
     # the last entry made M1 singular: refused, with the last good end kept
     assert "M1 is" in app.end.message.value
     assert_allclose(app.end.value, good)
-    assert_allclose(app.figure.M1, good)
+    assert_allclose(app.model.M1, good)
     assert widgets.singular_message(good) is None
     assert_allclose(
-        polys(app.figure.p_lerp, ROLE["lerp"])[0],
+        polys(app.model.p_lerp, ROLE["lerp"])[0],
         shapes.letter_f() @ p2.lerp(np.eye(2), good, 0.5).T,
     )
 
@@ -472,11 +472,11 @@ def test_interp_near_singular_preset_is_usable_and_new_ends_update():
     app.t.value = 0.5
     app.end.preset.value = "near-singular"
     assert app.end.message.value == ""
-    assert_allclose(app.figure.M1, widgets.PRESETS["near-singular"])
+    assert_allclose(app.model.M1, widgets.PRESETS["near-singular"])
     app.start.preset.value = "shear"
-    assert_allclose(app.figure.M0, widgets.PRESETS["shear"])
+    assert_allclose(app.model.M0, widgets.PRESETS["shear"])
     lerp = p2.lerp(widgets.PRESETS["shear"], widgets.PRESETS["near-singular"], 0.5)
-    assert_allclose(app.figure.det_lerp, np.linalg.det(lerp))
+    assert_allclose(app.model.det_lerp, np.linalg.det(lerp))
     assert f"{np.linalg.det(lerp):.3f}" in app.readout.value
 
 
@@ -522,12 +522,12 @@ def test_lecture_demo_shows_the_matrices_on_the_slide():
     app.theta.value = 20.0
     A = p2.rotation(np.radians(20.0)).T @ widgets.PRESETS["rotation + stretch"]
     S = p2.polar(widgets.PRESETS["rotation + stretch"])[1]
-    shown = texts(app.figure.p_mats)
+    shown = texts(app.model.p_mats)
     for x in (*A.ravel(), *S.ravel()):
         assert f"{x + 0.0:.3f}" in shown
     assert "R(θ)ᵀM" in shown and "S = R(θ*)ᵀM" in shown
     app.t.value = 0.5
-    assert "polar det = " in texts(app.figure.interp.p_det)
+    assert "polar det = " in texts(app.model.interp.p_det)
 
 
 def test_lecture_demo_custom_pair():
@@ -565,7 +565,7 @@ def test_lecture_demo_drag_and_snap():
 
 def test_lecture_slide_is_big_and_its_text_readable():
     app = widgets.lecture_demo()
-    s = app.figure.scene
+    s = app.model.scene
     assert (s.width, s.height) == (2560, 1120)
     assert s.style.tick >= 0.025 * s.height  # the smallest text: 2.5 % of the height
     assert min(s.style.title, s.style.readout) > s.style.tick
@@ -577,17 +577,17 @@ def test_lecture_slide_is_big_and_its_text_readable():
 
 def test_knob_jump_explorer_finds_the_half_turn():
     app = widgets.knob_jump_explorer(value=0.999)
-    assert_allclose(np.degrees(app.figure.theta_star), 180.0)
+    assert_allclose(np.degrees(app.model.theta_star), 180.0)
     assert_allclose(app.halfway_angle(), 135.0)
     assert "180.0°" in app.readout.value
     painted = app.live.paints["live"]
     app.entry.value = 1.001
-    assert_allclose(np.degrees(app.figure.theta_star), 0.0, atol=1e-12)
+    assert_allclose(np.degrees(app.model.theta_star), 0.0, atol=1e-12)
     assert_allclose(app.halfway_angle(), 45.0)  # the spin reversed
-    assert app.figure.verdict == "polar"  # the knob stays snapped
+    assert app.model.verdict == "polar"  # the knob stays snapped
     assert app.live.paints["live"] == painted + 1
     app.entry.value = 1.0
-    assert app.figure.degenerate
+    assert app.model.degenerate
     # near det = 0 the rotation form stays put, the reflection form jumps
     app.family.value = list(FAMILIES)[1]
     assert app.entry.description == "m22"
@@ -596,13 +596,13 @@ def test_knob_jump_explorer_finds_the_half_turn():
     app.entry.value = -0.05
     q_neg = p2.polar(app.M, allow_reflection=True)[0]
     assert np.linalg.det(q_pos) > 0 > np.linalg.det(q_neg)
-    assert_allclose(app.figure.theta_star, 0.0)
+    assert_allclose(app.model.theta_star, 0.0)
     assert "det -1" in app.readout.value
 
 
 def test_a_drag_holds_the_axes_and_fits_them_when_let_go():
     app = widgets.interp_explorer()
-    f = app.figure
+    f = app.model
     lim = f.p_polar.xlim
     start, drop = f.p_polar.to_pixels([0.0, 1.0]), f.p_polar.to_pixels([0.6, 1.2])
     static = app.live.paints["static"]

@@ -1,10 +1,28 @@
-"""The apps of the lessons, one file each: its scene, its controls, its callbacks.
+"""The apps of the lessons, one file each, and their one registry, :data:`APPS`.
 
-- :mod:`.knob` -- turn theta until ``R(theta)^T M`` is symmetric;
-- :mod:`.interp` -- naive lerp against polar interpolation;
-- :mod:`.trs` -- the notes' pipeline: decompose T, R, S, interpolate each, compose;
-- :mod:`.reflection` -- det < 0: the rotation form against the reflection form;
-- :mod:`.lecture` -- one projector slide with hotkeys.
+Importing this package imports every module in it; each :class:`~.base.App` subclass
+with a ``name`` registers itself, in :data:`APPS` (name -> class). The factories in
+:mod:`polar2d.widgets`, the HTML pages, the benchmarks and the contract test all read
+:data:`APPS`, so a new app is one new file here (see ``docs/adding-an-app.md``).
 
 Read one with ``polar2d.apps.knob??`` in a notebook.
 """
+
+import importlib
+import pkgutil
+
+from .base import APPS, App
+
+__all__ = ["APPS", "App", "app_modules"]
+
+#: modules here that hold no app
+_SUPPORT = {"base", "inputs"}
+
+
+def app_modules():
+    """The names of the modules that hold an app, in file-name order."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__) if m.name not in _SUPPORT)
+
+
+for _name in app_modules():
+    importlib.import_module(f"{__name__}.{_name}")

@@ -1,21 +1,47 @@
-"""What every app has: a scene, its live canvas, a message line, savefig and hotkeys.
+"""What every app is: one construction path, one way to change, three ways to display.
 
-An app is an ``ipywidgets.VBox`` of class ``p2-app``. Its live path is one way:
-a control event calls the mathematics, the scene updates its items, and the
-canvas paints them (:meth:`App.repaint`). ``app.figure`` is the scene model (it
-holds the numbers the picture shows: ``residual``, ``det_lerp``...).
+An app is an ``ipywidgets.VBox`` of class ``p2-app``. :class:`App` builds it in one
+fixed order (a template method); a subclass fills in the hooks:
+
+1. :meth:`App._build` -- make the controls and ``self.model``, the scene model
+   (:mod:`polar2d.scene`): it holds what the picture shows and the numbers behind it;
+2. :meth:`App._keys` -- the hotkeys and their one-line legend;
+3. :meth:`App._wire` -- connect the controls with :meth:`App.on_change` and
+   :meth:`App.on_matrix`, which call :meth:`App.apply`;
+4. :meth:`App._layout` -- the children, with ``self.canvas`` and ``self.hotkey_widget``;
+5. :meth:`App._refresh` -- the readouts, read from ``self.model``.
+
+:meth:`App.apply` is the one way the state changes: the model updates (it computes
+first and commits last), the readouts follow, the canvas paints. When anything fails
+on the way, the model, the readouts and every input go back to the last good state and
+the message line says so: the picture, the numbers and the inputs always describe one
+state.
+
+Every app shows itself three ways from its one scene: live on the canvas; as a PNG in
+its display bundle, beside a one-line ``text/plain`` (GitHub, nbconvert, a book, a
+screen reader: :meth:`App._repr_mimebundle_`); and as a self-contained HTML page over
+its own sweep (:meth:`App.save_html`).
+
+Each subclass with a ``name`` is registered in :data:`APPS` when its module is
+imported (:mod:`polar2d.apps` imports them all).
 """
+
+import io
+import sys
 
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Hotkeys, Player, guarded, message_line, say, t_slider
+from ..controls import Hotkeys, Player, message_line, say, t_slider
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
 from ..scene.core import Panel
 from ..style import ROLE
 
-__all__ = ["App", "MatrixDrag"]
+__all__ = ["APPS", "App", "MatrixDrag"]
+
+#: name -> App subclass, in the order the modules register them
+APPS = {}
 
 _NOTEBOOK_CSS = f"""
 <style>
@@ -26,41 +52,274 @@ _NOTEBOOK_CSS = f"""
 
 
 class App(W.VBox):
-    """Base of the apps; subclasses set ``self.figure`` and call :meth:`_finish`."""
+    """Base of the apps: the construction order, the state, the displays.
 
-    figure = None
+    Class attributes a registered app sets
+    --------------------------------------
+    name : str
+        Its key in :data:`APPS` (``"knob"``).
+    title : str
+        What it is called in text (``"Knob explorer"``).
+    factory : str
+        The name of its factory function in its module (``"knob_explorer"``).
+    css_class, canvas_class : str
+        Classes of the app and of its canvas (tests and styles find them).
+    lesson : int
+        The lesson whose main app it is, or 0.
+    sweep : (key, start, stop) or None
+        What its HTML page sweeps: a state key of the model and its range
+        (:meth:`sweep_frames`); ``sweep_what`` says it in words.
+    hint : str
+        What a live front-end lets the student do (``"turn θ"``).
+
+    Attributes
+    ----------
+    model
+        The scene model: ``model.scene`` is what both painters paint, and
+        ``model.state()`` what :meth:`apply` changes.
+    live : polar2d.paint.canvas.LiveCanvas
+        ``live.widget`` is ``self.canvas``.
+    message : ipywidgets.HTML
+        The message line (class ``p2-message``).
+    hotkey_widget : polar2d.controls.Hotkeys
+        The hotkeys, their legend, and the canvas's accessible name.
+    """
+
+    name = ""
+    title = "App"
+    factory = ""
+    css_class = ""
     canvas_class = "p2-canvas"
+    lesson = 0
+    sweep = ("t", 0.0, 1.0)
+    sweep_what = "t from 0 to 1"
+    hint = "move its controls"
+    key_scope = "app"
 
-    def _start(self):
-        self.message = message_line()
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if cls.__dict__.get("name"):
+            APPS[cls.name] = cls
+
+    @classmethod
+    def factory_function(cls):
+        """The module-level function that makes this app (``knob_explorer``)."""
+        return getattr(sys.modules[cls.__module__], cls.factory)
+
+    def __init__(self, *args, **kwargs):
+        super().__init__()
         self.add_class("p2-app")
+        if self.css_class:
+            self.add_class(self.css_class)
+        self.message = message_line()
+        self._inputs = []  # (widget, read, write) of every control that sets the state
+        self._quiet = 0  # > 0 while the app itself writes its inputs
+        self._failed = False  # the message line holds a failure of the app's own
+        self._build(*args, **kwargs)
+        self.live = LiveCanvas(self.model.scene, css_class=self.canvas_class)
+        self.canvas = self.live.widget
+        keymap, legend = self._keys()
+        self.hotkey_widget = Hotkeys(
+            {k: self.guard(f) for k, f in keymap.items()},
+            legend=legend,
+            scope=self.key_scope,
+            report=self._say,
+        )
+        self._wire()
+        self.children = [W.HTML(self._css()), *self._layout()]
+        self._refresh()
+        self._good = self._start = self._snapshot()
+        self.repaint()
 
+    # -- hooks
+    def _build(self, *args, **kwargs):  # pragma: no cover - every app has its own
+        raise NotImplementedError
+
+    def _keys(self):
+        """``({key: action}, legend)``; the base gives R for reset."""
+        return {"r": self.reset}, "keys (pointer over the app): R reset"
+
+    def _wire(self):
+        """Connect the controls (:meth:`on_change`, :meth:`on_matrix`)."""
+
+    def _layout(self):  # pragma: no cover - every app has its own
+        raise NotImplementedError
+
+    def _refresh(self):
+        """Write the readouts from ``self.model`` (no maths here: read the model)."""
+
+    def summary(self):
+        """The state in a few words, for the text line (``"θ = 0°"``)."""
+        return ""
+
+    def reset(self):
+        """Back to the state the app started with, playing stopped."""
+        if getattr(self, "play", None) is not None:
+            self.play.playing = False
+        self._restore(self._start)
+
+    def _css(self):
+        return _NOTEBOOK_CSS
+
+    # -- the one way the state changes
+    def apply(self, **changes):
+        """Change the state: the model computes, the readouts follow, the canvas paints.
+
+        On any failure everything goes back to the last good state (model, readouts,
+        inputs) and the message line says what went wrong. Returns True on success.
+        """
+        try:
+            self.model.update(**changes)
+            self._refresh()
+        except Exception as err:  # noqa: BLE001 - the app must never show a traceback
+            self._say(self._recover(err))
+            return False
+        self._good = self._snapshot()
+        if self._failed:  # the app's own failure message is stale now
+            self._failed = False
+            self.message.value = ""
+        self.repaint()
+        return True
+
+    def _recover(self, err):
+        """Go back to the last good state after ``err``; the message that says so."""
+        self._failed = True
+        what = f"Something went wrong ({type(err).__name__}: {err})"
+        try:
+            self._restore(self._good)
+        except Exception as again:  # noqa: BLE001
+            return f"{what}, and going back failed too ({type(again).__name__}: {again})."
+        return f"{what}. The app keeps its last good state."
+
+    def state(self):
+        """What the app shows now (the model's state): a dict :meth:`apply` accepts."""
+        return self.model.state()
+
+    def _snapshot(self):
+        return self.state(), [read() for _, read, _ in self._inputs]
+
+    def _restore(self, snap):
+        state, values = snap
+        self.model.update(**state)
+        self._refresh()
+        self._quiet += 1
+        try:
+            for (_, _, write), value in zip(self._inputs, values, strict=True):
+                write(value)
+        finally:
+            self._quiet -= 1
+        if snap is not self._good:  # a reset: this is the new good state
+            self._good = self._snapshot()
+        self.repaint()
+
+    def on_change(self, widget, handler, names="value"):
+        """Call ``handler(new)`` when ``widget``'s value changes (not while the app writes it).
+
+        ``widget`` counts as an input: a failed update puts its last good value back.
+        """
+
+        def observer(change):
+            if not self._quiet:
+                self.guard(handler)(change["new"])
+
+        widget.observe(observer, names=names)
+        self._track(widget, lambda: getattr(widget, names), lambda v: setattr(widget, names, v))
+
+    def on_matrix(self, matrix_input, key):
+        """A typed matrix (:class:`~polar2d.apps.inputs.MatrixInput`) sets state ``key``."""
+
+        def observer(M):
+            if not self._quiet:
+                self.apply(**{key: M})
+
+        matrix_input.observe_value(observer)
+        self._track(matrix_input, lambda: matrix_input.value, lambda M: matrix_input.show_value(M))
+
+    def _track(self, widget, read, write):
+        self._inputs.append((widget, read, write))
+
+    def quietly(self, widget, value, name="value"):
+        """Set an input without its callback (the app already did the work)."""
+        self._quiet += 1
+        try:
+            setattr(widget, name, value)
+        finally:
+            self._quiet -= 1
+
+    # -- messages and guards
     def _say(self, text):
         say(self.message, text)
 
     def guard(self, fn):
-        return guarded(self._say)(fn)
+        """``fn`` whose errors become a message line (the app keeps its last good state)."""
 
-    def _make_canvas(self):
-        self.live = LiveCanvas(self.figure.scene, css_class=self.canvas_class)
-        return self.live.widget
+        def guarded(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except Exception as err:  # noqa: BLE001 - never a traceback in the app
+                self._say(self._recover(err))
+                return None
 
+        guarded.__wrapped__ = fn
+        return guarded
+
+    # -- painting and the three displays
     def repaint(self):
         """Paint the scene as it is now (the live layer; the static one if it changed)."""
         self.live.paint()
+        self.hotkey_widget.label = self.describe()
 
-    def hotkeys(self, keys, legend, scope="app"):
-        self.hotkey_widget = Hotkeys(
-            {k: self.guard(f) for k, f in keys.items()},
-            legend=legend,
-            scope=scope,
-            report=self._say,
-        )
-        return self.hotkey_widget
+    def describe(self):
+        """One line: what the app is, its state, and how to make it live."""
+        where = f", {self.summary()}" if self.summary() else ""
+        return f"{self.title}{where}: run the notebook in JupyterLab to {self.hint}."
+
+    def png(self):
+        """The picture as it is now, as PNG bytes (the matplotlib painter)."""
+        buf = io.BytesIO()
+        mpl.savefig(self.model.scene, buf, format="png")
+        return buf.getvalue()
+
+    def _repr_mimebundle_(self, **kwargs):
+        """The live widget, and beside it a PNG and a line of text for any other front-end."""
+        bundle = super()._repr_mimebundle_(**kwargs)
+        bundle["text/plain"] = self.describe()
+        bundle["image/png"] = self.png()
+        return bundle
+
+    def savefig(self, path, **kwargs):
+        """Write the picture as it is now (the same scene, painted by matplotlib)."""
+        return mpl.savefig(self.model.scene, path, **kwargs)
+
+    def sweep_frames(self, frames=41):
+        """``[(label, changes), ...]``: the frames of this app's HTML page.
+
+        ``sweep = (key, start, stop)`` moves the model's ``key`` evenly from start to
+        stop (an odd number of frames, so the middle is drawn); ``sweep = None`` is one
+        frame, the picture as it is.
+        """
+        if self.sweep is None:
+            return [(self.summary(), {})]
+        key, lo, hi = self.sweep
+        n = int(frames) + (int(frames) % 2 == 0)
+        return [(self.sweep_label(v), {key: float(v)}) for v in np.linspace(lo, hi, n)]
+
+    def sweep_label(self, value):
+        """The text beside the page's slider at ``value`` of the sweep key."""
+        return f"{self.sweep[0]} = {value:.2f}"
+
+    def save_html(self, path, frames=41, fps=20.0):
+        """One self-contained page that sweeps this app's ``sweep`` key (no kernel needed).
+
+        The app is swept on its own model and put back to where it was.
+        """
+        from ..export import write_app_html
+
+        return write_app_html(self, path, frames=frames, fps=fps)
 
     # -- pieces several apps have
     def _make_readout(self):
-        """The readout line ``self.readout`` (class ``p2-readout``)."""
+        """The readout line ``self.readout`` (class ``p2-readout``, announced when it changes)."""
         self.readout = W.HTML()
         self.readout.add_class("p2-readout")
         return self.readout
@@ -83,6 +342,12 @@ class App(W.VBox):
             )
             self.ghosts.add_class("p2-ghosts")
 
+    def _wire_t(self):
+        """t and the ghosts checkbox (when there is one) set the model's t and ghosts."""
+        self.on_change(self.t, lambda t: self.apply(t=t))
+        if getattr(self, "ghosts", None) is not None:
+            self.on_change(self.ghosts, lambda on: self.apply(ghosts=on))
+
     def _t_keys(self):
         """The keys of the t controls: Space plays or pauses, Left/Right step t by 0.05."""
         return {
@@ -100,43 +365,19 @@ class App(W.VBox):
         value = self.theta.value + degrees
         self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
 
-    def _reset_ends(self, first, second):
-        """Play stops; ``first``, ``second`` and t go back to ``self._start_state``."""
-        E0, E1, t = self._start_state
-        self.play.playing = False
-        first.set_value(E0)
-        second.set_value(E1)
-        self.t.value = t
-
-    def _on_t(self, change):
-        self.figure.update(t=change["new"])
-        self.repaint()
-
-    def _on_ghosts(self, change):
-        self.figure.set_ghosts(change["new"])
-        self.repaint()
-
     def _drag_input(self, panel, matrix_input):
-        """Dragging the column tips in the scene's panel ``panel`` (a name) sets the input.
+        """Dragging the column tips in the model's panel ``panel`` (a name) sets the input.
 
         The scene's axes hold still during a drag (see :class:`MatrixDrag`).
         """
         self.drag = MatrixDrag(
             self.live,
-            self.figure.handle_at,
-            lambda: getattr(self.figure, panel),
+            self.model.handle_at,
+            lambda: getattr(self.model, panel),
             lambda: matrix_input.value,
             self.guard(matrix_input.set_value),
-            scenes=[self.figure],
+            scenes=[self.model],
         )
-
-    def savefig(self, path, **kwargs):
-        """Write the picture as it is now (the same scene, painted by matplotlib)."""
-        return mpl.savefig(self.figure.scene, path, **kwargs)
-
-    @staticmethod
-    def css():
-        return W.HTML(_NOTEBOOK_CSS)
 
 
 class MatrixDrag:

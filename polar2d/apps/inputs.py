@@ -220,6 +220,17 @@ class MatrixInput(W.VBox):
         self._sync_preset()
         return True
 
+    def show_value(self, M):
+        """Show ``M`` in the boxes and the menu as the value, without calling anyone back.
+
+        What an app does when it puts its last good matrix back.
+        """
+        M = self._to_matrix(M)
+        self._value = M
+        self._parsed = list(self._flat(M))
+        self._show(M)
+        self._sync_preset()
+
     # -- internals
     def _say(self, text):
         self.message.value = html.escape(text, quote=False)

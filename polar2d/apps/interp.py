@@ -44,36 +44,41 @@ class InterpExplorer(App):
     readout : ipywidgets.HTML
         det of both ends and of both blends at t (spans of class ``p2-det-lerp`` and
         ``p2-det-polar``), theta_t and S_t (class ``p2-readout``).
-    figure : polar2d.scene.interp.InterpScene
+    model : polar2d.scene.interp.InterpScene
         Painted live on ``live.widget`` (class ``p2-interp-figure``).
     """
 
+    name = "interp"
+    title = "Interpolation explorer"
+    factory = "interp_explorer"
+    css_class = "p2-interp-explorer"
     canvas_class = "p2-interp-figure"
+    lesson = 3
+    hint = "move t and play"
 
-    def __init__(self, M0=None, M1=None, t=0.0, shape=None, **kwargs):
-        super().__init__(**kwargs)
-        self._start()
+    def _build(self, M0=None, M1=None, t=0.0, shape=None):
         M0 = np.eye(2) if M0 is None else M0
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
         self.end = MatrixInput(M1, "M1", validate=functools.partial(singular_message, name="M1"))
         self._make_t_controls(t, "24em")
         self._make_readout()
-        self.figure = InterpScene(self.start.value, self.end.value, t, NOTEBOOK, shape=shape)
-        canvas = self._make_canvas()
-        self.t.observe(self.guard(self._on_t), names="value")
-        self.ghosts.observe(self.guard(self._on_ghosts), names="value")
-        self.start.observe_value(lambda M: self._on_ends(M0=M))
-        self.end.observe_value(lambda M: self._on_ends(M1=M))
-        self._drag_input("p_polar", self.end)
-        keys = self.hotkeys(
-            {**self._t_keys(), "r": self.reset},
+        self.model = InterpScene(self.start.value, self.end.value, t, NOTEBOOK, shape=shape)
+
+    def _keys(self):
+        return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset · "
-            "drag the tips of M1e₁, M1e₂ to change M1",
+            "drag the tips of M1e₁, M1e₂ to change M1"
         )
-        self._start_state = (self.start.value, self.end.value, float(t))
-        self.children = [
-            self.css(),
+
+    def _wire(self):
+        self._wire_t()
+        self.on_matrix(self.start, "M0")
+        self.on_matrix(self.end, "M1")
+        self._drag_input("p_polar", self.end)
+
+    def _layout(self):
+        return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
             W.HBox(
                 [self.play, self.t, self.ghosts],
@@ -81,31 +86,15 @@ class InterpExplorer(App):
             ),
             self.readout,
             self.message,
-            canvas,
-            keys,
+            self.canvas,
+            self.hotkey_widget,
         ]
-        self.add_class("p2-interp-explorer")
-        self._refresh_text()
-        self.repaint()
 
-    # -- actions
-    def reset(self):
-        """Back to the ends and t the app started with."""
-        self._reset_ends(self.start, self.end)
+    def summary(self):
+        return f"t = {self.model.t:.2f}"
 
-    # -- callbacks
-    def _on_t(self, change):
-        self.figure.update(t=change["new"])
-        self._refresh_text()  # the readout shows the numbers at t
-        self.repaint()
-
-    def _on_ends(self, M0=None, M1=None):
-        self.figure.update(M0=M0, M1=M1)
-        self._refresh_text()
-        self.repaint()
-
-    def _refresh_text(self):
-        f = self.figure
+    def _refresh(self):
+        f = self.model
         S = f.S_t
         self.readout.value = (
             "<div style='line-height:1.6'>"
@@ -140,7 +129,7 @@ def interp_explorer(M0=None, M1=None):
     --------
     >>> app = interp_explorer()
     >>> app.t.value = 0.5
-    >>> round(app.figure.det_lerp, 3), round(app.figure.det_polar, 3)
+    >>> round(app.model.det_lerp, 3), round(app.model.det_polar, 3)
     (0.5, 1.0)
     >>> app.end.entries[0].value = "0"; app.end.entries[1].value = "0"
     >>> app.end.message.value[:24]

@@ -18,10 +18,7 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import matrix_html
-from ..interpolate import interp_polar
-from ..polar import knob_angle, polar
-from ..rotation import angle, rotation
-from ..scene.knob import KnobScene
+from ..scene.jump import JumpScene
 from ..style import NOTEBOOK
 from .base import App
 
@@ -40,7 +37,6 @@ FAMILIES = {
         lambda x: np.array([[1.0, 0.0], [0.0, x]]),
     ),
 }
-_START = rotation(np.radians(90.0))
 
 
 class KnobJumpExplorer(App):
@@ -55,23 +51,30 @@ class KnobJumpExplorer(App):
     readout : ipywidgets.HTML
         theta*, R, S, Q, P and the halfway angle (class ``p2-readout``; theta* in a span
         of class ``p2-theta-star``).
-    figure : polar2d.scene.knob.KnobScene
+    model : polar2d.scene.jump.JumpScene
         The knob of M at theta* (canvas class ``p2-jump-figure``).
     """
 
+    name = "jump"
+    title = "Jump explorer"
+    factory = "knob_jump_explorer"
+    css_class = "p2-jump-explorer"
     canvas_class = "p2-jump-figure"
+    lesson = 5
+    sweep_what = "the entry across its range"
+    hint = "slide the entry across the jump"
 
-    def __init__(self, family=None, value=None, **kwargs):
-        super().__init__(**kwargs)
-        self._start()
+    def _build(self, family=None, value=None):
         family = family or next(iter(FAMILIES))
+        if family not in FAMILIES:
+            raise ValueError(f"family must be one of {list(FAMILIES)}, got {family!r}")
         self.family = W.Dropdown(
             options=list(FAMILIES), value=family, layout=W.Layout(width="24em")
         )
         self.family.add_class("p2-family")
         label, (lo, hi), _ = FAMILIES[family]
         self.entry = W.FloatSlider(
-            value=0.5 * (lo + hi) + 0.02 * (hi - lo) if value is None else value,
+            value=_middle(lo, hi) if value is None else value,
             min=lo,
             max=hi,
             step=0.001,
@@ -82,20 +85,23 @@ class KnobJumpExplorer(App):
         )
         self.entry.add_class("p2-entry-slider")
         self._make_readout()
-        M = self.M
-        self.figure = KnobScene(M, knob_angle(M), NOTEBOOK)
-        canvas = self._make_canvas()
-        self.entry.observe(self.guard(self._on_entry), names="value")
-        self.family.observe(self.guard(self._on_family), names="value")
-        self.children = [
-            self.css(),
+        self.model = JumpScene(self.M, NOTEBOOK)
+
+    def _wire(self):
+        self.on_change(self.entry, lambda _v: self.apply(M=self.M))
+        self.on_change(self.family, self._on_family)
+
+    def _layout(self):
+        return [
             W.HBox([self.family, self.entry], layout=W.Layout(align_items="center")),
             self.readout,
             self.message,
-            canvas,
+            self.canvas,
+            self.hotkey_widget,
         ]
-        self.add_class("p2-jump-explorer")
-        self._refresh()
+
+    def summary(self):
+        return f"{self.entry.description} = {self.entry.value:.3f}"
 
     @property
     def M(self):
@@ -104,51 +110,63 @@ class KnobJumpExplorer(App):
 
     def halfway_angle(self):
         """Degrees of the polar interpolation from R(90 degrees) to M at t = 0.5."""
-        R = polar(interp_polar(_START, self.M, 0.5))[0]
-        return float(np.degrees(angle(R)))
+        return self.model.halfway
 
-    def _on_entry(self, change):
-        self._refresh()
+    def sweep_frames(self, frames=41):
+        """The page sweeps the family's entry over the slider's range, across the jump."""
+        _, _, make = FAMILIES[self.family.value]
+        n = int(frames) + (int(frames) % 2 == 0)
+        values = np.linspace(self.entry.min, self.entry.max, n)
+        return [(f"{self.entry.description} = {x:.3f}", {"M": make(x)}) for x in values]
 
-    def _on_family(self, change):
-        label, (lo, hi), _ = FAMILIES[change["new"]]
-        with self.entry.hold_trait_notifications():
-            self.entry.min, self.entry.max = min(lo, self.entry.min), max(hi, self.entry.max)
-            self.entry.value = 0.5 * (lo + hi) + 0.02 * (hi - lo)
-            self.entry.min, self.entry.max = lo, hi
-        self.entry.description = label
-        self._refresh()
+    def _on_family(self, name):
+        label, (lo, hi), _ = FAMILIES[name]
+        self._quiet += 1
+        try:
+            with self.entry.hold_trait_notifications():
+                self.entry.min, self.entry.max = min(lo, self.entry.min), max(hi, self.entry.max)
+                self.entry.value = _middle(lo, hi)
+                self.entry.min, self.entry.max = lo, hi
+            self.entry.description = label
+        finally:
+            self._quiet -= 1
+        self.apply(M=self.M)
 
     def _refresh(self):
-        M = self.M
-        star = knob_angle(M)
-        self.figure.update(M=M, theta=star)
-        R, S = polar(M)
-        Q, P = polar(M, allow_reflection=True)
-        det_q = float(np.linalg.det(Q))
+        f = self.model
+        q = (
+            f"Q = {matrix_html(f.Q)} (det {f.det_q:+.0f}) &nbsp; P = {matrix_html(f.P)}"
+            if f.q_unique
+            else "Q is not unique here (det M = 0): any Q with Q P = M will do"
+        )
         self.readout.value = (
             "<div style='line-height:1.7'>"
-            f"M = {matrix_html(M)} &nbsp; θ* = <b class='p2-theta-star'>"
-            f"{np.degrees(star):.1f}°</b> &nbsp; R = {matrix_html(R)} &nbsp; "
-            f"S = {matrix_html(S)}<br>"
-            f"reflection form: Q = {matrix_html(Q)} (det {det_q:+.0f}) &nbsp; "
-            f"P = {matrix_html(P)}<br>"
+            f"M = {matrix_html(f.M)} &nbsp; θ* = <b class='p2-theta-star'>"
+            f"{np.degrees(f.theta_star):.1f}°</b> &nbsp; R = {matrix_html(f.R)} &nbsp; "
+            f"S = {matrix_html(f.S)}<br>"
+            f"reflection form: {q}<br>"
             "halfway from R(90°) by polar interpolation: "
-            f"<b class='p2-halfway'>{self.halfway_angle():.1f}°</b></div>"
+            f"<b class='p2-halfway'>{f.halfway:.1f}°</b></div>"
         )
-        self.repaint()
+
+
+def _middle(lo, hi):
+    """Where the slider starts: just past the middle of its range, off the jump itself."""
+    return 0.5 * (lo + hi) + 0.02 * (hi - lo)
 
 
 def knob_jump_explorer(family=None, value=None):
     """Slide an entry of a keyframe across a jump of its polar factors.
 
+    Returns a :class:`KnobJumpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
+
     Examples
     --------
     >>> app = knob_jump_explorer(value=0.999)
-    >>> round(float(np.degrees(app.figure.theta_star)))
+    >>> round(float(np.degrees(app.model.theta_star)))
     180
     >>> app.entry.value = 1.001
-    >>> round(float(np.degrees(app.figure.theta_star))), round(app.halfway_angle())
+    >>> round(float(np.degrees(app.model.theta_star))), round(app.halfway_angle())
     (0, 45)
     """
     return KnobJumpExplorer(family, value)

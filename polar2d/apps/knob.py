@@ -14,7 +14,6 @@ import numpy as np
 from ..controls import HIGHLIGHT, ExactAngle, matrix_html, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
-from ..rotation import rotation
 from ..scene.common import fmt
 from ..scene.knob import VERDICTS, KnobScene
 from ..style import NOTEBOOK
@@ -40,17 +39,23 @@ class KnobExplorer(App):
         ``p2-residual``), the verdict (class ``p2-verdict``) and ``theta*``.
     note : ipywidgets.HTML
         Explains the degenerate knob when it happens (class ``p2-note``).
-    figure : polar2d.scene.knob.KnobScene
+    model : polar2d.scene.knob.KnobScene
         Painted live on ``live.widget`` (class ``p2-knob-figure``).
     """
 
+    name = "knob"
+    title = "Knob explorer"
+    factory = "knob_explorer"
+    css_class = "p2-knob-explorer"
     canvas_class = "p2-knob-figure"
+    lesson = 2
+    sweep = ("theta", -np.pi, np.pi)
+    sweep_what = "θ from −180° to 180°"
+    hint = "turn θ"
 
-    def __init__(self, M=None, theta=0.0, show_answer=True, **kwargs):
-        super().__init__(**kwargs)
-        self._start()
+    def _build(self, M=None, theta=0.0, show_answer=True):
         M = PRESETS["rotation + stretch"] if M is None else M
-        self.show_answer = bool(show_answer)
+        self.exercise = not show_answer  # Snap shows theta* until the next matrix
         self.matrix = MatrixInput(M, description="M")
         self.message = self.matrix.message
         self.theta = theta_slider(theta, "26em")
@@ -64,86 +69,81 @@ class KnobExplorer(App):
         self._make_readout()
         self.note = W.HTML(layout=W.Layout(min_height="1.2em"))
         self.note.add_class("p2-note")
-        self.figure = KnobScene(
-            self.matrix.value, np.radians(theta), NOTEBOOK, show_answer=self.show_answer
+        self.model = KnobScene(
+            self.matrix.value, np.radians(theta), NOTEBOOK, show_answer=bool(show_answer)
         )
-        canvas = self._make_canvas()
         self._angle = ExactAngle(self.theta)
-        self.theta.observe(self.guard(self._on_theta), names="value")
-        self.snap.on_click(self.guard(self._on_snap))
-        self.matrix.observe_value(self._on_matrix)
-        self._drag_input("p_shape", self.matrix)
-        keys = self.hotkeys(
-            {
-                "ArrowUp": lambda: self.turn(5.0),
-                "ArrowDown": lambda: self.turn(-5.0),
-                "s": self.snap_to_atan2,
-                "r": self.reset,
-            },
+
+    def _keys(self):
+        keys = {
+            "ArrowUp": lambda: self.turn(5.0),
+            "ArrowDown": lambda: self.turn(-5.0),
+            "s": self.snap_to_atan2,
+            "r": self.reset,
+        }
+        return keys, (
             "keys (pointer over the app): ↑/↓ turn θ by 5° · S snap · R reset · "
-            "drag the tips of Me₁, Me₂ to change M",
+            "drag the tips of Me₁, Me₂ to change M"
         )
-        self._start_state = (self.matrix.value, float(theta))
-        self.children = [
-            self.css(),
+
+    def _wire(self):
+        self.on_change(self.theta, self._on_theta)
+        self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
+        self.on_matrix(self.matrix, "M")
+        self._drag_input("p_shape", self.matrix)
+
+    def _layout(self):
+        return [
             W.HBox(
                 [self.matrix, self.readout],
                 layout=W.Layout(align_items="flex-start", grid_gap="24px"),
             ),
             W.HBox([self.theta, self.snap], layout=W.Layout(align_items="center")),
             self.note,
-            canvas,
-            keys,
+            self.canvas,
+            self.hotkey_widget,
         ]
-        self.add_class("p2-knob-explorer")
-        self._refresh_text()
-        self.repaint()
+
+    def summary(self):
+        return f"θ = {np.degrees(self.model.theta):.1f}°"
+
+    def sweep_label(self, value):
+        return f"θ = {np.degrees(value):.1f}°"
+
+    @property
+    def show_answer(self):
+        """Whether theta* is shown (False in the exercise mode until Snap)."""
+        return self.model.show_answer
 
     # -- actions
     def snap_to_atan2(self):
         """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
-        self._on_snap()
+        star = float(np.degrees(knob_angle(self.model.M)))
+        self._angle.exact = star  # the browser rounds the slider; the model keeps theta*
+        self.quietly(self.theta, star)
+        self.apply(theta=np.radians(star), show_answer=True)
 
-    def reset(self):
-        """Back to the matrix and angle the app started with."""
-        M, theta = self._start_state
-        self.matrix.set_value(M)
-        self._angle.exact = None
-        self.theta.value = theta
+    def apply(self, **changes):
+        """As :meth:`App.apply`; in the exercise mode a new matrix hides theta* again."""
+        if self.exercise and changes.get("M") is not None and "show_answer" not in changes:
+            changes["show_answer"] = False
+        return super().apply(**changes)
 
     # -- callbacks
-    def _on_theta(self, change):
-        self.figure.update(theta=np.radians(self._angle.degrees(change["new"])))
-        self._refresh_text()
-        self.repaint()
-
-    def _on_matrix(self, M):
-        self.figure.update(M=M)
-        self._refresh_text()
-        self.repaint()
-
-    def _on_snap(self, _button=None):
-        if not self.show_answer:  # snapping gives the answer away: show it all now
-            self.show_answer = True
-            self.figure.set_show_answer(True)
-        star = float(np.degrees(knob_angle(self.matrix.value)))
-        self._angle.snap(star)
-        self.figure.update(theta=np.radians(star))  # also when the slider did not move
-        self._refresh_text()
-        self.repaint()
+    def _on_theta(self, degrees):
+        self.apply(theta=np.radians(self._angle.degrees(degrees)))
 
     # -- text
-    def _refresh_text(self):
-        f = self.figure
-        M, th = f.M, f.theta
-        A = rotation(th).T @ M
+    def _refresh(self):
+        f = self.model
+        M, A = f.M, f.A
         m11, m12, m21, m22 = M.ravel()
         text, color = VERDICTS[f.verdict]
         star = np.degrees(f.theta_star)
         answer = (
             f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(m21 - m12)}, "
             f"{fmt(m11 + m22)}) = <b class='p2-theta-star'>{star:.1f}°</b>"
-            if self.show_answer
+            if f.show_answer
             else "θ* = atan2(m21 − m12, m11 + m22) = ? &nbsp;(turn θ to find it, or Snap)"
         )
         self.readout.value = (
@@ -190,7 +190,7 @@ def knob_explorer(M=None, show_answer=True):
     >>> app.snap.click()
     >>> app.theta.value
     90.0
-    >>> abs(app.figure.residual) < 1e-12, app.figure.verdict
+    >>> abs(app.model.residual) < 1e-12, app.model.verdict
     (True, 'polar')
     """
     return KnobExplorer(M, show_answer=show_answer)

@@ -6,7 +6,7 @@ of controls (matrix menu with "custom…", Play, t, theta, Snap, Reset) and a li
 that lists the keys:
 
 Space play/pause · Left/Right t by 0.05 · Up/Down theta by 5 degrees · S snap ·
-R reset · 1-9 presets.
+R reset · 1 to 7 presets (one key per preset).
 
 In a Voila page the keys work anywhere with nothing focused; in JupyterLab while
 the pointer is over the demo (Lab's own shortcuts then stay quiet). The menu's
@@ -16,7 +16,7 @@ the pointer is over the demo (Lab's own shortcuts then stay quiet). The menu's
 import ipywidgets as W
 import numpy as np
 
-from ..controls import ExactAngle, Hotkeys, theta_slider
+from ..controls import ExactAngle, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
@@ -29,7 +29,7 @@ __all__ = ["LectureDemo", "lecture_demo", "parse_matrix"]
 CUSTOM = "custom…"
 LEGEND = (
     "keys: Space play/pause · ←/→ t ∓0.05 · ↑/↓ θ ∓5° · S snap · R reset · "
-    "1–9 presets · drag Me₁, Me₂"
+    f"1–{min(len(PRESETS), 9)} presets · drag Me₁, Me₂"
 )
 # the height that the controls and the legend take under the slide
 _CHROME = "9.5rem"
@@ -91,25 +91,31 @@ class LectureDemo(App):
         ``p2-theta``, ``p2-snap``, ``p2-reset``)
     custom_m0, custom_m1 : ipywidgets.Text
         The custom matrices (classes ``p2-custom-m0``, ``p2-custom-m1``).
-    figure : polar2d.scene.lecture.LectureScene
-        ``figure.interp`` and ``figure.knob`` hold the numbers the slide shows.
+    model : polar2d.scene.lecture.LectureScene
+        ``model.interp`` and ``model.knob`` hold the numbers the slide shows.
     """
 
+    name = "lecture"
+    title = "Lecture slide"
+    factory = "lecture_demo"
+    css_class = "p2-lecture"
     canvas_class = "p2-lecture-figure"
+    hint = "play t and turn θ"
+    sweep_what = "t from 0 to 1 (θ stays where it is)"
 
-    def __init__(self, preset="rotation 180°", M0=None, M1=None, keys="auto", **kwargs):
-        super().__init__(**kwargs)
-        self._start()
-        self._first = preset
-        options = [*PRESETS, CUSTOM]
-        self.M0 = np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0")
+    def _build(self, preset="rotation 180°", M0=None, M1=None, keys="auto"):
+        self.key_scope = keys  # "auto": a Voila page has no Lab shell, so keys are page-wide
+        M0 = np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0")
         if M1 is not None:
             preset = CUSTOM
             M1 = parse_matrix(_text(M1), "M1")
         elif preset not in PRESETS:
             raise ValueError(f"preset must be one of {list(PRESETS)}, got {preset!r}")
-        self._M1 = PRESETS[preset] if M1 is None else M1
-        self.preset = W.Dropdown(options=options, value=preset, layout=W.Layout(width="13em"))
+        else:
+            M1 = PRESETS[preset]
+        self.preset = W.Dropdown(
+            options=[*PRESETS, CUSTOM], value=preset, layout=W.Layout(width="13em")
+        )
         self.preset.add_class("p2-preset")
         self._make_t_controls(0.0, "20em", repeat=True, ghosts=False)
         self.theta = theta_slider(0.0, "23em")
@@ -118,39 +124,27 @@ class LectureDemo(App):
         self.snap.add_class("p2-snap")
         self.reset_button = W.Button(description="Reset")
         self.reset_button.add_class("p2-reset")
-        self.custom_m0 = W.Text(_text(self.M0), description="M0 =", layout=W.Layout(width="16em"))
-        self.custom_m1 = W.Text(_text(self._M1), description="M1 =", layout=W.Layout(width="16em"))
+        self.custom_m0 = W.Text(_text(M0), description="M0 =", layout=W.Layout(width="16em"))
+        self.custom_m1 = W.Text(_text(M1), description="M1 =", layout=W.Layout(width="16em"))
         self.custom_m0.add_class("p2-custom-m0")
         self.custom_m1.add_class("p2-custom-m1")
-        self.apply = W.Button(description="Show", button_style="primary")
-        self.apply.add_class("p2-custom-apply")
-        self.custom = W.HBox(
-            [self.custom_m0, self.custom_m1, self.apply],
-            layout=W.Layout(display="none", justify_content="center", grid_gap="12px"),
-        )
-        self.custom.add_class("p2-custom")
-        self.figure = LectureScene(self.M0, self._M1)
-        canvas = self._make_canvas()
-        self._angle = ExactAngle(self.theta)
-        self.preset.observe(self.guard(self._on_preset), names="value")
-        self.t.observe(self.guard(self._on_t), names="value")
-        self.theta.observe(self.guard(self._on_theta), names="value")
-        self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
-        self.reset_button.on_click(self.guard(lambda _b: self.reset()))
-        self.apply.on_click(self.guard(lambda _b: self.show_custom()))
-        self._quiet = False  # set while the app itself writes the menu or the boxes
         for box in (self.custom_m0, self.custom_m1):  # Enter or leaving the box
             box.continuous_update = False
-            box.observe(self.guard(self._on_custom_box), names="value")
-        self.drag = MatrixDrag(
-            self.live,
-            self.figure.knob.handle_at,
-            lambda: self.figure.knob.p_shape,
-            lambda: self._M1,
-            self.guard(self._dragged),
-            scenes=[self.figure.knob, self.figure.interp],
-            released=self.guard(lambda: self._show_custom_row(self.preset.value == CUSTOM)),
+        self.apply_button = W.Button(description="Show", button_style="primary")
+        self.apply_button.add_class("p2-custom-apply")
+        self.custom = W.HBox(
+            [self.custom_m0, self.custom_m1, self.apply_button],
+            layout=W.Layout(
+                display="flex" if preset == CUSTOM else "none",
+                justify_content="center",
+                grid_gap="12px",
+            ),
         )
+        self.custom.add_class("p2-custom")
+        self.model = LectureScene(M0, M1)
+        self._angle = ExactAngle(self.theta)
+
+    def _keys(self):
         keymap = {
             **self._t_keys(),
             "ArrowUp": lambda: self.turn(5.0),
@@ -160,59 +154,72 @@ class LectureDemo(App):
         }
         for k, name in enumerate(list(PRESETS)[:9], start=1):
             keymap[str(k)] = lambda name=name: setattr(self.preset, "value", name)
-        # "auto": a Voila page has no Lab shell, so there the keys work page-wide
-        self.hotkey_widget = Hotkeys(
-            {k: self.guard(f) for k, f in keymap.items()}, LEGEND, scope=keys, report=self._say
+        return keymap, LEGEND
+
+    def _wire(self):
+        self.on_change(self.preset, self._on_preset)
+        self.on_change(self.t, lambda t: self.apply(t=t))
+        self.on_change(self.theta, self._on_theta)
+        self.on_change(self.custom_m0, lambda _v: self.show_custom())
+        self.on_change(self.custom_m1, lambda _v: self.show_custom())
+        self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
+        self.reset_button.on_click(self.guard(lambda _b: self.reset()))
+        self.apply_button.on_click(self.guard(lambda _b: self.show_custom()))
+        self.drag = MatrixDrag(
+            self.live,
+            self.model.knob.handle_at,
+            lambda: self.model.knob.p_shape,
+            lambda: self.M,
+            self.guard(self._dragged),
+            scenes=[self.model.knob, self.model.interp],
+            released=self.guard(lambda: self._show_custom_row(self.preset.value == CUSTOM)),
         )
+
+    def _layout(self):
         controls = W.HBox(
             [self.preset, self.play, self.t, self.theta, self.snap, self.reset_button],
             layout=W.Layout(align_items="center", grid_gap="10px"),
         )
         controls.add_class("p2-controls")
-        self.children = [
-            W.HTML(_CSS),
-            canvas,
-            controls,
-            self.custom,
-            self.message,
-            self.hotkey_widget,
-        ]
-        self.add_class("p2-lecture")
-        if preset == CUSTOM:
-            self.custom.layout.display = "flex"
-        self.repaint()
+        return [self.canvas, controls, self.custom, self.message, self.hotkey_widget]
+
+    def _css(self):
+        return _CSS
+
+    def summary(self):
+        return f"t = {self.model.interp.t:.2f}, θ = {np.degrees(self.model.knob.theta):.1f}°"
 
     # -- state
     @property
     def M(self):
         """The end matrix M1 (the knob's matrix)."""
-        return self._M1.copy()
+        return self.model.interp.M1.copy()
+
+    @property
+    def M0(self):
+        """The start matrix M0."""
+        return self.model.interp.M0.copy()
 
     @property
     def interp(self):
-        return self.figure.interp
+        return self.model.interp
 
     @property
     def knob(self):
-        return self.figure.knob
+        return self.model.knob
 
     # -- actions
-    def snap_to_atan2(self):
-        star = float(np.degrees(knob_angle(self._M1)))
-        self._angle.snap(star)
-        self.figure.update(theta=np.radians(star))
-        self.repaint()
-
     def reset(self):
-        """t = 0, theta = 0 and the first preset, playing stopped."""
-        self.play.playing = False
-        self.M0 = np.eye(2)
-        if self.preset.value == self._first:
-            self._set_ends(self.M0, PRESETS[self._first])
-        else:
-            self.preset.value = self._first
-        self.t.value = 0.0
-        self._set_theta(0.0)
+        """t = 0, theta = 0 and the pair the slide started with, playing stopped."""
+        self._angle.exact = None
+        super().reset()
+        self._show_custom_row(self.preset.value == CUSTOM)
+
+    def snap_to_atan2(self):
+        star = float(np.degrees(knob_angle(self.M)))
+        self._angle.exact = star
+        self.quietly(self.theta, star)
+        self.apply(theta=np.radians(star))
 
     def show_custom(self):
         """Use the typed M0 and M1 (a message, and nothing changes, if one is bad)."""
@@ -222,70 +229,43 @@ class LectureDemo(App):
         except ValueError as err:
             self._say(f"{err} The slide keeps the last good matrices.")
             return False
-        self.M0 = M0
-        self._set_ends(M0, M1)
-        self._set_theta(0.0)
-        return True
+        self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own pair
+        return self._new_pair(M0, M1)
+
+    def _new_pair(self, M0, M1):
+        """New ends, theta back to 0 (what a preset or a typed pair does)."""
+        self._angle.exact = None
+        self.quietly(self.theta, 0.0)
+        if self.apply(M0=M0, M1=M1, theta=0.0):
+            self.message.value = ""
+            return True
+        return False
 
     # -- callbacks
-    def _set_ends(self, M0, M1):
-        self._M1 = np.array(M1, dtype=float)
-        self.figure.update(M0=M0, M1=self._M1)
-        self.message.value = ""
-        self.repaint()
-
-    def _set_theta(self, degrees):
-        self._angle.exact = None
-        if self.theta.value != degrees:
-            self.theta.value = degrees  # repaints through _on_theta
-        else:
-            self.figure.update(theta=np.radians(degrees))
-            self.repaint()
-
-    def _quietly(self, widget, value):
-        """Set a menu or box without its callback (the app already did the work)."""
-        self._quiet = True
-        try:
-            widget.value = value
-        finally:
-            self._quiet = False
+    def _on_theta(self, degrees):
+        self.apply(theta=np.radians(self._angle.degrees(degrees)))
 
     def _dragged(self, M):
         msg = singular_message(M, "M1")
         if msg:  # the interpolation needs an invertible end: keep the last good one
             self._say(msg + " The slide keeps the last good matrix.")
             return
-        self._quietly(self.custom_m1, _text(M))
-        self._quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M
-        self._set_ends(self.M0, M)  # (its entry row opens when the button is let go)
+        if self.apply(M1=M):
+            self.quietly(self.custom_m1, _text(M))
+            self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M
+            # (its entry row opens when the button is let go)
 
     def _show_custom_row(self, on):
         self.custom.layout.display = "flex" if on else "none"
         (self.add_class if on else self.remove_class)("p2-custom-open")
 
-    def _on_custom_box(self, _change):
-        if not self._quiet:
-            self.show_custom()
-
-    def _on_preset(self, change):
-        name = change["new"]
-        if self._quiet:  # the app set the menu itself (a drag): it did the work already
-            return
+    def _on_preset(self, name):
         self._show_custom_row(name == CUSTOM)
         if name == CUSTOM:
             self.show_custom()
             return
-        self._quietly(self.custom_m1, _text(PRESETS[name]))
-        self._set_ends(self.M0, PRESETS[name])
-        self._set_theta(0.0)  # a preset change resets theta
-
-    def _on_t(self, change):
-        self.figure.update(t=change["new"])
-        self.repaint()
-
-    def _on_theta(self, change):
-        self.figure.update(theta=np.radians(self._angle.degrees(change["new"])))
-        self.repaint()
+        if self._new_pair(self.M0, PRESETS[name]):  # a preset change resets theta
+            self.quietly(self.custom_m1, _text(PRESETS[name]))
 
 
 def _text(M):
@@ -317,7 +297,7 @@ def lecture_demo(preset="rotation 180°", M0=None, M1=None, keys="auto"):
     0.05
     >>> demo.hotkey_widget.press("3"); demo.preset.value
     'rotation + stretch'
-    >>> demo.figure.knob.verdict
+    >>> demo.model.knob.verdict
     'no'
     """
     return LectureDemo(preset, M0=M0, M1=M1, keys=keys)

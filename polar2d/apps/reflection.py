@@ -27,46 +27,38 @@ class ReflectionExplorer(App):
         M, typed or a preset; singular matrices are refused with a message.
     readout : ipywidgets.HTML
         The four factors as matrices (class ``p2-readout``).
-    figure : polar2d.scene.reflection.ReflectionScene
+    model : polar2d.scene.reflection.ReflectionScene
         Painted live on ``live.widget`` (class ``p2-reflection-figure``).
     """
 
+    name = "reflection"
+    title = "Reflection explorer"
+    factory = "reflection_explorer"
+    css_class = "p2-reflection-explorer"
     canvas_class = "p2-reflection-figure"
+    lesson = 5
+    sweep = None  # one matrix, nothing to sweep: its page is the picture
+    sweep_what = "nothing (one matrix)"
+    hint = "type a matrix"
 
-    def __init__(self, M=None, **kwargs):
-        super().__init__(**kwargs)
-        self._start()
+    def _build(self, M=None):
         M = PRESETS["reflection"] if M is None else M
         self.matrix = MatrixInput(M, "M", validate=functools.partial(singular_message, name="M"))
         self.message = self.matrix.message
         self._make_readout()
-        self.figure = ReflectionScene(self.matrix.value, NOTEBOOK)
-        canvas = self._make_canvas()
-        self.matrix.observe_value(self._on_matrix)
-        self._start_M = self.matrix.value
-        keys = self.hotkeys({"r": self.reset}, "keys (pointer over the app): R reset")
-        self.children = [self.css(), self.matrix, canvas, keys, self.readout]
-        self.add_class("p2-reflection-explorer")
-        self._refresh_text()
-        self.repaint()
+        self.model = ReflectionScene(self.matrix.value, NOTEBOOK)
 
-    def reset(self):
-        """Back to the matrix the app started with."""
-        self.matrix.set_value(self._start_M)
+    def _wire(self):
+        self.on_matrix(self.matrix, "M")
 
-    def _on_matrix(self, M):
-        # an error goes back to the input, which keeps its last good matrix; so does the picture
-        old = self.figure.M
-        try:
-            self.figure.update(M=M)
-        except Exception:
-            self.figure.update(M=old)
-            raise
-        self._refresh_text()
-        self.repaint()
+    def _layout(self):
+        return [self.matrix, self.canvas, self.hotkey_widget, self.readout]
 
-    def _refresh_text(self):
-        f = self.figure
+    def summary(self):
+        return f"det M = {self.model.det_M:.2f}"
+
+    def _refresh(self):
+        f = self.model
         td = "<td style='padding:4px 14px;vertical-align:middle'>"
         self.readout.value = (
             "<table class='p2-reflection-table' style='border-collapse:collapse'><tr>"
@@ -90,9 +82,9 @@ def reflection_explorer(M=None):
     Examples
     --------
     >>> app = reflection_explorer()
-    >>> round(app.figure.det_R, 12), round(app.figure.det_Q, 12)
+    >>> round(app.model.det_R, 12), round(app.model.det_Q, 12)
     (1.0, -1.0)
-    >>> bool(app.figure.eig_S[-1] < 0), bool(app.figure.eig_P[-1] > 0)
+    >>> bool(app.model.eig_S[-1] < 0), bool(app.model.eig_P[-1] > 0)
     (True, True)
     """
     return ReflectionExplorer(M)

@@ -48,15 +48,19 @@ class TRSExplorer(App):
     readout : ipywidgets.HTML
         The column-norm read-off of ``A1`` against its polar factors (class
         ``p2-readout``).
-    figure : polar2d.scene.trs.TRSScene
+    model : polar2d.scene.trs.TRSScene
         Painted live on ``live.widget`` (class ``p2-trs-figure``).
     """
 
+    name = "trs"
+    title = "TRS explorer"
+    factory = "trs_explorer"
+    css_class = "p2-trs-explorer"
     canvas_class = "p2-trs-figure"
+    lesson = 4
+    hint = "move t and type the keyframes"
 
-    def __init__(self, A=None, A0=None, t=0.0, **kwargs):
-        super().__init__(**kwargs)
-        self._start()
+    def _build(self, A=None, A0=None, t=0.0):
         A = TRS_PRESETS["shear + translation"] if A is None else A
         A0 = np.eye(3) if A0 is None else A0
         self.matrix = AffineInput(A, "A1", validate=functools.partial(singular_message, name="A1"))
@@ -64,19 +68,20 @@ class TRSExplorer(App):
         self.message = self.matrix.message
         self._make_t_controls(t)
         self._make_readout()
-        self.figure = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
-        canvas = self._make_canvas()
-        self.t.observe(self.guard(self._on_t), names="value")
-        self.ghosts.observe(self.guard(self._on_ghosts), names="value")
-        self.matrix.observe_value(lambda A: self._on_ends(A1=A))
-        self.start.observe_value(lambda A: self._on_ends(A0=A))
-        keys = self.hotkeys(
-            {**self._t_keys(), "r": self.reset},
-            "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset",
+        self.model = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
+
+    def _keys(self):
+        return {**self._t_keys(), "r": self.reset}, (
+            "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset"
         )
-        self._start_state = (self.start.value, self.matrix.value, float(t))
-        self.children = [
-            self.css(),
+
+    def _wire(self):
+        self._wire_t()
+        self.on_matrix(self.matrix, "A1")
+        self.on_matrix(self.start, "A0")
+
+    def _layout(self):
+        return [
             W.HBox(
                 [self.matrix, self.start],
                 layout=W.Layout(align_items="flex-start", grid_gap="32px", flex_flow="row wrap"),
@@ -85,35 +90,17 @@ class TRSExplorer(App):
                 [self.player.widget, self.t, self.ghosts],
                 layout=W.Layout(align_items="center", grid_gap="12px"),
             ),
-            canvas,
-            keys,
+            self.canvas,
+            self.hotkey_widget,
             self.readout,
         ]
-        self.add_class("p2-trs-explorer")
-        self._refresh_text()
-        self.repaint()
 
-    # -- actions
-    def reset(self):
-        """Back to the keyframes and t the app started with (Play stops)."""
-        self._reset_ends(self.start, self.matrix)
-
-    # -- callbacks (t and ghosts: App's)
-
-    def _on_ends(self, A0=None, A1=None):
-        # an error goes back to the input, which keeps its last good matrix; so does the picture
-        old = (self.figure.A0, self.figure.A1)
-        try:
-            self.figure.update(A0=A0, A1=A1)
-        except Exception:
-            self.figure.update(A0=old[0], A1=old[1])
-            raise
-        self._refresh_text()
-        self.repaint()
+    def summary(self):
+        return f"t = {self.model.t:.2f}"
 
     # -- text
-    def _refresh_text(self):
-        f = self.figure
+    def _refresh(self):
+        f = self.model
         G = f.R_trs.T @ f.R_trs
         bad = abs(G[0, 1]) > 1e-9
         verdict = (
@@ -157,14 +144,14 @@ def trs_explorer(A=None, A0=None):
     Examples
     --------
     >>> app = trs_explorer()
-    >>> bool(abs((app.figure.R_trs.T @ app.figure.R_trs)[0, 1]) > 0.5)   # a shear
+    >>> bool(abs((app.model.R_trs.T @ app.model.R_trs)[0, 1]) > 0.5)   # a shear
     True
     >>> app.matrix.preset.value = "true TRS"
-    >>> bool(abs((app.figure.R_trs.T @ app.figure.R_trs)[0, 1]) < 1e-12)
+    >>> bool(abs((app.model.R_trs.T @ app.model.R_trs)[0, 1]) < 1e-12)
     True
     >>> app.matrix.preset.value = "rotation 90° + translation"
     >>> app.t.value = 0.5
-    >>> round(app.figure.det_lerp, 3), round(app.figure.det_polar, 3)
+    >>> round(app.model.det_lerp, 3), round(app.model.det_polar, 3)
     (0.5, 1.0)
     """
     return TRSExplorer(A, A0)

@@ -14,16 +14,14 @@ Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 
 import ipywidgets as W
 
-from ..controls import Player, guarded, message_line, say, t_slider
-from ..paint import mpl
-from ..paint.canvas import LiveCanvas
 from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
+from .base import App
 
 __all__ = ["PRESETS_3D", "Interp3DView", "interp3d_view"]
 
 
-class Interp3DView(W.VBox):
+class Interp3DView(App):
     """The 3D view of lesson 7 (see :func:`interp3d_view`).
 
     Attributes
@@ -35,7 +33,7 @@ class Interp3DView(W.VBox):
         (class ``p2-play``).
     preset : ipywidgets.Dropdown
         The key frame pairs of :data:`PRESETS_3D` (class ``p2-preset``).
-    model : scene3d.Interp3DScene
+    model : scene.solid.Interp3DScene
         What the view shows; ``model.scene`` is the scene both painters read.
     live : paint.canvas.LiveCanvas
         Its ``widget`` is the canvas, 1600 x 700 pixels shown at the page width
@@ -45,17 +43,20 @@ class Interp3DView(W.VBox):
         ``p2-det-lerp`` and ``p2-det-polar``).
     """
 
-    def __init__(self, preset="120° about a tilted axis", t=0.0, **kwargs):
-        super().__init__(**kwargs)
+    name = "view3d"
+    title = "3D view"
+    factory = "interp3d_view"
+    css_class = "p2-view3d"
+    canvas_class = "p2-view3d-canvas"
+    lesson = 7
+    hint = "move t and play"
+
+    def _build(self, preset="120° about a tilted axis", t=0.0):
         if preset not in PRESETS_3D:
             raise ValueError(f"preset must be one of {list(PRESETS_3D)}, got {preset!r}")
         M0, M1, axis = PRESETS_3D[preset]
         self.model = Interp3DScene(M0, M1, t, axis=axis)
-        self.live = LiveCanvas(self.model.scene, css_class="p2-view3d-canvas")
-        self.canvas = self.live.widget
-        self.t = t_slider(t, "24em")
-        self.player = Player(self.t, self._say)
-        self.play = self.player.widget
+        self._make_t_controls(t, "24em", ghosts=False)
         self.preset = W.Dropdown(
             options=list(PRESETS_3D),
             value=preset,
@@ -63,15 +64,19 @@ class Interp3DView(W.VBox):
             layout=W.Layout(width="auto"),
         )
         self.preset.add_class("p2-preset")
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
-        self.message = message_line()
+        self._make_readout()
 
-        report = self._say
-        self.t.observe(guarded(report)(self._on_t), names="value")
-        self.preset.observe(guarded(report)(self._on_preset), names="value")
+    def _keys(self):
+        return {**self._t_keys(), "r": self.reset}, (
+            "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset"
+        )
 
-        self.children = [
+    def _wire(self):
+        self._wire_t()
+        self.on_change(self.preset, self._on_preset)
+
+    def _layout(self):
+        return [
             W.HBox(
                 [self.play, self.t, self.preset],
                 layout=W.Layout(align_items="center", grid_gap="8px", flex_flow="row wrap"),
@@ -79,25 +84,17 @@ class Interp3DView(W.VBox):
             self.readout,
             self.message,
             self.canvas,
+            self.hotkey_widget,
         ]
-        self.add_class("p2-view3d")
-        self._show()
 
-    def _say(self, text):
-        say(self.message, text)
+    def summary(self):
+        return f"t = {self.model.t:.2f}"
 
-    def _on_t(self, change):
-        self.model.update(t=change["new"])
-        self._show()
+    def _on_preset(self, name):
+        M0, M1, axis = PRESETS_3D[name]
+        self.apply(M0=M0, M1=M1, axis=axis)
 
-    def _on_preset(self, change):
-        M0, M1, axis = PRESETS_3D[change["new"]]
-        self.model.update(M0=M0, M1=M1, axis=axis)
-        self._show()
-
-    def _show(self):
-        """Paint the scene (the picture behind only when it changed) and the readout."""
-        self.live.paint()
+    def _refresh(self):
         m = self.model
         self.readout.value = (
             f"at t = {m.t:.2f}: "
@@ -106,11 +103,6 @@ class Interp3DView(W.VBox):
             f"<span style='color:{ROLE['polar']}'>polar det = "
             f"<b class='p2-det-polar'>{m.det_polar + 0.0:.3f}</b></span>"
         )
-        self.message.value = ""
-
-    def savefig(self, path, **kwargs):
-        """Save the current picture with matplotlib (Agg, no pyplot); returns the path."""
-        return mpl.savefig(self.model.scene, path, **kwargs)
 
 
 def interp3d_view(preset="120° about a tilted axis", t=0.0):

@@ -21,7 +21,7 @@ from matplotlib.patches import Polygon, Rectangle
 from ..scene.primitives import primitives, text_line_positions
 from ..style import ROLE
 
-__all__ = ["figure", "paint_live", "background_png", "savefig", "DPI"]
+__all__ = ["figure", "paint_live", "background_png", "savefig", "FramePainter", "DPI"]
 
 DPI = 100.0
 _PT = 72.0 / DPI  # points per picture pixel
@@ -203,3 +203,42 @@ def rgba(scene):
     fig = figure(scene, live=True)
     fig.canvas.draw()
     return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+
+class FramePainter:
+    """Paint one scene again and again, fast: the static layer once, the live one a frame.
+
+    What the live canvas does in the browser, done with matplotlib for files (GIF and
+    HTML frames): the axes, ticks and static items are drawn only when the scene's
+    :meth:`~polar2d.scene.core.Scene.static_key` changes; each :meth:`frame` draws
+    the live items on a transparent layer and lays it over them. ``scale`` sizes the
+    picture (0.5: half the scene's pixels).
+    """
+
+    def __init__(self, scene, scale=1.0):
+        self.scene, self.dpi = scene, DPI * float(scale)
+        self._key = self._background = None
+        self._live = Figure(figsize=(scene.width / DPI, scene.height / DPI), dpi=self.dpi)
+        FigureCanvasAgg(self._live)
+        self._live.patch.set_alpha(0.0)
+        ov = self._live.add_axes([0, 0, 1, 1])
+        ov.set_xlim(0, scene.width)
+        ov.set_ylim(scene.height, 0)
+        ov.set_axis_off()
+        ov.patch.set_alpha(0.0)
+        self._live._p2_overlay, self._live._p2_live = ov, []
+
+    def frame(self):
+        """The whole picture as it is now: an ``(H, W, 3)`` uint8 array."""
+        if self.scene.static_key() != self._key:
+            self._key = self.scene.static_key()
+            fig = figure(self.scene)
+            fig.set_dpi(self.dpi)
+            fig.canvas.draw()
+            self._background = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(np.float32)
+        paint_live(self._live, self.scene)
+        self._live.canvas.draw()
+        top = np.asarray(self._live.canvas.buffer_rgba()).astype(np.float32)
+        alpha = top[..., 3:] / 255.0
+        out = self._background * (1.0 - alpha) + top[..., :3] * alpha
+        return np.clip(out + 0.5, 0, 255).astype(np.uint8)

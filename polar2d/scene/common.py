@@ -145,26 +145,69 @@ def collapsed_text(x, y, kind, style):
 
 
 class BlendScene:
-    """What the two blend scenes (interpolation, TRS) share: ends, ghosts, ``update``.
+    """What the two blend scenes (interpolation, TRS) share: the state and ``update``.
 
-    A subclass sets ``shape``, ``style``, ``ghosts`` and ``t`` and defines
-    ``set_ends(E0, E1)`` and ``set_t(t)``.
+    The state is the two ends (named by ``END_NAMES``), ``t`` and ``ghosts``. An
+    update computes first and commits last: a subclass gives ``_as_end(E)``,
+    ``_compute_ends(E0, E1)`` and ``_compute_t(attrs, E0, E1, t)`` (dicts of new
+    attributes; ``attrs`` holds the end quantities, new or kept), ``_fit_axes()`` and
+    ``_build_live()`` (both from the kept attributes).
+    When a computation fails, the scene is as it was.
     """
 
-    def set_ghosts(self, on=True):
-        self.ghosts = bool(on)
-        self.set_t(self.t)
+    END_NAMES = ("M0", "M1")
 
-    def _update(self, t, ends, ghosts):
+    def state(self):
+        """What the picture shows: a dict that :meth:`update` takes back."""
+        n0, n1 = self.END_NAMES
+        return {
+            n0: getattr(self, n0).copy(),
+            n1: getattr(self, n1).copy(),
+            "t": self.t,
+            "ghosts": self.ghosts,
+        }
+
+    def update(self, t=None, ghosts=None, **ends):
+        """Move to new ends, ``t`` or ``ghosts``; None keeps what is there."""
+        unknown = set(ends) - set(self.END_NAMES)
+        if unknown:
+            raise TypeError(f"unknown end {sorted(unknown)}; the ends are {self.END_NAMES}")
+        n0, n1 = self.END_NAMES
+        first = getattr(self, n0, None) is None
+        changed = first or any(ends.get(n) is not None for n in self.END_NAMES)
+        E0, E1 = (
+            self._as_end(ends[n]) if ends.get(n) is not None else getattr(self, n)
+            for n in self.END_NAMES
+        )
+        t = self.t if t is None else min(max(float(t), 0.0), 1.0)
+        new = self._compute_ends(E0, E1) if changed else {}
+        new.update(self._compute_t({**self.__dict__, **new}, E0, E1, t))
+        self.__dict__.update(new)
+        setattr(self, n0, E0)
+        setattr(self, n1, E1)
+        self.t = t
         if ghosts is not None:
             self.ghosts = bool(ghosts)
-        if t is not None:
-            self.t = float(t)
-        if any(e is not None for e in ends):
-            self.set_ends(*ends)
-        else:
-            self.set_t(self.t)
+        if changed:
+            self._fit_axes()
+        self._build_live()
         return self
+
+    def set_ends(self, E0=None, E1=None):
+        n0, n1 = self.END_NAMES
+        return self.update(**{n0: E0, n1: E1})
+
+    def set_t(self, t):
+        return self.update(t=t)
+
+    def set_ghosts(self, on=True):
+        return self.update(ghosts=on)
+
+    def release_limits(self):
+        """After a drag: fit the axes to the ends again."""
+        self.hold_limits = False
+        self._fit_axes()
+        self._build_live()
 
     def ends_and_ghosts(self, ends, frames, color):
         """Both ends dashed grey and, with ghosts on, faint frames of the blend."""

@@ -139,32 +139,64 @@ class InterpScene(BlendScene):
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
         self.layout = layout
         self.t = float(t)
+        self.M0 = self.M1 = None
         self._half = self._dlim = self._shalf = None
         self.hold_limits = False  # True while a drag changes M1: the axes stay put
-        self.set_ends(M0, M1)
+        self.update(M0=M0, M1=M1)
 
-    def set_ends(self, M0=None, M1=None):
-        if M0 is not None:
-            self.M0 = np.array(M0, dtype=float)
-        if M1 is not None:
-            self.M1 = np.array(M1, dtype=float)
-        self._lerp = lerp(self.M0, self.M1, _TS)
-        self._polar = interp_polar(self.M0, self.M1, _TS)
-        (R0, S0), (R1, S1) = polar(self.M0[:2, :2]), polar(self.M1[:2, :2])
-        self._R, self._S = (R0, R1), (S0, S1)
-        ext = max(shape_extent(self.shape, A) for A in (*self._lerp[::10], *self._polar[::10]))
-        half = nice_limit(ext)
-        hold = self.hold_limits and self._half is not None
-        if half != self._half and not hold:
+    # -- state (see BlendScene.update: compute first, commit last)
+    @staticmethod
+    def _as_end(M):
+        M = np.array(M, dtype=float)
+        if M.shape not in ((2, 2), (3, 3)) or not np.isfinite(M).all():
+            raise ValueError(f"an end must be a finite 2x2 or 3x3 matrix, got {M!r}")
+        return M
+
+    def _compute_ends(self, M0, M1):
+        lerps, polars = lerp(M0, M1, _TS), interp_polar(M0, M1, _TS)
+        (R0, S0), (R1, S1) = polar(M0[:2, :2]), polar(M1[:2, :2])
+        ext = max(shape_extent(self.shape, A) for A in (*lerps[::10], *polars[::10]))
+        d = np.concatenate([det2(lerps), det2(polars)])
+        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
+        return dict(
+            _lerp=lerps,
+            _polar=polars,
+            _R=(R0, R1),
+            _S=(S0, S1),
+            _want_half=nice_limit(ext),
+            _want_det=(float(d.min()), float(d.max())),
+            _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
+        )
+
+    def _compute_t(self, attrs, M0, M1, t):
+        M_lerp = lerp(M0, M1, t)
+        M_polar = interp_polar(M0, M1, t)
+        R_t = interp_rotation(*attrs["_R"], t)
+        S0, S1 = attrs["_S"]
+        return dict(
+            M_lerp=M_lerp,
+            M_polar=M_polar,
+            det_lerp=float(det2(M_lerp)),
+            det_polar=float(det2(M_polar)),
+            theta_t=float(angle(R_t)),
+            S_t=(1 - t) * S0 + t * S1,
+            collapsed=collapse_kind(M_lerp),
+        )
+
+    def _fit_axes(self):
+        if self.hold_limits and self._half is not None:
+            return
+        half = self._want_half
+        if half != self._half:
             self._half = half
             for p in (self.p_lerp, self.p_polar):
                 p.square(half, step=tick_step(half))
-        d = np.concatenate([det2(self._lerp), det2(self._polar)])
         # limits rounded to a quarter, so a drag of M1 rarely changes the axes
-        lo = min(0.0, np.floor(float(d.min()) * 4.0) / 4.0)
-        hi = max(np.ceil(float(d.max()) * 4.0) / 4.0, 0.25)
+        dmin, dmax = self._want_det
+        lo = min(0.0, np.floor(dmin * 4.0) / 4.0)
+        hi = max(np.ceil(dmax * 4.0) / 4.0, 0.25)
         dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
-        if dlim != self._dlim and not hold:
+        if dlim != self._dlim:
             self._dlim = dlim
             self.p_det.ylim = dlim
             step = tick_step(0.5 * (hi - lo))
@@ -172,33 +204,9 @@ class InterpScene(BlendScene):
                 np.arange(np.ceil(dlim[0] / step) * step, dlim[1], step).round(6)
             )
             self.p_det.zero_line = lo < 0 < hi or lo == 0.0
-        if self.p_stretch is not None:
-            ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
-            shalf = nice_limit(float(ev.max()), minimum=1.1)
-            if shalf != self._shalf and not hold:
-                self._shalf = shalf
-                self.p_stretch.square(shalf)
-        self.set_t(self.t)
-
-    def release_limits(self):
-        """After a drag: fit the axes to the ends again."""
-        self.hold_limits = False
-        self.set_ends()
-
-    def set_t(self, t):
-        self.t = float(t)
-        self.M_lerp = lerp(self.M0, self.M1, self.t)
-        self.M_polar = interp_polar(self.M0, self.M1, self.t)
-        self.det_lerp = float(det2(self.M_lerp))
-        self.det_polar = float(det2(self.M_polar))
-        R_t = interp_rotation(*self._R, self.t)
-        self.theta_t = float(angle(R_t))
-        self.S_t = (1 - self.t) * self._S[0] + self.t * self._S[1]
-        self.collapsed = collapse_kind(self.M_lerp)
-        self._build_live()
-
-    def update(self, t=None, M0=None, M1=None, ghosts=None):
-        return self._update(t, (M0, M1), ghosts)
+        if self.p_stretch is not None and self._want_shalf != self._shalf:
+            self._shalf = self._want_shalf
+            self.p_stretch.square(self._shalf)
 
     # -- items
     def _ends_and_ghosts(self, panel, frames, color):

@@ -13,7 +13,7 @@ and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12
 
 import numpy as np
 
-from ..polar import knob_angle, knob_residual
+from ..polar import knob_angle, knob_residual, polar
 from ..rotation import rotation
 from ..style import ROLE
 from .common import (
@@ -111,6 +111,8 @@ class KnobScene:
     ----------
     scene : Scene
     M, theta, theta_star, residual, degenerate, verdict
+    A : ndarray
+        ``R(theta)^T M``, what the readouts show; ``S`` the polar factor of M.
     """
 
     def __init__(
@@ -151,6 +153,7 @@ class KnobScene:
         self.hold_limits = False  # True while a drag changes M: the axes stay put
         self.M = None
         self.theta = float(theta)
+        M = _as_matrix(M)
         st = style
         legend(
             self.p_shape,
@@ -159,23 +162,66 @@ class KnobScene:
             y=-0.1,
         )
         legend(self.p_res, [("● current θ", ROLE["rot"])], st.label, y=-0.12)
-        self.set_matrix(M)
+        self.update(M=M)
 
     # -- state
+    def state(self):
+        """What the picture shows: a dict that :meth:`update` takes back."""
+        return {"M": self.M.copy(), "theta": self.theta, "show_answer": self.show_answer}
+
+    def update(self, M=None, theta=None, show_answer=None):
+        """Move to a new ``M``, ``theta`` (radians) or ``show_answer``; None keeps it.
+
+        Everything is computed before anything is kept: when a computation fails
+        the scene is as it was.
+        """
+        M = self.M if M is None else _as_matrix(M)
+        theta = self.theta if theta is None else float(theta)
+        show = self.show_answer if show_answer is None else bool(show_answer)
+        new = self._compute(M, theta)
+        self.__dict__.update(new)
+        self.show_answer = show
+        self._fit_axes()
+        self._build_live()
+        return self
+
     def set_matrix(self, M):
-        M = np.array(M, dtype=float)
-        if M.shape != (2, 2) or not np.isfinite(M).all():
-            raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
-        self.M = M
-        self.theta_star = float(knob_angle(M))
-        self.degenerate = is_degenerate_knob(M)
-        # limits: rounded, changed only when M needs more room
-        half = nice_limit(max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2))))
+        return self.update(M=M)
+
+    def set_theta(self, theta):
+        return self.update(theta=theta)
+
+    def set_show_answer(self, on=True):
+        return self.update(show_answer=on)
+
+    def release_limits(self):
+        """After a drag: fit the axes to M again."""
+        self.hold_limits = False
+        self.update()
+
+    def _compute(self, M, theta):
+        """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
+        return dict(
+            M=M,
+            theta=theta,
+            theta_star=float(knob_angle(M)),
+            degenerate=is_degenerate_knob(M),
+            residual=float(knob_residual(M, theta)),
+            A=rotation(theta).T @ M,  # R(theta)^T M, the matrix the student reads
+            S=polar(M)[1],
+            verdict=knob_verdict(M, theta),
+            # limits: rounded, changed only when M needs more room
+            _want_half=nice_limit(
+                max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2)))
+            ),
+            _want_top=nice_limit(float(np.hypot(*knob_vector(M))), step=0.5, minimum=0.5),
+        )
+
+    def _fit_axes(self):
+        half, top = self._want_half, self._want_top
         if half != self._half and not (self.hold_limits and self._half):
             self._half = half
             self.p_shape.square(half, step=tick_step(half))
-        amp = float(np.hypot(*knob_vector(M)))
-        top = nice_limit(amp, step=0.5, minimum=0.5)
         if top != self._top and not (self.hold_limits and self._top):
             self._top = top
             p = self.p_res
@@ -183,31 +229,6 @@ class KnobScene:
             step = tick_step(top) if top > 1 else 0.5
             k = int(np.floor(top / step + 1e-9))  # ticks from 0 outwards: 0 is labelled
             p.yticks = tuple(round(j * step, 10) for j in range(-k, k + 1))
-        self.set_theta(self.theta)
-
-    def release_limits(self):
-        """After a drag: fit the axes to M again."""
-        self.hold_limits = False
-        self.set_matrix(self.M)
-
-    def set_show_answer(self, on=True):
-        self.show_answer = bool(on)
-        self.set_theta(self.theta)
-
-    def set_theta(self, theta):
-        self.theta = float(theta)
-        self.residual = float(knob_residual(self.M, self.theta))
-        self.verdict = knob_verdict(self.M, self.theta)
-        self._build_live()
-
-    def update(self, M=None, theta=None):
-        if M is not None:
-            if theta is not None:
-                self.theta = float(theta)
-            self.set_matrix(M)
-        elif theta is not None:
-            self.set_theta(theta)
-        return self
 
     # -- items
     def _build_live(self):
@@ -311,6 +332,13 @@ class KnobScene:
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
         j = int(np.argmin(d))
         return j if d[j] <= radius else None
+
+
+def _as_matrix(M):
+    M = np.array(M, dtype=float)
+    if M.shape != (2, 2) or not np.isfinite(M).all():
+        raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
+    return M
 
 
 VERDICTS = {

@@ -6,7 +6,6 @@ the unit vector, and the matrices ``R(theta)^T M`` and ``S`` as numbers. The sli
 painted at this fixed size and scaled by the browser to fill the window.
 """
 
-from ..rotation import rotation
 from ..style import ROLE, SLIDE
 from .common import fmt
 from .core import Panel, Scene, Text
@@ -51,23 +50,36 @@ class LectureScene:
         self.p_mats = self.scene.add("matrices", Panel(_MATRICES, frame=False))
         self._matrices()
 
-    def update(self, M0=None, M1=None, t=None, theta=None):
-        if M0 is not None or M1 is not None or t is not None:
+    def state(self):
+        """What the slide shows: a dict that :meth:`update` takes back."""
+        i, k = self.interp.state(), self.knob.state()
+        return {
+            "M0": i["M0"],
+            "M1": i["M1"],
+            "t": i["t"],
+            "theta": k["theta"],
+            "show_answer": k["show_answer"],
+        }
+
+    def update(self, M0=None, M1=None, t=None, theta=None, show_answer=None):
+        """Both halves move together: if either fails, neither keeps the change."""
+        before = self.interp.state()
+        try:
             self.interp.update(t=t, M0=M0, M1=M1)
-        if M1 is not None or theta is not None:
-            self.knob.update(M=M1, theta=theta)
+            self.knob.update(M=M1, theta=theta, show_answer=show_answer)
+        except Exception:
+            self.interp.update(**before)
+            raise
         self._matrices()
         return self
 
     def set_show_answer(self, on):
-        self.knob.set_show_answer(on)
-        self._matrices()
+        return self.update(show_answer=on)
 
     def _matrices(self):
         st, k = SLIDE, self.knob
         p = self.p_mats
-        A = rotation(k.theta).T @ k.M
-        S = rotation(k.theta_star).T @ k.M
+        A, S = k.A, k.S
         p.live[:] = []
         _matrix(p, 0.0, 1.0, "R(θ)ᵀM =", A, st, {(0, 1): ROLE["rot"], (1, 0): ROLE["rot"]})
         if k.show_answer:

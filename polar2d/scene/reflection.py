@@ -87,44 +87,55 @@ class ReflectionScene:
                 y=-0.1,
             )
         self._half = self._shalf = None
-        self.set_matrix(M)
+        self.update(M=M)
+
+    def state(self):
+        """What the picture shows: a dict that :meth:`update` takes back."""
+        return {"M": self.M.copy()}
+
+    def update(self, M=None):
+        """Move to a new ``M`` (None keeps it): computed first, kept last."""
+        if M is not None:
+            new = self._compute(M)
+            self.__dict__.update(new)
+            self._fit_axes()
+            self._build_live()
+        return self
 
     def set_matrix(self, M):
+        return self.update(M=M)
+
+    def _compute(self, M):
         M = np.array(M, dtype=float)
         if M.shape != (2, 2) or not np.isfinite(M).all():
             raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
         R, S = polar(M)
         Q, P = polar(M, allow_reflection=True)
-        self.M, self.R, self.S, self.Q, self.P = M, R, S, Q, P
-        self.det_M = float(det2(M))
-        self.det_R, self.det_Q = float(det2(R)), float(det2(Q))
-        self.eig_S = np.linalg.eigvalsh(0.5 * (S + S.T))[::-1]
-        self.eig_P = np.linalg.eigvalsh(0.5 * (P + P.T))[::-1]
-        self.theta_R = float(np.degrees(angle(R)))
-        self.mirror_deg = None
-        if self.det_Q < 0:  # the mirror line: the eigenvector of Q with eigenvalue +1
+        new = dict(M=M, R=R, S=S, Q=Q, P=P, det_M=float(det2(M)))
+        new["det_R"], new["det_Q"] = float(det2(R)), float(det2(Q))
+        new["eig_S"] = np.linalg.eigvalsh(0.5 * (S + S.T))[::-1]
+        new["eig_P"] = np.linalg.eigvalsh(0.5 * (P + P.T))[::-1]
+        new["theta_R"] = float(np.degrees(angle(R)))
+        new["mirror_deg"] = None
+        if new["det_Q"] < 0:  # the mirror line: the eigenvector of Q with eigenvalue +1
             w, V = np.linalg.eigh(0.5 * (Q + Q.T))
             v = V[:, int(np.argmax(w))]
-            self.mirror_deg = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
+            new["mirror_deg"] = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
         ext = max(shape_extent(self.shape, A) for A in (M, R, Q, np.eye(2)))
-        half = nice_limit(ext)
-        if half != self._half:
-            self._half = half
-            for p in (self.p_rot, self.p_refl):
-                p.square(half, step=tick_step(half))
-        ev = np.abs(np.concatenate([self.eig_S, self.eig_P]))
-        shalf = nice_limit(float(ev.max()), minimum=1.1)
-        if shalf != self._shalf:
-            self._shalf = shalf
-            for p in (self.p_S, self.p_P):
-                p.square(shalf)
-        self._build_live()
-        return self
+        new["_want_half"] = nice_limit(ext)
+        ev = np.abs(np.concatenate([new["eig_S"], new["eig_P"]]))
+        new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
+        return new
 
-    def update(self, M=None):
-        if M is not None:
-            self.set_matrix(M)
-        return self
+    def _fit_axes(self):
+        if self._want_half != self._half:
+            self._half = self._want_half
+            for p in (self.p_rot, self.p_refl):
+                p.square(self._half, step=tick_step(self._half))
+        if self._want_shalf != self._shalf:
+            self._shalf = self._want_shalf
+            for p in (self.p_S, self.p_P):
+                p.square(self._shalf)
 
     # -- items
     def _shapes(self, panel, U):

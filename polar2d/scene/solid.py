@@ -155,22 +155,32 @@ class Interp3DScene:
             "polar", Panel((WIDTH / 2, 0, WIDTH / 2, HEIGHT), (-half_w, half_w), ylim, frame=False)
         )
         self.t = 0.0
+        self.M0 = self.M1 = self.axis = None
         self.update(M0=M0, M1=M1, t=t, axis=axis)
 
+    def state(self):
+        """What the picture shows: a dict that :meth:`update` takes back."""
+        return {"M0": self.M0.copy(), "M1": self.M1.copy(), "t": self.t, "axis": self.axis}
+
     def update(self, M0=None, M1=None, t=None, axis=False):
-        """Move to `t`; new key frames (or ``axis``, None for none) repaint the statics."""
-        ends = M0 is not None or M1 is not None or axis is not False
-        if M0 is not None:
-            self.M0 = np.asarray(M0, dtype=float)
-        if M1 is not None:
-            self.M1 = np.asarray(M1, dtype=float)
-        if axis is not False:
-            self.axis = axis
-        if t is not None:
-            self.t = float(t)
+        """Move to `t`; new key frames (or ``axis``, None for none) repaint the statics.
+
+        The matrices at `t` are computed before anything is kept.
+        """
+        M0 = self.M0 if M0 is None else _as_matrix3(M0)
+        M1 = self.M1 if M1 is None else _as_matrix3(M1)
+        axis = self.axis if axis is False else axis
+        t = self.t if t is None else float(t)
+        M_lerp, M_polar = p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
+        ends = self.M0 is None or not (
+            np.array_equal(M0, self.M0)
+            and np.array_equal(M1, self.M1)
+            and np.array_equal(np.asarray(axis, dtype=float), np.asarray(self.axis, dtype=float))
+        )
+        self.M0, self.M1, self.axis, self.t = M0, M1, axis, t
         if ends:
             self._static()
-        self._live()
+        self._live(M_lerp, M_polar)
         return self
 
     def _static(self):
@@ -207,10 +217,8 @@ class Interp3DScene:
             panel.static[:] = items
         self.scene.restatic()
 
-    def _live(self):
+    def _live(self, M_lerp, M_polar):
         t = self.t
-        M_lerp = p2.lerp(self.M0, self.M1, t)
-        M_polar = p2.interp_polar3(self.M0, self.M1, t)
         self.p_frame.live[:] = [
             Text(WIDTH / 2, 38, f"t = {t:.2f}", ROLE["ink"], 30, ha="center", va="bottom")
         ]
@@ -232,6 +240,13 @@ class Interp3DScene:
                 frame=True,
             )
             panel.live[:] = [*faces, label]
+
+
+def _as_matrix3(M):
+    M = np.array(M, dtype=float)
+    if M.shape != (3, 3) or not np.isfinite(M).all():
+        raise ValueError(f"a key frame must be a finite 3x3 matrix, got {M!r}")
+    return M
 
 
 def build_scene(M0, M1, t, axis=None, solid=None):

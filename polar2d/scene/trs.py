@@ -126,18 +126,17 @@ class TRSScene(BlendScene):
         self.ghosts = bool(ghosts)
         self.t = float(t)
         self._view = None
+        self.hold_limits = False
         self.A0 = self.A1 = None
-        self.set_ends(_affine(A0), _affine(A1))
+        self.update(A0=A0, A1=A1)
 
-    # -- state
-    def set_ends(self, A0=None, A1=None):
-        """New keyframes (either or both); on an error nothing changes."""
-        A0 = self.A0 if A0 is None else _affine(A0)
-        A1 = self.A1 if A1 is None else _affine(A1)
+    # -- state (see BlendScene.update: compute first, commit last)
+    END_NAMES = ("A0", "A1")
+    _as_end = staticmethod(lambda A: _affine(A))
+
+    def _compute_ends(self, A0, A1):
         (_, R0, S0), (_, R1, S1) = decompose(A0), decompose(A1)
         new = dict(
-            A0=A0,
-            A1=A1,
             A=A1,
             R_polar=R1,
             S_polar=S1,
@@ -147,42 +146,46 @@ class TRSScene(BlendScene):
         )
         _, new["R_trs"], new["scales"] = decompose_trs(A1)
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
-        shalf = nice_limit(float(ev.max()), minimum=1.1)
-        self.__dict__.update(new)
-        self._set_view()
-        if shalf != self._shalf:
-            self._shalf = shalf
-            self.p_S.square(shalf)
-        self.set_t(self.t)
+        new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
+        new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
+        return new
 
-    def _set_view(self):
+    def _view_of(self, A0, A1, lerps, polars):
+        """(half, centre): one square view over both ends and every frame between."""
         kind, base = self.shape
         pts = base if kind == "polygon" else np.vstack(base)
-        frames = np.concatenate([self._lerp, self._polar])
+        frames = np.concatenate([lerps, polars])
         P = np.concatenate([shapes.transform(A, pts) for A in frames])
-        P = np.vstack([P, [[0.0, 0.0]], self.A0[:2, 2], self.A1[:2, 2]])
+        P = np.vstack([P, [[0.0, 0.0]], A0[:2, 2], A1[:2, 2]])
         center = np.round(0.5 * (P.min(0) + P.max(0)) / 0.25) * 0.25
         dx, dy = np.abs(P - center).max(axis=0)
         _, _, w, h = self.p_lerp.rect
         half = nice_limit(max(dy, dx * h / w) if w >= h else max(dx, dy * w / h), step=0.25)
-        view = (float(half), tuple(center))
-        if view != self._view:
-            self._view = view
+        return float(half), tuple(float(c) for c in center)
+
+    def _fit_axes(self):
+        if self._want_view != self._view:
+            self._view = half, center = self._want_view
             for p in (self.p_lerp, self.p_trs):
                 p.square(half, center=center, step=common.tick_step(half))
+        if self._want_shalf != self._shalf:
+            self._shalf = self._want_shalf
+            self.p_S.square(self._shalf)
 
-    def set_t(self, t):
-        self.t = min(max(float(t), 0.0), 1.0)
-        self.M_lerp = lerp(self.A0, self.A1, self.t)
-        self.M_polar = interp_polar(self.A0, self.A1, self.t)
-        self.det_lerp = float(det2(self.M_lerp))
-        self.det_polar = float(det2(self.M_polar))
-        self.T_t, self.theta_t, self.S_t = trs_parts(self.A0, self.A1, self.t)
-        self.collapsed = collapse_kind(self.M_lerp)
-        self._build_live()
-
-    def update(self, t=None, A0=None, A1=None, ghosts=None):
-        return self._update(t, (A0, A1), ghosts)
+    def _compute_t(self, attrs, A0, A1, t):
+        M_lerp = lerp(A0, A1, t)
+        M_polar = interp_polar(A0, A1, t)
+        T_t, theta_t, S_t = trs_parts(A0, A1, t)
+        return dict(
+            M_lerp=M_lerp,
+            M_polar=M_polar,
+            det_lerp=float(det2(M_lerp)),
+            det_polar=float(det2(M_polar)),
+            T_t=T_t,
+            theta_t=theta_t,
+            S_t=S_t,
+            collapsed=collapse_kind(M_lerp),
+        )
 
     # -- items
     def _frame_items(self, panel, frames, current, color):

@@ -172,7 +172,7 @@ def test_drag_knob_explorer(lab_page, lab_server, shots):
     )
     shoot = shooter(page, shots, "lab-knob-drag", app)
     M = read_matrix(harness.matrix_entries(app))
-    scene = knob_explorer(M).figure  # the same picture, in Python: where the tips are
+    scene = knob_explorer(M).model  # the same picture, in Python: where the tips are
     assert canvas.evaluate("c => [c.width, c.height]") == [scene.scene.width, scene.scene.height]
     residual = app.locator(".p2-residual").first.inner_text()
     before_px = harness.wait_pixels_stable(canvas)
@@ -219,7 +219,7 @@ def drag_interp_m1(page, lab_server, shots, target, label) -> tuple:
     values = harness.matrix_entries(app)
     assert len(values) == 8, f"expected M0 and M1 boxes (8), found {len(values)}"
     M0, M1 = read_matrix(values), read_matrix(values, 4)
-    scene = interp_explorer(M0, M1).figure
+    scene = interp_explorer(M0, M1).model
     readout = app.locator(".p2-readout").first.inner_text()
     before_px = harness.wait_pixels_stable(canvas)
     tip = M1[:, 0]
