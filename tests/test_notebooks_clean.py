@@ -72,9 +72,7 @@ DEMO = "06_lecture_demo.ipynb"
 # is here every test over ALL (nbval included) takes it in.
 LESSON_7 = "07_polar_in_3d.ipynb"
 ALL = [*LESSONS, DEMO, *([LESSON_7] if (NB_DIR / LESSON_7).is_file() else [])]
-SETUP = (
-    "%matplotlib widget\nimport numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
-)
+SETUP = "import numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
 # the lessons with the full structure: 1-5, and 7 once it is here
 STRUCTURED = [*LESSONS, *([LESSON_7] if LESSON_7 in ALL else [])]
 

@@ -44,7 +44,7 @@ def app_notebooks() -> dict[str, list[str]]:
     mod = widgets_module()
     return {
         "zz_browser_knob.ipynb": [
-            f"%matplotlib widget\nfrom {mod} import knob_explorer",
+            f"from {mod} import knob_explorer",
             "app = knob_explorer()\napp",
         ],
         # what the harness must catch: a widget shown as text, a view that cannot be
@@ -62,7 +62,7 @@ def app_notebooks() -> dict[str, list[str]]:
             "1 / 0",
         ],
         "zz_browser_interp.ipynb": [
-            f"%matplotlib widget\nfrom {mod} import interp_explorer",
+            f"from {mod} import interp_explorer",
             "app = interp_explorer()\napp",
         ],
         # the lecture demo in Lab: its keys work while the pointer is over it

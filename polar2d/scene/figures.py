@@ -1,0 +1,244 @@
+"""Two pictures that stand still, as scenes: a stretch ``S`` and Newton's convergence.
+
+- :class:`StretchEllipseScene` -- a symmetric 2x2 ``S`` as the image of the unit
+  circle, with its principal axes (lesson 3);
+- :class:`NewtonScene` -- how fast ``X <- (X + X^-T) / 2`` reaches the orthogonal
+  factor, on a log scale (lesson 5).
+
+Everything is a static item: nothing here moves. :mod:`polar2d.figures` paints them
+with matplotlib and shows them as pictures in a notebook.
+"""
+
+import numpy as np
+
+from ..style import ROLE
+from .common import UNIT_CIRCLE, fmt, legend, nice_limit, tick_step
+from .core import Dots, Panel, Path, Scene, Text
+from .interp import ellipse_items
+
+__all__ = ["StretchEllipseScene", "NewtonScene", "newton_errors"]
+
+#: the axis of the picture and the panel inside it (pixels), for each scene
+ELLIPSE_LAYOUT = {"size": (760, 820), "panel": (120, 60, 600, 600)}
+NEWTON_LAYOUT = {"size": (1000, 720), "panel": (150, 60, 810, 480)}
+
+#: the bottom of the log axis: exact zeros (and anything below) are drawn here
+LOG_FLOOR = -17.0
+
+
+def _subscript(k):
+    return str(k).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+class StretchEllipseScene:
+    """A symmetric ``S`` as an ellipse: where ``S`` takes the unit circle.
+
+    The ellipse's axes are the eigenvectors ``v_i`` of S, drawn from ``-|lambda_i| v_i``
+    to ``|lambda_i| v_i`` and labelled with ``lambda_i``; an axis with a negative
+    eigenvalue (S flips along it) is dashed. The unit circle is the grey reference.
+
+    Parameters
+    ----------
+    S : array_like, shape (2, 2)
+        Symmetric (its symmetric part is drawn).
+    style : Style
+        Sizes (:data:`polar2d.style.NOTEBOOK` for a lesson).
+
+    Attributes
+    ----------
+    scene : Scene
+    S : ndarray, shape (2, 2)
+    eigenvalues : ndarray, shape (2,)
+        Largest ``|lambda|`` first, as labelled.
+
+    Examples
+    --------
+    >>> from polar2d.style import NOTEBOOK
+    >>> view = StretchEllipseScene([[2.0, 1.0], [1.0, 2.0]], NOTEBOOK)
+    >>> view.eigenvalues
+    array([3., 1.])
+    >>> [float(v) for v in view.scene["S"].xlim]  # 3 and some room, equal in y
+    [-3.5, 3.5]
+    """
+
+    def __init__(self, S, style, layout=ELLIPSE_LAYOUT):
+        S = np.array(S, dtype=float)
+        if S.shape != (2, 2) or not np.isfinite(S).all():
+            raise ValueError(f"S must be a finite 2x2 matrix, got shape {S.shape}")
+        self.S, self.style = S, style
+        self.scene = Scene(*layout["size"], style)
+        st = style
+        items, lam = ellipse_items(S, ROLE["stretch"], st.lw)
+        order = np.argsort(-np.abs(lam), kind="stable")
+        self.eigenvalues = lam[order]
+        half = nice_limit(max(float(np.abs(lam).max()), 1.0))
+        p = self.scene.add(
+            "S", Panel(layout["panel"], title="the stretch S", xlabel="x", ylabel="y")
+        )
+        p.square(half, step=tick_step(half))
+        p.static.append(Path(UNIT_CIRCLE, ROLE["ref"], st.lw_ref, dash=(12, 8)))
+        p.static += items
+        for n, k in enumerate(order, start=1):
+            p.static.append(self._axis_label(items[1 + k].points, n))
+        legend(
+            p,
+            [("— S applied to the circle", ROLE["stretch"]), ("- - unit circle", ROLE["ref"])],
+            st.label,
+            y=-0.12,
+        )
+        values = "    ".join(
+            f"λ{_subscript(n)} = {fmt(v)}" for n, v in enumerate(self.eigenvalues, start=1)
+        )
+        if (lam < 0).any():
+            values += "    (dashed: λ < 0, S flips)"
+        p.static.append(
+            Text(0.0, -0.19, values, ROLE["stretch"], st.label, va="top", bold=True, frame=True)
+        )
+
+    def _axis_label(self, ends, n):
+        """``lambda_n`` just outside the right (or upper) end of a principal axis."""
+        a, b = ends
+        tip = b if (b[0], b[1]) > (a[0], a[1]) else a
+        u = tip - 0.5 * (a + b)
+        length = float(np.hypot(*u))
+        u = u / length if length > 1e-12 else np.array([1.0, 0.0])
+        ha = "left" if u[0] > 0.3 else "right" if u[0] < -0.3 else "center"
+        va = "bottom" if u[1] > 0.3 else "top" if u[1] < -0.3 else "middle"
+        st = self.style
+        return Text(
+            *tip,
+            f"λ{_subscript(n)}",
+            ROLE["stretch"],
+            st.label,
+            ha=ha,
+            va=va,
+            bold=True,
+            offset=tuple(10.0 * u),
+        )
+
+    def describe(self):
+        """One line that says what the picture shows."""
+        l1, l2 = self.eigenvalues
+        return (
+            f"Ellipse of the symmetric S = {np.round(0.5 * (self.S + self.S.T), 3).tolist()}: "
+            f"the unit circle stretched by the eigenvalues {fmt(l1)} and {fmt(l2)}"
+        )
+
+
+def newton_errors(history):
+    """The two errors of Newton's iterates ``X_0, ..., X_k``, for each step.
+
+    Parameters
+    ----------
+    history : array_like, shape (k + 1, n, n)
+        The iterates from ``polar_newton(M, history=True)``; the last is the limit R.
+
+    Returns
+    -------
+    distance : ndarray, shape (k + 1,)
+        ``|X_j - X_k|_F``, the distance to the limit (0 at the last step).
+    defect : ndarray, shape (k + 1,)
+        ``|X_j^T X_j - I|_F``, how far ``X_j`` is from orthogonal.
+
+    Examples
+    --------
+    >>> distance, defect = newton_errors([[[2.0]], [[1.25]], [[1.025]]])
+    >>> distance.round(4), defect.round(4)
+    (array([0.975, 0.225, 0.   ]), array([3.    , 0.5625, 0.0506]))
+    """
+    H = np.asarray(history, dtype=float)
+    if H.ndim != 3 or H.shape[1] != H.shape[2] or len(H) < 1 or not np.isfinite(H).all():
+        raise ValueError(f"history must be finite iterates of shape (k + 1, n, n), got {H.shape}")
+    distance = np.linalg.norm(H - H[-1], axis=(1, 2))
+    XtX = np.swapaxes(H, -1, -2) @ H
+    defect = np.linalg.norm(XtX - np.eye(H.shape[-1]), axis=(1, 2))
+    return distance, defect
+
+
+class NewtonScene:
+    """How Newton's iteration ``X <- (X + X^-T) / 2`` converges, step by step.
+
+    Two curves against the step ``k`` on a log scale (the panel's y is ``log10`` of
+    the error; its ticks read ``10^-16 ... 10^0``): the distance to the limit
+    ``|X_k - R|_F`` and the orthogonality defect ``|X_k^T X_k - I|_F``. Quadratic
+    convergence shows as a curve that bends down ever more steeply (the number of
+    correct digits doubles at each step). The distance at the last step is 0 by
+    definition (R is the last iterate) and is not drawn; other values below
+    ``10^-17`` sit on the bottom edge. A dotted line marks machine precision.
+
+    Parameters
+    ----------
+    history : array_like, shape (k + 1, n, n)
+        ``X_0 = M, ..., X_k = R``, as ``polar_newton(M, history=True)`` returns them.
+    style : Style
+
+    Attributes
+    ----------
+    scene : Scene
+    distance, defect : ndarray, shape (k + 1,)
+        From :func:`newton_errors`.
+    steps : int
+        ``k``.
+
+    Examples
+    --------
+    >>> import polar2d as p2
+    >>> from polar2d.style import NOTEBOOK
+    >>> R, S, H = p2.polar_newton([[2.0, 1.0], [0.0, 1.0]], history=True)
+    >>> view = NewtonScene(H, NOTEBOOK)
+    >>> bool(view.defect[-1] < 1e-12 < view.defect[0])
+    True
+    >>> view.scene["newton"].yticks[0], view.scene["newton"].ytick_format.format(-16.0)
+    (-16.0, '$10^{-16}$')
+    """
+
+    def __init__(self, history, style, layout=NEWTON_LAYOUT):
+        self.distance, self.defect = newton_errors(history)
+        self.style = style
+        self.steps = len(self.distance) - 1
+        self.scene = Scene(*layout["size"], style)
+        st, k = style, np.arange(self.steps + 1)
+        top = np.ceil(np.log10(max(float(self.distance.max()), float(self.defect.max()), 1.0)))
+        p = self.scene.add(
+            "newton",
+            Panel(
+                layout["panel"],
+                xlim=(-0.4, max(self.steps, 1) + 0.4),
+                ylim=(LOG_FLOOR, top + 0.7),
+                title="Newton: X ← (X + X⁻ᵀ)/2",
+                xlabel="step k",
+                ylabel="error (log scale)",
+                xticks=k if len(k) <= 12 else k[::2],
+                yticks=np.arange(-16.0, top + 0.5, 4.0 if top < 4 else 8.0),
+            ),
+        )
+        p.ytick_format = "$10^{{{:.0f}}}$"
+        eps = np.log10(np.finfo(float).eps)
+        p.static.append(
+            Path([[p.xlim[0], eps], [p.xlim[1], eps]], ROLE["ref"], st.lw_ref, dash=(4, 8))
+        )
+        p.static.append(
+            Text(p.xlim[0], eps, "machine precision", ROLE["ref"], st.tick, va="bottom",
+                 offset=(8, 4))
+        )  # fmt: skip
+        shown = slice(0, max(self.steps, 1))  # the last distance is 0: not drawn
+        # the defect first, the distance on top: near the limit the two curves meet
+        for values, keep, color, dash, marker, size in (
+            (self.defect, slice(None), ROLE["lerp"], (16, 10), "D", st.dot),
+            (self.distance, shown, ROLE["polar"], None, "o", 0.8 * st.dot),
+        ):
+            P = np.column_stack([k, np.log10(np.maximum(values, 10.0**LOG_FLOOR))])[keep]
+            p.static.append(Path(P, color, st.lw, dash=dash))
+            p.static.append(Dots(P, color, size, marker=marker))
+        for y, entry in (
+            (-0.15, ("●— |Xₖ − R|: the distance to the limit R", ROLE["polar"])),
+            (-0.23, ("◆- - |XₖᵀXₖ − I|: how far Xₖ is from orthogonal", ROLE["lerp"])),
+        ):
+            legend(p, [entry], st.label, y=y)
+
+    def describe(self):
+        """One line that says what the picture shows."""
+        return (
+            f"Newton convergence over {self.steps} steps: |X_k^T X_k - I| from "
+            f"{self.defect[0]:.1e} to {self.defect[-1]:.1e} (log scale)"
+        )
