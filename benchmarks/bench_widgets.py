@@ -13,7 +13,7 @@ falls on all alike), over ``n`` steps (a drag across the slider's range):
 
 * knob explorer θ; interp explorer t; lecture demo t and θ; TRS explorer t;
   reflection explorer (no slider: ``matrix.set_value`` of a slightly changed matrix);
-* **the old ipympl figures**, if :mod:`polar2d.plotting` still has them:
+* **the old ipympl figures**, from ``polar2d/plotting.py`` as of ``OLD_PLOTTING_COMMIT``:
   ``KnobFigure.update(theta=...)`` / ``InterpFigure.update(t=...)`` on an ipympl canvas,
   then ``canvas.draw()`` -- round 1's blitting draw, Agg render and PNG diff included
   (round 1's "ours, ipympl canvas").
@@ -119,18 +119,14 @@ def _reflection_case(n):
 
 
 # The last commit whose polar2d/plotting.py has round 1's KnobFigure and InterpFigure
-# (the view-layer rewrite kept them for a while): read with ``git show`` when the
-# working tree's plotting.py no longer has them.
+# (the view-layer rewrite kept them for a while; the file is gone since issue 14): read
+# with ``git show``.
 OLD_PLOTTING_COMMIT = "436e36d147b57947897dd1e2a86ffdd6e38cba1a"
 _OLD = {}
 
 
 def _old_plotting():
     """(module with KnobFigure and InterpFigure, where it came from)."""
-    from polar2d import plotting
-
-    if hasattr(plotting, "KnobFigure") and hasattr(plotting, "InterpFigure"):
-        return plotting, "polar2d.plotting"
     if "mod" not in _OLD:
         import importlib.util
         import subprocess

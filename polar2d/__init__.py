@@ -1,8 +1,8 @@
 """polar2d: the 2D polar decomposition, and why it fixes matrix interpolation.
 
 ``import polar2d as p2`` loads the mathematics only (numpy, no display needed).
-The figures and apps for the notebooks live in :mod:`polar2d.plotting` and
-:mod:`polar2d.widgets`, imported by name where they are needed.
+The apps for the notebooks live in :mod:`polar2d.widgets` and the still pictures in
+:mod:`polar2d.figures`, imported by name where they are needed.
 """
 
 from .affine import compose, decompose, decompose_trs, to_homogeneous

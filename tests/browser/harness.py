@@ -361,8 +361,7 @@ class Server:
 def open_voila(page, server: Server, timeout: float = 90_000) -> None:
     """Open the Voilà app and wait until its figures are drawn and no cell is running."""
     page.goto(server.url("/"), wait_until="domcontentloaded")
-    # the apps paint on an ipycanvas canvas (class p2-canvas); students' own figures
-    # (ipympl) are not in the demo
+    # the apps paint on an ipycanvas canvas (class p2-canvas)
     page.wait_for_selector("canvas.p2-canvas", timeout=timeout)
     # Voilà 0.5 renders cell by cell; its spinner / "Executing" text goes when it is done.
     page.wait_for_function(
@@ -650,13 +649,13 @@ def log_console_problems(page) -> list[str]:
 
 
 # Where a figure is drawn: an app's live canvas (ipycanvas, one <canvas> of class
-# p2-canvas) or a student's own ipympl figure.
-FIGURE_CANVAS = "canvas.p2-canvas, .jupyter-matplotlib canvas"
+# p2-canvas). The lessons' still pictures are images, not canvases.
+FIGURE_CANVAS = "canvas.p2-canvas"
 
 
 def figure_canvas(scope, cls: str):
     """The canvas of the figure carrying CSS class ``cls`` (first match): the app's
-    ``<canvas class="p2-canvas cls">`` or the canvas inside an ipympl figure of that class."""
+    ``<canvas class="p2-canvas cls">`` or a canvas inside an element of that class."""
     return scope.locator(f"canvas.{cls}, .{cls} canvas").first
 
 
@@ -952,11 +951,10 @@ SLIDER_FIGURE = {"p2-theta": "p2-knob-figure", "p2-t": "p2-interp-figure"}
 def check_every_slider(page, scope="body") -> int:
     """Every θ/t slider on the page (lesson notebooks, Voilà) must move a figure of its app.
 
-    The app of a slider is its nearest ancestor that holds a figure: an app canvas
-    (``canvas.p2-canvas``) or an ipympl figure (lessons 3 and 5 have students' own);
-    when that app has the slider's own figure (``p2-knob-figure`` for θ,
-    ``p2-interp-figure`` for t) that figure must change, otherwise any figure of the
-    app. Returns how many sliders were checked.
+    The app of a slider is its nearest ancestor that holds an app canvas
+    (``canvas.p2-canvas``); when that app has the slider's own figure
+    (``p2-knob-figure`` for θ, ``p2-interp-figure`` for t) that figure must change,
+    otherwise any figure of the app. Returns how many sliders were checked.
     """
     n = 0
     for slider_cls, figure_cls in SLIDER_FIGURE.items():
@@ -965,8 +963,7 @@ def check_every_slider(page, scope="body") -> int:
             slider = sliders.nth(i)
             app = slider.locator(
                 "xpath=ancestor::div[.//canvas[contains(concat(' ', normalize-space(@class),"
-                " ' '), ' p2-canvas ')] or .//div[contains(concat(' ',"
-                " normalize-space(@class), ' '), ' jupyter-matplotlib ')]][1]"
+                " ' '), ' p2-canvas ')]][1]"
             )
             if app.count() == 0:
                 continue

@@ -104,7 +104,6 @@ def test_notebook_renders_in_lab(lab_page, lab_server, shots, name):
     # one screenshot per figure output, so a person can look at every app
     figures = page.locator(
         ".jp-OutputArea-output:has(canvas.p2-canvas), "
-        ".jp-OutputArea-output:has(.jupyter-matplotlib), "
         ".jp-OutputArea-output[data-mime-type='image/png']"
     )
     for i in range(figures.count()):
