@@ -6,18 +6,18 @@ The figures and apps for the notebooks live in :mod:`polar2d.plotting` and
 """
 
 from .affine import compose, decompose, decompose_trs, to_homogeneous
-from .interpolate import interp_polar, lerp
-from .linalg2 import det2
-from .polar import (
-    is_rotation,
-    is_symmetric,
+from .interpolate import PolarKeys, interp_polar, interp_polar_parts, lerp, polar_keys
+from .knob import (
+    is_degenerate_knob,
     knob_angle,
+    knob_matrix,
     knob_residual,
     knob_vector,
-    polar,
-    polar_newton,
+    knob_verdict,
 )
-from .quaternion import quat_from_matrix, quat_to_matrix, slerp
+from .linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
+from .polar import is_rotation, is_symmetric, polar, polar_newton
+from .quaternion import axis_angle_matrix, quat_from_matrix, quat_to_matrix, slerp
 from .rotation import angle, interp_rotation, rotation, wrap_angle
 from .space import interp_polar3, polar3
 
@@ -31,6 +31,9 @@ __all__ = [
     "knob_vector",
     "knob_residual",
     "knob_angle",
+    "knob_matrix",
+    "is_degenerate_knob",
+    "knob_verdict",
     "polar",
     "polar_newton",
     "is_rotation",
@@ -40,11 +43,18 @@ __all__ = [
     "decompose_trs",
     "to_homogeneous",
     "det2",
+    "singular_ratio",
+    "singular_kind",
+    "SINGULAR_RTOL",
     "lerp",
     "interp_polar",
+    "interp_polar_parts",
+    "polar_keys",
+    "PolarKeys",
     "quat_from_matrix",
     "quat_to_matrix",
     "slerp",
+    "axis_angle_matrix",
     "interp_polar3",
     "polar3",
 ]

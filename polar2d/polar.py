@@ -2,7 +2,8 @@
 
 ``R`` is a rotation and ``S`` is symmetric. In 2D the rotation is found by turning a
 "knob" -- the angle theta -- until ``R(theta)^T M`` is symmetric; that angle has a
-closed form (:func:`knob_angle`). In any dimension Newton's iteration finds the
+closed form (:func:`knob_angle`; the knob's quantities live in :mod:`polar2d.knob` and
+are imported here too). In any dimension Newton's iteration finds the
 orthogonal factor (:func:`polar_newton`, in :mod:`polar2d.newton`).
 
 Every formula here first scales ``M`` by a power of two, ``2^-e M`` with the largest
@@ -13,9 +14,18 @@ subnormal digits; ``S`` is scaled back at the end (:mod:`polar2d.linalg2`).
 import numpy as np
 
 from . import _polar_fast
-from ._validate import as_float, as_matrix, batch_shape, check_bool, check_choice
+from ._validate import as_matrix, check_bool, check_choice
 from ._validate import check_tolerance as _check_tolerance
-from .linalg2 import det2_sign, pow2_exponent, scale_back
+from .knob import (
+    _knob_xy,
+    is_degenerate_knob,
+    knob_angle,
+    knob_matrix,
+    knob_residual,
+    knob_vector,
+    knob_verdict,
+)
+from .linalg2 import det2_sign, pow2_scaled, scale_back
 from .newton import _polar_newton, polar_newton
 
 __all__ = [
@@ -24,6 +34,9 @@ __all__ = [
     "knob_angle",
     "knob_vector",
     "knob_residual",
+    "knob_matrix",
+    "is_degenerate_knob",
+    "knob_verdict",
     "is_rotation",
     "is_symmetric",
 ]
@@ -33,126 +46,10 @@ _METHODS = ("atan2", "normalize", "newton")
 _FAST_BATCH = 256
 
 
-def _scaled(M):
-    """``(2^-e M, e)`` with the largest entry of each scaled matrix in [0.5, 1)."""
-    e = pow2_exponent(M)
-    return np.ldexp(M, -e[..., None, None]), e
-
-
-def _knob_xy(M):
-    """The knob vector ``x = m11 + m22``, ``y = m21 - m12`` as two arrays."""
-    return M[..., 0, 0] + M[..., 1, 1], M[..., 1, 0] - M[..., 0, 1]
-
-
-def knob_vector(M):
-    """The knob vector ``[m11 + m22, m21 - m12]``: its direction is the knob angle.
-
-    Parameters
-    ----------
-    M : array_like, shape (..., 2, 2) -- one matrix or a stack, as in :func:`polar`
-
-    Returns
-    -------
-    v : ndarray, shape (..., 2)
-        Its length is ``trace(S)`` of the rotation form. An entry whose sum leaves
-        the float64 range (entries near 1e308) is ``+-inf``, without a warning;
-        :func:`knob_angle` and :func:`polar` scale first and are not affected.
-
-    Examples
-    --------
-    >>> knob_vector([[1, 2], [3, 4]])
-    array([5., 1.])
-    """
-    M = as_matrix(M, "M", n=2)
-    with np.errstate(over="ignore"):
-        return np.stack(_knob_xy(M), axis=-1)
-
-
-def knob_residual(M, theta):
-    """How far ``R(theta)^T M`` is from symmetric.
-
-    Parameters
-    ----------
-    M : array_like, shape (..., 2, 2)
-    theta : array_like, shape (...)
-        Knob angles in radians; broadcasts against the batch shape of `M`.
-
-    Returns
-    -------
-    r : ndarray, shape (...)
-        ``(R^T M)[0, 1] - (R^T M)[1, 0] = cos(theta) (m12 - m21) + sin(theta) (m11 + m22)``;
-        ``+-inf`` (no warning) only where ``r`` itself exceeds the float64 range.
-
-    Notes
-    -----
-    With ``c = cos(theta)`` and ``s = sin(theta)``,
-    ``R^T M = [[c m11 + s m21, c m12 + s m22], [-s m11 + c m21, -s m12 + c m22]]``;
-    subtracting the lower off-diagonal entry from the upper one gives `r`. It is a
-    sinusoid in theta, zero at the knob angle of :func:`knob_angle` and half a turn
-    from it.
-
-    Examples
-    --------
-    >>> M = [[0, -2], [2, 0]]                     # rotation by 90 degrees, times 2
-    >>> bool(np.isclose(knob_residual(M, np.pi / 2), 0.0))
-    True
-    >>> float(knob_residual(M, 0.0))
-    -4.0
-    """
-    M = as_matrix(M, "M", n=2)
-    theta = as_float(theta, "theta")
-    batch_shape(M=M.shape[:-2], theta=theta.shape)
-    Ms, e = _scaled(M)
-    x, y = _knob_xy(Ms)
-    r = np.sin(theta) * x - np.cos(theta) * y
-    with np.errstate(over="ignore", under="ignore"):
-        r = np.ldexp(r, e)
-    return r if r.ndim else r[()]
-
-
-def knob_angle(M):
-    """The knob angle ``theta* = atan2(m21 - m12, m11 + m22)`` of 2x2 matrices.
-
-    Parameters
-    ----------
-    M : array_like, shape (..., 2, 2)
-        One matrix or a stack of them, as :func:`polar` takes.
-
-    Returns
-    -------
-    theta : ndarray, shape (...)
-        In (-pi, pi]. ``R(theta)^T M`` is symmetric with non-negative trace.
-
-    Notes
-    -----
-    ``R(theta)^T M`` is symmetric when its off-diagonal entries agree:
-    ``c m12 + s m22 = -s m11 + c m21``, i.e. ``s (m11 + m22) = c (m21 - m12)``, so
-    ``tan(theta) = (m21 - m12) / (m11 + m22)``. Of the two solutions half a turn apart,
-    ``atan2`` picks the one with ``cos(theta)`` of the sign of ``m11 + m22``, which
-    makes ``trace(S) = hypot(m11 + m22, m21 - m12) >= 0``. When both arguments vanish
-    (``M`` symmetric with zero trace, e.g. ``[[1, 0], [0, -1]]``) every angle works
-    and the convention is ``theta = 0``, ``R = I``.
-
-    Examples
-    --------
-    >>> float(knob_angle([[0, -1], [1, 0]])) == np.pi / 2
-    True
-    >>> float(knob_angle([[1, 0], [0, -1]]))     # the degenerate knob
-    0.0
-    """
-    M = as_matrix(M, "M", n=2)
-    x, y = _knob_xy(_scaled(M)[0])
-    theta = np.arctan2(y, x)
-    # signed zeros: atan2(+-0, -0) is +-pi and atan2(-0, x > 0) is -0; fix both
-    theta = np.where(theta <= -np.pi, np.pi, theta)
-    theta = np.where((x == 0) & (y == 0), 0.0, theta)
-    return theta if theta.ndim else theta[()]
-
-
 def _rotation_form(M, method):
     """The closed form as the notes write it: ``(R, S)`` for validated ``(..., 2, 2)`` M."""
     # scale by a power of two: exact, and the same R (S is scaled back at the end)
-    Ms, e = _scaled(M)
+    Ms, e = pow2_scaled(M)
     # the knob vector [m11 + m22, m21 - m12]; + 0.0 turns -0.0 into +0.0, so that the
     # degenerate knob gives atan2(0, +0) = 0, R = I
     x, y = _knob_xy(Ms)

@@ -7,13 +7,26 @@ sign that makes the two ends closer: that is the shorter of the two arcs.
 """
 
 import numpy as np
+import numpy.typing as npt
 
-from ._validate import as_float, as_matrix
+from ._validate import as_float, as_matrix, batch_shape, check_tolerance
+from .linalg2 import pow2_exponent
 
-__all__ = ["quat_from_matrix", "quat_to_matrix", "slerp"]
+__all__ = ["quat_from_matrix", "quat_to_matrix", "slerp", "axis_angle_matrix"]
 
 # slerp divides by sin(Omega); below this angle between the ends it blends linearly
 _NEARLY_EQUAL = 1e-6
+
+
+def _unit(v, name, what):
+    """Validated vectors ``(..., k)`` divided by their length, scaled first by a power
+    of two so that lengths near 1e200 or 1e-200 neither overflow nor underflow; a zero
+    vector is refused, naming `what` it would have been."""
+    v = np.ldexp(v, -pow2_exponent(v, axes=-1)[..., None])  # exact; largest entry in [0.5, 1)
+    norm = np.linalg.norm(v, axis=-1, keepdims=True)
+    if np.any(norm == 0):
+        raise ValueError(f"{name} contains a zero {what}, which is no rotation")
+    return v / norm
 
 
 def _as_quat(q, name):
@@ -21,13 +34,10 @@ def _as_quat(q, name):
     q = as_float(q, name)
     if q.ndim < 1 or q.shape[-1] != 4:
         raise ValueError(f"{name} must have shape (..., 4) (w, x, y, z), got shape {q.shape}")
-    norm = np.linalg.norm(q, axis=-1, keepdims=True)
-    if np.any(norm < 1e-12):
-        raise ValueError(f"{name} contains a zero quaternion, which is no rotation")
-    return q / norm
+    return _unit(q, name, "quaternion")
 
 
-def quat_from_matrix(R, atol=1e-6):
+def quat_from_matrix(R: npt.ArrayLike, atol: float = 1e-6) -> np.ndarray:
     """The unit quaternion of a rotation matrix, by Shepperd's method.
 
     Parameters
@@ -35,7 +45,7 @@ def quat_from_matrix(R, atol=1e-6):
     R : array_like, shape (..., 3, 3)
         Rotation matrices (orthogonal, ``det R = +1``, to within `atol`).
     atol : float
-        How far ``R^T R`` may be from ``I``.
+        How far ``R^T R`` may be from ``I``: a finite number >= 0.
 
     Returns
     -------
@@ -48,7 +58,7 @@ def quat_from_matrix(R, atol=1e-6):
     ------
     ValueError
         If `R` is not a rotation: not orthogonal, or a reflection (``det R = -1``),
-        which no quaternion describes.
+        which no quaternion describes; or if `atol` is not a finite number >= 0.
 
     Notes
     -----
@@ -88,8 +98,12 @@ def quat_from_matrix(R, atol=1e-6):
     (2, 4)
     """
     R = as_matrix(R, "R", n=3)
-    RtR = np.swapaxes(R, -1, -2) @ R
-    if np.any(np.abs(RtR - np.eye(3)).max(axis=(-2, -1)) > atol):
+    atol = check_tolerance(atol, "atol")
+    # entries far from [-1, 1] can overflow in R^T R: such an R is no rotation either
+    with np.errstate(over="ignore", invalid="ignore"):
+        RtR = np.swapaxes(R, -1, -2) @ R
+        ok = np.abs(RtR - np.eye(3)).max(axis=(-2, -1), initial=0.0) <= atol
+    if not np.all(ok):
         raise ValueError("R must be a rotation matrix: R^T R is not the identity")
     if np.any(np.linalg.det(R) < 0):
         raise ValueError("R must be a rotation, not a reflection (det R = -1)")
@@ -114,13 +128,14 @@ def quat_from_matrix(R, atol=1e-6):
     return np.where(q[..., :1] < 0, -q, q)
 
 
-def quat_to_matrix(q):
+def quat_to_matrix(q: npt.ArrayLike) -> np.ndarray:
     """The rotation matrix of a quaternion.
 
     Parameters
     ----------
     q : array_like, shape (..., 4)
-        ``(w, x, y, z)``; normalised here, so any nonzero length is accepted.
+        ``(w, x, y, z)``; normalised here, so any nonzero length is accepted (it is
+        scaled by a power of two first, so lengths near 1e200 are fine).
 
     Returns
     -------
@@ -150,7 +165,11 @@ def quat_to_matrix(q):
     >>> bool(np.allclose(quat_to_matrix([-c, 0, 0, -c]), quat_to_matrix([c, 0, 0, c])))
     True
     """
-    q = _as_quat(q, "q")
+    return _quat_to_matrix(_as_quat(q, "q"))
+
+
+def _quat_to_matrix(q):
+    """:func:`quat_to_matrix` for unit quaternions ``(..., 4)``."""
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     rows = [
         [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
@@ -160,13 +179,14 @@ def quat_to_matrix(q):
     return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
 
 
-def slerp(q0, q1, t):
+def slerp(q0: npt.ArrayLike, q1: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
     """Spherical linear interpolation of unit quaternions, on the shorter arc.
 
     Parameters
     ----------
     q0, q1 : array_like, shape (..., 4)
-        Quaternions ``(w, x, y, z)`` at ``t = 0`` and ``t = 1`` (normalised here).
+        Quaternions ``(w, x, y, z)`` at ``t = 0`` and ``t = 1`` (normalised here, any
+        nonzero length); their batch shapes and that of `t` must broadcast.
     t : array_like, shape (...)
         Broadcasts against the batch shape, as in :func:`polar2d.lerp`: a ``(k,)``
         array with single quaternions gives ``(k, 4)``.
@@ -216,7 +236,9 @@ def slerp(q0, q1, t):
     """
     q0 = _as_quat(q0, "q0")
     q1 = _as_quat(q1, "q1")
-    t = as_float(t, "t")[..., None]
+    t = as_float(t, "t")
+    batch_shape(q0=q0.shape[:-1], q1=q1.shape[:-1], t=t.shape)
+    t = t[..., None]
     dot = np.sum(q0 * q1, axis=-1, keepdims=True)
     # q1 and -q1 are the same rotation: take the one on the shorter arc
     q1 = np.where(dot < 0, -q1, q1)
@@ -230,3 +252,52 @@ def slerp(q0, q1, t):
     line = (1 - t) * q0 + t * q1
     line = line / np.linalg.norm(line, axis=-1, keepdims=True)
     return np.where(near, line, arc)
+
+
+def axis_angle_matrix(axis: npt.ArrayLike, angle: npt.ArrayLike) -> np.ndarray:
+    """The rotation by `angle` (radians) about `axis`, counter-clockwise seen from its tip.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Rotation axes, of any nonzero length.
+    angle : array_like, shape (...)
+        Angles in radians; broadcasts against the batch shape of `axis`.
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+        Rotation matrices; ``R @ axis = axis``.
+
+    Raises
+    ------
+    ValueError
+        For a wrong shape, bad entries, a zero axis, or batch shapes that do not
+        broadcast.
+
+    Notes
+    -----
+    The quaternion of the turn is ``q = (cos(angle / 2), sin(angle / 2) n)`` with
+    ``n`` the unit axis, and its matrix is :func:`quat_to_matrix`: Rodrigues' formula
+    ``I + sin(angle) K + (1 - cos(angle)) K^2``, with ``K`` the cross-product matrix of
+    ``n``. The axis is scaled by a power of two before it is normalised.
+
+    Examples
+    --------
+    >>> np.round(axis_angle_matrix([0, 0, 2], np.pi / 2), 12) + 0.0     # about z
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    >>> axis_angle_matrix([[1, 0, 0], [0, 1, 0]], [0.5, 1.0]).shape
+    (2, 3, 3)
+    """
+    axis = as_float(axis, "axis")
+    if axis.ndim < 1 or axis.shape[-1] != 3:
+        raise ValueError(f"axis must have shape (..., 3), got shape {axis.shape}")
+    angle = as_float(angle, "angle")
+    batch_shape(axis=axis.shape[:-1], angle=angle.shape)
+    n = _unit(axis, "axis", "vector")
+    half = 0.5 * angle[..., None]
+    n, half = np.broadcast_arrays(n, half)
+    q = np.concatenate([np.cos(half[..., :1]), np.sin(half) * n], axis=-1)
+    return _quat_to_matrix(q)

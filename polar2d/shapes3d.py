@@ -1,31 +1,17 @@
 """A solid that shows its orientation: the block letter F, extruded into 3D.
 
 An F has no mirror symmetry, so a student can tell its front from its back and a
-turn from a mirror image. The solid is a closed prism: the F outline at the front
-(``z = +depth / 2``), the same outline reversed at the back, and one rectangle per
-outline edge around the side. Numpy only.
+turn from a mirror image. The solid is a closed prism: the F outline of the 2D
+lessons (:func:`polar2d.shapes.letter_f`) at the front (``z = +depth / 2``), the
+same outline reversed at the back, and one rectangle per outline edge around the
+side. Numpy only.
 """
 
 import numpy as np
 
-__all__ = ["Solid", "F_OUTLINE", "block_f"]
+from .shapes import letter_f
 
-# The F in the plane, counter-clockwise seen from +z: stem on the left, a long top
-# arm and a shorter middle arm, both to the right.
-F_OUTLINE = np.array(
-    [
-        [0.0, 0.0],
-        [1.0, 0.0],
-        [1.0, 2.2],
-        [2.4, 2.2],
-        [2.4, 3.2],
-        [1.0, 3.2],
-        [1.0, 4.0],
-        [3.2, 4.0],
-        [3.2, 5.0],
-        [0.0, 5.0],
-    ]
-)
+__all__ = ["Solid", "block_f"]
 
 
 class Solid:
@@ -61,7 +47,7 @@ def block_f(height=2.0, depth=0.5):
     Parameters
     ----------
     height : float
-        Height of the letter (along y); the width is 0.64 of it.
+        Height of the letter (along y); the width is 0.625 of it, as in the 2D F.
     depth : float
         Thickness along z.
 
@@ -76,11 +62,12 @@ def block_f(height=2.0, depth=0.5):
     >>> f
     Solid(20 vertices, 12 faces)
     >>> np.ptp(f.vertices, axis=0).round(3)           # width, height, depth
-    array([1.28, 2.  , 0.5 ])
+    array([1.25, 2.  , 0.5 ])
     >>> f.kinds[:3], f.normals[0], f.normals[1]
     (['front', 'back', 'side'], array([0., 0., 1.]), array([ 0.,  0., -1.]))
     """
-    xy = F_OUTLINE * (height / 5.0)
+    # the 2D F (2 units high, counter-clockwise), without its closing point
+    xy = letter_f()[:-1] * (height / 2.0)
     # centre the bounding box on the origin, so that a turn spins the letter in place
     xy = xy - 0.5 * (xy.min(axis=0) + xy.max(axis=0))
     n = len(xy)

@@ -7,15 +7,17 @@ object turns without shrinking. The naive blend is :func:`polar2d.lerp`, which w
 for any matrix size.
 """
 
-import numpy as np  # noqa: F401  (the doctest examples use np)
+import numpy as np
+import numpy.typing as npt
 
-from ._validate import as_float, as_matrix
-from .quaternion import quat_from_matrix, quat_to_matrix, slerp
+from ._validate import as_float, as_matrix, batch_shape
+from .linalg2 import pow2_scaled, scale_back
+from .quaternion import _quat_to_matrix, quat_from_matrix, slerp
 
 __all__ = ["polar3", "interp_polar3"]
 
 
-def polar3(M):
+def polar3(M: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Polar decomposition ``M = R S`` of 3x3 matrices, R a rotation.
 
     Parameters
@@ -30,6 +32,12 @@ def polar3(M):
         Symmetric; positive definite when ``det M > 0``. When ``det M < 0`` it has one
         negative eigenvalue (the rotation form, as in 2D: the flip lives in ``S``).
 
+    Raises
+    ------
+    ValueError
+        For a wrong shape or bad entries, or an ``S`` beyond the float64 range
+        (entries of `M` near 1.8e308 can give a stretch larger than any float).
+
     Notes
     -----
     From the singular value decomposition ``M = U Sigma V^T``,
@@ -40,7 +48,9 @@ def polar3(M):
     sign on the smallest singular value, so ``R`` is the rotation nearest to ``M``.
     :func:`polar2d.polar_newton` reaches the same ``R`` for ``det M > 0`` by iterating
     ``X <- (X + X^-T) / 2`` and needs no SVD. A singular ``M`` still has factors, but
-    its ``R`` is not unique.
+    its ``R`` is not unique. As in 2D, each ``M`` is first scaled by a power of two
+    (largest entry in [0.5, 1); exact, the same ``R``) and ``S`` scaled back, so
+    entries near 1e308 or 1e-308 neither overflow nor lose digits.
 
     Examples
     --------
@@ -54,7 +64,13 @@ def polar3(M):
     >>> np.round(np.diag(R), 12) + 0.0, np.round(np.diag(S), 12) + 0.0
     (array([1., 1., 1.]), array([-0.5,  1. ,  2. ]))
     """
-    M = as_matrix(M, "M", n=3)
+    return _polar3(as_matrix(M, "M", n=3))
+
+
+def _polar3(M):
+    """:func:`polar3` for validated ``(..., 3, 3)`` `M`."""
+    # scale by a power of two: exact, and the same R (S is scaled back at the end)
+    M, e = pow2_scaled(M)
     U, sigma, Vt = np.linalg.svd(M)
     # flip the smallest singular direction where U V^T would be a reflection
     d = np.sign(np.linalg.det(U @ Vt))
@@ -65,16 +81,17 @@ def polar3(M):
     S = np.swapaxes(R, -1, -2) @ M
     # symmetric up to rounding: make it exactly so
     S = 0.5 * (S + np.swapaxes(S, -1, -2))
-    return R, S
+    return R, scale_back(S, e[..., None, None], "the stretch S of M")
 
 
-def interp_polar3(M0, M1, t):
+def interp_polar3(M0: npt.ArrayLike, M1: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
     """Interpolate 3x3 linear maps through their polar factors: ``R_t S_t``.
 
     Parameters
     ----------
     M0, M1 : array_like, shape (..., 3, 3)
-        Linear maps at ``t = 0`` and ``t = 1``; batch shapes broadcast.
+        Linear maps at ``t = 0`` and ``t = 1``; batch shapes broadcast (with that of
+        `t` too; a mismatch is a ``ValueError`` that names the three).
     t : array_like, shape (...)
         Same shape rule as :func:`polar2d.lerp`: a scalar gives one matrix per input
         matrix; a ``(k,)`` array with single matrices gives ``(k, 3, 3)``.
@@ -111,11 +128,19 @@ def interp_polar3(M0, M1, t):
     M0 = as_matrix(M0, "M0", n=3)
     M1 = as_matrix(M1, "M1", n=3)
     t = as_float(t, "t")
-    R0, S0 = polar3(M0)
-    R1, S1 = polar3(M1)
+    batch_shape(M0=M0.shape[:-2], M1=M1.shape[:-2], t=t.shape)
+    R0, S0 = _polar3(M0)
+    R1, S1 = _polar3(M1)
     # the rotation on the shorter arc, through quaternions
-    R_t = quat_to_matrix(slerp(quat_from_matrix(R0), quat_from_matrix(R1), t))
+    R_t = _quat_to_matrix(slerp(quat_from_matrix(R0), quat_from_matrix(R1), t))
     # the stretch entry by entry
     tc = t[..., None, None]
-    S_t = (1.0 - tc) * S0 + tc * S1
-    return R_t @ S_t
+    with np.errstate(over="ignore", invalid="ignore"):
+        S_t = (1.0 - tc) * S0 + tc * S1
+        M_t = R_t @ S_t
+    if not np.isfinite(M_t).all():
+        raise ValueError(
+            "the interpolated matrices overflow float64 (entries beyond 1.8e308): "
+            "is t far outside [0, 1]?"
+        )
+    return M_t

@@ -442,7 +442,8 @@ def test_each_public_call_validates_its_input_once(monkeypatch):
         seen.append(name)
         return real(x, name)
 
-    for mod in ("_validate", "polar", "affine", "interpolate", "rotation", "newton", "linalg2"):
+    mods = ("_validate", "polar", "knob", "affine", "interpolate", "rotation", "newton", "linalg2")
+    for mod in mods:
         module = importlib.import_module(f"polar2d.{mod}")
         if hasattr(module, "as_float"):
             monkeypatch.setattr(module, "as_float", counting)
@@ -459,6 +460,10 @@ def test_each_public_call_validates_its_input_once(monkeypatch):
         (lambda: p2.decompose(A1), "A"),
         (lambda: p2.compose([1, 2], np.eye(2), np.eye(2)), "t R S"),
         (lambda: p2.knob_residual(np.eye(2), 0.5), "M theta"),
+        (lambda: p2.knob_matrix(np.eye(2), 0.5), "M theta"),
+        (lambda: p2.knob_verdict(np.eye(2), 0.5, step=0.1), "M theta"),
+        (lambda: p2.interp_polar_parts(np.eye(2), R1, np.linspace(0, 1, 5)), "A0 A1 t"),
+        (lambda: p2.singular_kind(np.eye(2)), "M"),
     ]:
         seen.clear()
         call()

@@ -13,12 +13,12 @@ import numpy as np
 
 from ..controls import font
 from ..entry import parse_entry
+from ..linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from ..presets import PRESETS, TRS_PRESETS
 from ..style import ROLE
 
 __all__ = ["MatrixInput", "AffineInput", "singular_message"]
 
-_SINGULAR_RTOL = 1e-6
 _MAX_ENTRY = 1e6
 
 
@@ -31,25 +31,41 @@ def _num(x, digits=6):
 
 
 def singular_message(M, name="M"):
-    """A plain message when the linear part of M is (numerically) singular, else None.
+    """A plain message when M cannot be drawn or its linear part is singular, else None.
+
+    Singular means what :func:`polar2d.linalg2.singular_kind` says: the singular
+    values of the linear part have ``sigma2 / sigma1 <= SINGULAR_RTOL`` (about 1.5e-8),
+    which does not depend on the size of M. Entries beyond the input's range (1e6)
+    are refused as too large to draw, which is another matter.
 
     Examples
     --------
     >>> singular_message([[1, 2], [2, 4]], "M1")[:32]
     'M1 is singular (det = 0): it squ'
-    >>> singular_message(np.eye(2)) is None
-    True
+    >>> singular_message(np.eye(2)) is None, singular_message([[1000, 0], [0, 0.001]])
+    (True, None)
+    >>> singular_message([[1e300, 0], [0, 1e300]], "M1")[:40]
+    'M1 has an entry of 1e+300, larger than 1'
     """
-    L = np.asarray(M, dtype=float)[:2, :2]
-    scale = float(np.sum(L * L))
-    det = float(np.linalg.det(L))
-    if scale == 0.0:
-        return f"{name} is the zero matrix: it squashes the F to a point. Try another matrix."
-    if abs(det) <= _SINGULAR_RTOL * scale:
+    M = np.asarray(M, dtype=float)
+    if not np.isfinite(M).all():
+        return f"{name} has an entry that is not a finite number."
+    big = float(np.abs(M).max(initial=0.0))
+    if big > _MAX_ENTRY:
         return (
-            f"{name} is singular (det = {det:.2g}): it squashes the F onto a line, and "
-            "the rotation of that end is not determined. Change an entry so that "
-            "det is not 0."
+            f"{name} has an entry of {big:.3g}, larger than {_MAX_ENTRY:g}: too large to "
+            f"draw (the pictures take entries up to {_MAX_ENTRY:g}). Scale the matrix down."
+        )
+    kind = singular_kind(M)
+    if kind == "zero":
+        return f"{name} is the zero matrix: it squashes the F to a point. Try another matrix."
+    if kind == "singular":
+        L = M[..., :2, :2]
+        return (
+            f"{name} is singular (det = {float(det2(L)):.2g}): it squashes the F onto a "
+            f"line. The ratio of its singular values is σ₂/σ₁ = "
+            f"{float(singular_ratio(L)):.2g}, and {SINGULAR_RTOL:.2g} or less counts as "
+            "singular. Change an entry so that the F keeps some width."
         )
     return None
 

@@ -23,9 +23,7 @@ __all__ = [
 ]
 
 #: the unit circle as a closed (97, 2) path
-UNIT_CIRCLE = np.column_stack(
-    [np.cos(np.linspace(0, 2 * np.pi, 97)), np.sin(np.linspace(0, 2 * np.pi, 97))]
-)
+UNIT_CIRCLE = shapes.circle(97)
 #: the blend's sample times, and the times of the faint ghost frames among them
 BLEND_TS = np.linspace(0.0, 1.0, 101)
 GHOSTS = (0.25, 0.5, 0.75)

@@ -10,6 +10,7 @@ F (to a point, or onto a line) the scene marks it and says so.
 import numpy as np
 
 from ..interpolate import interp_polar, lerp
+from ..linalg2 import singular_kind
 from ..polar import polar
 from ..rotation import angle, interp_rotation
 from ..style import ROLE
@@ -46,16 +47,16 @@ INTERP_LAYOUT = {
 }
 
 
-def collapse_kind(L, rtol=1e-9):
-    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to."""
-    L = np.asarray(L, dtype=float)[:2, :2]
-    s = np.linalg.svd(L, compute_uv=False)
-    scale = max(float(s[0]), 1e-300)
-    if s[0] <= 1e-9:
-        return "point"
-    if s[1] <= rtol * scale:
-        return "line"
-    return None
+def collapse_kind(L, size=1.0):
+    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to.
+
+    The maths layer's one notion of singular (:func:`polar2d.linalg2.singular_kind`):
+    ``"line"`` where ``sigma2 / sigma1 <= SINGULAR_RTOL``; ``"point"`` where even
+    ``sigma1`` is that small against `size`, the size of the shape drawn (the F is
+    about 1 across).
+    """
+    kind = singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size)
+    return {"zero": "point", "singular": "line"}.get(kind)
 
 
 def ellipse_items(S, color, lw, center=(0.0, 0.0)):

@@ -6,15 +6,17 @@ dragged) and under ``R(theta)`` (outline); the residual
 and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12]``
 (that is ``theta*``) and the current ``(cos theta, sin theta)``.
 
-:func:`knob_verdict` tells the zeros apart: ``r`` vanishes at ``theta*`` and at
-``theta* + 180``, but only at ``theta*`` (where ``trace(R^T M) >= 0``) is
-``R(theta)^T M`` the stretch S of the polar decomposition.
+:func:`~polar2d.knob.knob_verdict` (imported here from the maths layer, with
+:func:`~polar2d.knob.is_degenerate_knob`) tells the zeros apart: ``r`` vanishes at
+``theta*`` and at ``theta* + 180``, but only at ``theta*`` (where
+``trace(R^T M) >= 0``) is ``R(theta)^T M`` the stretch S of the polar decomposition.
 """
 
 import numpy as np
 
-from ..polar import knob_angle, knob_residual
+from ..polar import is_degenerate_knob, knob_angle, knob_residual, knob_verdict
 from ..rotation import rotation
+from ..shapes import circle
 from ..style import ROLE
 from .common import (
     as_shape,
@@ -33,7 +35,7 @@ from .core import Arrow, Dots, Panel, Path, Text
 __all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT"]
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
-_CIRCLE = np.column_stack([np.cos(np.radians(_GRID_DEG)), np.sin(np.radians(_GRID_DEG))])
+_CIRCLE = circle(361)
 
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 KNOB_LAYOUT = {
@@ -43,51 +45,6 @@ KNOB_LAYOUT = {
     "circle": (1450, 80, 260, 260),
     "readout": (1390, 420),  # left end and top of the readout lines
 }
-
-
-def is_degenerate_knob(M, rtol=1e-12):
-    """True when ``m11 + m22 = m21 - m12 = 0`` (to ``rtol`` of the size of M).
-
-    Then ``R(theta)^T M`` is symmetric for every theta.
-
-    Examples
-    --------
-    >>> is_degenerate_knob([[1, 0], [0, -1]]), is_degenerate_knob([[0, -1], [1, 0]])
-    (True, False)
-    """
-    M = np.asarray(M, dtype=float)
-    scale = max(float(np.abs(M).max(initial=0.0)), 1e-300)
-    v = knob_vector(M / scale)
-    return bool(np.hypot(*v) <= rtol * max(np.linalg.norm(M / scale), 1e-300))
-
-
-def knob_verdict(M, theta, rtol=5e-4, near_deg=2.0):
-    """What ``R(theta)^T M`` is at this theta, as one of five words.
-
-    - ``"polar"`` -- symmetric with ``trace >= 0``: theta is ``theta*``, the polar factor;
-    - ``"half-turn"`` -- symmetric but ``trace < 0``: the other zero, ``theta* + 180``;
-      the "stretch" there is negative (``-S``), half a turn off;
-    - ``"degenerate"`` -- every theta makes it symmetric (the degenerate knob);
-    - ``"almost"`` -- within ``near_deg`` degrees of ``theta*``;
-    - ``"no"`` -- not symmetric yet.
-
-    Examples
-    --------
-    >>> knob_verdict(-np.eye(2), 0.0), knob_verdict(-np.eye(2), np.pi)
-    ('half-turn', 'polar')
-    >>> knob_verdict([[1, 0], [0, -1]], 0.3)
-    'degenerate'
-    """
-    M = np.asarray(M, dtype=float)
-    if is_degenerate_knob(M):
-        return "degenerate"
-    scale = max(float(np.abs(M).max()), 1e-300)
-    r = float(knob_residual(M / scale, theta))
-    A = rotation(theta).T @ (M / scale)
-    if abs(r) <= rtol:
-        return "polar" if np.trace(A) >= 0 else "half-turn"
-    off = abs(wrap_degrees(np.degrees(theta - knob_angle(M))))
-    return "almost" if off <= near_deg else "no"
 
 
 class KnobScene:

@@ -19,6 +19,7 @@ import numpy as np
 
 import polar2d as p2
 
+from ..presets import PRESETS_3D
 from ..shapes3d import block_f
 from ..style import NOTEBOOK, ROLE
 from .core import Panel, Path, Poly, Scene, Text
@@ -31,25 +32,6 @@ _CENTRE_Y = 375.0  # pixel row of the origin
 _CAMERA_DISTANCE = 9.0  # units from the origin: a gentle perspective
 _LIGHT = np.array([-0.35, 0.45, 0.82]) / np.linalg.norm([-0.35, 0.45, 0.82])  # view frame
 _FLAT = 1e-6  # |det M| below this: the F is flat or a stick, no face is "turned away"
-
-
-def _turn(axis, degrees):
-    """Rotation by `degrees` about `axis`, from the quaternion (cos φ/2, sin φ/2 n)."""
-    n = np.asarray(axis, dtype=float)
-    half = np.radians(degrees) / 2
-    return p2.quat_to_matrix(np.r_[np.cos(half), np.sin(half) * n / np.linalg.norm(n)])
-
-
-_TILTED = (0.3, 0.5, 1.0)  # out of the page, leaning: the F stays readable all the way
-_S1 = np.array([[1.35, 0.25, 0.0], [0.25, 0.8, 0.1], [0.0, 0.1, 1.0]])  # stretch, tilted axes
-
-# name -> (M0, M1, rotation axis to draw or None)
-PRESETS_3D = {
-    "120° about a tilted axis": (np.eye(3), _turn(_TILTED, 120), _TILTED),
-    "180° about the vertical axis": (np.eye(3), _turn((0, 1, 0), 180), (0, 1, 0)),
-    "rotation + stretch": (np.diag([0.8, 1.2, 1.0]), _turn((0.5, 0.3, 1), 150) @ _S1, None),
-    "pose to pose": (_turn((1, 0, 0), -50), _turn((0.2, 1, 1), 140), None),
-}
 
 
 def _view_rotation(azimuth=-28.0, elevation=18.0):
