@@ -6,8 +6,11 @@ wrong with it, instead of a numpy error (or warning) from deep inside a computat
 """
 
 import numbers
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 __all__ = [
     "as_float",
@@ -21,7 +24,7 @@ __all__ = [
 ]
 
 
-def as_float(x, name):
+def as_float(x: npt.ArrayLike, name: str) -> np.ndarray:
     """Return `x` as a finite float64 ndarray, or raise ``ValueError`` naming `name`.
 
     Subclasses of ndarray (``np.matrix``) become plain arrays, so that ``@`` and
@@ -72,7 +75,7 @@ def as_float(x, name):
     return f
 
 
-def _real_objects(a, name):
+def _real_objects(a: np.ndarray, name: str) -> np.ndarray:
     """An object array of Python numbers (ints beyond int64, Fractions) as float64; any
     other object array is returned as it is, for the dtype message."""
     items = a.ravel().tolist()
@@ -84,7 +87,7 @@ def _real_objects(a, name):
         raise ValueError(f"{name} has entries beyond the float64 range (about 1.8e308)") from None
 
 
-def as_matrix(M, name, n=None):
+def as_matrix(M: npt.ArrayLike, name: str, n: int | None = None) -> np.ndarray:
     """Return `M` as a float array of shape ``(..., n, n)``.
 
     With ``n=None`` any square trailing shape is accepted.
@@ -107,7 +110,7 @@ def as_matrix(M, name, n=None):
     return a
 
 
-def as_affine(A, name, atol=1e-9):
+def as_affine(A: npt.ArrayLike, name: str, atol: float = 1e-9) -> np.ndarray:
     """Return `A` as ``(..., 3, 3)`` homogeneous affine or ``(..., 2, 2)`` linear matrices.
 
     A 3x3 matrix must have the last row ``[0, 0, 1]`` (to within `atol`).
@@ -135,7 +138,7 @@ def as_affine(A, name, atol=1e-9):
     return a
 
 
-def batch_shape(**shapes):
+def batch_shape(**shapes: Sequence[int]) -> tuple[int, ...]:
     """The broadcast of the named batch shapes, or a ``ValueError`` that names them.
 
     Examples
@@ -155,7 +158,7 @@ def batch_shape(**shapes):
         raise ValueError(f"the batch shapes of {listed} do not broadcast together") from None
 
 
-def check_bool(value, name):
+def check_bool(value: Any, name: str) -> bool:
     """`value` as a Python bool; only ``True``/``False`` (or numpy bools) are accepted.
 
     Examples
@@ -172,7 +175,7 @@ def check_bool(value, name):
     return bool(value)
 
 
-def check_tolerance(value, name):
+def check_tolerance(value: Any, name: str) -> float:
     """`value` as a float: a real, finite, non-negative number (not a bool or a str).
 
     Examples
@@ -197,7 +200,7 @@ def check_tolerance(value, name):
     return f
 
 
-def check_max_iter(value, name="max_iter"):
+def check_max_iter(value: Any, name: str = "max_iter") -> int:
     """`value` as an int >= 1 (a bool is not accepted).
 
     Examples
@@ -213,7 +216,7 @@ def check_max_iter(value, name="max_iter"):
     return int(value)
 
 
-def check_choice(value, name, choices):
+def check_choice(value: Any, name: str, choices: Sequence[str]) -> str:
     """`value`, which must be one of the strings `choices`.
 
     Examples
@@ -228,7 +231,7 @@ def check_choice(value, name, choices):
     return value
 
 
-def _short(value, limit=60):
+def _short(value: Any, limit: int = 60) -> str:
     """``repr(value)``, cut to `limit` characters, for an error message."""
     text = repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -6,6 +6,7 @@ off directly and the polar decomposition acts on the linear part ``L``.
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ._validate import as_affine, as_float, as_matrix, batch_shape, check_bool, check_choice
 from .linalg2 import SQUARE_SAFE_MAX, pow2_exponent, scale_back
@@ -14,14 +15,16 @@ from .polar import _polar
 __all__ = ["decompose", "compose", "decompose_trs", "to_homogeneous"]
 
 
-def _split(A):
+def _split(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Translation ``(..., 2)`` and linear part ``(..., 2, 2)`` of validated `A`."""
     if A.shape[-1] == 3:
         return A[..., :2, 2].copy(), A[..., :2, :2]
     return np.zeros(A.shape[:-2] + (2,)), A
 
 
-def decompose(A, method="atan2", allow_reflection=False):
+def decompose(
+    A: npt.ArrayLike, method: str = "atan2", allow_reflection: bool = False
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Split affine matrices into translation, rotation and symmetric stretch.
 
     Parameters
@@ -66,7 +69,7 @@ def decompose(A, method="atan2", allow_reflection=False):
     return t, R, S
 
 
-def compose(t, R, S):
+def compose(t: npt.ArrayLike, R: npt.ArrayLike, S: npt.ArrayLike) -> np.ndarray:
     """Affine matrices ``T R S`` from their parts.
 
     Parameters
@@ -113,7 +116,7 @@ def _product(R, S):
     return scale_back(np.ldexp(R, -a) @ np.ldexp(S, -b), a + b, "R @ S")
 
 
-def to_homogeneous(L, t=None):
+def to_homogeneous(L: npt.ArrayLike, t: npt.ArrayLike | None = None) -> np.ndarray:
     """Embed linear maps and translations in 3x3 homogeneous matrices ``[[L, t], [0, 0, 1]]``.
 
     Parameters
@@ -159,7 +162,7 @@ def _embed(L, t):
     return A
 
 
-def decompose_trs(A):
+def decompose_trs(A: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Read translation, rotation and axis scales off a true ``T R S`` matrix.
 
     Parameters

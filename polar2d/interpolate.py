@@ -8,6 +8,7 @@ prints: :func:`interp_polar_parts` gives them, :func:`interp_polar` composes the
 :func:`polar_keys` factors the two ends once for evaluating at many ``t``.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -26,7 +27,10 @@ def _t_column(t):
     return t[..., None, None]
 
 
-def _ends(A0, A1, read):
+_Reader = Callable[[npt.ArrayLike, str], np.ndarray]
+
+
+def _ends(A0: npt.ArrayLike, A1: npt.ArrayLike, read: _Reader) -> tuple[np.ndarray, np.ndarray]:
     """Both ends read by ``read`` (``as_matrix`` or ``as_affine``), of one size."""
     A0, A1 = read(A0, "A0"), read(A1, "A1")
     if A0.shape[-1] != A1.shape[-1]:
@@ -36,7 +40,9 @@ def _ends(A0, A1, read):
     return A0, A1
 
 
-def _ends_and_t(A0, A1, t, read):
+def _ends_and_t(
+    A0: npt.ArrayLike, A1: npt.ArrayLike, t: npt.ArrayLike, read: _Reader
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Both ends (see :func:`_ends`) and t.
 
     Raises ValueError for bad input, ends of different sizes, or batch shapes of the

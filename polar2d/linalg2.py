@@ -13,7 +13,7 @@ for its size alone, and a stretch such as ``diag(1000, 0.001)`` (det 1, ratio 1e
 is not singular either.
 """
 
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 import numpy.typing as npt
@@ -42,7 +42,7 @@ SQUARE_SAFE_MIN = 1e-150
 SQUARE_SAFE_MAX = 1e150
 
 
-def pow2_exponent(a, axes=(-2, -1)):
+def pow2_exponent(a: np.ndarray, axes: int | tuple[int, ...] = (-2, -1)) -> np.ndarray:
     """Integer ``e`` per matrix such that ``2^-e a`` has its largest entry in [0.5, 1).
 
     Where every entry is zero, ``e = 0``.
@@ -52,13 +52,13 @@ def pow2_exponent(a, axes=(-2, -1)):
     return e
 
 
-def pow2_scaled(M):
+def pow2_scaled(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(2^-e M, e)`` with the largest entry of each scaled matrix in [0.5, 1)."""
     e = pow2_exponent(M)
     return np.ldexp(M, -e[..., None, None]), e
 
 
-def scale_back(x, e, what):
+def scale_back(x: np.ndarray, e: npt.ArrayLike, what: str) -> np.ndarray:
     """``2^e x``; a result beyond the float64 range raises ``ValueError`` (no warning)."""
     with np.errstate(over="ignore", under="ignore"):
         out = np.ldexp(x, e)
@@ -224,4 +224,4 @@ def singular_kind(M: npt.ArrayLike, size: float | None = None) -> Kind | np.ndar
         with np.errstate(over="ignore", under="ignore"):
             zero = zero | (np.ldexp(sigma1, e) <= SINGULAR_RTOL * size)
     kind = np.where(zero, "zero", np.where(ratio <= SINGULAR_RTOL, "singular", "regular"))
-    return kind if kind.ndim else str(kind)
+    return kind if kind.ndim else cast(Kind, str(kind))

@@ -11,6 +11,7 @@ for entries near 1e-300 or 1e300 as for entries near 1.
 import warnings
 
 import numpy as np
+import numpy.typing as npt
 
 from ._validate import as_matrix, check_bool, check_max_iter, check_tolerance
 from .linalg2 import pow2_exponent, scale_back
@@ -24,7 +25,13 @@ _PLAIN = 2.0**8
 _SCALING_OFF = 1e-2
 
 
-def polar_newton(M, tol=1e-12, max_iter=100, history=False, scale=False):
+def polar_newton(
+    M: npt.ArrayLike,
+    tol: float = 1e-12,
+    max_iter: int = 100,
+    history: bool = False,
+    scale: bool = False,
+) -> tuple[np.ndarray, np.ndarray] | tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Orthogonal polar factor by Newton's iteration ``X <- (X + X^-T) / 2``.
 
     Parameters

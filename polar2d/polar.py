@@ -12,6 +12,7 @@ subnormal digits; ``S`` is scaled back at the end (:mod:`polar2d.linalg2`).
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _polar_fast
 from ._validate import as_matrix, check_bool, check_choice
@@ -84,7 +85,7 @@ def _reflection_form(M, method, rotation_form):
     return R, S
 
 
-def _polar(M, method, allow_reflection):
+def _polar(M: np.ndarray, method: str, allow_reflection: bool) -> tuple[np.ndarray, np.ndarray]:
     """:func:`polar` with its defaults for validated ``(..., 2, 2)`` M."""
     if method == "newton":
         return _polar_newton(M, 1e-12, 100, False, rotation_form=not allow_reflection)
@@ -95,7 +96,15 @@ def _polar(M, method, allow_reflection):
     return rotation_form(M, method)
 
 
-def polar(M, method="atan2", allow_reflection=False, *, scale=None, tol=None, max_iter=None):
+def polar(
+    M: npt.ArrayLike,
+    method: str = "atan2",
+    allow_reflection: bool = False,
+    *,
+    scale: bool | None = None,
+    tol: float | None = None,
+    max_iter: int | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """Polar decomposition ``M = R @ S`` with ``S`` symmetric.
 
     Parameters
@@ -190,7 +199,7 @@ def polar(M, method="atan2", allow_reflection=False, *, scale=None, tol=None, ma
     return _polar(M, method, allow_reflection)
 
 
-def is_rotation(R, atol=1e-10):
+def is_rotation(R: npt.ArrayLike, atol: float = 1e-10) -> bool | np.ndarray:
     """True where `R` is a rotation: ``R^T R = I`` and ``det R = 1`` to within `atol`.
 
     Parameters
@@ -220,7 +229,7 @@ def is_rotation(R, atol=1e-10):
     return out if out.ndim else bool(out)
 
 
-def is_symmetric(S, atol=1e-10):
+def is_symmetric(S: npt.ArrayLike, atol: float = 1e-10) -> bool | np.ndarray:
     """True where ``S == S^T`` to within ``atol * max(1, max|S|)``.
 
     The tolerance grows with the size of the entries, so rounding in large matrices

@@ -22,7 +22,7 @@ def _turn(axis, deg):
 
 
 #: The presets of every matrix input, name -> 2x2 matrix.
-PRESETS = {
+PRESETS: dict[str, np.ndarray] = {
     "rotation 90°": np.array([[0.0, -1.0], [1.0, 0.0]]),
     "rotation 180°": np.array([[-1.0, 0.0], [0.0, -1.0]]),
     # a rotation by 60 degrees after a stretch by 1.5 along x and 0.6 along y
@@ -38,7 +38,7 @@ PRESETS = {
 }
 
 #: Presets of the TRS explorer, name -> 3x3 affine matrix.
-TRS_PRESETS = {
+TRS_PRESETS: dict[str, np.ndarray] = {
     "true TRS": np.array(
         [
             [*(_rot(30.0) @ np.diag([1.5, 0.7]))[0], 1.0],
@@ -55,7 +55,7 @@ _TILTED = (0.3, 0.5, 1.0)  # out of the page, leaning: the F stays readable all 
 _S1 = np.array([[1.35, 0.25, 0.0], [0.25, 0.8, 0.1], [0.0, 0.1, 1.0]])  # stretch, tilted axes
 
 #: Key frames of the 3D view, name -> (M0, M1, rotation axis to draw or None).
-PRESETS_3D = {
+PRESETS_3D: dict[str, tuple[np.ndarray, np.ndarray, tuple[float, ...] | None]] = {
     "120° about a tilted axis": (np.eye(3), _turn(_TILTED, 120), _TILTED),
     "180° about the vertical axis": (np.eye(3), _turn((0, 1, 0), 180), (0, 1, 0)),
     "rotation + stretch": (np.diag([0.8, 1.2, 1.0]), _turn((0.5, 0.3, 1), 150) @ _S1, None),

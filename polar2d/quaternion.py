@@ -18,7 +18,7 @@ __all__ = ["quat_from_matrix", "quat_to_matrix", "slerp", "axis_angle_matrix"]
 _NEARLY_EQUAL = 1e-6
 
 
-def _unit(v, name, what):
+def _unit(v: np.ndarray, name: str, what: str) -> np.ndarray:
     """Validated vectors ``(..., k)`` divided by their length, scaled first by a power
     of two so that lengths near 1e200 or 1e-200 neither overflow nor underflow; a zero
     vector is refused, naming `what` it would have been."""
@@ -29,7 +29,7 @@ def _unit(v, name, what):
     return v / norm
 
 
-def _as_quat(q, name):
+def _as_quat(q: npt.ArrayLike, name: str) -> np.ndarray:
     """`q` as unit quaternions, shape (..., 4); a zero quaternion is refused."""
     q = as_float(q, name)
     if q.ndim < 1 or q.shape[-1] != 4:
@@ -212,6 +212,12 @@ def slerp(q0: npt.ArrayLike, q1: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
     to one of them is the long way round (a turn of more than 180 degrees). When
     ``q0 . q1 < 0``, ``q1`` is replaced by ``-q1`` first, so the arc is the shorter.
 
+    When the ends are exactly half a turn apart (``q0 . q1 = 0``) both arcs are as
+    short. Then the turn from ``q0`` to ``q1``, ``conj(q0) q1 = (0, n)``, is taken
+    about the axis ``n`` whose first nonzero component is positive, as
+    ``scipy.spatial.transform.Slerp`` does; so ``q1`` and ``-q1`` still give the same
+    rotations.
+
     When the ends are nearly equal, ``sin(Omega)`` is nearly zero and the formula
     divides 0 by 0; there the arc is a straight segment to working precision, so the
     normalised linear blend is used.
@@ -240,8 +246,9 @@ def slerp(q0: npt.ArrayLike, q1: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
     batch_shape(q0=q0.shape[:-1], q1=q1.shape[:-1], t=t.shape)
     t = t[..., None]
     dot = np.sum(q0 * q1, axis=-1, keepdims=True)
-    # q1 and -q1 are the same rotation: take the one on the shorter arc
-    q1 = np.where(dot < 0, -q1, q1)
+    # q1 and -q1 are the same rotation: take the one on the shorter arc, and for ends
+    # exactly half a turn apart (dot = 0) the one that turns about the positive axis
+    q1 = np.where((dot < 0) | ((dot == 0) & (_half_turn_sign(q0, q1) < 0)), -q1, q1)
     dot = np.abs(dot)
     omega = np.arccos(np.clip(dot, -1.0, 1.0))
     sin_omega = np.sin(omega)
@@ -252,6 +259,16 @@ def slerp(q0: npt.ArrayLike, q1: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
     line = (1 - t) * q0 + t * q1
     line = line / np.linalg.norm(line, axis=-1, keepdims=True)
     return np.where(near, line, arc)
+
+
+def _half_turn_sign(q0, q1):
+    """Sign (+-1, shape (..., 1)) of the first nonzero component of the vector part of
+    ``conj(q0) q1``, the turn from `q0` to `q1`."""
+    w0, v0 = q0[..., :1], q0[..., 1:]
+    w1, v1 = q1[..., :1], q1[..., 1:]
+    n = w0 * v1 - w1 * v0 - np.cross(v0, v1)
+    first = np.take_along_axis(n, np.argmax(n != 0, axis=-1)[..., None], axis=-1)
+    return np.where(first < 0, -1.0, 1.0)
 
 
 def axis_angle_matrix(axis: npt.ArrayLike, angle: npt.ArrayLike) -> np.ndarray:

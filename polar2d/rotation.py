@@ -5,6 +5,7 @@ that angle -- along the shorter of the two arcs between the end angles.
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ._validate import as_float, as_matrix, batch_shape
 
@@ -13,7 +14,7 @@ __all__ = ["rotation", "angle", "wrap_angle", "interp_rotation"]
 _TWO_PI = 2.0 * np.pi
 
 
-def rotation(theta):
+def rotation(theta: npt.ArrayLike) -> np.ndarray:
     """Rotation matrices for angles `theta` (radians).
 
     Parameters
@@ -37,7 +38,7 @@ def rotation(theta):
     return _rotation(as_float(theta, "theta"))
 
 
-def _rotation(theta):
+def _rotation(theta: np.ndarray) -> np.ndarray:
     """:func:`rotation` for a validated float array `theta`."""
     return _rotation_cs(np.cos(theta), np.sin(theta))
 
@@ -52,7 +53,7 @@ def _rotation_cs(c, s):
     return R
 
 
-def wrap_angle(a):
+def wrap_angle(a: npt.ArrayLike) -> np.ndarray:
     """Wrap angles to the half-open interval (-pi, pi].
 
     Angles already in the interval are returned unchanged, bit for bit.
@@ -80,7 +81,7 @@ def wrap_angle(a):
     return _wrap(as_float(a, "a"))
 
 
-def _wrap(a):
+def _wrap(a: np.ndarray) -> np.ndarray:
     """:func:`wrap_angle` for a validated float array `a`."""
     inside = (a > -np.pi) & (a <= np.pi)
     if inside.all():
@@ -92,7 +93,7 @@ def _wrap(a):
     return out if out.ndim else out[()]
 
 
-def angle(R):
+def angle(R: npt.ArrayLike) -> np.ndarray:
     """Rotation angle of rotation matrices `R`, in (-pi, pi].
 
     Parameters
@@ -115,13 +116,13 @@ def angle(R):
     return _angle(as_matrix(R, "R", n=2))
 
 
-def _angle(R):
+def _angle(R: np.ndarray) -> np.ndarray:
     """:func:`angle` for validated ``(..., 2, 2)`` `R`."""
     # atan2 returns -pi for (-1, -0.0); the wrap maps that to +pi
     return _wrap(np.arctan2(R[..., 1, 0], R[..., 0, 0]))
 
 
-def interp_rotation(R0, R1, t):
+def interp_rotation(R0: npt.ArrayLike, R1: npt.ArrayLike, t: npt.ArrayLike) -> np.ndarray:
     """Interpolate rotations along the shortest arc.
 
     Parameters

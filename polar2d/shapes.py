@@ -7,6 +7,7 @@ them with ``P @ M.T``; :func:`transform` does that (and 3x3 affine matrices too)
 """
 
 import numpy as np
+import numpy.typing as npt
 
 __all__ = ["letter_f", "unit_grid", "circle", "transform", "polygon_area"]
 
@@ -29,7 +30,7 @@ _F_OUTLINE = np.array(
 )
 
 
-def letter_f():
+def letter_f() -> np.ndarray:
     """The outline of an asymmetric letter F, as a closed polygon.
 
     Returns
@@ -51,7 +52,7 @@ def letter_f():
     return np.vstack([_F_OUTLINE, _F_OUTLINE[:1]])
 
 
-def unit_grid(n=5, points=2):
+def unit_grid(n: int = 5, points: int = 2) -> list[np.ndarray]:
     """Lines of a grid over ``[-1, 1]^2``: ``n`` vertical and ``n`` horizontal.
 
     Parameters
@@ -86,7 +87,7 @@ def unit_grid(n=5, points=2):
     return vertical + horizontal
 
 
-def circle(n=128):
+def circle(n: int = 128) -> np.ndarray:
     """The unit circle as a closed polyline of ``n`` points.
 
     Returns
@@ -112,7 +113,7 @@ def circle(n=128):
     return np.column_stack([np.cos(a), np.sin(a)])
 
 
-def transform(A, P):
+def transform(A: npt.ArrayLike, P: npt.ArrayLike) -> np.ndarray:
     """Apply a 2x2 matrix or a 3x3 affine matrix to points.
 
     Parameters
@@ -143,7 +144,7 @@ def transform(A, P):
     raise ValueError(f"A must have shape (2, 2) or (3, 3), got {A.shape}")
 
 
-def polygon_area(P):
+def polygon_area(P: npt.ArrayLike) -> float:
     """Signed area of a closed polygon by the shoelace formula.
 
     Counter-clockwise vertices give a positive area; a map with ``det M < 0`` turns

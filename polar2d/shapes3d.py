@@ -7,7 +7,10 @@ same outline reversed at the back, and one rectangle per outline edge around the
 side. Numpy only.
 """
 
+from collections.abc import Sequence
+
 import numpy as np
+import numpy.typing as npt
 
 from .shapes import letter_f
 
@@ -30,18 +33,25 @@ class Solid:
         Indices of the front face, for the reference outlines of the start and end.
     """
 
-    def __init__(self, vertices, faces, normals, kinds, outline):
+    def __init__(
+        self,
+        vertices: npt.ArrayLike,
+        faces: Sequence[npt.ArrayLike],
+        normals: npt.ArrayLike,
+        kinds: Sequence[str],
+        outline: npt.ArrayLike,
+    ) -> None:
         self.vertices = np.asarray(vertices, dtype=float)
         self.faces = [np.asarray(f, dtype=int) for f in faces]
         self.normals = np.asarray(normals, dtype=float)
         self.kinds = list(kinds)
         self.outline = np.asarray(outline, dtype=int)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"Solid({len(self.vertices)} vertices, {len(self.faces)} faces)"
 
 
-def block_f(height=2.0, depth=0.5):
+def block_f(height: float = 2.0, depth: float = 0.5) -> "Solid":
     """The letter F as a solid, centred on the origin.
 
     Parameters
@@ -75,13 +85,13 @@ def block_f(height=2.0, depth=0.5):
     back = np.column_stack([xy, np.full(n, -depth / 2)])
     vertices = np.vstack([front, back])
     faces = [np.arange(n), np.arange(2 * n - 1, n - 1, -1)]
-    normals = [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]]
+    normals = [np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])]
     kinds = ["front", "back"]
     for i in range(n):
         j = (i + 1) % n
         # the side of edge i -> j; counter-clockwise from outside: front i, back i,
         # back j, front j
-        faces.append([i, n + i, n + j, j])
+        faces.append(np.array([i, n + i, n + j, j]))
         dx, dy = xy[j] - xy[i]
         # outward normal of a counter-clockwise outline: the edge turned clockwise
         normals.append(np.array([dy, -dx, 0.0]) / np.hypot(dx, dy))

@@ -393,6 +393,14 @@ def test_no_public_call_warns(M0, M1, t):
         lambda: p2.interp_polar(A, np.eye(3), t),
         lambda: p2.is_rotation(M0),
         lambda: p2.is_symmetric(M0),
+        lambda: p2.knob_matrix(M0, t),
+        lambda: p2.knob_verdict(M0, t),
+        lambda: p2.knob_verdict(M0, t, step=0.1),
+        lambda: p2.is_degenerate_knob(M0),
+        lambda: p2.singular_ratio(M0),
+        lambda: p2.singular_kind(A, size=1.0),
+        lambda: p2.interp_polar_parts(A, np.eye(3), t),
+        lambda: p2.polar_keys(M0, M1).at(t),
     ]
     for call in calls:
         try:

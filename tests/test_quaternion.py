@@ -4,12 +4,14 @@ The references are written differently from the code under test: Rodrigues' form
 from an axis and an angle, and ``scipy.spatial.transform.Rotation`` (scalar last).
 """
 
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation, Slerp
 
 import polar2d as p2
 
@@ -225,3 +227,109 @@ def test_property_slerp_stays_on_the_shorter_arc(a0, phi0, a1, phi1, t):
     left = rotation_angle(p2.quat_from_matrix(Rt.T @ R1))
     assert_allclose(done, t * total, atol=1e-6)
     assert_allclose(left, (1 - t) * total, atol=1e-6)
+
+
+# --------------------------------------------------- axis-angle, scale, scipy's Slerp
+
+
+def test_axis_angle_matrix_is_rodrigues_and_scipy(rng):
+    axes = rng.normal(size=(50, 3)) * 10.0 ** rng.uniform(-5, 5, size=(50, 1))
+    phis = rng.uniform(-2 * np.pi, 2 * np.pi, size=50)
+    R = p2.axis_angle_matrix(axes, phis)
+    expected = np.stack([rodrigues(a, p) for a, p in zip(axes, phis, strict=True)])
+    assert_allclose(R, expected, atol=1e-14)
+    n = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+    assert_allclose(R, Rotation.from_rotvec(phis[:, None] * n).as_matrix(), atol=1e-14)
+    assert_allclose(R @ axes[..., None], axes[..., None], rtol=1e-13)  # the axis stays
+    # one axis, many angles; axes near the ends of the float range
+    assert p2.axis_angle_matrix([0, 0, 1], np.linspace(0, 1, 4)).shape == (4, 3, 3)
+    for k in (1e-300, 1e300, 5e-324):
+        assert_allclose(
+            p2.axis_angle_matrix([0, 0, k], np.pi / 2), rodrigues([0, 0, 1], np.pi / 2), atol=TOL
+        )
+
+
+def test_axis_angle_matrix_refuses_bad_input():
+    with pytest.raises(ValueError, match="axis contains a zero vector"):
+        p2.axis_angle_matrix([0, 0, 0], 1.0)
+    with pytest.raises(ValueError, match=r"axis must have shape \(\.\.\., 3\)"):
+        p2.axis_angle_matrix([1, 0], 1.0)
+    with pytest.raises(ValueError, match=r"axis \(2,\) and angle \(3,\)"):
+        p2.axis_angle_matrix(np.eye(3)[:2], [0, 1, 2])
+    with pytest.raises(ValueError, match="angle contains NaN"):
+        p2.axis_angle_matrix([1, 0, 0], np.nan)
+
+
+@pytest.mark.filterwarnings("error")
+def test_quaternions_of_any_length_are_scaled_before_normalising():
+    # a quarter turn about x, whatever the length
+    for k in (1e-300, 1e-200, 1.0, 1e200, 1e300):
+        assert_allclose(p2.quat_to_matrix([k, k, 0, 0]), rodrigues([1, 0, 0], np.pi / 2), atol=TOL)
+    q = p2.slerp([1, 0, 0, 0], [1e200, 0, 1e200, 0], np.linspace(0, 1, 5))
+    assert_allclose(np.linalg.norm(q, axis=-1), 1.0, atol=1e-15)
+    assert_allclose(q[-1], [np.sqrt(0.5), 0, np.sqrt(0.5), 0], atol=1e-15)
+    q = p2.slerp([1e-300, 0, 0, 0], [0, 0, 0, 1e-300], 0.5)
+    assert_allclose(q, [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], atol=1e-15)
+
+
+@pytest.mark.parametrize("atol", [np.nan, np.inf, -1e-6, "1e-6", None, True, [1e-6]])
+def test_quat_from_matrix_checks_atol(atol):
+    with pytest.raises(ValueError, match="atol must be a finite number >= 0"):
+        p2.quat_from_matrix(np.eye(3), atol=atol)
+
+
+def test_quat_from_matrix_refuses_huge_entries_without_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match="R must be a rotation matrix"):
+            p2.quat_from_matrix(1e300 * np.eye(3))
+    assert_allclose(p2.quat_from_matrix(np.eye(3), atol=0), [1, 0, 0, 0])
+
+
+def test_slerp_names_mismatched_batches():
+    with pytest.raises(ValueError, match=r"q0 \(3,\), q1 \(2,\) and t \(\)"):
+        p2.slerp(np.tile([1.0, 0, 0, 0], (3, 1)), np.tile([0, 1.0, 0, 0], (2, 1)), 0.5)
+    with pytest.raises(ValueError, match=r"q0 \(3,\), q1 \(\) and t \(4,\)"):
+        p2.slerp(np.tile([1.0, 0, 0, 0], (3, 1)), [0, 1.0, 0, 0], np.linspace(0, 1, 4))
+
+
+def scipy_slerp(q0, q1, t):
+    """scipy's Slerp between two (w, x, y, z) quaternions, as matrices."""
+    ends = Rotation.from_quat(np.roll(np.stack([q0, q1]), -1, axis=-1))
+    return Slerp([0.0, 1.0], ends)(t).as_matrix()
+
+
+def test_slerp_agrees_with_scipy_on_random_and_near_half_turns(rng):
+    t = np.linspace(0, 1, 7)
+    R, _, _ = random_rotations(rng, 40)
+    q = p2.quat_from_matrix(R)
+    cases = list(zip(q[::2], q[1::2], strict=True))
+    for eps in (1e-3, 1e-6, 1e-9):  # near a half turn apart, on either side
+        for sign in (1, -1):
+            axis = rng.normal(size=3)
+            q1 = p2.quat_from_matrix(R[0] @ rodrigues(axis, sign * (np.pi - eps)))
+            cases.append((q[0], q1))
+    for q0, q1 in cases:
+        expected = scipy_slerp(q0, q1, t)
+        for a, b in ((q0, q1), (q0, -q1), (-q0, q1), (-q0, -q1)):  # q against -q
+            assert_allclose(p2.quat_to_matrix(p2.slerp(a, b, t)), expected, atol=1e-9)
+
+
+def quat_mul(a, b):
+    w0, v0, w1, v1 = a[0], a[1:], b[0], b[1:]
+    return np.r_[w0 * w1 - v0 @ v1, w0 * v1 + w1 * v0 + np.cross(v0, v1)]
+
+
+@pytest.mark.parametrize(
+    "q0", [[1, 0, 0, 0], [0.5, 0.5, 0.5, 0.5], [0, 1, 0, 0], [0.5, -0.5, 0.5, -0.5]]
+)
+@pytest.mark.parametrize("n", [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, -1, 0]])
+def test_slerp_exact_half_turns_turn_as_scipy_does(q0, n):
+    # q1 is q0 turned by half a turn: q0 . q1 = 0, both arcs are as short
+    q0 = np.asarray(q0, dtype=float)
+    q1 = quat_mul(q0, np.r_[0.0, n])
+    assert np.dot(q0, q1) == 0
+    t = np.linspace(0, 1, 5)
+    expected = scipy_slerp(q0, q1, t)
+    for a, b in ((q0, q1), (q0, -q1), (-q0, q1)):
+        assert_allclose(p2.quat_to_matrix(p2.slerp(a, b, t)), expected, atol=1e-14)

@@ -79,3 +79,20 @@ def test_transform_linear_and_affine():
     assert_allclose(shapes.transform(A, P), [[3, -1], [1, 5]])
     with pytest.raises(ValueError, match="shape"):
         shapes.transform(np.eye(4), P)
+
+
+def test_one_unit_circle_and_one_letter_f():
+    from polar2d import shapes3d
+    from polar2d.scene import common
+    from polar2d.scene import knob as scene_knob
+
+    assert np.array_equal(common.UNIT_CIRCLE, shapes.circle(97))
+    assert np.array_equal(scene_knob._CIRCLE, shapes.circle(361))
+    # the 3D F is the 2D F extruded: its front face is the outline, scaled and centred
+    f = shapes3d.block_f(height=2.0, depth=0.5)
+    front = f.vertices[f.faces[0]]
+    F = shapes.letter_f()[:-1]
+    centre = 0.5 * (F.min(axis=0) + F.max(axis=0))
+    assert_allclose(front[:, :2], F - centre, atol=1e-15)
+    assert_allclose(front[:, 2], 0.25)
+    assert not hasattr(shapes3d, "F_OUTLINE")

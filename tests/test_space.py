@@ -111,3 +111,56 @@ def test_bad_input():
         p2.polar3(np.eye(4))
     with pytest.raises(ValueError, match="NaN"):
         p2.interp_polar3(np.eye(3), np.full((3, 3), np.nan), 0.5)
+
+
+# ------------------------------------------------- scaled like 2D; agreement with scipy
+
+RZ90 = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+
+
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("k", [1e308, 1e300, 1e-300, 1e-310])
+def test_polar3_across_the_float_range(k):
+    M = k * RZ90 @ np.diag([1.0, 0.5, 0.25])
+    R, S = p2.polar3(M)
+    assert_allclose(R, RZ90, atol=1e-15)
+    assert np.isfinite(S).all()
+    assert_allclose(S / k, np.diag([1.0, 0.5, 0.25]), atol=1e-15 if k > 1e-300 else 1e-7)
+
+
+@pytest.mark.filterwarnings("error")
+def test_polar3_stretch_beyond_float64_is_a_clear_error():
+    R, S = p2.polar3(1e308 * RZ90)
+    assert_allclose(S, 1e308 * np.eye(3))
+    with pytest.raises(ValueError, match="the stretch S of M overflows float64"):
+        p2.polar3(np.full((3, 3), 1.7e308) * [[1, 1, 1], [1, -1, 1], [1, 1, -1]])
+
+
+def test_polar3_agrees_with_scipy_near_and_at_half_turns():
+    rng = np.random.default_rng(25)
+    for eps in (0.0, 1e-9, 1e-6, 1e-3):
+        for axis in ([0, 0, 1], [1, 2, 2], rng.normal(size=3)):
+            M = rodrigues(axis, np.pi - eps) @ np.diag([2.0, 1.0, 0.5])
+            R, S = p2.polar3(M)
+            Rs, Ss = scipy.linalg.polar(M)
+            assert_allclose(R, Rs, atol=1e-12)
+            assert_allclose(S, Ss, atol=1e-12)
+
+
+def test_interp_polar3_names_mismatched_batches():
+    with pytest.raises(ValueError, match=r"M0 \(3,\), M1 \(2,\) and t \(\)"):
+        p2.interp_polar3(np.tile(np.eye(3), (3, 1, 1)), np.tile(np.eye(3), (2, 1, 1)), 0.5)
+    with pytest.raises(ValueError, match=r"M0 \(3,\), M1 \(\) and t \(4,\)"):
+        p2.interp_polar3(np.tile(np.eye(3), (3, 1, 1)), np.eye(3), np.linspace(0, 1, 4))
+
+
+def test_interp_polar3_agrees_with_scipy_slerp_and_polar():
+    from scipy.spatial.transform import Rotation, Slerp
+
+    rng = np.random.default_rng(26)
+    t = np.linspace(0, 1, 6)
+    for M0, M1 in zip(random_matrices(rng, 10), random_matrices(rng, 10), strict=True):
+        (R0, S0), (R1, S1) = scipy.linalg.polar(M0), scipy.linalg.polar(M1)
+        R_t = Slerp([0, 1], Rotation.from_matrix(np.stack([R0, R1])))(t).as_matrix()
+        S_t = (1 - t)[:, None, None] * S0 + t[:, None, None] * S1
+        assert_allclose(p2.interp_polar3(M0, M1, t), R_t @ S_t, atol=1e-10)
