@@ -111,7 +111,7 @@ def _finite(out):
     return out
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class PolarKeys:
     """Two key frames factored once as ``T R S``: evaluate the blend at any ``t``.
 
@@ -129,6 +129,14 @@ class PolarKeys:
     n : int
         3 for homogeneous affine ends, 2 for linear ones: the size of
         :meth:`matrix`'s answer.
+
+    Examples
+    --------
+    >>> keys = polar_keys(np.eye(2), [[0, -1], [1, 0]])      # to a quarter turn
+    >>> [round(float(np.degrees(keys.at(t)[1])), 9) for t in (0, 0.5, 1)]
+    [0.0, 45.0, 90.0]
+    >>> float(np.linalg.det(keys.matrix(0.5))).__round__(12)
+    1.0
     """
 
     T0: np.ndarray
