@@ -12,7 +12,7 @@ from polar2d import shapes  # noqa: E402
 from polar2d.apps.trs import TRSExplorer, trs_explorer  # noqa: E402
 from polar2d.presets import TRS_PRESETS  # noqa: E402
 from polar2d.scene.primitives import primitives  # noqa: E402
-from polar2d.scene.trs import TRSScene, trs_parts  # noqa: E402
+from polar2d.scene.trs import TRSScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 
 from .conftest import fail_once  # noqa: E402
@@ -61,7 +61,7 @@ def test_rotation_90_halfway(app):
 def test_parts_compose_to_the_pipeline(name, t):
     A0 = TRS_PRESETS["true TRS"] if name != "true TRS" else np.eye(3)
     A1 = TRS_PRESETS[name]
-    T, theta, S = trs_parts(A0, A1, t)
+    T, theta, S = p2.interp_polar_parts(A0, A1, t)
     assert np.allclose(p2.compose(T, p2.rotation(theta), S), p2.interp_polar(A0, A1, t))
 
 
@@ -207,7 +207,7 @@ def test_a_failing_end_keeps_the_picture(app, monkeypatch):
     import polar2d.scene.trs as scene_trs
 
     A = app.model.A1.copy()
-    fail_once(monkeypatch, scene_trs, "interp_polar")
+    fail_once(monkeypatch, scene_trs, "polar_keys")
     app.matrix.preset.value = "true TRS"
     assert "flaky" in app.matrix.message.value
     assert np.allclose(app.model.A1, A)

@@ -15,7 +15,7 @@ from ..controls import HIGHLIGHT, ExactAngle, matrix_html, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.common import fmt
-from ..scene.knob import VERDICTS, KnobScene
+from ..scene.knob import KnobScene
 from ..style import NOTEBOOK
 from .base import App
 from .inputs import MatrixInput
@@ -70,7 +70,11 @@ class KnobExplorer(App):
         self.note = W.HTML(layout=W.Layout(min_height="1.2em"))
         self.note.add_class("p2-note")
         self.model = KnobScene(
-            self.matrix.value, np.radians(theta), NOTEBOOK, show_answer=bool(show_answer)
+            self.matrix.value,
+            np.radians(theta),
+            NOTEBOOK,
+            show_answer=bool(show_answer),
+            step=self.theta.step,
         )
         self._angle = ExactAngle(self.theta)
 
@@ -138,7 +142,7 @@ class KnobExplorer(App):
         f = self.model
         M, A = f.M, f.A
         m11, m12, m21, m22 = M.ravel()
-        text, color = VERDICTS[f.verdict]
+        text, color = f.verdict_text
         star = np.degrees(f.theta_star)
         answer = (
             f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(m21 - m12)}, "

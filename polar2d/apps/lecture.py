@@ -141,7 +141,7 @@ class LectureDemo(App):
             ),
         )
         self.custom.add_class("p2-custom")
-        self.model = LectureScene(M0, M1)
+        self.model = LectureScene(M0, M1, step=self.theta.step)
         self._angle = ExactAngle(self.theta)
 
     def _keys(self):

@@ -9,9 +9,8 @@ F (to a point, or onto a line) the scene marks it and says so.
 
 import numpy as np
 
-from ..interpolate import interp_polar, lerp
-from ..polar import polar
-from ..rotation import angle, interp_rotation
+from ..interpolate import lerp, polar_keys
+from ..linalg2 import singular_kind
 from ..style import ROLE
 from .common import (
     BLEND_TS,
@@ -46,16 +45,16 @@ INTERP_LAYOUT = {
 }
 
 
-def collapse_kind(L, rtol=1e-9):
-    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to."""
-    L = np.asarray(L, dtype=float)[:2, :2]
-    s = np.linalg.svd(L, compute_uv=False)
-    scale = max(float(s[0]), 1e-300)
-    if s[0] <= 1e-9:
-        return "point"
-    if s[1] <= rtol * scale:
-        return "line"
-    return None
+def collapse_kind(L, size=1.0):
+    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to.
+
+    The maths layer's one notion of singular (:func:`polar2d.linalg2.singular_kind`):
+    ``"line"`` where ``sigma2 / sigma1 <= SINGULAR_RTOL``; ``"point"`` where even
+    ``sigma1`` is that small against `size`, the size of the shape drawn (the F is
+    about 1 across).
+    """
+    kind = singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size)
+    return {"zero": "point", "singular": "line"}.get(kind)
 
 
 def ellipse_items(S, color, lw, center=(0.0, 0.0)):
@@ -153,33 +152,32 @@ class InterpScene(BlendScene):
         return M
 
     def _compute_ends(self, M0, M1):
-        lerps, polars = lerp(M0, M1, _TS), interp_polar(M0, M1, _TS)
-        (R0, S0), (R1, S1) = polar(M0[:2, :2]), polar(M1[:2, :2])
+        keys = polar_keys(M0, M1)  # both ends factored once: every t reads the parts
+        lerps, polars = lerp(M0, M1, _TS), keys.matrix(_TS)
         ext = max(shape_extent(self.shape, A) for A in (*lerps[::10], *polars[::10]))
         d = np.concatenate([det2(lerps), det2(polars)])
-        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
+        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, keys.S1)]))
         return dict(
+            keys=keys,
             _lerp=lerps,
             _polar=polars,
-            _R=(R0, R1),
-            _S=(S0, S1),
             _want_half=nice_limit(ext),
             _want_det=(float(d.min()), float(d.max())),
             _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
         )
 
     def _compute_t(self, attrs, M0, M1, t):
+        keys = attrs["keys"]
         M_lerp = lerp(M0, M1, t)
-        M_polar = interp_polar(M0, M1, t)
-        R_t = interp_rotation(*attrs["_R"], t)
-        S0, S1 = attrs["_S"]
+        _, theta_t, S_t = keys.at(t)  # the parts the readout shows ...
+        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
         return dict(
             M_lerp=M_lerp,
             M_polar=M_polar,
             det_lerp=float(det2(M_lerp)),
             det_polar=float(det2(M_polar)),
-            theta_t=float(angle(R_t)),
-            S_t=(1 - t) * S0 + t * S1,
+            theta_t=float(theta_t),
+            S_t=S_t,
             collapsed=collapse_kind(M_lerp),
         )
 

@@ -6,15 +6,18 @@ dragged) and under ``R(theta)`` (outline); the residual
 and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12]``
 (that is ``theta*``) and the current ``(cos theta, sin theta)``.
 
-:func:`knob_verdict` tells the zeros apart: ``r`` vanishes at ``theta*`` and at
-``theta* + 180``, but only at ``theta*`` (where ``trace(R^T M) >= 0``) is
-``R(theta)^T M`` the stretch S of the polar decomposition.
+:func:`~polar2d.knob.knob_verdict` (imported here from the maths layer, with
+:func:`~polar2d.knob.is_degenerate_knob`) tells the zeros apart: ``r`` vanishes at
+``theta*`` and at ``theta* + 180``, but only at ``theta*`` (where
+``trace(R^T M) >= 0``) is ``R(theta)^T M`` the stretch S of the polar decomposition.
 """
 
 import numpy as np
 
-from ..polar import knob_angle, knob_residual, polar
+from ..knob import is_degenerate_knob, knob_angle, knob_matrix, knob_residual, knob_verdict
+from ..polar import polar
 from ..rotation import rotation
+from ..shapes import circle
 from ..style import ROLE
 from .common import (
     as_shape,
@@ -33,7 +36,7 @@ from .core import Arrow, Dots, Panel, Path, Text
 __all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT"]
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
-_CIRCLE = np.column_stack([np.cos(np.radians(_GRID_DEG)), np.sin(np.radians(_GRID_DEG))])
+_CIRCLE = circle(361)
 
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 KNOB_LAYOUT = {
@@ -43,51 +46,6 @@ KNOB_LAYOUT = {
     "circle": (1450, 80, 260, 260),
     "readout": (1390, 420),  # left end and top of the readout lines
 }
-
-
-def is_degenerate_knob(M, rtol=1e-12):
-    """True when ``m11 + m22 = m21 - m12 = 0`` (to ``rtol`` of the size of M).
-
-    Then ``R(theta)^T M`` is symmetric for every theta.
-
-    Examples
-    --------
-    >>> is_degenerate_knob([[1, 0], [0, -1]]), is_degenerate_knob([[0, -1], [1, 0]])
-    (True, False)
-    """
-    M = np.asarray(M, dtype=float)
-    scale = max(float(np.abs(M).max(initial=0.0)), 1e-300)
-    v = knob_vector(M / scale)
-    return bool(np.hypot(*v) <= rtol * max(np.linalg.norm(M / scale), 1e-300))
-
-
-def knob_verdict(M, theta, rtol=5e-4, near_deg=2.0):
-    """What ``R(theta)^T M`` is at this theta, as one of five words.
-
-    - ``"polar"`` -- symmetric with ``trace >= 0``: theta is ``theta*``, the polar factor;
-    - ``"half-turn"`` -- symmetric but ``trace < 0``: the other zero, ``theta* + 180``;
-      the "stretch" there is negative (``-S``), half a turn off;
-    - ``"degenerate"`` -- every theta makes it symmetric (the degenerate knob);
-    - ``"almost"`` -- within ``near_deg`` degrees of ``theta*``;
-    - ``"no"`` -- not symmetric yet.
-
-    Examples
-    --------
-    >>> knob_verdict(-np.eye(2), 0.0), knob_verdict(-np.eye(2), np.pi)
-    ('half-turn', 'polar')
-    >>> knob_verdict([[1, 0], [0, -1]], 0.3)
-    'degenerate'
-    """
-    M = np.asarray(M, dtype=float)
-    if is_degenerate_knob(M):
-        return "degenerate"
-    scale = max(float(np.abs(M).max()), 1e-300)
-    r = float(knob_residual(M / scale, theta))
-    A = rotation(theta).T @ (M / scale)
-    if abs(r) <= rtol:
-        return "polar" if np.trace(A) >= 0 else "half-turn"
-    off = abs(wrap_degrees(np.degrees(theta - knob_angle(M))))
-    return "almost" if off <= near_deg else "no"
 
 
 class KnobScene:
@@ -102,6 +60,9 @@ class KnobScene:
         ``size`` and the rectangles of ``shape``, ``residual`` and ``circle``.
     show_answer : bool
         Mark ``theta*``; False hides it (an exercise: find the zero first).
+    step : float, optional
+        The step (degrees) of the slider that turns theta: the slider value nearest a
+        zero gets that zero's verdict (:func:`polar2d.knob.knob_verdict`).
     shape : optional
         ``"letter"`` (default), ``"circle"``, ``"grid"`` or points.
     scene : Scene, optional
@@ -116,13 +77,22 @@ class KnobScene:
     """
 
     def __init__(
-        self, M, theta, style, layout=KNOB_LAYOUT, show_answer=True, shape=None, scene=None
+        self,
+        M,
+        theta,
+        style,
+        layout=KNOB_LAYOUT,
+        show_answer=True,
+        shape=None,
+        scene=None,
+        step=None,
     ):
         from .core import Scene
 
         self.style = style
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.show_answer = bool(show_answer)
+        self.step = step  # the theta slider's step (degrees): the verdict follows it
         self.layout = layout
         self.shape = as_shape(shape)
         s = self.scene
@@ -201,15 +171,18 @@ class KnobScene:
 
     def _compute(self, M, theta):
         """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
+        verdict = knob_verdict(M, theta, step=self.step)
         return dict(
             M=M,
             theta=theta,
             theta_star=float(knob_angle(M)),
             degenerate=is_degenerate_knob(M),
             residual=float(knob_residual(M, theta)),
-            A=rotation(theta).T @ M,  # R(theta)^T M, the matrix the student reads
+            A=knob_matrix(M, theta),  # R(theta)^T M, the matrix the student reads
             S=polar(M)[1],
-            verdict=knob_verdict(M, theta),
+            verdict=verdict,
+            # a zero reached to the slider's step, not exactly: the residual is not 0
+            to_step=verdict in ("polar", "half-turn") and knob_verdict(M, theta) != verdict,
             # limits: rounded, changed only when M needs more room
             _want_half=nice_limit(
                 max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2)))
@@ -286,7 +259,7 @@ class KnobScene:
             for x, text in ((0.36, "◆ θ* = atan2"), (0.68, "◇ θ*±180°")):
                 r.live.append(Text(x, -0.12, text, ROLE["star"], st.label, va="top", frame=True))
         r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
-        text, color = VERDICTS[self.verdict]
+        text, color = self.verdict_text
         x0, y0 = self.layout["readout"]
         rows = [(f"θ = {deg:.1f}°", "black"), (f"r(θ) = {fmt(self.residual, 3)}", "black")]
         rows += [(line, color) for line in text.split("\n")]
@@ -325,6 +298,11 @@ class KnobScene:
                 )
             )
 
+    @property
+    def verdict_text(self):
+        """``(text, colour)`` of the verdict, as the picture and the readout say it."""
+        return VERDICTS[self.verdict + ("~" if self.to_step else "")]
+
     # -- handles
     def handle_at(self, px, py, radius=40.0):
         """The column (0 or 1) whose arrow tip is within ``radius`` pixels, or None."""
@@ -343,7 +321,9 @@ def _as_matrix(M):
 
 VERDICTS = {
     "polar": ("symmetric, trace ≥ 0 ✓\nθ = θ*: this is S", ROLE["good"]),
+    "polar~": ("✓ θ*, to the slider's step:\nR(θ)ᵀM is S, rounded", ROLE["good"]),
     "half-turn": ("symmetric, but trace < 0:\nhalf a turn off (θ*±180°)", ROLE["bad"]),
+    "half-turn~": ("θ*±180°, to the slider's step:\nhalf a turn off (trace < 0)", ROLE["bad"]),
     "degenerate": ("symmetric for every θ\n(degenerate knob)", ROLE["good"]),
     "almost": ("almost: within 2° of θ*", ROLE["good"]),
     "no": ("not symmetric yet", ROLE["bad"]),

@@ -39,13 +39,22 @@ _MATRICES = (1960, 790, 580, 320)
 
 
 class LectureScene:
-    """Both scenes on one slide; ``interp`` and ``knob`` are their models."""
+    """Both scenes on one slide; ``interp`` and ``knob`` are their models.
 
-    def __init__(self, M0, M1, t=0.0, theta=0.0, show_answer=True):
+    ``step`` is the theta slider's step in degrees: the knob's verdict follows it.
+    """
+
+    def __init__(self, M0, M1, t=0.0, theta=0.0, show_answer=True, step=0.1):
         self.scene = Scene(*SLIDE_SIZE, SLIDE)
         self.interp = InterpScene(M0, M1, t, SLIDE, layout=_INTERP, scene=self.scene)
         self.knob = KnobScene(
-            M1, theta, SLIDE, layout=_KNOB, scene=self.scene, show_answer=show_answer
+            M1,
+            theta,
+            SLIDE,
+            layout=_KNOB,
+            scene=self.scene,
+            show_answer=show_answer,
+            step=step,
         )
         self.p_mats = self.scene.add("matrices", Panel(_MATRICES, frame=False))
         self._matrices()

@@ -15,9 +15,9 @@ way; only the linear part differs.
 import numpy as np
 
 from .. import shapes
-from ..affine import decompose, decompose_trs
-from ..interpolate import interp_polar, lerp
-from ..rotation import wrap_angle
+from ..affine import decompose_trs
+from ..interpolate import lerp, polar_keys
+from ..rotation import rotation
 from ..style import ROLE
 from . import common
 from .common import (
@@ -33,7 +33,7 @@ from .common import (
 from .core import Arrow, Dots, Panel, Path, Scene, Text
 from .interp import collapse_kind, ellipse_items
 
-__all__ = ["TRSScene", "TRS_LAYOUT", "trs_parts"]
+__all__ = ["TRSScene", "TRS_LAYOUT"]
 
 _TS = common.BLEND_TS
 _CIRCLE = common.UNIT_CIRCLE
@@ -47,30 +47,6 @@ TRS_LAYOUT = {
     "dial": (1395, 450, 170, 170),  # R(theta_t) on the unit circle
     "stretch": (1605, 450, 170, 170),  # S_t as an ellipse
 }
-
-
-def trs_parts(A0, A1, t):
-    """The three parts of the pipeline at ``t``: ``(T_t, theta_t, S_t)``.
-
-    ``T_t`` is the blended translation, ``theta_t`` the angle (radians, in
-    ``(-pi, pi]``) moved along the shorter arc from the angle of ``R0`` to that of
-    ``R1``, and ``S_t`` the entrywise blend of the stretches. Composing them gives
-    :func:`polar2d.interp_polar`.
-
-    Examples
-    --------
-    >>> A1 = [[0, -1, 2], [1, 0, 0], [0, 0, 1]]        # a quarter turn, moved by (2, 0)
-    >>> T, theta, S = trs_parts(np.eye(3), A1, 0.5)
-    >>> T, round(float(np.degrees(theta)), 6), S.round(12) + 0.0
-    (array([1., 0.]), 45.0, array([[1., 0.],
-           [0., 1.]]))
-    """
-    (t0, R0, S0), (t1, R1, S1) = decompose(A0), decompose(A1)
-    a0 = float(np.arctan2(R0[1, 0], R0[0, 0]))
-    a1 = float(np.arctan2(R1[1, 0], R1[0, 0]))
-    t = float(t)
-    theta = float(wrap_angle(a0 + t * wrap_angle(a1 - a0)))
-    return (1 - t) * t0 + t * t1, theta, (1 - t) * S0 + t * S1
 
 
 class TRSScene(BlendScene):
@@ -89,7 +65,8 @@ class TRSScene(BlendScene):
     M_lerp, M_polar : ndarray
         The naive blend and the pipeline at t; ``det_lerp``, ``det_polar`` their areas.
     T_t, theta_t, S_t
-        The three parts at t (:func:`trs_parts`); ``theta_t`` in radians.
+        The three parts at t (:meth:`polar2d.interpolate.PolarKeys.at`); ``theta_t``
+        in radians.
     collapsed : str or None
         What the naive blend squashes the F to at t ("point", "line" or None).
     """
@@ -135,17 +112,19 @@ class TRSScene(BlendScene):
     _as_end = staticmethod(lambda A: _affine(A))
 
     def _compute_ends(self, A0, A1):
-        (_, R0, S0), (_, R1, S1) = decompose(A0), decompose(A1)
+        keys = polar_keys(A0, A1)  # both keyframes factored once: every t reads the parts
+        R1, S1 = rotation(keys.theta1), keys.S1
         new = dict(
+            keys=keys,
             A=A1,
             R_polar=R1,
             S_polar=S1,
             _lerp=lerp(A0, A1, _TS),
-            _polar=interp_polar(A0, A1, _TS),
-            _angles=tuple(float(np.arctan2(R[1, 0], R[0, 0])) for R in (R0, R1)),
+            _polar=keys.matrix(_TS),
+            _angles=(float(keys.theta0), float(keys.theta1)),
         )
         _, new["R_trs"], new["scales"] = decompose_trs(A1)
-        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (S0, S1)]))
+        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)]))
         new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
         new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
         return new
@@ -173,16 +152,17 @@ class TRSScene(BlendScene):
             self.p_S.square(self._shalf)
 
     def _compute_t(self, attrs, A0, A1, t):
+        keys = attrs["keys"]
         M_lerp = lerp(A0, A1, t)
-        M_polar = interp_polar(A0, A1, t)
-        T_t, theta_t, S_t = trs_parts(A0, A1, t)
+        T_t, theta_t, S_t = keys.at(t)  # the parts the readout shows ...
+        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
         return dict(
             M_lerp=M_lerp,
             M_polar=M_polar,
             det_lerp=float(det2(M_lerp)),
             det_polar=float(det2(M_polar)),
             T_t=T_t,
-            theta_t=theta_t,
+            theta_t=float(theta_t),
             S_t=S_t,
             collapsed=collapse_kind(M_lerp),
         )
