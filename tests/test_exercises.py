@@ -60,13 +60,19 @@ def _theta_star(M):
 CASES = {
     "check_halfway_area": (lambda a: ex.check_halfway_area(a), 0.5, 1.0),
     "check_collapse_t": (lambda a: ex.check_collapse_t(a), 0.5, 0.25),
+    # halfway area 0.6: cos(phi) = 2 * 0.6 - 1
+    "check_turn_for_area": (
+        lambda a: ex.check_turn_for_area(a),
+        math.degrees(math.acos(0.2)),
+        90.0,
+    ),
     "check_knob_angle": (
         lambda a: ex.check_knob_angle(M_KNOB, a),
         _theta_star(M_KNOB),
         0.3,
     ),
     "check_polar_halfway_area": (lambda a: ex.check_polar_halfway_area(a), 2.25, 1.25),
-    "check_why_lerp_s": (lambda a: ex.check_why_lerp_s(a), "b", "c"),
+    "check_why_lerp_s": (lambda a: ex.check_why_lerp_s(a), "c", "b"),
     "check_stretch_blend_area": (lambda a: ex.check_stretch_blend_area(a), 1.125, 1.0),
     "check_translation": (lambda a: ex.check_translation(A_TRS, a), [3.0, -1.5], [1.0, 1.0]),
     "check_column_scales": (
@@ -84,7 +90,12 @@ CASES = {
     "check_shortest_arc": (lambda a: ex.check_shortest_arc(a), 172.5, 82.5),
     # lesson 7: a quarter turn about x halves the volume halfway (cos^2 45 deg)
     "check_halfway_det_3d": (lambda a: ex.check_halfway_det_3d(a), 0.5, 1.0),
-    "check_quaternion": (lambda a: ex.check_quaternion(a), [0.5, 0.5, 0.5, 0.5], [1, 0, 0, 0]),
+    # the quarter turn about (2, 1, 2): (cos 45°, sin 45° (2, 1, 2) / 3)
+    "check_quaternion": (
+        lambda a: ex.check_quaternion(a),
+        [math.sqrt(0.5), *(math.sqrt(0.5) * np.array([2.0, 1.0, 2.0]) / 3)],
+        [1, 0, 0, 0],
+    ),
     "check_degrees_of_freedom": (lambda a: ex.check_degrees_of_freedom(a, 6), 3, 9),
 }
 
@@ -318,9 +329,9 @@ def test_stretch_blend_area_against_eigenvalues_and_minkowski():
 
 def test_why_lerp_s_has_exactly_one_right_choice():
     right = [k for k in ex.WHY_LERP_S_CHOICES if ex.check_why_lerp_s(k).ok]
-    assert right == ["b"]
-    assert ex.check_why_lerp_s(" (B) ").ok  # forgiving about case and brackets
-    assert "Choose one of" in ex.check_why_lerp_s("e").message
+    assert right == ["c"]
+    assert ex.check_why_lerp_s(" (C) ").ok  # forgiving about case and brackets
+    assert "Choose one of" in ex.check_why_lerp_s("f").message
 
 
 def test_translation_and_scales_hints():
@@ -396,6 +407,7 @@ def test_degenerate_matrix_typical_wrong_answers(wrong, words):
 AS_TEXT = {
     "check_halfway_area": ["1/2", "0.5", " 0,5 ", "2/4"],
     "check_collapse_t": ["1/2", "0.5", "0,5", " 1/2 "],
+    "check_turn_for_area": ["78.46", "78,46", "-78.46"],
     "check_knob_angle": [repr(_theta_star(M_KNOB))],
     "check_polar_halfway_area": ["9/4", "2.25", "2,25"],
     "check_stretch_blend_area": ["9/8", "1.125", "1,125"],

@@ -40,10 +40,10 @@ def test_halfway_det():
 
 
 def test_quaternion():
-    assert ex7.check_quaternion([0.5, 0.5, 0.5, 0.5]).ok
-    assert ex7.check_quaternion(np.array([-0.5, -0.5, -0.5, -0.5])).ok
+    assert ex7.check_quaternion([0.5, 0.5, 0.5, 0.5], angle_deg=120, axis=(1, 1, 1)).ok
     c, s = np.cos(np.radians(60)), np.sin(np.radians(60))
-    assert "Normalise" in ex7.check_quaternion([c, s, s, s]).message
+    fb = ex7.check_quaternion([c, s, s, s], angle_deg=120, axis=(1, 1, 1))
+    assert "unit vector" in fb.message
     q = [np.cos(np.radians(45)), 0, 0, np.sin(np.radians(45))]
     assert ex7.check_quaternion(q, angle_deg=90, axis=(0, 0, 1)).ok
     assert "full angle" in ex7.check_quaternion([0, 0, 0, 1], angle_deg=90, axis=(0, 0, 1)).message
@@ -61,5 +61,7 @@ def test_degrees_of_freedom():
 def test_messages_do_not_reveal_the_answer():
     for wrong in (0.3, 1.0, 0.7071, 2.0):
         assert "0.5" not in ex7.check_halfway_det_3d(wrong).message.replace("0.5 *", "")
-    for wrong in ([1, 0, 0, 0], [0.9, 0.1, 0.1, 0.1]):
-        assert "0.5" not in ex7.check_quaternion(wrong).message
+    for wrong in ([1, 0, 0, 0], [0.9, 0.1, 0.1, 0.1], *(q for _, q in ex7.quaternion_mistakes())):
+        text = ex7.check_quaternion(wrong).message
+        for answer in ("0.707", "0.471", "0.236", "0.71", "0.47", "0.24"):
+            assert answer not in text, text

@@ -6,7 +6,9 @@ returns a :class:`Feedback` whose text says whether the answer is right, and if 
 what kind of mistake it looks like -- without printing the expected value.
 A placeholder that has not been replaced yet (``...`` or ``None``) gets a friendly
 "not answered yet" message, so every notebook runs top to bottom as committed.
-Numbers may be typed as numbers or as text the apps accept, such as ``"1/2"``.
+Numbers may be typed as numbers or as text the apps accept, such as ``"1/2"``; a
+number remembers the decimals it was typed with, so that an answer rounded too far
+(or given in degrees where radians are asked, and the other way round) is told so.
 
 The expected answers are computed here with plain numpy from the lesson's formulas,
 independently of the :mod:`polar2d` math modules, so a checker doubles as a second
@@ -15,7 +17,8 @@ implementation. This package imports numpy only (no plotting, no widgets).
 ==========================  ==============================================
 module                      checkers
 ==========================  ==============================================
-:mod:`.lesson1`             ``check_halfway_area``, ``check_collapse_t``
+:mod:`.lesson1`             ``check_halfway_area``, ``check_collapse_t``,
+                            ``check_turn_for_area``
 :mod:`.lesson2`             ``check_knob_angle``, ``check_knob_function``
 :mod:`.lesson3`             ``check_polar_halfway_area``, ``check_why_lerp_s``,
                             ``check_stretch_blend_area``
@@ -40,7 +43,7 @@ True
 """
 
 from ._feedback import Feedback
-from .lesson1 import check_collapse_t, check_halfway_area
+from .lesson1 import check_collapse_t, check_halfway_area, check_turn_for_area
 from .lesson2 import check_knob_angle, check_knob_function
 from .lesson3 import (
     WHY_LERP_S_CHOICES,
@@ -56,6 +59,7 @@ __all__ = [
     "Feedback",
     "check_halfway_area",
     "check_collapse_t",
+    "check_turn_for_area",
     "check_knob_angle",
     "check_knob_function",
     "check_polar_halfway_area",

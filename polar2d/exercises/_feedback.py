@@ -9,6 +9,7 @@ Numbers may also be typed as text, as in the apps' entry boxes (``"1/2"``, ``"0,
 import html
 import math
 import numbers
+import re
 
 import numpy as np
 
@@ -20,12 +21,16 @@ __all__ = [
     "not_answered",
     "is_placeholder",
     "contains_placeholder",
+    "Number",
+    "typed_decimals",
     "read_number",
     "read_array",
     "read_matrix",
     "rot",
     "close",
     "angle_close",
+    "half_unit",
+    "rounded_text",
 ]
 
 
@@ -103,12 +108,91 @@ def contains_placeholder(x):
     return False
 
 
+class Number(float):
+    """A number a student typed, with the decimals it was typed with.
+
+    ``decimals`` is how many digits follow the decimal point as typed (``1.2`` -> 1,
+    ``68`` -> 0), or None for an exact fraction (``"1/2"``) or a computed value with
+    many digits: then the value is taken as precise. A checker uses it to tell a
+    rounded answer from a wrong one.
+    """
+
+    decimals = None
+
+    def __new__(cls, value, decimals=None):
+        obj = super().__new__(cls, value)
+        obj.decimals = decimals
+        return obj
+
+
+# a plain decimal as typed: digits, an optional point (or comma) and more digits
+_PLAIN = re.compile(r"[+-]?\d*(?:[.,](\d*))?")
+# more decimals than this: computed in a cell, not typed by hand
+_COMPUTED = 10
+
+
+def typed_decimals(x):
+    """How many decimals ``x`` was typed with (see :class:`Number`), or None.
+
+    Examples
+    --------
+    >>> typed_decimals(1.2), typed_decimals(68), typed_decimals("0,25"), typed_decimals("1/3")
+    (1, 0, 2, None)
+    >>> typed_decimals(68.0), typed_decimals(1.1902899496825317)
+    (0, None)
+    """
+    if isinstance(x, str):
+        s = x.strip().replace("−", "-").replace(" ", "")
+        m = _PLAIN.fullmatch(s)
+        if m is None or not any(ch.isdigit() for ch in s):
+            return None  # a fraction or an exponent: exact as typed
+        return len(m.group(1) or "")
+    if isinstance(x, (numbers.Integral, np.integer)):
+        return 0
+    try:
+        text = repr(float(x))
+    except (TypeError, ValueError):
+        return None
+    if "e" in text or "n" in text:  # 1e-05, inf, nan
+        return None
+    digits = text.split(".")[1] if "." in text else ""
+    if digits == "0":
+        return 0
+    return None if len(digits) > _COMPUTED else len(digits)
+
+
+def half_unit(v):
+    """Half a unit in the last typed decimal of ``v`` (0 for a precise value)."""
+    d = getattr(v, "decimals", None)
+    return 0.0 if d is None else 0.5 * 10.0**-d
+
+
+def rounded_text(v, atol):
+    """The message for an answer that is right only to the decimals it was typed with."""
+    d = v.decimals
+    places = "a whole number" if d == 0 else f"{d} decimal{'s' if d > 1 else ''}"
+    need = max(1, int(math.ceil(-math.log10(atol))))
+    return (
+        f"{_short(v)} agrees with the answer when both are rounded to {places}, but the "
+        f"check wants it within ±{atol:g}: give {need} decimal{'s' if need > 1 else ''}, or "
+        "compute it in a cell."
+    )
+
+
+def _short(v):
+    return f"{float(v):.{v.decimals}f}" if v.decimals is not None else f"{float(v):g}"
+
+
 def read_number(x, placeholder):
-    """Return ``(value, None)`` or ``(None, Feedback)`` explaining what is wrong."""
+    """Return ``(value, None)`` or ``(None, Feedback)`` explaining what is wrong.
+
+    The value is a :class:`Number`: it remembers the decimals it was typed with.
+    """
     if is_placeholder(x):
         return None, not_answered("a number", placeholder)
     if isinstance(x, bool) or isinstance(x, np.bool_):
         return None, Feedback(False, "That is True/False; this question wants a number.")
+    decimals = typed_decimals(x)
     if isinstance(x, str):  # as typed into an app's entry box: "1/2", "0,5", "-3"
         x, problem = _parse_text(x)
         if problem is not None:
@@ -126,7 +210,7 @@ def read_number(x, placeholder):
     v = float(a.reshape(()))
     if not math.isfinite(v):
         return None, Feedback(False, "That is NaN or infinite; the answer is a finite number.")
-    return v, None
+    return Number(v, decimals), None
 
 
 def _parse_text(text):
@@ -181,6 +265,8 @@ def read_array(x, shape, placeholder, what):
         a = np.asarray(x, dtype=float)
     except (TypeError, ValueError):
         return None, Feedback(False, f"Could not read that as numbers; the answer is {what}.")
+    if len(shape) == 1 and a.ndim == 2 and 1 in a.shape and a.size == shape[0]:
+        a = a.reshape(shape)  # typed as a column [[tx], [ty]] or a row [[tx, ty]]: the same
     if a.shape != shape:
         return None, Feedback(
             False, f"That has shape {a.shape}; the answer is {what} (shape {shape})."
@@ -202,18 +288,31 @@ def rot(theta):
     return np.array([[c, -s], [s, c]])
 
 
-def check_answer(read, cases, otherwise, atol=5e-3):
+def check_answer(read, cases, otherwise, atol=5e-3, rounding_from=1):
     """The :class:`Feedback` for an answer, from a table of the mistakes it may show.
 
     ``read`` is what :func:`read_number` or :func:`read_array` returned: a bad answer's
     feedback is passed on. Otherwise the first of ``cases``, ``(test, ok, message)``,
     that the value meets gives the feedback: ``test`` is a value (met within ``atol``:
     :func:`close` for a number, ``np.allclose`` for an array) or a predicate of the
-    value. No case met: ``otherwise``, the message of a wrong answer.
+    value. No case met: a number typed with at least ``rounding_from`` decimals that
+    rounds like the right answer is told it was rounded too far (:func:`rounded_text`);
+    otherwise ``otherwise``, the message of a wrong answer.
     """
     v, bad = read
     if bad is not None:
         return bad
+    met = _first_case(v, cases, atol)
+    if met is not None:
+        return met
+    right = [test for test, ok, _ in cases if ok and not callable(test) and np.ndim(test) == 0]
+    d = getattr(v, "decimals", None)
+    if right and d is not None and d >= rounding_from and close(v, right[0], half_unit(v)):
+        return Feedback(False, rounded_text(v, atol))
+    return Feedback(False, otherwise)
+
+
+def _first_case(v, cases, atol):
     for test, ok, message in cases:
         if callable(test):
             met = test(v)
@@ -223,7 +322,7 @@ def check_answer(read, cases, otherwise, atol=5e-3):
             met = np.allclose(v, test, atol=atol)
         if met:
             return Feedback(ok, message)
-    return Feedback(False, otherwise)
+    return None
 
 
 def close(a, b, atol):

@@ -7,11 +7,13 @@ import numpy as np
 from ._feedback import (
     Feedback,
     angle_close,
+    half_unit,
     is_placeholder,
     not_answered,
     read_matrix,
     read_number,
     rot,
+    rounded_text,
 )
 
 __all__ = [
@@ -29,7 +31,9 @@ def _residual(M, theta):
 def check_knob_angle(M, my_theta):
     """Lesson 2: the knob angle theta* of `M`, in radians.
 
-    Any angle equal to theta* modulo a full turn is accepted.
+    Any angle equal to theta* modulo a full turn is accepted. An angle in degrees,
+    one rounded further than the check allows (to the decimals typed), the other zero
+    and atan2's arguments swapped each get their own message.
 
     Examples
     --------
@@ -38,6 +42,8 @@ def check_knob_angle(M, my_theta):
     False
     >>> check_knob_angle(M, ...).answered
     False
+    >>> "degrees" in check_knob_angle(M, 68).message
+    True
     """
     M = read_matrix(M)
     v, bad = read_number(my_theta, "my_theta = ...")
@@ -52,27 +58,44 @@ def check_knob_angle(M, my_theta):
             "this M is a degenerate case: R(θ)ᵀM is symmetric for every θ "
             "(lesson 5). The convention is θ = 0.",
         )
-    if angle_close(v, expected, 1e-3):
+    tol = 1e-3
+    slack = half_unit(v)  # what the typed decimals leave open
+    if angle_close(v, expected, tol):
         return Feedback(True, "R(θ)ᵀM is symmetric at your θ, and trace(S) ≥ 0.")
-    if angle_close(v, expected + math.pi, 1e-3):
+    if angle_close(v, expected + math.pi, tol):
         return Feedback(
             False,
             "R(θ)ᵀM is symmetric at your θ too, but there S = R(θ)ᵀM has a "
             "negative trace. The knob has a second solution: find the one atan2 gives.",
         )
-    if angle_close(math.radians(v), expected, 1e-3):
+    as_radians = math.radians(v)
+    if angle_close(as_radians, expected, tol + math.radians(slack)):
         return Feedback(
             False,
             "That looks like the right angle in degrees. numpy and polar2d work in "
             "radians: convert with np.deg2rad.",
+        )
+    if angle_close(as_radians, expected + math.pi, tol + math.radians(slack)):
+        return Feedback(
+            False,
+            "That looks like an angle in degrees, and it is the other zero of r(θ), where "
+            "trace(S) < 0. Answer in radians (np.deg2rad), and take the zero atan2 gives.",
+        )
+    if angle_close(v, expected, tol + slack):
+        return Feedback(False, rounded_text(v, tol))
+    if angle_close(v, math.atan2(m11 + m22, m21 - m12), tol + slack):
+        return Feedback(
+            False,
+            "The arguments of atan2 are swapped: np.arctan2(y, x) takes the y part first. "
+            "Which of the two quantities plays y, the one that goes with sin θ?",
         )
     r = _residual(M, v)
     if abs(r) <= 1e-6 * scale:  # symmetric, yet not theta* or theta* + pi: cannot happen
         return Feedback(False, "Not quite: check the formula.")
     return Feedback(
         False,
-        f"At your θ the asymmetry r(θ) is {r:.3g}, not 0. Use np.arctan2 with the "
-        "two quantities from the lesson: which one goes first?",
+        f"At your θ the asymmetry r(θ) is {r:.3g}, not 0. Set r(θ) = 0, solve for tan θ, "
+        "and use np.arctan2 with the two quantities from the lesson.",
     )
 
 

@@ -69,19 +69,29 @@ def check_polar_halfway_area(my_area):
 #: The choices offered in lesson 3 for "why may S be interpolated linearly?".
 WHY_LERP_S_CHOICES = {
     "a": "Lerping any matrix keeps its determinant.",
-    "b": "A blend of two symmetric matrices is again symmetric: a stretch along "
-    "two perpendicular axes, with no rotation hidden in it.",
-    "c": "Symmetric matrices commute with every rotation.",
-    "d": "S is always a diagonal matrix.",
+    "b": "A blend of two symmetric matrices is again symmetric, and a symmetric matrix "
+    "has no rotation hidden in it.",
+    "c": "A blend of two positive semi-definite matrices is again positive semi-definite "
+    "(xᵀSₜx is a blend of two numbers ≥ 0), so every Sₜ stretches along two "
+    "perpendicular axes and never flips or turns.",
+    "d": "Symmetric matrices commute with every rotation.",
+    "e": "S is always a diagonal matrix.",
 }
+
+#: The right letter of :data:`WHY_LERP_S_CHOICES`.
+WHY_LERP_S_RIGHT = "c"
 
 _WHY_LERP_S_FEEDBACK = {
     "a": "Lesson 1 showed the opposite: the lerp of two rotations loses area.",
-    "b": "(1 - t) S0 + t S1 is symmetric because each term is; it never contains "
-    "a rotation that the lerp could shrink.",
-    "c": "Try S = [[2, 0], [0, 1]] and a 90° rotation: R S and S R differ. "
+    "b": "Half true. The blend is symmetric, but symmetric is not enough: −I is "
+    "symmetric and is a half turn (lesson 2). What makes Sₜ a stretch with no turn "
+    "in it is a property of its eigenvalues.",
+    "c": "xᵀSₜx = (1 − t) xᵀS₀x + t xᵀS₁x ≥ 0 for every x, so no eigenvalue of Sₜ "
+    "can become negative: the blend stays a pure stretch, and never passes through "
+    "a hidden half turn the way (1 − t) I + t (−I) does.",
+    "d": "Try S = [[2, 0], [0, 1]] and a 90° rotation: R S and S R differ. "
     "Only multiples of I commute with every rotation.",
-    "d": "Only when the stretch axes are the coordinate axes. In general S has "
+    "e": "Only when the stretch axes are the coordinate axes. In general S has "
     "off-diagonal entries; it is symmetric, not diagonal.",
 }
 
@@ -101,7 +111,7 @@ def check_why_lerp_s(my_choice):
     letter = str(my_choice).strip().strip("()").lower()
     if letter not in WHY_LERP_S_CHOICES:
         return Feedback(False, f"Choose one of {', '.join(repr(k) for k in WHY_LERP_S_CHOICES)}.")
-    return Feedback(letter == "b", _WHY_LERP_S_FEEDBACK[letter])
+    return Feedback(letter == WHY_LERP_S_RIGHT, _WHY_LERP_S_FEEDBACK[letter])
 
 
 def check_stretch_blend_area(my_blend_area):

@@ -19,6 +19,9 @@ def _affine(A):
 def check_translation(A, my_t):
     """Lesson 4: the translation ``[tx, ty]`` of a 3x3 affine matrix `A`.
 
+    A row ``[tx, ty]``, a column ``[[tx], [ty]]`` and the whole last column
+    ``[tx, ty, 1]`` are all right.
+
     Examples
     --------
     >>> A = [[0.0, -2.0, 3.0], [1.0, 0.0, -1.0], [0.0, 0.0, 1.0]]
@@ -36,8 +39,16 @@ def check_translation(A, my_t):
         )
         for j, what in ((0, "first"), (1, "second"))
     ]
+    read = read_array(my_t, (2,), "my_t = ...", "two numbers [tx, ty]")
+    column, _ = read_array(my_t, (3,), "my_t = ...", "the last column")
+    if column is not None and np.allclose(column, A[:, 2], atol=5e-3):
+        return Feedback(
+            True,
+            "that is the whole last column; the translation is its top two entries "
+            "(the 1 is the homogeneous coordinate).",
+        )
     return check_answer(
-        read_array(my_t, (2,), "my_t = ...", "two numbers [tx, ty]"),
+        read,
         [
             (expected, True, "translation is the top of the last column."),
             (expected[::-1], False, "Right numbers, wrong order: tx comes first."),

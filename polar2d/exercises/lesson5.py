@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from ._feedback import Feedback, angle_close, read_array, read_number
+from ._feedback import Feedback, angle_close, half_unit, read_array, read_number, rounded_text
 
 __all__ = ["check_negative_eigenvalues", "check_degenerate_matrix", "check_shortest_arc"]
 
@@ -37,13 +37,17 @@ def check_negative_eigenvalues(my_count):
         )
     return Feedback(
         False,
-        "No negative eigenvalue happens in the classical form, where the reflection is "
-        "put into R. In the rotation form R is a rotation: where must the flip go?",
+        "No negative eigenvalue happens in the classical form M = QP, where the flip "
+        "goes into the orthogonal factor Q. In the rotation form R is a rotation: where "
+        "must the flip go?",
     )
 
 
 def check_degenerate_matrix(my_M):
-    """Lesson 5: any 2x2 matrix whose knob is degenerate (every theta works).
+    """Lesson 5: a nonzero 2x2 matrix, other than ``diag(1, -1)``, with a degenerate knob.
+
+    The zero matrix is degenerate too (every theta works), but it squashes the F to a
+    point; the question asks for a nonzero matrix and says so, and so does the feedback.
 
     Examples
     --------
@@ -62,7 +66,12 @@ def check_degenerate_matrix(my_M):
     trace_ok = abs(m11 + m22) <= 1e-9 * scale
     skew_ok = abs(m21 - m12) <= 1e-9 * scale
     if np.abs(M).max() == 0:
-        return Feedback(False, "The zero matrix is degenerate in every way; find a nonzero one.")
+        return Feedback(
+            False,
+            "The zero matrix is degenerate, yes: both quantities are 0. But it also "
+            "sends the whole F to one point, and the question leaves it out: find a "
+            "nonzero one.",
+        )
     if np.allclose(M, [[1, 0], [0, -1]], rtol=0, atol=1e-9):
         return Feedback(
             False,
@@ -95,7 +104,8 @@ def check_degenerate_matrix(my_M):
 def check_shortest_arc(my_angle_deg, theta0_deg=150.0, theta1_deg=-120.0, t=0.25):
     """Lesson 5: the angle (degrees) of the shortest-arc interpolation at `t`.
 
-    Any angle equal to the answer modulo 360 is accepted.
+    Any angle equal to the answer modulo 360 is accepted (within 0.1 degrees); the
+    answer in radians, or rounded further than that, is told so.
 
     Examples
     --------
@@ -110,17 +120,27 @@ def check_shortest_arc(my_angle_deg, theta0_deg=150.0, theta1_deg=-120.0, t=0.25
         d = 180.0
     expected = theta0_deg + t * d
     long_way = theta0_deg + t * (theta1_deg - theta0_deg)
-    close = angle_close(math.radians(v), math.radians(expected), math.radians(0.5))
-    if close:
+    tol = 0.1  # degrees
+
+    def near(value, target, slack=0.0):
+        return angle_close(math.radians(value), math.radians(target), math.radians(tol + slack))
+
+    if near(v, expected):
         return Feedback(
             True, "wrapping the difference first keeps the turn to at most half a turn."
         )
-    if angle_close(math.radians(v), math.radians(long_way), math.radians(0.5)):
+    if near(v, long_way):
         return Feedback(
             False,
             "That is the long way round: blending the raw angles turns through 0°, "
             f"{abs(theta1_deg - theta0_deg):.0f}° in all. Wrap the difference first.",
         )
+    if abs(v) <= 7 and near(math.degrees(v), expected, math.degrees(half_unit(v))):  # radians
+        return Feedback(
+            False, "That looks like the right angle in radians; the question asks for degrees."
+        )
+    if near(v, expected, half_unit(v)):
+        return Feedback(False, rounded_text(v, tol))
     return Feedback(
         False,
         "Not quite. First wrap θ1 - θ0 into (-180°, 180°], then go a fraction t of that from θ0.",

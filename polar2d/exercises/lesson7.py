@@ -23,6 +23,9 @@ from ._feedback import Feedback, close, read_array, read_number
 
 __all__ = ["check_halfway_det_3d", "check_quaternion", "check_degrees_of_freedom"]
 
+#: Self-check 3 of lesson 7: the quarter turn about the axis (2, 1, 2).
+QUIZ_ANGLE, QUIZ_AXIS = 90.0, (2.0, 1.0, 2.0)
+
 
 # reading what a student typed is shared with the other lessons (._feedback)
 
@@ -94,51 +97,89 @@ def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
     )
 
 
-def check_quaternion(my_q, angle_deg=120.0, axis=(1.0, 1.0, 1.0)):
+def _quat(angle_rad, direction):
+    """The quaternion (cos(angle/2), sin(angle/2) direction), w first."""
+    h = angle_rad / 2
+    return np.r_[math.cos(h), math.sin(h) * np.asarray(direction, dtype=float)]
+
+
+def quaternion_mistakes(angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
+    """The classic wrong quaternions for the turn by `angle_deg` about `axis`.
+
+    Returns ``[(name, q), ...]``: the full angle in place of the half, the conjugate
+    (the turn the other way), scalar-last order, degrees fed to cos and sin as
+    radians, the axis not normalised, and that quaternion normalised afterwards.
+    For the lesson's question they are six different quaternions (up to sign), none
+    of them the answer.
+    """
+    n = np.asarray(axis, dtype=float)
+    u = n / np.linalg.norm(n)
+    phi = math.radians(angle_deg)
+    q = _quat(phi, u)
+    raw = _quat(phi, n)
+    return [
+        ("full angle", _quat(2 * phi, u)),
+        ("conjugate", np.r_[q[0], -q[1:]]),
+        ("scalar-last", np.r_[q[1:], q[0]]),
+        ("degrees", _quat(float(angle_deg), u)),
+        ("axis not normalised", raw),
+        ("normalised too late", raw / np.linalg.norm(raw)),
+    ]
+
+
+_QUATERNION_HINTS = {
+    "full angle": "That uses the full angle φ. A quaternion holds half of it: "
+    "(cos(φ/2), sin(φ/2) n), because q appears twice in q v q̄.",
+    "conjugate": "That is the conjugate q̄: the same axis, turned the other way. "
+    "The vector part is +sin(φ/2) n.",
+    "scalar-last": "Those are the right numbers in scalar-last order (x, y, z, w). This "
+    "package, and the question, write w first: (w, x, y, z).",
+    "degrees": "That looks like the angle in degrees fed to np.cos and np.sin, which "
+    "take radians: convert with np.radians first.",
+    "axis not normalised": "The axis must be a unit vector before it is multiplied by "
+    "sin(φ/2): divide it by its length. A rotation is a unit quaternion; yours has "
+    "length {norm:.3f}.",
+    "normalised too late": "That has length 1, but the axis was not normalised before "
+    "sin(φ/2) multiplied it, so w is wrong: normalise n first, then build q.",
+}
+
+
+def check_quaternion(my_q, angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
     """The unit quaternion ``(w, x, y, z)`` of the turn by `angle_deg` about `axis`.
 
-    ``q`` and ``-q`` are both right: they are the same rotation.
+    ``q`` and ``-q`` are both right: they are the same rotation; a list, an array, a
+    column and numbers typed as text are all read. The mistakes of
+    :func:`quaternion_mistakes` each get their own message.
 
     Examples
     --------
-    >>> check_quaternion([0.5, 0.5, 0.5, 0.5]).ok
-    True
-    >>> check_quaternion([-0.5, -0.5, -0.5, -0.5]).ok
+    >>> q = [np.cos(np.pi / 4), *(np.sin(np.pi / 4) * np.array([2, 1, 2]) / 3)]
+    >>> check_quaternion(q).ok, check_quaternion(-np.array(q)).ok
+    (True, True)
+    >>> check_quaternion([0.5, 0.5, 0.5, 0.5], 120, (1, 1, 1)).ok
     True
     """
     q, bad = read_array(my_q, (4,), "my_q = ...", "four numbers (w, x, y, z)")
     if bad is not None:
         return bad
     n = np.asarray(axis, dtype=float)
-    n_unit = n / np.linalg.norm(n)
-    half = math.radians(angle_deg) / 2
-
-    def quat(h, direction):
-        return np.r_[math.cos(h), math.sin(h) * direction]
+    expected = _quat(math.radians(angle_deg), n / np.linalg.norm(n))
 
     def same(a, b):
         return np.allclose(a, b, atol=5e-3) or np.allclose(a, -b, atol=5e-3)
 
-    expected = quat(half, n_unit)
     if same(q, expected):
         sign = " (−q is the same rotation as q, so either sign is right)" if q[0] < 0 else ""
         return Feedback(True, f"w = cos(φ/2) and (x, y, z) = sin(φ/2) n{sign}.")
-    if same(q, quat(2 * half, n_unit)):
-        return Feedback(
-            False, "That uses the full angle φ. A quaternion holds half of it: cos(φ/2), sin(φ/2)."
-        )
-    if same(q, quat(half, n)):
+    for name, wrong in quaternion_mistakes(angle_deg, axis):
+        if same(q, wrong):
+            return Feedback(False, _QUATERNION_HINTS[name].format(norm=np.linalg.norm(q)))
+    if np.allclose(q, expected, atol=0.05) or np.allclose(q, -expected, atol=0.05):
         return Feedback(
             False,
-            "Normalise the axis first: n must have length 1, and so must q "
-            f"(yours has length {np.linalg.norm(q):.3f}).",
+            "Close: every component is near the answer, but some are off by more than the "
+            "check's ±0.005. Keep 3 decimals, or compute q in a cell.",
         )
-    if same(q, np.r_[expected[1:], expected[0]]):
-        return Feedback(
-            False, "That is scalar-last (x, y, z, w). This package writes w first: (w, x, y, z)."
-        )
-    if same(q, np.r_[expected[0], -expected[1:]]):
-        return Feedback(False, "That turns the other way: the vector part is +sin(φ/2) n.")
     if not close(float(np.linalg.norm(q)), 1.0, 5e-3):
         return Feedback(
             False,
