@@ -1,0 +1,125 @@
+"""Every sentence of the lessons that names a colour, a line style, a count or a key is
+true of the figure or the code it names (``tests/lesson_text.py`` reads and checks them).
+
+The check can fail: false sentences planted into copies of the lessons, one of each
+kind, are each caught, and caught for what they claim.
+"""
+
+import copy
+import re
+
+import pytest
+
+from . import lesson_text as lt
+from .test_notebooks_clean import ALL, NB_DIR
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_every_sentence_is_true_of_its_figure(name):
+    problems = lt.lesson_problems(lt.read(NB_DIR / name), name, len(ALL))
+    assert not problems, "\n".join(problems)
+
+
+def test_the_lessons_make_claims_of_every_kind():
+    # the check is not vacuous: the lessons name colours, styles, counts and keys
+    found = {"colour": 0, "style": 0, "count": 0, "key": 0, "of": 0}
+    for name in ALL:
+        for cell in lt.read(NB_DIR / name).cells:
+            if cell.cell_type != "markdown":
+                continue
+            for s in lt.sentences(cell.source):
+                colours, styles = lt.colour_claims(s)
+                found["colour"] += len(colours)
+                found["style"] += len(styles) + sum(st is not None for _, st, _ in colours)
+                found["key"] += len(lt.key_claims(s))
+                words = lt._words(s)
+                found["count"] += sum(
+                    lt._count(a) is not None and b in lt.COUNTS
+                    for a, b in zip(words, words[1:], strict=False)
+                )
+                found["of"] += bool(re.search(r"\bLesson \d+ of \d+\b", s))
+    assert all(n >= 3 for n in found.values()), found
+
+
+# (lesson, text in a markdown cell, the false text put in its place, words of the problem)
+PLANTED = [
+    (
+        "03_polar_interpolation.ipynb",
+        "the blue\ncurve the polar one (both solid lines)",
+        "the blue dashed curve the polar one",
+        "'blue dashed curve'",
+    ),
+    ("01_the_problem.ipynb", "*Lesson 1 of 7*", "*Lesson 1 of 6*", "lesson 1 of 7"),
+    (
+        "02_the_knob.ipynb",
+        "the orange outline is turned",
+        "the purple outline is turned",
+        "'purple outline'",
+    ),
+    (
+        "02_the_knob.ipynb",
+        "for the matrix in the four boxes",
+        "for the matrix in the six boxes",
+        "4 boxes, not six",
+    ),
+    (
+        "02_the_knob.ipynb",
+        "In the explorer this is the third panel",
+        "In the explorer this is the first panel",
+        "'green arrow' item in the figure in panel 1",
+    ),
+    (
+        "04_affine_and_trs.ipynb",
+        "press ▶ (or Space with",
+        "press Q (or Space with",
+        "'Q' is not a key",
+    ),
+    (
+        "06_lecture_demo.ipynb",
+        "press 3 for *rotation + stretch*",
+        "press 4 for *rotation + stretch*",
+        "4 chooses 'shear'",
+    ),
+    ("07_polar_in_3d.ipynb", "the 20 corners of the F", "the 24 corners of the F", "20 corners"),
+    (
+        "07_polar_in_3d.ipynb",
+        "the dash-dotted line is that axis",
+        "the dotted line is that axis",
+        "no dotted line",
+    ),
+    (
+        "04_affine_and_trs.ipynb",
+        "The black dot is the translation",
+        "The green dot is the translation",
+        "'green dot'",
+    ),
+]
+
+
+@pytest.mark.parametrize("name, true, false, words", PLANTED, ids=[p[2][:28] for p in PLANTED])
+def test_a_planted_false_sentence_is_caught(name, true, false, words):
+    nb = lt.read(NB_DIR / name)
+    planted = copy.deepcopy(nb)
+    cells = [c for c in planted.cells if c.cell_type == "markdown" and true in c.source]
+    assert len(cells) == 1, f"{true!r} is not in {name} (the lesson changed: update PLANTED)"
+    cells[0].source = cells[0].source.replace(true, false)
+    problems = lt.lesson_problems(planted, name, len(ALL))
+    # caught, for what it claims, and nothing else: every problem is the planted sentence's
+    assert problems and words in problems[0], problems
+    planted_words = lt.sentences(false)[0][:20]
+    assert all(planted_words in p for p in problems), problems
+
+
+def test_reading_claims():
+    colours, styles = lt.colour_claims("the blue dashed curve and the orange-red lerp curve")
+    assert colours == [("blue", "dashed", "curve"), ("orange-red", None, "curve")]
+    assert styles == []
+    assert lt.colour_claims("the dashed outlines stand still") == ([], [("dashed", "outline")])
+    assert lt.key_claims("press Space to play; press 3 for rotation + stretch and S to snap") == [
+        ("Space", None),
+        ("3", "rotation + stretch"),
+        ("S", None),
+    ]
+    assert lt.key_claims("Run the cells (Shift + Enter).") == []
+    # formulas and code are not read as words
+    assert lt.sentences("The $\\det$ of `np.linalg.det` is 1.") == ["The FORMULA of CODE is 1."]
