@@ -1,17 +1,21 @@
 """Every sentence of the lessons that names a colour, a line style, a count or a key is
 true of the figure or the code it names (``tests/lesson_text.py`` reads and checks them).
 
-The check can fail: false sentences planted into copies of the lessons, one of each
-kind, are each caught, and caught for what they claim.
+Every decimal number in a lesson's text is printed by one of its checked cells (to the
+digits the text gives) or computed in this file.
+
+The checks can fail: false sentences planted into copies of the lessons, one of each
+kind, are each caught, and caught for what they claim; so is a planted false number.
 """
 
 import copy
+import math
 import re
 
 import pytest
 
 from . import lesson_text as lt
-from .test_notebooks_clean import ALL, NB_DIR
+from .test_notebooks_clean import ALL, NB_DIR, load_expected
 
 
 @pytest.mark.parametrize("name", ALL)
@@ -123,3 +127,54 @@ def test_reading_claims():
     assert lt.key_claims("Run the cells (Shift + Enter).") == []
     # formulas and code are not read as words
     assert lt.sentences("The $\\det$ of `np.linalg.det` is 1.") == ["The FORMULA of CODE is 1."]
+
+
+# -- numbers: every decimal in a lesson's text is printed by one of its checked cells
+# (tests/notebook_outputs.json, to the digits the text gives), or is computed here
+
+GOLDEN = (1 + 5**0.5) / 2  # the shear's larger stretch factor; the smaller is 1 / GOLDEN
+EXPLAINED = {
+    "01_the_problem.ipynb": {"0.3": 0.3},  # the t of the cells, an input
+    "03_polar_interpolation.ipynb": {
+        # the shear: its knob angle, and (1 + 0.618 t)(1 - 0.382 t) = 1 + 0.236 t (1 - t)
+        "-26.6": math.degrees(math.atan2(0.0 - 1.0, 1.0 + 1.0)),
+        "0.382": 1 - 1 / GOLDEN,
+        "0.236": (GOLDEN - 1) * (1 - 1 / GOLDEN),
+        "1.309": (1 + GOLDEN) / 2,
+        "0.809": (1 + 1 / GOLDEN) / 2,
+        # the rotation + stretch: (1 + 0.5 t)(1 - 0.4 t) = 1 + 0.1 t - 0.2 t^2
+        "0.4": 1 - 0.6,
+        "0.1": 0.5 - 0.4,
+    },
+    "05_edge_cases_and_3d.ipynb": {"0.002": 1.001 - 0.999, "1.1": 1.1},  # inputs
+}
+
+
+def number_problems(nb, name, outputs):
+    printed = [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?", " ".join(outputs.values()))]
+    md = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    out = []
+    for text in sorted(set(re.findall(r"(?<![\w.\[])[-−]?\d+\.\d+(?![\w.])", md))):
+        value, digits = float(text.replace("−", "-")), len(text.split(".")[1])
+        half = 0.5 * 10.0**-digits + 1e-12
+        known = EXPLAINED.get(name, {})
+        if text in known and abs(known[text] - value) <= half:
+            continue
+        if not any(abs(p - value) <= half for p in printed):
+            out.append(f"{name}: {text} is neither printed by a checked cell nor computed")
+    return out
+
+
+@pytest.mark.parametrize("name", [n for n in ALL if n != "06_lecture_demo.ipynb"])
+def test_numbers_in_the_text_are_printed_or_computed(name):
+    outputs = load_expected().get(name, {})
+    assert not number_problems(lt.read(NB_DIR / name), name, outputs)
+
+
+def test_a_planted_false_number_is_caught():
+    name = "03_polar_interpolation.ipynb"
+    nb = copy.deepcopy(lt.read(NB_DIR / name))
+    cell = next(c for c in nb.cells if "rises to 1.059" in c.source)
+    cell.source = cell.source.replace("rises to 1.059", "rises to 1.095")
+    problems = number_problems(nb, name, load_expected()[name])
+    assert problems == [f"{name}: 1.095 is neither printed by a checked cell nor computed"]
