@@ -185,6 +185,18 @@ def test_answers_are_compared_and_mistakes_named():
         h.assert_angle(0.3 - np.pi, 0.3, "th")
 
 
+def test_worked_example_in_the_solutions_matches_the_reference():
+    """The answers listed for jdoe1 in course/solutions/polar_handin.md are the reference's."""
+    text = (COURSE / "solutions" / f"{NAME}.md").read_text()
+    block = text.split("```text\n", 1)[1].split("```", 1)[0]
+    answers = reference_answers("jdoe1")
+    listed = dict(line.split(" = ") for line in block.strip().splitlines())
+    numeric = [k for k in answers if is_answer(k) and not callable(answers[k])]
+    assert sorted(listed) == sorted(numeric)
+    for name, value in listed.items():
+        np.testing.assert_allclose(ast.literal_eval(value), answers[name], atol=5e-5, err_msg=name)
+
+
 def run_nbgrader(course, *args, timeout):
     env = dict(os.environ)
     env.pop("NBGRADER_EXECUTION", None)
@@ -248,7 +260,7 @@ def literal(value):
 
 def is_answer(name):
     """q1_det, q5_S, ...: the names the hidden tests read (helpers such as L are not)."""
-    return name[0] == "q" and name[1].isdigit()
+    return len(name) > 1 and name[0] == "q" and name[1].isdigit()
 
 
 def typed_in(solution, answers):
