@@ -117,6 +117,33 @@ def lab_page(browser, lab_server):
             pass
 
 
+@pytest.fixture
+def offline_page(browser):
+    """A page whose every request other than file: and data: is aborted and recorded."""
+    context = browser.new_context(viewport={"width": 1200, "height": 800})
+    outside: list[str] = []
+
+    def route(r):
+        url = r.request.url
+        if url.startswith(("file:", "data:")):
+            r.continue_()
+        else:
+            outside.append(url)
+            r.abort()
+
+    context.route("**/*", route)
+    page = context.new_page()
+    page.on("request", lambda req: None if req.url.startswith(("file:", "data:"))
+            else outside.append(req.url))  # fmt: skip
+    page.set_default_timeout(15_000)
+    page.console = harness.ConsoleLog(page)
+    page.outside = outside
+    try:
+        yield page
+    finally:
+        context.close()
+
+
 @pytest.fixture(scope="session")
 def shots():
     d = harness.screenshots_dir()

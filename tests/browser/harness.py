@@ -799,6 +799,16 @@ def screenshots_dir() -> Path:
 # -- what a student does with the apps ------------------------------------------------------
 
 
+def wait_for(predicate, timeout: float = 10.0) -> bool:
+    """Poll ``predicate()`` until it is true (True) or ``timeout`` seconds pass (False)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.05)
+    return False
+
+
 def wait_text_change(locator, before: str, timeout: float = 10.0) -> str:
     """Poll ``locator``'s text until it differs from ``before``; returns the last text."""
     deadline = time.monotonic() + timeout

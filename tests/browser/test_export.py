@@ -12,11 +12,10 @@ import hashlib
 import os
 import subprocess
 import sys
-import time
 
 import pytest
 
-from . import harness
+from .harness import wait_for
 
 pytestmark = pytest.mark.browser
 
@@ -36,33 +35,6 @@ def export_page(tmp_path_factory):
     return out
 
 
-@pytest.fixture
-def offline_page(browser):
-    """A page whose every request other than file: and data: is aborted and recorded."""
-    context = browser.new_context(viewport={"width": 1200, "height": 800})
-    outside: list[str] = []
-
-    def route(r):
-        url = r.request.url
-        if url.startswith(("file:", "data:")):
-            r.continue_()
-        else:
-            outside.append(url)
-            r.abort()
-
-    context.route("**/*", route)
-    page = context.new_page()
-    page.on("request", lambda req: None if req.url.startswith(("file:", "data:"))
-            else outside.append(req.url))  # fmt: skip
-    page.set_default_timeout(15_000)
-    page.console = harness.ConsoleLog(page)
-    page.outside = outside
-    try:
-        yield page
-    finally:
-        context.close()
-
-
 def shown_frame(page) -> str:
     """A digest of the picture the page shows now (its data: URL)."""
     src = page.locator("#p2-frame").get_attribute("src") or ""
@@ -72,15 +44,6 @@ def shown_frame(page) -> str:
 
 def label(page) -> str:
     return page.locator("#p2-label").inner_text()
-
-
-def wait_for(predicate, timeout=10.0):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if predicate():
-            return True
-        time.sleep(0.05)
-    return False
 
 
 def test_html_export_scrubs_and_plays_offline(offline_page, export_page, shots):
