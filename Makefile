@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test demo bench lint clean
+.PHONY: lab test demo bench lint clean site
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -22,7 +22,7 @@ $(VENV)/.installed: pyproject.toml etc/lab-overrides.json | $(BIN)/python
 	touch $@
 
 $(VENV)/.installed-test: pyproject.toml etc/lab-overrides.json | $(BIN)/python
-	$(BIN)/python -m pip install -e ".[test]"
+	$(BIN)/python -m pip install -e ".[test,site]"
 	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
 	touch $(VENV)/.installed $@
 
@@ -30,7 +30,7 @@ lab: $(VENV)/.installed
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
 
 # Lint and format are checked first, so CI fails on either.
-RUFF_PATHS := polar2d tests benchmarks
+RUFF_PATHS := polar2d tests benchmarks site
 
 test: $(VENV)/.installed-test
 	$(BIN)/ruff check $(RUFF_PATHS)
@@ -54,6 +54,14 @@ bench: $(VENV)/.installed-test
 lint: $(VENV)/.installed-test
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)
+
+# The course site: executes the seven lessons and writes static pages that load nothing
+# from the network (README: "The course site"). Open build/site/html/index.html.
+SITE_OUT := build/site
+site: $(VENV)/.installed-test
+	MPLBACKEND=Agg $(BIN)/sphinx-build -W --keep-going -b html -d $(SITE_OUT)/doctrees \
+		site $(SITE_OUT)/html
+	@echo "The course site is in $(SITE_OUT)/html (start at index.html)"
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

@@ -1,0 +1,67 @@
+# The course site's player cell (see polar2d_site.py): run at build time in a lesson's
+# kernel, after the cell that shows the lesson's main app; its input is hidden.
+# show_player(app, path, missing) writes the app's self-contained HTML page to path and
+# shows it in an iframe. Any app with save_html(path) has one; until every app has, an
+# interpolation explorer is exported with polar2d.export.export_animation. An app with
+# neither gets no player: its class name is written to the file `missing`.
+import html as _html
+import re as _re
+from pathlib import Path as _Path
+
+from IPython.display import HTML as _HTML
+from IPython.display import display as _display
+
+# the player page around the picture: title, caption, controls, help line, margins (px)
+_PLAYER_CHROME_PX = 250
+
+
+def _write_player(app, path):
+    save = getattr(app, "save_html", None)
+    if callable(save):
+        save(path)
+        return True
+    from polar2d.widgets import InterpExplorer
+
+    if isinstance(app, InterpExplorer):
+        from polar2d.export import export_animation
+
+        export_animation(
+            app.start.value,
+            app.end.value,
+            path,
+            frames=41,
+            dpi=150,  # 1200 px wide: sharp at the width of the text on a HiDPI screen
+            caption="Naive entrywise blend (left) against polar interpolation (right).",
+        )
+        return True
+    return False
+
+
+def _frame_aspect(path):
+    """height / width of the player's picture, from its <img id="p2-frame">."""
+    head = _Path(path).read_text(encoding="utf-8")[:20_000]
+    m = _re.search(r'<img id="p2-frame"[^>]*?width="(\d+)" height="(\d+)"', head, _re.S)
+    return int(m.group(2)) / int(m.group(1)) if m else 0.4
+
+
+def show_player(app, path, missing):
+    if not _write_player(app, path):
+        _Path(missing).write_text(f"{type(app).__name__} has no save_html(path)\n")
+        return
+    name = _Path(path).name
+    # the iframe is as wide as the text; its height follows: picture (the width less the
+    # player's 1em margins, times the aspect) and the controls around it
+    height = f"calc((100cqw - 2em) * {_frame_aspect(path):.4f} + {_PLAYER_CHROME_PX}px)"
+    title = f"{type(app).__name__}: a player that needs no kernel"
+    _display(
+        _HTML(
+            '<div class="p2-player">\n'
+            "<p><strong>The explorer above, drawn in advance:</strong> drag the slider or"
+            " press Play. This player needs no kernel.</p>\n"
+            f'<iframe src="{_html.escape(name)}" title="{_html.escape(title)}"'
+            f' style="height: {height}"></iframe>\n'
+            f'<p class="p2-player-link"><a href="{_html.escape(name)}">'
+            "Open the player on a page of its own</a> · to drag the live app, "
+            '<a href="../live.html">run the lesson in JupyterLab</a></p>\n</div>'
+        )
+    )

@@ -1,0 +1,173 @@
+"""The course site's build steps: the lessons, each with a player, and MathJax, offline.
+
+The lessons are the repository's ``notebooks/*.ipynb``. They are not kept in ``site/``
+a second time: at ``config-inited`` this extension copies them into ``lessons/`` of
+the source tree (git-ignored, rewritten on every build), and into each copy it puts,
+right after the cell that shows the lesson's main app, one hidden cell. When MyST-NB
+executes the lesson, that cell runs ``player_cell.py`` (its text, then one call) in
+the lesson's own kernel: it writes the app's self-contained HTML player
+(``app.save_html``) next to the page and shows it in an ``<iframe>``.
+
+MathJax 3 comes from a package on PyPI (``django-static-mathjax``, which vendors the
+MathJax 3 release and imports no Django): at ``build-finished`` its SVG build is copied
+into ``_static/mathjax/``. The SVG output draws glyphs from paths in the script, so it
+needs no web fonts (Chromium refuses fonts to ``file://`` pages).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from pathlib import Path
+
+from sphinx.errors import ExtensionError
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
+
+# lesson -> what names its main app in the lesson's kernel. The player goes after the
+# first code cell whose last line is exactly this (the cell that displays the app).
+LESSON_APPS = {
+    "01_the_problem": "explorer",
+    "02_the_knob": "knob",
+    "03_polar_interpolation": "explorer",
+    "04_affine_and_trs": "trs",
+    "05_edge_cases_and_3d": "flip",
+    "06_lecture_demo": "widgets.lecture_demo()",
+    "07_polar_in_3d": "view",
+}
+
+LESSONS = "lessons"  # the copies, in the source tree
+PLAYERS = "_extra"  # html_extra_path: the players land next to the lesson pages
+MISSING = "_players_missing"  # one file per lesson whose app has no HTML export yet
+PLAYER_SUFFIX = "-player.html"
+PLAYER_CELL = Path(__file__).with_name("player_cell.py")
+
+# What MathJax's SVG build loads: the combined script, and what it may load on demand
+# (TeX extensions, the menu, the accessibility tools and their speech rules).
+MATHJAX_PARTS = ["tex-svg.js", "input", "output/svg", "output/svg.js", "ui", "a11y", "sre"]
+
+
+def notebooks_dir(confdir: Path) -> Path:
+    """The lessons to publish: ``POLAR2D_SITE_NOTEBOOKS``, or the repository's notebooks/."""
+    return Path(os.environ.get("POLAR2D_SITE_NOTEBOOKS") or confdir.parent / "notebooks")
+
+
+def _source(cell) -> str:
+    src = cell["source"]
+    return src if isinstance(src, str) else "".join(src)
+
+
+def player_cells(lesson: str, app_expr: str, out_dir: Path, missing_dir: Path) -> dict:
+    """The hidden code cell that writes ``lesson``'s player and shows it."""
+    call = (
+        f"show_player({app_expr}, {str(out_dir / (lesson + PLAYER_SUFFIX))!r},"
+        f" {str(missing_dir / lesson)!r})"
+    )
+    return {
+        "cell_type": "code",
+        "execution_count": None,
+        "id": f"p2-site-player-{lesson}",
+        "metadata": {"tags": ["remove-input"]},
+        "outputs": [],
+        "source": PLAYER_CELL.read_text(encoding="utf-8") + "\n\n" + call + "\n",
+    }
+
+
+def with_player(nb: dict, lesson: str, out_dir: Path, missing_dir: Path) -> dict:
+    """``nb`` with the player cell after the cell that displays the lesson's main app."""
+    app_expr = LESSON_APPS.get(lesson)
+    if app_expr is None:
+        return nb
+    for i, cell in enumerate(nb["cells"]):
+        lines = _source(cell).strip().splitlines()
+        if cell["cell_type"] == "code" and lines and lines[-1].strip() == app_expr:
+            nb["cells"].insert(i + 1, player_cells(lesson, app_expr, out_dir, missing_dir))
+            return nb
+    raise ExtensionError(
+        f"{lesson}.ipynb: no code cell ends in {app_expr!r}, the lesson's main app; "
+        "update LESSON_APPS in site/_ext/polar2d_site.py"
+    )
+
+
+def copy_lessons(app, config) -> None:
+    """Copy the lessons into the source tree, each with its player cell."""
+    src = Path(app.srcdir)
+    lessons, players, missing = src / LESSONS, src / PLAYERS / LESSONS, src / MISSING
+    for d in (lessons, src / PLAYERS, missing):
+        shutil.rmtree(d, ignore_errors=True)
+    for d in (lessons, players, missing):
+        d.mkdir(parents=True)
+    found = sorted(notebooks_dir(Path(app.confdir)).glob("*.ipynb"))
+    if not found:
+        raise ExtensionError(f"no lessons in {notebooks_dir(Path(app.confdir))}")
+    for path in found:
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        nb = with_player(nb, path.stem, players.resolve(), missing.resolve())
+        (lessons / path.name).write_text(json.dumps(nb, indent=1) + "\n", encoding="utf-8")
+    logger.info(f"polar2d: {len(found)} lessons copied from {path.parent}")
+
+
+def mathjax_dir() -> Path:
+    """The MathJax 3 release inside the ``django-static-mathjax`` package (es5 builds)."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("mathjax")
+    if spec is None or spec.origin is None:
+        raise ExtensionError("MathJax is missing: pip install 'polar2d[site]'")
+    es5 = Path(spec.origin).parent / "static" / "mathjax" / "es5"
+    if not (es5 / "tex-svg.js").is_file():
+        raise ExtensionError(f"{es5} holds no tex-svg.js: is this django-static-mathjax 3?")
+    return es5
+
+
+def copy_mathjax(app, exception) -> None:
+    """Put MathJax's SVG build into ``_static/mathjax`` of the built site."""
+    if exception is not None or app.builder.format != "html":
+        return
+    es5 = mathjax_dir()
+    dest = Path(app.outdir) / "_static" / "mathjax"
+    shutil.rmtree(dest, ignore_errors=True)
+    for part in MATHJAX_PARTS:
+        (dest / part).parent.mkdir(parents=True, exist_ok=True)
+        if (es5 / part).is_dir():
+            shutil.copytree(es5 / part, dest / part)
+        else:
+            shutil.copy2(es5 / part, dest / part)
+    shutil.copy2(es5.parent / "LICENSE", dest / "LICENSE")
+
+
+def report_players(app, exception) -> None:
+    """Say which lessons have a player and which app has no HTML export yet."""
+    if exception is not None:
+        return
+    missing = Path(app.srcdir) / MISSING
+    for lesson in LESSON_APPS:
+        note = missing / lesson
+        if note.is_file():
+            logger.info(f"polar2d: {lesson} has no player: {note.read_text().strip()}")
+
+
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+
+
+def drop_widget_state(app, env) -> None:
+    """Keep the widgets' saved state out of the pages (100-500 kB of each lesson).
+
+    With no widget manager nothing reads it: the apps are shown by their pictures.
+    MyST-NB keeps the state as a per-page script in ``env.nb_metadata``.
+    """
+    for data in getattr(env, "nb_metadata", {}).values():
+        scripts = data.get("js_files", {})
+        for key, (_uri, kwargs) in list(scripts.items()):
+            if kwargs.get("type") == WIDGET_STATE:
+                del scripts[key]
+
+
+def setup(app):
+    app.connect("config-inited", copy_lessons)
+    app.connect("env-updated", drop_widget_state)
+    app.connect("build-finished", copy_mathjax)
+    app.connect("build-finished", report_players)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,0 +1,52 @@
+"""Sphinx + MyST-NB configuration of the polar2d course site (``make site``).
+
+The site is built offline and loads nothing from the network when it is read:
+
+- the lessons are executed at build time (a lesson that fails fails the build) and the
+  apps are shown by the ``image/png`` in their display bundle, not by the Jupyter widget
+  manager (which comes from a CDN, and would only show dead controls with no kernel);
+- each lesson's main app also gets a self-contained player (see ``_ext/polar2d_site.py``);
+- MathJax is a local copy (``_static/mathjax``), the theme (Furo) ships its own assets.
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent / "_ext"))  # the site's own extension
+
+project = "polar2d"
+author = "The polar2d team"
+copyright = "the polar2d team"  # noqa: A001 (Sphinx's name)
+
+extensions = ["myst_nb", "sphinx.ext.mathjax", "polar2d_site"]
+exclude_patterns = ["_build", "_extra", "_players_missing", "**.ipynb_checkpoints"]
+
+# --- the lessons: executed at every build, a broken lesson fails it
+nb_execution_mode = "force"
+nb_execution_timeout = 600  # seconds per cell
+nb_execution_raise_on_error = True
+nb_execution_show_tb = True
+nb_execution_in_temp = False  # run in the lesson's folder, as in JupyterLab
+nb_merge_streams = True
+# An app's bundle holds a widget view, an image/png of its scene and a text/plain line:
+# the page shows the picture. (A widget view ranks just below image/png, so a widget
+# without a picture stays an empty view rather than its repr.)
+nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", 55)]
+nb_ipywidgets_js = {}  # no widget manager, no require.js: nothing from a CDN
+
+myst_enable_extensions = ["dollarmath", "amsmath"]
+myst_dmath_double_inline = True  # $$...$$ inside a paragraph, as JupyterLab shows it
+myst_heading_anchors = 3
+
+# --- MathJax 3, SVG output, from _static/mathjax (copied there by polar2d_site)
+mathjax_path = "mathjax/tex-svg.js"
+mathjax3_config = {"svg": {"fontCache": "global"}}
+
+# --- HTML
+html_theme = "furo"
+html_title = "polar2d: the polar decomposition, in seven lessons"
+html_static_path = ["_static"]
+html_extra_path = ["_extra"]  # the players, next to the lesson pages
+html_css_files = ["site.css"]
+html_copy_source = False  # the lesson copies carry a build-only cell; see "Run the lessons"
+html_show_sourcelink = False
