@@ -1,0 +1,280 @@
+"""The course site (``make site``) in a real browser, opened from file:// with the network cut.
+
+The site is built once per session, as ``make site`` builds it (Sphinx with ``-W``, every
+lesson executed), into a temporary folder. Every page is then opened from ``file://``
+in headless Chromium; every request that is not ``file:`` or ``data:`` is aborted and
+recorded, and none may be attempted. A lesson page shows its mathematics (MathJax, from
+the site's own copy), a loaded picture for every app the lesson displays, and, for its
+main app, a player whose slider moves the picture and whose Play button runs it.
+
+Two things the site cannot do alone are reported as expected failures, naming the app:
+an app whose display bundle holds no ``image/png`` yet (issue 15 item 1), and an app
+with no ``save_html`` yet (issue 15 item 6); they pass by themselves once the apps have
+both. Screenshots of every page go to ``artifacts/screenshots/site_*.png``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from . import harness
+from .conftest import skip_or_fail
+
+pytestmark = [pytest.mark.browser, pytest.mark.site]
+
+SITE = harness.REPO / "site"
+GENERATED = ("lessons", "_extra", "_players_missing")  # what the build writes into site/
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+LESSONS = sorted(p.stem for p in harness.notebooks_dir().glob("*.ipynb"))
+
+
+def sphinx_build(src: Path, out: Path, notebooks: Path, strict: bool = True):
+    """Build the site sources ``src`` into ``out``/html, with ``make site``'s options."""
+    for mod in ("sphinx", "myst_nb", "furo", "mathjax"):
+        if importlib.util.find_spec(mod) is None:
+            skip_or_fail(f"{mod} is not installed: pip install -e '.[site]'")
+    cmd = [sys.executable, "-m", "sphinx", "-b", "html", "-d", str(out / "doctrees")]
+    cmd += ["-W", "--keep-going"] if strict else []
+    env = dict(os.environ, MPLBACKEND="Agg", POLAR2D_SITE_NOTEBOOKS=str(notebooks))
+    started = time.monotonic()
+    run = subprocess.run(
+        [*cmd, str(src), str(out / "html")], capture_output=True, text=True, env=env,
+        timeout=1800,
+    )  # fmt: skip
+    took = time.monotonic() - started
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-5000:]
+    return run, took
+
+
+@pytest.fixture(scope="session")
+def site(tmp_path_factory):
+    """The built site: a copy of site/ built into a temporary folder, once."""
+    root = tmp_path_factory.mktemp("site")
+    shutil.copytree(SITE, root / "src", ignore=shutil.ignore_patterns(*GENERATED))
+    run, took = sphinx_build(root / "src", root, harness.notebooks_dir())
+    print(f"\nthe site built in {took:.0f}s into {root / 'html'}")
+    missing = {p.name: p.read_text().strip() for p in (root / "src/_players_missing").iterdir()}
+    return {"html": root / "html", "executed": root / "jupyter_execute", "missing": missing}
+
+
+def apps_in(executed: Path) -> list[dict]:
+    """The app outputs (widget views) of an executed lesson, in order."""
+    nb = json.loads(executed.read_text(encoding="utf-8"))
+    return [
+        out["data"]
+        for cell in nb["cells"]
+        for out in cell.get("outputs", [])
+        if WIDGET_VIEW in out.get("data", {})
+    ]
+
+
+def open_page(page, path: Path) -> None:
+    """Open ``path`` and wait for it, its pictures and its mathematics."""
+    page.set_viewport_size({"width": 1400, "height": 1000})
+    page.goto(path.resolve().as_uri(), wait_until="load")
+    page.wait_for_function("() => [...document.images].every((i) => i.complete)")
+    if page.locator(".math").count():
+        page.wait_for_function(
+            "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+            timeout=20_000,
+        )
+        page.evaluate("() => MathJax.startup.promise")
+
+
+def loaded_output_images(page) -> list[dict]:
+    """The pictures in cell outputs: their source (kind) and their decoded size."""
+    return page.evaluate(
+        """() => [...document.querySelectorAll('.cell_output img')].map((i) => ({
+            src: i.getAttribute('src').slice(0, 40), w: i.naturalWidth, h: i.naturalHeight,
+            shown: i.getBoundingClientRect().width }))"""
+    )
+
+
+# The page's prose with code, typeset mathematics and scripts taken out: what is left
+# holds no TeX delimiter unless a formula failed to parse.
+UNTYPESET_JS = """() => {
+  const a = document.querySelector('article').cloneNode(true);
+  a.querySelectorAll('pre, code, mjx-container, script, style, iframe').forEach((e) => e.remove());
+  return a.textContent;
+}"""
+
+
+def test_no_page_names_a_remote_resource(site):
+    """No script, stylesheet, picture, font or frame of any page comes from a server."""
+    remote = re.compile(
+        r"""<(?:script|link|img|iframe|source)\b[^>]*?(?:src|href)=["']?(https?:)?//"""
+    )
+    pages = sorted(site["html"].rglob("*.html"))
+    assert len(pages) >= len(LESSONS) + 2
+    for path in pages:
+        text = path.read_text(encoding="utf-8")
+        assert not remote.search(text), f"{path.name} loads {remote.search(text).group()}"
+        assert "widget-state+json" not in text, f"{path.name} carries the widget state"
+        assert "require.js" not in text and "embed-amd" not in text, path.name
+    for css in site["html"].rglob("*.css"):
+        assert not re.search(r"url\(\s*['\"]?(https?:)?//", css.read_text()), css.name
+    assert (site["html"] / "_static/mathjax/tex-svg.js").is_file()
+
+
+@pytest.mark.parametrize("name", ["index", "live", *(f"lessons/{n}" for n in LESSONS)])
+def test_page_offline(offline_page, site, shots, name):
+    """Every page opens from file:// asking the network for nothing, with no JS error;
+    its mathematics is typeset and no widget is shown as its text repr."""
+    page = offline_page
+    open_page(page, site["html"] / f"{name}.html")
+    math = page.locator(".math").count()
+    if math:
+        typeset = page.locator("mjx-container svg").count()
+        assert typeset >= math, f"{typeset} of {math} formulas typeset"
+    stray = page.evaluate(UNTYPESET_JS)
+    assert "$" not in stray and "\\begin" not in stray, f"TeX left as text: {stray[:300]}"
+    body = page.locator("article").inner_text()
+    assert not harness.WIDGET_REPR.search(body), harness.WIDGET_REPR.search(body).group()
+    assert not harness.TRACEBACK.search(body), "a traceback on the page"
+    if name.startswith("lessons/"):
+        player = page.locator(".p2-player iframe")
+        if player.count():
+            page.frame_locator(".p2-player iframe").locator("#p2-frame").wait_for()
+            player.scroll_into_view_if_needed()
+            page.wait_for_timeout(300)
+    page.screenshot(path=str(shots / f"site_{name.replace('/', '_')}.png"), full_page=True)
+    assert page.outside == [], f"{name} asked the network for {page.outside}"
+    assert page.console.errors == [], page.console.errors
+
+
+@pytest.mark.parametrize("lesson", LESSONS)
+def test_lesson_shows_a_picture_per_app(offline_page, site, lesson):
+    """Each app the lesson displays is on the page as a loaded picture (its image/png)."""
+    apps = apps_in(site["executed"] / "lessons" / f"{lesson}.ipynb")
+    with_png = sum("image/png" in data for data in apps)
+    open_page(offline_page, site["html"] / "lessons" / f"{lesson}.html")
+    images = loaded_output_images(offline_page)
+    assert all(i["w"] > 0 and i["h"] > 0 and i["shown"] > 100 for i in images), images
+    assert len(images) >= with_png, f"{len(images)} pictures for {with_png} apps with one"
+    views = offline_page.locator(f'script[type="{WIDGET_VIEW}"]').count()
+    assert views == len(apps) - with_png, "a widget view where a picture was given"
+    assert apps, f"{lesson} displays no app"
+    if with_png < len(apps):
+        names = ["".join(d["text/plain"]).split("(")[0] for d in apps if "image/png" not in d]
+        pytest.xfail(f"no image/png in the bundle of {names} yet (issue 15 item 1)")
+
+
+def frame_digest(frame) -> str:
+    src = frame.locator("#p2-frame").get_attribute("src") or ""
+    assert src.startswith("data:image/png;base64,"), src[:40]
+    return hashlib.sha1(src.encode()).hexdigest()
+
+
+@pytest.mark.parametrize("lesson", LESSONS)
+def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
+    """The main app's player, in its iframe: a picture that the slider moves and Play runs."""
+    if lesson in site["missing"]:
+        pytest.xfail(f"{site['missing'][lesson]} yet (issue 15 item 6): no player")
+    page = offline_page
+    open_page(page, site["html"] / "lessons" / f"{lesson}.html")
+    iframe = page.locator(".p2-player iframe")
+    assert iframe.count() == 1
+    iframe.scroll_into_view_if_needed()
+    frame = page.frame_locator(".p2-player iframe")
+    picture = frame.locator("#p2-frame")
+    picture.wait_for()
+    size = picture.evaluate("(i) => [i.complete, i.naturalWidth, i.naturalHeight]")
+    assert size[0] and size[1] > 200 and size[2] > 50, size
+    # the player fits its iframe: no scroll bar inside, no picture cut off
+    inner, outer = iframe.evaluate(
+        "(f) => [f.contentDocument ? f.contentDocument.documentElement.scrollHeight : -1,"
+        " f.clientHeight]"
+    )
+    if inner < 0:  # a file:// frame is another origin: ask the frame itself
+        inner = frame.locator("html").evaluate("(h) => h.scrollHeight")
+    assert inner <= outer + 2, f"the player is {inner}px high in a {outer}px frame"
+
+    # scrub: moving the slider shows another picture, and back shows the first again
+    slider, label = frame.locator("#p2-t"), frame.locator("#p2-label")
+    first, first_label = frame_digest(frame), label.inner_text()
+    last = int(slider.get_attribute("max"))
+    slider.evaluate(f"(s) => {{ s.value = '{last // 2}'; s.dispatchEvent(new Event('input')); }}")
+    middle = frame_digest(frame)
+    assert middle != first and label.inner_text() != first_label
+    iframe.screenshot(path=str(shots / f"site_player_{lesson}.png"))
+    slider.focus()
+    slider.press("Home")
+    assert frame_digest(frame) == first and label.inner_text() == first_label
+
+    # play runs the frames by itself; pause stops them
+    play = frame.locator("#p2-play")
+    play.click()
+    seen = {label.inner_text()}
+    harness.wait_for(lambda: len(seen.add(label.inner_text()) or seen) >= 4, 8.0)
+    assert len(seen) >= 4, f"Play showed only {seen}"
+    play.click()
+    stopped = label.inner_text()
+    page.wait_for_timeout(500)
+    assert label.inner_text() == stopped
+    assert page.outside == [], f"the player asked the network for {page.outside}"
+    assert page.console.errors == [], page.console.errors
+
+
+# A stand-in for an app's display bundle (issue 15 item 1): a widget view, a picture of
+# its scene and a line of text. The site must show the picture, not the text.
+BUNDLE_CELL = """\
+import base64, io
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from IPython.display import display
+
+fig, ax = plt.subplots(figsize=(4, 2), dpi=50)
+ax.plot([0, 1], [0, 1])
+buf = io.BytesIO()
+fig.savefig(buf, format="png")
+png = base64.b64encode(buf.getvalue()).decode()
+open("bundle.png", "wb").write(buf.getvalue())
+display({
+    "application/vnd.jupyter.widget-view+json":
+        {"model_id": "0123456789abcdef", "version_major": 2, "version_minor": 0},
+    "image/png": png,
+    "text/plain": "Stand-in explorer: run the notebook in JupyterLab to drag it",
+}, raw=True)
+"""
+
+
+def test_site_prefers_an_apps_picture_to_its_widget_view(offline_page, tmp_path):
+    """With the site's configuration, a bundle of widget view + image/png + text/plain
+    shows as that PNG: no dead widget view, no text."""
+    lessons = tmp_path / "notebooks"
+    lessons.mkdir()
+    harness.write_notebook(lessons / "zz_bundle.ipynb", [BUNDLE_CELL])
+    shutil.copytree(SITE, tmp_path / "src", ignore=shutil.ignore_patterns(*GENERATED))
+    sphinx_build(tmp_path / "src", tmp_path, lessons, strict=False)  # the index misses lessons
+    page = offline_page
+    open_page(page, tmp_path / "html/lessons/zz_bundle.html")
+    images = loaded_output_images(page)
+    assert len(images) == 1 and images[0]["w"] == 200, images
+    src = page.locator(".cell_output img").get_attribute("src")
+    shown = (tmp_path / "html/lessons" / src).resolve()
+    given = tmp_path / "src/lessons/bundle.png"  # written by the cell as it ran
+    assert shown.read_bytes() == given.read_bytes()
+    assert page.locator(f'script[type="{WIDGET_VIEW}"]').count() == 0
+    assert "Stand-in explorer" not in page.locator(".cell_output").inner_text()
+    assert page.outside == []
+
+
+def test_the_guard_sees_a_framed_page_ask_the_network(offline_page, tmp_path):
+    """The network guard covers the players' iframes too."""
+    (tmp_path / "inner.html").write_text('<img src="https://example.invalid/x.png">')
+    (tmp_path / "outer.html").write_text('<iframe src="inner.html"></iframe>')
+    offline_page.goto((tmp_path / "outer.html").as_uri())
+    assert harness.wait_for(lambda: offline_page.outside, 5.0)
+    assert offline_page.outside[0].startswith("https://example.invalid/")
