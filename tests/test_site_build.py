@@ -86,7 +86,7 @@ def test_an_app_with_save_html_gets_its_page_framed(tmp_path):
     assert page.is_file() and not (tmp_path / "missing").exists()
     (html,) = [s.data for s in shown]
     assert '<iframe src="02_the_knob-player.html"' in html
-    assert "(100cqw - 2em) * 0.5000 + " in html  # the picture's aspect, 300 / 600
+    assert 'style="--p2-aspect: 0.5000"' in html  # the picture's height / width
     assert not re.search(r"(src|href)=\"https?:", html)
 
 

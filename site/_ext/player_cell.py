@@ -11,9 +11,6 @@ from pathlib import Path as _Path
 from IPython.display import HTML as _HTML
 from IPython.display import display as _display
 
-# the player page around the picture: title, caption, controls, help line, margins (px)
-_PLAYER_CHROME_PX = 250
-
 
 def _write_player(app, path):
     save = getattr(app, "save_html", None)
@@ -49,17 +46,17 @@ def show_player(app, path, missing):
         _Path(missing).write_text(f"{type(app).__name__} has no save_html(path)\n")
         return
     name = _Path(path).name
-    # the iframe is as wide as the text; its height follows: picture (the width less the
-    # player's 1em margins, times the aspect) and the controls around it
-    height = f"calc((100cqw - 2em) * {_frame_aspect(path):.4f} + {_PLAYER_CHROME_PX}px)"
+    # the iframe is as wide as the text; site.css makes its height from the picture's
+    # aspect (height / width) and the room the player's title and controls take
+    aspect = f"--p2-aspect: {_frame_aspect(path):.4f}"
     title = f"{type(app).__name__}: a player that needs no kernel"
     _display(
         _HTML(
             '<div class="p2-player">\n'
-            "<p><strong>The explorer above, drawn in advance:</strong> drag the slider or"
+            "<p><strong>The app above, drawn in advance:</strong> drag the slider or"
             " press Play. This player needs no kernel.</p>\n"
             f'<iframe src="{_html.escape(name)}" title="{_html.escape(title)}"'
-            f' style="height: {height}"></iframe>\n'
+            f' style="{aspect}"></iframe>\n'
             f'<p class="p2-player-link"><a href="{_html.escape(name)}">'
             "Open the player on a page of its own</a> · to drag the live app, "
             '<a href="../live.html">run the lesson in JupyterLab</a></p>\n</div>'

@@ -176,13 +176,14 @@ def frame_digest(frame) -> str:
     return hashlib.sha1(src.encode()).hexdigest()
 
 
-@pytest.mark.parametrize("lesson", LESSONS)
-def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
-    """The main app's player, in its iframe: a picture that the slider moves and Play runs."""
-    if lesson in site["missing"]:
-        pytest.xfail(f"{site['missing'][lesson]} yet (issue 15 item 6): no player")
-    page = offline_page
-    open_page(page, site["html"] / "lessons" / f"{lesson}.html")
+# The player's content: from the top of its page to the bottom margin of its body.
+PLAYER_HEIGHT_JS = """(b) => b.getBoundingClientRect().bottom
+    + parseFloat(getComputedStyle(b).marginBottom)"""
+
+
+def check_player(page, shot: Path) -> None:
+    """The page's one player, in its iframe: a picture that fits, that the slider moves
+    and Play runs, at a desktop width and at a phone's."""
     iframe = page.locator(".p2-player iframe")
     assert iframe.count() == 1
     iframe.scroll_into_view_if_needed()
@@ -191,14 +192,12 @@ def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
     picture.wait_for()
     size = picture.evaluate("(i) => [i.complete, i.naturalWidth, i.naturalHeight]")
     assert size[0] and size[1] > 200 and size[2] > 50, size
-    # the player fits its iframe: no scroll bar inside, no picture cut off
-    inner, outer = iframe.evaluate(
-        "(f) => [f.contentDocument ? f.contentDocument.documentElement.scrollHeight : -1,"
-        " f.clientHeight]"
-    )
-    if inner < 0:  # a file:// frame is another origin: ask the frame itself
-        inner = frame.locator("html").evaluate("(h) => h.scrollHeight")
-    assert inner <= outer + 2, f"the player is {inner}px high in a {outer}px frame"
+    for width in (1400, 400):  # the player fits its iframe: nothing cut off, no scroll bar
+        page.set_viewport_size({"width": width, "height": 1000})
+        inner = frame.locator("body").evaluate(PLAYER_HEIGHT_JS)
+        outer = iframe.evaluate("(f) => f.clientHeight")
+        assert inner <= outer, f"at {width}px the player is {inner:.0f}px in {outer}px"
+    page.set_viewport_size({"width": 1400, "height": 1000})
 
     # scrub: moving the slider shows another picture, and back shows the first again
     slider, label = frame.locator("#p2-t"), frame.locator("#p2-label")
@@ -207,7 +206,8 @@ def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
     slider.evaluate(f"(s) => {{ s.value = '{last // 2}'; s.dispatchEvent(new Event('input')); }}")
     middle = frame_digest(frame)
     assert middle != first and label.inner_text() != first_label
-    iframe.screenshot(path=str(shots / f"site_player_{lesson}.png"))
+    iframe.scroll_into_view_if_needed()
+    iframe.screenshot(path=str(shot))
     slider.focus()
     slider.press("Home")
     assert frame_digest(frame) == first and label.inner_text() == first_label
@@ -226,40 +226,62 @@ def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
     assert page.console.errors == [], page.console.errors
 
 
-# A stand-in for an app's display bundle (issue 15 item 1): a widget view, a picture of
-# its scene and a line of text. The site must show the picture, not the text.
-BUNDLE_CELL = """\
+@pytest.mark.parametrize("lesson", LESSONS)
+def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
+    """The main app's player, framed in the lesson page."""
+    if lesson in site["missing"]:
+        pytest.xfail(f"{site['missing'][lesson]} yet (issue 15 item 6): no player")
+    open_page(offline_page, site["html"] / "lessons" / f"{lesson}.html")
+    check_player(offline_page, shots / f"site_player_{lesson}.png")
+
+
+# A stand-in for an app as issue 15 items 1 and 6 describe it: its display bundle holds
+# a widget view, a picture of its scene and a line of text, and save_html(path) writes its
+# player. The site must show the picture (not the dead view, not the text) and the player.
+STAND_IN_CELL = """\
 import base64, io
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-from IPython.display import display
+import numpy as np
+import polar2d as p2
+from polar2d.export import export_animation
 
 fig, ax = plt.subplots(figsize=(4, 2), dpi=50)
 ax.plot([0, 1], [0, 1])
 buf = io.BytesIO()
 fig.savefig(buf, format="png")
-png = base64.b64encode(buf.getvalue()).decode()
 open("bundle.png", "wb").write(buf.getvalue())
-display({
-    "application/vnd.jupyter.widget-view+json":
-        {"model_id": "0123456789abcdef", "version_major": 2, "version_minor": 0},
-    "image/png": png,
-    "text/plain": "Stand-in explorer: run the notebook in JupyterLab to drag it",
-}, raw=True)
+
+
+class StandIn:
+    def _repr_mimebundle_(self, **kwargs):
+        return {
+            "application/vnd.jupyter.widget-view+json":
+                {"model_id": "0123456789abcdef", "version_major": 2, "version_minor": 0},
+            "image/png": base64.b64encode(buf.getvalue()).decode(),
+            "text/plain": "Stand-in explorer: run the notebook in JupyterLab to drag it",
+        }
+
+    def save_html(self, path):
+        export_animation(np.eye(2), p2.rotation(np.pi), path, frames=9, dpi=60)
+
+
+knob = StandIn()
+knob
 """
 
 
-def test_site_prefers_an_apps_picture_to_its_widget_view(offline_page, tmp_path):
-    """With the site's configuration, a bundle of widget view + image/png + text/plain
-    shows as that PNG: no dead widget view, no text."""
+def test_an_app_shows_by_its_picture_and_its_player(offline_page, tmp_path, shots):
+    """With the site's configuration, the bundle shows as its PNG, and save_html's page
+    is framed after it as the lesson's player."""
     lessons = tmp_path / "notebooks"
     lessons.mkdir()
-    harness.write_notebook(lessons / "zz_bundle.ipynb", [BUNDLE_CELL])
+    harness.write_notebook(lessons / "02_the_knob.ipynb", [STAND_IN_CELL])
     shutil.copytree(SITE, tmp_path / "src", ignore=shutil.ignore_patterns(*GENERATED))
     sphinx_build(tmp_path / "src", tmp_path, lessons, strict=False)  # the index misses lessons
     page = offline_page
-    open_page(page, tmp_path / "html/lessons/zz_bundle.html")
+    open_page(page, tmp_path / "html/lessons/02_the_knob.html")
     images = loaded_output_images(page)
     assert len(images) == 1 and images[0]["w"] == 200, images
     src = page.locator(".cell_output img").get_attribute("src")
@@ -267,8 +289,8 @@ def test_site_prefers_an_apps_picture_to_its_widget_view(offline_page, tmp_path)
     given = tmp_path / "src/lessons/bundle.png"  # written by the cell as it ran
     assert shown.read_bytes() == given.read_bytes()
     assert page.locator(f'script[type="{WIDGET_VIEW}"]').count() == 0
-    assert "Stand-in explorer" not in page.locator(".cell_output").inner_text()
-    assert page.outside == []
+    assert "Stand-in explorer" not in page.locator(".cell_output").first.inner_text()
+    check_player(page, shots / "site_player_stand_in.png")
 
 
 def test_the_guard_sees_a_framed_page_ask_the_network(offline_page, tmp_path):
