@@ -50,3 +50,6 @@ html_extra_path = ["_extra"]  # the players, next to the lesson pages
 html_css_files = ["site.css"]
 html_copy_source = False  # the lesson copies carry a build-only cell; see "Run the lessons"
 html_show_sourcelink = False
+# search results without a summary: the summary is fetched from each page, which a
+# browser refuses to a page opened from file://
+html_show_search_summary = False

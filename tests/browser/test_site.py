@@ -153,6 +153,17 @@ def test_page_offline(offline_page, site, shots, name):
     assert page.console.errors == [], page.console.errors
 
 
+def test_search_works_offline(offline_page, site):
+    """The site's search finds the lessons from file://, fetching nothing it may not."""
+    page = offline_page
+    page.goto((site["html"] / "search.html").as_uri() + "?q=knob")
+    found = page.locator("#search-results li a")
+    found.first.wait_for()
+    titles = found.all_inner_texts()
+    assert any("The knob" in t for t in titles), titles
+    assert page.outside == [] and page.console.errors == [], page.console.errors
+
+
 @pytest.mark.parametrize("lesson", LESSONS)
 def test_lesson_shows_a_picture_per_app(offline_page, site, lesson):
     """Each app the lesson displays is on the page as a loaded picture (its image/png)."""
