@@ -16,9 +16,10 @@ sys.path.insert(0, str(Path(__file__).parent / "_ext"))  # the site's own extens
 
 project = "polar2d"
 author = "The polar2d team"
-copyright = "the polar2d team"  # noqa: A001 (Sphinx's name)
+copyright = "the polar2d team"
 
-extensions = ["myst_nb", "sphinx.ext.mathjax", "polar2d_site"]
+# githubpages writes .nojekyll, so that GitHub Pages serves the folders named _static etc.
+extensions = ["myst_nb", "sphinx.ext.mathjax", "sphinx.ext.githubpages", "polar2d_site"]
 exclude_patterns = ["_build", "_extra", "_players_missing", "**.ipynb_checkpoints"]
 
 # --- the lessons: executed at every build, a broken lesson fails it
