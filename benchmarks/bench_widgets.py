@@ -11,8 +11,10 @@ time includes serialising and the bytes column says what would cross to the brow
 Cases, timed interleaved (one step of each in turn, so that load from other processes
 falls on all alike), over ``n`` steps (a drag across the slider's range):
 
-* knob explorer θ; interp explorer t; lecture demo t and θ; TRS explorer t;
-  reflection explorer (no slider: ``matrix.set_value`` of a slightly changed matrix);
+* every app of the registry (:data:`polar2d.apps.APPS`) along its own sweep
+  (``app.apply`` of each step of ``app.sweep_frames``; an app with one matrix gets it
+  nudged), and the knob's θ, the interp's t and the slide's θ sliders set as the
+  browser sets them;
 * **the old ipympl figures**, from ``polar2d/plotting.py`` as of ``OLD_PLOTTING_COMMIT``:
   ``KnobFigure.update(theta=...)`` / ``InterpFigure.update(t=...)`` on an ipympl canvas,
   then ``canvas.draw()`` -- round 1's blitting draw, Agg render and PNG diff included
@@ -24,7 +26,6 @@ Run: ``MPLBACKEND=Agg .venv/bin/python benchmarks/bench_widgets.py [--n 60]``.
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import os
 import sys
@@ -74,13 +75,15 @@ def _ts(n):
     return np.linspace(0.0, 1.0, n + 1)[1:] - 0.5 / n
 
 
-def _app(module, factory):
-    return getattr(importlib.import_module(f"polar2d.apps.{module}"), factory)()
+def _app(name):
+    from polar2d.apps import APPS
+
+    return APPS[name].factory_function()()
 
 
-def _slider_case(module, factory, slider, values, check):
+def _slider_case(name, slider, values, check):
     """A ``step(i)`` that sets ``app.<slider>.value`` to ``values[i]`` (and checks it)."""
-    app = _app(module, factory)
+    app = _app(name)
     widget = getattr(app, slider)
 
     def step(i):
@@ -97,22 +100,29 @@ def _slider_case(module, factory, slider, values, check):
     return step
 
 
-def _reflection_case(n):
-    app = _app("reflection", "reflection_explorer")
-    M = np.array(app.matrix.value, dtype=float)
-    mats = [
-        M + np.array([[0.3 * np.sin(a), 0.0], [0.0, 0.2 * np.cos(a)]])
-        for a in np.linspace(0, 2 * np.pi, n, endpoint=False) + 0.1
-    ]
+def _sweep_case(name, n):
+    """A ``step(i)`` that moves a registered app along its own sweep (``app.apply``).
+
+    An app with no sweep (one matrix) gets its first matrix of the state nudged instead.
+    """
+    app = _app(name)
+    frames = [changes for _, changes in app.sweep_frames(n)]
+    if frames == [{}]:
+        key = next(k for k, v in app.state().items() if np.ndim(v) == 2)
+        M = np.array(app.state()[key], dtype=float)
+        frames = [
+            {key: M + np.array([[0.3 * np.sin(a), 0.0], [0.0, 0.2 * np.cos(a)]])}
+            for a in np.linspace(0, 2 * np.pi, n, endpoint=False) + 0.1
+        ]
 
     def step(i):
+        changes = frames[i % len(frames)]
         before = app.live.paints["live"]
         t0 = time.perf_counter()
-        app.matrix.set_value(mats[i])
+        ok = app.apply(**changes)
         dt = time.perf_counter() - t0
-        if app.live.paints["live"] == before:
-            raise RuntimeError("the step did not paint")
-        assert np.allclose(app.model.M, mats[i]), "the figure did not follow"
+        if not ok or app.live.paints["live"] == before:
+            raise RuntimeError(f"the step did not paint: {app.message.value}")
         return dt
 
     return step
@@ -192,6 +202,10 @@ def _old_case(kind, n):
 
 
 def _cases(n):
+    """Every registered app along its own sweep, the slider cases that round 2 measured
+    (a value set on the widget, the way the browser sets it), and round 1's figures."""
+    from polar2d.apps import APPS
+
     deg, ts = _degrees(n), _ts(n)
 
     def knob_ok(app, v):
@@ -200,30 +214,19 @@ def _cases(n):
     def t_ok(app, v):
         assert abs(app.model.t - v) < 1e-9
 
-    def lec_t_ok(app, v):
-        assert abs(app.model.interp.t - v) < 1e-9
-
     def lec_theta_ok(app, v):
         assert abs(np.degrees(app.model.knob.theta) - v) < 1e-6
 
-    return {
-        "knob explorer θ (canvas)": lambda: _slider_case(
-            "knob", "knob_explorer", "theta", deg, knob_ok
-        ),
+    cases = {
+        "knob explorer θ slider": lambda: _slider_case("knob", "theta", deg, knob_ok),
         "knob: old KnobFigure, ipympl draw": lambda: _old_case("knob", n),
-        "interp explorer t (canvas)": lambda: _slider_case(
-            "interp", "interp_explorer", "t", ts, t_ok
-        ),
+        "interp explorer t slider": lambda: _slider_case("interp", "t", ts, t_ok),
         "interp: old InterpFigure, ipympl draw": lambda: _old_case("interp", n),
-        "lecture demo t (canvas)": lambda: _slider_case(
-            "lecture", "lecture_demo", "t", ts, lec_t_ok
-        ),
-        "lecture demo θ (canvas)": lambda: _slider_case(
-            "lecture", "lecture_demo", "theta", deg, lec_theta_ok
-        ),
-        "TRS explorer t (canvas)": lambda: _slider_case("trs", "trs_explorer", "t", ts, t_ok),
-        "reflection explorer M (canvas)": lambda: _reflection_case(n),
+        "lecture demo θ slider": lambda: _slider_case("lecture", "theta", deg, lec_theta_ok),
     }
+    for name, cls in APPS.items():
+        cases[f"{name} sweep ({cls.sweep_what})"] = lambda name=name: _sweep_case(name, n)
+    return cases
 
 
 def run(n: int = N_DEFAULT) -> list[dict]:
@@ -278,7 +281,7 @@ def run(n: int = N_DEFAULT) -> list[dict]:
         if "old" in r["case"] and "median_ms" in r
     }
     for r in rows:
-        app = r["case"].split()[0]
+        app = r["case"].split()[0].rstrip(":")
         if "median_ms" in r and "old" not in r["case"] and app in old:
             r["vs old ipympl"] = r["median_ms"] / old[app]
     rows.append(

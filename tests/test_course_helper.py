@@ -115,7 +115,10 @@ def _closure():
     [
         (_uses_library, "p2 (from polar2d)"),
         (_uses_helper, "p2 (from polar2d)"),  # through a function of the notebook
-        (p2.knob_angle, f"{p2.knob_angle.__module__}.knob_angle"),  # handed in as the answer itself
+        (
+            p2.knob_angle,
+            f"{p2.knob_angle.__module__}.knob_angle",
+        ),  # handed in as the answer itself
         (functools.partial(p2.polar, method="atan2"), "polar2d.polar.polar"),
         (_Callable(), "p2 (from polar2d)"),
         (_closure(), "split (from polar2d)"),

@@ -90,17 +90,16 @@ def test_an_app_with_save_html_gets_its_page_framed(tmp_path):
     assert not re.search(r"(src|href)=\"https?:", html)
 
 
-def test_an_interp_explorer_is_exported_until_it_has_save_html(tmp_path):
+def test_every_lesson_app_is_framed_from_its_own_save_html(tmp_path):
     from polar2d.widgets import interp_explorer
 
     app = interp_explorer(np.eye(2), p2.rotation(np.deg2rad(90)))
-    if hasattr(app, "save_html"):
-        pytest.skip("InterpExplorer has save_html: drop the fallback in site/_ext/player_cell.py")
     shown: list = []
     page = tmp_path / "01_the_problem-player.html"
     player_namespace(shown)["show_player"](app, str(page), str(tmp_path / "missing"))
     text = page.read_text()
-    assert text.count("data:image/png;base64,") == 41 and "http" not in text.split("<script")[0]
+    assert text.count("data:image/png;base64,") == len(app.sweep_frames())
+    assert "http" not in text.split("<script")[0]
     assert len(shown) == 1 and "01_the_problem-player.html" in shown[0].data
 
 

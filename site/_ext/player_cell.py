@@ -1,9 +1,9 @@
 # The course site's player cell (see polar2d_site.py): run at build time in a lesson's
 # kernel, after the cell that shows the lesson's main app; its input is hidden.
 # show_player(app, path, missing) writes the app's self-contained HTML page to path and
-# shows it in an iframe. Any app with save_html(path) has one; until every app has, an
-# interpolation explorer is exported with polar2d.export.export_animation. An app with
-# neither gets no player: its class name is written to the file `missing`.
+# shows it in an iframe. Every app of polar2d.apps has save_html(path); an object
+# without one gets no player: its class name is written to the file `missing`, and the
+# site's tests fail on it.
 import html as _html
 import re as _re
 from pathlib import Path as _Path
@@ -16,20 +16,6 @@ def _write_player(app, path):
     save = getattr(app, "save_html", None)
     if callable(save):
         save(path)
-        return True
-    from polar2d.widgets import InterpExplorer
-
-    if isinstance(app, InterpExplorer):
-        from polar2d.export import export_animation
-
-        export_animation(
-            app.start.value,
-            app.end.value,
-            path,
-            frames=41,
-            dpi=150,  # 1200 px wide: sharp at the width of the text on a HiDPI screen
-            caption="Naive entrywise blend (left) against polar interpolation (right).",
-        )
         return True
     return False
 

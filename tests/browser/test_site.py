@@ -176,9 +176,8 @@ def test_lesson_shows_a_picture_per_app(offline_page, site, lesson):
     views = offline_page.locator(f'script[type="{WIDGET_VIEW}"]').count()
     assert views == len(apps) - with_png, "a widget view where a picture was given"
     assert apps, f"{lesson} displays no app"
-    if with_png < len(apps):
-        names = ["".join(d["text/plain"]).split("(")[0] for d in apps if "image/png" not in d]
-        pytest.xfail(f"no image/png in the bundle of {names} yet (issue 15 item 1)")
+    missing = ["".join(d["text/plain"])[:60] for d in apps if "image/png" not in d]
+    assert not missing, f"apps with no image/png in their bundle: {missing}"
 
 
 def frame_digest(frame) -> str:
@@ -240,8 +239,7 @@ def check_player(page, shot: Path) -> None:
 @pytest.mark.parametrize("lesson", LESSONS)
 def test_lesson_player_scrubs_and_plays(offline_page, site, shots, lesson):
     """The main app's player, framed in the lesson page."""
-    if lesson in site["missing"]:
-        pytest.xfail(f"{site['missing'][lesson]} yet (issue 15 item 6): no player")
+    assert lesson not in site["missing"], f"{site['missing'][lesson]}: no player"
     open_page(offline_page, site["html"] / "lessons" / f"{lesson}.html")
     check_player(offline_page, shots / f"site_player_{lesson}.png")
 
