@@ -371,3 +371,13 @@ if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit("usage: python tests/test_notebooks_clean.py notebooks/*.ipynb")
     refresh_expected_outputs(sys.argv[1:])
+
+
+def test_no_tex_in_a_folded_section_title():
+    """A <summary> line is HTML: TeX there is shown as dollars on GitHub and the site."""
+    for name in ALL:
+        nb = nbformat.read(NB_DIR / name, as_version=4)
+        for cell in nb.cells:
+            for line in cell.source.splitlines():
+                if "<summary>" in line:
+                    assert "$" not in line, f"{name}: {line}"

@@ -1,0 +1,89 @@
+"""The lessons travel: executed outside a live front-end, every app leaves a picture.
+
+Each lesson is executed with nbclient (no browser, no widget manager), as nbconvert,
+a book or a course server do. Every output that holds an app's widget view must also
+hold an ``image/png`` of the app's picture and a one-line ``text/plain`` that says
+what it is and how to make it live. Then nbconvert's HTML of the executed lesson,
+with the configuration that ``make lab`` installs (``etc/jupyter_nbconvert_config.json``:
+pictures before widget views, no widget state), shows an ``<img>`` for every app and
+loads no widget manager (nbconvert's own template still links require.js and MathJax).
+"""
+
+import base64
+import json
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+from nbclient import NotebookClient
+
+from .test_notebooks_clean import ALL, NB_DIR
+
+ROOT = Path(__file__).resolve().parents[1]
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+pytestmark = pytest.mark.notebook
+
+
+@pytest.fixture(scope="module")
+def executed(tmp_path_factory):
+    """Every lesson, executed once in a fresh kernel in a temporary folder."""
+    work = tmp_path_factory.mktemp("travel")
+    out = {}
+    for name in ALL:
+        nb = nbformat.read(NB_DIR / name, as_version=4)
+        NotebookClient(nb, timeout=300, resources={"metadata": {"path": str(work)}}).execute()
+        out[name] = nb
+    return out
+
+
+def app_outputs(nb):
+    return [
+        (cell.id, out)
+        for cell in nb.cells
+        if cell.cell_type == "code"
+        for out in cell.get("outputs", [])
+        if WIDGET_VIEW in out.get("data", {})
+    ]
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_every_app_output_has_a_picture_and_a_line_of_text(executed, name):
+    outs = app_outputs(executed[name])
+    assert outs, f"{name} displays no app"
+    for cell, out in outs:
+        data = out["data"]
+        assert "image/png" in data, f"{name} {cell}: no picture"
+        png = base64.b64decode(data["image/png"])
+        assert png[:8] == b"\x89PNG\r\n\x1a\n", f"{name} {cell}: not a PNG"
+        text = "".join(data["text/plain"])
+        assert "\n" not in text.strip() and "children=" not in text, text[:120]
+        assert "run the notebook in JupyterLab" in text, text
+
+
+def nbconvert_html(nb):
+    """The HTML that ``jupyter nbconvert --to html`` writes with the shipped config."""
+    from nbconvert import HTMLExporter
+    from traitlets.config import Config
+
+    config = Config(json.loads((ROOT / "etc" / "jupyter_nbconvert_config.json").read_text()))
+    body, _ = HTMLExporter(config=config).from_notebook_node(nb)
+    return body
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_nbconvert_html_shows_a_figure_for_every_app(executed, name):
+    nb = nbformat.from_dict(json.loads(json.dumps(executed[name])))
+    nb.metadata.pop("widgets", None)  # the shipped config does not store widget state
+    body = nbconvert_html(nb)
+    images = re.findall(r'<img[^>]+src="data:image/png;base64,', body)
+    pictures = sum(
+        "image/png" in out.get("data", {})
+        for cell in nb.cells
+        if cell.cell_type == "code"
+        for out in cell.get("outputs", [])
+    )
+    assert len(images) == pictures >= len(app_outputs(nb))
+    assert f'type="{WIDGET_VIEW}"' not in body  # no dead widget view in place of a picture
+    assert "html-manager" not in body and "widget-state+json" not in body
