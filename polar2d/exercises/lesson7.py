@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from ..quaternion import axis_angle_matrix
 from ._feedback import Feedback, close, read_array, read_number
 
 __all__ = ["check_halfway_det_3d", "check_quaternion", "check_degrees_of_freedom"]
@@ -28,13 +29,6 @@ QUIZ_ANGLE, QUIZ_AXIS = 90.0, (2.0, 1.0, 2.0)
 
 
 # reading what a student typed is shared with the other lessons (._feedback)
-
-
-def _turn(axis, phi):
-    """Rodrigues' formula: the rotation by `phi` (radians) about `axis`."""
-    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    K = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
-    return np.eye(3) + math.sin(phi) * K + (1 - math.cos(phi)) * K @ K
 
 
 # ---------------------------------------------------------------------------
@@ -54,7 +48,9 @@ def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
     if bad is not None:
         return bad
     v = float(v)
-    expected = float(np.linalg.det(0.5 * np.eye(3) + 0.5 * _turn(axis, math.radians(angle_deg))))
+    expected = float(
+        np.linalg.det(0.5 * np.eye(3) + 0.5 * axis_angle_matrix(axis, math.radians(angle_deg)))
+    )
     c = math.cos(math.radians(angle_deg) / 2)  # the shrink of lengths across the axis
     if close(v, expected, 5e-3):
         return Feedback(
