@@ -83,7 +83,9 @@ def check_knob_angle(M, my_theta):
         )
     if angle_close(v, expected, tol + slack):
         return Feedback(False, rounded_text(v, tol))
-    if angle_close(v, math.atan2(m11 + m22, m21 - m12), tol + slack):
+    # a whole number leaves half a radian open: too wide to tell a swap from a guess
+    swap_slack = slack if slack <= 0.05 else 0.0
+    if angle_close(v, math.atan2(m11 + m22, m21 - m12), tol + swap_slack):
         return Feedback(
             False,
             "The arguments of atan2 are swapped: np.arctan2(y, x) takes the y part first. "

@@ -211,6 +211,19 @@ def check_degrees_of_freedom(my_dof_R, my_dof_S):
             "3 + 6 = 9, every entry of a 3x3 matrix: the polar form loses nothing, "
             "unlike rotation times an axis-aligned scale (3 + 3).",
         )
+    if (r, s) == (1, 3):
+        return Feedback(
+            False,
+            "Those are the 2D counts: a 2x2 rotation has one angle and a 2x2 symmetric "
+            "matrix three numbers. In 3D, count again: S has six entries on and above "
+            "the diagonal, and R what is left of the nine.",
+        )
+    if r == 4:
+        return Feedback(
+            False,
+            "A unit quaternion has 4 numbers but 1 constraint (length 1): a rotation needs "
+            "3, an axis direction (2) and an angle (1).",
+        )
     if r + s != n * n and s == dof_S:
         return Feedback(False, "S is right. R and S together must account for all 9 entries.")
     if s == 3:
@@ -219,7 +232,7 @@ def check_degrees_of_freedom(my_dof_R, my_dof_S):
             "3 would be an axis-aligned scale (a diagonal). A symmetric S also chooses "
             "its own three perpendicular axes: count the entries on and above the diagonal.",
         )
-    if r == 9 or r == 4:
+    if r == 9:
         return Feedback(
             False,
             "A rotation is fixed by an axis (2 numbers: a direction) and an angle (1), "
