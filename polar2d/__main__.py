@@ -1,14 +1,16 @@
-"""Command line for polar2d: ``python -m polar2d animate`` exports a GIF or an HTML page.
+"""Command line for polar2d: export an animation, or copy the lessons into a folder.
 
-The animation shows the naive entrywise interpolation ``(1 - t) M0 + t M1`` next to
-the polar interpolation (angle on the shortest arc, stretch lerped) of the same two
-matrices, one frame per value of ``t``. The frames are drawn and written by
-:mod:`polar2d.export`; this module reads the command line and reports.
+``python -m polar2d animate`` exports a GIF or an HTML page. The animation shows the
+naive entrywise interpolation ``(1 - t) M0 + t M1`` next to the polar interpolation
+(angle on the shortest arc, stretch lerped) of the same two matrices, one frame per
+value of ``t``. The frames are drawn and written by :mod:`polar2d.export`; this module
+reads the command line and reports. ``python -m polar2d lessons DIR`` copies the
+notebooks into DIR (:mod:`polar2d.cli`).
 
 Every refusal is one line on stderr and a non-zero exit status: 2 for a usage error
 (found before anything is drawn), 1 when the file cannot be written, 128 + the
 signal number when interrupted (130 for Ctrl-C, 143 for SIGTERM); an interrupted
-export leaves no file behind.
+export leaves no file behind, and existing lessons are overwritten only with --force.
 
 Examples
 --------
@@ -19,6 +21,7 @@ Examples
     $ python -m polar2d animate --from "1,0;0,1" --to "0,-1;1,0" -o quarter_turn.gif
     $ python -m polar2d animate --to "2,-1,3;1,2,0;0,0,1" --force   # 3x3 affine
     $ python -m polar2d animate --preset rot180 -o half_turn.html     # a web page
+    $ python -m polar2d lessons my-lessons && jupyter lab my-lessons
 """
 
 from __future__ import annotations
@@ -38,9 +41,13 @@ from polar2d.affine import to_homogeneous
 from polar2d.cli import (
     MATRIX_FORMAT,
     PRESET_ALIASES,
+    SIGNALS,
+    Interrupted,
+    add_lessons_command,
     frame_count,
     join_negative_matrices,
     number_in,
+    on_signal,
     parse_matrix,
     presets,
     resolve_preset,
@@ -104,12 +111,13 @@ def build_parser() -> argparse.ArgumentParser:
         prog="polar2d",
         description=textwrap.fill(
             "polar2d: lessons on the 2D polar decomposition. The command line exports "
-            "animations for slides; the lessons themselves are the notebooks "
-            "(make lab).",
+            "animations for slides, and copies the lessons (Jupyter notebooks) into a "
+            "folder of yours.",
             79,
         ),
         epilog=(
-            "example: python -m polar2d animate --preset rot90 -o quarter_turn.gif\n"
+            "examples: python -m polar2d animate --preset rot90 -o quarter_turn.gif\n"
+            "          python -m polar2d lessons my-lessons\n"
             "Run 'python -m polar2d animate --help' for every option, the matrix format "
             "and the presets."
         ),
@@ -236,6 +244,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="large fonts and thick lines, as in the lecture demo (for projected slides)",
     )
     animate.set_defaults(handler=_cmd_animate, subparser=animate)
+    add_lessons_command(sub)
     return parser
 
 
@@ -337,27 +346,6 @@ def _fail(message: str) -> None:
     print(f"polar2d animate: error: {message}", file=sys.stderr)
 
 
-class Interrupted(BaseException):
-    """Raised by the SIGINT/SIGTERM handler; a BaseException, as KeyboardInterrupt is,
-    so that no ``except Exception`` on the way swallows it."""
-
-    def __init__(self, signum: int):
-        super().__init__(signum)
-        self.signum = signum
-
-
-def _on_signal(signum, frame):
-    # one interruption is enough: let the clean-up after it run undisturbed
-    for s in _SIGNALS:
-        signal.signal(s, signal.SIG_IGN)
-    raise Interrupted(signum)
-
-
-_SIGNALS = tuple(
-    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
-)
-
-
 def main(argv: list[str] | None = None) -> int:
     """Entry point of ``python -m polar2d`` and the ``polar2d`` console script.
 
@@ -366,9 +354,9 @@ def main(argv: list[str] | None = None) -> int:
     """
     old = {}
     try:
-        for s in _SIGNALS:
+        for s in SIGNALS:
             if signal.getsignal(s) is not signal.SIG_IGN:  # e.g. nohup: leave it ignored
-                old[s] = signal.signal(s, _on_signal)
+                old[s] = signal.signal(s, on_signal)
     except ValueError:  # not the main thread: leave the signals alone
         pass
     try:

@@ -1,14 +1,26 @@
-"""What the command line accepts: presets by name or alias, typed matrices, bounded numbers.
+"""What the command line accepts, and its ``lessons`` command.
 
-The argument types of ``python -m polar2d animate`` (see :mod:`polar2d.__main__`).
-Each refuses bad text with an ``argparse.ArgumentTypeError`` whose message is one line
-and never echoes a huge argument back.
+The argument types of ``python -m polar2d animate`` (see :mod:`polar2d.__main__`):
+presets by name or alias, typed matrices, bounded numbers. Each refuses bad text with
+an ``argparse.ArgumentTypeError`` whose message is one line and never echoes a huge
+argument back.
+
+``python -m polar2d lessons DIR`` copies the lessons that come with the package into
+DIR (see :func:`lesson_files` for where they are found).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import re
+import shlex
+import shutil
+import signal
+import sys
+import tempfile
+from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
@@ -196,3 +208,110 @@ def join_negative_matrices(argv: list[str]) -> list[str]:
             out.append(arg)
             i += 1
     return out
+
+
+# --------------------------------------------------------------------------- signals
+
+
+class Interrupted(BaseException):
+    """Raised by the SIGINT/SIGTERM handler; a BaseException, as KeyboardInterrupt is,
+    so that no ``except Exception`` on the way swallows it."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def on_signal(signum, frame):
+    # one interruption is enough: let the clean-up after it run undisturbed
+    for s in SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+    raise Interrupted(signum)
+
+
+SIGNALS = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)
+
+
+# --------------------------------------------------------------------------- lessons
+
+
+def lesson_files() -> list:
+    """The lessons that come with this copy of polar2d, in order (file-like resources).
+
+    An installed wheel has them as package data in ``polar2d/lessons/`` (copied there
+    from ``notebooks/`` when the wheel is built, see ``setup.py``); a source checkout
+    (an editable install) has them in the repository's ``notebooks/``. Empty when
+    neither is there.
+    """
+    packaged = resources.files("polar2d") / "lessons"
+    checkout = Path(__file__).resolve().parent.parent / "notebooks"
+    for folder in (packaged, checkout):
+        if folder.is_dir():
+            found = sorted(
+                (f for f in folder.iterdir() if f.name.endswith(".ipynb") and f.is_file()),
+                key=lambda f: f.name,
+            )
+            if found:
+                return found
+    return []
+
+
+def add_lessons_command(sub) -> None:
+    """Add ``lessons DIR [--force]`` to the subcommands ``sub`` of the main parser."""
+    lessons = sub.add_parser(
+        "lessons",
+        help="copy the lessons (Jupyter notebooks) into a folder, to open with JupyterLab",
+        description=(
+            "Copy the lessons, the notebooks that come with polar2d, into DIR "
+            "(created if needed), then open them with 'jupyter lab DIR' "
+            '(pip install "polar2d[lab]" gives JupyterLab).'
+        ),
+    )
+    lessons.add_argument("dir", type=Path, metavar="DIR", help="the folder to copy them into")
+    lessons.add_argument(
+        "--force",
+        "-f",
+        action="store_true",
+        help="overwrite lessons already in DIR (without it, nothing is written then)",
+    )
+    lessons.set_defaults(handler=_cmd_lessons, subparser=lessons)
+
+
+def _cmd_lessons(args: argparse.Namespace) -> int:
+    error = args.subparser.error
+    target, where = args.dir, shown(str(args.dir), 80)
+    sources = lesson_files()
+    if not sources:
+        print("polar2d lessons: error: this copy of polar2d has no lessons", file=sys.stderr)
+        return 1
+    try:
+        if target.exists() and not target.is_dir():
+            error(f"{where} exists and is not a folder")
+        present = [s.name for s in sources if (target / s.name).exists()]
+    except OSError as exc:
+        error(f"cannot use {where}: {exc.strerror or exc}")
+    if present and not args.force:
+        more = f" (and {len(present) - 1} more)" if len(present) > 1 else ""
+        error(f"{where} already has {present[0]}{more}; pass --force to overwrite")
+    try:
+        target.mkdir(parents=True, exist_ok=True)
+        # write into a temporary folder first, so that a failure leaves no half lesson
+        tmp = Path(tempfile.mkdtemp(prefix=".polar2d-lessons-", dir=target))
+        try:
+            for src in sources:
+                (tmp / src.name).write_bytes(src.read_bytes())
+            for src in sources:
+                os.replace(tmp / src.name, target / src.name)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+    except OSError as exc:
+        reason = exc.strerror or exc
+        print(f"polar2d lessons: error: cannot write to {where}: {reason}", file=sys.stderr)
+        return 1
+    print(f"wrote {len(sources)} lessons to {target}{os.sep}:")
+    for src in sources:
+        print(f"  {src.name}")
+    print(f"next: jupyter lab {shlex.quote(str(target))}")
+    return 0

@@ -1,0 +1,197 @@
+"""``python -m polar2d lessons DIR``: the lessons travel with the package.
+
+The argument cases run in-process, on the lessons of this checkout (``notebooks/``).
+One ``slow`` test does what a student does: build the wheel, install it in a fresh
+virtual environment, and copy the lessons out of the installed package.
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from polar2d.__main__ import main
+from polar2d.cli import lesson_files
+
+ROOT = Path(__file__).resolve().parents[1]
+LESSONS = sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
+
+
+@pytest.fixture
+def cli(capsys):
+    def run(*args):
+        capsys.readouterr()
+        try:
+            code = main(list(args))
+        except SystemExit as exc:
+            code = exc.code
+        out, err = capsys.readouterr()
+        return SimpleNamespace(returncode=code, stdout=out, stderr=err)
+
+    return run
+
+
+def one_line_error(proc, status, *words):
+    assert proc.returncode == status, proc
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in proc.stderr, proc
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+
+
+def test_the_lessons_are_found_in_the_checkout():
+    assert len(LESSONS) >= 7
+    assert [f.name for f in lesson_files()] == LESSONS
+
+
+def test_lessons_copies_every_lesson_and_says_what_next(cli, tmp_path):
+    target = tmp_path / "my lessons" / "course"  # a space, and a folder to create
+    proc = cli("lessons", str(target))
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in target.iterdir()) == LESSONS  # no temporary left
+    for name in LESSONS:
+        assert (target / name).read_bytes() == (ROOT / "notebooks" / name).read_bytes()
+        assert (target / name).stat().st_mode & 0o044  # readable, like any new file
+        assert f"  {name}\n" in proc.stdout
+    assert f"wrote {len(LESSONS)} lessons to {target}" in proc.stdout
+    assert proc.stdout.strip().splitlines()[-1] == f"next: jupyter lab '{target}'"
+    assert proc.stderr == ""
+
+
+def test_an_existing_lesson_is_not_overwritten_without_force(cli, tmp_path):
+    (tmp_path / LESSONS[1]).write_text("my notes")
+    (tmp_path / "other.txt").write_text("mine")
+    proc = cli("lessons", str(tmp_path))
+    one_line_error(proc, 2, LESSONS[1], "already has", "--force")
+    assert "(and" not in proc.stderr  # one lesson is there, not several
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([LESSONS[1], "other.txt"])
+    assert (tmp_path / LESSONS[1]).read_text() == "my notes"  # and nothing else written
+
+    proc = cli("lessons", str(tmp_path), "--force")
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([*LESSONS, "other.txt"])
+    assert (tmp_path / LESSONS[1]).read_bytes() == (ROOT / "notebooks" / LESSONS[1]).read_bytes()
+    assert (tmp_path / "other.txt").read_text() == "mine"
+
+
+def test_a_second_copy_names_how_many_are_there(cli, tmp_path):
+    assert cli("lessons", str(tmp_path)).returncode == 0
+    proc = cli("lessons", str(tmp_path))
+    one_line_error(proc, 2, LESSONS[0], f"and {len(LESSONS) - 1} more", "--force")
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        ([], ["required", "DIR"]),
+        (["a", "b"], ["unrecognized arguments", "b"]),
+        (["--frames", "3", "x"], ["unrecognized arguments"]),
+    ],
+)
+def test_usage_errors(cli, tmp_path, monkeypatch, args, words):
+    monkeypatch.chdir(tmp_path)
+    one_line_error(cli("lessons", *args), 2, *words)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_file_in_the_way_is_refused(cli, tmp_path):
+    (tmp_path / "course").write_text("not a folder")
+    one_line_error(cli("lessons", str(tmp_path / "course")), 2, "not a folder")
+    one_line_error(cli("lessons", str(tmp_path / "course" / "sub")), 1, "cannot write")
+    assert (tmp_path / "course").read_text() == "not a folder"
+
+
+def test_a_failed_write_is_one_line_and_leaves_nothing(cli, tmp_path, monkeypatch):
+    # (a read-only folder would not stop root, so the refusal is made here)
+    def refuse(self, data):
+        raise PermissionError(13, "Permission denied", str(self))
+
+    monkeypatch.setattr(Path, "write_bytes", refuse)
+    one_line_error(cli("lessons", str(tmp_path / "course")), 1, "cannot write", "denied")
+    assert list((tmp_path / "course").iterdir()) == []  # no half-copied lesson, no temp
+
+
+def test_help_says_what_to_do_next(cli):
+    proc = cli("lessons", "--help")
+    assert proc.returncode == 0
+    assert "DIR" in proc.stdout and "--force" in proc.stdout and "jupyter lab" in proc.stdout
+
+
+def test_the_lessons_read_nothing_that_is_not_copied():
+    # what a lesson links to (or opens) must be another lesson, which travels with it
+    for name in LESSONS:
+        nb = json.loads((ROOT / "notebooks" / name).read_text(encoding="utf-8"))
+        for cell in nb["cells"]:
+            text = "".join(cell["source"])
+            for target in re.findall(r"\]\(([^)#\s]+)", text):  # markdown links
+                if not re.match(r"[a-z]+:", target):  # a relative link
+                    assert target in LESSONS, (name, target)
+            if cell["cell_type"] == "code":
+                assert not re.search(r"\bopen\(|read_(text|bytes)\(|imread\(", text), name
+
+
+# --------------------------------------------------------------------------- the wheel
+
+
+def _copy_tree(dst):
+    """The repository as a source distribution would have it (no .venv, .git, builds)."""
+    skip = shutil.ignore_patterns(
+        ".venv", ".git", "build", "dist", "*.egg-info", "__pycache__", ".pytest_cache",
+        ".hypothesis", ".ruff_cache", ".mypy_cache", "artifacts", "lessons",
+    )  # fmt: skip
+    shutil.copytree(ROOT, dst, ignore=skip, symlinks=True)
+
+
+def _run(cmd, **kw):
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900, **kw)
+    assert proc.returncode == 0, (cmd, proc.stdout[-3000:], proc.stderr[-3000:])
+    return proc
+
+
+@pytest.mark.slow
+def test_an_installed_wheel_copies_its_lessons(tmp_path):
+    """Build the wheel, install it (with its runtime requirements) in a fresh venv,
+    then ``python -m polar2d lessons DIR`` there, away from any checkout."""
+    src = tmp_path / "src"
+    _copy_tree(src)
+    wheels = tmp_path / "wheels"
+    _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(src)])
+    (wheel,) = wheels.glob("polar2d-*.whl")
+    with zipfile.ZipFile(wheel) as zf:
+        names = zf.namelist()
+        meta = zf.read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
+    assert sorted(n.split("/")[-1] for n in names if n.startswith("polar2d/lessons/")) == LESSONS
+    assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
+    assert "License-Expression: BSD-3-Clause" in meta
+    runtime = [ln for ln in meta.splitlines() if ln.startswith("Requires-Dist:") and ";" not in ln]
+    for server in ("jupyterlab", "jupyter_server", "jupyter-server", "voila", "notebook"):
+        assert not any(ln.split()[1].lower().startswith(server) for ln in runtime), runtime
+
+    venv = tmp_path / "venv"  # no pip of its own: this pip installs into it (faster)
+    _run([sys.executable, "-m", "venv", "--without-pip", str(venv)])
+    python = venv / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
+    env["MPLBACKEND"] = "Agg"
+    pip = [sys.executable, "-m", "pip", "--python", str(python), "install", "-q"]
+    _run([*pip, str(wheel)], env=env)  # and its runtime requirements, as a student gets
+    away = tmp_path / "elsewhere"  # no checkout here or above: only the installed package
+    away.mkdir()
+    probe = (
+        "import importlib.util as u, polar2d, polar2d.widgets; "
+        "print(polar2d.__file__); "
+        "print([m for m in ('jupyterlab', 'jupyter_server', 'voila') if u.find_spec(m)])"
+    )
+    where, servers = _run([str(python), "-c", probe], cwd=away, env=env).stdout.splitlines()
+    assert Path(where).is_relative_to(venv) and servers == "[]", (where, servers)
+    proc = _run([str(python), "-m", "polar2d", "lessons", "course"], cwd=away, env=env)
+    assert sorted(p.name for p in (away / "course").iterdir()) == LESSONS
+    for name in LESSONS:
+        assert (away / "course" / name).read_bytes() == (ROOT / "notebooks" / name).read_bytes()
+    assert proc.stdout.strip().splitlines()[-1] == "next: jupyter lab course"
