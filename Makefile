@@ -5,37 +5,60 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test demo bench lint clean
+.PHONY: lab test check demo bench lint clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --upgrade pip
 
-# The stamps re-run pip whenever pyproject.toml changes.
+# The stamps re-run pip whenever pyproject.toml changes.  The package itself needs no
+# Jupyter server; the lab extra brings JupyterLab and Voila (pyproject.toml).
 # JupyterLab in .venv asks no "get notified about Jupyter news?" question over a lesson
 # or a projected demo: etc/lab-overrides.json switches the news and update checks off.
 LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings
 
 $(VENV)/.installed: pyproject.toml etc/lab-overrides.json | $(BIN)/python
-	$(BIN)/python -m pip install -e .
+	$(BIN)/python -m pip install -e ".[lab]"
 	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
 	touch $@
 
+# The tests start JupyterLab and Voila, so they get the lab extra too.
 $(VENV)/.installed-test: pyproject.toml etc/lab-overrides.json | $(BIN)/python
-	$(BIN)/python -m pip install -e ".[test]"
+	$(BIN)/python -m pip install -e ".[test,lab]"
 	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
 	touch $(VENV)/.installed $@
+
+# The benchmarks also measure the one-line ipympl floor.
+$(VENV)/.installed-bench: $(VENV)/.installed-test
+	$(BIN)/python -m pip install -e ".[test,lab,bench]"
+	touch $@
 
 lab: $(VENV)/.installed
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
 
-# Lint and format are checked first, so CI fails on either.
-RUFF_PATHS := polar2d tests benchmarks
-
-test: $(VENV)/.installed-test
+# Lint and format are checked first, so CI fails on either.  The maths modules are
+# type-checked once pyproject.toml has a [tool.mypy] table.
+RUFF_PATHS := polar2d tests benchmarks setup.py
+define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)
+	@if grep -q '^\[tool\.mypy\]' pyproject.toml; then \
+		echo "$(BIN)/python -m mypy"; $(BIN)/python -m mypy; \
+	else echo "mypy: no [tool.mypy] in pyproject.toml, skipped"; fi
+endef
+
+# Everything: unit, property, doctests, the notebooks (nbval), the browser tests, the
+# README's commands and the wheel in a fresh venv.  CI runs this (.ci/run).
+test: $(VENV)/.installed-test
+	$(LINT)
 	MPLBACKEND=Agg $(BIN)/python -m pytest
+
+# The inner loop, under a minute: lint, and every test but the slow kinds (markers in
+# pyproject.toml), which make test runs.
+CHECK_MARKERS := not slow and not browser and not notebook
+check: $(VENV)/.installed-test
+	$(LINT)
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -m "$(CHECK_MARKERS)"
 
 # Voila does not print its token, so make one and print the address to open.
 # The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's
@@ -48,12 +71,11 @@ demo: $(VENV)/.installed
 	JUPYTER_TOKEN=$$token $(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser \
 		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True --strip_sources=True
 
-bench: $(VENV)/.installed-test
+bench: $(VENV)/.installed-bench
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py
 
 lint: $(VENV)/.installed-test
-	$(BIN)/ruff check $(RUFF_PATHS)
-	$(BIN)/ruff format --check $(RUFF_PATHS)
+	$(LINT)
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis
+	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

@@ -1,4 +1,11 @@
-"""The command line ``python -m polar2d animate``: its errors, its help and its GIF."""
+"""The command line ``python -m polar2d animate``: its errors, its help and its GIF.
+
+The usage cases run in-process (``polar2d.__main__.main(argv)``, output captured, the
+exit status of argparse's ``SystemExit`` read back): an interpreter per case made this
+file the slowest of the suite. A few cases need a process of their own and are marked
+``slow``: signals, an unusable ``MPLBACKEND``, the full default animation, and
+``python -m polar2d`` itself (one quick case of that stays unmarked).
+"""
 
 import base64
 import io
@@ -9,16 +16,18 @@ import signal
 import subprocess
 import sys
 import time
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-from polar2d.__main__ import PRESET_ALIASES, build_parser, parse_matrix, resolve_preset
+from polar2d.__main__ import PRESET_ALIASES, build_parser, main, parse_matrix, resolve_preset
 
 PIL_Image = pytest.importorskip("PIL.Image")
 
 
-def run_cli(*args, cwd, env_extra=None):
+def run_cli_process(*args, cwd, env_extra=None):
+    """``python -m polar2d ARGS`` in a new interpreter (for what needs a process)."""
     env = dict(os.environ)
     env.setdefault("MPLBACKEND", "Agg")
     env.update(env_extra or {})
@@ -30,6 +39,24 @@ def run_cli(*args, cwd, env_extra=None):
         text=True,
         timeout=300,
     )
+
+
+@pytest.fixture
+def cli(capsys, monkeypatch):
+    """``cli(*args, cwd=...)``: ``main(args)`` run in ``cwd``, as a finished process would
+    report it: ``returncode`` (argparse's exits included), ``stdout``, ``stderr``."""
+
+    def run(*args, cwd):
+        monkeypatch.chdir(cwd)
+        capsys.readouterr()  # drop anything printed before
+        try:
+            code = main(list(args))
+        except SystemExit as exc:  # argparse: --help (0) and usage errors (2)
+            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        out, err = capsys.readouterr()
+        return SimpleNamespace(returncode=code, stdout=out, stderr=err, args=args)
+
+    return run
 
 
 def gif_durations(im):
@@ -84,8 +111,8 @@ def test_every_alias_names_an_existing_preset():
 # ---------------------------------------------------------------- help
 
 
-def test_help_explains_every_option(tmp_path):
-    proc = run_cli("animate", "--help", cwd=tmp_path)
+def test_help_explains_every_option(cli, tmp_path):
+    proc = cli("animate", "--help", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     text = proc.stdout
     animate = build_parser()._subparsers._group_actions[0].choices["animate"]
@@ -101,14 +128,23 @@ def test_help_explains_every_option(tmp_path):
     assert "rot90" in text and "rotation 90°" in text  # the presets and their aliases
     assert "rows separated by ';'" in text  # the matrix format is documented
 
-    top = run_cli("--help", cwd=tmp_path)
-    assert top.returncode == 0 and "animate" in top.stdout
+    top = cli("--help", cwd=tmp_path)
+    assert top.returncode == 0 and "animate" in top.stdout and "lessons" in top.stdout
 
 
-def test_no_command_prints_help_and_fails(tmp_path):
-    proc = run_cli(cwd=tmp_path)
+def test_no_command_prints_help_and_fails(cli, tmp_path):
+    proc = cli(cwd=tmp_path)
     assert proc.returncode == 2
-    assert "animate" in proc.stderr
+    assert "animate" in proc.stderr and "lessons" in proc.stderr
+
+
+def test_python_m_polar2d_runs(tmp_path):
+    # the one process kept in the quick suite: `python -m polar2d` is the program itself
+    proc = run_cli_process("--help", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert "animate" in proc.stdout and "lessons" in proc.stdout
+    proc = run_cli_process("animate", "--frames", "1", cwd=tmp_path)
+    assert_usage_error(proc, "--frames", "at least 2")
 
 
 # ---------------------------------------------------------------- errors
@@ -126,14 +162,14 @@ def test_no_command_prints_help_and_fails(tmp_path):
         ("-x,0;0,1", ["non-number"]),  # a leading '-' is read as a matrix, not an option
     ],
 )
-def test_malformed_matrix_is_a_one_line_error(tmp_path, matrix, words):
-    proc = run_cli("animate", "--to", matrix, cwd=tmp_path)
+def test_malformed_matrix_is_a_one_line_error(cli, tmp_path, matrix, words):
+    proc = cli("animate", "--to", matrix, cwd=tmp_path)
     assert_usage_error(proc, "--to", *words)
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 
-def test_unknown_preset(tmp_path):
-    proc = run_cli("animate", "--preset", "rotation 45°", cwd=tmp_path)
+def test_unknown_preset(cli, tmp_path):
+    proc = cli("animate", "--preset", "rotation 45°", cwd=tmp_path)
     assert_usage_error(proc, "unknown preset", "'rotation 45°'", "rot90")
     assert list(tmp_path.iterdir()) == []
 
@@ -149,21 +185,21 @@ def test_unknown_preset(tmp_path):
         (["--output", "missing/anim.gif"], ["does not exist"]),
     ],
 )
-def test_other_usage_errors(tmp_path, args, words):
-    proc = run_cli("animate", *args, cwd=tmp_path)
+def test_other_usage_errors(cli, tmp_path, args, words):
+    proc = cli("animate", *args, cwd=tmp_path)
     assert_usage_error(proc, *words)
     assert list(tmp_path.iterdir()) == []
 
 
-def test_existing_output_is_not_overwritten_without_force(tmp_path):
+def test_existing_output_is_not_overwritten_without_force(cli, tmp_path):
     out = tmp_path / "polar2d_interpolation.gif"
     out.write_bytes(b"precious slide")
-    proc = run_cli("animate", "--frames", "3", cwd=tmp_path)
+    proc = cli("animate", "--frames", "3", cwd=tmp_path)
     assert_usage_error(proc, "exists", "--force")
     assert out.read_bytes() == b"precious slide"
     assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]  # no temp file left
 
-    proc = run_cli("animate", "--frames", "3", "--force", cwd=tmp_path)
+    proc = cli("animate", "--frames", "3", "--force", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     with PIL_Image.open(out) as im:
         assert im.format == "GIF" and im.n_frames == 3
@@ -172,9 +208,10 @@ def test_existing_output_is_not_overwritten_without_force(tmp_path):
 # ---------------------------------------------------------------- the GIF
 
 
+@pytest.mark.slow  # a process of its own, for its environment
 def test_preset_gif_has_the_requested_frames_and_rate(tmp_path):
     # an unusable MPLBACKEND must not matter: the CLI draws with Agg
-    proc = run_cli(
+    proc = run_cli_process(
         "animate",
         "--preset",
         "rot90",
@@ -211,8 +248,8 @@ def test_preset_gif_has_the_requested_frames_and_rate(tmp_path):
         ["--preset", "reflection", "--shape", "circle", "--presentation"],
     ],
 )
-def test_gif_from_matrices(tmp_path, ends):
-    proc = run_cli("animate", *ends, "--frames", "5", cwd=tmp_path)
+def test_gif_from_matrices(cli, tmp_path, ends):
+    proc = cli("animate", *ends, "--frames", "5", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     with PIL_Image.open(tmp_path / "polar2d_interpolation.gif") as im:
         assert im.n_frames == 5
@@ -227,25 +264,9 @@ def test_main_in_process_returns_zero(tmp_path):
         assert im.n_frames == 3  # an even count gets t = 0.5 too
 
 
-def test_gif_gets_ordinary_file_permissions(tmp_path):
+def test_gif_gets_ordinary_file_permissions(cli, tmp_path):
     out = tmp_path / "perm.gif"
-    run = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "polar2d",
-            "animate",
-            "--preset",
-            "rot90",
-            "--frames",
-            "3",
-            "--output",
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    run = cli("animate", "--preset", "rot90", "--frames", "3", "--output", str(out), cwd=tmp_path)
     assert run.returncode == 0, run.stderr
     assert out.stat().st_mode & 0o044, "the GIF must be readable by others, like any new file"
 
@@ -285,39 +306,40 @@ def assert_refused(proc, *words, status):
         (["--output", "a" * 5000 + ".html"], ["too long"]),
     ],
 )
-def test_refusals_are_one_line(tmp_path, args, words):
-    proc = run_cli("animate", *args, cwd=tmp_path)
+def test_refusals_are_one_line(cli, tmp_path, args, words):
+    proc = cli("animate", *args, cwd=tmp_path)
     assert_refused(proc, *words, status=2)
     assert list(tmp_path.iterdir()) == []
 
 
-def test_output_that_is_a_directory(tmp_path):
+def test_output_that_is_a_directory(cli, tmp_path):
     (tmp_path / "slides.gif").mkdir()
-    proc = run_cli("animate", "-o", "slides.gif", "--force", cwd=tmp_path)
+    proc = cli("animate", "-o", "slides.gif", "--force", cwd=tmp_path)
     assert_refused(proc, "is a directory", status=2)
     assert [p.name for p in tmp_path.iterdir()] == ["slides.gif"]
 
 
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
 @pytest.mark.parametrize("name", ["/proc/x.gif", "/proc/x.html"])
-def test_impossible_output_path_is_one_line(tmp_path, name):
-    proc = run_cli("animate", "-o", name, cwd=tmp_path)
+def test_impossible_output_path_is_one_line(cli, tmp_path, name):
+    proc = cli("animate", "-o", name, cwd=tmp_path)
     assert_refused(proc, "cannot write", repr(name), status=1)
 
 
 @pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() == 0, reason="root writes anyway")
-def test_unwritable_folder_is_one_line(tmp_path):
+def test_unwritable_folder_is_one_line(cli, tmp_path):
     locked = tmp_path / "locked"
     locked.mkdir()
     locked.chmod(0o555)
     try:
-        proc = run_cli("animate", "-o", "locked/a.gif", cwd=tmp_path)
+        proc = cli("animate", "-o", "locked/a.gif", cwd=tmp_path)
         assert_refused(proc, "cannot write", status=2)
         assert list(locked.iterdir()) == []
     finally:
         locked.chmod(0o755)
 
 
+@pytest.mark.slow  # a process to interrupt
 @pytest.mark.parametrize("suffix", [".gif", ".html"])
 @pytest.mark.parametrize(
     "sig",
@@ -368,10 +390,11 @@ def gif_frames(path):
     return frames, durations
 
 
-def test_rot180_gif_middle_frame_is_the_collapse(tmp_path):
+@pytest.mark.slow  # the default: 41 frames
+def test_rot180_gif_middle_frame_is_the_collapse(cli, tmp_path):
     from polar2d import export
 
-    proc = run_cli("animate", "--preset", "rot180", "-o", "half.gif", cwd=tmp_path)
+    proc = cli("animate", "--preset", "rot180", "-o", "half.gif", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     frames, durations = gif_frames(tmp_path / "half.gif")
     n = len(frames)
@@ -393,8 +416,8 @@ def test_rot180_gif_middle_frame_is_the_collapse(tmp_path):
 # ---------------------------------------------------------------- HTML: one file, no network
 
 
-def test_html_export_is_one_self_contained_file(tmp_path):
-    proc = run_cli("animate", "--preset", "rot180", "--frames", "9", "-o", "demo.html",
+def test_html_export_is_one_self_contained_file(cli, tmp_path):
+    proc = cli("animate", "--preset", "rot180", "--frames", "9", "-o", "demo.html",
                    cwd=tmp_path)  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     assert "wrote demo.html (9 frames" in proc.stdout
@@ -420,7 +443,7 @@ def test_html_export_is_one_self_contained_file(tmp_path):
     assert "rotation 180°" in text  # the caption says what is shown
 
 
-def test_htm_is_html_too(tmp_path):
-    proc = run_cli("animate", "--frames", "3", "-o", "a.HTM", cwd=tmp_path)
+def test_htm_is_html_too(cli, tmp_path):
+    proc = cli("animate", "--frames", "3", "-o", "a.HTM", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert (tmp_path / "a.HTM").read_text(encoding="utf-8").startswith("<!DOCTYPE html>")

@@ -2,7 +2,9 @@
 
 ``make lab`` and ``make demo`` start servers, so they are checked here by their dry
 run (``make -n``): bound to localhost, token authentication on, and, for the demo,
-the same Voila flags the browser tests serve the lecture demo with.
+the same Voila flags the browser tests serve the lecture demo with. ``make check`` and
+``make test`` are checked the same way: the quick loop leaves out exactly the slow
+kinds of test that pyproject.toml registers, and the full run leaves out nothing.
 """
 
 import re
@@ -14,6 +16,11 @@ from pathlib import Path
 
 import pytest
 
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # Python 3.10: the tomli package (in the test extra)
+    import tomli as tomllib
+
 from .browser.harness import voila_command
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,10 +30,35 @@ pytestmark = pytest.mark.skipif(shutil.which("make") is None, reason="needs make
 
 
 def dry_run(target):
+    # -o: take the install stamps as made, so that a dry run never plans a pip install
+    stamps = ["-o", ".venv/.installed", "-o", ".venv/.installed-test"]
     out = subprocess.run(
-        ["make", "-n", target], cwd=ROOT, capture_output=True, text=True, check=True
+        ["make", "-n", *stamps, target], cwd=ROOT, capture_output=True, text=True, check=True
     ).stdout
     return out
+
+
+def pytest_line(target):
+    return next(ln for ln in dry_run(target).splitlines() if " -m pytest" in ln)
+
+
+def registered_markers():
+    ini = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    return {m.split(":")[0] for m in ini["tool"]["pytest"]["ini_options"]["markers"]}
+
+
+def test_check_leaves_out_the_slow_kinds_and_test_runs_all():
+    line = pytest_line("check")
+    selection = shlex.split(line)[shlex.split(line).index("-m", 3) + 1]
+    left_out = set(re.findall(r"not (\w+)", selection))
+    assert left_out == registered_markers() == {"slow", "browser", "notebook"}
+    assert selection == " and ".join(f"not {m}" for m in sorted(left_out, key=selection.find))
+    full = shlex.split(pytest_line("test"))
+    assert "-m" not in full[full.index("pytest") :], "make test runs every test"
+    for target in ("check", "test"):  # both lint first
+        text = dry_run(target)
+        assert "ruff check" in text and "ruff format --check" in text, target
+        assert text.index("ruff check") < text.index(" -m pytest"), target
 
 
 def test_lab_is_local_with_token():
@@ -58,7 +90,7 @@ def test_ci_runs_the_readme_test_command():
     commands = [ln.strip() for ln in ci.splitlines() if ln.strip() and not ln.startswith("#")]
     assert "make test" in commands
     assert "export CI=true" in commands
-    for cmd in ("make lab", "make test", "make demo", "make bench"):
+    for cmd in ("make lab", "make test", "make check", "make demo", "make bench"):
         assert cmd in README, cmd
     assert "apt-get install -y chromium" in ci and "apt-get install -y chromium" in README
 
@@ -71,6 +103,7 @@ def test_readme_code_runs():
     assert namespace["frames"].shape == (30, 2, 2)
 
 
+@pytest.mark.slow  # an interpreter per README command
 def test_readme_animate_commands_run(tmp_path):
     lines = [
         ln.split("#")[0].strip()
@@ -80,8 +113,12 @@ def test_readme_animate_commands_run(tmp_path):
     assert len(lines) >= 3
     for line in lines:
         args = shlex.split(line)[1:]  # run with this interpreter instead of .venv's
+        # the same command with 3 frames (t = 0, 0.5, 1): what it writes is checked by
+        # tests/test_cli.py; here, that the README's spelling of it runs
         if "--frames" in args:
-            args[args.index("--frames") + 1] = "4"  # the same command, fewer frames
+            args[args.index("--frames") + 1] = "3"
+        elif "--help" not in args:
+            args += ["--frames", "3"]
         run = subprocess.run(
             [sys.executable, *args], cwd=tmp_path, capture_output=True, text=True, timeout=180
         )
@@ -89,3 +126,24 @@ def test_readme_animate_commands_run(tmp_path):
         if "--help" not in args:
             out = args[args.index("--output") + 1]
             assert (tmp_path / out).stat().st_size > 0
+
+
+def test_readme_lessons_commands_run(tmp_path, monkeypatch, capsys):
+    # in-process: tests/test_lessons.py runs the command from an installed wheel too
+    from polar2d.__main__ import main
+
+    lines = [
+        ln.strip() for ln in README.splitlines() if ln.startswith("python -m polar2d lessons")
+    ]
+    assert lines, "the README shows how to copy the lessons"
+    monkeypatch.chdir(tmp_path)
+    for line in lines:
+        args = shlex.split(line)[3:]
+        folder = tmp_path / args[-1]
+        assert main(args) == 0
+        out = capsys.readouterr().out
+        assert out.strip().splitlines()[-1] == f"next: jupyter lab {args[-1]}"
+        assert f"jupyter lab {args[-1]}" in README  # the README says the same next step
+        assert sorted(p.name for p in folder.iterdir()) == sorted(
+            p.name for p in (ROOT / "notebooks").glob("*.ipynb")
+        )
