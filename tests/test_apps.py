@@ -508,7 +508,8 @@ def test_lecture_demo_keys_and_presets():
     assert_allclose(app.knob.M, widgets.PRESETS["rotation + stretch"])
     assert_allclose(app.interp.M1, widgets.PRESETS["rotation + stretch"])
     keys.press("s")
-    assert_allclose(app.theta.value, 60.0) and app.knob.verdict == "polar"
+    assert_allclose(app.theta.value, 60.0)
+    assert app.knob.verdict == "polar"
     keys.press("Space")
     assert app.play.playing and app.play.repeat
     keys.press("r")
