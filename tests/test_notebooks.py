@@ -16,6 +16,8 @@ import pytest
 
 from .test_notebooks_clean import ALL, NB_DIR, _is_checked, load_expected, run_nbval
 
+pytestmark = pytest.mark.notebook  # fresh kernels: make test runs these, make check not
+
 
 def with_expected_outputs(src, dst, expected):
     """Copy notebook `src` to `dst`, checked cells stored as run with their expected text."""

@@ -295,6 +295,7 @@ def test_placeholders_are_the_committed_state(name):
         assert rhs == "...", f"{a} is committed with an answer: {rhs}"
 
 
+@pytest.mark.notebook  # an nbval run in a fresh kernel
 def test_checked_cells_are_really_compared(tmp_path):
     """A tagged cell whose stored output differs from what it prints fails nbval;
     the same cell without the tag is not compared (``--nbval-lax``)."""
