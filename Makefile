@@ -53,8 +53,8 @@ test: $(VENV)/.installed-test
 	$(LINT)
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 
-# The inner loop, under a minute: lint, and every test but the slow kinds (markers in
-# pyproject.toml), which make test runs.
+# The inner loop: lint, and every unit, property and doctest; the slow kinds (markers
+# in pyproject.toml: slow, browser, notebook) are left to make test.
 CHECK_MARKERS := not slow and not browser and not notebook
 check: $(VENV)/.installed-test
 	$(LINT)

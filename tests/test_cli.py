@@ -249,10 +249,10 @@ def test_preset_gif_has_the_requested_frames_and_rate(tmp_path):
     ],
 )
 def test_gif_from_matrices(cli, tmp_path, ends):
-    proc = cli("animate", *ends, "--frames", "5", cwd=tmp_path)
+    proc = cli("animate", *ends, "--frames", "3", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     with PIL_Image.open(tmp_path / "polar2d_interpolation.gif") as im:
-        assert im.n_frames == 5
+        assert im.n_frames == 3
 
 
 def test_main_in_process_returns_zero(tmp_path):
@@ -417,10 +417,9 @@ def test_rot180_gif_middle_frame_is_the_collapse(cli, tmp_path):
 
 
 def test_html_export_is_one_self_contained_file(cli, tmp_path):
-    proc = cli("animate", "--preset", "rot180", "--frames", "9", "-o", "demo.html",
-                   cwd=tmp_path)  # fmt: skip
+    proc = cli("animate", "--preset", "rot180", "--frames", "5", "-o", "demo.html", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
-    assert "wrote demo.html (9 frames" in proc.stdout
+    assert "wrote demo.html (5 frames" in proc.stdout
     assert [p.name for p in tmp_path.iterdir()] == ["demo.html"]
     text = (tmp_path / "demo.html").read_text(encoding="utf-8")
     # nothing outside the file: no URL, no linked resource, no request from script
@@ -429,7 +428,7 @@ def test_html_export_is_one_self_contained_file(cli, tmp_path):
         assert ref.startswith("data:"), ref  # (the page's own tags link nothing today)
     assert "img.src = P2_FRAMES[i]" in text  # the frames come from the file itself
     frames = re.findall(r'"data:image/png;base64,([A-Za-z0-9+/=]+)"', text)
-    assert len(frames) == 9
+    assert len(frames) == 5
     sizes = set()
     for b64 in frames:
         with PIL_Image.open(io.BytesIO(base64.b64decode(b64))) as im:
@@ -437,8 +436,8 @@ def test_html_export_is_one_self_contained_file(cli, tmp_path):
             sizes.add(im.size)
     assert sizes == {(800, 320)}
     times = json.loads(re.search(r"P2_TIMES = (\[[^\]]*\]);", text).group(1))
-    assert times[0] == 0 and times[4] == 0.5 and times[-1] == 1 and len(times) == 9
-    assert re.search(r'<input id="p2-t" type="range" min="0" max="8"', text)
+    assert times == [0, 0.25, 0.5, 0.75, 1]
+    assert re.search(r'<input id="p2-t" type="range" min="0" max="4"', text)
     assert '<button id="p2-play"' in text
     assert "rotation 180°" in text  # the caption says what is shown
 
