@@ -42,6 +42,10 @@ def pytest_line(target):
     return next(ln for ln in dry_run(target).splitlines() if " -m pytest" in ln)
 
 
+# markers of tests that make check does run (none so far)
+QUICK_MARKERS = set()
+
+
 def registered_markers():
     ini = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
     return {m.split(":")[0] for m in ini["tool"]["pytest"]["ini_options"]["markers"]}
@@ -51,7 +55,9 @@ def test_check_leaves_out_the_slow_kinds_and_test_runs_all():
     line = pytest_line("check")
     selection = shlex.split(line)[shlex.split(line).index("-m", 3) + 1]
     left_out = set(re.findall(r"not (\w+)", selection))
-    assert left_out == registered_markers() == {"slow", "browser", "notebook"}
+    # every marker pyproject.toml registers names a slow kind, which make check leaves out
+    assert left_out == registered_markers() - QUICK_MARKERS
+    assert {"slow", "browser", "notebook"} <= left_out
     assert selection == " and ".join(f"not {m}" for m in sorted(left_out, key=selection.find))
     full = shlex.split(pytest_line("test"))
     assert "-m" not in full[full.index("pytest") :], "make test runs every test"
