@@ -61,11 +61,12 @@ test: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 
 # The inner loop: lint, and every unit, property and doctest; the slow kinds (markers
-# in pyproject.toml: slow, browser, notebook, site) are left to make test.
+# in pyproject.toml: slow, browser, notebook, site) are left to make test.  One worker a
+# core (pytest-xdist).
 CHECK_MARKERS := not slow and not browser and not notebook and not site
 check: $(VENV)/.installed-test
 	$(LINT)
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q -m "$(CHECK_MARKERS)"
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -n auto -m "$(CHECK_MARKERS)"
 
 # Voila does not print its token, so make one and print the address to open.
 # The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's

@@ -27,6 +27,7 @@ def paint_both_ways(monkeypatch, scene):
         seen["canvas"].append(prims)
         return real_canvas(c, prims)
 
+    monkeypatch.setattr(mpl, "_BACKGROUNDS", {})  # the background is painted, not recalled
     monkeypatch.setattr(mpl, "_paint", spy_mpl)
     monkeypatch.setattr(canvas_paint, "paint_primitives", spy_canvas)
     mpl.figure(scene, live=True)  # what savefig paints: static, then live

@@ -47,7 +47,8 @@ def test_ellipse_is_the_unit_circle_under_S_with_its_principal_axes():
     assert all(a.dash is None for a in axes)  # both eigenvalues positive: solid
     # the grey dashed unit circle as the reference, and the eigenvalues read out
     (circle,) = _paths(p, ROLE["ref"])
-    assert_allclose(np.hypot(*circle.points.T), 1.0) and circle.dash
+    assert_allclose(np.hypot(*circle.points.T), 1.0)
+    assert circle.dash
     texts = _texts(p)
     assert "λ₁" in texts and "λ₂" in texts
     assert any("λ₁ = 3.00" in t and "λ₂ = 1.00" in t for t in texts)

@@ -27,7 +27,7 @@ MATHS = {
     "polar2d.affine",
     "polar2d.entry",
     "polar2d.interpolate",
-    "polar2d.knob",  # arrives with the maths branch (issue 14, item 2)
+    "polar2d.knob",
     "polar2d.linalg2",
     "polar2d.newton",
     "polar2d.polar",
@@ -43,13 +43,10 @@ TOP_LEVEL = {
     "polar2d.controls": "controls",
     "polar2d._html_player": "paint",
     "polar2d.export": "export",
-    "polar2d.figures": "export",  # arrives with the figures branch: still pictures as PNG
+    "polar2d.figures": "export",  # still pictures as PNG, painted by paint.mpl
     "polar2d.widgets": "top",
     "polar2d.cli": "top",
     "polar2d.__main__": "top",
-    # the round-1 figure stack, being removed on another branch (issue 14, item 4)
-    "polar2d.plotting": "figures",
-    "polar2d._figure_canvas": "figures",
 }
 SUBPACKAGES = {"scene": "scene", "paint": "paint", "apps": "apps", "exercises": "exercises"}
 
@@ -63,7 +60,6 @@ MAY_IMPORT = {
     "export": {"maths", "style", "scene", "paint"},
     "exercises": {"maths", "style"},
     "apps": {"maths", "style", "scene", "paint", "controls", "export"},
-    "figures": {"maths", "style"},
     "top": {"maths", "style", "scene", "paint", "controls", "export", "exercises", "apps"},
 }
 # third-party packages a layer may import (the standard library is always fine)
@@ -73,12 +69,9 @@ THIRD_PARTY = {
     "scene": {"numpy"},
     "exercises": {"numpy"},
 }
-# known cycles, each with the reason it is still here
-ALLOWED_CYCLES = {
-    # plotting <-> _figure_canvas: the round-1 figure stack, which the figures branch
-    # removes (issue 14, item 4); delete this entry when it lands
-    frozenset({"polar2d.plotting", "polar2d._figure_canvas"}),
-}
+# known cycles, each with the reason it is still here (none: the round-1 figure stack,
+# plotting <-> _figure_canvas, is gone)
+ALLOWED_CYCLES: set = set()
 
 
 def module_name(path):
@@ -137,14 +130,10 @@ def test_every_module_has_a_layer():
     assert not missing, f"give these modules a layer in tests/test_layers.py: {missing}"
 
 
-# modules named above that other branches add or remove (drop from here once merged)
-IN_TRANSIT = {"polar2d.knob", "polar2d.figures", "polar2d.plotting", "polar2d._figure_canvas"}
-
-
 def test_the_rules_name_known_modules():
     # a rule about a module that is gone is a rule that checks nothing
     named = MATHS | set(TOP_LEVEL) | {m for c in ALLOWED_CYCLES for m in c}
-    stale = sorted(n for n in named - IN_TRANSIT if n not in MODULES)
+    stale = sorted(n for n in named if n not in MODULES)
     assert not stale, stale
 
 

@@ -167,3 +167,22 @@ def test_slide_style_is_bigger_than_the_notebook_style():
         assert getattr(SLIDE, field) > getattr(NOTEBOOK, field)
     # the smallest text is at least 2.5 % of the picture's height
     assert SLIDE.tick >= 0.025 * 1120 and NOTEBOOK.tick >= 0.025 * 720 * 1.2
+
+
+def test_the_background_is_kept_by_what_it_shows(monkeypatch):
+    from polar2d.scene.knob import KnobScene
+    from polar2d.style import NOTEBOOK
+
+    monkeypatch.setattr(mpl, "_BACKGROUNDS", {})
+    drawn = []
+    real = mpl.figure
+    monkeypatch.setattr(mpl, "figure", lambda *a, **k: drawn.append(1) or real(*a, **k))
+    a = KnobScene(np.eye(2), 0.0, NOTEBOOK)
+    first = mpl.background_png(a.scene)
+    b = KnobScene(np.eye(2), 0.5, NOTEBOOK)  # the same axes and static items
+    assert mpl.background_png(b.scene) == first and len(drawn) == 1
+    b.update(M=[[9.0, 0.0], [0.0, 9.0]])  # wider axes: a new picture
+    assert mpl.background_png(b.scene) != first and len(drawn) == 2
+    b.p_circ.static.append(b.p_circ.static[0])  # a static item more: a new picture
+    mpl.background_png(b.scene)
+    assert len(drawn) == 3

@@ -11,6 +11,7 @@ overlay axes that covers the whole figure: the figure is ``width / dpi`` inches 
 reads the same primitives, agrees with it.
 """
 
+import hashlib
 import io
 
 import numpy as np
@@ -182,11 +183,46 @@ def _paint(ov, prims, keep):
 
 
 def background_png(scene):
-    """The static picture of ``scene`` as PNG bytes (axes, ticks, static items)."""
-    fig = figure(scene)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, facecolor=fig.get_facecolor())
-    return buf.getvalue()
+    """The static picture of ``scene`` as PNG bytes (axes, ticks, static items).
+
+    Pictures are kept by what they show (:func:`static_digest`), a few dozen of them:
+    an app built again, or a scene that goes back to axes it had, is not drawn again.
+    """
+    key = static_digest(scene)
+    png = _BACKGROUNDS.pop(key, None)
+    if png is None:
+        fig = figure(scene)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=DPI, facecolor=fig.get_facecolor())
+        png = buf.getvalue()
+    _BACKGROUNDS[key] = png  # the most recent last
+    while len(_BACKGROUNDS) > _KEEP:
+        del _BACKGROUNDS[next(iter(_BACKGROUNDS))]
+    return png
+
+
+_BACKGROUNDS = {}  # static_digest -> PNG bytes, oldest first
+_KEEP = 48
+
+
+def static_digest(scene):
+    """A digest of everything the static picture shows: size, style, axes, static items."""
+    h = hashlib.sha1()
+    st = scene.style
+    h.update(repr((scene.width, scene.height, scene.background, vars(st))).encode())
+    for p in scene.panels.values():
+        h.update(repr((p.axes_key(), p.xlabel, p.ylabel, p.frame, p.zero_line)).encode())
+        h.update(repr((p.tick_format, p.ytick_format)).encode())
+    for prim in primitives(scene, "static"):
+        for k in sorted(prim):
+            v = prim[k]
+            h.update(k.encode())
+            h.update(
+                np.ascontiguousarray(v).tobytes()
+                if isinstance(v, np.ndarray)
+                else repr(v).encode()
+            )
+    return h.hexdigest()
 
 
 def savefig(scene, path, **kwargs):
