@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import errno
-import os
 import signal
 import sys
 import textwrap
@@ -44,6 +43,7 @@ from polar2d.cli import (
     SIGNALS,
     Interrupted,
     add_lessons_command,
+    check_output,
     frame_count,
     join_negative_matrices,
     number_in,
@@ -53,6 +53,7 @@ from polar2d.cli import (
     resolve_preset,
     shown,
 )
+from polar2d.cli_page import add_page_command
 
 __all__ = ["PRESET_ALIASES", "build_parser", "main", "parse_matrix", "resolve_preset"]
 
@@ -245,34 +246,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     animate.set_defaults(handler=_cmd_animate, subparser=animate)
     add_lessons_command(sub)
+    add_page_command(sub)
     return parser
 
 
 # --------------------------------------------------------------------------- animate
-
-
-def _check_output(out: Path, force: bool, error) -> None:
-    """Refuse (through ``error``, one line) an output path that cannot be written."""
-    where = shown(str(out), 80)
-    if export.output_format(out) is None:
-        error(f"--output {where} must end in .gif or .html (the extension chooses the format)")
-    try:
-        name_max = os.pathconf(out.parent, "PC_NAME_MAX")
-    except (OSError, ValueError, AttributeError):
-        name_max = 255
-    if len(os.fsencode(out.name)) > name_max:
-        error(f"the file name of --output {where} is too long (at most {name_max} bytes)")
-    try:
-        if out.is_dir():
-            error(f"--output {where} is a directory")
-        if not out.parent.is_dir():
-            error(f"the folder of --output {where} does not exist")
-        if out.exists() and not force:
-            error(f"{where} exists; pass --force to overwrite it")
-    except OSError as exc:
-        error(f"cannot use --output {where}: {exc.strerror or exc}")
-    if not os.access(out.parent, os.W_OK | os.X_OK):
-        error(f"cannot write to the folder of --output {where} (permission denied)")
 
 
 def _ends(args: argparse.Namespace, error) -> tuple[np.ndarray, np.ndarray, str]:
@@ -313,7 +291,7 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     if M0.shape != M1.shape:  # one 2x2 linear map and one 3x3 affine: compare as affine
         M0, M1 = (M if M.shape == (3, 3) else to_homogeneous(M) for M in (M0, M1))
     out = args.output
-    _check_output(out, args.force, error)
+    check_output(out, args.force, error)
     try:
         n = export.export_animation(
             M0,

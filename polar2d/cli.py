@@ -315,3 +315,29 @@ def _cmd_lessons(args: argparse.Namespace) -> int:
         print(f"  {src.name}")
     print(f"next: jupyter lab {shlex.quote(str(target))}")
     return 0
+
+
+def check_output(out: Path, force: bool, error, extensions=".gif or .html") -> None:
+    """Refuse (through ``error``, one line) an output path that cannot be written."""
+    where = shown(str(out), 80)
+    if export.output_format(out) is None or (
+        extensions == ".html" and export.output_format(out) != "html"
+    ):
+        error(f"--output {where} must end in {extensions} (the extension chooses the format)")
+    try:
+        name_max = os.pathconf(out.parent, "PC_NAME_MAX")
+    except (OSError, ValueError, AttributeError):
+        name_max = 255
+    if len(os.fsencode(out.name)) > name_max:
+        error(f"the file name of --output {where} is too long (at most {name_max} bytes)")
+    try:
+        if out.is_dir():
+            error(f"--output {where} is a directory")
+        if not out.parent.is_dir():
+            error(f"the folder of --output {where} does not exist")
+        if out.exists() and not force:
+            error(f"{where} exists; pass --force to overwrite it")
+    except OSError as exc:
+        error(f"cannot use --output {where}: {exc.strerror or exc}")
+    if not os.access(out.parent, os.W_OK | os.X_OK):
+        error(f"cannot write to the folder of --output {where} (permission denied)")

@@ -159,3 +159,53 @@ def test_gif_export_plays_in_chromium_as_pillow_decodes_it(offline_page, tmp_pat
             chromium = np.frombuffer(base64.b64decode(b64), np.uint8).reshape(h, w, 4)
             np.testing.assert_array_equal(chromium[..., :3], pillow, err_msg=f"frame {i}")
     assert offline_page.outside == []
+
+
+def _app_names():
+    from polar2d.apps import APPS
+
+    return list(APPS)
+
+
+@pytest.fixture(scope="module")
+def app_pages(tmp_path_factory):
+    """Every app's page, written by ``python -m polar2d page APP`` (7 frames each)."""
+    folder = tmp_path_factory.mktemp("pages")
+    pages = {}
+    for name in _app_names():
+        out = folder / f"{name}.html"
+        run = subprocess.run(
+            [sys.executable, "-m", "polar2d", "page", name, "--frames", "7", "-o", str(out)],
+            capture_output=True, text=True, timeout=300, env=dict(os.environ, MPLBACKEND="Agg"),
+        )  # fmt: skip
+        assert run.returncode == 0, run.stderr
+        pages[name] = out
+    return pages
+
+
+@pytest.mark.parametrize("name", _app_names())
+def test_every_app_page_scrubs_and_plays_offline(offline_page, app_pages, shots, name):
+    """``app.save_html``'s page (through the command line): a picture, a slider over the
+    app's own sweep that changes it, Play, and nothing asked of the network."""
+    page = offline_page
+    page.goto(app_pages[name].resolve().as_uri())
+    page.wait_for_function("() => document.getElementById('p2-frame').complete")
+    w, h = page.evaluate(
+        "() => { const i = document.getElementById('p2-frame');"
+        " return [i.naturalWidth, i.naturalHeight]; }"
+    )
+    assert w >= 900 and h >= 300, (w, h)
+    slider = page.locator("#p2-t")
+    last = int(slider.get_attribute("max"))
+    first, first_label = shown_frame(page), label(page)
+    if last > 0:  # an app with a sweep: the slider moves the picture
+        mid = last // 2  # (the knob's -180 and 180 show the same picture)
+        slider.evaluate(f"(s) => {{ s.value = '{mid}'; s.dispatchEvent(new Event('input')); }}")
+        assert shown_frame(page) != first and label(page) != first_label
+        at = label(page)
+        page.locator("#p2-play").click()
+        assert wait_for(lambda: label(page) != at, 5.0), "Play did not advance"
+        page.locator("#p2-play").click()
+    page.screenshot(path=str(shots / f"page_{name}.png"))
+    assert page.outside == [], f"the page asked the network for {page.outside}"
+    assert page.console.errors == [], page.console.errors
