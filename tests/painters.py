@@ -5,6 +5,8 @@ live canvas, spying on what each painter receives; :func:`assert_same_primitives
 compares two primitive lists entry by entry.
 """
 
+from dataclasses import fields
+
 import numpy as np
 from numpy.testing import assert_allclose
 
@@ -40,9 +42,10 @@ def assert_same_primitives(a, b):
     """Two primitive lists are the same: kinds, styles and pixel arrays."""
     assert len(a) == len(b)
     for p, q in zip(a, b, strict=True):
-        assert p.keys() == q.keys()
-        for k in p:
-            if isinstance(p[k], np.ndarray):
-                assert_allclose(p[k], q[k])
+        assert type(p) is type(q)
+        for f in fields(p):
+            u, v = getattr(p, f.name), getattr(q, f.name)
+            if isinstance(u, np.ndarray):
+                assert_allclose(u, v)
             else:
-                assert p[k] == q[k]
+                assert u == v, f"{type(p).__name__}.{f.name}: {u!r} != {v!r}"

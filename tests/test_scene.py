@@ -53,12 +53,13 @@ def test_primitives_are_pixels_clipped_to_their_panel():
         Text(0.5, 1.0, "a\nb", "#555555", 20, frame=True, va="top"),
     ]
     prims = primitives(s, "live")
-    assert [q["kind"] for q in prims] == ["poly", "path", "dots", "path", "poly", "text"]
-    assert_allclose(prims[0]["pts"][0], [110, 120])
-    assert all(q["clip"] == p.rect for q in prims if q["kind"] != "text")
-    head = prims[4]["pts"]
+    assert [q.kind for q in prims] == ["poly", "path", "dots", "path", "poly", "text"]
+    assert_allclose(prims[0].pts[0], [110, 120])
+    assert all(q.clip == p.rect for q in prims if q.kind != "text")
+    head = prims[4].pts
     assert_allclose(head[0], p.to_pixels([1.0, 0.0]))  # the arrow's head ends at its tip
-    assert prims[5]["lines"] == ["a", "b"] and (prims[5]["x"], prims[5]["y"]) == (110.0, 20.0)
+    assert prims[5].lines == ("a", "b") and (prims[5].x, prims[5].y) == (110.0, 20.0)
+    assert prims[5].ys == (20.0, 45.0)  # the second line 1.25 sizes below the first
     assert primitives(s, "static") == []
 
 
@@ -97,10 +98,10 @@ def test_canvas_painter_sends_one_command_per_shape_and_text_line():
     rec = _Recorder()
     canvas_paint.paint_primitives(rec, prims)
     names = [n for n, _ in rec.calls]
-    fills = sum(q["kind"] == "poly" and q["face"] is not None for q in prims)
+    fills = sum(q.kind == "poly" and q.face is not None for q in prims)
     assert names.count("fill_polygon") >= fills
-    assert names.count("stroke_lines") == sum(q["kind"] == "path" for q in prims)
-    assert names.count("fill_text") == sum(len(q["lines"]) for q in prims if q["kind"] == "text")
+    assert names.count("stroke_lines") == sum(q.kind == "path" for q in prims)
+    assert names.count("fill_text") == sum(len(q.lines) for q in prims if q.kind == "text")
     assert names.count("save") == names.count("restore")  # clipping is balanced
     fonts = [a[0] for n, a in rec.calls if n == "set font"]
     assert all("DejaVu Sans" in f and f.split("px")[0].split()[-1].isdigit() for f in fonts)

@@ -98,7 +98,7 @@ def test_both_painters_get_the_same_polygons(monkeypatch, preset):
     M0, M1, axis = view3d.PRESETS_3D[preset]
     scene = scene3d.build_scene(M0, M1, 0.37, axis).scene
     file_static, file_live, canvas_live, _ = paint_both_ways(monkeypatch, scene)
-    polys = [p for p in canvas_live if p["kind"] == "poly"]
+    polys = [p for p in canvas_live if p.kind == "poly"]
     assert len(polys) > 5
     assert_same_primitives(file_live, canvas_live)
     assert len(file_static) >= 8  # titles, formulas, outlines, the divider, the note

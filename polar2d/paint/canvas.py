@@ -12,16 +12,19 @@ A browser view that appears later (a second tab, Voila's page) starts blank, so
 everything is painted again from ``on_client_ready``.
 """
 
+import sys
+import warnings
+
 import ipycanvas.canvas as _ipycanvas
 import ipywidgets as W
 import numpy as np
 from ipycanvas import MultiCanvas, hold_canvas
 
-from ..scene.primitives import primitives, text_line_positions
+from ..scene.primitives import primitives
 from ..style import FONT_FAMILY
 from . import mpl
 
-__all__ = ["LiveCanvas"]
+__all__ = ["LiveCanvas", "paint_primitives", "fast_styles", "KNOWN_IPYCANVAS"]
 
 
 class LiveCanvas:
@@ -102,19 +105,79 @@ def _font(size, bold):
     return f"{'bold ' if bold else ''}{size:.0f}px {FONT_FAMILY}"
 
 
+# -- ipycanvas' private pieces, checked once (each style is one command to the browser)
+#: the ipycanvas versions whose private pieces :func:`fast_styles` has been checked on
+KNOWN_IPYCANVAS = "0.13 and 0.14"
+# the styles the pen sets
+_STYLES = (
+    "fill_style",
+    "stroke_style",
+    "global_alpha",
+    "font",
+    "text_align",
+    "text_baseline",
+    "line_width",
+    "line_cap",
+    "line_join",
+)
+
+
+def fast_styles(module):
+    """``(set_command, attrs)`` from ipycanvas' canvas module, or None with a warning.
+
+    Setting a style through ipycanvas' public API validates and records it on the
+    Python side first (most of a paint's time); the pen sends the same "set" command
+    straight to the canvas manager instead. That uses three private pieces of
+    ``ipycanvas.canvas``: ``COMMANDS["set"]``, ``Canvas.ATTRS`` and the canvas's
+    ``_canvas_manager.send_command``. When any of them is missing or has another
+    shape, the pen goes through the public API (slower, the same picture) and this
+    warns once, naming the versions known to work.
+    """
+    commands = getattr(module, "COMMANDS", None)
+    canvas = getattr(module, "Canvas", None)
+    attrs = getattr(canvas, "ATTRS", None)
+    traits = getattr(canvas, "class_trait_names", None)
+    ok = (
+        isinstance(commands, dict)
+        and isinstance(commands.get("set"), int)
+        and isinstance(attrs, dict)
+        and all(isinstance(attrs.get(name), int) for name in _STYLES)
+        and callable(getattr(getattr(module, "_CanvasManager", None), "send_command", None))
+        and callable(traits)
+        and "_canvas_manager" in traits()
+    )
+    if ok:
+        return commands["set"], dict(attrs)
+    version = getattr(sys.modules.get("ipycanvas"), "__version__", "?")
+    warnings.warn(
+        f"ipycanvas {version} no longer has the private COMMANDS, Canvas.ATTRS and "
+        f"_canvas_manager that the live canvas sends styles through (known to work: "
+        f"ipycanvas {KNOWN_IPYCANVAS}), so it paints through ipycanvas' public API, "
+        "which is slower.",
+        RuntimeWarning,
+        stacklevel=2,
+    )
+    return None
+
+
+_FAST = fast_styles(_ipycanvas)
+
+
 class _Pen:
     """A canvas layer that sends a style only when it changes (each one is a command).
 
     ``save``/``restore`` keep the remembered styles in step with the browser's own
-    state stack.
+    state stack. On an ipycanvas canvas whose private pieces are as expected
+    (:func:`fast_styles`) a style goes straight to its canvas manager.
     """
 
-    def __init__(self, c):
+    def __init__(self, c, fast=None):
+        fast = _FAST if fast is None else fast
         self.c, self.style, self._stack = c, {}, []
-        # ipycanvas validates and records a style on the Python side before it sends
-        # it (most of a paint's time); the pen sends the same "set" command directly
-        self._send = getattr(getattr(c, "_canvas_manager", None), "send_command", None)
-        self._attrs = getattr(c, "ATTRS", None)
+        self._send = None
+        if fast and isinstance(c, _ipycanvas.Canvas):
+            self._set, self._attrs = fast
+            self._send = c._canvas_manager.send_command
 
     def set(self, name, value):
         if self.style.get(name, _UNSET) == value:
@@ -122,8 +185,8 @@ class _Pen:
         self.style[name] = value
         if name == "line_dash":
             self.c.set_line_dash(list(value))
-        elif self._send is not None and self._attrs and name in self._attrs:
-            self._send(self.c, [_SET, [self._attrs[name], value]])
+        elif self._send is not None:
+            self._send(self.c, [self._set, [self._attrs[name], value]])
         else:
             setattr(self.c, name, value)
 
@@ -137,81 +200,86 @@ class _Pen:
 
 
 _UNSET = object()
-_SET = _ipycanvas.COMMANDS["set"]
 
 
-def paint_primitives(c, prims):
-    """Issue the canvas commands for ``prims`` (from :mod:`polar2d.scene.primitives`)."""
-    pen = _Pen(c)
+def paint_primitives(c, prims, fast=None):
+    """Issue the canvas commands for ``prims`` (from :mod:`polar2d.scene.primitives`).
+
+    ``fast=False`` sends every style through ipycanvas' public API (see
+    :func:`fast_styles`); by default the pen sends them directly when it can.
+    """
+    pen = _Pen(c, fast)
     pen.set("line_cap", "round")
     pen.set("line_join", "round")
     pen.set("line_dash", ())
     pen.set("global_alpha", 1.0)
     clip = None
     for p in prims:
-        want = p.get("clip")
-        if want != clip:
+        if p.clip != clip:
             if clip is not None:
                 pen.restore()
-            if want is not None:
+            if p.clip is not None:
                 pen.save()
                 c.begin_path()
-                c.rect(*want)
+                c.rect(*p.clip)
                 c.clip()
-            clip = want
-        kind = p["kind"]
-        if kind == "poly":
-            if p["face"] is not None:
-                pen.set("global_alpha", p["alpha"])
-                pen.set("fill_style", p["face"])
-                c.fill_polygon(p["pts"])
-            if p["edge"] is not None and p["lw"] > 0:
-                pen.set("global_alpha", 1.0)
-                pen.set("line_dash", tuple(p["dash"] or ()))
-                pen.set("stroke_style", p["edge"])
-                pen.set("line_width", p["lw"])
-                c.stroke_polygon(p["pts"])
-        elif kind == "path":
-            pen.set("line_dash", tuple(p["dash"] or ()))
-            pen.set("global_alpha", p["alpha"])
-            pen.set("stroke_style", p["color"])
-            pen.set("line_width", p["lw"])
-            c.stroke_lines(p["pts"])
-        elif kind == "dots":
-            pen.set("line_dash", ())
-            pen.set("global_alpha", 1.0)
-            _dots(c, pen, p)
-        elif kind == "text":
-            pen.set("global_alpha", 1.0)
-            pen.set("fill_style", p["color"])
-            pen.set("font", _font(p["size"], p["bold"]))
-            pen.set("text_align", p["ha"])
-            pen.set("text_baseline", p["va"])
-            for line, y in zip(p["lines"], text_line_positions(p), strict=True):
-                c.fill_text(line, p["x"], y)
+            clip = p.clip
+        _PAINT[p.kind](c, pen, p)
     if clip is not None:
         pen.restore()
     pen.set("line_dash", ())
     pen.set("global_alpha", 1.0)
 
 
+def _poly(c, pen, p):
+    if p.face is not None:
+        pen.set("global_alpha", p.alpha)
+        pen.set("fill_style", p.face)
+        c.fill_polygon(p.pts)
+    if p.edge is not None:
+        pen.set("global_alpha", 1.0)
+        pen.set("line_dash", p.dash or ())
+        pen.set("stroke_style", p.edge)
+        pen.set("line_width", p.lw)
+        c.stroke_polygon(p.pts)
+
+
+def _path(c, pen, p):
+    pen.set("line_dash", p.dash or ())
+    pen.set("global_alpha", p.alpha)
+    pen.set("stroke_style", p.color)
+    pen.set("line_width", p.lw)
+    c.stroke_lines(p.pts)
+
+
 def _dots(c, pen, p):
-    P, r = p["pts"], p["r"]
-    face = "white" if p["face"] is None else p["face"]
-    edge = p["edge"] or p["face"]
-    pen.set("fill_style", face)
-    stroke = edge is not None and p["lw"] > 0
-    if stroke:
-        pen.set("stroke_style", edge)
-        pen.set("line_width", p["lw"])
-    if p["marker"] == "o":
+    pen.set("line_dash", ())
+    pen.set("global_alpha", 1.0)
+    pen.set("fill_style", p.face)
+    if p.edge is not None:
+        pen.set("stroke_style", p.edge)
+        pen.set("line_width", p.lw)
+    P, r = p.pts, p.r
+    if p.marker == "o":
         c.fill_circles(P[:, 0], P[:, 1], r)
-        if stroke:
+        if p.edge is not None:
             c.stroke_circles(P[:, 0], P[:, 1], r)
         return
-    d = 1.25 * r
-    for x, y in P:
-        poly = np.array([[x, y - d], [x + d, y], [x, y + d], [x - d, y]])
+    for x, y in P:  # a diamond, its tips r from the centre
+        poly = np.array([[x, y - r], [x + r, y], [x, y + r], [x - r, y]])
         c.fill_polygon(poly)
-        if stroke:
+        if p.edge is not None:
             c.stroke_polygon(poly)
+
+
+def _text(c, pen, p):
+    pen.set("global_alpha", 1.0)
+    pen.set("fill_style", p.color)
+    pen.set("font", _font(p.size, p.bold))
+    pen.set("text_align", p.ha)
+    pen.set("text_baseline", p.va)
+    for line, y in zip(p.lines, p.ys, strict=True):
+        c.fill_text(line, p.x, y)
+
+
+_PAINT = {"poly": _poly, "path": _path, "dots": _dots, "text": _text}

@@ -15,13 +15,15 @@ import io
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
+from matplotlib.markers import MarkerStyle
 from matplotlib.patches import Polygon, Rectangle
 
-from ..scene.primitives import primitives, text_line_positions
+from ..scene.primitives import primitives
 from ..style import ROLE
 
-__all__ = ["figure", "paint_live", "background_png", "savefig", "FramePainter", "DPI"]
+__all__ = ["figure", "paint_live", "background_png", "savefig", "rgba", "FramePainter", "DPI"]
 
 DPI = 100.0
 _PT = 72.0 / DPI  # points per picture pixel
@@ -94,91 +96,100 @@ def paint_live(fig, scene):
 
 
 def _clip(ov, prim):
-    x, y, w, h = prim["clip"]
+    x, y, w, h = prim.clip
     return Rectangle((x, y), w, h, transform=ov.transData)
 
 
 def _dashes(dash, lw):
-    if not dash:
-        return "solid"
-    lw = max(lw, 1e-6)
-    return (0, tuple(d / lw for d in dash))
+    """A pixel dash pattern as matplotlib's (offset, pattern in line widths)."""
+    return "solid" if dash is None else (0, tuple(d / lw for d in dash))
+
+
+# a marker's size (points) for a reach of one picture pixel: a disc's diameter is its
+# size; matplotlib's "D" is a unit square turned 45 degrees, tips at size / sqrt(2)
+_MARKER_SIZE = {"o": 2.0 * _PT, "D": np.sqrt(2.0) * _PT}
+
+
+def _poly(ov, p):
+    face = "none" if p.face is None else to_rgba(p.face, p.alpha)
+    return ov.add_patch(
+        Polygon(
+            p.pts,
+            closed=True,
+            facecolor=face,
+            edgecolor="none" if p.edge is None else p.edge,
+            lw=p.lw * _PT,
+            linestyle=_dashes(p.dash, p.lw),
+            joinstyle="round",
+            capstyle="round",  # dashes end round, as in the browser
+        )
+    )
+
+
+def _path(ov, p):
+    (line,) = ov.plot(
+        p.pts[:, 0],
+        p.pts[:, 1],
+        color=p.color,
+        lw=p.lw * _PT,
+        alpha=p.alpha,
+        solid_capstyle="round",
+        solid_joinstyle="round",
+        dash_capstyle="round",
+        linestyle=_dashes(p.dash, p.lw),
+    )
+    return line
+
+
+def _dots(ov, p):
+    (line,) = ov.plot(
+        p.pts[:, 0],
+        p.pts[:, 1],
+        linestyle="none",
+        marker=MarkerStyle(p.marker, joinstyle="round"),  # as the browser joins lines
+        ms=p.r * _MARKER_SIZE[p.marker],
+        mfc=p.face,
+        mec="none" if p.edge is None else p.edge,
+        mew=p.lw * _PT,
+    )
+    return line
+
+
+def _texts(ov, p):
+    return [
+        ov.text(
+            p.x,
+            y,
+            line,
+            color=p.color,
+            fontsize=p.size * _PT,
+            ha=p.ha,
+            va=_VA[p.va],
+            fontweight="bold" if p.bold else "normal",
+            family=_FAMILY,
+            clip_on=False,
+        )
+        for line, y in zip(p.lines, p.ys, strict=True)
+    ]
+
+
+_SHAPES = {"poly": _poly, "path": _path, "dots": _dots}
 
 
 def _paint(ov, prims, keep):
-    z = [2.0]
-
-    def add(art):
-        z[0] += 0.001
-        art.set_zorder(z[0])
-        keep.append(art)
-
+    """Paint ``prims`` on the overlay axes ``ov``; their artists are added to ``keep``."""
+    z = 2.0
     for p in prims:
-        kind = p["kind"]
-        if kind == "poly":
-            face = "none" if p["face"] is None else p["face"]
-            poly = Polygon(
-                p["pts"],
-                closed=True,
-                facecolor=face,
-                edgecolor="none" if p["edge"] is None or p["lw"] <= 0 else p["edge"],
-                lw=p["lw"] * _PT,
-                linestyle=_dashes(p["dash"], p["lw"]),
-                joinstyle="round",
-            )
-            if p["face"] is not None:
-                from matplotlib.colors import to_rgba
-
-                poly.set_facecolor(to_rgba(p["face"], p["alpha"]))
-            ov.add_patch(poly)
-            poly.set_clip_path(_clip(ov, p))
-            add(poly)
-        elif kind == "path":
-            P = p["pts"]
-            (line,) = ov.plot(
-                P[:, 0],
-                P[:, 1],
-                color=p["color"],
-                lw=p["lw"] * _PT,
-                alpha=p["alpha"],
-                solid_capstyle="round",
-                solid_joinstyle="round",
-                linestyle=_dashes(p["dash"], p["lw"]),
-            )
-            line.set_clip_path(_clip(ov, p))
-            add(line)
-        elif kind == "dots":
-            P = p["pts"]
-            face = "white" if p["face"] is None else p["face"]
-            edge = p["edge"] or p["face"] or "black"
-            ms = 2.0 * p["r"] * _PT * (1.0 if p["marker"] == "o" else 1.25)
-            (line,) = ov.plot(
-                P[:, 0],
-                P[:, 1],
-                linestyle="none",
-                marker=p["marker"],
-                ms=ms,
-                mfc=face,
-                mec=edge,
-                mew=p["lw"] * _PT,
-            )
-            line.set_clip_path(_clip(ov, p))
-            add(line)
-        elif kind == "text":
-            for line_text, y in zip(p["lines"], text_line_positions(p), strict=True):
-                art = ov.text(
-                    p["x"],
-                    y,
-                    line_text,
-                    color=p["color"],
-                    fontsize=p["size"] * _PT,
-                    ha=p["ha"],
-                    va=_VA[p["va"]],
-                    fontweight="bold" if p["bold"] else "normal",
-                    family=_FAMILY,
-                    clip_on=False,
-                )
-                add(art)
+        if p.kind == "text":
+            arts = _texts(ov, p)
+        else:
+            art = _SHAPES[p.kind](ov, p)
+            art.set_clip_path(_clip(ov, p))
+            arts = [art]
+        for art in arts:
+            z += 0.001
+            art.set_zorder(z)
+            keep.append(art)
 
 
 def background_png(scene):

@@ -9,130 +9,175 @@ and two lists of items in data coordinates:
 - ``live`` -- what moves (shapes, the current theta, dots, readouts): painted on every
   update.
 
-Items are small records (:class:`Poly`, :class:`Path`, :class:`Dots`, :class:`Text`,
-:class:`Arrow`). Two painters read the same scene: :mod:`polar2d.paint.mpl`
-(matplotlib, for files) and :mod:`polar2d.paint.canvas` (the browser, live). Both
-place data coordinates with :meth:`Panel.to_pixels`, so they agree to the pixel.
+Items are frozen values (:class:`Poly`, :class:`Path`, :class:`Dots`, :class:`Text`,
+:class:`Arrow`): what they mean is settled when they are made (a hollow marker's
+ring, an outline of width 0, a default arrow head), so neither painter decides it.
+Two painters read the same scene: :mod:`polar2d.paint.mpl` (matplotlib, for files)
+and :mod:`polar2d.paint.canvas` (the browser, live). Both place data coordinates
+with :meth:`Panel.to_pixels`, so they agree to the pixel.
 """
+
+from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Poly", "Path", "Dots", "Text", "Arrow", "Panel", "Scene"]
+from .values import Value, colour, dash_pattern, points, positive, unit, vector
+
+__all__ = ["Poly", "Path", "Dots", "Text", "Arrow", "Panel", "Scene", "HOLLOW", "RING"]
+
+#: the inside of a hollow marker (a Dots item made with ``face=None``)
+HOLLOW = "white"
+#: the ring of a hollow marker made with neither ``face`` nor ``edge``
+RING = "black"
 
 # what painters paint is in :mod:`.primitives`
 
-
-class _Item:
-    __slots__ = ()
-
-    def __eq__(self, other):
-        if type(self) is not type(other):
-            return NotImplemented
-        for name in self.__slots__:
-            a, b = getattr(self, name), getattr(other, name)
-            if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-                if not np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True):
-                    return False
-            elif a != b:
-                return False
-        return True
-
-    __hash__ = None
-
-    def __repr__(self):
-        def short(v):
-            return v.shape if isinstance(v, np.ndarray) else v
-
-        fields = ", ".join(f"{n}={short(getattr(self, n))!r}" for n in self.__slots__)
-        return f"{type(self).__name__}({fields})"
+_VA = ("top", "middle", "bottom")
+_VALUE = dict(frozen=True, slots=True, eq=False, repr=False)
 
 
-def _points(P):
-    P = np.asarray(P, dtype=float)
-    if P.ndim != 2 or P.shape[1] != 2:
-        raise ValueError(f"points must have shape (N, 2), got {P.shape}")
-    return P
+@dataclass(**_VALUE)
+class Poly(Value):
+    """A closed polygon: ``face`` colour (or None) at ``alpha``, ``edge`` outline.
 
-
-class Poly(_Item):
-    """A closed polygon: ``face`` colour (or None) at ``alpha``, ``edge`` outline."""
-
-    __slots__ = ("points", "face", "edge", "alpha", "lw", "dash")
-
-    def __init__(self, points, face=None, edge=None, alpha=1.0, lw=0.0, dash=None):
-        self.points = _points(points)
-        self.face, self.edge = face, edge
-        self.alpha, self.lw = float(alpha), float(lw)
-        self.dash = None if dash is None else tuple(float(d) for d in dash)
-
-
-class Path(_Item):
-    """An open polyline of width ``lw``; ``dash`` is a pixel pattern such as (18, 10)."""
-
-    __slots__ = ("points", "color", "lw", "dash", "alpha")
-
-    def __init__(self, points, color, lw, dash=None, alpha=1.0):
-        self.points = _points(points)
-        self.color, self.lw, self.alpha = color, float(lw), float(alpha)
-        self.dash = None if dash is None else tuple(float(d) for d in dash)
-
-
-class Dots(_Item):
-    """Markers of radius ``size`` pixels: ``"o"`` discs or ``"D"`` diamonds.
-
-    ``face=None`` draws a hollow marker (white inside) with an ``edge`` ring.
+    Resolved when made: an outline needs both ``edge`` and ``lw > 0`` (otherwise
+    ``edge`` is None and ``lw`` 0); ``alpha`` is the face's only (the outline is
+    opaque); a polygon with neither face nor outline is refused.
     """
 
-    __slots__ = ("points", "face", "edge", "size", "marker", "lw")
+    points: np.ndarray
+    face: str | None = None
+    edge: str | None = None
+    alpha: float = 1.0
+    lw: float = 0.0
+    dash: tuple | None = None
 
-    def __init__(self, points, face, size, marker="o", edge=None, lw=3.0):
-        if marker not in ("o", "D"):
-            raise ValueError(f"marker must be 'o' or 'D', got {marker!r}")
-        self.points = _points(points)
-        self.face, self.edge = face, edge
-        self.size, self.marker, self.lw = float(size), marker, float(lw)
+    def __post_init__(self):
+        lw = float(self.lw)
+        edge = None if self.edge is None or lw <= 0 else colour(self.edge, "Poly edge")
+        face = None if self.face is None else colour(self.face, "Poly face")
+        if face is None and edge is None:
+            raise ValueError("a Poly needs a face, or an edge with lw > 0: it would draw nothing")
+        self._resolve(
+            points=points(self.points),
+            face=face,
+            edge=edge,
+            alpha=unit(self.alpha, "Poly alpha"),
+            lw=lw if edge is not None else 0.0,
+            dash=dash_pattern(self.dash) if edge is not None else None,
+        )
 
 
-class Text(_Item):
+@dataclass(**_VALUE)
+class Path(Value):
+    """An open polyline of width ``lw`` (> 0); ``dash`` is a pixel pattern such as (18, 10)."""
+
+    points: np.ndarray
+    color: str
+    lw: float
+    dash: tuple | None = None
+    alpha: float = 1.0
+
+    def __post_init__(self):
+        self._resolve(
+            points=points(self.points),
+            color=colour(self.color, "Path color"),
+            lw=positive(self.lw, "Path lw"),
+            dash=dash_pattern(self.dash),
+            alpha=unit(self.alpha, "Path alpha"),
+        )
+
+
+@dataclass(**_VALUE)
+class Dots(Value):
+    """Markers of radius ``size`` pixels: ``"o"`` discs or ``"D"`` diamonds.
+
+    Resolved when made: ``face=None`` is a hollow marker, :data:`HOLLOW` inside, with
+    a ring in ``edge`` (:data:`RING` when no edge is given either); a filled marker's
+    ring is its ``face`` unless ``edge`` says otherwise. ``lw`` is the ring's width; with
+    ``lw <= 0`` there is no ring (``edge`` None).
+    """
+
+    points: np.ndarray
+    face: str | None
+    size: float
+    marker: str = "o"
+    edge: str | None = None
+    lw: float = 3.0
+
+    def __post_init__(self):
+        if self.marker not in ("o", "D"):
+            raise ValueError(f"marker must be 'o' or 'D', got {self.marker!r}")
+        hollow = self.face is None
+        face = HOLLOW if hollow else colour(self.face, "Dots face")
+        edge = self.edge if self.edge is not None else (RING if hollow else face)
+        lw = float(self.lw)
+        self._resolve(
+            points=points(self.points),
+            face=face,
+            size=positive(self.size, "Dots size"),
+            edge=colour(edge, "Dots edge") if lw > 0 else None,
+            lw=max(lw, 0.0),
+        )
+
+
+@dataclass(**_VALUE)
+class Text(Value):
     """Text at ``(x, y)``: data coordinates, or with ``frame=True`` fractions of the panel.
 
     ``ha`` is "left", "center" or "right"; ``va`` is "top", "middle" or "bottom".
     ``offset`` moves it by pixels (right, up) after placing.
     """
 
-    __slots__ = ("x", "y", "text", "color", "size", "ha", "va", "bold", "frame", "offset")
+    x: float
+    y: float
+    text: str
+    color: str
+    size: float
+    ha: str = "left"
+    va: str = "middle"
+    bold: bool = False
+    frame: bool = False
+    offset: tuple = (0.0, 0.0)
 
-    def __init__(
-        self,
-        x,
-        y,
-        text,
-        color,
-        size,
-        ha="left",
-        va="middle",
-        bold=False,
-        frame=False,
-        offset=(0.0, 0.0),
-    ):
-        if ha not in ("left", "center", "right") or va not in ("top", "middle", "bottom"):
-            raise ValueError(f"bad text alignment {ha!r}, {va!r}")
-        self.x, self.y, self.text = float(x), float(y), str(text)
-        self.color, self.size = color, float(size)
-        self.ha, self.va, self.bold, self.frame = ha, va, bool(bold), bool(frame)
-        self.offset = (float(offset[0]), float(offset[1]))
+    def __post_init__(self):
+        if self.ha not in ("left", "center", "right") or self.va not in (
+            "top",
+            "middle",
+            "bottom",
+        ):
+            raise ValueError(f"bad text alignment {self.ha!r}, {self.va!r}")
+        self._resolve(
+            x=float(self.x),
+            y=float(self.y),
+            text=str(self.text),
+            color=colour(self.color, "Text color"),
+            size=positive(self.size, "Text size"),
+            bold=bool(self.bold),
+            frame=bool(self.frame),
+            offset=(float(self.offset[0]), float(self.offset[1])),
+        )
 
 
-class Arrow(_Item):
-    """A line from ``tail`` to ``tip`` with a filled head of ``head`` pixels."""
+@dataclass(**_VALUE)
+class Arrow(Value):
+    """A line from ``tail`` to ``tip`` with a filled head of ``head`` pixels (``4 lw``)."""
 
-    __slots__ = ("tail", "tip", "color", "lw", "head")
+    tail: np.ndarray
+    tip: np.ndarray
+    color: str
+    lw: float
+    head: float | None = None
 
-    def __init__(self, tail, tip, color, lw, head=None):
-        self.tail = np.asarray(tail, dtype=float).reshape(2)
-        self.tip = np.asarray(tip, dtype=float).reshape(2)
-        self.color, self.lw = color, float(lw)
-        self.head = 4.0 * self.lw if head is None else float(head)
+    def __post_init__(self):
+        lw = positive(self.lw, "Arrow lw")
+        self._resolve(
+            tail=vector(self.tail),
+            tip=vector(self.tip),
+            color=colour(self.color, "Arrow color"),
+            lw=lw,
+            head=4.0 * lw if self.head is None else positive(self.head, "Arrow head"),
+        )
 
 
 class Panel:

@@ -1,14 +1,89 @@
 """A scene flattened for painting: primitives in picture pixels (both painters read these).
 
-:func:`primitives` turns each item of a layer into dicts of pixel arrays and styles;
-the matplotlib painter and the canvas painter paint exactly this list.
+:func:`primitives` turns each item of a layer into frozen values -- :class:`Fill`
+(a polygon), :class:`Stroke` (a polyline), :class:`Marks` (markers) and
+:class:`Label` (lines of text) -- in picture pixels, with nothing left to decide:
+the colours, widths, marker reach and text line positions are settled here, once.
+The matplotlib painter and the canvas painter paint exactly this list, and map
+each field to their own calls; neither resolves a default.
 """
+
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from .core import Arrow, Dots, Path, Poly, Text
+from .values import Value
 
-__all__ = ["primitives", "text_line_positions", "LINE_SPACING"]
+__all__ = ["primitives", "Fill", "Stroke", "Marks", "Label", "LINE_SPACING", "DIAMOND_REACH"]
+
+LINE_SPACING = 1.25
+#: a diamond marker reaches this many times its ``size`` from its centre to a tip
+DIAMOND_REACH = 1.25
+
+_VALUE = dict(frozen=True, slots=True, eq=False, repr=False)  # Value compares arrays
+
+
+@dataclass(**_VALUE)
+class Fill(Value):
+    """A closed polygon ``pts`` (N, 2): ``face`` at ``alpha`` (or None), ``edge`` outline
+    (or None) of width ``lw`` and ``dash``, clipped to ``clip`` (x, y, w, h)."""
+
+    kind: ClassVar[str] = "poly"
+    pts: np.ndarray
+    face: str | None
+    edge: str | None
+    alpha: float
+    lw: float
+    dash: tuple | None
+    clip: tuple
+
+
+@dataclass(**_VALUE)
+class Stroke(Value):
+    """An open polyline ``pts`` (N, 2) in ``color`` of width ``lw``, at ``alpha``."""
+
+    kind: ClassVar[str] = "path"
+    pts: np.ndarray
+    color: str
+    lw: float
+    dash: tuple | None
+    alpha: float
+    clip: tuple
+
+
+@dataclass(**_VALUE)
+class Marks(Value):
+    """Markers at ``pts`` (N, 2): ``"o"`` discs of radius ``r``, or ``"D"`` diamonds whose
+    tips are ``r`` from the centre; filled with ``face``, ringed with ``edge`` (or None)
+    of width ``lw``."""
+
+    kind: ClassVar[str] = "dots"
+    pts: np.ndarray
+    face: str
+    edge: str | None
+    r: float
+    marker: str
+    lw: float
+    clip: tuple
+
+
+@dataclass(**_VALUE)
+class Label(Value):
+    """Lines of text, each at ``(x, ys[k])`` with alignment ``ha``/``va`` (not clipped)."""
+
+    kind: ClassVar[str] = "text"
+    x: float
+    y: float
+    lines: tuple
+    ys: tuple
+    color: str
+    size: float
+    ha: str
+    va: str
+    bold: bool
+    clip: ClassVar[None] = None
 
 
 def _arrow_parts(tail, tip, head):
@@ -25,88 +100,65 @@ def _arrow_parts(tail, tip, head):
     return np.array([tail, base + 0.2 * head * u]), tri
 
 
-# Each point-shaped item: its primitive kind and the primitive key -> item attribute.
-_SHAPES = {
-    Poly: ("poly", dict(face="face", edge="edge", alpha="alpha", lw="lw", dash="dash")),
-    Path: ("path", dict(color="color", lw="lw", dash="dash", alpha="alpha")),
-    Dots: ("dots", dict(face="face", edge="edge", r="size", marker="marker", lw="lw")),
-}
+def _line_positions(y, n, size, va):
+    """The anchor ``y`` of each of ``n`` lines of text anchored at ``y`` (pixels)."""
+    step = LINE_SPACING * size
+    first = {"top": y, "bottom": y - (n - 1) * step, "middle": y - 0.5 * (n - 1) * step}[va]
+    return tuple(first + k * step for k in range(n))
 
 
-def _shaft(pts, arrow, clip):
-    """An arrow's shaft: a solid opaque path in the arrow's colour."""
-    return dict(
-        kind="path", pts=pts, color=arrow.color, lw=arrow.lw, dash=None, alpha=1.0, clip=clip
-    )
-
-
-def _arrow_head(tri, arrow, clip):
-    """An arrow's head: a filled triangle with no edge."""
-    return dict(
-        kind="poly", pts=tri, face=arrow.color, edge=None, alpha=1.0, lw=0.0, dash=None, clip=clip
-    )
-
-
-def _text(panel, it):
+def _label(panel, it):
     """A text item at its pixel anchor (frame or data coordinates, plus its offset)."""
     if it.frame:
         x, y = panel.frame_to_pixels(it.x, it.y)
     else:
         x, y = panel.to_pixels([it.x, it.y])
-    return dict(
-        kind="text",
-        x=float(x) + it.offset[0],
-        y=float(y) - it.offset[1],
-        lines=it.text.split("\n"),
-        color=it.color,
-        size=it.size,
-        ha=it.ha,
-        va=it.va,
-        bold=it.bold,
-    )
+    x, y = float(x) + it.offset[0], float(y) - it.offset[1]
+    lines = tuple(it.text.split("\n"))
+    ys = _line_positions(y, len(lines), it.size, it.va)
+    return Label(x, y, lines, ys, it.color, it.size, it.ha, it.va, it.bold)
+
+
+def _pixels(panel, P):
+    px = panel.to_pixels(P)
+    px.setflags(write=False)
+    return px
+
+
+def _flatten(panel, it):
+    """The primitives of one item of ``panel``."""
+    clip = panel.rect
+    if isinstance(it, Poly):
+        pts = _pixels(panel, it.points)
+        return [Fill(pts, it.face, it.edge, it.alpha, it.lw, it.dash, clip)]
+    if isinstance(it, Path):
+        return [Stroke(_pixels(panel, it.points), it.color, it.lw, it.dash, it.alpha, clip)]
+    if isinstance(it, Dots):
+        r = it.size * (DIAMOND_REACH if it.marker == "D" else 1.0)
+        return [Marks(_pixels(panel, it.points), it.face, it.edge, r, it.marker, it.lw, clip)]
+    if isinstance(it, Text):
+        return [_label(panel, it)]
+    if isinstance(it, Arrow):  # a solid opaque shaft and a filled head with no edge
+        shaft, tri = _arrow_parts(panel.to_pixels(it.tail), panel.to_pixels(it.tip), it.head)
+        if shaft is None:
+            return []
+        return [
+            Stroke(shaft, it.color, it.lw, None, 1.0, clip),
+            Fill(tri, it.color, None, 1.0, 0.0, None, clip),
+        ]
+    raise TypeError(f"unknown scene item {it!r}")  # pragma: no cover - items are made above
 
 
 def primitives(scene, layer):
     """What a painter paints for ``layer`` ("static" or "live"), in picture pixels.
 
-    Returns a list of dicts, one per primitive: ``kind`` is "poly", "path", "dots" or
-    "text"; points are ``(N, 2)`` pixel arrays; ``clip`` is the panel rectangle
-    that shapes are clipped to (text is not clipped). Both painters paint exactly
-    this list, so a file and the live view show the same picture.
+    Returns a list of :class:`Fill`, :class:`Stroke`, :class:`Marks` and
+    :class:`Label` values in painting order; ``clip`` is the panel rectangle that
+    shapes are clipped to (text is not clipped). Both painters paint exactly this
+    list, so a file and the live view show the same picture.
     """
     out = []
     for panel in scene.panels.values():
-        clip = panel.rect
         for it in getattr(panel, layer):
-            if isinstance(it, Arrow):
-                shaft, tri = _arrow_parts(
-                    panel.to_pixels(it.tail), panel.to_pixels(it.tip), it.head
-                )
-                if shaft is not None:
-                    out += [_shaft(shaft, it, clip), _arrow_head(tri, it, clip)]
-            elif isinstance(it, Text):
-                out.append(_text(panel, it))
-            elif type(it) in _SHAPES:
-                kind, fields = _SHAPES[type(it)]
-                prim = dict(kind=kind, pts=panel.to_pixels(it.points))
-                prim.update({key: getattr(it, attr) for key, attr in fields.items()})
-                out.append(dict(prim, clip=clip))
-            else:  # pragma: no cover - only the item classes above are made
-                raise TypeError(f"unknown scene item {it!r}")
+            out += _flatten(panel, it)
     return out
-
-
-LINE_SPACING = 1.25
-
-
-def text_line_positions(prim):
-    """The baseline-free anchor ``y`` of each line of a text primitive (both painters)."""
-    n = len(prim["lines"])
-    step = LINE_SPACING * prim["size"]
-    if prim["va"] == "top":
-        first = prim["y"]
-    elif prim["va"] == "bottom":
-        first = prim["y"] - (n - 1) * step
-    else:
-        first = prim["y"] - 0.5 * (n - 1) * step
-    return [first + k * step for k in range(n)]
