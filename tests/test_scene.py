@@ -104,7 +104,8 @@ def test_canvas_painter_sends_one_command_per_shape_and_text_line():
     assert names.count("fill_text") == sum(len(q.lines) for q in prims if q.kind == "text")
     assert names.count("save") == names.count("restore")  # clipping is balanced
     fonts = [a[0] for n, a in rec.calls if n == "set font"]
-    assert all("DejaVu Sans" in f and f.split("px")[0].split()[-1].isdigit() for f in fonts)
+    sizes = [float(f.split("px")[0].split()[-1]) for f in fonts]
+    assert all("DejaVu Sans" in f for f in fonts) and min(sizes) > 10
 
 
 def test_matplotlib_file_is_the_scene_size_and_shows_what_moves(tmp_path):

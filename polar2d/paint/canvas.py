@@ -102,7 +102,8 @@ class LiveCanvas:
 
 
 def _font(size, bold):
-    return f"{'bold ' if bold else ''}{size:.0f}px {FONT_FAMILY}"
+    """The CSS font of a text of ``size`` pixels (not rounded: matplotlib does not round)."""
+    return f"{'bold ' if bold else ''}{size:.6g}px {FONT_FAMILY}"
 
 
 # -- ipycanvas' private pieces, checked once (each style is one command to the browser)
