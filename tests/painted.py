@@ -25,7 +25,6 @@ from polar2d.paint import mpl
 _NAMES = sorted(ipc.COMMANDS, key=ipc.COMMANDS.get)
 _ATTRS = sorted(ipc.Canvas.ATTRS, key=ipc.Canvas.ATTRS.get)
 _PT = mpl._PT
-_VA = {"center": "middle", "top": "top", "bottom": "bottom"}
 
 
 # -- the wire
@@ -185,7 +184,8 @@ def _text(st, args):
     m = re.match(r"(bold )?([\d.]+)px ", st["font"])
     size, bold = float(m.group(2)), m.group(1) is not None
     shape = (args[0], float(args[1]), float(args[2]), size, bold, st["text_align"])
-    return [Mark("text", _colour(st["fill_style"], 1.0), (*shape, st["text_baseline"]))]
+    baseline = {"alphabetic": "baseline"}.get(st["text_baseline"], st["text_baseline"])
+    return [Mark("text", _colour(st["fill_style"], 1.0), (*shape, baseline))]
 
 
 _DRAW = {
@@ -220,7 +220,7 @@ def mpl_marks(artists):
             bold = art.get_fontweight() == "bold"
             shape = (art.get_text(), x, y, art.get_fontsize() / _PT, bold)
             out.append(
-                Mark("text", to_rgba(art.get_color()), (*shape, art.get_ha(), _VA[art.get_va()]))
+                Mark("text", to_rgba(art.get_color()), (*shape, art.get_ha(), art.get_va()))
             )
         else:  # pragma: no cover - the painter makes only these
             raise AssertionError(f"unexpected artist {art!r}")

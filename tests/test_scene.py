@@ -59,7 +59,8 @@ def test_primitives_are_pixels_clipped_to_their_panel():
     head = prims[4].pts
     assert_allclose(head[0], p.to_pixels([1.0, 0.0]))  # the arrow's head ends at its tip
     assert prims[5].lines == ("a", "b") and (prims[5].x, prims[5].y) == (110.0, 20.0)
-    assert prims[5].ys == (20.0, 45.0)  # the second line 1.25 sizes below the first
+    # baselines: the first a line's ascent below the top, the next 1.25 sizes lower
+    assert_allclose(prims[5].ys, [20.0 + 0.76 * 20, 20.0 + 0.76 * 20 + 25.0])
     assert primitives(s, "static") == []
 
 

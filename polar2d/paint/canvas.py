@@ -278,7 +278,7 @@ def _text(c, pen, p):
     pen.set("fill_style", p.color)
     pen.set("font", _font(p.size, p.bold))
     pen.set("text_align", p.ha)
-    pen.set("text_baseline", p.va)
+    pen.set("text_baseline", "alphabetic")
     for line, y in zip(p.lines, p.ys, strict=True):
         c.fill_text(line, p.x, y)
 

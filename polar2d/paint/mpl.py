@@ -14,6 +14,7 @@ reads the same primitives, agrees with it.
 import io
 
 import numpy as np
+from matplotlib import rc_context
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
@@ -28,7 +29,25 @@ __all__ = ["figure", "paint_live", "background_png", "savefig", "rgba", "FramePa
 DPI = 100.0
 _PT = 72.0 / DPI  # points per picture pixel
 _FAMILY = ["DejaVu Sans"]  # ships with matplotlib; the browser asks for it first
-_VA = {"top": "top", "middle": "center", "bottom": "bottom"}
+
+
+class _Canvas(FigureCanvasAgg):
+    """Agg drawing text unhinted: glyph advances as the browser lays them out.
+
+    Hinted (matplotlib's default) a line of text comes out about 1 % wider than in
+    the browser, so a long readout ends a few pixels apart in a file and live.
+    """
+
+    def draw(self):
+        with rc_context(_UNHINTED):
+            super().draw()
+
+    def print_figure(self, *args, **kwargs):  # savefig
+        with rc_context(_UNHINTED):
+            return super().print_figure(*args, **kwargs)
+
+
+_UNHINTED = {"text.hinting": "no_hinting"}
 
 
 def _axes_for(fig, scene, panel):
@@ -69,7 +88,7 @@ def figure(scene, live=False):
     With ``live=True`` the live items are painted too (the whole current picture).
     """
     fig = Figure(figsize=(scene.width / DPI, scene.height / DPI), dpi=DPI)
-    FigureCanvasAgg(fig)
+    _Canvas(fig)
     fig.patch.set_facecolor(scene.background)
     for panel in scene.panels.values():
         _axes_for(fig, scene, panel)
@@ -164,7 +183,7 @@ def _texts(ov, p):
             color=p.color,
             fontsize=p.size * _PT,
             ha=p.ha,
-            va=_VA[p.va],
+            va="baseline",
             fontweight="bold" if p.bold else "normal",
             family=_FAMILY,
             clip_on=False,
@@ -230,7 +249,7 @@ class FramePainter:
         self.scene, self.dpi = scene, DPI * float(scale)
         self._key = self._background = None
         self._live = Figure(figsize=(scene.width / DPI, scene.height / DPI), dpi=self.dpi)
-        FigureCanvasAgg(self._live)
+        _Canvas(self._live)
         self._live.patch.set_alpha(0.0)
         ov = self._live.add_axes([0, 0, 1, 1])
         ov.set_xlim(0, scene.width)

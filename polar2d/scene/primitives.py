@@ -3,7 +3,8 @@
 :func:`primitives` turns each item of a layer into frozen values -- :class:`Fill`
 (a polygon), :class:`Stroke` (a polyline), :class:`Marks` (markers) and
 :class:`Label` (lines of text) -- in picture pixels, with nothing left to decide:
-the colours, widths, marker reach and text line positions are settled here, once.
+the colours, widths, marker reach and each text line's baseline are settled here,
+once.
 The matplotlib painter and the canvas painter paint exactly this list, and map
 each field to their own calls; neither resolves a default.
 """
@@ -16,9 +17,23 @@ import numpy as np
 from .core import Arrow, Dots, Path, Poly, Text
 from .values import Value
 
-__all__ = ["primitives", "Fill", "Stroke", "Marks", "Label", "LINE_SPACING", "DIAMOND_REACH"]
+__all__ = [
+    "primitives",
+    "Fill",
+    "Stroke",
+    "Marks",
+    "Label",
+    "LINE_SPACING",
+    "ASCENT",
+    "DESCENT",
+    "DIAMOND_REACH",
+]
 
 LINE_SPACING = 1.25
+#: where a line's baseline sits below its top, and above its bottom, in text sizes:
+#: the ascent of "l" and the descent of "p" in DejaVu Sans, as matplotlib lays out a
+#: line (so that "top", "middle" and "bottom" mean one place in both painters)
+ASCENT, DESCENT = 0.76, 0.21
 #: a diamond marker reaches this many times its ``size`` from its centre to a tip
 DIAMOND_REACH = 1.25
 
@@ -71,7 +86,8 @@ class Marks(Value):
 
 @dataclass(**_VALUE)
 class Label(Value):
-    """Lines of text, each at ``(x, ys[k])`` with alignment ``ha``/``va`` (not clipped)."""
+    """Lines of text anchored at ``(x, y)``: line k has its baseline at ``ys[k]`` and is
+    aligned ``ha`` ("left", "center", "right") on ``x`` (text is not clipped)."""
 
     kind: ClassVar[str] = "text"
     x: float
@@ -81,7 +97,6 @@ class Label(Value):
     color: str
     size: float
     ha: str
-    va: str
     bold: bool
     clip: ClassVar[None] = None
 
@@ -100,11 +115,13 @@ def _arrow_parts(tail, tip, head):
     return np.array([tail, base + 0.2 * head * u]), tri
 
 
-def _line_positions(y, n, size, va):
-    """The anchor ``y`` of each of ``n`` lines of text anchored at ``y`` (pixels)."""
+def _baselines(y, n, size, va):
+    """The baseline of each of ``n`` lines of text whose block is anchored ``va`` at ``y``."""
     step = LINE_SPACING * size
     first = {"top": y, "bottom": y - (n - 1) * step, "middle": y - 0.5 * (n - 1) * step}[va]
-    return tuple(first + k * step for k in range(n))
+    # from the line's top, middle or bottom down to its baseline
+    drop = {"top": ASCENT, "middle": 0.5 * (ASCENT - DESCENT), "bottom": -DESCENT}[va] * size
+    return tuple(first + drop + k * step for k in range(n))
 
 
 def _label(panel, it):
@@ -115,8 +132,30 @@ def _label(panel, it):
         x, y = panel.to_pixels([it.x, it.y])
     x, y = float(x) + it.offset[0], float(y) - it.offset[1]
     lines = tuple(it.text.split("\n"))
-    ys = _line_positions(y, len(lines), it.size, it.va)
-    return Label(x, y, lines, ys, it.color, it.size, it.ha, it.va, it.bold)
+    ys = _baselines(y, len(lines), it.size, it.va)
+    return Label(x, y, lines, ys, it.color, it.size, it.ha, it.bold)
+
+
+def _trim(seg, rect):
+    """The part of the segment ``seg`` (2, 2) inside ``rect`` (x, y, w, h), or ``seg``.
+
+    A dashed line is dashed from where it starts; matplotlib starts it again where
+    the line enters the figure, the browser does not. Trimmed to its panel first, a
+    dashed segment starts at the same place in both.
+    """
+    x, y, w, h = rect
+    p, d = seg[0], seg[1] - seg[0]
+    lo, hi = 0.0, 1.0
+    for q, dq, a, b in ((p[0], d[0], x, x + w), (p[1], d[1], y, y + h)):
+        if abs(dq) < 1e-12:
+            if not a <= q <= b:
+                return seg
+            continue
+        t0, t1 = sorted(((a - q) / dq, (b - q) / dq))
+        lo, hi = max(lo, t0), min(hi, t1)
+    if lo >= hi:
+        return seg
+    return np.array([p + lo * d, p + hi * d])
 
 
 def _pixels(panel, P):
@@ -132,7 +171,11 @@ def _flatten(panel, it):
         pts = _pixels(panel, it.points)
         return [Fill(pts, it.face, it.edge, it.alpha, it.lw, it.dash, clip)]
     if isinstance(it, Path):
-        return [Stroke(_pixels(panel, it.points), it.color, it.lw, it.dash, it.alpha, clip)]
+        pts = _pixels(panel, it.points)
+        if it.dash is not None and len(pts) == 2:
+            pts = _trim(pts, clip)
+            pts.setflags(write=False)
+        return [Stroke(pts, it.color, it.lw, it.dash, it.alpha, clip)]
     if isinstance(it, Dots):
         r = it.size * (DIAMOND_REACH if it.marker == "D" else 1.0)
         return [Marks(_pixels(panel, it.points), it.face, it.edge, r, it.marker, it.lw, clip)]
