@@ -16,7 +16,7 @@ import numpy.typing as npt
 from ._validate import as_matrix, check_bool, check_max_iter, check_tolerance
 from .linalg2 import pow2_exponent, scale_back
 
-__all__ = ["polar_newton"]
+__all__ = ["polar_newton", "newton_errors"]
 
 # Matrices whose largest entry is within [1 / _PLAIN, _PLAIN] start from M itself.
 _PLAIN = 2.0**8
@@ -181,3 +181,35 @@ def _to_rotation_form(U, H):
     S = D @ H[neg]
     H[neg] = 0.5 * (S + np.swapaxes(S, -1, -2))
     return U, H
+
+
+def newton_errors(history):
+    """The two errors of Newton's iterates ``X_0, ..., X_k``, for each step.
+
+    Parameters
+    ----------
+    history : array_like, shape (k + 1, n, n)
+        The iterates from ``polar_newton(M, history=True)``; the last is the limit R.
+        What lesson 5's Newton picture draws (:class:`polar2d.scene.figures.NewtonScene`)
+        and describes.
+
+    Returns
+    -------
+    distance : ndarray, shape (k + 1,)
+        ``|X_j - X_k|_F``, the distance to the limit (0 at the last step).
+    defect : ndarray, shape (k + 1,)
+        ``|X_j^T X_j - I|_F``, how far ``X_j`` is from orthogonal.
+
+    Examples
+    --------
+    >>> distance, defect = newton_errors([[[2.0]], [[1.25]], [[1.025]]])
+    >>> distance.round(4), defect.round(4)
+    (array([0.975, 0.225, 0.   ]), array([3.    , 0.5625, 0.0506]))
+    """
+    H = np.asarray(history, dtype=float)
+    if H.ndim != 3 or H.shape[1] != H.shape[2] or len(H) < 1 or not np.isfinite(H).all():
+        raise ValueError(f"history must be finite iterates of shape (k + 1, n, n), got {H.shape}")
+    distance = np.linalg.norm(H - H[-1], axis=(1, 2))
+    XtX = np.swapaxes(H, -1, -2) @ H
+    defect = np.linalg.norm(XtX - np.eye(H.shape[-1]), axis=(1, 2))
+    return distance, defect

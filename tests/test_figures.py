@@ -13,9 +13,10 @@ from PIL import Image
 
 import polar2d as p2
 from polar2d import figures
+from polar2d.newton import newton_errors
 from polar2d.paint import mpl
 from polar2d.scene.core import Dots, Path, Text
-from polar2d.scene.figures import NewtonScene, StretchEllipseScene, newton_errors
+from polar2d.scene.figures import NewtonScene, StretchEllipseScene
 from polar2d.scene.primitives import primitives
 from polar2d.style import NOTEBOOK, ROLE
 

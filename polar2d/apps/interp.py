@@ -14,7 +14,7 @@ import ipywidgets as W
 import numpy as np
 
 from ..presets import PRESETS
-from ..scene.common import det2, fmt
+from ..scene.common import fmt
 from ..scene.interp import InterpScene
 from ..style import NOTEBOOK, ROLE
 from .base import App
@@ -98,7 +98,7 @@ class InterpExplorer(App):
         S = f.S_t
         self.readout.value = (
             "<div style='line-height:1.6'>"
-            f"det M0 = {fmt(det2(f.M0))}, det M1 = {fmt(det2(f.M1))} &nbsp;|&nbsp; "
+            f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
             f"at t = {f.t:.2f}: "
             f"<span style='color:{ROLE['lerp']}'>lerp det = "
             f"<b class='p2-det-lerp'>{fmt(f.det_lerp, 3)}</b></span>, "

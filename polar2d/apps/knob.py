@@ -140,19 +140,18 @@ class KnobExplorer(App):
     # -- text
     def _refresh(self):
         f = self.model
-        M, A = f.M, f.A
-        m11, m12, m21, m22 = M.ravel()
+        A, (x, y) = f.A, f.v
         text, color = f.verdict_text
         star = np.degrees(f.theta_star)
         answer = (
-            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(m21 - m12)}, "
-            f"{fmt(m11 + m22)}) = <b class='p2-theta-star'>{star:.1f}°</b>"
+            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(y)}, {fmt(x)}) = "
+            f"<b class='p2-theta-star'>{star:.1f}°</b>"
             if f.show_answer
             else "θ* = atan2(m21 − m12, m11 + m22) = ? &nbsp;(turn θ to find it, or Snap)"
         )
         self.readout.value = (
             "<div style='line-height:1.6'>"
-            f"R(θ)ᵀM = {matrix_html(A, HIGHLIGHT)} &nbsp; trace = {fmt(np.trace(A), 3)}<br>"
+            f"R(θ)ᵀM = {matrix_html(A, HIGHLIGHT)} &nbsp; trace = {fmt(f.trace, 3)}<br>"
             f"r(θ) = <span style='background:{HIGHLIGHT[0, 1]}'>{fmt(A[0, 1], 3)}</span> − "
             f"<span style='background:{HIGHLIGHT[1, 0]}'>{fmt(A[1, 0], 3)}</span> = "
             f"<b class='p2-residual'>{fmt(f.residual, 3)}</b> &nbsp; "

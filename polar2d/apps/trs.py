@@ -19,7 +19,6 @@ import numpy as np
 
 from ..controls import matrix_html
 from ..presets import TRS_PRESETS
-from ..rotation import angle
 from ..scene.common import fmt
 from ..scene.trs import TRSScene
 from ..style import NOTEBOOK, ROLE
@@ -101,8 +100,7 @@ class TRSExplorer(App):
     # -- text
     def _refresh(self):
         f = self.model
-        G = f.R_trs.T @ f.R_trs
-        bad = abs(G[0, 1]) > 1e-9
+        bad = not f.trs_is_rotation
         verdict = (
             "≠ I: <b>not</b> a rotation (the columns are not perpendicular)"
             if bad
@@ -111,7 +109,7 @@ class TRSExplorer(App):
         t = f.A[:2, 2]
         td = "<td style='padding:4px 14px;vertical-align:middle'>"
         th = "<th style='padding:4px 14px;text-align:left'>"
-        deg = np.degrees(angle(f.R_polar))
+        deg = np.degrees(f.theta_polar)
         self.readout.value = (
             "<div><b>Reading R and S off the end keyframe A1.</b> Translation (the last "
             f"column): t = ({fmt(t[0])}, {fmt(t[1])}), the same for both read-offs</div>"
@@ -120,7 +118,7 @@ class TRSExplorer(App):
             f"<tr>{td}rotation</td>{td}R_trs = {matrix_html(f.R_trs)}</td>"
             f"{td}R = {matrix_html(f.R_polar)} ({deg:.1f}°)</td></tr>"
             f"<tr>{td}is it a rotation?</td>{td}R_trsᵀR_trs = "
-            f"{matrix_html(G, _BAD if bad else _GOOD)}"
+            f"{matrix_html(f.gram_trs, _BAD if bad else _GOOD)}"
             f"<br>{verdict}</td>{td}RᵀR = I always</td></tr>"
             f"<tr>{td}stretch</td>{td}scales = ({fmt(f.scales[0], 3)}, "
             f"{fmt(f.scales[1], 3)})</td>{td}S = {matrix_html(f.S_polar)}</td></tr>"

@@ -3,7 +3,9 @@
 import numpy as np
 
 from .. import shapes
+from ..interpolate import lerp
 from ..linalg2 import det2 as _det2
+from ..linalg2 import singular_kind
 from ..polar import knob_vector
 from ..rotation import wrap_angle
 from ..style import ROLE
@@ -17,6 +19,7 @@ __all__ = [
     "legend",
     "wrap_degrees",
     "det2",
+    "collapse_kind",
     "knob_vector",
     "UNIT_CIRCLE",
     "BlendScene",
@@ -32,6 +35,18 @@ GHOSTS = (0.25, 0.5, 0.75)
 def det2(M):
     """Determinant of the linear part of ``(..., 2, 2)`` or ``(..., 3, 3)`` matrices."""
     return _det2(np.asarray(M, dtype=float)[..., :2, :2])
+
+
+def collapse_kind(L, size=1.0):
+    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to.
+
+    The maths layer's one notion of singular (:func:`polar2d.linalg2.singular_kind`):
+    ``"line"`` where ``sigma2 / sigma1 <= SINGULAR_RTOL``; ``"point"`` where even
+    ``sigma1`` is that small against `size`, the size of the shape drawn (the F is
+    about 1 across).
+    """
+    kind = singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size)
+    return {"zero": "point", "singular": "line"}.get(kind)
 
 
 def wrap_degrees(deg):
@@ -146,10 +161,11 @@ class BlendScene:
     """What the two blend scenes (interpolation, TRS) share: the state and ``update``.
 
     The state is the two ends (named by ``END_NAMES``), ``t`` and ``ghosts``. An
-    update computes first and commits last: a subclass gives ``_as_end(E)``,
-    ``_compute_ends(E0, E1)`` and ``_compute_t(attrs, E0, E1, t)`` (dicts of new
-    attributes; ``attrs`` holds the end quantities, new or kept), ``_fit_axes()`` and
-    ``_build_live()`` (both from the kept attributes).
+    update computes first and commits last: a subclass gives ``_as_end(E)`` and
+    ``_compute_ends(E0, E1)`` (a dict of new attributes, with ``keys``: the ends
+    factored once by :func:`polar2d.interpolate.polar_keys`), ``_fit_axes()`` and
+    ``_build_live()`` (both from the kept attributes); :meth:`_compute_t` reads the
+    blends at t off ``keys``.
     When a computation fails, the scene is as it was.
     """
 
@@ -190,6 +206,24 @@ class BlendScene:
             self._fit_axes()
         self._build_live()
         return self
+
+    def _compute_t(self, attrs, E0, E1, t):
+        """The blends at ``t`` (``attrs`` holds the end quantities, new or kept)."""
+        keys = attrs["keys"]
+        M_lerp = lerp(E0, E1, t)
+        T_t, theta_t, S_t = keys.at(t)  # the parts the readouts show ...
+        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
+        return dict(
+            M_lerp=M_lerp,
+            M_polar=M_polar,
+            det_lerp=float(det2(M_lerp)),
+            det_polar=float(det2(M_polar)),
+            T_t=T_t,
+            theta_t=float(theta_t),
+            S_t=S_t,
+            det_S_t=float(det2(S_t)),
+            collapsed=collapse_kind(M_lerp),
+        )
 
     def set_ends(self, E0=None, E1=None):
         n0, n1 = self.END_NAMES

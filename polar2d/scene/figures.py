@@ -11,12 +11,13 @@ with matplotlib and shows them as pictures in a notebook.
 
 import numpy as np
 
+from ..newton import newton_errors
 from ..style import ROLE
 from .common import UNIT_CIRCLE, fmt, legend, nice_limit, tick_step
 from .core import Dots, Panel, Path, Scene, Text
 from .interp import ellipse_items
 
-__all__ = ["StretchEllipseScene", "NewtonScene", "newton_errors"]
+__all__ = ["StretchEllipseScene", "NewtonScene"]
 
 #: the axis of the picture and the panel inside it (pixels), for each scene
 ELLIPSE_LAYOUT = {"size": (760, 820), "panel": (120, 60, 600, 600)}
@@ -125,36 +126,6 @@ class StretchEllipseScene:
         )
 
 
-def newton_errors(history):
-    """The two errors of Newton's iterates ``X_0, ..., X_k``, for each step.
-
-    Parameters
-    ----------
-    history : array_like, shape (k + 1, n, n)
-        The iterates from ``polar_newton(M, history=True)``; the last is the limit R.
-
-    Returns
-    -------
-    distance : ndarray, shape (k + 1,)
-        ``|X_j - X_k|_F``, the distance to the limit (0 at the last step).
-    defect : ndarray, shape (k + 1,)
-        ``|X_j^T X_j - I|_F``, how far ``X_j`` is from orthogonal.
-
-    Examples
-    --------
-    >>> distance, defect = newton_errors([[[2.0]], [[1.25]], [[1.025]]])
-    >>> distance.round(4), defect.round(4)
-    (array([0.975, 0.225, 0.   ]), array([3.    , 0.5625, 0.0506]))
-    """
-    H = np.asarray(history, dtype=float)
-    if H.ndim != 3 or H.shape[1] != H.shape[2] or len(H) < 1 or not np.isfinite(H).all():
-        raise ValueError(f"history must be finite iterates of shape (k + 1, n, n), got {H.shape}")
-    distance = np.linalg.norm(H - H[-1], axis=(1, 2))
-    XtX = np.swapaxes(H, -1, -2) @ H
-    defect = np.linalg.norm(XtX - np.eye(H.shape[-1]), axis=(1, 2))
-    return distance, defect
-
-
 class NewtonScene:
     """How Newton's iteration ``X <- (X + X^-T) / 2`` converges, step by step.
 
@@ -176,7 +147,7 @@ class NewtonScene:
     ----------
     scene : Scene
     distance, defect : ndarray, shape (k + 1,)
-        From :func:`newton_errors`.
+        From :func:`polar2d.newton.newton_errors`.
     steps : int
         ``k``.
 

@@ -10,13 +10,13 @@ F (to a point, or onto a line) the scene marks it and says so.
 import numpy as np
 
 from ..interpolate import lerp, polar_keys
-from ..linalg2 import singular_kind
 from ..style import ROLE
 from .common import (
     BLEND_TS,
     UNIT_CIRCLE,
     BlendScene,
     as_shape,
+    collapse_kind,
     collapsed_text,
     det2,
     fmt,
@@ -45,18 +45,6 @@ INTERP_LAYOUT = {
 }
 
 
-def collapse_kind(L, size=1.0):
-    """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to.
-
-    The maths layer's one notion of singular (:func:`polar2d.linalg2.singular_kind`):
-    ``"line"`` where ``sigma2 / sigma1 <= SINGULAR_RTOL``; ``"point"`` where even
-    ``sigma1`` is that small against `size`, the size of the shape drawn (the F is
-    about 1 across).
-    """
-    kind = singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size)
-    return {"zero": "point", "singular": "line"}.get(kind)
-
-
 def ellipse_items(S, color, lw, center=(0.0, 0.0)):
     """S as the image of the unit circle, with its eigenvectors scaled by ``|lambda|``.
 
@@ -80,10 +68,13 @@ class InterpScene(BlendScene):
     ----------
     scene : Scene
     M0, M1, t, ghosts
-    det_lerp, det_polar : float
-        Areas of both blends at t.
-    theta_t : float
-        The polar angle at t (radians); ``S_t`` the blended stretch.
+    det_M0, det_M1 : float
+        Areas of the ends.
+    M_lerp, M_polar : ndarray
+        The naive blend and the polar one at t; ``det_lerp``, ``det_polar`` their areas.
+    T_t, theta_t, S_t
+        The parts at t (:meth:`polar2d.interpolate.PolarKeys.at`): ``M_polar`` is
+        ``T_t R(theta_t) S_t``; ``theta_t`` in radians, ``det_S_t`` the area of S_t.
     collapsed : str or None
         What the naive blend squashes the F to at t ("point", "line" or None).
     """
@@ -159,26 +150,13 @@ class InterpScene(BlendScene):
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, keys.S1)]))
         return dict(
             keys=keys,
+            det_M0=float(det2(M0)),
+            det_M1=float(det2(M1)),
             _lerp=lerps,
             _polar=polars,
             _want_half=nice_limit(ext),
             _want_det=(float(d.min()), float(d.max())),
             _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
-        )
-
-    def _compute_t(self, attrs, M0, M1, t):
-        keys = attrs["keys"]
-        M_lerp = lerp(M0, M1, t)
-        _, theta_t, S_t = keys.at(t)  # the parts the readout shows ...
-        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
-        return dict(
-            M_lerp=M_lerp,
-            M_polar=M_polar,
-            det_lerp=float(det2(M_lerp)),
-            det_polar=float(det2(M_polar)),
-            theta_t=float(theta_t),
-            S_t=S_t,
-            collapsed=collapse_kind(M_lerp),
         )
 
     def _fit_axes(self):
@@ -259,7 +237,7 @@ class InterpScene(BlendScene):
             (f"lerp det = {fmt(self.det_lerp, 3)}", ROLE["lerp"], True),
             (f"polar det = {fmt(self.det_polar, 3)}", ROLE["polar"], True),
             (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], True),
-            (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], True),
+            (f"det Sₜ = {fmt(self.det_S_t, 3)}", ROLE["stretch"], True),
         ]
         if "readout" in self.layout:
             x0, y0 = self.layout["readout"]

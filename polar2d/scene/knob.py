@@ -73,7 +73,10 @@ class KnobScene:
     scene : Scene
     M, theta, theta_star, residual, degenerate, verdict
     A : ndarray
-        ``R(theta)^T M``, what the readouts show; ``S`` the polar factor of M.
+        ``R(theta)^T M``, what the readouts show, and ``trace`` its trace; ``S`` the
+        polar factor of M.
+    v : ndarray, shape (2,)
+        The knob vector ``(m11 + m22, m21 - m12)``: ``theta*`` is its direction.
     """
 
     def __init__(
@@ -172,13 +175,16 @@ class KnobScene:
     def _compute(self, M, theta):
         """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
         verdict = knob_verdict(M, theta, step=self.step)
+        A = knob_matrix(M, theta)  # R(theta)^T M, the matrix the student reads
         return dict(
             M=M,
             theta=theta,
             theta_star=float(knob_angle(M)),
             degenerate=is_degenerate_knob(M),
             residual=float(knob_residual(M, theta)),
-            A=knob_matrix(M, theta),  # R(theta)^T M, the matrix the student reads
+            A=A,
+            trace=float(np.trace(A)),
+            v=knob_vector(M),  # (m11 + m22, m21 - m12): theta* is its direction
             S=polar(M)[1],
             verdict=verdict,
             # a zero reached to the slider's step, not exactly: the residual is not 0

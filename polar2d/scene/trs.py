@@ -24,14 +24,13 @@ from .common import (
     BlendScene,
     as_shape,
     collapsed_text,
-    det2,
     fmt,
     legend,
     nice_limit,
     shape_items,
 )
 from .core import Arrow, Dots, Panel, Path, Scene, Text
-from .interp import collapse_kind, ellipse_items
+from .interp import ellipse_items
 
 __all__ = ["TRSScene", "TRS_LAYOUT"]
 
@@ -59,9 +58,11 @@ class TRSScene(BlendScene):
     A : ndarray
         ``A1``, the end matrix that the column-norm read-off is about.
     R_trs, scales : ndarray
-        The column-norm read-off of ``A1`` (:func:`polar2d.decompose_trs`).
+        The column-norm read-off of ``A1`` (:func:`polar2d.decompose_trs`);
+        ``gram_trs`` is ``R_trs^T R_trs`` and ``trs_is_rotation`` whether it is I.
     R_polar, S_polar : ndarray
-        The polar factors of ``A1``'s linear part.
+        The polar factors of ``A1``'s linear part; ``theta_polar`` the angle of
+        ``R_polar`` (radians).
     M_lerp, M_polar : ndarray
         The naive blend and the pipeline at t; ``det_lerp``, ``det_polar`` their areas.
     T_t, theta_t, S_t
@@ -124,6 +125,10 @@ class TRSScene(BlendScene):
             _angles=(float(keys.theta0), float(keys.theta1)),
         )
         _, new["R_trs"], new["scales"] = decompose_trs(A1)
+        # is the read-off a rotation? its columns are orthonormal when R_trs^T R_trs = I
+        new["gram_trs"] = G = new["R_trs"].T @ new["R_trs"]
+        new["trs_is_rotation"] = bool(abs(G[0, 1]) <= 1e-9)
+        new["theta_polar"] = float(keys.theta1)  # the angle of R_polar
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)]))
         new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
         new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
@@ -150,22 +155,6 @@ class TRSScene(BlendScene):
         if self._want_shalf != self._shalf:
             self._shalf = self._want_shalf
             self.p_S.square(self._shalf)
-
-    def _compute_t(self, attrs, A0, A1, t):
-        keys = attrs["keys"]
-        M_lerp = lerp(A0, A1, t)
-        T_t, theta_t, S_t = keys.at(t)  # the parts the readout shows ...
-        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
-        return dict(
-            M_lerp=M_lerp,
-            M_polar=M_polar,
-            det_lerp=float(det2(M_lerp)),
-            det_polar=float(det2(M_polar)),
-            T_t=T_t,
-            theta_t=float(theta_t),
-            S_t=S_t,
-            collapsed=collapse_kind(M_lerp),
-        )
 
     # -- items
     def _frame_items(self, panel, frames, current, color):
