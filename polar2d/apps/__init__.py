@@ -16,7 +16,7 @@ from .base import APPS, App
 __all__ = ["APPS", "App", "app_modules"]
 
 #: modules here that hold no app
-_SUPPORT = {"base", "inputs"}
+_SUPPORT = {"base", "drag", "inputs"}
 
 
 def app_modules():

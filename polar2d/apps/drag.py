@@ -1,0 +1,61 @@
+"""Dragging the tips of a matrix's column arrows on a live canvas (the 2D apps)."""
+
+import numpy as np
+
+from ..scene.core import Panel
+
+__all__ = ["MatrixDrag"]
+
+
+class MatrixDrag:
+    """Drag the tips of a matrix's column arrows on a live canvas.
+
+    ``handle_at(x, y)`` finds a tip (picture pixels), and the panel's pixel-to-data
+    map *as it was at mouse-down* converts the pointer, so the tip stays under the
+    pointer even when the new matrix widens the axes. The new matrix goes to
+    ``set_matrix(M)``. Entries are rounded to 0.05, so the matrix shown stays readable.
+    ``released()`` is called when the button is let go (an app may change its layout
+    then, not during the drag: that would move the canvas under the pointer).
+    """
+
+    def __init__(
+        self, live, handle_at, panel, get_matrix, set_matrix, scenes=(), step=0.05, released=None
+    ):
+        self.handle_at, self.panel, self.released = handle_at, panel, released
+        self.get_matrix, self.set_matrix, self.step = get_matrix, set_matrix, float(step)
+        self.live, self.scenes = live, tuple(scenes)
+        self.column = None
+        live.on_mouse(down=self.down, move=self.move, up=self.up)
+
+    def down(self, x, y):
+        self.column = self.handle_at(x, y)
+        if self.column is not None:
+            p = self.panel()
+            self._map = Panel(p.rect, p.xlim, p.ylim)  # frozen until mouse-up
+            for s in self.scenes:  # and the axes with it: no static repaint per move
+                s.hold_limits = True
+
+    def move(self, x, y):
+        if self.column is None:
+            return
+        tip = self._map.to_data(x, y)
+        tip = np.round(np.round(tip / self.step) * self.step, 10)
+        M = np.array(self.get_matrix(), dtype=float)
+        if M.shape == (3, 3):  # the arrows start at the translation
+            tip = tip - M[:2, 2]
+        if np.allclose(M[:2, self.column], tip):
+            return
+        M[:2, self.column] = tip
+        self.set_matrix(M)
+
+    def up(self, x=None, y=None):
+        if self.column is None:
+            return
+        if x is not None and y is not None:
+            self.move(x, y)  # where the button was let go
+        self.column = None
+        for s in self.scenes:  # now fit the axes to the new matrix
+            s.release_limits()
+        self.live.paint()
+        if self.released is not None:
+            self.released()
