@@ -19,7 +19,7 @@ dependencies:
   - matplotlib>=3.7
   - ipywidgets>=8,<9
   - traitlets>=5
-  - ipycanvas>=0.13
+  - ipycanvas>=0.13,<0.15
   - anywidget>=0.9
   - pillow>=9
   # the lab extra; floors that shut out known vulnerabilities (see pyproject.toml)

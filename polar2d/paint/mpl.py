@@ -11,6 +11,7 @@ overlay axes that covers the whole figure: the figure is ``width / dpi`` inches 
 reads the same primitives, agrees with it.
 """
 
+import dataclasses
 import hashlib
 import io
 
@@ -244,9 +245,10 @@ def static_digest(scene):
         h.update(repr((p.axes_key(), p.xlabel, p.ylabel, p.frame, p.zero_line)).encode())
         h.update(repr((p.tick_format, p.ytick_format)).encode())
     for prim in primitives(scene, "static"):
-        for k in sorted(prim):
-            v = prim[k]
-            h.update(k.encode())
+        h.update(type(prim).__name__.encode())
+        for f in dataclasses.fields(prim):
+            v = getattr(prim, f.name)
+            h.update(f.name.encode())
             h.update(
                 np.ascontiguousarray(v).tobytes()
                 if isinstance(v, np.ndarray)
