@@ -2,8 +2,8 @@
 
 ``R`` is a rotation and ``S`` is symmetric. In 2D the rotation is found by turning a
 "knob" -- the angle theta -- until ``R(theta)^T M`` is symmetric; that angle has a
-closed form (:func:`knob_angle`; the knob's quantities live in :mod:`polar2d.knob` and
-are imported here too). In any dimension Newton's iteration finds the
+closed form (:func:`polar2d.knob.knob_angle`; the knob's quantities live in
+:mod:`polar2d.knob`). In any dimension Newton's iteration finds the
 orthogonal factor (:func:`polar_newton`, in :mod:`polar2d.newton`).
 
 Every formula here first scales ``M`` by a power of two, ``2^-e M`` with the largest
@@ -17,27 +17,13 @@ import numpy.typing as npt
 from . import _polar_fast
 from ._validate import as_matrix, check_bool, check_choice
 from ._validate import check_tolerance as _check_tolerance
-from .knob import (
-    _knob_xy,
-    is_degenerate_knob,
-    knob_angle,
-    knob_matrix,
-    knob_residual,
-    knob_vector,
-    knob_verdict,
-)
+from .knob import _knob_xy
 from .linalg2 import det2_sign, pow2_scaled, scale_back
 from .newton import _polar_newton, polar_newton
 
 __all__ = [
     "polar",
     "polar_newton",
-    "knob_angle",
-    "knob_vector",
-    "knob_residual",
-    "knob_matrix",
-    "is_degenerate_knob",
-    "knob_verdict",
     "is_rotation",
     "is_symmetric",
 ]
@@ -146,7 +132,7 @@ def polar(
     2D closed form [1]_: write ``R^T M`` with ``c = cos(theta)``, ``s = sin(theta)`` and
     ask for its off-diagonal entries to agree; this gives
     ``s (m11 + m22) = c (m21 - m12)``, solved stably by ``atan2`` (see
-    :func:`knob_angle`) or by normalising ``[m11 + m22, m21 - m12]``. Then
+    :func:`polar2d.knob.knob_angle`) or by normalising ``[m11 + m22, m21 - m12]``. Then
     ``S = R^T M``. Both methods give ``trace(S) >= 0``; when ``det M > 0`` this makes
     ``S`` positive definite, the classical polar factor. When ``det M < 0`` no
     rotation gives a positive definite ``S``; the classical form uses a reflection.

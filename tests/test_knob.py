@@ -199,6 +199,7 @@ def test_degenerate_knob_batches_and_scales():
 def test_one_definition_re_exported_where_it_was():
     polar = importlib.import_module("polar2d.polar")  # p2.polar is the function
     for name in ("is_degenerate_knob", "knob_verdict", "knob_matrix", "knob_angle"):
-        assert getattr(polar, name) is getattr(knob, name) is getattr(p2, name)
+        assert getattr(knob, name) is getattr(p2, name)
+        assert not hasattr(polar, name)  # one home: polar2d.knob
     assert scene_knob.knob_verdict is knob.knob_verdict
     assert scene_knob.is_degenerate_knob is knob.is_degenerate_knob

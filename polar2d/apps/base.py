@@ -61,9 +61,10 @@ class App(W.VBox):
     title : str
         What it is called in text (``"Knob explorer"``).
     factory : str
-        The name of its factory function in its module (``"knob_explorer"``).
+        The name of its factory function in its module (default ``NAME_explorer``).
     css_class, canvas_class : str
-        Classes of the app and of its canvas (tests and styles find them).
+        Classes of the app and of its canvas, which tests and styles find (default
+        ``p2-NAME-explorer`` and ``p2-NAME-figure``).
     lesson : int
         The lesson whose main app it is, or 0.
     sweep : (key, start, stop) or None
@@ -98,8 +99,16 @@ class App(W.VBox):
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
-        if cls.__dict__.get("name"):
-            APPS[cls.name] = cls
+        name = cls.__dict__.get("name")
+        if name:  # what an app does not say is read off its name
+            for attr, default in (
+                ("factory", f"{name}_explorer"),
+                ("css_class", f"p2-{name}-explorer"),
+                ("canvas_class", f"p2-{name}-figure"),
+            ):
+                if attr not in cls.__dict__:
+                    setattr(cls, attr, default)
+            APPS[name] = cls
 
     @classmethod
     def factory_function(cls):

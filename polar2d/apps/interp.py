@@ -50,9 +50,6 @@ class InterpExplorer(App):
 
     name = "interp"
     title = "Interpolation explorer"
-    factory = "interp_explorer"
-    css_class = "p2-interp-explorer"
-    canvas_class = "p2-interp-figure"
     lesson = 3
     hint = "move t and play"
 

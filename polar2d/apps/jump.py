@@ -58,8 +58,6 @@ class KnobJumpExplorer(App):
     name = "jump"
     title = "Jump explorer"
     factory = "knob_jump_explorer"
-    css_class = "p2-jump-explorer"
-    canvas_class = "p2-jump-figure"
     lesson = 5
     sweep_what = "the entry across its range"
     hint = "slide the entry across the jump"

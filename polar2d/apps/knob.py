@@ -12,7 +12,7 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import HIGHLIGHT, ExactAngle, matrix_html, theta_slider
-from ..polar import knob_angle
+from ..knob import knob_angle
 from ..presets import PRESETS
 from ..scene.common import fmt
 from ..scene.knob import KnobScene
@@ -45,9 +45,6 @@ class KnobExplorer(App):
 
     name = "knob"
     title = "Knob explorer"
-    factory = "knob_explorer"
-    css_class = "p2-knob-explorer"
-    canvas_class = "p2-knob-figure"
     lesson = 2
     sweep = ("theta", -np.pi, np.pi)
     sweep_what = "θ from −180° to 180°"

@@ -17,7 +17,7 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import ExactAngle, theta_slider
-from ..polar import knob_angle
+from ..knob import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
@@ -99,7 +99,6 @@ class LectureDemo(App):
     title = "Lecture slide"
     factory = "lecture_demo"
     css_class = "p2-lecture"
-    canvas_class = "p2-lecture-figure"
     hint = "play t and turn θ"
     sweep_what = "t from 0 to 1 (θ stays where it is)"
 

@@ -33,9 +33,6 @@ class ReflectionExplorer(App):
 
     name = "reflection"
     title = "Reflection explorer"
-    factory = "reflection_explorer"
-    css_class = "p2-reflection-explorer"
-    canvas_class = "p2-reflection-figure"
     lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
     sweep_what = "nothing (one matrix)"

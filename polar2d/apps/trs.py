@@ -53,9 +53,6 @@ class TRSExplorer(App):
 
     name = "trs"
     title = "TRS explorer"
-    factory = "trs_explorer"
-    css_class = "p2-trs-explorer"
-    canvas_class = "p2-trs-figure"
     lesson = 4
     hint = "move t and type the keyframes"
 

@@ -6,7 +6,7 @@ from .. import shapes
 from ..interpolate import lerp
 from ..linalg2 import det2 as _det2
 from ..linalg2 import singular_kind
-from ..polar import knob_vector
+from ..knob import knob_vector
 from ..rotation import wrap_angle
 from ..style import ROLE
 from .core import Panel, Path, Poly, Text

@@ -9,7 +9,8 @@ import numpy as np
 
 from ..interpolate import interp_polar
 from ..linalg2 import det2
-from ..polar import knob_angle, polar
+from ..knob import knob_angle
+from ..polar import polar
 from ..rotation import angle, rotation
 from .knob import KnobScene
 
