@@ -4,9 +4,9 @@ import numpy as np
 
 from .. import shapes
 from ..interpolate import lerp
+from ..knob import knob_vector
 from ..linalg2 import det2 as _det2
 from ..linalg2 import singular_kind
-from ..knob import knob_vector
 from ..rotation import wrap_angle
 from ..style import ROLE
 from .core import Panel, Path, Poly, Text

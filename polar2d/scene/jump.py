@@ -8,8 +8,8 @@ form ``M = Q P`` and the halfway angle of a polar interpolation from R(90 degree
 import numpy as np
 
 from ..interpolate import interp_polar
-from ..linalg2 import det2
 from ..knob import knob_angle
+from ..linalg2 import det2
 from ..polar import polar
 from ..rotation import angle, rotation
 from .knob import KnobScene
