@@ -35,7 +35,8 @@ MATRIX_FORMAT = (
     "Matrix format: rows separated by ';', entries by ',' or spaces, e.g. "
     '"1,0;0,1" (identity), "0 -1; 1 0" (rotation by 90°), or numpy style '
     '"[[0,-1],[1,0]]". A 3x3 matrix is a homogeneous affine [[L, t], [0, 0, 1]]: '
-    '"1,0,2;0,1,1;0,0,1" translates by (2, 1); its last row must be 0,0,1.'
+    '"1,0,2;0,1,1;0,0,1" translates by (2, 1); its last row must be 0,0,1. Entries '
+    f"are at most {export.MAX_ENTRY:g} in size, as in the apps."
 )
 
 MATRIX_HINT = 'rows separated by ";", entries by ",", e.g. "0,-1;1,0"'
@@ -118,6 +119,9 @@ def parse_matrix(text: str) -> np.ndarray:
         )
     if not np.all(np.isfinite(M)):
         raise argparse.ArgumentTypeError(f"{text!r} has a NaN or infinite entry")
+    too_large = export.entry_message(M, shown(text))  # what the apps' inputs take, too
+    if too_large:
+        raise argparse.ArgumentTypeError(too_large)
     if M.shape == (3, 3) and not np.array_equal(M[2], [0.0, 0.0, 1.0]):
         raise argparse.ArgumentTypeError(
             f"{text!r}: the last row of a 3x3 affine matrix must be 0,0,1 "

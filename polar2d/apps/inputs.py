@@ -13,13 +13,14 @@ import numpy as np
 
 from ..controls import font
 from ..entry import parse_entry
+from ..export import MAX_ENTRY, entry_message
 from ..linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from ..presets import PRESETS, TRS_PRESETS
 from ..style import ROLE
 
 __all__ = ["MatrixInput", "AffineInput", "singular_message"]
 
-_MAX_ENTRY = 1e6
+_MAX_ENTRY = MAX_ENTRY
 
 
 def _num(x, digits=6):
@@ -48,14 +49,9 @@ def singular_message(M, name="M"):
     'M1 has an entry of 1e+300, larger than 1'
     """
     M = np.asarray(M, dtype=float)
-    if not np.isfinite(M).all():
-        return f"{name} has an entry that is not a finite number."
-    big = float(np.abs(M).max(initial=0.0))
-    if big > _MAX_ENTRY:
-        return (
-            f"{name} has an entry of {big:.3g}, larger than {_MAX_ENTRY:g}: too large to "
-            f"draw (the pictures take entries up to {_MAX_ENTRY:g}). Scale the matrix down."
-        )
+    too_large = entry_message(M, name)  # what the command line refuses, too
+    if too_large:
+        return too_large
     kind = singular_kind(M)
     if kind == "zero":
         return f"{name} is the zero matrix: it squashes the F to a point. Try another matrix."

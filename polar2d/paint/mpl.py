@@ -19,6 +19,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Polygon, Rectangle
 
 from ..scene.primitives import primitives, text_line_positions
+from ..scene.ticks import tick_labels
 from ..style import ROLE
 
 __all__ = ["figure", "paint_live", "background_png", "savefig", "FramePainter", "DPI"]
@@ -43,8 +44,8 @@ def _axes_for(fig, scene, panel):
     else:
         ax.set_xticks(panel.xticks)
         ax.set_yticks(panel.yticks)
-        ax.set_xticklabels([panel.tick_format.format(v + 0.0) for v in panel.xticks])
-        ax.set_yticklabels([panel.ytick_format.format(v + 0.0) for v in panel.yticks])
+        ax.set_xticklabels(tick_labels(panel.xticks, panel.tick_format))
+        ax.set_yticklabels(tick_labels(panel.yticks, panel.ytick_format))
         ax.tick_params(labelsize=st.tick * _PT, width=1.5, length=6, pad=4)
         for spine in ax.spines.values():
             spine.set_linewidth(1.5)

@@ -8,11 +8,15 @@ from ..polar import knob_vector
 from ..rotation import wrap_angle
 from ..style import ROLE
 from .core import Panel, Path, Poly, Text
+from .ticks import nice_limit, reference_scale, rescaled_text, short_number, tick_step
 
 __all__ = [
     "as_shape",
     "shape_items",
     "nice_limit",
+    "tick_step",
+    "reference_scale",
+    "rescaled_note",
     "fmt",
     "legend",
     "wrap_degrees",
@@ -73,28 +77,55 @@ def shape_items(shape, A, color, lw, fill_alpha=None, dash=None):
     return [Path(shapes.transform(A, p), color, lw, dash=dash) for p in base]
 
 
+def circle_reference(size, style):
+    """The grey unit circle behind an ellipse of radius ``size``, and its scale.
+
+    Where the ellipse is more than 100 times larger or smaller, the circle is drawn
+    rescaled by a power of ten, and a note says so. Returns ``(items, scale)``.
+    """
+    k = reference_scale(size)
+    items = [Path(k * UNIT_CIRCLE, ROLE["grid"], style.lw_ref)]
+    if k != 1.0:
+        items.append(rescaled_note("circle", k, style, why=False))
+    return items, k
+
+
 def shape_extent(shape, A):
     kind, base = shape
     pts = base if kind == "polygon" else np.vstack(base)
     return float(np.abs(shapes.transform(A, pts)).max(initial=0.0))
 
 
-def nice_limit(r, step=0.5, minimum=1.2):
-    """A half-width with room to spare, rounded up to ``step`` (limits rarely change)."""
-    r = max(float(r) * 1.12, minimum)
-    return step * np.ceil(r / step - 1e-9)
-
-
-def tick_step(half):
-    return 0.5 if half <= 1.6 else (1.0 if half <= 4 else 2.0 if half <= 8 else 5.0)
-
-
 def fmt(x, digits=2):
-    """A readout number: fixed digits, no ``-0.00``."""
+    """A readout number: fixed digits, no ``-0.00``; from 10000 on as ``1.235e6``.
+
+    >>> fmt(-0.001), fmt(2.5, 3), fmt(1234567.0, 3), fmt(-25000.0)
+    ('0.00', '2.500', '1.235e6', '-2.50e4')
+    """
     x = float(x)
     if abs(x) < 0.5 * 10.0**-digits:
         x = 0.0
+    if abs(x) >= 1e4:  # a readout stays as short as a small number's
+        return short_number(x, digits, strip=False)
     return f"{x:.{digits}f}"
+
+
+def rescaled_note(what, factor, style, why=True):
+    """The panel's note that a reference (``what``) is drawn ``factor`` times its size.
+
+    Bottom right, inside the panel; see :func:`polar2d.scene.ticks.reference_scale`.
+    """
+    return Text(
+        0.98,
+        0.03,
+        rescaled_text(what, factor, why),
+        ROLE["text"],
+        style.tick,
+        ha="right",
+        va="bottom",
+        bold=True,
+        frame=True,
+    )
 
 
 def legend(panel, entries, size, y=-0.10, x=0.0, gap=0.06):

@@ -17,6 +17,8 @@ place data coordinates with :meth:`Panel.to_pixels`, so they agree to the pixel.
 
 import numpy as np
 
+from .ticks import ticks
+
 __all__ = ["Poly", "Path", "Dots", "Text", "Arrow", "Panel", "Scene"]
 
 # what painters paint is in :mod:`.primitives`
@@ -177,15 +179,16 @@ class Panel:
     def square(self, half, center=(0.0, 0.0), step=None):
         """Equal scale on both axes: the shorter side spans ``center +- half``.
 
-        With ``step``, ticks every ``step`` from the centre outwards.
+        With ``step``, ticks at multiples of ``step`` (at most
+        :data:`~polar2d.scene.ticks.MAX_TICKS` an axis: :func:`~polar2d.scene.ticks.ticks`).
         """
         x, y, w, h = self.rect
         cx, cy = map(float, center)
         hx, hy = (half * w / h, half) if w >= h else (half, half * h / w)
         self.xlim, self.ylim = (cx - hx, cx + hx), (cy - hy, cy + hy)
         if step:
-            self.xticks = tuple(_ticks(self.xlim, step))
-            self.yticks = tuple(_ticks(self.ylim, step))
+            self.xticks = ticks(self.xlim, step)
+            self.yticks = ticks(self.ylim, step)
         return self
 
     def to_pixels(self, P):
@@ -215,11 +218,6 @@ class Panel:
     def axes_key(self):
         """What the static picture of this panel depends on (besides static items)."""
         return (self.rect, self.xlim, self.ylim, self.xticks, self.yticks, self.title)
-
-
-def _ticks(lim, step):
-    lo = np.ceil(lim[0] / step - 1e-9) * step
-    return [round(v, 10) for v in np.arange(lo, lim[1] + 1e-9, step)]
 
 
 class Scene:

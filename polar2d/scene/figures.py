@@ -15,6 +15,7 @@ from ..style import ROLE
 from .common import UNIT_CIRCLE, fmt, legend, nice_limit, tick_step
 from .core import Dots, Panel, Path, Scene, Text
 from .interp import ellipse_items
+from .ticks import ticks
 
 __all__ = ["StretchEllipseScene", "NewtonScene", "newton_errors"]
 
@@ -208,8 +209,8 @@ class NewtonScene:
                 title="Newton: X ← (X + X⁻ᵀ)/2",
                 xlabel="step k",
                 ylabel="error (log scale)",
-                xticks=k if len(k) <= 12 else k[::2],
-                yticks=np.arange(-16.0, top + 0.5, 4.0 if top < 4 else 8.0),
+                xticks=ticks((0, self.steps), 1.0),
+                yticks=ticks((-16.0, top + 0.5), 4.0 if top < 4 else 8.0, most=8),
             ),
         )
         p.ytick_format = "$10^{{{:.0f}}}$"

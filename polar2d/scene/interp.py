@@ -29,6 +29,7 @@ from .common import (
     titled_panel,
 )
 from .core import Arrow, Dots, Panel, Path, Scene, Text
+from .ticks import nice_range, ticks
 
 __all__ = ["InterpScene", "INTERP_LAYOUT", "collapse_kind", "ellipse_items"]
 
@@ -162,7 +163,7 @@ class InterpScene(BlendScene):
             _lerp=lerps,
             _polar=polars,
             _want_half=nice_limit(ext),
-            _want_det=(float(d.min()), float(d.max())),
+            _want_det=nice_range(d.min(), d.max()),
             _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
         )
 
@@ -189,18 +190,13 @@ class InterpScene(BlendScene):
             self._half = half
             for p in (self.p_lerp, self.p_polar):
                 p.square(half, step=tick_step(half))
-        # limits rounded to a quarter, so a drag of M1 rarely changes the axes
-        dmin, dmax = self._want_det
-        lo = min(0.0, np.floor(dmin * 4.0) / 4.0)
-        hi = max(np.ceil(dmax * 4.0) / 4.0, 0.25)
+        # limits rounded to a quarter (or finer, for tiny areas): a drag rarely moves them
+        lo, hi = self._want_det
         dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
         if dlim != self._dlim:
             self._dlim = dlim
             self.p_det.ylim = dlim
-            step = tick_step(0.5 * (hi - lo))
-            self.p_det.yticks = tuple(
-                np.arange(np.ceil(dlim[0] / step) * step, dlim[1], step).round(6)
-            )
+            self.p_det.yticks = ticks(dlim, tick_step(0.5 * (hi - lo)))
             self.p_det.zero_line = lo < 0 < hi or lo == 0.0
         if self.p_stretch is not None and self._want_shalf != self._shalf:
             self._shalf = self._want_shalf

@@ -26,12 +26,15 @@ from .common import (
     knob_vector,
     legend,
     nice_limit,
+    reference_scale,
+    rescaled_note,
     shape_extent,
     shape_items,
     tick_step,
     wrap_degrees,
 )
 from .core import Arrow, Dots, Panel, Path, Text
+from .ticks import ticks
 
 __all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT"]
 
@@ -74,6 +77,10 @@ class KnobScene:
     M, theta, theta_star, residual, degenerate, verdict
     A : ndarray
         ``R(theta)^T M``, what the readouts show; ``S`` the polar factor of M.
+    ref_scale : float
+        1, or the power of ten that the F and R(theta) F are drawn at where M F is
+        more than 100 times larger or smaller than the F (the panel says so). The
+        axes are always M's own units, so a drag of a column tip means what it shows.
     """
 
     def __init__(
@@ -172,6 +179,8 @@ class KnobScene:
     def _compute(self, M, theta):
         """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
         verdict = knob_verdict(M, theta, step=self.step)
+        size, ref = shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2))
+        ref_scale = reference_scale(size, ref)
         return dict(
             M=M,
             theta=theta,
@@ -183,10 +192,10 @@ class KnobScene:
             verdict=verdict,
             # a zero reached to the slider's step, not exactly: the residual is not 0
             to_step=verdict in ("polar", "half-turn") and knob_verdict(M, theta) != verdict,
+            # F and R(theta) F drawn at this power of ten where M F is far larger or smaller
+            ref_scale=ref_scale,
             # limits: rounded, changed only when M needs more room
-            _want_half=nice_limit(
-                max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2)))
-            ),
+            _want_half=nice_limit(max(size, ref_scale * ref)),
             _want_top=nice_limit(float(np.hypot(*knob_vector(M))), step=0.5, minimum=0.5),
         )
 
@@ -199,18 +208,19 @@ class KnobScene:
             self._top = top
             p = self.p_res
             p.ylim = (-top, top)
-            step = tick_step(top) if top > 1 else 0.5
-            k = int(np.floor(top / step + 1e-9))  # ticks from 0 outwards: 0 is labelled
-            p.yticks = tuple(round(j * step, 10) for j in range(-k, k + 1))
+            p.yticks = ticks((-top, top), tick_step(top))  # multiples of the step: 0 is one
 
     # -- items
     def _build_live(self):
         st, M = self.style, self.M
         lw = st.lw
         a, r, c = self.p_shape, self.p_res, self.p_circ
-        a.live[:] = shape_items(self.shape, np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
+        k = self.ref_scale  # 1 unless M F is far larger or smaller than the F
+        a.live[:] = shape_items(self.shape, k * np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
         a.live += shape_items(self.shape, M, ROLE["M"], lw, fill_alpha=0.35)
-        a.live += shape_items(self.shape, rotation(self.theta), ROLE["rot"], lw)
+        a.live += shape_items(self.shape, k * rotation(self.theta), ROLE["rot"], lw)
+        if k != 1.0:
+            a.live.append(rescaled_note("F, R(θ)F", k, st))
         # M's columns: where M sends e1 and e2 (drag their tips to change M)
         for j, name in enumerate(("Me₁", "Me₂")):
             tip = M[:, j]

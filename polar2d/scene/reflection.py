@@ -19,12 +19,14 @@ from ..polar import polar
 from ..rotation import angle
 from ..style import ROLE
 from .common import (
-    UNIT_CIRCLE,
     as_shape,
+    circle_reference,
     det2,
     fmt,
     legend,
     nice_limit,
+    reference_scale,
+    rescaled_note,
     shape_extent,
     shape_items,
     tick_step,
@@ -33,8 +35,6 @@ from .core import Panel, Path, Scene, Text
 from .interp import ellipse_items
 
 __all__ = ["ReflectionScene", "REFLECTION_LAYOUT"]
-
-_CIRCLE = UNIT_CIRCLE
 
 #: panel rectangles (pixels) of the explorer, 1800 x 720; ``*_text`` are text anchors
 REFLECTION_LAYOUT = {
@@ -66,6 +66,9 @@ class ReflectionScene:
     theta_R : float
         The angle of R (degrees); ``mirror_deg`` the direction of Q's mirror line
         (degrees in [0, 180)), or None when Q is a rotation.
+    ref_scale : float
+        1, or the power of ten that F, R F and Q F are drawn at where M F is more than
+        100 times larger or smaller than the F (the panels say so).
     """
 
     def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None):
@@ -77,8 +80,6 @@ class ReflectionScene:
         self.p_S = s.add("refl_S", Panel(layout["S"], title="S (symmetric)"))
         self.p_refl = s.add("refl_refl", Panel(layout["refl"], title="M = Q P, Q a reflection"))
         self.p_P = s.add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
-        for p in (self.p_S, self.p_P):
-            p.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
         for p, name in ((self.p_rot, "R F"), (self.p_refl, "Q F")):
             legend(
                 p,
@@ -86,7 +87,7 @@ class ReflectionScene:
                 st.label,
                 y=-0.1,
             )
-        self._half = self._shalf = None
+        self._half = self._shalf = self._circle = None
         self.update(M=M)
 
     def state(self):
@@ -121,10 +122,14 @@ class ReflectionScene:
             w, V = np.linalg.eigh(0.5 * (Q + Q.T))
             v = V[:, int(np.argmax(w))]
             new["mirror_deg"] = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
-        ext = max(shape_extent(self.shape, A) for A in (M, R, Q, np.eye(2)))
-        new["_want_half"] = nice_limit(ext)
-        ev = np.abs(np.concatenate([new["eig_S"], new["eig_P"]]))
-        new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
+        # the F, R F and Q F drawn at this power of ten where M F is far larger or smaller
+        size = shape_extent(self.shape, M)
+        k = new["ref_scale"] = reference_scale(size, shape_extent(self.shape, np.eye(2)))
+        ext = max(k * shape_extent(self.shape, A) for A in (R, Q, np.eye(2)))
+        new["_want_half"] = nice_limit(max(size, ext))
+        ev = float(np.abs(np.concatenate([new["eig_S"], new["eig_P"]])).max())
+        new["_want_shalf"] = nice_limit(ev, minimum=1.1)
+        new["_want_circle"] = ev
         return new
 
     def _fit_axes(self):
@@ -136,19 +141,27 @@ class ReflectionScene:
             self._shalf = self._want_shalf
             for p in (self.p_S, self.p_P):
                 p.square(self._shalf)
+        items, k = circle_reference(self._want_circle, self.style)
+        if k != self._circle:  # the unit circle behind both ellipses, maybe rescaled
+            self._circle = k
+            for p in (self.p_S, self.p_P):
+                p.static[:] = list(items)
+            self.scene.restatic()
 
     # -- items
-    def _shapes(self, panel, U):
-        st = self.style
-        items = shape_items(self.shape, np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
+    def _shapes(self, panel, U, name):
+        st, k = self.style, self.ref_scale
+        items = shape_items(self.shape, k * np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
         items += shape_items(self.shape, self.M, ROLE["M"], st.lw, fill_alpha=0.35)
-        items += shape_items(self.shape, U, ROLE["rot"], st.lw)
+        items += shape_items(self.shape, k * U, ROLE["rot"], st.lw)
+        if k != 1.0:
+            items.append(rescaled_note(f"F, {name}", k, st))
         panel.live[:] = items
 
     def _build_live(self):
         st = self.style
-        self._shapes(self.p_rot, self.R)
-        self._shapes(self.p_refl, self.Q)
+        self._shapes(self.p_rot, self.R, "R F")
+        self._shapes(self.p_refl, self.Q, "Q F")
         if self.mirror_deg is not None:
             a = np.radians(self.mirror_deg)
             u = 2 * self._half * np.array([np.cos(a), np.sin(a)])

@@ -86,8 +86,7 @@ class TRSScene(BlendScene):
         self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
         self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
         self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
-        self.p_S.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
-        self._shalf = None
+        self._shalf = self._circle = None
         legend(
             self.p_lerp,
             [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
@@ -124,8 +123,9 @@ class TRSScene(BlendScene):
             _angles=(float(keys.theta0), float(keys.theta1)),
         )
         _, new["R_trs"], new["scales"] = decompose_trs(A1)
-        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)]))
-        new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
+        ev = float(np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)])).max())
+        new["_want_shalf"] = nice_limit(ev, minimum=1.1)
+        new["_want_circle"] = ev
         new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
         return new
 
@@ -150,6 +150,11 @@ class TRSScene(BlendScene):
         if self._want_shalf != self._shalf:
             self._shalf = self._want_shalf
             self.p_S.square(self._shalf)
+        items, k = common.circle_reference(self._want_circle, self.style)
+        if k != self._circle:  # the unit circle behind S_t, maybe rescaled
+            self._circle = k
+            self.p_S.static[:] = items
+            self.scene.restatic()
 
     def _compute_t(self, attrs, A0, A1, t):
         keys = attrs["keys"]
