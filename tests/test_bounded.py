@@ -1,0 +1,196 @@
+"""Every matrix an input or the command line accepts draws in bounded time and memory.
+
+Each app's extremes (``tests/bounded_child.py``) and each command line below run in a
+child process with a wall-clock limit and an address-space limit of 3 GB: a
+regression (a tick every few units of a 1e6 axis, a 33 GiB grid) fails here instead
+of hanging the suite or the machine. The child measures every step; the table is
+printed (``pytest -s``). On a quiet machine a step takes well under 1 s; the bound
+asserted is generous, as the machine may be shared, and the time limit is the guard.
+"""
+
+import functools
+import json
+import os
+import resource
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from polar2d.apps import APPS
+from polar2d.scene.ticks import MAX_TICKS
+
+from . import bounded_child as child
+
+ROOT = Path(__file__).resolve().parents[1]
+MEMORY = 3 << 30  # bytes of address space a child may map
+APP_TIMEOUT = 300.0  # seconds for one app's whole run (a few dozen steps)
+CLI_TIMEOUT = 120.0  # seconds for one export of five frames
+STEP_SECONDS = 5.0  # generous: a step takes well under 1 s on a quiet machine
+LABEL_CHARS = 7  # the longest tick label ("-1.5e-6")
+
+
+def _limits():
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
+
+
+def run_child(*args, timeout):
+    """``python -m tests.bounded_child ARGS`` under the limits: (its JSON, its stderr)."""
+    env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=str(ROOT))
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "tests.bounded_child", *args],
+            cwd=ROOT,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            preexec_fn=_limits,
+        )
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{' '.join(args)} did not finish within {timeout:g} s")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return json.loads(proc.stdout.strip().splitlines()[-1]), proc.stderr
+
+
+@functools.cache
+def run_app(name):
+    """One app's run of its extremes (each app runs once, whatever tests read it)."""
+    return run_child(name, timeout=APP_TIMEOUT)[0]
+
+
+def _table(title, rows):
+    print(f"\n{title}")
+    for label, seconds, extra in rows:
+        print(f"  {seconds:7.3f} s  {label}  {extra}")
+
+
+def _step(steps, label):
+    found = [s for s in steps if s["step"] == label]
+    assert found, f"no step {label!r}"
+    return found[0]
+
+
+#: (step, "notes" or "messages", text that must be there); a note says a reference
+#: is drawn rescaled, a message says why an input was refused
+EXPECTED = {
+    "knob": [
+        ("±1e6: M.m22 = 1e+06", "notes", "F, R(θ)F drawn ×1e6 to be seen"),
+        ("1e-6 I: M.m22 = 1e-06", "notes", "F, R(θ)F drawn ×1e-6 to fit"),
+        ("mixed 1e6/1e-6: M.m22 = 0.1", "notes", "drawn ×1e5 to be seen"),
+        ("too large: M.m11 = 1.5e+06", "messages", "too large to draw"),
+    ],
+    "interp": [("too large: M1.m11 = 1.5e+06", "messages", "too large to draw")],
+    "trs": [
+        ("±1e6 moved 1e6: A1.ty = -1e+06", "notes", "circle ×1e6"),
+        ("too large: A1.m11 = 1.5e+06", "messages", "too large to draw"),
+    ],
+    "reflection": [
+        ("±1e6", "notes", "F, R F drawn ×1e6 to be seen"),
+        ("±1e6", "notes", "F, Q F drawn ×1e6 to be seen"),
+        ("±1e6", "notes", "circle ×1e6"),
+        ("1e-6 I", "notes", "F, R F drawn ×1e-6 to fit"),
+        ("too large: M.m11 = 1.5e+06", "messages", "too large to draw"),
+    ],
+    "lecture": [
+        ("limit: custom", "notes", "F, R(θ)F drawn ×1e6 to be seen"),
+        ("1e-6 pair: custom", "notes", "F, R(θ)F drawn ×1e-6 to fit"),
+        ("1e10: custom", "messages", "M1 has an entry of 1e+10, larger than 1e+06"),
+    ],
+    "jump": [],
+    "view3d": [],
+}
+
+
+#: steps whose matrix is drawn, with no message: the ends of the accepted range
+ACCEPTED = {
+    "interp": ["±1e6: M1", "1e-6 I: M1", "mixed 1e6/1e-6: M1", "fine stretch: M1"],
+    "lecture": ["limit: custom", "±1e6: custom", "1e-6 pair: custom", "fine stretch: custom"],
+    "reflection": ["±1e6", "-1e6 I", "1e-6 I", "mixed 1e6/1e-6", "flip 1e6"],
+    "knob": ["±1e6: M.m22 = 1e+06", "1e-6 I: M.m22 = 1e-06", "flat: M.m11 = 1e+06"],
+    "trs": ["±1e6 moved 1e6: A1.ty = -1e+06", "1e-6 moved 1e6: A1.ty = 1e+06"],
+}
+
+
+def test_every_registered_app_has_its_extremes():
+    assert set(APPS) == set(EXPECTED)
+    assert all(hasattr(child, f"steps_{name}") for name in APPS)
+
+
+@pytest.mark.parametrize("name", sorted(APPS))
+def test_the_extremes_of_every_input_draw_in_bounded_time(name):
+    result = run_app(name)
+    steps = result["steps"]
+    _table(
+        f"{name}: built in {result['build']:.3f} s; each step",
+        [(s["step"], s["seconds"], f"ticks {s['ticks']} {s['notes']}") for s in steps],
+    )
+    times = np.array([s["seconds"] for s in steps])
+    print(
+        f"  {name}: {len(steps)} steps, median {np.median(times):.3f} s, max {times.max():.3f} s"
+    )
+    assert len(steps) >= 6
+    assert [s["step"] for s in steps if s["seconds"] > STEP_SECONDS] == []
+    # tick locators with a bounded count, labels that stay short
+    assert max(s["ticks"] for s in steps) <= MAX_TICKS
+    assert max(s["label"] for s in steps) <= LABEL_CHARS
+    # nothing beyond the inputs' range is ever shown: it is refused, with a message
+    for s in steps:
+        if s["matrix"] is not None:
+            assert np.abs(s["matrix"]).max() <= child.BIG, s["step"]
+    for label in ACCEPTED.get(name, []):
+        assert _step(steps, label)["messages"] == [], label
+    for label, where, text in EXPECTED[name]:
+        found = _step(steps, label)[where]
+        assert any(text in item for item in found), (label, found)
+    if name in ("interp", "jump", "view3d"):  # no fixed-size reference in these pictures
+        assert all(s["notes"] == [] for s in steps)
+    if name in ("jump", "view3d"):  # sliders within their ranges and presets: no refusal
+        assert all(s["messages"] == [] for s in steps)
+
+
+def test_drags_to_the_corner_grow_the_matrix_until_the_input_refuses_it():
+    """Four drags from 5e5: the axes refit after each, and the entry beyond 1e6 is refused."""
+    result = run_app("knob")
+    drags = [_step(result["steps"], f"5e5: drag {k} to the corner") for k in range(1, 5)]
+    m11 = [d["matrix"][0][0] for d in drags]
+    assert m11[0] > 5e5 and all(v <= child.BIG for v in m11)
+    refused = [d for d in drags if any("too large" in m for m in d["messages"])]
+    assert refused, [d["messages"] for d in drags]
+
+
+CLI_CASES = {
+    "default (rotation 90°)": [],
+    "1000 I": ["--to", "1000,0;0,1000"],
+    "±1e6": ["--to", "1e6,-1e6;1e6,1e6"],
+    "1e-6 pair": ["--from", "1e-6,0;0,1e-6", "--to", "0,-1e-6;1e-6,0"],
+    "mixed 1e-6 -> 1e6": ["--from", "1e-6,0;0,1e-6", "--to", "1e6,0;0,1e6"],
+    "affine, moved 1e6": ["--to", "1e6,0,1e6;0,1e6,-1e6;0,0,1"],
+}
+FRAMES = 5
+
+
+def test_the_command_line_draws_its_extremes_in_the_usual_time_a_frame(tmp_path):
+    per_frame = {}
+    for k, (name, args) in enumerate(CLI_CASES.items()):
+        for suffix in (".gif", ".html") if k == 2 else (".gif",):
+            out = tmp_path / f"case{k}{suffix}"
+            argv = ["animate", *args, "--frames", str(FRAMES), "-o", str(out)]
+            result, _ = run_child("cli", *argv, timeout=CLI_TIMEOUT)
+            assert result["status"] == 0 and out.stat().st_size > 1000, name
+            per_frame[f"{name} {suffix}"] = result["seconds"] / FRAMES
+    _table("command line: seconds a frame", [(n, s, "") for n, s in per_frame.items()])
+    usual = per_frame["default (rotation 90°) .gif"]
+    ratios = {name: s / usual for name, s in per_frame.items()}
+    assert max(ratios.values()) < 5.0, ratios
+
+
+def test_the_command_line_refuses_an_entry_it_cannot_draw(tmp_path):
+    out = tmp_path / "big.gif"
+    for matrix in ("1e7,0;0,1", "1e300,0;0,1e300"):
+        result, stderr = run_child("cli", "animate", "--to", matrix, "-o", str(out), timeout=60)
+        assert result["status"] == 2 and not out.exists()
+        assert "larger than 1e+06: too large to draw" in stderr
+        assert result["seconds"] < STEP_SECONDS
