@@ -105,6 +105,14 @@ def _drags(case, app, panel, matrix, n=4):
         yield f"{case}: drag {k + 1} to the corner", drag
 
 
+def _drag_series(app, preset, big, panel, matrix):
+    """Four drags from a preset (``preset()`` shows it), then four from 5e5 I (``big()``)."""
+    yield "preset", preset
+    yield from _drags("preset", app, panel, matrix)
+    yield "5e5", big
+    yield from _drags("5e5", app, panel, matrix)
+
+
 def _t_steps(case, app):
     for t in (0.5, 1.0, 0.0):
         yield f"{case}: t = {t}", lambda t=t: setattr(app.t, "value", t)
@@ -116,10 +124,13 @@ def steps_knob(app):
         yield f"{name}: theta + 5", lambda: app.hotkey_widget.press("ArrowUp")
         yield f"{name}: snap", lambda: app.hotkey_widget.press("s")
     yield from _type("too large", app.matrix, TOO_LARGE)
-    yield "preset", lambda: setattr(app.matrix.preset, "value", "rotation + stretch")
-    yield from _drags("preset", app, lambda: app.model.p_shape, lambda: app.model.M)
-    yield "5e5", lambda: app.matrix.set_value(5e5 * np.eye(2))
-    yield from _drags("5e5", app, lambda: app.model.p_shape, lambda: app.model.M)
+    yield from _drag_series(
+        app,
+        lambda: setattr(app.matrix.preset, "value", "rotation + stretch"),
+        lambda: app.matrix.set_value(5e5 * np.eye(2)),
+        lambda: app.model.p_shape,
+        lambda: app.model.M,
+    )
 
 
 def steps_interp(app):
@@ -136,10 +147,13 @@ def steps_interp(app):
     yield "fine stretch: M1", lambda: app.end.set_value(FINE_STRETCH)
     yield from _t_steps("fine stretch", app)
     yield from _type("too large", app.end, TOO_LARGE)
-    yield "preset", lambda: setattr(app.end.preset, "value", "rotation 90°")
-    yield from _drags("preset", app, lambda: app.model.p_polar, lambda: app.model.M1)
-    yield "5e5", lambda: app.end.set_value(5e5 * np.eye(2))
-    yield from _drags("5e5", app, lambda: app.model.p_polar, lambda: app.model.M1)
+    yield from _drag_series(
+        app,
+        lambda: setattr(app.end.preset, "value", "rotation 90°"),
+        lambda: app.end.set_value(5e5 * np.eye(2)),
+        lambda: app.model.p_polar,
+        lambda: app.model.M1,
+    )
 
 
 def steps_trs(app):
@@ -185,11 +199,13 @@ def steps_lecture(app):
         yield from _t_steps(name, app)
         yield f"{name}: theta + 5", lambda: app.hotkey_widget.press("ArrowUp")
         yield f"{name}: snap", lambda: app.hotkey_widget.press("s")
-    yield "preset", lambda: app.hotkey_widget.press("3")
-    knob = app.model.knob
-    yield from _drags("preset", app, lambda: knob.p_shape, lambda: app.M)
-    yield "5e5", _custom(app, "1, 0; 0, 1", "5e5, 0; 0, 5e5")
-    yield from _drags("5e5", app, lambda: knob.p_shape, lambda: app.M)
+    yield from _drag_series(
+        app,
+        lambda: app.hotkey_widget.press("3"),
+        _custom(app, "1, 0; 0, 1", "5e5, 0; 0, 5e5"),
+        lambda: app.model.knob.p_shape,
+        lambda: app.M,
+    )
 
 
 def steps_jump(app):
