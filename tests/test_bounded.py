@@ -18,9 +18,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from polar2d.apps import APPS
-from polar2d.scene.ticks import MAX_TICKS
+from polar2d.scene.ticks import (
+    MAX_TICKS,
+    nice_at_least,
+    nice_limit,
+    reference_scale,
+    tick_labels,
+    tick_step,
+    ticks,
+)
 
 from . import bounded_child as child
 
@@ -194,3 +204,69 @@ def test_the_command_line_refuses_an_entry_it_cannot_draw(tmp_path):
         assert result["status"] == 2 and not out.exists()
         assert "larger than 1e+06: too large to draw" in stderr
         assert result["seconds"] < STEP_SECONDS
+
+
+# --------------------------------------------------------------------------- the locator
+
+
+def _evenly_spaced_inside(values, lo, hi):
+    ulp = np.spacing(max(abs(lo), abs(hi)))  # far from 0, a few ulp of float noise
+    tol = 8 * ulp + 1e-9 * (hi - lo)  # a tick within a billionth of the axis: on it
+    assert all(lo - tol <= v <= hi + tol for v in values)
+    if len(values) > 2:
+        gaps = np.diff(values)
+        np.testing.assert_allclose(gaps, gaps[0], rtol=1e-6, atol=8 * ulp)
+
+
+@settings(max_examples=300, deadline=None)
+@given(span=st.floats(1e-6, 2e12), below=st.floats(0.0, 1.0), step=st.floats(1e-9, 1e3))
+def test_ticks_are_few_short_multiples_of_a_step_for_any_range(span, below, step):
+    """Every axis the scenes draw holds 0 (squares about 0, det from 0, the TRS origin),
+    and its step is a nice number, however small (a wider one is taken when too small)."""
+    lo, hi = -below * span, (1.0 - below) * span
+    values = ticks((lo, hi), nice_at_least(step))
+    assert len(values) <= MAX_TICKS
+    _evenly_spaced_inside(values, lo, hi)
+    labels = tick_labels(values)
+    assert all(len(s) <= LABEL_CHARS for s in labels) and len(set(labels)) == len(labels)
+
+
+@settings(max_examples=100, deadline=None)
+@given(lo=st.floats(-1e9, 1e9), span=st.floats(1e-3, 1e3), step=st.floats(1e-6, 1.0))
+def test_ticks_far_from_zero_stay_exact_and_their_labels_distinct(lo, span, step):
+    values = ticks((lo, lo + span), step)
+    assert len(values) <= MAX_TICKS
+    _evenly_spaced_inside(values, lo, lo + span)
+    labels = tick_labels(values)
+    assert len(set(labels)) == len(labels)
+
+
+@pytest.mark.parametrize("half", [1e-6, 3e-5, 0.004, 0.3, 1.2, 7.0, 24.0, 130.0, 1.12e6, 1e12])
+def test_a_square_axis_gets_three_to_nine_ticks_at_any_size(half):
+    values = ticks((-half, half), tick_step(half))
+    assert 3 <= len(values) <= 9 and 0.0 in values
+
+
+def test_the_lessons_steps_are_as_they_were():
+    old = {1.2: 0.5, 1.6: 0.5, 2.5: 1.0, 4.0: 1.0, 6.0: 2.0, 8.0: 2.0, 12.0: 5.0, 22.5: 5.0}
+    assert {h: tick_step(h) for h in old} == old
+    # half-widths rounded up to 0.5 below 500, as the pictures have always had them
+    assert [float(nice_limit(r)) for r in (0.3, 1.0, 2.9, 10.0, 300.0)] == [
+        1.5,
+        1.5,
+        3.5,
+        11.5,
+        336.0,
+    ]
+
+
+@pytest.mark.parametrize("size", [1e-6, 1e-3, 0.5, 3.0, 90.0, 2e3, 1e6])
+def test_a_reference_is_rescaled_only_when_far_from_the_shapes(size):
+    k = reference_scale(size)
+    if 0.01 <= size <= 100:
+        assert k == 1.0
+    else:
+        assert k * 1.0 <= size < 10 * k  # a power of ten, never larger than the shapes
+        assert np.log10(k) == round(np.log10(k))
+    half = nice_limit(max(size, k))
+    assert size * 1.12 <= half <= 1.6 * max(size * 1.12, 1.2)  # the shapes fill the view

@@ -101,7 +101,8 @@ def ticks(lim, step, most=MAX_TICKS):
     if (hi - lo) / step >= most:  # too many: the smallest nice step that gives few enough
         step = max(step, nice_at_least((hi - lo) / (most - 1)))
     k0, k1 = int(np.ceil(lo / step - 1e-9)), int(np.floor(hi / step + 1e-9))
-    return tuple(_clean(k * step) for k in range(k0, k1 + 1))
+    digits = max(0, 12 - int(np.floor(np.log10(step))))  # float noise goes, the step stays
+    return tuple(float(round(k * step, digits)) + 0.0 for k in range(k0, k1 + 1))
 
 
 def short_number(x, digits=2, strip=True):
@@ -132,9 +133,14 @@ def tick_labels(values, fmt="{:g}"):
         return [fmt.format(v) for v in values]
     big = max((abs(v) for v in values), default=0.0)
     small = min((abs(v) for v in values if v), default=1.0)
-    if big < 1e4 and small >= 1e-3:
-        return [fmt.format(v) for v in values]
-    return [fmt.replace("{:g}", "{}").format(short_number(v)) for v in values]
+    labels = [fmt.format(v) for v in values]
+    if big < 1e4 and small >= 1e-3 and len(set(labels)) == len(labels):
+        return labels
+    for digits in range(2, 16):  # more digits only where two labels would read the same
+        labels = [fmt.replace("{:g}", "{}").format(short_number(v, digits)) for v in values]
+        if len(set(labels)) == len(labels):
+            break
+    return labels
 
 
 def nice_limit(r, step=0.5, minimum=1.2):
