@@ -87,8 +87,7 @@ class TRSScene(BlendScene):
         self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
         self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
         self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
-        self.p_S.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
-        self._shalf = None
+        self._shalf = self._circle = None
         legend(
             self.p_lerp,
             [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
@@ -129,8 +128,9 @@ class TRSScene(BlendScene):
         new["gram_trs"] = G = new["R_trs"].T @ new["R_trs"]
         new["trs_is_rotation"] = bool(abs(G[0, 1]) <= 1e-9)
         new["theta_polar"] = float(keys.theta1)  # the angle of R_polar
-        ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)]))
-        new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
+        ev = float(np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)])).max())
+        new["_want_shalf"] = nice_limit(ev, minimum=1.1)
+        new["_want_circle"] = ev
         new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
         return new
 
@@ -155,6 +155,11 @@ class TRSScene(BlendScene):
         if self._want_shalf != self._shalf:
             self._shalf = self._want_shalf
             self.p_S.square(self._shalf)
+        items, k = common.circle_reference(self._want_circle, self.style)
+        if k != self._circle:  # the unit circle behind S_t, maybe rescaled
+            self._circle = k
+            self.p_S.static[:] = items
+            self.scene.restatic()
 
     # -- items
     def _frame_items(self, panel, frames, current, color):
