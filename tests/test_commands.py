@@ -153,3 +153,27 @@ def test_readme_lessons_commands_run(tmp_path, monkeypatch, capsys):
         assert sorted(p.name for p in folder.iterdir()) == sorted(
             p.name for p in (ROOT / "notebooks").glob("*.ipynb")
         )
+
+
+def test_readme_page_commands_run(tmp_path, monkeypatch, capsys):
+    # in-process: tests/test_cli_page.py checks every app's page and the refusals
+    from polar2d.__main__ import main
+
+    lines = [
+        ln.split("#")[0].strip()
+        for ln in README.splitlines()
+        if ln.startswith(".venv/bin/python -m polar2d page")
+    ]
+    assert len(lines) >= 2, "the README shows how to list the apps and write a page"
+    monkeypatch.chdir(tmp_path)
+    for line in lines:
+        args = shlex.split(line)[3:]
+        if "--list" not in args:
+            args += ["--frames", "3"]  # the README's page, with fewer frames
+        assert main(args) == 0, line
+        out = capsys.readouterr().out
+        if "-o" in args:
+            page = tmp_path / args[args.index("-o") + 1]
+            assert page.is_file() and out.startswith(f"wrote {page.name} (")
+        else:
+            assert "knob" in out and "interp" in out
