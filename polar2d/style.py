@@ -8,7 +8,7 @@ browser, so it stays crisp on a HiDPI screen and fills a projector.
 Colours are Okabe & Ito's colour-blind-safe palette, one meaning per colour.
 """
 
-__all__ = ["COLORS", "ROLE", "FONT_FAMILY", "Style", "NOTEBOOK", "SLIDE"]
+__all__ = ["COLORS", "ROLE", "FONT_FAMILY", "Style", "NOTEBOOK", "SLIDE", "DECK"]
 
 COLORS = {
     "black": "#000000",
@@ -84,3 +84,6 @@ class Style:
 NOTEBOOK = Style(tick=22, label=24, title=27, readout=26, lw=5, lw_ref=3.5, dot=10)
 #: the lecture slide: painted 2560 px wide, shown at the window's size
 SLIDE = Style(tick=30, label=32, title=36, readout=36, lw=7, lw_ref=4.5, dot=14)
+#: the deck's scenes: 1920 x 1000 pictures for the back of a hall, every text at least
+#: 3.5 % of the height (35 px), tick labels included
+DECK = Style(tick=36, label=38, title=42, readout=40, lw=6, lw_ref=4, dot=13)

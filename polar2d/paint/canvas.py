@@ -8,9 +8,19 @@ one message (``hold_canvas``), from the same primitives as the matplotlib painte
 
 The canvas is ``scene.width x scene.height`` pixels and the browser scales it to
 the width of its box (CSS), so it is crisp at device scale 2 and fills the page.
-A browser view that appears later (a second tab, Voila's page) starts blank, so
-everything is painted again from ``on_client_ready``.
+:meth:`LiveCanvas.set_resolution` paints the same picture at ``k`` canvas pixels per
+picture pixel instead (the deck: one canvas pixel per device pixel, measured in the
+browser). A browser view that appears later (a second tab, Voila's page) starts blank,
+so everything is painted again from ``on_client_ready``.
+
+The static pictures are kept, one ``ipywidgets.Image`` per scene, static key and
+resolution (the last few), so a canvas that shows several scenes in turn (the deck)
+switches between them without painting a picture again or sending it again:
+:meth:`LiveCanvas.prefetch` paints them ahead, one per turn of the kernel's event loop.
 """
+
+import asyncio
+from collections import OrderedDict
 
 import ipycanvas.canvas as _ipycanvas
 import ipywidgets as W
@@ -30,18 +40,27 @@ class LiveCanvas:
     Parameters
     ----------
     scene : Scene
+        What it paints; assign another scene of the same size to ``scene`` to switch.
     css_class : str
         Added to the canvas widget (tests and styles find it by this class).
 
     Attributes
     ----------
     widget : ipycanvas.MultiCanvas
+    resolution : float
+        Canvas pixels per picture pixel (1 unless :meth:`set_resolution` changed it).
     paints : dict
         How often each layer was painted (tests and benchmarks read it).
+    rendered : int
+        How many static pictures matplotlib painted (the rest were kept ones).
     """
+
+    #: how many static pictures are kept (each a PNG that the browser holds too)
+    KEEP = 24
 
     def __init__(self, scene, css_class="p2-canvas"):
         self.scene = scene
+        self.resolution = 1.0
         self.widget = MultiCanvas(
             2,
             width=scene.width,
@@ -51,51 +70,112 @@ class LiveCanvas:
         self.widget.add_class("p2-canvas")
         if css_class != "p2-canvas":
             self.widget.add_class(css_class)
-        self._image = W.Image(format="png")
+        self._images = OrderedDict()  # (scene id, static key, resolution) -> Image
         self._static_key = None
+        self._queue = []
         self.paints = {"static": 0, "live": 0}
+        self.rendered = 0
         self.widget.on_client_ready(self._on_client_ready)
 
     # -- painting
     def paint(self):
         """Paint what changed: the static layer if its key changed, the live layer always."""
         with hold_canvas():
-            key = self.scene.static_key()
-            if key != self._static_key:
+            if self._key() != self._static_key:
                 self._paint_static()
             self._paint_live()
 
+    def set_resolution(self, k):
+        """Paint at ``k`` canvas pixels per picture pixel (the canvas is resized)."""
+        k = float(k)
+        if not (0.1 <= k <= 8.0):
+            raise ValueError(f"resolution must be between 0.1 and 8, got {k!r}")
+        if abs(k - self.resolution) < 1e-6:
+            return False
+        self.resolution = k
+        self.widget.width = round(self.scene.width * k)
+        self.widget.height = round(self.scene.height * k)
+        self._static_key = None  # a resized canvas is blank: everything again
+        self.paint()
+        return True
+
+    def _key(self):
+        return (id(self.scene), self.scene.static_key(), self.resolution)
+
     def _on_client_ready(self):
         with hold_canvas():
-            self._paint_static(render=self._image.value == b"")
+            self._paint_static()
             self._paint_live()
 
-    def _paint_static(self, render=True):
-        key = self.scene.static_key()
-        if render or key != self._static_key:
-            self._image.value = mpl.background_png(self.scene)
-        self._static_key = key
+    def _image(self, scene):
+        """The static picture of ``scene`` now, at this resolution: kept, or painted."""
+        key = (id(scene), scene.static_key(), self.resolution)
+        image = self._images.get(key)
+        if image is None:
+            png = mpl.background_png(scene, scale=self.resolution)
+            image = self._images[key] = W.Image(value=png, format="png")
+            self.rendered += 1
+            while len(self._images) > self.KEEP:
+                _, old = self._images.popitem(last=False)
+                old.close()
+        self._images.move_to_end(key)
+        return image
+
+    def _paint_static(self):
+        image = self._image(self.scene)
+        self._static_key = self._key()
         bg = self.widget[0]
         bg.clear()
-        bg.draw_image(self._image, 0, 0, self.scene.width, self.scene.height)
+        bg.draw_image(image, 0, 0, self.widget.width, self.widget.height)
         self.paints["static"] += 1
 
     def _paint_live(self):
         layer = self.widget[1]
+        k = self.resolution
+        if k != 1.0:  # clear the whole canvas, then paint in picture pixels
+            layer.set_transform(1, 0, 0, 1, 0, 0)
         layer.clear()
+        if k != 1.0:
+            layer.set_transform(k, 0, 0, k, 0, 0)
         paint_primitives(layer, primitives(self.scene, "live"))
         self.paints["live"] += 1
+
+    def prefetch(self, scenes):
+        """Paint the static pictures of ``scenes`` ahead of time, one per turn of the
+        kernel's event loop (key presses are served in between). Without a running
+        event loop (a script, a test) nothing happens: pictures are painted when shown.
+        """
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            return False
+        self._queue = list(scenes)
+        loop.call_later(0.05, self._prefetch_one, loop)
+        return True
+
+    def _prefetch_one(self, loop):
+        if not self._queue:
+            return
+        try:
+            self._image(self._queue.pop(0))
+        finally:
+            if self._queue:
+                loop.call_later(0.05, self._prefetch_one, loop)
 
     # -- events
     def on_mouse(self, down=None, move=None, up=None):
         """Register callbacks ``f(x, y)`` in picture pixels."""
+
+        def picture(f):
+            return lambda x, y: f(x / self.resolution, y / self.resolution)
+
         if down is not None:
-            self.widget.on_mouse_down(down)
+            self.widget.on_mouse_down(picture(down))
         if move is not None:
-            self.widget.on_mouse_move(move)
+            self.widget.on_mouse_move(picture(move))
         if up is not None:
-            self.widget.on_mouse_up(up)
-            self.widget.on_mouse_out(up)
+            self.widget.on_mouse_up(picture(up))
+            self.widget.on_mouse_out(picture(up))
 
 
 def _font(size, bold):

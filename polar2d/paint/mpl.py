@@ -181,11 +181,14 @@ def _paint(ov, prims, keep):
                 add(art)
 
 
-def background_png(scene):
-    """The static picture of ``scene`` as PNG bytes (axes, ticks, static items)."""
+def background_png(scene, scale=1.0):
+    """The static picture of ``scene`` as PNG bytes (axes, ticks, static items).
+
+    ``scale`` sizes it: ``scale`` image pixels per picture pixel.
+    """
     fig = figure(scene)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, facecolor=fig.get_facecolor())
+    fig.savefig(buf, format="png", dpi=DPI * float(scale), facecolor=fig.get_facecolor())
     return buf.getvalue()
 
 

@@ -20,6 +20,7 @@ __all__ = [
     "knob_vector",
     "UNIT_CIRCLE",
     "BlendScene",
+    "matrix_text",
 ]
 
 #: the unit circle as a closed (97, 2) path
@@ -145,8 +146,9 @@ def collapsed_text(x, y, kind, style):
 class BlendScene:
     """What the two blend scenes (interpolation, TRS) share: the state and ``update``.
 
-    The state is the two ends (named by ``END_NAMES``), ``t`` and ``ghosts``. An
-    update computes first and commits last: a subclass gives ``_as_end(E)``,
+    The state is the two ends (named by ``END_NAMES``), ``t`` and the on/off flags
+    named by ``FLAGS`` (``ghosts``, and what a scene can hide until it is revealed).
+    An update computes first and commits last: a subclass gives ``_as_end(E)``,
     ``_compute_ends(E0, E1)`` and ``_compute_t(attrs, E0, E1, t)`` (dicts of new
     attributes; ``attrs`` holds the end quantities, new or kept), ``_fit_axes()`` and
     ``_build_live()`` (both from the kept attributes).
@@ -154,6 +156,7 @@ class BlendScene:
     """
 
     END_NAMES = ("M0", "M1")
+    FLAGS = ("ghosts",)
 
     def state(self):
         """What the picture shows: a dict that :meth:`update` takes back."""
@@ -162,14 +165,19 @@ class BlendScene:
             n0: getattr(self, n0).copy(),
             n1: getattr(self, n1).copy(),
             "t": self.t,
-            "ghosts": self.ghosts,
+            **{f: getattr(self, f) for f in self.FLAGS},
         }
 
-    def update(self, t=None, ghosts=None, **ends):
-        """Move to new ends, ``t`` or ``ghosts``; None keeps what is there."""
+    def update(self, t=None, **changes):
+        """Move to new ends, ``t`` or flags (``ghosts``...); None keeps what is there."""
+        flags = {f: changes.pop(f) for f in self.FLAGS if f in changes}
+        ends = changes
         unknown = set(ends) - set(self.END_NAMES)
         if unknown:
-            raise TypeError(f"unknown end {sorted(unknown)}; the ends are {self.END_NAMES}")
+            raise TypeError(
+                f"unknown end {sorted(unknown)}; the ends are {self.END_NAMES} "
+                f"and the flags {self.FLAGS}"
+            )
         n0, n1 = self.END_NAMES
         first = getattr(self, n0, None) is None
         changed = first or any(ends.get(n) is not None for n in self.END_NAMES)
@@ -184,8 +192,9 @@ class BlendScene:
         setattr(self, n0, E0)
         setattr(self, n1, E1)
         self.t = t
-        if ghosts is not None:
-            self.ghosts = bool(ghosts)
+        for f, on in flags.items():
+            if on is not None:
+                setattr(self, f, bool(on))
         if changed:
             self._fit_axes()
         self._build_live()
@@ -217,3 +226,32 @@ class BlendScene:
                 A = frames[int(round(g * (len(BLEND_TS) - 1)))]
                 items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
         return items
+
+
+def matrix_text(panel, fx, fy, label, A, st, colors, color="black"):
+    """A labelled 2x2 matrix as live text of ``panel``, from the fraction ``(fx, fy)``:
+    the label on one line, two rows of entries below; ``colors`` maps (i, j) to the
+    colour of an entry to pick out (bold)."""
+    size = st.readout
+    h = panel.rect[3]
+    panel.live.append(Text(fx, fy, label, color, size, va="top", frame=True, bold=True))
+    for i in range(2):
+        y = fy - (1.35 + 1.25 * i) * size / h
+        panel.live.append(Text(fx + 0.02, y, "[", "black", 1.2 * size, va="top", frame=True))
+        for j in range(2):
+            x = fx + 0.40 + 0.33 * j
+            c = colors.get((i, j), color)
+            panel.live.append(
+                Text(
+                    x,
+                    y,
+                    fmt(A[i, j], 3),
+                    c,
+                    size,
+                    ha="right",
+                    va="top",
+                    frame=True,
+                    bold=c != color,
+                )
+            )
+        panel.live.append(Text(fx + 0.80, y, "]", "black", 1.2 * size, va="top", frame=True))

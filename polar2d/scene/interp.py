@@ -4,7 +4,10 @@ Four panels: the F under the naive blend ``(1 - t) M0 + t M1``; the F under pola
 interpolation (angle on the shorter arc, S blended) with the angle ``theta_t``
 drawn as an arc; the area ``det`` of both against t; and the blended stretch
 ``S_t`` as an ellipse with its principal axes. Where the naive blend collapses the
-F (to a point, or onto a line) the scene marks it and says so.
+F (to a point, or onto a line) the scene marks it and says so. A layout without a
+panel's key leaves that panel out (the deck shows three at most); the flags
+``show_lerp`` and ``show_polar`` hide a method's area (its curve, dot and number)
+until it is revealed.
 """
 
 import numpy as np
@@ -80,6 +83,8 @@ class InterpScene(BlendScene):
     ----------
     scene : Scene
     M0, M1, t, ghosts
+    show_lerp, show_polar : bool
+        Draw that method's area against t (curve, dot, readout number).
     det_lerp, det_polar : float
         Areas of both blends at t.
     theta_t : float
@@ -100,40 +105,47 @@ class InterpScene(BlendScene):
         scene=None,
         stretch=True,
         handles=True,
+        show_lerp=True,
+        show_polar=True,
     ):
         self.style = style
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.shape = as_shape(shape)
-        s = self.scene
-        self.p_lerp = titled_panel(s, "lerp", layout, "lerp", "naive lerp: (1−t) M0 + t M1")
-        self.p_polar = titled_panel(s, "polar", layout, "polar", "polar: angle and S interpolated")
-        self.p_det = s.add(
-            "det",
-            Panel(
-                layout["det"],
-                xlim=(-0.04, 1.04),
-                title="area: det against t",
-                xlabel="t",
-                xticks=(0, 0.25, 0.5, 0.75, 1),
-                tick_format="{:g}",
-            ),
-        )
-        self.p_stretch = None
+        s, st = self.scene, style
+        self.p_lerp = self.p_polar = self.p_det = self.p_stretch = None
+        if "lerp" in layout:
+            self.p_lerp = titled_panel(s, "lerp", layout, "lerp", "naive lerp: (1−t) M0 + t M1")
+            legend(
+                self.p_lerp,
+                [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
+                st.label,
+                y=-0.1,
+            )
+        if "polar" in layout:
+            self.p_polar = titled_panel(
+                s, "polar", layout, "polar", "polar: angle and S interpolated"
+            )
+            legend(
+                self.p_polar,
+                [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
+                st.label,
+                y=-0.1,
+            )
+        if "det" in layout:
+            self.p_det = s.add(
+                "det",
+                Panel(
+                    layout["det"],
+                    xlim=(-0.04, 1.04),
+                    title=layout.get("title_det", "area: det against t"),
+                    xlabel="t",
+                    xticks=layout.get("det_ticks", (0, 0.25, 0.5, 0.75, 1)),
+                    tick_format="{:g}",
+                ),
+            )
         if stretch and "stretch" in layout:
             self.p_stretch = s.add("stretch", Panel(layout["stretch"], title="Sₜ"))
-        st = style
-        legend(
-            self.p_lerp,
-            [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
-            st.label,
-            y=-0.1,
-        )
-        legend(
-            self.p_polar,
-            [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
-            st.label,
-            y=-0.1,
-        )
+        self.show_lerp, self.show_polar = bool(show_lerp), bool(show_polar)
         self.ghosts = bool(ghosts)
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
         self.layout = layout
@@ -144,6 +156,8 @@ class InterpScene(BlendScene):
         self.update(M0=M0, M1=M1)
 
     # -- state (see BlendScene.update: compute first, commit last)
+    FLAGS = ("ghosts", "show_lerp", "show_polar")
+
     @staticmethod
     def _as_end(M):
         M = np.array(M, dtype=float)
@@ -188,13 +202,14 @@ class InterpScene(BlendScene):
         if half != self._half:
             self._half = half
             for p in (self.p_lerp, self.p_polar):
-                p.square(half, step=tick_step(half))
+                if p is not None:
+                    p.square(half, step=tick_step(half))
         # limits rounded to a quarter, so a drag of M1 rarely changes the axes
         dmin, dmax = self._want_det
         lo = min(0.0, np.floor(dmin * 4.0) / 4.0)
         hi = max(np.ceil(dmax * 4.0) / 4.0, 0.25)
         dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
-        if dlim != self._dlim:
+        if dlim != self._dlim and self.p_det is not None:
             self._dlim = dlim
             self.p_det.ylim = dlim
             step = tick_step(0.5 * (hi - lo))
@@ -214,14 +229,62 @@ class InterpScene(BlendScene):
         st = self.style
         lw = st.lw
         a, b, d = self.p_lerp, self.p_polar, self.p_det
+        if a is not None:
+            self._lerp_items(a)
+        if b is not None:
+            self._polar_items(b)
+        if d is not None:
+            d.live[:] = [Path([[self.t, d.ylim[0]], [self.t, d.ylim[1]]], ROLE["ref"], 0.5 * lw)]
+            shown = (
+                (self.show_lerp, self._lerp, self.det_lerp, ROLE["lerp"]),
+                (self.show_polar, self._polar, self.det_polar, ROLE["polar"]),
+            )
+            d.live += [
+                Path(np.column_stack([_TS, det2(frames)]), color, 0.8 * lw)
+                for on, frames, _, color in shown
+                if on
+            ]
+            d.live += [Dots([[self.t, v]], color, st.dot) for on, _, v, color in shown if on]
+        if self.p_stretch is not None:
+            p = self.p_stretch
+            items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.8 * lw)
+            p.live[:] = items
+        if "readout" in self.layout:
+            self._readout_items()
+
+    def _readout_items(self):
+        st = self.style
+
+        def area(on, value):
+            return fmt(value, 3) if on else "?"
+
+        rows = [
+            (f"t = {self.t:.2f}", "black", False),
+            (f"lerp det = {area(self.show_lerp, self.det_lerp)}", ROLE["lerp"], True),
+            (f"polar det = {area(self.show_polar, self.det_polar)}", ROLE["polar"], True),
+            (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], True),
+            (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], True),
+        ]
+        x0, y0 = self.layout["readout"]
+        box = self.p_det or self.p_polar or self.p_lerp
+        for k, (text, color, bold) in enumerate(rows[: self.layout.get("readout_rows", 5)]):
+            fx, fy = frame_of(box, x0, y0 + k * 1.45 * st.readout)
+            box.live.append(Text(fx, fy, text, color, st.readout, va="top", bold=bold, frame=True))
+
+    def _lerp_items(self, a):
+        st = self.style
         self._ends_and_ghosts(a, self._lerp, ROLE["lerp"])
-        a.live += shape_items(self.shape, self.M_lerp, ROLE["lerp"], lw, fill_alpha=0.35)
+        a.live += shape_items(self.shape, self.M_lerp, ROLE["lerp"], st.lw, fill_alpha=0.35)
         if self.collapsed:
             c = np.asarray(self.M_lerp, dtype=float)
             at = c[:2, 2] if c.shape == (3, 3) else np.zeros(2)
             if self.collapsed == "point":
                 a.live.append(Dots([at], ROLE["lerp"], 1.3 * st.dot))
             a.live.append(collapsed_text(at[0], at[1], self.collapsed, st))
+
+    def _polar_items(self, b):
+        st = self.style
+        lw = st.lw
         self._ends_and_ghosts(b, self._polar, ROLE["polar"])
         b.live += shape_items(self.shape, self.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
         # theta_t as an arc from the x axis
@@ -243,35 +306,10 @@ class InterpScene(BlendScene):
                 Text(*tip, name, ROLE["ref"], st.label, ha="left", va="bottom", offset=(8, 6))
             )
 
-        d.live[:] = [
-            Path(np.column_stack([_TS, det2(self._lerp)]), ROLE["lerp"], 0.8 * lw),
-            Path(np.column_stack([_TS, det2(self._polar)]), ROLE["polar"], 0.8 * lw),
-            Path([[self.t, d.ylim[0]], [self.t, d.ylim[1]]], ROLE["ref"], 0.5 * lw),
-            Dots([[self.t, self.det_lerp]], ROLE["lerp"], st.dot),
-            Dots([[self.t, self.det_polar]], ROLE["polar"], st.dot),
-        ]
-        if self.p_stretch is not None:
-            p = self.p_stretch
-            items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.8 * lw)
-            p.live[:] = items
-        rows = [
-            (f"t = {self.t:.2f}", "black", False),
-            (f"lerp det = {fmt(self.det_lerp, 3)}", ROLE["lerp"], True),
-            (f"polar det = {fmt(self.det_polar, 3)}", ROLE["polar"], True),
-            (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], True),
-            (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], True),
-        ]
-        if "readout" in self.layout:
-            x0, y0 = self.layout["readout"]
-            box = self.p_det
-            for k, (text, color, bold) in enumerate(rows):
-                fx, fy = frame_of(box, x0, y0 + k * 1.45 * st.readout)
-                box.live.append(
-                    Text(fx, fy, text, color, st.readout, va="top", bold=bold, frame=True)
-                )
-
     def handle_at(self, px, py, radius=40.0):
         """The column (0 or 1) of M1 whose arrow tip is within ``radius`` pixels, or None."""
+        if self.p_polar is None:
+            return None
         o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
         tips = self.p_polar.to_pixels(o1 + self.M1[:2, :2].T)
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)

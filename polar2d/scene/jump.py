@@ -37,11 +37,11 @@ class JumpScene(KnobScene):
     def __init__(self, M, style, **kwargs):
         super().__init__(M, knob_angle(M), style, **kwargs)
 
-    def update(self, M=None, theta=None, show_answer=None):
+    def update(self, M=None, theta=None, **flags):
         """A new ``M`` moves theta to its theta* (``theta`` is ignored: always theta*)."""
         if M is not None:
             theta = knob_angle(np.asarray(M, dtype=float))
-        return super().update(M=M, theta=theta, show_answer=show_answer)
+        return super().update(M=M, theta=theta, **flags)
 
     def _compute(self, M, theta):
         new = super()._compute(M, theta)

@@ -57,9 +57,16 @@ class KnobScene:
     theta : float
     style : polar2d.style.Style
     layout : dict
-        ``size`` and the rectangles of ``shape``, ``residual`` and ``circle``.
+        ``size`` and the rectangles of ``shape``, ``residual`` and ``circle``; a panel
+        whose key is missing is left out (the deck's three-panel scenes); ``readout``
+        (where the readout lines start) too.
     show_answer : bool
         Mark ``theta*``; False hides it (an exercise: find the zero first).
+    show_curve : bool
+        Draw the residual over a full turn; False hides it (how many zeros?).
+    show_vector : bool
+        Draw the knob vector ``v = [m11 + m22, m21 - m12]`` itself, at its length, in
+        the circle panel (a layout with ``"vector": True`` sizes the panel for it).
     step : float, optional
         The step (degrees) of the slider that turns theta: the slider value nearest a
         zero gets that zero's verdict (:func:`polar2d.knob.knob_verdict`).
@@ -72,6 +79,9 @@ class KnobScene:
     ----------
     scene : Scene
     M, theta, theta_star, residual, degenerate, verdict
+    v : ndarray
+        The knob vector ``[m11 + m22, m21 - m12]``; ``v_norm`` its length and ``u``
+        ``v / |v|`` (``(cos theta*, sin theta*)``; ``(1, 0)`` when ``v = 0``).
     A : ndarray
         ``R(theta)^T M``, what the readouts show; ``S`` the polar factor of M.
     """
@@ -86,12 +96,15 @@ class KnobScene:
         shape=None,
         scene=None,
         step=None,
+        show_curve=True,
+        show_vector=False,
     ):
         from .core import Scene
 
         self.style = style
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.show_answer = bool(show_answer)
+        self.show_curve, self.show_vector = bool(show_curve), bool(show_vector)
         self.step = step  # the theta slider's step (degrees): the verdict follows it
         self.layout = layout
         self.shape = as_shape(shape)
@@ -100,26 +113,26 @@ class KnobScene:
             "knob_shape",
             Panel(layout["shape"], title=layout.get("title_shape", "F under M and under R(θ)")),
         )
-        self.p_res = s.add(
-            "knob_residual",
-            Panel(
-                layout["residual"],
-                xlim=(-198, 198),
-                title=layout.get("title_residual", "residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁"),
-                xticks=(-180, -90, 0, 90, 180),
-                tick_format="{:g}°",
-                zero_line=True,
-            ),
-        )
-        self.p_circ = s.add(
-            "knob_circle",
-            Panel(layout["circle"], title="direction of\n(m11+m22, m21−m12)").square(
-                1.35, step=1.0
-            ),
-        )
-        self.p_circ.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
+        self.p_res = self.p_circ = None
+        if "residual" in layout:
+            self.p_res = s.add(
+                "knob_residual",
+                Panel(
+                    layout["residual"],
+                    xlim=(-198, 198),
+                    title=layout.get("title_residual", "residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁"),
+                    xticks=(-180, -90, 0, 90, 180),
+                    tick_format="{:g}°",
+                    zero_line=True,
+                ),
+            )
+        if "circle" in layout:
+            title = layout.get("title_circle", "direction of\n(m11+m22, m21−m12)")
+            self.p_circ = s.add("knob_circle", Panel(layout["circle"], title=title))
+            self.p_circ.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
         self._half = None
         self._top = None
+        self._circ = None
         self.hold_limits = False  # True while a drag changes M: the axes stay put
         self.M = None
         self.theta = float(theta)
@@ -131,26 +144,38 @@ class KnobScene:
             st.label,
             y=-0.1,
         )
-        legend(self.p_res, [("● current θ", ROLE["rot"])], st.label, y=-0.12)
+        if self.p_res is not None:
+            legend(self.p_res, [("● current θ", ROLE["rot"])], st.label, y=-0.12)
         self.update(M=M)
 
     # -- state
+    FLAGS = ("show_answer", "show_curve", "show_vector")
+
     def state(self):
         """What the picture shows: a dict that :meth:`update` takes back."""
-        return {"M": self.M.copy(), "theta": self.theta, "show_answer": self.show_answer}
+        return {
+            "M": self.M.copy(),
+            "theta": self.theta,
+            **{f: getattr(self, f) for f in self.FLAGS},
+        }
 
-    def update(self, M=None, theta=None, show_answer=None):
-        """Move to a new ``M``, ``theta`` (radians) or ``show_answer``; None keeps it.
+    def update(self, M=None, theta=None, **flags):
+        """Move to a new ``M``, ``theta`` (radians) or flags (``show_answer``,
+        ``show_curve``, ``show_vector``); None keeps it.
 
         Everything is computed before anything is kept: when a computation fails
         the scene is as it was.
         """
+        unknown = set(flags) - set(self.FLAGS)
+        if unknown:
+            raise TypeError(f"unknown flag {sorted(unknown)}; the flags are {self.FLAGS}")
         M = self.M if M is None else _as_matrix(M)
         theta = self.theta if theta is None else float(theta)
-        show = self.show_answer if show_answer is None else bool(show_answer)
         new = self._compute(M, theta)
         self.__dict__.update(new)
-        self.show_answer = show
+        for f, on in flags.items():
+            if on is not None:
+                setattr(self, f, bool(on))
         self._fit_axes()
         self._build_live()
         return self
@@ -172,7 +197,13 @@ class KnobScene:
     def _compute(self, M, theta):
         """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
         verdict = knob_verdict(M, theta, step=self.step)
+        v = knob_vector(M)
+        v_norm = float(np.hypot(*v))
         return dict(
+            v=v,
+            v_norm=v_norm,
+            u=v / v_norm if v_norm > 0 else np.array([1.0, 0.0]),
+            _want_circ=nice_limit(v_norm, minimum=1.35) if self.layout.get("vector") else 1.35,
             M=M,
             theta=theta,
             theta_star=float(knob_angle(M)),
@@ -187,7 +218,7 @@ class KnobScene:
             _want_half=nice_limit(
                 max(shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2)))
             ),
-            _want_top=nice_limit(float(np.hypot(*knob_vector(M))), step=0.5, minimum=0.5),
+            _want_top=nice_limit(v_norm, step=0.5, minimum=0.5),
         )
 
     def _fit_axes(self):
@@ -195,7 +226,10 @@ class KnobScene:
         if half != self._half and not (self.hold_limits and self._half):
             self._half = half
             self.p_shape.square(half, step=tick_step(half))
-        if top != self._top and not (self.hold_limits and self._top):
+        if self.p_circ is not None and self._want_circ != self._circ:
+            self._circ = self._want_circ
+            self.p_circ.square(self._circ, step=1.0 if self._circ < 2.5 else tick_step(self._circ))
+        if self.p_res is not None and top != self._top and not (self.hold_limits and self._top):
             self._top = top
             p = self.p_res
             p.ylim = (-top, top)
@@ -207,7 +241,7 @@ class KnobScene:
     def _build_live(self):
         st, M = self.style, self.M
         lw = st.lw
-        a, r, c = self.p_shape, self.p_res, self.p_circ
+        a = self.p_shape
         a.live[:] = shape_items(self.shape, np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
         a.live += shape_items(self.shape, M, ROLE["M"], lw, fill_alpha=0.35)
         a.live += shape_items(self.shape, rotation(self.theta), ROLE["rot"], lw)
@@ -219,18 +253,24 @@ class KnobScene:
             a.live.append(
                 Text(*tip, name, ROLE["M"], st.label, ha="left", va="bottom", offset=(10, 8))
             )
+        if self.p_res is not None:
+            self._residual_items(self.p_res)
+        if "readout" in self.layout:
+            self._readout_items()
+        if self.p_circ is not None:
+            self._circle_items(self.p_circ)
 
+    def _residual_items(self, r):
+        st, M = self.style, self.M
+        lw = st.lw
         deg = wrap_degrees(np.degrees(self.theta))
         star = np.degrees(self.theta_star)
         other = star - 180.0 if star > 0 else star + 180.0
         show = self.show_answer and not self.degenerate
-        r.live[:] = [
-            Path(
-                np.column_stack([_GRID_DEG, knob_residual(M, np.radians(_GRID_DEG))]),
-                "black",
-                0.8 * lw,
-            )
-        ]
+        r.live[:] = []
+        if self.show_curve:
+            curve = np.column_stack([_GRID_DEG, knob_residual(M, np.radians(_GRID_DEG))])
+            r.live.append(Path(curve, "black", 0.8 * lw))
         r.live.append(Path([[deg, r.ylim[0]], [deg, r.ylim[1]]], ROLE["rot"], 0.6 * lw))
         if show:
             r.live.append(Dots([[star, 0.0]], ROLE["star"], 1.2 * st.dot, marker="D"))
@@ -239,35 +279,71 @@ class KnobScene:
                     [[other, 0.0]], None, 1.2 * st.dot, marker="D", edge=ROLE["star"], lw=0.6 * lw
                 )
             )
-            for x, label in ((star, f"θ* = {star:.1f}°"), (other, "θ*±180°")):
+            # theta*'s label above the axis, the other zero's below: they never meet
+            for x, label, va, dy in ((star, f"θ* = {star:.1f}°", "bottom", 16),
+                                     (other, "θ*±180°", "top", -16)):  # fmt: skip
                 ha = "right" if x > 120 else ("left" if x < -120 else "center")
                 dx = 12 if ha == "left" else (-12 if ha == "right" else 0)
                 r.live.append(
                     Text(
-                        x,
-                        0,
-                        label,
-                        ROLE["star"],
-                        st.label,
-                        ha=ha,
-                        va="bottom",
-                        bold=True,
-                        offset=(dx, 16),
+                        x, 0, label, ROLE["star"], st.label, ha=ha, va=va, bold=True,
+                        offset=(dx, dy),
                     )
-                )
-        if show:  # the legend of theta*'s marks, only when they are shown
-            for x, text in ((0.36, "◆ θ* = atan2"), (0.68, "◇ θ*±180°")):
-                r.live.append(Text(x, -0.12, text, ROLE["star"], st.label, va="top", frame=True))
+                )  # fmt: skip
+        if show:  # the legend of theta*'s marks, after the static one, when they are shown
+            w = r.rect[2]
+            x, y = 0.56 * st.label * (len("● current θ") + 1) / w + 0.06, -0.12
+            for text in ("◆ θ* = atan2", "◇ θ*±180°"):
+                if x + 0.56 * st.label * len(text) / w > 1.05:  # no room left: a new row
+                    x, y = 0.0, y - 1.3 * st.label / r.rect[3]
+                r.live.append(Text(x, y, text, ROLE["star"], st.label, va="top", frame=True))
+                x += 0.56 * st.label * (len(text) + 1) / w + 0.06
         r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
+        if self.degenerate and self.show_curve:
+            r.live.append(
+                Text(
+                    0.5,
+                    0.3,
+                    "degenerate knob:\nr(θ) = 0 for every θ",
+                    ROLE["bad"],
+                    st.title,
+                    ha="center",
+                    bold=True,
+                    frame=True,
+                )
+            )
+
+    def _readout_items(self):
+        """θ, r(θ) and the verdict, from the picture pixel ``layout["readout"]``."""
+        st = self.style
+        host = self.p_res or self.p_circ or self.p_shape
+        deg = wrap_degrees(np.degrees(self.theta))
         text, color = self.verdict_text
         x0, y0 = self.layout["readout"]
         rows = [(f"θ = {deg:.1f}°", "black"), (f"r(θ) = {fmt(self.residual, 3)}", "black")]
         rows += [(line, color) for line in text.split("\n")]
         for k, (line, col) in enumerate(rows):
-            fx, fy = frame_of(r, x0, y0 + k * 1.45 * st.readout)
-            r.live.append(Text(fx, fy, line, col, st.readout, va="top", frame=True, bold=k >= 2))
+            fx, fy = frame_of(host, x0, y0 + k * 1.45 * st.readout)
+            host.live.append(
+                Text(fx, fy, line, col, st.readout, va="top", frame=True, bold=k >= 2)
+            )
 
+    def _circle_items(self, c):
+        st = self.style
+        lw = st.lw
+        show = self.show_answer and not self.degenerate
         c.live[:] = []
+        if self.show_vector:  # v itself, at its length: its direction is theta*
+            if self.v_norm > 0:
+                c.live.append(Arrow((0, 0), self.v, ROLE["M"], 0.8 * lw, head=5 * lw))
+                c.live.append(
+                    Text(*self.v, "v", ROLE["M"], st.title, bold=True, va="bottom", offset=(10, 8))
+                )
+            else:
+                c.live.append(Dots([[0.0, 0.0]], ROLE["bad"], 1.2 * st.dot))
+                c.live.append(
+                    Text(0, 0, "v = 0", ROLE["bad"], st.title, bold=True, offset=(20, 20))
+                )
         if show:
             u = np.array([np.cos(self.theta_star), np.sin(self.theta_star)])
             c.live.append(Arrow((0, 0), u, ROLE["star"], lw, head=5 * lw))
@@ -284,19 +360,6 @@ class KnobScene:
         v = np.array([np.cos(self.theta), np.sin(self.theta)])
         c.live.append(Arrow((0, 0), v, ROLE["rot"], lw, head=5 * lw))
         c.live.append(Text(*(1.2 * v), "θ", ROLE["rot"], st.title, ha="center", bold=True))
-        if self.degenerate:
-            r.live.append(
-                Text(
-                    0.5,
-                    0.3,
-                    "degenerate knob:\nr(θ) = 0 for every θ",
-                    ROLE["bad"],
-                    st.title,
-                    ha="center",
-                    bold=True,
-                    frame=True,
-                )
-            )
 
     @property
     def verdict_text(self):

@@ -7,7 +7,7 @@ painted at this fixed size and scaled by the browser to fill the window.
 """
 
 from ..style import ROLE, SLIDE
-from .common import fmt
+from .common import matrix_text
 from .core import Panel, Scene, Text
 from .interp import InterpScene
 from .knob import KnobScene
@@ -90,37 +90,10 @@ class LectureScene:
         p = self.p_mats
         A, S = k.A, k.S
         p.live[:] = []
-        _matrix(p, 0.0, 1.0, "R(θ)ᵀM =", A, st, {(0, 1): ROLE["rot"], (1, 0): ROLE["rot"]})
+        matrix_text(p, 0.0, 1.0, "R(θ)ᵀM =", A, st, {(0, 1): ROLE["rot"], (1, 0): ROLE["rot"]})
         if k.show_answer:
-            _matrix(p, 0.0, 0.48, "S = R(θ*)ᵀM =", S, st, {}, color=ROLE["star"])
+            matrix_text(p, 0.0, 0.48, "S = R(θ*)ᵀM =", S, st, {}, color=ROLE["star"])
         else:
             p.live.append(
                 Text(0.0, 0.5, "S = R(θ*)ᵀM = ?", ROLE["star"], st.readout, va="top", frame=True)
             )
-
-
-def _matrix(panel, fx, fy, label, A, st, colors, color="black"):
-    """A labelled 2x2 matrix as text: label on one line, two rows of entries below."""
-    size = st.readout
-    h = panel.rect[3]
-    panel.live.append(Text(fx, fy, label, color, size, va="top", frame=True, bold=True))
-    for i in range(2):
-        y = fy - (1.35 + 1.25 * i) * size / h
-        panel.live.append(Text(fx + 0.02, y, "[", "black", 1.2 * size, va="top", frame=True))
-        for j in range(2):
-            x = fx + 0.40 + 0.33 * j
-            c = colors.get((i, j), color)
-            panel.live.append(
-                Text(
-                    x,
-                    y,
-                    fmt(A[i, j], 3),
-                    c,
-                    size,
-                    ha="right",
-                    va="top",
-                    frame=True,
-                    bold=c != color,
-                )
-            )
-        panel.live.append(Text(fx + 0.80, y, "]", "black", 1.2 * size, va="top", frame=True))

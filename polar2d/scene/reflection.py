@@ -66,19 +66,29 @@ class ReflectionScene:
     theta_R : float
         The angle of R (degrees); ``mirror_deg`` the direction of Q's mirror line
         (degrees in [0, 180)), or None when Q is a rotation.
+    show_factors : bool
+        Show the eigenvalues of S and P (False: "?", until the hall has answered).
+
+    A layout without ``S`` or ``P`` leaves that panel out; ``short=True`` in it writes
+    two short lines per form instead of five (the deck). ``scene`` adds the panels to
+    a scene of the caller's.
     """
 
-    def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None):
+    def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None, scene=None):
         self.style, self.layout = style, layout
-        self.scene = Scene(*layout["size"], style)
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.shape = as_shape(shape)
         s, st = self.scene, style
         self.p_rot = s.add("refl_rot", Panel(layout["rot"], title="M = R S, R a rotation"))
-        self.p_S = s.add("refl_S", Panel(layout["S"], title="S (symmetric)"))
+        self.p_S = self.p_P = None
+        if "S" in layout:
+            self.p_S = s.add("refl_S", Panel(layout["S"], title="S (symmetric)"))
         self.p_refl = s.add("refl_refl", Panel(layout["refl"], title="M = Q P, Q a reflection"))
-        self.p_P = s.add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
+        if "P" in layout:
+            self.p_P = s.add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
         for p in (self.p_S, self.p_P):
-            p.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
+            if p is not None:
+                p.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
         for p, name in ((self.p_rot, "R F"), (self.p_refl, "Q F")):
             legend(
                 p,
@@ -87,18 +97,22 @@ class ReflectionScene:
                 y=-0.1,
             )
         self._half = self._shalf = None
+        self.show_factors = True
         self.update(M=M)
 
     def state(self):
         """What the picture shows: a dict that :meth:`update` takes back."""
-        return {"M": self.M.copy()}
+        return {"M": self.M.copy(), "show_factors": self.show_factors}
 
-    def update(self, M=None):
-        """Move to a new ``M`` (None keeps it): computed first, kept last."""
+    def update(self, M=None, show_factors=None):
+        """Move to a new ``M`` or ``show_factors`` (None keeps it): computed first, kept last."""
         if M is not None:
             new = self._compute(M)
             self.__dict__.update(new)
             self._fit_axes()
+        if show_factors is not None:
+            self.show_factors = bool(show_factors)
+        if M is not None or show_factors is not None:
             self._build_live()
         return self
 
@@ -135,7 +149,8 @@ class ReflectionScene:
         if self._want_shalf != self._shalf:
             self._shalf = self._want_shalf
             for p in (self.p_S, self.p_P):
-                p.square(self._shalf)
+                if p is not None:
+                    p.square(self._shalf)
 
     # -- items
     def _shapes(self, panel, U):
@@ -156,10 +171,37 @@ class ReflectionScene:
                 0, Path(np.array([-u, u]), ROLE["rot"], 0.5 * st.lw, dash=(10, 8))
             )
         for p, X in ((self.p_S, self.S), (self.p_P, self.P)):
+            if p is None:
+                continue
             # the F under the stretch, faint: a flip in S shows as a mirrored F
             items = shape_items(self.shape, X, ROLE["stretch"], 0.4 * st.lw, fill_alpha=0.12)
             p.live[:] = items + ellipse_items(X, ROLE["stretch"], 0.7 * st.lw)[0]
         flip = self.det_M < 0
+        if self.layout.get("short"):
+            self._short_rows(flip)
+        else:
+            self._long_rows(flip)
+        title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
+        if title != self.p_refl.title:
+            self.p_refl.title = title
+
+    def _short_rows(self, flip):
+        """Two lines per form: the orthogonal factor's det, the symmetric one's eigenvalues."""
+        show = self.show_factors
+        rot_rows = [
+            (f"det R = {fmt(self.det_R, 0)}, a rotation", ROLE["rot"], True),
+            (f"S: λ = {_pair(self.eig_S, 2) if show else '?, ?'}", ROLE["stretch"], True),
+        ]
+        what = "a mirror" if self.det_Q < 0 else "a rotation"
+        refl_rows = [
+            (f"det Q = {fmt(self.det_Q, 0)}, {what}", ROLE["rot"], True),
+            (f"P: λ = {_pair(self.eig_P, 2) if show else '?, ?'}", ROLE["stretch"], True),
+        ]
+        self._rows(self.p_S or self.p_rot, self.layout["rot_text"], rot_rows)
+        self._rows(self.p_P or self.p_refl, self.layout["refl_text"], refl_rows)
+
+    def _long_rows(self, flip):
+        st = self.style
         rot_rows = [
             (f"det R = {fmt(self.det_R, 3)}", ROLE["rot"], True),
             (f"rotation by {self.theta_R:.1f}°", ROLE["rot"], False),
@@ -178,8 +220,8 @@ class ReflectionScene:
             (_pair(self.eig_P), ROLE["stretch"], False),
             ("both ≥ 0: no flip", ROLE["stretch"], False),
         ]
-        self._rows(self.p_S, self.layout["rot_text"], rot_rows)
-        self._rows(self.p_P, self.layout["refl_text"], refl_rows)
+        self._rows(self.p_S or self.p_rot, self.layout["rot_text"], rot_rows)
+        self._rows(self.p_P or self.p_refl, self.layout["refl_text"], refl_rows)
         if flip:
             left = "M F = R (S F): S stretches and flips, R turns"
             right = "M F = Q (P F): P stretches, Q mirrors"
@@ -188,9 +230,6 @@ class ReflectionScene:
             right = "det M > 0: Q = R and P = S, one factorisation"
         for p, text in ((self.p_rot, left), (self.p_refl, right)):
             p.live.append(Text(0.0, -0.2, text, ROLE["text"], st.label, va="top", frame=True))
-        title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
-        if title != self.p_refl.title:
-            self.p_refl.title = title
 
     def _rows(self, panel, anchor, rows):
         """Readout lines placed at picture pixel ``anchor``, as text of ``panel``."""
@@ -212,5 +251,5 @@ class ReflectionScene:
             )
 
 
-def _pair(ev):
-    return f"{fmt(ev[0], 3)}, {fmt(ev[1], 3)}"
+def _pair(ev, digits=3):
+    return f"{fmt(ev[0], digits)}, {fmt(ev[1], digits)}"

@@ -24,7 +24,7 @@ from ..shapes3d import block_f
 from ..style import NOTEBOOK, ROLE
 from .core import Panel, Path, Poly, Scene, Text
 
-__all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "Interp3DScene", "build_scene"]
+__all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "LAYOUT_3D", "Interp3DScene", "build_scene"]
 
 WIDTH, HEIGHT = 1600, 700  # picture pixels; CSS scales the canvas to the page width
 _SCALE = 150.0  # pixels per unit in the picture plane
@@ -59,9 +59,9 @@ def _mix(a, b, w):
     return (1 - w) * a + w * b
 
 
-def _project(points):
+def _project(points, view=_VIEW):
     """World points (..., 3) to the picture plane (..., 2), and the camera frame."""
-    pv = points @ _VIEW.T
+    pv = points @ view.T
     f = _CAMERA_DISTANCE / (_CAMERA_DISTANCE - pv[..., 2])
     return np.stack([f * pv[..., 0], f * pv[..., 1]], -1), pv
 
@@ -72,20 +72,21 @@ def _cofactor(M):
     return np.column_stack([np.cross(b, c), np.cross(c, a), np.cross(a, b)])
 
 
-def solid_faces(solid, M, colour):
+def solid_faces(solid, M, colour, view=_VIEW):
     """The faces of `solid` under `M`: culled, sorted back to front, shaded.
 
     Returns ``(polys, det)``: :class:`~polar2d.scene.core.Poly` items in
-    picture-plane coordinates, farthest first, and ``det M``.
+    picture-plane coordinates, farthest first, and ``det M``. ``view`` turns the
+    world into the camera's frame (:func:`_view_rotation`).
     """
     P = solid.vertices @ M.T
-    xy, pv = _project(P)
+    xy, pv = _project(P, view)
     det = float(np.linalg.det(M))
     flat = abs(det) < _FLAT
     # outward normals move with the cofactor matrix (the inverse transpose, scaled);
     # a mirroring M (det < 0) turns them inside out, so flip them back
     normals = solid.normals @ _cofactor(M).T * (1.0 if det >= 0 else -1.0)
-    normals = normals @ _VIEW.T
+    normals = normals @ view.T
     camera = np.array([0.0, 0.0, _CAMERA_DISTANCE])
     base = _rgb(colour)
     tint = {
@@ -110,41 +111,75 @@ def solid_faces(solid, M, colour):
     return [Poly(xy[face], face=fill, edge=edge, lw=lw) for _, face, fill in faces], det
 
 
+#: where things go in the lesson's picture: the area the two panels share (pixels of
+#: the picture), pixels per unit, the origin's height in the area, rows of text
+#: (pixels from the area's top or bottom) and text sizes; ``orbit`` makes the dashed
+#: outlines and the axis live items, so turning the camera repaints no picture
+LAYOUT_3D = {
+    "size": (WIDTH, HEIGHT),
+    "area": (0, 0, WIDTH, HEIGHT),
+    "scale": _SCALE,
+    "centre_y": _CENTRE_Y,
+    "title_y": 42,
+    "formula_y": 90,
+    "t_y": 38,
+    "det_y": 34,
+    "divider": (90, 20),
+    "sizes": {"title": 44, "formula": 30, "note": 26, "axis": 24, "det": 44, "t": 30},
+    "orbit": False,
+}
+
+
 class Interp3DScene:
     """The two panels of the 3D view and what they show at `t`.
 
     Attributes
     ----------
     scene : polar2d.scene.core.Scene
-        Panels ``"frame"`` (the whole picture, in pixels from the bottom left),
+        Panels ``"frame"`` (the whole area, in pixels from its bottom left),
         ``"lerp"`` and ``"polar"`` (picture-plane units, the origin in the middle).
     det_lerp, det_polar : float
         The determinants (volume factors) at the current t.
+    azimuth : float
+        Where the camera stands, in degrees about the vertical axis (-28: a little
+        from the right); the camera orbits when it changes.
     """
 
-    def __init__(self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK):
+    def __init__(
+        self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK, layout=LAYOUT_3D, scene=None
+    ):
         self.solid = block_f() if solid is None else solid
-        self.scene = Scene(WIDTH, HEIGHT, style)
-        half_w = WIDTH / 4 / _SCALE
-        ylim = (-(HEIGHT - _CENTRE_Y) / _SCALE, _CENTRE_Y / _SCALE)
+        self.layout = layout
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        ax, ay, aw, ah = layout["area"]
+        scale, cy = layout["scale"], layout["centre_y"]
+        half_w = aw / 4 / scale
+        ylim = (-(ah - cy) / scale, cy / scale)
         self.p_frame = self.scene.add(
-            "frame", Panel((0, 0, WIDTH, HEIGHT), (0, WIDTH), (0, HEIGHT), frame=False)
+            "frame", Panel((ax, ay, aw, ah), (0, aw), (0, ah), frame=False)
         )
         self.p_lerp = self.scene.add(
-            "lerp", Panel((0, 0, WIDTH / 2, HEIGHT), (-half_w, half_w), ylim, frame=False)
+            "lerp", Panel((ax, ay, aw / 2, ah), (-half_w, half_w), ylim, frame=False)
         )
         self.p_polar = self.scene.add(
-            "polar", Panel((WIDTH / 2, 0, WIDTH / 2, HEIGHT), (-half_w, half_w), ylim, frame=False)
+            "polar", Panel((ax + aw / 2, ay, aw / 2, ah), (-half_w, half_w), ylim, frame=False)
         )
         self.t = 0.0
+        self.azimuth = -28.0
         self.M0 = self.M1 = self.axis = None
         self.update(M0=M0, M1=M1, t=t, axis=axis)
 
     def state(self):
         """What the picture shows: a dict that :meth:`update` takes back."""
-        return {"M0": self.M0.copy(), "M1": self.M1.copy(), "t": self.t, "axis": self.axis}
+        return {
+            "M0": self.M0.copy(),
+            "M1": self.M1.copy(),
+            "t": self.t,
+            "axis": self.axis,
+            "azimuth": self.azimuth,
+        }
 
-    def update(self, M0=None, M1=None, t=None, axis=False):
+    def update(self, M0=None, M1=None, t=None, axis=False, azimuth=None):
         """Move to `t`; new key frames (or ``axis``, None for none) repaint the statics.
 
         The matrices at `t` are computed before anything is kept.
@@ -153,24 +188,56 @@ class Interp3DScene:
         M1 = self.M1 if M1 is None else _as_matrix3(M1)
         axis = self.axis if axis is False else axis
         t = self.t if t is None else float(t)
+        az = self.azimuth if azimuth is None else float(azimuth)
+        view = _view_rotation(az)
         M_lerp, M_polar = p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
         ends = self.M0 is None or not (
             np.array_equal(M0, self.M0)
             and np.array_equal(M1, self.M1)
             and np.array_equal(np.asarray(axis, dtype=float), np.asarray(self.axis, dtype=float))
         )
-        self.M0, self.M1, self.axis, self.t = M0, M1, axis, t
-        if ends:
+        turned = az != self.azimuth
+        # the faces, computed first: a failure keeps the scene as it was
+        lerp_faces = solid_faces(self.solid, M_lerp, ROLE["lerp"], view)
+        polar_faces = solid_faces(self.solid, M_polar, ROLE["polar"], view)
+        self.M0, self.M1, self.axis, self.t, self.azimuth = M0, M1, axis, t, az
+        self._view = view
+        if ends or (turned and not self.layout["orbit"]):
             self._static()
-        self._live(M_lerp, M_polar)
+        self._live(lerp_faces, polar_faces)
         return self
+
+    def _outlines(self):
+        """The axis and the dashed outlines of the F at both ends, as the camera sees them."""
+        muted = ROLE["muted"]
+        items = []
+        if self.axis is not None:
+            n = np.asarray(self.axis, dtype=float) / np.linalg.norm(self.axis)
+            # long enough to stand out of the F on the screen, however it leans
+            reach = self.layout["scale"] * np.linalg.norm(_project(n, self._view)[0])
+            half = min(3.0, 215.0 / max(reach, 1e-9))
+            ends, _ = _project(np.array([-half * n, half * n]), self._view)
+            top = ends[np.argmax(ends[:, 1])]
+            size = self.layout["sizes"]["axis"]
+            items += [
+                Path(ends, muted, 2, dash=(18, 6, 3, 6)),
+                Text(*top, "axis", muted, size, va="top", offset=(12, -8)),
+            ]
+        # faint reference outlines: the front of the F at the start and the end
+        for Mk in (self.M0, self.M1):
+            outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T, self._view)
+            items.append(Poly(outline, edge=ROLE["ref"], lw=2.5, alpha=0.8, dash=(10, 8)))
+        return items
 
     def _static(self):
         muted, ink = ROLE["muted"], ROLE["ink"]
+        L, sizes = self.layout, self.layout["sizes"]
+        _, _, aw, ah = L["area"]
+        below, above = L["divider"]
         fr = self.p_frame
         fr.static[:] = [
-            Path([[WIDTH / 2, 90], [WIDTH / 2, HEIGHT - 20]], ROLE["grid"], 2),
-            Text(12, 14, "dashed: the F at t = 0 and t = 1", muted, 26, va="bottom"),
+            Path([[aw / 2, below], [aw / 2, ah - above]], ROLE["grid"], 2),
+            Text(12, 14, "dashed: the F at t = 0 and t = 1", muted, sizes["note"], va="bottom"),
         ]
         panels = (
             (self.p_lerp, "naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"]),
@@ -178,50 +245,45 @@ class Interp3DScene:
         )
         for panel, title, formula, colour in panels:
             items = [
-                Text(0.5, 1 - 42 / HEIGHT, title, colour, 44, ha="center", bold=True, frame=True),
-                Text(0.5, 1 - 90 / HEIGHT, formula, ink, 30, ha="center", frame=True),
-            ]
-            if self.axis is not None:
-                n = np.asarray(self.axis, dtype=float) / np.linalg.norm(self.axis)
-                # long enough to stand out of the F on the screen, however it leans
-                reach = _SCALE * np.linalg.norm(_project(n)[0])
-                half = min(3.0, 215.0 / max(reach, 1e-9))
-                ends, _ = _project(np.array([-half * n, half * n]))
-                top = ends[np.argmax(ends[:, 1])]
-                items += [
-                    Path(ends, muted, 2, dash=(18, 6, 3, 6)),
-                    Text(*top, "axis", muted, 24, va="top", offset=(12, -8)),
-                ]
-            # faint reference outlines: the front of the F at the start and the end
-            for Mk in (self.M0, self.M1):
-                outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T)
-                items.append(Poly(outline, edge=ROLE["ref"], lw=2.5, alpha=0.8, dash=(10, 8)))
+                Text(
+                    0.5, 1 - L["title_y"] / ah, title, colour, sizes["title"], ha="center",
+                    bold=True, frame=True,
+                ),
+                Text(
+                    0.5, 1 - L["formula_y"] / ah, formula, ink, sizes["formula"], ha="center",
+                    frame=True,
+                ),
+            ]  # fmt: skip
+            if not L["orbit"]:
+                items += self._outlines()
             panel.static[:] = items
         self.scene.restatic()
 
-    def _live(self, M_lerp, M_polar):
-        t = self.t
+    def _live(self, lerp_faces, polar_faces):
+        L, sizes = self.layout, self.layout["sizes"]
+        _, _, aw, ah = L["area"]
         self.p_frame.live[:] = [
-            Text(WIDTH / 2, 38, f"t = {t:.2f}", ROLE["ink"], 30, ha="center", va="bottom")
-        ]
-        for panel, M, colour, name in (
-            (self.p_lerp, M_lerp, ROLE["lerp"], "det_lerp"),
-            (self.p_polar, M_polar, ROLE["polar"], "det_polar"),
+            Text(aw / 2, L["t_y"], f"t = {self.t:.2f}", ROLE["ink"], sizes["t"], ha="center",
+                 va="bottom")
+        ]  # fmt: skip
+        for panel, (faces, det), colour, name in (
+            (self.p_lerp, lerp_faces, ROLE["lerp"], "det_lerp"),
+            (self.p_polar, polar_faces, ROLE["polar"], "det_polar"),
         ):
-            faces, det = solid_faces(self.solid, M, colour)
             setattr(self, name, det)
             label = Text(
                 0.5,
-                34 / HEIGHT,
+                L["det_y"] / ah,
                 f"det = {det + 0.0:.3f}",
                 colour,
-                44,
+                sizes["det"],
                 ha="center",
                 va="bottom",
                 bold=True,
                 frame=True,
             )
-            panel.live[:] = [*faces, label]
+            outlines = self._outlines() if L["orbit"] else []
+            panel.live[:] = [*outlines, *faces, label]
 
 
 def _as_matrix3(M):

@@ -69,12 +69,29 @@ class TRSScene(BlendScene):
         in radians.
     collapsed : str or None
         What the naive blend squashes the F to at t ("point", "line" or None).
+    columns_deg : float
+        The angle between A1's two columns (degrees): 90 when the column read-off
+        is a rotation. ``show_readoff`` writes the read-off under the parts.
+
+    A layout without ``dial`` or ``stretch`` leaves that panel out; ``scene`` adds the
+    panels to a scene of the caller's (the deck's).
     """
 
-    def __init__(self, A0, A1, t, style, layout=TRS_LAYOUT, shape=None, ghosts=False):
+    def __init__(
+        self,
+        A0,
+        A1,
+        t,
+        style,
+        layout=TRS_LAYOUT,
+        shape=None,
+        ghosts=False,
+        scene=None,
+        show_readoff=False,
+    ):
         self.style = style
         self.layout = layout
-        self.scene = Scene(*layout["size"], style)
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
         self.shape = as_shape(shape)
         s, st = self.scene, style
         self.p_lerp = s.add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
@@ -83,23 +100,23 @@ class TRSScene(BlendScene):
         self.p_parts = s.add(
             "trs_parts", Panel(layout["parts"], xlim=(0, w), ylim=(0, h), frame=False)
         )
-        self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
-        self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
-        self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
-        self.p_S.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
+        self.p_dial = self.p_S = None
+        if "dial" in layout:
+            self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
+            self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
+        if "stretch" in layout:
+            self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
+            self.p_S.static.append(Path(_CIRCLE, ROLE["grid"], style.lw_ref))
+        self.show_readoff = bool(show_readoff)
         self._shalf = None
-        legend(
-            self.p_lerp,
-            [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
-            st.label,
-            y=-0.1,
-        )
-        legend(
-            self.p_trs,
-            [("■ TRS F", ROLE["polar"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
-            st.label,
-            y=-0.1,
-        )
+        # (a short legend, "legend_short", leaves out the dot at T_t: the parts say T_t)
+        tail = [] if layout.get("legend_short") else [("● Tₜ", "black")]
+        for panel, name, color in (
+            (self.p_lerp, "naive", ROLE["lerp"]),
+            (self.p_trs, "TRS", ROLE["polar"]),
+        ):
+            entries = [(f"■ {name} F", color), ("- - A0 F, A1 F", ROLE["ref"]), *tail]
+            legend(panel, entries, st.label, y=-0.1)
         self.ghosts = bool(ghosts)
         self.t = float(t)
         self._view = None
@@ -109,6 +126,7 @@ class TRSScene(BlendScene):
 
     # -- state (see BlendScene.update: compute first, commit last)
     END_NAMES = ("A0", "A1")
+    FLAGS = ("ghosts", "show_readoff")
     _as_end = staticmethod(lambda A: _affine(A))
 
     def _compute_ends(self, A0, A1):
@@ -124,6 +142,8 @@ class TRSScene(BlendScene):
             _angles=(float(keys.theta0), float(keys.theta1)),
         )
         _, new["R_trs"], new["scales"] = decompose_trs(A1)
+        c = np.clip(float(new["R_trs"][:, 0] @ new["R_trs"][:, 1]), -1.0, 1.0)
+        new["columns_deg"] = float(np.degrees(np.arccos(c)))
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)]))
         new["_want_shalf"] = nice_limit(float(ev.max()), minimum=1.1)
         new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
@@ -147,7 +167,7 @@ class TRSScene(BlendScene):
             self._view = half, center = self._want_view
             for p in (self.p_lerp, self.p_trs):
                 p.square(half, center=center, step=common.tick_step(half))
-        if self._want_shalf != self._shalf:
+        if self.p_S is not None and self._want_shalf != self._shalf:
             self._shalf = self._want_shalf
             self.p_S.square(self._shalf)
 
@@ -184,9 +204,11 @@ class TRSScene(BlendScene):
             a.live.append(collapsed_text(*self.M_lerp[:2, 2], self.collapsed, st))
         self._frame_items(b, self._polar, self.M_polar, ROLE["polar"])
         self._parts_items()
-        self._dial_items()
-        items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.7 * st.lw)
-        self.p_S.live[:] = items
+        if self.p_dial is not None:
+            self._dial_items()
+        if self.p_S is not None:
+            items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.7 * st.lw)
+            self.p_S.live[:] = items
 
     def _dial_items(self):
         """R(theta_t): its direction on the unit circle, the arc from 0, both ends grey."""
@@ -203,12 +225,13 @@ class TRSScene(BlendScene):
     def _parts_items(self):
         st, p = self.style, self.p_parts
         size = st.readout
+        u = size / 26.0  # the rows below are spaced for 26 px text: scale them with it
         h = p.rect[3]
         T, S = self.T_t, self.S_t
         items = []
 
         def line(y, text, color, bold=False):
-            items.append(Text(0, h - y, text, color, size, va="middle", bold=bold))
+            items.append(Text(0, h - u * y, text, color, size, va="middle", bold=bold))
 
         line(18, f"t = {self.t:.2f}", "black", bold=True)
         line(60, f"Tₜ = ({fmt(T[0])}, {fmt(T[1])})", "black")
@@ -218,15 +241,26 @@ class TRSScene(BlendScene):
         for i, y in enumerate((140, 176)):
             for j, x in enumerate((200.0, 300.0)):
                 items.append(
-                    Text(x, h - y, fmt(S[i, j]), ROLE["stretch"], size, ha="right", va="middle")
-                )
-        top, bot = h - 120, h - 196
+                    Text(
+                        u * x, h - u * y, fmt(S[i, j]), ROLE["stretch"], size, ha="right",
+                        va="middle",
+                    )
+                )  # fmt: skip
+        top, bot = h - u * 120, h - u * 196
         for x0, d in ((95.0, 10.0), (312.0, -10.0)):
+            x0, d = u * x0, u * d
             pts = np.array([[x0 + d, top], [x0, top], [x0, bot], [x0 + d, bot]])
-            items.append(Path(pts, ROLE["stretch"], 2.5))
+            items.append(Path(pts, ROLE["stretch"], 2.5 * u))
         line(232, "area (det):", "black")
         line(270, f"naive blend  {fmt(self.det_lerp, 3)}", ROLE["lerp"], bold=True)
         line(308, f"TRS pipeline  {fmt(self.det_polar, 3)}", ROLE["polar"], bold=True)
+        if self.show_readoff:  # reading R and the scales off A1's columns
+            ok = abs(self.columns_deg - 90.0) < 1e-6
+            color = ROLE["good"] if ok else ROLE["bad"]
+            line(366, "A1's columns:", "black", bold=True)
+            line(404, f"{self.columns_deg:.1f}° apart {'✓' if ok else '✗'}", color, bold=True)
+            line(442, f"lengths {fmt(self.scales[0])}, {fmt(self.scales[1])}", "black")
+            line(480, "they give R and S" if ok else "normalised: no rotation", color)
         p.live[:] = items
 
 
