@@ -80,9 +80,9 @@ PLANTED = [
     ),
     (
         "06_lecture_demo.ipynb",
-        "press 3 for *rotation + stretch*",
-        "press 4 for *rotation + stretch*",
-        "4 chooses 'shear'",
+        "press 2 for *rotation 180°*",
+        "press 3 for *rotation 180°*",
+        "3 chooses",
     ),
     ("07_polar_in_3d.ipynb", "the 20 corners of the F", "the 24 corners of the F", "20 corners"),
     (

@@ -263,7 +263,7 @@ def test_lecture_demo_is_title_markdown_and_app():
     assert nb.cells[0].source.startswith("# Lesson 6 · ")
     assert "Try it" in nb.cells[1].source
     app = nb.cells[2].source
-    assert app.rstrip().endswith("widgets.lecture_demo()")
+    assert app.rstrip().endswith("widgets.deck()")  # make demo opens the deck
     # served by Voila too: no links (relative notebook links are forbidden there) and
     # no instructions for whoever runs the notebook
     text = _markdown(nb)

@@ -34,7 +34,7 @@ LESSON_APPS = {
     "03_polar_interpolation": "explorer",
     "04_affine_and_trs": "trs",
     "05_edge_cases_and_3d": "flip",
-    "06_lecture_demo": "widgets.lecture_demo()",
+    "06_lecture_demo": "widgets.deck()",
     "07_polar_in_3d": "view",
 }
 

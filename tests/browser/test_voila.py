@@ -1,4 +1,6 @@
-"""The lecture demo served by Voilà (as ``make demo`` serves it): an app, no code.
+"""The lecture slide served by Voilà, as an app with no code (``make demo`` serves the
+deck now, ``tests/browser/test_deck.py``; the slide is served here from a notebook of
+one cell, ``lecture_demo()``, with the same Voilà flags).
 
 At the three screens of a lecture hall (issue "A lecture demo for a real hall"):
 1280x720 and 1920x1080 at device scale 1, and a HiDPI laptop (1440x900 at scale 2),
@@ -12,15 +14,16 @@ from __future__ import annotations
 
 import time
 import urllib.request
+from pathlib import Path
 
 import pytest
 
 from . import harness
-from .conftest import skip_or_fail
 
 pytestmark = pytest.mark.browser
 
-DEMO = "06_lecture_demo.ipynb"
+DEMO = "zz_lecture_slide.ipynb"
+DEMO_CELLS = ["from polar2d import widgets\n\nwidgets.lecture_demo()"]
 CANVAS = "canvas.p2-lecture-figure"
 # (width, height, device scale factor)
 SCREENS = {
@@ -34,9 +37,7 @@ KNOWN_CONSOLE = ("Failed to load resource: net::ERR_NAME_NOT_RESOLVED",)
 
 @pytest.fixture(scope="module")
 def voila_server(browser):
-    if not (harness.notebooks_dir() / DEMO).exists():
-        skip_or_fail(f"{harness.notebooks_dir() / DEMO} does not exist")
-    server = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO)
+    server = harness.Server("voila", Path("/nonexistent"), notebook=DEMO, extra={DEMO: DEMO_CELLS})
     try:
         server.start()
         print(f"\nvoila up in {server.started_in:.1f}s: {' '.join(server.command())}")

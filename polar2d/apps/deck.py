@@ -1,0 +1,383 @@
+"""The deck for the hall: eight scenes of the apps on one canvas, driven by a clicker.
+
+The scenes (:mod:`polar2d.scene.slides`) are the apps' own scene models on a
+1920 x 1000 picture: the shrink, the knob, the normalised vector, polar interpolation,
+T·R·S, det < 0, where the factors jump, 3D. Each asks its questions before it shows
+the answer. The keys, with nothing focused in a Voila page (while the pointer is over
+the deck in JupyterLab):
+
+PageDown / PageUp the next / previous step (the answer), then the next / previous
+scene · B blanks the screen · Home / End the first / last scene · 1, 2, 3 a preset of
+the scene · Space plays t · Left / Right move t (or turn theta, or slide the entry) ·
+Up / Down turn theta (or the camera) · S snaps theta to theta* · R resets the scene.
+
+Each scene keeps its state (t, theta, preset, step) when you leave it. A pair of your
+own (``deck(M0=..., M1=...)``, or "custom…" in the preset menu) goes to every scene
+that blends a 2x2 pair. The canvas measures itself in the browser and paints one
+canvas pixel per device pixel, crisp from 720p to 4K and at device scale 2.
+"""
+
+import anywidget
+import ipywidgets as W
+import numpy as np
+import traitlets
+
+from ..controls import ExactAngle, theta_slider
+from ..knob import knob_angle
+from ..scene.common import wrap_degrees
+from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
+from ..scene.slides import build_slides
+from .base import App
+from .lecture import _text, parse_matrix
+
+__all__ = ["Deck", "deck", "CanvasSize"]
+
+LEGEND = (
+    "keys: PageDown/PageUp step · B blank · Home/End · 1–3 presets · Space play · "
+    "←/→ t, θ or entry · ↑/↓ θ or camera · S snap · R reset the scene"
+)
+_ASPECT = DECK_SIZE[0] / DECK_SIZE[1]
+_CHROME = "5.4rem"  # the controls, the message and the legend under the canvas
+_CSS = f"""
+<style>
+.p2-deck {{ width: 100%; }}
+.p2-deck .p2-deck-figure {{
+  display: block; margin: 0 auto; height: auto !important;
+  width: min(100%, calc((100vh - {_CHROME}) * {_ASPECT:.5f})) !important;
+}}
+.p2-deck .p2-deck-chrome {{ font-size: 14px; }}
+.p2-deck .p2-deck-chrome .widget-label, .p2-deck .p2-deck-chrome .widget-readout,
+.p2-deck .p2-deck-chrome select, .p2-deck .p2-deck-chrome input,
+.p2-deck .p2-deck-chrome button {{ font-size: 14px !important; }}
+.p2-deck .p2-controls {{ flex-wrap: wrap; justify-content: center; }}
+.p2-deck .p2-keys-legend {{ font-size: 13px; text-align: center; }}
+.p2-deck .p2-message {{ min-height: 0 !important; text-align: center; }}
+.p2-deck.p2-blank .p2-deck-chrome {{ visibility: hidden; }}
+body:has(.p2-deck.p2-blank), body:has(.p2-deck.p2-blank) .jp-Notebook,
+body:has(.p2-deck.p2-blank) .jp-Cell {{ background: #000 !important; }}
+body.p2-voila {{ overflow: hidden; margin: 0; }}
+body.p2-voila .jp-MarkdownCell, body.p2-voila .jp-OutputPrompt {{ display: none; }}
+body.p2-voila .jp-Notebook, body.p2-voila .jp-Cell, body.p2-voila .jp-OutputArea-child,
+body.p2-voila .jp-OutputArea-output, body.p2-voila .jp-Cell-outputWrapper,
+body.p2-voila #rendered_cells, body.p2-voila main
+{{ padding: 0 !important; margin: 0 !important; }}
+</style>
+"""
+
+_SIZE_ESM = r"""
+function render({ model, el }) {
+  let canvas = null, observer = null, timer = null, tries = 0;
+  function measure() {
+    const host = el.closest(".p2-app");
+    const c = host && host.querySelector(model.get("selector"));
+    if (!c) { if (tries++ < 600) requestAnimationFrame(measure); return; }
+    if (c !== canvas) {
+      canvas = c;
+      if (observer) observer.disconnect();
+      observer = new ResizeObserver(later);
+      observer.observe(c);
+    }
+    const px = Math.round(c.getBoundingClientRect().width * window.devicePixelRatio);
+    if (px > 0 && px !== model.get("device_width")) {
+      model.set("device_width", px);
+      model.save_changes();
+    }
+  }
+  function later() { clearTimeout(timer); timer = setTimeout(measure, 120); }
+  requestAnimationFrame(measure);
+  window.addEventListener("resize", later);
+  return () => {
+    window.removeEventListener("resize", later);
+    if (observer) observer.disconnect();
+  };
+}
+export default { render };
+"""
+
+
+class CanvasSize(anywidget.AnyWidget):
+    """How many device pixels wide the canvas ``selector`` (in this app) is shown.
+
+    The browser measures it when it appears and whenever its box changes (a resize,
+    a zoom, a move to another screen); ``device_width`` follows.
+    """
+
+    _esm = _SIZE_ESM
+    selector = traitlets.Unicode("canvas").tag(sync=True)
+    device_width = traitlets.Int(0).tag(sync=True)
+
+
+class Deck(App):
+    """The lecture deck (see :func:`deck`).
+
+    Attributes
+    ----------
+    model : polar2d.scene.deck.DeckModel
+        ``model.slides`` the eight scenes; ``model.slide`` the one shown.
+    scene_menu, preset : ipywidgets.Dropdown
+        The scene (class ``p2-scene``) and its preset (class ``p2-preset``).
+    t, play, theta : the t slider and its Play, the theta slider (classes ``p2-t``,
+        ``p2-play``, ``p2-theta``), shown on the scenes that have them.
+    custom_m0, custom_m1 : ipywidgets.Text
+        The pair of your own (classes ``p2-custom-m0``, ``p2-custom-m1``).
+    view_size : CanvasSize
+        The canvas's width in device pixels, measured in the browser.
+    """
+
+    name = "deck"
+    title = "Lecture deck"
+    factory = "deck"
+    css_class = "p2-deck"
+    canvas_class = "p2-deck-figure"
+    hint = "step through the scenes with PageDown"
+    sweep_what = "the scene's own slider"
+
+    def _build(self, M0=None, M1=None, keys="auto"):
+        self.key_scope = keys  # "auto": page-wide in a Voila page, as the lecture slide
+        if M1 is None and M0 is not None:
+            raise ValueError("M0 needs an M1: give the pair, deck(M0=..., M1=...)")
+        pair = None
+        if M1 is not None:
+            pair = (np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0"),
+                    parse_matrix(_text(M1), "M1"))  # fmt: skip
+        self.model = DeckModel(build_slides(*(pair or ())))
+        names = [(f"{s.number} · {s.name}", k) for k, s in enumerate(self.model.slides)]
+        self.scene_menu = W.Dropdown(options=names, value=0, layout=W.Layout(width="22em"))
+        self.scene_menu.add_class("p2-scene")
+        self.preset = W.Dropdown(layout=W.Layout(width="14em"))
+        self.preset.add_class("p2-preset")
+        self._make_t_controls(0.0, "18em", ghosts=False)
+        self.theta = theta_slider(0.0, "20em")
+        self.theta.description = "θ (°)"
+        self._angle = ExactAngle(self.theta)
+        pair = pair or (np.eye(2), np.array([[0.0, -1.0], [1.0, 0.0]]))
+        self.custom_m0 = W.Text(_text(pair[0]), description="M0 =", layout=W.Layout(width="14em"))
+        self.custom_m1 = W.Text(_text(pair[1]), description="M1 =", layout=W.Layout(width="14em"))
+        for box, cls in ((self.custom_m0, "p2-custom-m0"), (self.custom_m1, "p2-custom-m1")):
+            box.continuous_update = False  # Enter, or leaving the box
+            box.add_class(cls)
+        self.apply_button = W.Button(description="Show", button_style="primary")
+        self.apply_button.add_class("p2-custom-apply")
+        self.custom = W.HBox(
+            [self.custom_m0, self.custom_m1, self.apply_button],
+            layout=W.Layout(display="none", justify_content="center", grid_gap="10px"),
+        )
+        self.custom.add_class("p2-custom")
+        self.view_size = CanvasSize(selector=f"canvas.{self.canvas_class}")
+
+    def _keys(self):
+        last = len(self.model.slides) - 1
+        keymap = {
+            "PageDown": lambda: self.step(+1),
+            "PageUp": lambda: self.step(-1),
+            "b": self.toggle_blank,
+            "Home": lambda: self.go(0),
+            "End": lambda: self.go(last),
+            "Space": self.play_pause,
+            "ArrowRight": lambda: self.nudge(+1),
+            "ArrowLeft": lambda: self.nudge(-1),
+            "ArrowUp": lambda: self.lift(+1),
+            "ArrowDown": lambda: self.lift(-1),
+            "s": self.snap_to_atan2,
+            "r": self.reset,
+        }
+        for k in range(1, 10):
+            keymap[str(k)] = lambda k=k: self.pick_preset(k - 1)
+        return keymap, LEGEND
+
+    def _wire(self):
+        self.on_change(self.t, lambda t: self.apply(t=t))
+        self.on_change(self.theta, lambda d: self.apply(theta=np.radians(self._angle.degrees(d))))
+        self.on_change(self.scene_menu, self.go)
+        self.on_change(self.preset, self._on_preset)
+        self.on_change(self.custom_m0, lambda _v: self.show_custom())
+        self.on_change(self.custom_m1, lambda _v: self.show_custom())
+        self.apply_button.on_click(self.guard(lambda _b: self.show_custom()))
+        self.view_size.observe(self.guard(self._on_size), names="device_width")
+
+    def _layout(self):
+        controls = W.HBox(
+            [self.scene_menu, self.preset, self.play, self.t, self.theta],
+            layout=W.Layout(align_items="center", grid_gap="8px"),
+        )
+        controls.add_class("p2-controls")
+        chrome = W.VBox([controls, self.custom, self.message, self.hotkey_widget])
+        chrome.add_class("p2-deck-chrome")
+        return [self.canvas, chrome, self.view_size]
+
+    def _css(self):
+        return _CSS
+
+    def summary(self):
+        s = self.model.slide
+        what = f"scene {s.number}/{s.count} ({s.name}), step {s.step + 1}/{len(s.steps)}"
+        state = s.model.state()
+        if "t" in s.keys:
+            what += f", t = {state['t']:.2f}"
+        if "theta" in s.keys:
+            what += f", θ = {np.degrees(state['theta']):.1f}°"
+        return what + (", blank" if self.model.blank else "")
+
+    # -- the picture: the scene shown now
+    def repaint(self):
+        self.live.scene = self.model.scene
+        super().repaint()
+
+    def _on_size(self, change):
+        """The browser measured the canvas: paint one canvas pixel per device pixel."""
+        k = min(max(change["new"] / DECK_SIZE[0], 0.25), 2.5)
+        if self.live.set_resolution(k):
+            self.live.prefetch([s.scene for s in self.model.slides] + [self.model.black])
+
+    def _refresh(self):
+        s, state = self.model.slide, self.model.slide.model.state()
+        self._quiet += 1
+        try:
+            self.scene_menu.value = self.model.index
+            options = list(s.presets) + ([CUSTOM] if s.pair and CUSTOM not in s.presets else [])
+            if list(self.preset.options) != options:
+                self.preset.options = options
+            self.preset.value = s.preset
+            if "t" in state:
+                self.t.value = state["t"]
+            if "theta" in state and abs(np.radians(self.theta.value) - state["theta"]) > 1e-9:
+                self._angle.exact = None
+                self.theta.value = wrap_degrees(np.degrees(state["theta"]))
+        finally:
+            self._quiet -= 1
+        for widget, on in ((self.t, "t" in s.keys), (self.play, "t" in s.keys),
+                           (self.theta, "theta" in s.keys)):  # fmt: skip
+            widget.layout.display = None if on else "none"
+        self.custom.layout.display = "flex" if self.preset.value == CUSTOM else "none"
+        (self.add_class if self.model.blank else self.remove_class)("p2-blank")
+
+    # -- the clicker
+    def step(self, direction):
+        """PageDown (+1) / PageUp (-1): the next step of the scene, then the next scene."""
+        where = self.model.next_step(direction)
+        if where is None:
+            self._say("This is the last scene." if direction > 0 else "This is the first scene.")
+            return
+        index, step = where
+        if index != self.model.index:
+            self.play.playing = False
+        self.apply(scene=index, step=step, blank=False)
+
+    def go(self, index):
+        """Show scene ``index`` (0-based) as it was left."""
+        if index != self.model.index:
+            self.play.playing = False
+        self.apply(scene=int(index), blank=False)
+
+    def toggle_blank(self):
+        """B: a black screen, and back."""
+        self.apply(blank=not self.model.blank)
+
+    def pick_preset(self, k):
+        """A number key: preset ``k`` (0-based) of the scene shown."""
+        names = list(self.model.slide.presets)
+        if k < len(names):
+            self.apply(preset=names[k])
+
+    def play_pause(self):
+        if "t" in self.model.slide.keys:
+            self.player.toggle()
+
+    def nudge(self, direction):
+        """Left / Right: t by 0.05, theta by 5 degrees, or the sliding entry by a step."""
+        s = self.model.slide
+        state = s.model.state()
+        if "t" in s.keys:
+            self.apply(t=float(np.clip(round(state["t"] + 0.05 * direction, 6), 0.0, 1.0)))
+        elif "theta" in s.keys:
+            self.turn(5.0 * direction)
+        elif "entry" in s.keys:
+            self.apply(x=round(state["x"] + s.entry_step * direction, 9))
+
+    def lift(self, direction):
+        """Up / Down: theta by 5 degrees, or the camera by 15 degrees about the vertical."""
+        s = self.model.slide
+        if "theta" in s.keys:
+            self.turn(5.0 * direction)
+        elif "orbit" in s.keys:
+            self.apply(azimuth=s.model.state()["azimuth"] + 15.0 * direction)
+
+    def turn(self, degrees):
+        theta = np.degrees(self.model.slide.model.state()["theta"]) + degrees
+        self.apply(theta=np.radians(wrap_degrees(theta)))
+
+    def snap_to_atan2(self):
+        """S: theta to theta* = atan2(m21 - m12, m11 + m22) (the knob scenes)."""
+        s = self.model.slide
+        if "theta" in s.keys:
+            self.apply(theta=float(knob_angle(s.model.state()["M"])))
+
+    def reset(self):
+        """R: the scene shown back to how it started (the deck stays on it)."""
+        self.play.playing = False
+        self._angle.exact = None
+        self.apply(scene=self.model.index, blank=False, **self.model.slide.start)
+
+    # -- a pair of your own
+    def show_custom(self):
+        """Carry the typed M0, M1 to every scene that blends a 2x2 pair."""
+        try:
+            pair = (parse_matrix(self.custom_m0.value, "M0"),
+                    parse_matrix(self.custom_m1.value, "M1"))  # fmt: skip
+        except ValueError as err:
+            self._say(f"{err} The scenes keep the last good matrices.")
+            return False
+        if not self.apply(pair=pair):
+            return False
+        if not self.model.slide.pair:
+            scenes = ", ".join(str(s.number) for s in self.model.slides if s.pair)
+            self._say(f"Your pair is shown in scenes {scenes}.")
+        return True
+
+    def _on_preset(self, name):
+        if name == CUSTOM:
+            self.custom.layout.display = "flex"
+            self.show_custom()
+        elif name is not None:
+            self.apply(preset=name)
+
+    # -- the page of the scene shown
+    def sweep_frames(self, frames=41):
+        """The scene's own sweep: t from 0 to 1, theta over a full turn, the entry."""
+        key, lo, hi = self.model.slide.sweep
+        n = int(frames) + (int(frames) % 2 == 0)
+        label = {"t": "t = {:.2f}", "x": "entry = {:.3f}"}
+        out = []
+        for v in np.linspace(lo, hi, n):
+            text = f"θ = {np.degrees(v):.1f}°" if key == "theta" else label[key].format(v)
+            out.append((text, {key: float(v)}))
+        return out
+
+
+def deck(M0=None, M1=None, keys="auto"):
+    """The lecture deck: eight scenes for the hall, driven by PageDown/PageUp.
+
+    Returns a :class:`Deck`, an ``ipywidgets.VBox``: display it last in a cell.
+
+    Parameters
+    ----------
+    M0, M1 : array_like or str, optional
+        A pair of your own (``"a, b; c, d"`` or arrays), for the scenes that blend a
+        2x2 pair (the shrink, polar interpolation); M0 defaults to the identity.
+    keys : {"auto", "page", "app"}
+        Where the keys listen: the whole page in Voila ("auto" finds out), or while
+        the pointer is over the deck in JupyterLab.
+
+    Examples
+    --------
+    >>> d = deck()
+    >>> d.model.slide.name, d.model.slide.step
+    ('The shrink', 0)
+    >>> d.hotkey_widget.press("PageDown"); d.model.slide.model.show_lerp
+    True
+    >>> d.hotkey_widget.press("End"); d.model.slide.name
+    '3D: slerp and S against the naive 3×3 blend'
+    >>> deck(M1="0, -2; 2, 0").model.slide.preset
+    'custom…'
+    """
+    return Deck(M0, M1, keys=keys)

@@ -1,0 +1,289 @@
+"""A deck for the hall: scenes of the apps, one idea each, with questions inside them.
+
+A :class:`Slide` is one scene of the deck. It holds a scene model that an app already
+has (:class:`~polar2d.scene.interp.InterpScene`, :class:`~polar2d.scene.knob.KnobScene`
+...), built on a 1920 x 1000 picture with a layout for the hall (three panels at most,
+every text at least 3.5 % of the height: :data:`polar2d.style.DECK`); the presets that a
+number key picks; and its steps. A step asks a :class:`Question` before the hall sees
+the answer ("What will the area be at t = 1/2?"), and the next step reveals it (the lerp
+curve is drawn). What a step shows or hides is state of the scene model (``show_lerp``,
+``show_answer``, ``t`` ...), never a second way of drawing.
+
+A strip along the top of every slide (the panel ``deck_caption``) says the scene's name,
+"k / N", and the question or its answer.
+
+:class:`DeckModel` is the model of the deck app: the slides, which one is shown, and a
+black picture for a blank screen. Its state is the index of the slide shown and that
+slide's state, so an update that fails can be undone. The eight slides of the lecture
+are in :mod:`polar2d.scene.slides`.
+"""
+
+import numpy as np
+
+from ..style import DECK, ROLE
+from .core import Panel, Scene, Text
+
+__all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
+__all__ += ["deck_scene", "text_panel", "text_rows"]
+
+#: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
+DECK_SIZE = (1920, 1000)
+#: the strip along the top: the name, k / N, the question or its answer
+CAPTION = (0, 0, DECK_SIZE[0], 128)
+#: where the panels start (their titles sit above them, under the caption)
+PANEL_TOP = 190
+#: the preset name of a pair of the lecturer's own (the deck's entry row)
+CUSTOM = "custom…"
+
+
+def deck_scene():
+    """An empty slide picture: 1920 x 1000, the deck's style."""
+    return Scene(*DECK_SIZE, DECK)
+
+
+def text_panel(scene, rect, fill):
+    """A panel of readout text at ``rect``, written by ``fill(model, panel)``."""
+    panel = scene.add(f"deck_text_{len(scene.panels)}", Panel(rect, frame=False))
+
+    def items(model):
+        scratch = Panel(panel.rect, frame=False)
+        fill(model, scratch)
+        return scratch.live
+
+    return panel, items
+
+
+def text_rows(panel, rows, y0=0.0, size=None):
+    """Lines of text from the panel's top (``y0`` pixels down), 1.45 lines apart."""
+    size = size or DECK.readout
+    h = panel.rect[3]
+    for k, (text, color, bold) in enumerate(rows):
+        y = 1.0 - (y0 + k * 1.45 * size) / h
+        panel.live.append(Text(0.0, y, text, color, size, va="top", bold=bold, frame=True))
+    return y0 + len(rows) * 1.45 * size
+
+
+class Question:
+    """One step pair of a slide: ask, then reveal.
+
+    Parameters
+    ----------
+    ask, answer : str
+        What the caption says before and after the reveal (one line each).
+    before : dict
+        State changes made when the question is asked (what is hidden, a preset, t).
+    reveal : dict
+        State changes that answer it (PageDown): ``{"show_lerp": True}``.
+    """
+
+    def __init__(self, ask, answer, before=None, reveal=None):
+        self.ask, self.answer = str(ask), str(answer)
+        self.before, self.reveal = dict(before or {}), dict(reveal or {})
+
+
+class Slide:
+    """One scene of the deck: a scene model, its presets, its questions and its keys.
+
+    Parameters
+    ----------
+    name : str
+        What the caption calls it ("The shrink").
+    model
+        A scene model (``scene``, ``state()``, ``update(**changes)``) built on
+        :func:`deck_scene`.
+    questions : list of Question
+        Step ``2 q`` asks question ``q``, step ``2 q + 1`` reveals it.
+    presets : dict
+        Name -> state changes (the number keys pick them, in this order).
+    keys : set of str
+        What the slide's own keys move: ``"t"`` (arrows, Space plays), ``"theta"``
+        (arrows turn theta, S snaps), ``"entry"`` (arrows slide an entry by
+        ``entry_step``), ``"orbit"`` (Up/Down turn the camera).
+    sweep : (key, start, stop)
+        What a page of this slide sweeps (:meth:`polar2d.apps.base.App.sweep_frames`).
+    pair : bool
+        The slide takes a 2x2 pair ``M0, M1``: the deck's own pair carries to it.
+    texts : list of (Panel, callable)
+        Panels of readout text that ``f(model)`` fills (a list of items) after each update.
+
+    Attributes
+    ----------
+    preset, step : the preset shown and the step (0 .. ``len(steps) - 1``)
+    start : dict
+        The state the slide started in (R goes back to it).
+    """
+
+    def __init__(
+        self,
+        name,
+        model,
+        questions,
+        presets,
+        keys,
+        sweep,
+        pair=False,
+        texts=(),
+        entry_step=0.001,
+        preset=None,
+    ):
+        self.name, self.model = name, model
+        self.scene = model.scene
+        self.questions = list(questions)
+        self.presets = dict(presets)
+        self.keys, self.sweep, self.pair = frozenset(keys), sweep, bool(pair)
+        self.texts, self.entry_step = list(texts), float(entry_step)
+        x, y, w, h = CAPTION  # in pixels from the strip's top left
+        self.caption = self.scene.add("deck_caption", Panel(CAPTION, (0, w), (h, 0), frame=False))
+        self.number, self.count = 1, 1  # where the deck puts it (set by DeckModel)
+        self.preset, self.step = preset or next(iter(self.presets)), 0
+        self.update(preset=self.preset, step=0)
+        self.start = self.state()
+
+    @property
+    def steps(self):
+        """``[(question, revealed), ...]``: every question asked, then answered."""
+        return [(q, shown) for q in self.questions for shown in (False, True)]
+
+    def state(self):
+        """What the slide shows: its preset, its step and its model's state."""
+        return {"preset": self.preset, "step": self.step, **self.model.state()}
+
+    def changes_of(self, preset=None, step=None):
+        """The model changes that picking ``preset`` or going to ``step`` makes.
+
+        One step forward from a question reveals it (only its ``reveal``); any other
+        move to a step sets up its question again (``before``, and ``reveal`` if it
+        is an answer step). A ``preset`` given wins over the step's.
+        """
+        changes = {}
+        if step is not None:
+            if not 0 <= step < len(self.steps):
+                raise ValueError(f"step must be 0 to {len(self.steps) - 1}, got {step}")
+            q, shown = self.steps[step]
+            if shown and step == self.step + 1:
+                moves = dict(q.reveal)
+            else:
+                moves = {**q.before, **(q.reveal if shown else {})}
+            asked = moves.pop("preset", None)  # the step's preset, unless one is given
+            preset = asked if preset is None else preset
+            changes.update(moves)
+        if preset is not None:
+            if preset not in self.presets:
+                raise ValueError(f"preset must be one of {list(self.presets)}, got {preset!r}")
+            changes = {**self.presets[preset], **changes}
+        return preset, changes
+
+    def update(self, preset=None, step=None, **changes):
+        """Pick a preset, go to a step, or change the model; all or nothing."""
+        preset, moves = self.changes_of(preset, step)
+        moves.update({k: v for k, v in changes.items() if v is not None})
+        before = self.model.state()
+        self.model.update(**moves)
+        try:
+            new_step = self.step if step is None else int(step)
+            new_preset = self.preset if preset is None else preset
+            items = self._caption(new_step)
+            texts = [(panel, fill(self.model)) for panel, fill in self.texts]
+        except Exception:
+            self.model.update(**before)
+            raise
+        self.step, self.preset = new_step, new_preset
+        self.caption.live[:] = items
+        for panel, its in texts:
+            panel.live[:] = its
+        return self
+
+    def set_pair(self, M0, M1):
+        """Show the lecturer's pair ``M0, M1`` (a pair slide): the preset "custom…"."""
+        pair = {"M0": np.array(M0, dtype=float), "M1": np.array(M1, dtype=float)}
+        presets = self.presets
+        self.presets = {**presets, CUSTOM: pair}
+        try:
+            self.update(preset=CUSTOM)
+        except Exception:
+            self.presets = presets
+            raise
+
+    def _caption(self, step):
+        st, (_, _, w, _) = DECK, CAPTION
+        q, shown = self.steps[step]
+        line = f"✓ {q.answer}" if shown else f"? {q.ask}"
+        color = ROLE["good"] if shown else ROLE["text"]
+        where = f"{self.number} / {self.count}"
+        return [
+            Text(28, 14, self.name, ROLE["text"], 44, va="top", bold=True),
+            Text(w - 28, 14, where, ROLE["ink"], 44, ha="right", va="top", bold=True),
+            Text(w - 170, 14, f"step {step + 1}/{len(self.steps)}", ROLE["muted"], 36,
+                 ha="right", va="top"),
+            Text(28, 72, line, color, st.readout, va="top", bold=shown),
+        ]  # fmt: skip
+
+
+class DeckModel:
+    """The deck's model: the slides, the one shown, and a black screen.
+
+    ``scene`` is the picture to paint now: the slide's, or the black one while
+    ``blank``. The state is ``{"scene": index, "blank": ..., **slide.state()}``.
+    """
+
+    def __init__(self, slides):
+        self.slides = list(slides)
+        for k, s in enumerate(self.slides, start=1):
+            s.number, s.count = k, len(self.slides)
+            s.update()  # the caption says where it is now
+            s.start = s.state()
+        self.index, self.blank = 0, False
+        self.black = Scene(*DECK_SIZE, DECK, background="black")
+
+    @property
+    def slide(self):
+        return self.slides[self.index]
+
+    @property
+    def scene(self):
+        return self.black if self.blank else self.slide.scene
+
+    def state(self):
+        """The slide shown, whether the screen is blank, and that slide's state."""
+        return {"scene": self.index, "blank": self.blank, **self.slide.state()}
+
+    def update(self, scene=None, blank=None, pair=None, **changes):
+        """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
+        slide, and change the slide shown (``changes``); all or nothing."""
+        changes = {k: v for k, v in changes.items() if v is not None}
+        index = self.index if scene is None else int(scene)
+        if not 0 <= index < len(self.slides):
+            raise ValueError(f"scene must be 0 to {len(self.slides) - 1}, got {scene}")
+        undo = []
+        try:
+            if pair is not None:
+                for s in self.slides:
+                    if s.pair:
+                        undo.append((s, s.state(), s.presets))
+                        s.set_pair(*pair)
+            if changes:
+                self.slides[index].update(**changes)
+        except Exception:
+            for s, state, presets in reversed(undo):
+                s.presets = presets
+                s.update(**state)
+            raise
+        self.index = index
+        if blank is not None:
+            self.blank = bool(blank)
+        return self
+
+    def next_step(self, direction):
+        """``(scene, step)`` one step on (+1) or back (-1), or None at either end.
+
+        Within a slide the step moves; past its last (first) step, the next (previous)
+        slide, at the step it was left on.
+        """
+        s = self.slide
+        step = s.step + direction
+        if 0 <= step < len(s.steps):
+            return self.index, step
+        index = self.index + direction
+        if 0 <= index < len(self.slides):
+            return index, None
+        return None
