@@ -1,11 +1,19 @@
-"""Lecture demo under Voilà: does the slide fit, and how fast does a key press show?
+"""Lecture demo and deck under Voilà: do they fit, and how fast does a key press show?
 
-Issue 8, "Measures". Two Voilà servers run side by side, one per notebook:
+Issue 8, "Measures", and issue 18, item 5 (the deck). Three Voilà servers run side by
+side, one per notebook:
 
 * ``ours``  -- ``from polar2d.apps.lecture import lecture_demo; lecture_demo()``: its
   one ``<canvas class="p2-canvas p2-lecture-figure">``; the keys are the page-wide
   hotkeys, pressed with nothing focused (ArrowRight/ArrowLeft alternating for t,
   ArrowUp/ArrowDown for theta);
+* ``deck``  -- ``widgets.deck()`` (what ``make demo`` serves): its one
+  ``<canvas class="p2-canvas p2-deck-figure">``, painted at one canvas pixel per
+  device pixel. Every scene is measured on its own key (t: Right/Left, theta:
+  Up/Down, the sliding entry: Right/Left), and every switch between two neighbouring
+  scenes (PageDown from the last step of one, PageUp back), after one walk through all
+  the steps (so the kernel has painted each scene's static picture once, as it does
+  ahead of time in a lecture); a floor move follows every third deck move;
 * ``floor`` -- a one-line ipympl figure (800 x 360) and a FloatSlider whose observer
   moves the line, served the same way; its slider handle is focused and pressed
   (ArrowRight/ArrowLeft alternating). ipympl's render-and-send round trip: the least an
@@ -20,8 +28,11 @@ measures ``n_moves`` (+3 discarded) moves of each case round-robin (t, theta, fl
 first changed frame, both stamped in the page (see ``_browser.py``).
 
 Targets (issue 8): ours at most 0.5x the floor (medians) at every size, and under 50 ms.
+Issue 18: every deck scene's key at most 0.5x the floor, and a scene switch painted
+within 100 ms.
 
-Run: ``.venv/bin/python benchmarks/bench_lecture.py [--n-moves 30] [--sizes 1280x720x1,...]``;
+Run: ``.venv/bin/python benchmarks/bench_lecture.py [--n-moves 30] [--deck-moves 10]
+[--sizes 1280x720x1,...]``;
 ``run(n_moves=30)`` returns the rows (used by ``benchmarks/run_all.py``).
 """
 
@@ -55,10 +66,18 @@ OURS_NB = "lecture_bench.ipynb"
 FLOOR_NB = "floor_bench.ipynb"
 OURS_CELLS = ["from polar2d.apps.lecture import lecture_demo\nlecture_demo()"]
 OURS_TARGET = "canvas.p2-lecture-figure"
+DECK_NB = "deck_bench.ipynb"
+DECK_CELLS = ["from polar2d import widgets\n\nwidgets.deck()"]
+DECK_TARGET = "canvas.p2-deck-figure"
+DECK_MOVES = 10  # per scene
+SWITCH_TARGET_MS = 100.0
+# the deck's own keys, by what a scene's arrows move (polar2d.scene.deck.Slide.keys)
+SCENE_KEYS = (("theta", ("ArrowUp", "ArrowDown")), ("t", ("ArrowRight", "ArrowLeft")),
+              ("entry", ("ArrowRight", "ArrowLeft")))  # fmt: skip
 
-FIT_JS = """() => {
-  const app = document.querySelector('.p2-lecture');
-  const c = document.querySelector('canvas.p2-lecture-figure');
+FIT_JS = """([appSel, canvasSel]) => {
+  const app = document.querySelector(appSel);
+  const c = document.querySelector(canvasSel);
   if (!app || !c) return null;
   let bottom = 0, right = 0;
   for (const el of [app, ...app.querySelectorAll('*')]) {
@@ -76,10 +95,10 @@ FIT_JS = """() => {
 }"""
 
 
-def _fit(page) -> dict:
-    f = page.evaluate(FIT_JS)
+def _fit(page, app: str = ".p2-lecture", canvas: str = OURS_TARGET) -> dict:
+    f = page.evaluate(FIT_JS, [app, canvas])
     if f is None:
-        return {"fits": False, "fit_note": "no .p2-lecture / canvas on the page"}
+        return {"fits": False, "fit_note": f"no {app} / canvas on the page"}
     # body overflow is hidden on the slide, so scrollHeight alone would not show what
     # is cut off: the lowest element of the app must be inside the window too
     fits = (
@@ -114,9 +133,49 @@ def _press_page(page, key: str):
     return press
 
 
-def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES) -> dict:
-    """``{(w, h, scale): {"fit": {...}, "t": [...], "theta": [...], "floor": [...],
-    "timeouts": {...}, "errors": [...]}}``."""
+def _keep(res: dict, name: str, got) -> None:
+    if got is None:
+        res["timeouts"][name] = res["timeouts"].get(name, 0) + 1
+    else:
+        res.setdefault(name, []).append(got[0])
+        res["trips"].setdefault(name, []).append(got[1])
+
+
+def _deck_moves(p_deck, p_floor, handle, res: dict, n_moves: int) -> None:
+    """Every scene's own key ``n_moves`` times, every step, and every switch to the
+    next scene and back (3 switches per pair of neighbours); a floor move after every
+    third deck move. Results go to ``res`` as "deck k", "step", "switch" and "floor"."""
+    from polar2d.scene.slides import build_slides
+
+    slides = build_slides()
+    count = [0, 0]  # deck moves, floor moves
+
+    def move(name: str, key: str) -> None:
+        _keep(res, name, B.one_move_split(p_deck, DECK_TARGET, _press_page(p_deck, key)))
+        count[0] += 1
+        if count[0] % 3 == 0:  # the floor's slider: right first (it may stand at 0)
+            k = ("ArrowRight", "ArrowLeft")[count[1] % 2]
+            count[1] += 1
+            _keep(res, "floor", B.one_move_split(p_floor, B.FLOOR_TARGET, lambda: handle.press(k)))
+
+    for k, slide in enumerate(slides, start=1):  # each scene is at its first step here
+        keys = next(ks for word, ks in SCENE_KEYS if word in slide.keys)
+        for i in range(n_moves):
+            move(f"deck {k}", keys[i % 2])
+        if k == len(slides):
+            break
+        for _ in range(len(slide.steps) - 1):
+            move("step", "PageDown")
+        for key in ("PageDown", "PageUp", "PageDown"):  # into the next scene, back, in
+            move("switch", key)
+
+
+def measure(
+    n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES, deck_moves: int = DECK_MOVES
+) -> dict:
+    """``{(w, h, scale): {"fit": {...}, "deck_fit": {...}, "t": [...], "theta": [...],
+    "deck 1" ... "deck 8", "step", "switch": [...], "floor": [...], "timeouts": {...},
+    "errors": [...]}}``."""
     problem = harness.chromium_problem()
     if problem:
         raise RuntimeError(problem)
@@ -129,9 +188,13 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES) -> dict:
     floor = harness.Server(
         "voila", Path("/nonexistent"), notebook=FLOOR_NB, extra={FLOOR_NB: B.FLOOR_CELLS}
     )
+    deck = harness.Server(
+        "voila", Path("/nonexistent"), notebook=DECK_NB, extra={DECK_NB: DECK_CELLS}
+    )
     try:
         ours.start()
         floor.start()
+        deck.start()
         with sync_playwright() as pw:
             browser = harness.launch_browser(pw)
             try:
@@ -174,6 +237,17 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES) -> dict:
                                 else:
                                     res[name].append(got[0])
                                     res["trips"][name].append(got[1])
+                        p_ours.close()
+                        if deck_moves:
+                            p_deck = ctx.new_page()
+                            deck_log = harness.ConsoleLog(p_deck)
+                            _open_voila(p_deck, deck, DECK_TARGET)
+                            # the canvas's size reaches the kernel, which paints at one
+                            # pixel per device pixel and prefetches every scene's picture
+                            p_deck.wait_for_timeout(12_000)
+                            res["deck_fit"] = _fit(p_deck, ".p2-deck", DECK_TARGET)
+                            _deck_moves(p_deck, p_floor, handle, res, deck_moves)
+                            log.errors += deck_log.errors
                         res["errors"] = [e for e in log.errors if "ERR_NAME_NOT_RESOLVED" not in e]
                     except Exception as exc:  # one size failing leaves the others
                         res["errors"].append(f"{type(exc).__name__}: {exc}"[:300])
@@ -184,69 +258,85 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES) -> dict:
     finally:
         ours.cleanup()
         floor.cleanup()
+        deck.cleanup()
     return out
 
 
-def run(n_moves: int = N_MOVES, sizes=SIZES) -> list[dict]:
-    """Rows: per screen, ours (t, theta) and the floor, with ratios and the fit."""
+def _case_row(screen: str, label: str, res: dict, name: str, floor_med, switch=False) -> dict:
+    """One case's row: p50/p95, ratio to the floor, the split, and whether it met its
+    target (≤ 0.5x the floor and < 50 ms for a key; ≤ 100 ms for a scene switch)."""
+    s = res.get(name, [])
+    row = {
+        "screen": screen,
+        "case": label,
+        **B.stats(s),
+        "vs floor": None,
+        **B.split_p50(s, res["trips"].get(name, [None] * len(s))),
+        "n": len(s),
+        "timeouts": res["timeouts"].get(name, 0),
+    }
+    if s and floor_med:
+        ratio = statistics.median(s) / floor_med
+        row["vs floor"] = ratio
+        p50 = 1e3 * statistics.median(s)
+        if switch:
+            row["note"] = (
+                f"≤ {SWITCH_TARGET_MS:.0f} ms: {'met' if p50 <= SWITCH_TARGET_MS else 'MISSED'}"
+                f" (slowest {1e3 * max(s):.0f} ms)"
+            )
+        else:
+            row["note"] = (
+                f"≤ {TARGET_RATIO}x floor: {'met' if ratio <= TARGET_RATIO else 'MISSED'}; "
+                f"< {TARGET_MS:.0f} ms: {'met' if p50 < TARGET_MS else 'MISSED'}"
+            )
+    return row
+
+
+def _fit_row(screen: str, what: str, fit: dict) -> dict:
+    share = fit.get("width_share", float("nan"))
+    return {
+        "screen": screen,
+        "case": f"fit of the {what}: "
+        + ("fits, no scrolling" if fit.get("fits") else "DOES NOT FIT"),
+        "note": (
+            f"canvas {100 * share:.1f}% of the width "
+            f"(≥ 75%: {'met' if fit.get('width_share', 0) >= 0.75 else 'MISSED'}); "
+            f"{fit.get('px_per_device_px', float('nan')):.2f} canvas px per device px; "
+            f"{fit.get('fit_note', '')}"
+        ),
+    }
+
+
+def run(n_moves: int = N_MOVES, sizes=SIZES, deck_moves: int = DECK_MOVES) -> list[dict]:
+    """Rows: per screen, the floor, the slide (t, theta), each deck scene's key, the
+    deck's steps and scene switches, with ratios, and the fits."""
+    from polar2d.scene.slides import build_slides
+
+    names = [s.name for s in build_slides()]
     t0 = time.perf_counter()
     load0 = os.getloadavg()
-    results = measure(n_moves, sizes=sizes)
+    results = measure(n_moves, sizes=sizes, deck_moves=deck_moves)
     rows: list[dict] = []
     for (w, h, scale), res in results.items():
         screen = f"{w}x{h} @{scale}x"
-        fit = res.get("fit", {})
         floor_med = statistics.median(res["floor"]) if res["floor"] else None
-        rows.append(
-            {
-                "screen": screen,
-                "case": "floor: one-line ipympl (slider keys)",
-                **B.stats(res["floor"]),
-                "vs floor": 1.0 if floor_med else None,
-                **B.split_p50(res["floor"], res["trips"]["floor"]),
-                "n": len(res["floor"]),
-                "timeouts": res["timeouts"]["floor"],
-                "note": "; ".join(res["errors"])[:200],
-            }
+        floor = _case_row(screen, "floor: one-line ipympl (slider keys)", res, "floor", None)
+        floor.update(
+            {"vs floor": 1.0 if floor_med else None, "note": "; ".join(res["errors"])[:200]}
         )
-        for name, label in (
-            ("t", "ours: t (←/→, page-wide)"),
-            ("theta", "ours: θ (↑/↓, page-wide)"),
-        ):
-            s = res[name]
-            row = {
-                "screen": screen,
-                "case": label,
-                **B.stats(s),
-                "vs floor": None,
-                **B.split_p50(s, res["trips"][name]),
-                "n": len(s),
-                "timeouts": res["timeouts"][name],
-            }
-            if s and floor_med:
-                ratio = statistics.median(s) / floor_med
-                row["vs floor"] = ratio
-                p50 = 1e3 * statistics.median(s)
-                row["note"] = (
-                    f"≤ {TARGET_RATIO}x floor: {'met' if ratio <= TARGET_RATIO else 'MISSED'}; "
-                    f"< {TARGET_MS:.0f} ms: {'met' if p50 < TARGET_MS else 'MISSED'}"
-                )
-            rows.append(row)
-        if fit:
-            rows.append(
-                {
-                    "screen": screen,
-                    "case": "fit: "
-                    + ("fits, no scrolling" if fit.get("fits") else "DOES NOT FIT"),
-                    "note": (
-                        f"canvas {100 * fit.get('width_share', float('nan')):.1f}% of the width "
-                        f"(≥ 75%: {'met' if fit.get('width_share', 0) >= 0.75 else 'MISSED'}); "
-                        f"{fit.get('px_per_device_px', float('nan')):.2f} canvas px "
-                        "per device px; "
-                        f"{fit.get('fit_note', '')}"
-                    ),
-                }
-            )
+        rows.append(floor)
+        cases = [("t", "ours: t (←/→, page-wide)"), ("theta", "ours: θ (↑/↓, page-wide)")]
+        cases += [(f"deck {k}", f"deck {k}: {n}") for k, n in enumerate(names, start=1)]
+        cases += [("step", "deck: PageDown within a scene")]
+        for name, label in cases:
+            if name in res:
+                rows.append(_case_row(screen, label, res, name, floor_med))
+        if "switch" in res:
+            label = "deck: scene switch (PageDown/PageUp)"
+            rows.append(_case_row(screen, label, res, "switch", floor_med, switch=True))
+        for key, what in (("fit", "slide"), ("deck_fit", "deck")):
+            if res.get(key):
+                rows.append(_fit_row(screen, what, res[key]))
     load1 = os.getloadavg()
     rows.append(
         {
@@ -269,6 +359,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-moves", type=int, default=N_MOVES, help="key presses per case (30)")
     ap.add_argument(
+        "--deck-moves", type=int, default=DECK_MOVES, help="key presses per deck scene (10)"
+    )
+    ap.add_argument(
         "--sizes",
         type=_sizes,
         default=SIZES,
@@ -276,8 +369,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = ap.parse_args(argv)
     print(f"load average {', '.join(f'{x:.1f}' for x in os.getloadavg())} at start")
-    rows = run(args.n_moves, sizes=args.sizes)
-    print(format_table(rows, "Lecture demo in Voilà: key press -> canvas pixels (ms)"))
+    rows = run(args.n_moves, sizes=args.sizes, deck_moves=args.deck_moves)
+    print(format_table(rows, "Lecture slide and deck in Voilà: key press -> canvas pixels (ms)"))
     return 0
 
 

@@ -164,6 +164,7 @@ class Deck(App):
         )
         self.custom.add_class("p2-custom")
         self.view_size = CanvasSize(selector=f"canvas.{self.canvas_class}")
+        self._prefetched = False
 
     def _keys(self):
         last = len(self.model.slides) - 1
@@ -194,6 +195,7 @@ class Deck(App):
         self.on_change(self.custom_m1, lambda _v: self.show_custom())
         self.apply_button.on_click(self.guard(lambda _b: self.show_custom()))
         self.view_size.observe(self.guard(self._on_size), names="device_width")
+        self.live.KEEP = 64  # every step and preset of every scene (about 40 pictures)
 
     def _layout(self):
         controls = W.HBox(
@@ -224,10 +226,30 @@ class Deck(App):
         super().repaint()
 
     def _on_size(self, change):
-        """The browser measured the canvas: paint one canvas pixel per device pixel."""
+        """The browser measured the canvas: paint one canvas pixel per device pixel, then
+        paint ahead the picture behind every step and preset of every scene."""
         k = min(max(change["new"] / DECK_SIZE[0], 0.25), 2.5)
-        if self.live.set_resolution(k):
-            self.live.prefetch([s.scene for s in self.model.slides] + [self.model.black])
+        if self.live.set_resolution(k) or not self._prefetched:
+            self._prefetched = self.live.prefetch(self._pictures())
+
+    def _pictures(self):
+        """Jobs for :meth:`LiveCanvas.prefetch`: each scene at each of its steps and
+        presets, from the scene shown on; each puts its scene back as it was."""
+        n, here = len(self.model.slides), self.model.index
+        jobs = []
+        for slide in (self.model.slides[(here + k) % n] for k in range(n)):
+            moves = [{"step": k} for k in range(len(slide.steps))]
+            moves += [{"preset": p} for p in slide.presets]
+            jobs += [lambda s=slide, m=m: self._keep_picture(s, m) for m in moves]
+        return [*jobs, self.model.black]
+
+    def _keep_picture(self, slide, change):
+        before = slide.state()
+        try:
+            slide.update(**change)
+            self.live.keep(slide.scene)
+        finally:
+            slide.update(**before)
 
     def _refresh(self):
         s, state = self.model.slide, self.model.slide.model.state()

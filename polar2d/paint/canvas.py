@@ -140,27 +140,33 @@ class LiveCanvas:
         paint_primitives(layer, primitives(self.scene, "live"))
         self.paints["live"] += 1
 
-    def prefetch(self, scenes):
-        """Paint the static pictures of ``scenes`` ahead of time, one per turn of the
-        kernel's event loop (key presses are served in between). Without a running
-        event loop (a script, a test) nothing happens: pictures are painted when shown.
+    def keep(self, scene):
+        """Paint the static picture of ``scene`` as it is now into the kept ones."""
+        self._image(scene)
+
+    def prefetch(self, jobs):
+        """Paint static pictures ahead of time, one job per turn of the kernel's event
+        loop (key presses are served in between). A job is a scene (:meth:`keep` it)
+        or a callable (it calls :meth:`keep` itself). Without a running event loop (a
+        script, a test) nothing happens: pictures are painted when they are shown.
         """
         try:
             loop = asyncio.get_running_loop()
         except RuntimeError:
             return False
-        self._queue = list(scenes)
+        self._queue = list(jobs)
         loop.call_later(0.05, self._prefetch_one, loop)
         return True
 
     def _prefetch_one(self, loop):
         if not self._queue:
             return
+        job = self._queue.pop(0)
         try:
-            self._image(self._queue.pop(0))
+            job() if callable(job) else self.keep(job)
         finally:
             if self._queue:
-                loop.call_later(0.05, self._prefetch_one, loop)
+                loop.call_later(0.02, self._prefetch_one, loop)
 
     # -- events
     def on_mouse(self, down=None, move=None, up=None):

@@ -202,7 +202,10 @@ class Interp3DScene:
         polar_faces = solid_faces(self.solid, M_polar, ROLE["polar"], view)
         self.M0, self.M1, self.axis, self.t, self.azimuth = M0, M1, axis, t, az
         self._view = view
-        if ends or (turned and not self.layout["orbit"]):
+        # what stands still: with "orbit" the outlines and the axis are live, so the
+        # picture behind is the same for every key frame and camera
+        first = not self.p_lerp.static
+        if first or (not self.layout["orbit"] and (ends or turned)):
             self._static()
         self._live(lerp_faces, polar_faces)
         return self
