@@ -8,9 +8,11 @@ Sections, in this order (each one's own table is printed as soon as it finishes)
 3. ``browser``   -- JupyterLab in headless Chromium, every app at device scale 1 and 2,
                     key press -> canvas pixels, against a one-line ipympl floor
                     (bench_browser.py)
-4. ``lecture``   -- the lecture demo under Voilà at 1280x720, 1920x1080 and 1440x900 @2x:
-                    fit, width share, hotkey press -> pixels for t and θ against the
-                    ipympl floor served the same way (bench_lecture.py)
+4. ``lecture``   -- the lecture slide and the deck under Voilà at 1280x720, 1920x1080
+                    and 1440x900 @2x: fit, width share, canvas px per device px, hotkey
+                    press -> pixels (the slide's t and θ, each deck scene's own key,
+                    PageDown steps, scene switches) against the ipympl floor served the
+                    same way (bench_lecture.py)
 5. ``notebooks`` -- each lesson executed from a fresh kernel (bench_notebooks.py)
 
 A section that fails (or whose script is missing) prints one error line and the others
@@ -49,7 +51,7 @@ SECTIONS = {
     ),
     "lecture": (
         "bench_lecture",
-        "Lecture demo in Voilà: fit, width, hotkey -> pixels at three screens",
+        "Lecture slide and deck in Voilà: fit, hotkey -> pixels at three screens",
         {"n_moves": 30},
         {"n_moves": 10},
     ),
