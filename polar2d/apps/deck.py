@@ -236,12 +236,16 @@ class Deck(App):
         """Jobs for :meth:`LiveCanvas.prefetch`: each scene at each of its steps and
         presets, from the scene shown on; each puts its scene back as it was."""
         n, here = len(self.model.slides), self.model.index
-        jobs = []
-        for slide in (self.model.slides[(here + k) % n] for k in range(n)):
+        order = [self.model.slides[(here + k) % n] for k in range(n)]
+        # first each scene as it is now, decoded (a switch to it copies pixels) ...
+        jobs = [lambda s=slide: self.live.keep(s.scene, decoded=True) for slide in order]
+        jobs.append(lambda: self.live.keep(self.model.black, decoded=True))
+        # ... then each at every step and preset (a PNG, decoded when it is shown)
+        for slide in order:
             moves = [{"step": k} for k in range(len(slide.steps))]
             moves += [{"preset": p} for p in slide.presets]
             jobs += [lambda s=slide, m=m: self._keep_picture(s, m) for m in moves]
-        return [*jobs, self.model.black]
+        return jobs
 
     def _keep_picture(self, slide, change):
         before = slide.state()

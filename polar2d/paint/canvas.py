@@ -13,10 +13,13 @@ picture pixel instead (the deck: one canvas pixel per device pixel, measured in 
 browser). A browser view that appears later (a second tab, Voila's page) starts blank,
 so everything is painted again from ``on_client_ready``.
 
-The static pictures are kept, one ``ipywidgets.Image`` per scene, static key and
-resolution (the last few), so a canvas that shows several scenes in turn (the deck)
+The static pictures are kept, one ``ipywidgets.Image`` (a PNG) per scene, static key
+and resolution (the last few), so a canvas that shows several scenes in turn (the deck)
 switches between them without painting a picture again or sending it again:
 :meth:`LiveCanvas.prefetch` paints them ahead, one per turn of the kernel's event loop.
+The browser decodes a PNG on every ``drawImage`` of an image widget (100 ms for a
+2880 x 1500 picture), so the pictures shown last are also kept decoded, each in an
+``ipycanvas.Canvas`` that is never displayed: showing one again is a copy of pixels.
 """
 
 import asyncio
@@ -25,7 +28,7 @@ from collections import OrderedDict
 import ipycanvas.canvas as _ipycanvas
 import ipywidgets as W
 import numpy as np
-from ipycanvas import MultiCanvas, hold_canvas
+from ipycanvas import Canvas, MultiCanvas, hold_canvas
 
 from ..scene.primitives import primitives, text_line_positions
 from ..style import FONT_FAMILY
@@ -57,6 +60,8 @@ class LiveCanvas:
 
     #: how many static pictures are kept (each a PNG that the browser holds too)
     KEEP = 24
+    #: how many of them are kept decoded as well (each width x height x 4 bytes)
+    DECODED = 10
 
     def __init__(self, scene, css_class="p2-canvas"):
         self.scene = scene
@@ -71,6 +76,7 @@ class LiveCanvas:
         if css_class != "p2-canvas":
             self.widget.add_class(css_class)
         self._images = OrderedDict()  # (scene id, static key, resolution) -> Image
+        self._decoded = OrderedDict()  # the same keys -> Canvas with the picture drawn
         self._static_key = None
         self._queue = []
         self.paints = {"static": 0, "live": 0}
@@ -107,8 +113,9 @@ class LiveCanvas:
             self._paint_static()
             self._paint_live()
 
-    def _image(self, scene):
-        """The static picture of ``scene`` now, at this resolution: kept, or painted."""
+    def _image(self, scene, decoded=False):
+        """The static picture of ``scene`` now, at this resolution: kept, or painted;
+        with ``decoded``, a canvas that holds it decoded."""
         key = (id(scene), scene.static_key(), self.resolution)
         image = self._images.get(key)
         if image is None:
@@ -116,17 +123,29 @@ class LiveCanvas:
             image = self._images[key] = W.Image(value=png, format="png")
             self.rendered += 1
             while len(self._images) > self.KEEP:
-                _, old = self._images.popitem(last=False)
+                old_key, old = self._images.popitem(last=False)
                 old.close()
+                if old_key in self._decoded:
+                    self._decoded.pop(old_key).close()
         self._images.move_to_end(key)
-        return image
+        if not decoded:
+            return image
+        picture = self._decoded.get(key)
+        if picture is None:
+            picture = Canvas(width=self.widget.width, height=self.widget.height)
+            picture.draw_image(image, 0, 0)  # the browser decodes the PNG once
+            self._decoded[key] = picture
+            while len(self._decoded) > self.DECODED:
+                self._decoded.popitem(last=False)[1].close()
+        self._decoded.move_to_end(key)
+        return picture
 
     def _paint_static(self):
-        image = self._image(self.scene)
+        picture = self._image(self.scene, decoded=True)
         self._static_key = self._key()
         bg = self.widget[0]
         bg.clear()
-        bg.draw_image(image, 0, 0, self.widget.width, self.widget.height)
+        bg.draw_image(picture, 0, 0)
         self.paints["static"] += 1
 
     def _paint_live(self):
@@ -140,9 +159,10 @@ class LiveCanvas:
         paint_primitives(layer, primitives(self.scene, "live"))
         self.paints["live"] += 1
 
-    def keep(self, scene):
-        """Paint the static picture of ``scene`` as it is now into the kept ones."""
-        self._image(scene)
+    def keep(self, scene, decoded=False):
+        """Paint the static picture of ``scene`` as it is now into the kept ones (with
+        ``decoded``, decoded in the browser too, ready to be shown)."""
+        self._image(scene, decoded)
 
     def prefetch(self, jobs):
         """Paint static pictures ahead of time, one job per turn of the kernel's event
