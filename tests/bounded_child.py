@@ -208,6 +208,19 @@ def steps_lecture(app):
     )
 
 
+def steps_deck(app):
+    pairs = {
+        "limit": ("1, 0; 0, 1", "1e6, 0; 0, 1e6"),
+        "1e-6 pair": ("1e-6, 0; 0, 1e-6", "0, -1e-6; 1e-6, 0"),
+        "1e10": ("1, 0; 0, 1", "1e10, 0; 0, 1e10"),
+    }
+    for name, (m0, m1) in pairs.items():
+        yield f"{name}: custom", _custom(app, m0, m1)
+        for k in range(12):  # through the steps of the first scenes, with the pair
+            yield f"{name}: PageDown {k + 1}", lambda: app.hotkey_widget.press("PageDown")
+        yield f"{name}: Home", lambda: app.hotkey_widget.press("Home")
+
+
 def steps_jump(app):
     for family in app.family.options:
         name = family.split(":")[0]

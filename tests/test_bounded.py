@@ -109,6 +109,7 @@ EXPECTED = {
         ("1e-6 pair: custom", "notes", "F, R(θ)F drawn ×1e-6 to fit"),
         ("1e10: custom", "messages", "M1 has an entry of 1e+10, larger than 1e+06"),
     ],
+    "deck": [("1e10: custom", "messages", "M1 has an entry of 1e+10, larger than 1e+06")],
     "jump": [],
     "view3d": [],
 }
@@ -118,6 +119,7 @@ EXPECTED = {
 ACCEPTED = {
     "interp": ["±1e6: M1", "1e-6 I: M1", "mixed 1e6/1e-6: M1", "fine stretch: M1"],
     "lecture": ["limit: custom", "±1e6: custom", "1e-6 pair: custom", "fine stretch: custom"],
+    "deck": ["limit: custom", "1e-6 pair: custom"],
     "reflection": ["±1e6", "-1e6 I", "1e-6 I", "mixed 1e6/1e-6", "flip 1e6"],
     "knob": ["±1e6: M.m22 = 1e+06", "1e-6 I: M.m22 = 1e-06", "flat: M.m11 = 1e+06"],
     "trs": ["±1e6 moved 1e6: A1.ty = -1e+06", "1e-6 moved 1e6: A1.ty = 1e+06"],

@@ -219,8 +219,26 @@ def check_lecture(app):
     check_knob_picture(k)
 
 
+def check_deck(app):
+    """The scene shown: its number in the caption, and its numbers and shapes as the
+    app of that scene's model would show them."""
+    slide = app.model.slide
+    m = slide.model
+    caption = painted(m.scene, "deck_caption")
+    assert f"{slide.number} / {slide.count}" in caption, caption
+    if getattr(m, "p_res", None) is not None:  # the knob's residual panel
+        check_knob_picture(m)
+    elif getattr(m, "M_polar", None) is not None and getattr(m, "p_polar", None) is not None:
+        if getattr(m, "p_lerp", None) is not None:
+            check_blend_picture(m, m.p_lerp, m.p_polar)
+    elif hasattr(m, "det_polar") and hasattr(m, "solid"):  # the 3D scene
+        dets = re.findall(r"det = " + NUM, painted(m.scene))
+        agree(dets, [m.det_lerp, m.det_polar])
+
+
 CHECKS = {
     "knob": check_knob,
+    "deck": check_deck,
     "jump": check_jump,
     "interp": check_interp,
     "trs": check_trs,
@@ -249,7 +267,8 @@ def choose_preset(app):
     for w, _, _ in app._inputs:
         menu = w if isinstance(w, W.Dropdown) else getattr(w, "preset", None)
         if isinstance(menu, W.Dropdown):
-            options = [o for o in menu.options if o not in (menu.value, "custom", "custom…")]
+            values = [o[1] if isinstance(o, tuple) else o for o in menu.options]
+            options = [v for v in values if v not in (menu.value, "custom", "custom…")]
             menu.value = options[-1]
             return
     raise AssertionError(f"{type(app).__name__} has no menu of presets")

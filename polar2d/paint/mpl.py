@@ -214,18 +214,19 @@ def _paint(ov, prims, keep):
             keep.append(art)
 
 
-def background_png(scene):
+def background_png(scene, scale=1.0):
     """The static picture of ``scene`` as PNG bytes (axes, ticks, static items).
 
-    Pictures are kept by what they show (:func:`static_digest`), a few dozen of them:
-    an app built again, or a scene that goes back to axes it had, is not drawn again.
+    ``scale`` sizes it: ``scale`` image pixels per picture pixel. Pictures are kept by
+    what they show (:func:`static_digest`), a few dozen of them: an app built again, or
+    a scene that goes back to axes it had, is not drawn again.
     """
-    key = static_digest(scene)
+    key = (static_digest(scene), float(scale))
     png = _BACKGROUNDS.pop(key, None)
     if png is None:
         fig = figure(scene)
         buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=DPI, facecolor=fig.get_facecolor())
+        fig.savefig(buf, format="png", dpi=DPI * float(scale), facecolor=fig.get_facecolor())
         png = buf.getvalue()
     _BACKGROUNDS[key] = png  # the most recent last
     while len(_BACKGROUNDS) > _KEEP:
@@ -233,7 +234,7 @@ def background_png(scene):
     return png
 
 
-_BACKGROUNDS = {}  # static_digest -> PNG bytes, oldest first
+_BACKGROUNDS = {}  # (static_digest, scale) -> PNG bytes, oldest first
 _KEEP = 48
 
 
