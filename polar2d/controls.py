@@ -32,6 +32,8 @@ __all__ = [
     "Hotkeys",
     "message_line",
     "matrix_html",
+    "highlighted",
+    "highlight_style",
     "font",
 ]
 
@@ -278,8 +280,10 @@ class Hotkeys(anywidget.AnyWidget):
     """
 
     _esm = _HOTKEYS_ESM
+    # the theme's own text colour (light on Lab's dark theme), ink where there is no theme
     _css = (
-        f".p2-keys-legend {{ color: {ROLE['ink']}; font-size: var(--p2-legend-size, 14px);"
+        f".p2-keys-legend {{ color: var(--jp-ui-font-color1, {ROLE['ink']});"
+        " font-size: var(--p2-legend-size, 14px);"
         " padding: 2px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }}"
     )
     key_names = traitlets.List(traitlets.Unicode()).tag(sync=True)
@@ -320,17 +324,35 @@ def say(widget, text):
     widget.value = html.escape(text, quote=False)
 
 
+def highlight_style(bg):
+    """CSS of a highlighted number: a light background with its own dark text.
+
+    The text colour is fixed, not the theme's: on Lab's dark theme the theme's light
+    text on a light highlight would be unreadable (contrast 1.4:1).
+    """
+    return f"background:{bg};color:{ROLE['text']};"
+
+
+def highlighted(text, bg):
+    """``text`` in a span with a highlight (see :func:`highlight_style`)."""
+    return f"<span class='p2-highlight' style='{highlight_style(bg)}'>{text}</span>"
+
+
 def _cell(x, bg=None, bold=False):
     style = "padding:2px 10px;text-align:right;font-family:monospace;"
     if bg:
-        style += f"background:{bg};"
+        style += highlight_style(bg)
     if bold:
         style += "font-weight:bold;"
-    return f"<td style='{style}'>{fmt(x, 3)}</td>"
+    cls = " class='p2-highlight'" if bg else ""
+    return f"<td{cls} style='{style}'>{fmt(x, 3)}</td>"
 
 
 def matrix_html(A, highlight=None, cls="p2-table"):
-    """A small matrix as an HTML table; ``highlight`` maps (i, j) -> background."""
+    """A small matrix as an HTML table; ``highlight`` maps (i, j) -> background.
+
+    The brackets are drawn in the text's colour, so they follow the theme.
+    """
     highlight = highlight or {}
     rows = []
     for i, row in enumerate(np.asarray(A)):
@@ -339,8 +361,8 @@ def matrix_html(A, highlight=None, cls="p2-table"):
         )
         rows.append(f"<tr>{cells}</tr>")
     return (
-        f"<table class='{cls}' style='border-left:2px solid {ROLE['ink']};"
-        f"border-right:2px solid {ROLE['ink']};border-collapse:separate;display:inline-table;"
+        f"<table class='{cls}' style='border-left:2px solid currentColor;"
+        "border-right:2px solid currentColor;border-collapse:separate;display:inline-table;"
         f"vertical-align:middle'>{''.join(rows)}</table>"
     )
 

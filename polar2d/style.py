@@ -38,6 +38,7 @@ ROLE = {
     "good": COLORS["green"],
     "bad": COLORS["vermillion"],
     "message": "#A34100",  # dark vermillion: messages readable on white
+    "message_dark": "#FF9F66",  # light vermillion: messages on a dark theme
     "muted": "#777777",  # fixed entries (the 0 0 1 row), hints
     "ink": "#444444",  # matrix brackets, legends
     "tint_bad": "#F6C7A8",  # a readout entry that should be 0 and is not

@@ -330,7 +330,8 @@ def test_knob_classes():
     assert "p2-snap" in app.snap._dom_classes
     assert "p2-readout" in app.readout._dom_classes
     assert {"p2-canvas", "p2-knob-figure"} <= set(app.live.widget._dom_classes)
-    assert app.live.widget in app.children and "p2-app" in app._dom_classes
+    assert app.picture in app.children and app.picture.children == (app.live.widget,)
+    assert "p2-app" in app._dom_classes and "p2-picture" in app.picture._dom_classes
     assert (app.live.widget.width, app.live.widget.height) == (1800, 720)
 
 

@@ -8,7 +8,8 @@ fixed order (a template method); a subclass fills in the hooks:
 2. :meth:`App._keys` -- the hotkeys and their one-line legend;
 3. :meth:`App._wire` -- connect the controls with :meth:`App.on_change` and
    :meth:`App.on_matrix`, which call :meth:`App.apply`;
-4. :meth:`App._layout` -- the children, with ``self.canvas`` and ``self.hotkey_widget``;
+4. :meth:`App._layout` -- the children, with ``self.picture`` (the canvas in its box)
+   and ``self.hotkey_widget``;
 5. :meth:`App._refresh` -- the readouts, read from ``self.model``.
 
 :meth:`App.apply` is the one way the state changes: the model updates (it computes
@@ -38,15 +39,27 @@ from ..paint.canvas import LiveCanvas
 from ..scene.core import Panel
 from ..style import ROLE
 
-__all__ = ["APPS", "App", "MatrixDrag"]
+__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 
 #: name -> App subclass, in the order the modules register them
 APPS = {}
 
+#: the picture never narrower than this (CSS px): at 200 % zoom, or in a narrow
+#: column, it keeps its text size and its box scrolls sideways instead
+PICTURE_MIN_WIDTH = 720
+
 _NOTEBOOK_CSS = f"""
 <style>
 .p2-app .p2-canvas {{ max-width: 100%; }}
+.p2-app .p2-picture {{ width: 100%; overflow-x: auto; overflow-y: hidden; }}
+.p2-app .p2-picture > .p2-canvas {{ min-width: {PICTURE_MIN_WIDTH}px; flex: 0 0 auto; }}
 .p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
+.p2-app .widget-hbox > .p2-matrix-input {{ flex: 0 0 auto; }}
+.p2-app .widget-hbox > .p2-readout {{ flex: 1 1 0; min-width: 16em; }}
+.p2-app .p2-matrix-label, .p2-app .p2-matrix-label * {{ white-space: nowrap; }}
+body[data-jp-theme-light="false"] .p2-app .p2-message,
+body[data-jp-theme-light="false"] .p2-app .p2-message * {{
+  color: {ROLE["message_dark"]} !important; }}
 </style>
 """
 
@@ -79,6 +92,10 @@ class App(W.VBox):
         ``model.state()`` what :meth:`apply` changes.
     live : polar2d.paint.canvas.LiveCanvas
         ``live.widget`` is ``self.canvas``.
+    picture : ipywidgets.Box
+        The canvas in a box (class ``p2-picture``) that a layout shows: the canvas
+        keeps a width of at least :data:`PICTURE_MIN_WIDTH` CSS px, and the box
+        scrolls sideways when the column is narrower (200 % zoom).
     message : ipywidgets.HTML
         The message line (class ``p2-message``).
     hotkey_widget : polar2d.controls.Hotkeys
@@ -118,6 +135,9 @@ class App(W.VBox):
         self._build(*args, **kwargs)
         self.live = LiveCanvas(self.model.scene, css_class=self.canvas_class)
         self.canvas = self.live.widget
+        # the canvas in a box of its own, which scrolls when the canvas is wider
+        self.picture = W.Box([self.canvas])
+        self.picture.add_class("p2-picture")
         keymap, legend = self._keys()
         self.hotkey_widget = Hotkeys(
             {k: self.guard(f) for k, f in keymap.items()},

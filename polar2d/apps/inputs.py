@@ -86,6 +86,10 @@ class MatrixInput(W.VBox):
         ``validate(M)`` returns a message (str) to refuse M, or None to accept it.
     presets : dict, optional
         Name -> matrix for the menu (default :data:`PRESETS`).
+    big : bool
+        Larger boxes and text (the lecture slide).
+    preset_below : bool
+        Put the preset menu under the boxes instead of beside them (narrower).
 
     Attributes
     ----------
@@ -117,7 +121,14 @@ class MatrixInput(W.VBox):
     _shape = (2, 2)
 
     def __init__(
-        self, value=None, description="M", validate=None, presets=None, big=False, **kwargs
+        self,
+        value=None,
+        description="M",
+        validate=None,
+        presets=None,
+        big=False,
+        preset_below=False,
+        **kwargs,
     ):
         super().__init__(**kwargs)
         self._big = bool(big)
@@ -162,6 +173,7 @@ class MatrixInput(W.VBox):
             f"<b>{html.escape(description)}</b> =",
             layout=W.Layout(width="auto", margin="0 4px 0 0"),
         )
+        label.add_class("p2-matrix-label")
         if big:
             font(label, "20px")
         grid = W.GridBox(
@@ -172,10 +184,11 @@ class MatrixInput(W.VBox):
                 width="auto",
             ),
         )
-        self.children = [
-            W.HBox([label, grid, self.preset], layout=W.Layout(align_items="center")),
-            self.message,
-        ]
+        if preset_below:  # narrower: the menu under the boxes
+            rows = [W.HBox([label, grid], layout=W.Layout(align_items="center")), self.preset]
+        else:
+            rows = [W.HBox([label, grid, self.preset], layout=W.Layout(align_items="center"))]
+        self.children = [*rows, self.message]
         self.add_class("p2-matrix-input")
         start = np.eye(2) if value is None else value
         msg = self._check(start)

@@ -86,7 +86,7 @@ class InterpExplorer(App):
             ),
             self.readout,
             self.message,
-            self.canvas,
+            self.picture,
             self.hotkey_widget,
         ]
 

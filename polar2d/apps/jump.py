@@ -96,7 +96,7 @@ class KnobJumpExplorer(App):
             W.HBox([self.family, self.entry], layout=W.Layout(align_items="center")),
             self.readout,
             self.message,
-            self.canvas,
+            self.picture,
             self.hotkey_widget,
         ]
 

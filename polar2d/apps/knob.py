@@ -11,7 +11,7 @@ where ``trace(R^T M) >= 0``, is ``R^T M`` the stretch S.
 import ipywidgets as W
 import numpy as np
 
-from ..controls import HIGHLIGHT, ExactAngle, matrix_html, theta_slider
+from ..controls import HIGHLIGHT, ExactAngle, highlighted, matrix_html, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.common import fmt
@@ -104,7 +104,7 @@ class KnobExplorer(App):
             ),
             W.HBox([self.theta, self.snap], layout=W.Layout(align_items="center")),
             self.note,
-            self.canvas,
+            self.picture,
             self.hotkey_widget,
         ]
 
@@ -153,8 +153,8 @@ class KnobExplorer(App):
         self.readout.value = (
             "<div style='line-height:1.6'>"
             f"R(θ)ᵀM = {matrix_html(A, HIGHLIGHT)} &nbsp; trace = {fmt(np.trace(A), 3)}<br>"
-            f"r(θ) = <span style='background:{HIGHLIGHT[0, 1]}'>{fmt(A[0, 1], 3)}</span> − "
-            f"<span style='background:{HIGHLIGHT[1, 0]}'>{fmt(A[1, 0], 3)}</span> = "
+            f"r(θ) = {highlighted(fmt(A[0, 1], 3), HIGHLIGHT[0, 1])} − "
+            f"{highlighted(fmt(A[1, 0], 3), HIGHLIGHT[1, 0])} = "
             f"<b class='p2-residual'>{fmt(f.residual, 3)}</b> &nbsp; "
             f"<b class='p2-verdict' style='color:{color}'>{text}</b><br>"
             f"{answer}</div>"

@@ -52,7 +52,7 @@ class ReflectionExplorer(App):
         self.on_matrix(self.matrix, "M")
 
     def _layout(self):
-        return [self.matrix, self.canvas, self.hotkey_widget, self.readout]
+        return [self.matrix, self.picture, self.hotkey_widget, self.readout]
 
     def summary(self):
         return f"det M = {self.model.det_M:.2f}"

@@ -63,8 +63,12 @@ class TRSExplorer(App):
     def _build(self, A=None, A0=None, t=0.0):
         A = TRS_PRESETS["shear + translation"] if A is None else A
         A0 = np.eye(3) if A0 is None else A0
-        self.matrix = AffineInput(A, "A1", validate=functools.partial(singular_message, name="A1"))
-        self.start = AffineInput(A0, "A0", validate=functools.partial(singular_message, name="A0"))
+        self.matrix = AffineInput(
+            A, "A1", validate=functools.partial(singular_message, name="A1"), preset_below=True
+        )
+        self.start = AffineInput(
+            A0, "A0", validate=functools.partial(singular_message, name="A0"), preset_below=True
+        )
         self.message = self.matrix.message
         self._make_t_controls(t)
         self._make_readout()
@@ -81,16 +85,17 @@ class TRSExplorer(App):
         self.on_matrix(self.start, "A0")
 
     def _layout(self):
+        # start and end side by side, in the order of t: A0, then A1
         return [
             W.HBox(
-                [self.matrix, self.start],
+                [self.start, self.matrix],
                 layout=W.Layout(align_items="flex-start", grid_gap="32px", flex_flow="row wrap"),
             ),
             W.HBox(
                 [self.player.widget, self.t, self.ghosts],
                 layout=W.Layout(align_items="center", grid_gap="12px"),
             ),
-            self.canvas,
+            self.picture,
             self.hotkey_widget,
             self.readout,
         ]
@@ -100,30 +105,33 @@ class TRSExplorer(App):
 
     # -- text
     def _refresh(self):
+        """The read-off table: one row per way of reading T, R and S off ``A1``."""
         f = self.model
         G = f.R_trs.T @ f.R_trs
         bad = abs(G[0, 1]) > 1e-9
         verdict = (
-            "≠ I: <b>not</b> a rotation (the columns are not perpendicular)"
+            "≠ I: <b>not</b> a rotation<br>(the columns are not perpendicular)"
             if bad
             else "= I: here the read-off is a rotation"
         )
-        t = f.A[:2, 2]
-        td = "<td style='padding:4px 14px;vertical-align:middle'>"
-        th = "<th style='padding:4px 14px;text-align:left'>"
+        t = f"({fmt(f.A[0, 2])}, {fmt(f.A[1, 2])})"
+        td = "<td style='padding:2px 10px;vertical-align:middle'>"
+        th = "<th style='padding:2px 10px;text-align:left;font-weight:normal'>"
         deg = np.degrees(angle(f.R_polar))
+        head = "".join(
+            f"{th}{h}</th>"
+            for h in ("<b>A1 read off by</b>", "translation", "rotation", "rotation?", "stretch")
+        )
         self.readout.value = (
-            "<div><b>Reading R and S off the end keyframe A1.</b> Translation (the last "
-            f"column): t = ({fmt(t[0])}, {fmt(t[1])}), the same for both read-offs</div>"
             "<table class='p2-trs-table' style='border-collapse:collapse'>"
-            f"<tr>{th}</th>{th}column norms (TRS read-off)</th>{th}polar decomposition</th></tr>"
-            f"<tr>{td}rotation</td>{td}R_trs = {matrix_html(f.R_trs)}</td>"
-            f"{td}R = {matrix_html(f.R_polar)} ({deg:.1f}°)</td></tr>"
-            f"<tr>{td}is it a rotation?</td>{td}R_trsᵀR_trs = "
-            f"{matrix_html(G, _BAD if bad else _GOOD)}"
-            f"<br>{verdict}</td>{td}RᵀR = I always</td></tr>"
-            f"<tr>{td}stretch</td>{td}scales = ({fmt(f.scales[0], 3)}, "
-            f"{fmt(f.scales[1], 3)})</td>{td}S = {matrix_html(f.S_polar)}</td></tr>"
+            f"<tr>{head}</tr>"
+            f"<tr>{td}column norms<br>(TRS read-off)</td>{td}t = {t}</td>"
+            f"{td}R_trs = {matrix_html(f.R_trs)}</td>"
+            f"{td}R_trsᵀR_trs = {matrix_html(G, _BAD if bad else _GOOD)}<br>{verdict}</td>"
+            f"{td}scales = ({fmt(f.scales[0], 3)}, {fmt(f.scales[1], 3)})</td></tr>"
+            f"<tr>{td}polar<br>decomposition</td>{td}t = {t}</td>"
+            f"{td}R = {matrix_html(f.R_polar)} ({deg:.1f}°)</td>"
+            f"{td}RᵀR = I always</td>{td}S = {matrix_html(f.S_polar)}</td></tr>"
             "</table>"
         )
 

@@ -83,7 +83,7 @@ class Interp3DView(App):
             ),
             self.readout,
             self.message,
-            self.canvas,
+            self.picture,
             self.hotkey_widget,
         ]
 
