@@ -2,12 +2,14 @@
 
 The live path is one way, as in the 2D apps: a t step → the two matrices
 (:func:`polar2d.lerp`, :func:`polar2d.interp_polar3`) → the scene's live items, the
-F's faces projected, culled, sorted and shaded (:mod:`polar2d.scene3d`) → the
+F's faces projected, culled, sorted and shaded (:mod:`polar2d.scene.solid`) → the
 browser paints them (:class:`polar2d.paint.canvas.LiveCanvas`: a slider step is a
-handful of vertex arrays, no image). What stands still -- titles, the dashed start
-and end outlines, the rotation axis -- is painted once by matplotlib as the picture
-behind. :meth:`Interp3DView.savefig` paints the same scene with matplotlib
-(:func:`polar2d.paint.mpl.savefig`), so a file and the live view agree.
+handful of vertex arrays, no image). The view can be orbited: drag on the picture, or
+J/L (turn) and I/K (tip) while the pointer is over the app; the view angle is part of
+the model's state, so R (reset) turns it back. What stands still -- the titles -- is
+painted once by matplotlib as the picture behind. :meth:`Interp3DView.savefig` paints
+the same scene with matplotlib (:func:`polar2d.paint.mpl.savefig`), so a file and the
+live view agree.
 
 Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 """
@@ -18,7 +20,10 @@ from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
 from .base import App
 
-__all__ = ["PRESETS_3D", "Interp3DView", "interp3d_view"]
+__all__ = ["PRESETS_3D", "Interp3DView", "interp3d_view", "Orbit"]
+
+#: degrees of view angle per key press (J/L, I/K) and per picture pixel dragged
+KEY_STEP, DRAG_STEP = 10.0, 0.2
 
 
 class Interp3DView(App):
@@ -49,7 +54,7 @@ class Interp3DView(App):
     css_class = "p2-view3d"
     canvas_class = "p2-view3d-canvas"
     lesson = 7
-    hint = "move t and play"
+    hint = "move t, play, and turn the view"
 
     def _build(self, preset="120° about a tilted axis", t=0.0):
         if preset not in PRESETS_3D:
@@ -67,13 +72,37 @@ class Interp3DView(App):
         self._make_readout()
 
     def _keys(self):
-        return {**self._t_keys(), "r": self.reset}, (
-            "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset"
+        keys = {
+            **self._t_keys(),
+            "j": lambda: self.orbit_by(-KEY_STEP, 0.0),
+            "l": lambda: self.orbit_by(KEY_STEP, 0.0),
+            "i": lambda: self.orbit_by(0.0, KEY_STEP),
+            "k": lambda: self.orbit_by(0.0, -KEY_STEP),
+            "r": self.reset,
+        }
+        return keys, (
+            "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · "
+            "J/L turn, I/K tip the view (or drag it) · R reset"
         )
 
     def _wire(self):
         self._wire_t()
         self.on_change(self.preset, self._on_preset)
+        self.orbit = Orbit(self.live, self.view_angle, self.guard(self.orbit_to))
+
+    # -- the view angle
+    def view_angle(self):
+        """``(azimuth, elevation)`` in degrees."""
+        return self.model.azimuth, self.model.elevation
+
+    def orbit_to(self, azimuth, elevation):
+        """Look from this view angle (degrees); the model keeps it in range."""
+        return self.apply(azimuth=azimuth, elevation=elevation)
+
+    def orbit_by(self, d_azimuth, d_elevation):
+        """Turn the view by these angles (degrees): what J/L and I/K do."""
+        az, el = self.view_angle()
+        return self.orbit_to(az + d_azimuth, el + d_elevation)
 
     def _layout(self):
         return [
@@ -105,12 +134,39 @@ class Interp3DView(App):
         )
 
 
+class Orbit:
+    """Drag on a live canvas to turn the view: right turns the front right, down tips it.
+
+    ``get()`` gives the view angle at mouse-down and ``set(azimuth, elevation)``
+    takes the new one; each picture pixel dragged is :data:`DRAG_STEP` degrees.
+    """
+
+    def __init__(self, live, get, set, step=DRAG_STEP):
+        self.get, self.set, self.step = get, set, float(step)
+        self.start = None
+        live.on_mouse(down=self.down, move=self.move, up=self.up)
+
+    def down(self, x, y):
+        self.start = (float(x), float(y), *self.get())
+
+    def move(self, x, y):
+        if self.start is None:
+            return
+        x0, y0, az, el = self.start
+        self.set(az + self.step * (x - x0), el + self.step * (y - y0))
+
+    def up(self, x=None, y=None):
+        if self.start is not None and x is not None and y is not None:
+            self.move(x, y)
+        self.start = None
+
+
 def interp3d_view(preset="120° about a tilted axis", t=0.0):
     """The lesson 7 view: naive lerp beside polar interpolation of a 3D block F.
 
     A t slider and Play, and a menu of key frame pairs. Each panel shows its
     determinant (the volume scale): the naive blend shrinks, the polar one keeps 1
-    between two rotations.
+    between two rotations. Drag the picture (or press J/L, I/K) to orbit the view.
 
     Examples
     --------
@@ -118,5 +174,8 @@ def interp3d_view(preset="120° about a tilted axis", t=0.0):
     >>> view.t.value = 0.5
     >>> round(float(view.readout.value.split("p2-det-polar'>")[1][:5]), 3)
     1.0
+    >>> view.hotkey_widget.press("l")  # turn the view by 10 degrees
+    >>> view.view_angle()
+    (-18.0, 18.0)
     """
     return Interp3DView(preset=preset, t=t)
