@@ -217,3 +217,15 @@ class BlendScene:
                 A = frames[int(round(g * (len(BLEND_TS) - 1)))]
                 items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
         return items
+
+
+def column_label_sides(tips_px, near=90.0):
+    """``[(ha, dx), ...]``: where the labels of two column arrows go, given their tips in
+    picture pixels. Beside each tip on the right; when the tips are within ``near``
+    pixels of each other, the label of the tip further left goes on its left side.
+    """
+    (x0, y0), (x1, y1) = np.asarray(tips_px, dtype=float)
+    sides = [("left", 10.0), ("left", 10.0)]
+    if np.hypot(x1 - x0, y1 - y0) < near:
+        sides[0 if x0 < x1 or (x0 == x1 and y0 > y1) else 1] = ("right", -10.0)
+    return sides

@@ -18,6 +18,7 @@ from .common import (
     BlendScene,
     as_shape,
     collapsed_text,
+    column_label_sides,
     det2,
     fmt,
     frame_of,
@@ -30,7 +31,14 @@ from .common import (
 )
 from .core import Arrow, Dots, Panel, Path, Scene, Text
 
-__all__ = ["InterpScene", "INTERP_LAYOUT", "collapse_kind", "ellipse_items"]
+__all__ = [
+    "InterpScene",
+    "INTERP_LAYOUT",
+    "collapse_kind",
+    "ellipse_items",
+    "det_limits",
+    "polar_bulge",
+]
 
 _TS = BLEND_TS
 
@@ -40,9 +48,57 @@ INTERP_LAYOUT = {
     "lerp": (80, 60, 480, 480),
     "polar": (650, 60, 480, 480),
     "det": (1290, 60, 470, 230),
-    "stretch": (1260, 420, 200, 200),
-    "readout": (1490, 400),  # left end and top of the readout lines
+    "det_legend": -0.3,  # the det panel's legend, below its t axis (a fraction of it)
+    "stretch": (1260, 450, 200, 200),
+    "readout": (1490, 430),  # left end and top of the readout lines
 }
+
+#: the theta_t arc's radius, as a fraction of the panel's half-width: outside the F
+ARC_RADIUS = 0.9
+
+
+def det_limits(dmin, dmax):
+    """``(lo, hi)`` of the area axis for curves between ``dmin`` and ``dmax``.
+
+    The axis shows the curves' own range, so that a bulge of a few per cent (the
+    polar area above both ends, lesson 3) fills the panel instead of a line's width;
+    it reaches down to 0 when the curves dip more than 40 % of the way to it (a
+    collapse, or a naive blend between rotations). Limits are rounded to a step of
+    the range's size, so that a small change of an end rarely moves them.
+
+    Examples
+    --------
+    >>> [float(v) for v in det_limits(1.0, 1.059)]  # the shear's polar bulge
+    [1.0, 1.06]
+    >>> [float(v) for v in det_limits(0.0, 1.0)]  # half a turn: the naive blend collapses
+    [0.0, 1.0]
+    >>> [float(v) for v in det_limits(1.0, 1.0)]  # a flat line: a little room around it
+    [0.99, 1.01]
+    """
+    dmin, dmax = float(dmin), float(dmax)
+    scale = max(abs(dmin), abs(dmax), 1e-300)
+    if dmin > 0 and dmin < 0.6 * dmax or dmax < 0 and dmax > 0.6 * dmin or dmin <= 0 <= dmax:
+        dmin, dmax = min(dmin, 0.0), max(dmax, 0.0)
+    span = max(dmax - dmin, 0.02 * scale)
+    mid = 0.5 * (dmin + dmax)
+    dmin, dmax = min(dmin, mid - 0.5 * span), max(dmax, mid + 0.5 * span)
+    step = 10.0 ** np.floor(np.log10(span)) / 2.0
+    lo, hi = np.floor(dmin / step + 1e-9) * step, np.ceil(dmax / step - 1e-9) * step
+    return round(float(lo), 12) + 0.0, round(float(hi), 12) + 0.0
+
+
+def polar_bulge(ts, dets, tol=1e-3):
+    """``(t, det)`` where the polar area rises highest above both ends, or None.
+
+    ``dets`` are the areas at ``ts`` (both ends included); a rise smaller than ``tol``
+    times the larger end's size is no bulge.
+    """
+    d = np.asarray(dets, dtype=float)
+    k = int(np.argmax(d))
+    top = max(d[0], d[-1])
+    if 0 < k < len(d) - 1 and d[k] - top > tol * max(abs(top), 1e-300):
+        return float(ts[k]), float(d[k])
+    return None
 
 
 def collapse_kind(L, size=1.0):
@@ -134,6 +190,13 @@ class InterpScene(BlendScene):
             st.label,
             y=-0.1,
         )
+        if "det_legend" in layout:
+            legend(
+                self.p_det,
+                [("— lerp", ROLE["lerp"]), ("— polar", ROLE["polar"])],
+                st.label,
+                y=layout["det_legend"],
+            )
         self.ghosts = bool(ghosts)
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
         self.layout = layout
@@ -161,6 +224,7 @@ class InterpScene(BlendScene):
             keys=keys,
             _lerp=lerps,
             _polar=polars,
+            bulge=polar_bulge(_TS, det2(polars)),
             _want_half=nice_limit(ext),
             _want_det=(float(d.min()), float(d.max())),
             _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
@@ -190,9 +254,7 @@ class InterpScene(BlendScene):
             for p in (self.p_lerp, self.p_polar):
                 p.square(half, step=tick_step(half))
         # limits rounded to a quarter, so a drag of M1 rarely changes the axes
-        dmin, dmax = self._want_det
-        lo = min(0.0, np.floor(dmin * 4.0) / 4.0)
-        hi = max(np.ceil(dmax * 4.0) / 4.0, 0.25)
+        lo, hi = det_limits(*self._want_det)
         dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
         if dlim != self._dlim:
             self._dlim = dlim
@@ -224,23 +286,29 @@ class InterpScene(BlendScene):
             a.live.append(collapsed_text(at[0], at[1], self.collapsed, st))
         self._ends_and_ghosts(b, self._polar, ROLE["polar"])
         b.live += shape_items(self.shape, self.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
-        # theta_t as an arc from the x axis
+        # theta_t as an arc from the x axis, around the F (not under it), labelled
         th = self.theta_t
-        r = 0.3 * self._half
-        arc = r * np.column_stack([np.cos(np.linspace(0, th, 40)), np.sin(np.linspace(0, th, 40))])
+        r = ARC_RADIUS * self._half
+        a = np.linspace(0, th, 60)
+        arc = r * np.column_stack([np.cos(a), np.sin(a)])
         o = self.M_polar[:2, 2] if np.shape(self.M_polar) == (3, 3) else np.zeros(2)
-        b.live.append(Path(arc + o, ROLE["stretch"], 0.7 * lw))
-        b.live.append(
-            Path(np.array([o, o + [1.15 * r, 0]]), ROLE["stretch"], 0.4 * lw, dash=(8, 6))
-        )
+        b.live.append(Path(np.array([o, o + [r, 0]]), ROLE["stretch"], 0.4 * lw, dash=(8, 6)))
+        b.live.append(Path(arc + o, ROLE["stretch"], 0.8 * lw))
+        if abs(th) > 1e-9:
+            tip = arc[-1] + o
+            b.live.append(Dots([tip], ROLE["stretch"], 0.8 * st.dot))
+            mid = o + (r - 0.12 * self._half) * np.array([np.cos(0.5 * th), np.sin(0.5 * th)])
+            b.live.append(Text(*mid, "θₜ", ROLE["stretch"], st.label, ha="center", bold=True))
         # M1's columns: drag their tips to change the end keyframe
         o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
+        sides = column_label_sides(b.to_pixels(o1 + self.M1[:2, :2].T))
         for j, name in enumerate(("M1e₁", "M1e₂") if self.handles else ()):
             tip = o1 + self.M1[:2, j]
+            ha, dx = sides[j]
             b.live.append(Arrow(o1, tip, ROLE["ref"], 0.5 * lw, head=4 * lw))
             b.live.append(Dots([tip], "white", st.dot, edge=ROLE["ref"], lw=0.45 * lw))
             b.live.append(
-                Text(*tip, name, ROLE["ref"], st.label, ha="left", va="bottom", offset=(8, 6))
+                Text(*tip, name, ROLE["ref"], st.label, ha=ha, va="bottom", offset=(dx, 6))
             )
 
         d.live[:] = [
@@ -250,6 +318,11 @@ class InterpScene(BlendScene):
             Dots([[self.t, self.det_lerp]], ROLE["lerp"], st.dot),
             Dots([[self.t, self.det_polar]], ROLE["polar"], st.dot),
         ]
+        if self.bulge is not None:  # the polar area above both ends: a ring, and a line
+            tb, db = self.bulge  # at the higher end's level to rise above
+            ends = float(max(det2(self.M0), det2(self.M1)))
+            d.live.insert(0, Path([[0, ends], [1, ends]], ROLE["ref"], 0.3 * lw, dash=(4, 6)))
+            d.live.append(Dots([[tb, db]], None, 0.9 * st.dot, edge=ROLE["polar"], lw=0.4 * lw))
         if self.p_stretch is not None:
             p = self.p_stretch
             items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.8 * lw)
@@ -261,6 +334,10 @@ class InterpScene(BlendScene):
             (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], True),
             (f"det Sₜ = {fmt(det2(self.S_t), 3)}", ROLE["stretch"], True),
         ]
+        if self.bulge is not None:
+            tb, db = self.bulge
+            rows.append((f"○ polar max {db:.4f}".rstrip("0"), ROLE["polar"], False))
+            rows.append((f"    at t = {tb:.2f}", ROLE["polar"], False))
         if "readout" in self.layout:
             x0, y0 = self.layout["readout"]
             box = self.p_det

@@ -21,6 +21,7 @@ from ..shapes import circle
 from ..style import ROLE
 from .common import (
     as_shape,
+    column_label_sides,
     fmt,
     frame_of,
     knob_vector,
@@ -33,7 +34,7 @@ from .common import (
 )
 from .core import Arrow, Dots, Panel, Path, Text
 
-__all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT"]
+__all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT", "label_side"]
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
 _CIRCLE = circle(361)
@@ -44,7 +45,7 @@ KNOB_LAYOUT = {
     "shape": (95, 60, 480, 480),
     "residual": (720, 60, 600, 480),
     "circle": (1450, 80, 260, 260),
-    "readout": (1390, 420),  # left end and top of the readout lines
+    "readout": (1350, 420),  # left end and top of the readout lines
 }
 
 
@@ -212,12 +213,14 @@ class KnobScene:
         a.live += shape_items(self.shape, M, ROLE["M"], lw, fill_alpha=0.35)
         a.live += shape_items(self.shape, rotation(self.theta), ROLE["rot"], lw)
         # M's columns: where M sends e1 and e2 (drag their tips to change M)
+        sides = column_label_sides(a.to_pixels(M.T))
         for j, name in enumerate(("Me₁", "Me₂")):
             tip = M[:, j]
+            ha, dx = sides[j]
             a.live.append(Arrow((0, 0), tip, ROLE["M"], 0.7 * lw, head=5 * lw))
             a.live.append(Dots([tip], "white", 1.1 * st.dot, edge=ROLE["M"], lw=0.5 * lw))
             a.live.append(
-                Text(*tip, name, ROLE["M"], st.label, ha="left", va="bottom", offset=(10, 8))
+                Text(*tip, name, ROLE["M"], st.label, ha=ha, va="bottom", offset=(dx, 8))
             )
 
         deg = wrap_degrees(np.degrees(self.theta))
@@ -240,8 +243,7 @@ class KnobScene:
                 )
             )
             for x, label in ((star, f"θ* = {star:.1f}°"), (other, "θ*±180°")):
-                ha = "right" if x > 120 else ("left" if x < -120 else "center")
-                dx = 12 if ha == "left" else (-12 if ha == "right" else 0)
+                ha, dx = label_side(r, x, label, st.label, avoid=deg, lw=0.6 * lw)
                 r.live.append(
                     Text(
                         x,
@@ -269,8 +271,10 @@ class KnobScene:
 
         c.live[:] = []
         if show:
+            # theta* wide and out to the circle, theta narrower and shorter on top: where
+            # they point the same way (after Snap; always in the jump explorer) both show
             u = np.array([np.cos(self.theta_star), np.sin(self.theta_star)])
-            c.live.append(Arrow((0, 0), u, ROLE["star"], lw, head=5 * lw))
+            c.live.append(Arrow((0, 0), u, ROLE["star"], 1.8 * lw, head=6 * lw))
             c.live.append(
                 Text(
                     *(0.55 * u + 0.4 * np.array([-u[1], u[0]])),
@@ -282,7 +286,7 @@ class KnobScene:
                 )
             )
         v = np.array([np.cos(self.theta), np.sin(self.theta)])
-        c.live.append(Arrow((0, 0), v, ROLE["rot"], lw, head=5 * lw))
+        c.live.append(Arrow((0, 0), THETA_ARROW * v, ROLE["rot"], lw, head=5 * lw))
         c.live.append(Text(*(1.2 * v), "θ", ROLE["rot"], st.title, ha="center", bold=True))
         if self.degenerate:
             r.live.append(
@@ -310,6 +314,44 @@ class KnobScene:
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
         j = int(np.argmin(d))
         return j if d[j] <= radius else None
+
+
+#: the length of the current-theta arrow on the unit circle (theta*'s reaches the circle)
+THETA_ARROW = 0.72
+
+
+def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0):
+    """``(ha, dx)`` for a label over data x ``x`` of ``panel`` that keeps clear of the
+    vertical line at data x ``avoid`` (the current theta) and inside the panel.
+
+    Centred over its mark if it can be, else beside it, else just past the line (on
+    the side that has room): the nearest place to the mark that is clear. The text's
+    width is estimated as the legends do (0.56 of the size per character).
+    """
+    px = float(panel.to_pixels([x, 0.0])[0])
+    line = float(panel.to_pixels([avoid, 0.0])[0])
+    left, _, width, _ = panel.rect
+    w, clear = 0.56 * size * len(text), 0.5 * lw + 4.0
+    extent = {"center": lambda dx: (px - 0.5 * w, px + 0.5 * w)}
+    extent["left"] = lambda dx: (px + dx, px + dx + w)
+    extent["right"] = lambda dx: (px + dx - w, px + dx)
+    candidates = [
+        ("center", 0.0),
+        ("left", gap),
+        ("right", -gap),
+        ("left", max(gap, line + clear + gap - px)),  # all of it right of the line
+        ("right", min(-gap, line - clear - gap - px)),  # all of it left of the line
+    ]
+    clear_of_line = []
+    for ha, dx in candidates:
+        x0, x1 = extent[ha](dx)
+        if x0 >= left and x1 <= left + width and not (x0 - clear < line < x1 + clear):
+            toward = (ha == "left") == (line > px)  # on the line's side of the mark
+            clear_of_line.append((abs(dx), toward, ha, dx))
+    if not clear_of_line:
+        return "center", 0.0
+    *_, ha, dx = min(clear_of_line, key=lambda c: c[:2])
+    return ha, float(dx)
 
 
 def _as_matrix(M):
