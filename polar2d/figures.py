@@ -1,5 +1,7 @@
 """Pictures for the lessons that do not move: painted once, shown as a PNG.
 
+- :func:`chord_and_arc` -- one point's path between two rotations, a chord under the
+  naive blend against an arc under polar interpolation (lesson 1);
 - :func:`stretch_ellipse` -- a symmetric ``S`` as the image of the unit circle, with
   its principal axes (lesson 3);
 - :func:`newton_convergence` -- the errors of Newton's iterates, on a log scale
@@ -18,10 +20,10 @@ import base64
 import io
 
 from .paint import mpl
-from .scene.figures import NewtonScene, StretchEllipseScene
+from .scene.figures import ChordArcScene, NewtonScene, StretchEllipseScene
 from .style import NOTEBOOK
 
-__all__ = ["Picture", "stretch_ellipse", "newton_convergence"]
+__all__ = ["Picture", "chord_and_arc", "stretch_ellipse", "newton_convergence"]
 
 #: CSS pixels per picture pixel in a notebook: pictures are painted at twice the size
 #: they are shown, so they stay sharp on a HiDPI screen and on a projector
@@ -73,6 +75,33 @@ class Picture:
     def savefig(self, path, **kwargs):
         """Write the picture to ``path`` (any format matplotlib writes: png, svg, pdf)."""
         return mpl.savefig(self.scene, path, **kwargs)
+
+
+def chord_and_arc(phi):
+    """One point's path between ``R(0)`` and ``R(phi)``: a chord, or an arc.
+
+    The naive blend ``(1 - t) I + t R(phi)`` moves the point ``(1, 0)`` along the
+    straight chord, inside the unit circle; polar interpolation moves it along the
+    arc. Halfway, the chord's point is only ``cos(phi / 2)`` from the origin: that is
+    why the whole F shrinks.
+
+    Parameters
+    ----------
+    phi : float
+        The turn between the keyframes, in radians (at most a half turn).
+
+    Returns
+    -------
+    Picture
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> pic = chord_and_arc(np.deg2rad(90))
+    >>> [round(d, 3) for d in pic.view.halfway]
+    [0.707, 1.0]
+    """
+    return Picture(ChordArcScene(phi, NOTEBOOK))
 
 
 def stretch_ellipse(S):

@@ -1,4 +1,5 @@
-"""The lessons' still pictures: the S ellipse and Newton's convergence, as scenes and PNGs."""
+"""The lessons' still pictures: the chord under the arc, the S ellipse and Newton's
+convergence, as scenes and PNGs."""
 
 import base64
 import io
@@ -15,7 +16,7 @@ import polar2d as p2
 from polar2d import figures
 from polar2d.paint import mpl
 from polar2d.scene.core import Dots, Path, Text
-from polar2d.scene.figures import NewtonScene, StretchEllipseScene, newton_errors
+from polar2d.scene.figures import ChordArcScene, NewtonScene, StretchEllipseScene, newton_errors
 from polar2d.scene.primitives import primitives
 from polar2d.style import NOTEBOOK, ROLE
 
@@ -131,7 +132,7 @@ def test_newton_scene_with_many_steps_keeps_the_ticks_readable():
     assert p.yticks[-1] >= np.log10(newton_errors(H)[1].max()) - 8 and len(p.yticks) <= 6
 
 
-@pytest.mark.parametrize("which", ["ellipse", "newton"])
+@pytest.mark.parametrize("which", ["chord", "ellipse", "newton"])
 def test_both_painters_paint_the_same_still_picture(monkeypatch, which):
     view = _views()[which]
     file_static, file_live, canvas_live, background = paint_both_ways(monkeypatch, view.scene)
@@ -143,9 +144,56 @@ def test_both_painters_paint_the_same_still_picture(monkeypatch, which):
 def _views():
     H = p2.polar_newton([[2.0, 1.0], [0.0, 1.0]], history=True)[2]
     return {
+        "chord": ChordArcScene(np.pi / 2, NOTEBOOK),
         "ellipse": StretchEllipseScene([[2.0, 1.0], [1.0, 2.0]], NOTEBOOK),
         "newton": NewtonScene(H, NOTEBOOK),
     }
+
+
+@pytest.mark.parametrize("deg", [30.0, 90.0, 150.0, 180.0, -90.0])
+def test_chord_under_the_arc(deg):
+    """Lesson 1, section 5: one point's path is a chord under the naive blend, an arc under
+    polar interpolation; halfway the chord's point is cos(phi / 2) from the origin."""
+    phi = np.radians(deg)
+    view = ChordArcScene(phi, NOTEBOOK)
+    ts = np.linspace(0.0, 1.0, 101)
+    # the arc: on the unit circle, turning evenly from 0 to phi
+    assert_allclose(np.hypot(*view.arc.T), 1.0, atol=1e-12)
+    assert_allclose(np.unwrap(np.arctan2(view.arc[:, 1], view.arc[:, 0])), ts * phi, atol=1e-12)
+    # the chord: a straight segment from p to R(phi) p, inside the circle in between
+    p0, p1 = view.chord[0], view.chord[-1]
+    assert_allclose(view.chord, (1 - ts)[:, None] * p0 + ts[:, None] * p1, atol=1e-12)
+    assert (np.hypot(*view.chord[1:-1].T) < 1.0).all()
+    assert_allclose(view.halfway, (abs(np.cos(phi / 2)), 1.0), atol=1e-12)
+    p = view.scene["path"]
+    paths = {it.color: it for it in p.static if isinstance(it, Path) and len(it.points) == 101}
+    assert set(paths) == {ROLE["lerp"], ROLE["polar"]} and not paths[ROLE["polar"]].dash
+    dots = [it for it in p.static if isinstance(it, Dots) and len(it.points) == 5]
+    assert {d.face for d in dots} == {ROLE["lerp"], ROLE["polar"]}  # t = 0, 1/4, ... 1
+    texts = _texts(p)
+    assert f"{abs(np.cos(phi / 2)):.2f}" in texts and "1.00" in texts
+    assert "◆ lerp: the chord" in texts and "● polar: along the arc" in texts
+    assert f"R({deg:.0f}°)" in p.title
+
+
+def test_chord_picture_for_lesson_1(tmp_path):
+    pic = figures.chord_and_arc(np.deg2rad(90))
+    data, meta = pic._repr_mimebundle_()
+    assert "chord (0.71 from the origin halfway)" in data["text/plain"]
+    assert "\n" not in data["text/plain"]
+    assert _decode(data["image/png"]).shape[:2] == (pic.scene.height, pic.scene.width)
+    assert meta["image/png"]["width"] == pic.scene.width // 2
+    with pytest.raises(ValueError, match="phi"):
+        figures.chord_and_arc(0.0)
+    # the lesson shows it right after the sentence about the chord
+    import nbformat
+
+    nb = nbformat.read(os.path.join(os.path.dirname(__file__), "..", "notebooks",
+                                    "01_the_problem.ipynb"), 4)  # fmt: skip
+    ids = [c.id for c in nb.cells]
+    k = ids.index("l1-chord")
+    assert "straight **chord**" in nb.cells[k - 1].source
+    assert "figures.chord_and_arc(np.deg2rad(90))" in nb.cells[k].source
 
 
 def _decode(b64):

@@ -1,5 +1,7 @@
-"""Two pictures that stand still, as scenes: a stretch ``S`` and Newton's convergence.
+"""Pictures that stand still, as scenes: a chord under an arc, a stretch, Newton.
 
+- :class:`ChordArcScene` -- one point's path between two rotations: a chord under
+  the naive blend, an arc under polar interpolation (lesson 1);
 - :class:`StretchEllipseScene` -- a symmetric 2x2 ``S`` as the image of the unit
   circle, with its principal axes (lesson 3);
 - :class:`NewtonScene` -- how fast ``X <- (X + X^-T) / 2`` reaches the orthogonal
@@ -11,14 +13,17 @@ with matplotlib and shows them as pictures in a notebook.
 
 import numpy as np
 
+from ..interpolate import interp_polar, lerp
+from ..rotation import rotation
 from ..style import ROLE
 from .common import UNIT_CIRCLE, fmt, legend, nice_limit, tick_step
 from .core import Dots, Panel, Path, Scene, Text
 from .interp import ellipse_items
 
-__all__ = ["StretchEllipseScene", "NewtonScene", "newton_errors"]
+__all__ = ["ChordArcScene", "StretchEllipseScene", "NewtonScene", "newton_errors"]
 
 #: the axis of the picture and the panel inside it (pixels), for each scene
+CHORD_LAYOUT = {"size": (760, 860), "panel": (110, 60, 600, 600)}
 ELLIPSE_LAYOUT = {"size": (760, 820), "panel": (120, 60, 600, 600)}
 NEWTON_LAYOUT = {"size": (1000, 720), "panel": (150, 60, 810, 480)}
 
@@ -28,6 +33,99 @@ LOG_FLOOR = -17.0
 
 def _subscript(k):
     return str(k).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+class ChordArcScene:
+    """One point's path from ``R(0)`` to ``R(phi)``: a chord under lerp, an arc under polar.
+
+    The point ``p = (1, 0)`` is moved by the naive blend ``(1 - t) I + t R(phi)`` and
+    by polar interpolation (:func:`polar2d.interp_polar`), both computed by the
+    package; dots mark t = 0, 1/4, 1/2, 3/4, 1. The naive point runs along the straight
+    chord, inside the unit circle; the polar point along the arc, on it. Halfway
+    the chord's point is ``cos(phi / 2)`` from the origin (drawn and labelled),
+    the arc's still 1.
+
+    Parameters
+    ----------
+    phi : float
+        The turn between the two keyframes (radians), at most a half turn.
+    style : Style
+
+    Attributes
+    ----------
+    scene : Scene
+    chord, arc : ndarray, shape (101, 2)
+        The point's positions under each method, t from 0 to 1.
+    halfway : tuple of float
+        Distances from the origin at t = 1/2: ``(chord, arc)``.
+
+    Examples
+    --------
+    >>> from polar2d.style import NOTEBOOK
+    >>> view = ChordArcScene(np.pi / 2, NOTEBOOK)
+    >>> [round(d, 4) for d in view.halfway]  # cos(45°) on the chord, 1 on the arc
+    [0.7071, 1.0]
+    """
+
+    def __init__(self, phi, style, layout=CHORD_LAYOUT):
+        phi = float(phi)
+        if not (np.isfinite(phi) and 0.0 < abs(phi) <= np.pi):
+            raise ValueError(f"phi must be a turn in (0, pi] radians (or negative), got {phi!r}")
+        self.phi, self.style = phi, style
+        self.scene = Scene(*layout["size"], style)
+        st = style
+        ts = np.linspace(0.0, 1.0, 101)
+        I, R = np.eye(2), rotation(phi)
+        p0 = np.array([1.0, 0.0])
+        self.chord = lerp(I, R, ts) @ p0  # the naive blend moves the point ...
+        self.arc = interp_polar(I, R, ts) @ p0  # ... and the polar one
+        half = 50  # the index of t = 1/2
+        self.halfway = tuple(float(np.hypot(*P[half])) for P in (self.chord, self.arc))
+        deg = np.degrees(phi)
+        p = self.scene.add(
+            "path", Panel(layout["panel"], title=f"one point, from R(0°) to R({deg:.0f}°)")
+        )
+        p.square(1.3, center=(0.0, 0.3 if abs(phi) <= np.pi / 2 else 0.0), step=0.5)
+        p.static.append(Path(UNIT_CIRCLE, ROLE["ref"], st.lw_ref, dash=(12, 8)))
+        quarters = slice(0, None, 25)
+        for P, color, marker in ((self.arc, ROLE["polar"], "o"), (self.chord, ROLE["lerp"], "D")):
+            p.static.append(Path(P, color, st.lw))
+            p.static.append(Dots(P[quarters], color, 0.8 * st.dot, marker=marker))
+        # halfway: how far each path's point is from the origin (dashed), with the number
+        c, a = self.chord[half], self.arc[half]
+        u = a / np.hypot(*a)  # the halfway direction (the chord's point lies on it too)
+        v = np.array([-u[1], u[0]])
+        p.static += [
+            Path([[0.0, 0.0], c], ROLE["lerp"], 0.6 * st.lw, dash=(6, 6)),
+            Path([c, a], ROLE["polar"], 0.6 * st.lw, dash=(6, 6)),
+            Text(*(0.5 * c + 0.13 * v if self.halfway[0] > 0.3 else c - 0.15 * u),
+                 fmt(self.halfway[0]), ROLE["lerp"], st.label, ha="center", bold=True),
+            Text(*(1.13 * a), fmt(self.halfway[1]), ROLE["polar"], st.label, ha="center",
+                 bold=True),
+        ]  # fmt: skip
+        p.static.append(Dots([[0.0, 0.0]], "black", 0.6 * st.dot))
+        for P, text in ((self.arc[0], "t = 0"), (self.arc[-1], "t = 1")):  # outside the ends
+            p.static.append(Text(*(1.2 * P), text, ROLE["text"], st.label, ha="center"))
+        legend(
+            p,
+            [("● polar: along the arc", ROLE["polar"]), ("◆ lerp: the chord", ROLE["lerp"])],
+            st.label,
+            y=-0.08,
+        )
+        for y, text in (
+            (-0.15, "dots: t = 0, ¼, ½, ¾, 1;  dashed: the unit circle"),
+            (-0.22, "the numbers: distance from the origin at t = ½"),
+        ):
+            legend(p, [(text, ROLE["ref"])], st.label, y=y)
+
+    def describe(self):
+        """One line that says what the picture shows."""
+        chord, arc = self.halfway
+        return (
+            f"One point's path from R(0°) to R({np.degrees(self.phi):.0f}°): the naive blend "
+            f"runs along the chord ({fmt(chord)} from the origin halfway), polar "
+            f"interpolation along the arc ({fmt(arc)})"
+        )
 
 
 class StretchEllipseScene:
