@@ -12,7 +12,7 @@ from polar2d import shapes  # noqa: E402
 from polar2d.apps.trs import TRSExplorer, trs_explorer  # noqa: E402
 from polar2d.presets import TRS_PRESETS  # noqa: E402
 from polar2d.scene.primitives import primitives  # noqa: E402
-from polar2d.scene.trs import TRSScene  # noqa: E402
+from polar2d.scene.trs import TRS_LAYOUT, TRSScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 
 from .conftest import fail_once  # noqa: E402
@@ -36,7 +36,7 @@ def test_defaults(app):
     assert "p2-ghosts" in app.ghosts._dom_classes
     assert "p2-readout" in app.readout._dom_classes
     assert app.player.widget.repeat is False
-    assert (app.live.widget.width, app.live.widget.height) == (1800, 720)
+    assert (app.live.widget.width, app.live.widget.height) == TRS_LAYOUT["size"] == (1800, 668)
     assert app.model.t == 0.0
     assert np.allclose(app.model.M_polar, np.eye(3))
 

@@ -30,6 +30,12 @@ def _num(x, digits=6):
     return f"{x:.{digits}g}"
 
 
+def _menu_width(presets):
+    """A preset menu wide enough for its longest name, beside the word "preset"."""
+    longest = max(len("custom"), *(len(name) for name in presets))
+    return f"{max(14.0, 6.0 + 0.6 * longest):.1f}em"
+
+
 def singular_message(M, name="M"):
     """A plain message when M cannot be drawn or its linear part is singular, else None.
 
@@ -141,7 +147,7 @@ class MatrixInput(W.VBox):
         self._quiet = False
         rows, cols = self._shape
         big = self._big
-        width = "6.5em" if big else "5.2em"
+        width = "6.5em" if big else "4.8em"
         self.entries = []
         for name in self._names:
             e = W.Text(
@@ -161,7 +167,7 @@ class MatrixInput(W.VBox):
             options=["custom", *self._presets],
             value="custom",
             description="preset",
-            layout=W.Layout(width="16em" if big else "14em"),
+            layout=W.Layout(width="16em" if big else _menu_width(self._presets)),
             style={"description_width": "initial"},
         )
         self.preset.add_class("p2-preset")

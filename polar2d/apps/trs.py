@@ -103,6 +103,21 @@ class TRSExplorer(App):
     def summary(self):
         return f"t = {self.model.t:.2f}"
 
+    def _css(self):
+        # lower entry rows and no empty message lines: the whole app fits one screen
+        return super()._css() + (
+            "<style>"
+            ".p2-trs-explorer .p2-matrix-input .widget-text { height: 26px; }"
+            ".p2-trs-explorer .p2-matrix-input .widget-gridbox .widget-html {"
+            " height: 18px; line-height: 18px; }"
+            ".p2-trs-explorer .p2-matrix-input .p2-message { min-height: 0 !important; }"
+            ".p2-trs-table { line-height: 1.3; }"
+            ".p2-trs-table td, .p2-trs-table th { padding: 1px 8px; }"
+            ".p2-trs-table th { white-space: nowrap; }"
+            ".p2-trs-table .p2-table td { padding: 1px 6px !important; }"
+            "</style>"
+        )
+
     # -- text
     def _refresh(self):
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
@@ -115,21 +130,20 @@ class TRSExplorer(App):
             else "= I: here the read-off is a rotation"
         )
         t = f"({fmt(f.A[0, 2])}, {fmt(f.A[1, 2])})"
-        td = "<td style='padding:2px 10px;vertical-align:middle'>"
-        th = "<th style='padding:2px 10px;text-align:left;font-weight:normal'>"
+        td = "<td style='vertical-align:middle'>"
         deg = np.degrees(angle(f.R_polar))
         head = "".join(
-            f"{th}{h}</th>"
-            for h in ("<b>A1 read off by</b>", "translation", "rotation", "rotation?", "stretch")
+            f"<th style='text-align:left;font-weight:normal'>{h}</th>"
+            for h in ("<b>A1 read off by</b>", "translation", "rotation", "a rotation?", "stretch")
         )
         self.readout.value = (
             "<table class='p2-trs-table' style='border-collapse:collapse'>"
             f"<tr>{head}</tr>"
-            f"<tr>{td}column norms<br>(TRS read-off)</td>{td}t = {t}</td>"
+            f"<tr>{td}column norms<br>(TRS read-off)</td>{td}{t}</td>"
             f"{td}R_trs = {matrix_html(f.R_trs)}</td>"
             f"{td}R_trsᵀR_trs = {matrix_html(G, _BAD if bad else _GOOD)}<br>{verdict}</td>"
-            f"{td}scales = ({fmt(f.scales[0], 3)}, {fmt(f.scales[1], 3)})</td></tr>"
-            f"<tr>{td}polar<br>decomposition</td>{td}t = {t}</td>"
+            f"{td}scales ({fmt(f.scales[0], 3)}, {fmt(f.scales[1], 3)})</td></tr>"
+            f"<tr>{td}polar<br>decomposition</td>{td}{t}</td>"
             f"{td}R = {matrix_html(f.R_polar)} ({deg:.1f}°)</td>"
             f"{td}RᵀR = I always</td>{td}S = {matrix_html(f.S_polar)}</td></tr>"
             "</table>"

@@ -38,9 +38,10 @@ __all__ = ["TRSScene", "TRS_LAYOUT"]
 _TS = common.BLEND_TS
 _CIRCLE = common.UNIT_CIRCLE
 
-#: panel rectangles (pixels) of the lesson explorer, 1800 x 720
+#: panel rectangles (pixels) of the lesson explorer, 1800 x 668 (a little lower than the
+#: other explorers': with its two keyframes and its table it must fit one screen)
 TRS_LAYOUT = {
-    "size": (1800, 720),
+    "size": (1800, 668),
     "lerp": (85, 60, 560, 520),
     "trs": (735, 60, 560, 520),
     "parts": (1385, 60, 400, 330),  # the readout text
@@ -92,13 +93,13 @@ class TRSScene(BlendScene):
             self.p_lerp,
             [("■ naive F", ROLE["lerp"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
             st.label,
-            y=-0.1,
+            y=-0.09,
         )
         legend(
             self.p_trs,
             [("■ TRS F", ROLE["polar"]), ("- - A0 F, A1 F", ROLE["ref"]), ("● Tₜ", "black")],
             st.label,
-            y=-0.1,
+            y=-0.09,
         )
         self.ghosts = bool(ghosts)
         self.t = float(t)
