@@ -23,7 +23,7 @@ from polar2d.paint import mpl
 from polar2d.presets import PRESETS, PRESETS_3D, TRS_PRESETS
 from polar2d.scene.core import Arrow, Dots, Path, Text
 from polar2d.scene.interp import ARC_RADIUS, det_limits, polar_bulge
-from polar2d.scene.knob import THETA_ARROW, label_side
+from polar2d.scene.knob import THETA_ARROW, label_extent, label_side
 from polar2d.style import ROLE
 
 #: the apps whose picture sits in a notebook column (the slide and the deck are full-window)
@@ -135,11 +135,7 @@ def _line_and_labels(model):
 
 def _text_extent(panel, item):
     """The pixel x extent of a data-placed label, as :func:`label_side` estimates it."""
-    px = float(panel.to_pixels([item.x, item.y])[0]) + item.offset[0]
-    w = 0.56 * item.size * len(item.text)
-    return {"left": (px, px + w), "right": (px - w, px), "center": (px - w / 2, px + w / 2)}[
-        item.ha
-    ]
+    return label_extent(panel, item.x, item.text, item.size, item.ha, item.offset[0])
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -161,6 +157,8 @@ def test_theta_star_labels_keep_clear_of_the_theta_line(seed):
                 x0, x1 = _text_extent(p, it)
                 assert not (x0 - 4 < x_line < x1 + 4), (M, theta, it.text, it.ha)
                 checked += 1
+            (a0, a1), (b0, b1) = (_text_extent(p, it) for it in labels)
+            assert a1 < b0 or b1 < a0, (M, theta, "the two labels meet")
     assert checked >= 40
 
 

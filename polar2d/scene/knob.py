@@ -34,7 +34,14 @@ from .common import (
 )
 from .core import Arrow, Dots, Panel, Path, Text
 
-__all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT", "label_side"]
+__all__ = [
+    "KnobScene",
+    "knob_verdict",
+    "is_degenerate_knob",
+    "KNOB_LAYOUT",
+    "label_side",
+    "label_extent",
+]
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
 _CIRCLE = circle(361)
@@ -242,8 +249,10 @@ class KnobScene:
                     [[other, 0.0]], None, 1.2 * st.dot, marker="D", edge=ROLE["star"], lw=0.6 * lw
                 )
             )
+            taken = []  # theta*'s label first, then the other one beside it
             for x, label in ((star, f"θ* = {star:.1f}°"), (other, "θ*±180°")):
-                ha, dx = label_side(r, x, label, st.label, avoid=deg, lw=0.6 * lw)
+                ha, dx = label_side(r, x, label, st.label, avoid=deg, lw=0.6 * lw, taken=taken)
+                taken.append(label_extent(r, x, label, st.label, ha, dx))
                 r.live.append(
                     Text(
                         x,
@@ -320,21 +329,28 @@ class KnobScene:
 THETA_ARROW = 0.72
 
 
-def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0):
+def label_extent(panel, x, text, size, ha, dx):
+    """The pixel x extent of a label placed by :func:`label_side` (an estimate: 0.56 of
+    the size per character, as the legends measure text)."""
+    px = float(panel.to_pixels([x, 0.0])[0]) + dx
+    w = 0.56 * size * len(text)
+    return {"center": (px - 0.5 * w, px + 0.5 * w), "left": (px, px + w), "right": (px - w, px)}[
+        ha
+    ]
+
+
+def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0, taken=()):
     """``(ha, dx)`` for a label over data x ``x`` of ``panel`` that keeps clear of the
-    vertical line at data x ``avoid`` (the current theta) and inside the panel.
+    vertical line at data x ``avoid`` (the current theta), of the pixel extents
+    ``taken`` by other labels, and inside the panel.
 
     Centred over its mark if it can be, else beside it, else just past the line (on
-    the side that has room): the nearest place to the mark that is clear. The text's
-    width is estimated as the legends do (0.56 of the size per character).
+    the side that has room): the nearest place to the mark that is clear.
     """
     px = float(panel.to_pixels([x, 0.0])[0])
     line = float(panel.to_pixels([avoid, 0.0])[0])
     left, _, width, _ = panel.rect
-    w, clear = 0.56 * size * len(text), 0.5 * lw + 4.0
-    extent = {"center": lambda dx: (px - 0.5 * w, px + 0.5 * w)}
-    extent["left"] = lambda dx: (px + dx, px + dx + w)
-    extent["right"] = lambda dx: (px + dx - w, px + dx)
+    clear = 0.5 * lw + 4.0
     candidates = [
         ("center", 0.0),
         ("left", gap),
@@ -342,15 +358,18 @@ def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0):
         ("left", max(gap, line + clear + gap - px)),  # all of it right of the line
         ("right", min(-gap, line - clear - gap - px)),  # all of it left of the line
     ]
-    clear_of_line = []
+    free = []
     for ha, dx in candidates:
-        x0, x1 = extent[ha](dx)
-        if x0 >= left and x1 <= left + width and not (x0 - clear < line < x1 + clear):
+        x0, x1 = label_extent(panel, x, text, size, ha, dx)
+        inside = x0 >= left and x1 <= left + width
+        crosses = x0 - clear < line < x1 + clear
+        meets = any(x0 < b + gap and a - gap < x1 for a, b in taken)
+        if inside and not crosses and not meets:
             toward = (ha == "left") == (line > px)  # on the line's side of the mark
-            clear_of_line.append((abs(dx), toward, ha, dx))
-    if not clear_of_line:
+            free.append((abs(dx), toward, ha, dx))
+    if not free:
         return "center", 0.0
-    *_, ha, dx = min(clear_of_line, key=lambda c: c[:2])
+    *_, ha, dx = min(free, key=lambda c: c[:2])
     return ha, float(dx)
 
 
