@@ -24,6 +24,8 @@ from .scene.common import fmt
 from .style import ROLE
 
 __all__ = [
+    "APP_CSS",
+    "PICTURE_MIN_WIDTH",
     "guarded",
     "theta_slider",
     "t_slider",
@@ -36,6 +38,27 @@ __all__ = [
     "highlight_style",
     "font",
 ]
+
+
+#: the picture never narrower than this (CSS px): at 200 % zoom, or in a narrow
+#: column, it keeps its text size and its box scrolls sideways instead
+PICTURE_MIN_WIDTH = 720
+
+#: the style sheet every app carries (its first child)
+APP_CSS = f"""
+<style>
+.p2-app .p2-canvas {{ max-width: 100%; }}
+.p2-app .p2-picture {{ width: 100%; overflow-x: auto; overflow-y: hidden; }}
+.p2-app .p2-picture > .p2-canvas {{ min-width: {PICTURE_MIN_WIDTH}px; flex: 0 0 auto; }}
+.p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
+.p2-app .widget-hbox > .p2-matrix-input {{ flex: 0 0 auto; }}
+.p2-app .widget-hbox > .p2-readout {{ flex: 1 1 0; min-width: 16em; }}
+.p2-app .p2-matrix-label, .p2-app .p2-matrix-label * {{ white-space: nowrap; }}
+body[data-jp-theme-light="false"] .p2-app .p2-message,
+body[data-jp-theme-light="false"] .p2-app .p2-message * {{
+  color: {ROLE["message_dark"]} !important; }}
+</style>
+"""
 
 
 def guarded(report):

@@ -33,35 +33,15 @@ import sys
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Hotkeys, Player, message_line, say, t_slider
+from ..controls import APP_CSS, PICTURE_MIN_WIDTH, Hotkeys, Player, message_line, say, t_slider
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
 from ..scene.core import Panel
-from ..style import ROLE
 
 __all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 
 #: name -> App subclass, in the order the modules register them
 APPS = {}
-
-#: the picture never narrower than this (CSS px): at 200 % zoom, or in a narrow
-#: column, it keeps its text size and its box scrolls sideways instead
-PICTURE_MIN_WIDTH = 720
-
-_NOTEBOOK_CSS = f"""
-<style>
-.p2-app .p2-canvas {{ max-width: 100%; }}
-.p2-app .p2-picture {{ width: 100%; overflow-x: auto; overflow-y: hidden; }}
-.p2-app .p2-picture > .p2-canvas {{ min-width: {PICTURE_MIN_WIDTH}px; flex: 0 0 auto; }}
-.p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
-.p2-app .widget-hbox > .p2-matrix-input {{ flex: 0 0 auto; }}
-.p2-app .widget-hbox > .p2-readout {{ flex: 1 1 0; min-width: 16em; }}
-.p2-app .p2-matrix-label, .p2-app .p2-matrix-label * {{ white-space: nowrap; }}
-body[data-jp-theme-light="false"] .p2-app .p2-message,
-body[data-jp-theme-light="false"] .p2-app .p2-message * {{
-  color: {ROLE["message_dark"]} !important; }}
-</style>
-"""
 
 
 class App(W.VBox):
@@ -179,7 +159,7 @@ class App(W.VBox):
         self._restore(self._start)
 
     def _css(self):
-        return _NOTEBOOK_CSS
+        return APP_CSS
 
     # -- the one way the state changes
     def apply(self, **changes):

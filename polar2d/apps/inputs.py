@@ -127,15 +127,9 @@ class MatrixInput(W.VBox):
     _shape = (2, 2)
 
     def __init__(
-        self,
-        value=None,
-        description="M",
-        validate=None,
-        presets=None,
-        big=False,
-        preset_below=False,
-        **kwargs,
+        self, value=None, description="M", validate=None, presets=None, big=False, **kwargs
     ):
+        preset_below = kwargs.pop("preset_below", False)
         super().__init__(**kwargs)
         self._big = bool(big)
         self.description = description
@@ -190,11 +184,9 @@ class MatrixInput(W.VBox):
                 width="auto",
             ),
         )
-        if preset_below:  # narrower: the menu under the boxes
-            rows = [W.HBox([label, grid], layout=W.Layout(align_items="center")), self.preset]
-        else:
-            rows = [W.HBox([label, grid, self.preset], layout=W.Layout(align_items="center"))]
-        self.children = [*rows, self.message]
+        beside = [] if preset_below else [self.preset]  # or under the boxes: narrower
+        row = W.HBox([label, grid, *beside], layout=W.Layout(align_items="center"))
+        self.children = [row, *([self.preset] if preset_below else []), self.message]
         self.add_class("p2-matrix-input")
         start = np.eye(2) if value is None else value
         msg = self._check(start)
