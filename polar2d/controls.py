@@ -24,6 +24,8 @@ from .scene.common import fmt
 from .style import ROLE
 
 __all__ = [
+    "APP_CSS",
+    "PICTURE_MIN_WIDTH",
     "guarded",
     "theta_slider",
     "t_slider",
@@ -32,8 +34,31 @@ __all__ = [
     "Hotkeys",
     "message_line",
     "matrix_html",
+    "highlighted",
+    "highlight_style",
     "font",
 ]
+
+
+#: the picture never narrower than this (CSS px): at 200 % zoom, or in a narrow
+#: column, it keeps its text size and its box scrolls sideways instead
+PICTURE_MIN_WIDTH = 720
+
+#: the style sheet every app carries (its first child)
+APP_CSS = f"""
+<style>
+.p2-app .p2-canvas {{ max-width: 100%; }}
+.p2-app .p2-picture {{ width: 100%; overflow-x: auto; overflow-y: hidden; }}
+.p2-app .p2-picture > .p2-canvas {{ min-width: {PICTURE_MIN_WIDTH}px; flex: 0 0 auto; }}
+.p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
+.p2-app .widget-hbox > .p2-matrix-input {{ flex: 0 0 auto; }}
+.p2-app .widget-hbox > .p2-readout {{ flex: 1 1 0; min-width: 16em; }}
+.p2-app .p2-matrix-label, .p2-app .p2-matrix-label * {{ white-space: nowrap; }}
+body[data-jp-theme-light="false"] .p2-app .p2-message,
+body[data-jp-theme-light="false"] .p2-app .p2-message * {{
+  color: {ROLE["message_dark"]} !important; }}
+</style>
+"""
 
 
 def guarded(report):
@@ -278,8 +303,10 @@ class Hotkeys(anywidget.AnyWidget):
     """
 
     _esm = _HOTKEYS_ESM
+    # the theme's own text colour (light on Lab's dark theme), ink where there is no theme
     _css = (
-        f".p2-keys-legend {{ color: {ROLE['ink']}; font-size: var(--p2-legend-size, 14px);"
+        f".p2-keys-legend {{ color: var(--jp-ui-font-color1, {ROLE['ink']});"
+        " font-size: var(--p2-legend-size, 14px);"
         " padding: 2px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }}"
     )
     key_names = traitlets.List(traitlets.Unicode()).tag(sync=True)
@@ -320,17 +347,35 @@ def say(widget, text):
     widget.value = html.escape(text, quote=False)
 
 
+def highlight_style(bg):
+    """CSS of a highlighted number: a light background with its own dark text.
+
+    The text colour is fixed, not the theme's: on Lab's dark theme the theme's light
+    text on a light highlight would be unreadable (contrast 1.4:1).
+    """
+    return f"background:{bg};color:{ROLE['text']};"
+
+
+def highlighted(text, bg):
+    """``text`` in a span with a highlight (see :func:`highlight_style`)."""
+    return f"<span class='p2-highlight' style='{highlight_style(bg)}'>{text}</span>"
+
+
 def _cell(x, bg=None, bold=False):
     style = "padding:2px 10px;text-align:right;font-family:monospace;"
     if bg:
-        style += f"background:{bg};"
+        style += highlight_style(bg)
     if bold:
         style += "font-weight:bold;"
-    return f"<td style='{style}'>{fmt(x, 3)}</td>"
+    cls = " class='p2-highlight'" if bg else ""
+    return f"<td{cls} style='{style}'>{fmt(x, 3)}</td>"
 
 
 def matrix_html(A, highlight=None, cls="p2-table"):
-    """A small matrix as an HTML table; ``highlight`` maps (i, j) -> background."""
+    """A small matrix as an HTML table; ``highlight`` maps (i, j) -> background.
+
+    The brackets are drawn in the text's colour, so they follow the theme.
+    """
     highlight = highlight or {}
     rows = []
     for i, row in enumerate(np.asarray(A)):
@@ -339,8 +384,8 @@ def matrix_html(A, highlight=None, cls="p2-table"):
         )
         rows.append(f"<tr>{cells}</tr>")
     return (
-        f"<table class='{cls}' style='border-left:2px solid {ROLE['ink']};"
-        f"border-right:2px solid {ROLE['ink']};border-collapse:separate;display:inline-table;"
+        f"<table class='{cls}' style='border-left:2px solid currentColor;"
+        "border-right:2px solid currentColor;border-collapse:separate;display:inline-table;"
         f"vertical-align:middle'>{''.join(rows)}</table>"
     )
 

@@ -159,12 +159,14 @@ def check_interp(app):
 
 def check_trs(app):
     f, text = app.model, readout(app)
-    agree(shown(r"t = \(NUM, NUM\)", text), f.A[:2, 2])
-    agree(shown(f"R_trs = {entries(4)} R = {entries(4)} \\(NUM°\\)", text),
-          [*f.R_trs.ravel(), *f.R_polar.ravel(), np.degrees(f.theta_polar)])  # fmt: skip
-    agree(shown(f"R_trsᵀR_trs = {entries(4)}", text), f.gram_trs)
+    agree(shown(r"\(TRS read-off\) \(NUM, NUM\)", text), f.A[:2, 2])
+    agree(shown(r"polar decomposition \(NUM, NUM\)", text), f.A[:2, 2])
+    agree(shown(f"R_trs = {entries(4)} R_trsᵀR_trs = {entries(4)}", text),
+          [*f.R_trs.ravel(), *f.gram_trs.ravel()])  # fmt: skip
     assert ("read-off is a rotation" in text) == f.trs_is_rotation
-    agree(shown(f"scales = \\(NUM, NUM\\) S = {entries(4)}", text), [*f.scales, *f.S_polar.flat])
+    agree(shown(r"scales \(NUM, NUM\)", text), f.scales)
+    agree(shown(f"R = {entries(4)} \\(NUM°\\) RᵀR = I always S = {entries(4)}", text),
+          [*f.R_polar.ravel(), np.degrees(f.theta_polar), *f.S_polar.flat])  # fmt: skip
     assert_allclose(f.R_polar @ f.S_polar, f.A[:2, :2], atol=1e-12)
     parts = painted(f.scene, "trs_parts")
     agree(shown(r"Tₜ = \(NUM, NUM\)", parts), f.T_t)

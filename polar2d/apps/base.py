@@ -8,7 +8,8 @@ fixed order (a template method); a subclass fills in the hooks:
 2. :meth:`App._keys` -- the hotkeys and their one-line legend;
 3. :meth:`App._wire` -- connect the controls with :meth:`App.on_change` and
    :meth:`App.on_matrix`, which call :meth:`App.apply`;
-4. :meth:`App._layout` -- the children, with ``self.canvas`` and ``self.hotkey_widget``;
+4. :meth:`App._layout` -- the children, with ``self.picture`` (the canvas in its box)
+   and ``self.hotkey_widget``;
 5. :meth:`App._refresh` -- the readouts, read from ``self.model``.
 
 :meth:`App.apply` is the one way the state changes: the model updates (it computes
@@ -32,23 +33,15 @@ import sys
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Hotkeys, Player, message_line, say, t_slider
+from ..controls import APP_CSS, PICTURE_MIN_WIDTH, Hotkeys, Player, message_line, say, t_slider
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
-from ..style import ROLE
 from .drag import MatrixDrag
 
-__all__ = ["APPS", "App", "MatrixDrag"]
+__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 
 #: name -> App subclass, in the order the modules register them
 APPS = {}
-
-_NOTEBOOK_CSS = f"""
-<style>
-.p2-app .p2-canvas {{ max-width: 100%; }}
-.p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
-</style>
-"""
 
 
 class App(W.VBox):
@@ -80,6 +73,10 @@ class App(W.VBox):
         ``model.state()`` what :meth:`apply` changes.
     live : polar2d.paint.canvas.LiveCanvas
         ``live.widget`` is ``self.canvas``.
+    picture : ipywidgets.Box
+        The canvas in a box (class ``p2-picture``) that a layout shows: the canvas
+        keeps a width of at least :data:`PICTURE_MIN_WIDTH` CSS px, and the box
+        scrolls sideways when the column is narrower (200 % zoom).
     message : ipywidgets.HTML
         The message line (class ``p2-message``).
     hotkey_widget : polar2d.controls.Hotkeys
@@ -127,6 +124,9 @@ class App(W.VBox):
         self._build(*args, **kwargs)
         self.live = LiveCanvas(self.model.scene, css_class=self.canvas_class)
         self.canvas = self.live.widget
+        # the canvas in a box of its own, which scrolls when the canvas is wider
+        self.picture = W.Box([self.canvas])
+        self.picture.add_class("p2-picture")
         keymap, legend = self._keys()
         self.hotkey_widget = Hotkeys(
             {k: self.guard(f) for k, f in keymap.items()},
@@ -168,7 +168,7 @@ class App(W.VBox):
         self._restore(self._start)
 
     def _css(self):
-        return _NOTEBOOK_CSS
+        return APP_CSS
 
     # -- the one way the state changes
     def apply(self, **changes):

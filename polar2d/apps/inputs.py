@@ -31,6 +31,12 @@ def _num(x, digits=6):
     return f"{x:.{digits}g}"
 
 
+def _menu_width(presets):
+    """A preset menu wide enough for its longest name, beside the word "preset"."""
+    longest = max(len("custom"), *(len(name) for name in presets))
+    return f"{max(14.0, 6.0 + 0.6 * longest):.1f}em"
+
+
 def singular_message(M, name="M"):
     """A plain message when M cannot be drawn or its linear part is singular, else None.
 
@@ -82,6 +88,10 @@ class MatrixInput(W.VBox):
         ``validate(M)`` returns a message (str) to refuse M, or None to accept it.
     presets : dict, optional
         Name -> matrix for the menu (default :data:`PRESETS`).
+    big : bool
+        Larger boxes and text (the lecture slide).
+    preset_below : bool
+        Put the preset menu under the boxes instead of beside them (narrower).
 
     Attributes
     ----------
@@ -115,6 +125,7 @@ class MatrixInput(W.VBox):
     def __init__(
         self, value=None, description="M", validate=None, presets=None, big=False, **kwargs
     ):
+        preset_below = kwargs.pop("preset_below", False)
         super().__init__(**kwargs)
         self._big = bool(big)
         self.description = description
@@ -126,7 +137,7 @@ class MatrixInput(W.VBox):
         self._quiet = False
         rows, cols = self._shape
         big = self._big
-        width = "6.5em" if big else "5.2em"
+        width = "6.5em" if big else "4.8em"
         self.entries = []
         for name in self._names:
             e = W.Text(
@@ -146,7 +157,7 @@ class MatrixInput(W.VBox):
             options=["custom", *self._presets],
             value="custom",
             description="preset",
-            layout=W.Layout(width="16em" if big else "14em"),
+            layout=W.Layout(width="16em" if big else _menu_width(self._presets)),
             style={"description_width": "initial"},
         )
         self.preset.add_class("p2-preset")
@@ -158,6 +169,7 @@ class MatrixInput(W.VBox):
             f"<b>{html.escape(description)}</b> =",
             layout=W.Layout(width="auto", margin="0 4px 0 0"),
         )
+        label.add_class("p2-matrix-label")
         if big:
             font(label, "20px")
         grid = W.GridBox(
@@ -168,10 +180,9 @@ class MatrixInput(W.VBox):
                 width="auto",
             ),
         )
-        self.children = [
-            W.HBox([label, grid, self.preset], layout=W.Layout(align_items="center")),
-            self.message,
-        ]
+        beside = [] if preset_below else [self.preset]  # or under the boxes: narrower
+        row = W.HBox([label, grid, *beside], layout=W.Layout(align_items="center"))
+        self.children = [row, *([self.preset] if preset_below else []), self.message]
         self.add_class("p2-matrix-input")
         start = np.eye(2) if value is None else value
         msg = self._check(start)

@@ -320,3 +320,15 @@ def matrix_text(panel, fx, fy, label, A, st, colors, color="black"):
                 )
             )
         panel.live.append(Text(fx + 0.80, y, "]", "black", 1.2 * size, va="top", frame=True))
+
+
+def column_label_sides(tips_px, near=90.0):
+    """``[(ha, dx), ...]``: where the labels of two column arrows go, given their tips in
+    picture pixels. Beside each tip on the right; when the tips are within ``near``
+    pixels of each other, the label of the tip further left goes on its left side.
+    """
+    (x0, y0), (x1, y1) = np.asarray(tips_px, dtype=float)
+    sides = [("left", 10.0), ("left", 10.0)]
+    if np.hypot(x1 - x0, y1 - y0) < near:
+        sides[0 if x0 < x1 or (x0 == x1 and y0 > y1) else 1] = ("right", -10.0)
+    return sides

@@ -21,6 +21,7 @@ from ..shapes import circle
 from ..style import ROLE
 from .common import (
     as_shape,
+    column_label_sides,
     fmt,
     frame_of,
     knob_vector,
@@ -36,7 +37,14 @@ from .common import (
 from .core import Arrow, Dots, Panel, Path, Text
 from .ticks import ticks
 
-__all__ = ["KnobScene", "knob_verdict", "is_degenerate_knob", "KNOB_LAYOUT"]
+__all__ = [
+    "KnobScene",
+    "knob_verdict",
+    "is_degenerate_knob",
+    "KNOB_LAYOUT",
+    "label_side",
+    "label_extent",
+]
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
 _CIRCLE = circle(361)
@@ -47,7 +55,7 @@ KNOB_LAYOUT = {
     "shape": (95, 60, 480, 480),
     "residual": (720, 60, 600, 480),
     "circle": (1450, 80, 260, 260),
-    "readout": (1390, 420),  # left end and top of the readout lines
+    "readout": (1350, 420),  # left end and top of the readout lines
 }
 
 
@@ -261,12 +269,14 @@ class KnobScene:
         if k != 1.0:
             a.live.append(rescaled_note("F, R(θ)F", k, st))
         # M's columns: where M sends e1 and e2 (drag their tips to change M)
+        sides = column_label_sides(a.to_pixels(M.T))
         for j, name in enumerate(("Me₁", "Me₂")):
             tip = M[:, j]
+            ha, dx = sides[j]
             a.live.append(Arrow((0, 0), tip, ROLE["M"], 0.7 * lw, head=5 * lw))
             a.live.append(Dots([tip], "white", 1.1 * st.dot, edge=ROLE["M"], lw=0.5 * lw))
             a.live.append(
-                Text(*tip, name, ROLE["M"], st.label, ha="left", va="bottom", offset=(10, 8))
+                Text(*tip, name, ROLE["M"], st.label, ha=ha, va="bottom", offset=(dx, 8))
             )
         if self.p_res is not None:
             self._residual_items(self.p_res)
@@ -294,11 +304,13 @@ class KnobScene:
                     [[other, 0.0]], None, 1.2 * st.dot, marker="D", edge=ROLE["star"], lw=0.6 * lw
                 )
             )
-            # theta*'s label above the axis, the other zero's below: they never meet
+            # theta*'s label above the axis, the other zero's below, each beside the
+            # current-theta line rather than across it
+            taken = []
             for x, label, va, dy in ((star, f"θ* = {star:.1f}°", "bottom", 16),
                                      (other, "θ*±180°", "top", -16)):  # fmt: skip
-                ha = "right" if x > 120 else ("left" if x < -120 else "center")
-                dx = 12 if ha == "left" else (-12 if ha == "right" else 0)
+                ha, dx = label_side(r, x, label, st.label, avoid=deg, lw=0.6 * lw, taken=taken)
+                taken.append(label_extent(r, x, label, st.label, ha, dx))
                 r.live.append(
                     Text(
                         x, 0, label, ROLE["star"], st.label, ha=ha, va=va, bold=True,
@@ -360,8 +372,10 @@ class KnobScene:
                     Text(0, 0, "v = 0", ROLE["bad"], st.title, bold=True, offset=(20, 20))
                 )
         if show:
+            # theta* wide and out to the circle, theta narrower and shorter on top: where
+            # they point the same way (after Snap; always in the jump explorer) both show
             u = np.array([np.cos(self.theta_star), np.sin(self.theta_star)])
-            c.live.append(Arrow((0, 0), u, ROLE["star"], lw, head=5 * lw))
+            c.live.append(Arrow((0, 0), u, ROLE["star"], 1.8 * lw, head=6 * lw))
             c.live.append(
                 Text(
                     *(0.55 * u + 0.4 * np.array([-u[1], u[0]])),
@@ -373,7 +387,7 @@ class KnobScene:
                 )
             )
         v = np.array([np.cos(self.theta), np.sin(self.theta)])
-        c.live.append(Arrow((0, 0), v, ROLE["rot"], lw, head=5 * lw))
+        c.live.append(Arrow((0, 0), THETA_ARROW * v, ROLE["rot"], lw, head=5 * lw))
         c.live.append(Text(*(1.2 * v), "θ", ROLE["rot"], st.title, ha="center", bold=True))
 
     @property
@@ -388,6 +402,54 @@ class KnobScene:
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
         j = int(np.argmin(d))
         return j if d[j] <= radius else None
+
+
+#: the length of the current-theta arrow on the unit circle (theta*'s reaches the circle)
+THETA_ARROW = 0.72
+
+
+def label_extent(panel, x, text, size, ha, dx):
+    """The pixel x extent of a label placed by :func:`label_side` (an estimate: 0.56 of
+    the size per character, as the legends measure text)."""
+    px = float(panel.to_pixels([x, 0.0])[0]) + dx
+    w = 0.56 * size * len(text)
+    return {"center": (px - 0.5 * w, px + 0.5 * w), "left": (px, px + w), "right": (px - w, px)}[
+        ha
+    ]
+
+
+def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0, taken=()):
+    """``(ha, dx)`` for a label over data x ``x`` of ``panel`` that keeps clear of the
+    vertical line at data x ``avoid`` (the current theta), of the pixel extents
+    ``taken`` by other labels, and inside the panel.
+
+    Centred over its mark if it can be, else beside it, else just past the line (on
+    the side that has room): the nearest place to the mark that is clear.
+    """
+    px = float(panel.to_pixels([x, 0.0])[0])
+    line = float(panel.to_pixels([avoid, 0.0])[0])
+    left, _, width, _ = panel.rect
+    clear = 0.5 * lw + 4.0
+    candidates = [
+        ("center", 0.0),
+        ("left", gap),
+        ("right", -gap),
+        ("left", max(gap, line + clear + gap - px)),  # all of it right of the line
+        ("right", min(-gap, line - clear - gap - px)),  # all of it left of the line
+    ]
+    free = []
+    for ha, dx in candidates:
+        x0, x1 = label_extent(panel, x, text, size, ha, dx)
+        inside = x0 >= left and x1 <= left + width
+        crosses = x0 - clear < line < x1 + clear
+        meets = any(x0 < b + gap and a - gap < x1 for a, b in taken)
+        if inside and not crosses and not meets:
+            toward = (ha == "left") == (line > px)  # on the line's side of the mark
+            free.append((abs(dx), toward, ha, dx))
+    if not free:
+        return "center", 0.0
+    *_, ha, dx = min(free, key=lambda c: c[:2])
+    return ha, float(dx)
 
 
 def _as_matrix(M):

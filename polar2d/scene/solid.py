@@ -24,7 +24,8 @@ from ..shapes3d import block_f
 from ..style import NOTEBOOK, ROLE
 from .core import Panel, Path, Poly, Scene, Text
 
-__all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "LAYOUT_3D", "Interp3DScene", "build_scene"]
+__all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "AZIMUTH", "ELEVATION", "LAYOUT_3D"]
+__all__ += ["Interp3DScene", "build_scene", "view_rotation"]
 
 WIDTH, HEIGHT = 1600, 700  # picture pixels; CSS scales the canvas to the page width
 _SCALE = 150.0  # pixels per unit in the picture plane
@@ -34,15 +35,39 @@ _LIGHT = np.array([-0.35, 0.45, 0.82]) / np.linalg.norm([-0.35, 0.45, 0.82])  # 
 _FLAT = 1e-6  # |det M| below this: the F is flat or a stick, no face is "turned away"
 
 
-def _view_rotation(azimuth=-28.0, elevation=18.0):
-    """World to camera: turn about the vertical axis, then tip the top towards us."""
+AZIMUTH, ELEVATION = -28.0, 18.0
+#: how far the view may tip over the top or under the bottom (degrees)
+MAX_ELEVATION = 85.0
+
+
+def view_rotation(azimuth=AZIMUTH, elevation=ELEVATION):
+    """World to camera: turn about the vertical axis, then tip the top towards us.
+
+    A larger ``azimuth`` turns the object's front to the right, a larger
+    ``elevation`` tips its top towards the camera (both in degrees).
+
+    Examples
+    --------
+    >>> R = view_rotation(90.0, 0.0)  # a quarter turn: the side faces the camera
+    >>> (R @ [1.0, 0.0, 0.0]).round(12) + 0.0
+    array([ 0.,  0., -1.])
+    """
     a, e = np.radians(azimuth), np.radians(elevation)
     Ry = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
     Rx = np.array([[1, 0, 0], [0, np.cos(e), -np.sin(e)], [0, np.sin(e), np.cos(e)]])
     return Rx @ Ry
 
 
-_VIEW = _view_rotation()
+_VIEW = view_rotation()
+
+
+def _view_angles(azimuth, elevation):
+    """The view angle as the scene keeps it: azimuth in (-180, 180], elevation clipped."""
+    a, e = float(azimuth), float(elevation)
+    if not (np.isfinite(a) and np.isfinite(e)):
+        raise ValueError(f"the view angle must be finite, got {azimuth!r}, {elevation!r}")
+    a = -((-a + 180.0) % 360.0 - 180.0)  # to (-180, 180]
+    return a, float(np.clip(e, -MAX_ELEVATION, MAX_ELEVATION))
 
 
 def _rgb(hex_colour):
@@ -77,7 +102,7 @@ def solid_faces(solid, M, colour, view=_VIEW):
 
     Returns ``(polys, det)``: :class:`~polar2d.scene.core.Poly` items in
     picture-plane coordinates, farthest first, and ``det M``. ``view`` turns the
-    world into the camera's frame (:func:`_view_rotation`).
+    world into the camera's frame (:func:`view_rotation`).
     """
     P = solid.vertices @ M.T
     xy, pv = _project(P, view)
@@ -125,8 +150,8 @@ LAYOUT_3D = {
     "t_y": 38,
     "det_y": 34,
     "divider": (90, 20),
-    "sizes": {"title": 44, "formula": 30, "note": 26, "axis": 24, "det": 44, "t": 30},
-    "orbit": False,
+    "sizes": {"title": 44, "formula": 30, "note": 24, "axis": 24, "det": 44, "t": 30},
+    "orbit": True,  # the view turns: the outlines and the axis move with it (live)
 }
 
 
@@ -140,13 +165,24 @@ class Interp3DScene:
         ``"lerp"`` and ``"polar"`` (picture-plane units, the origin in the middle).
     det_lerp, det_polar : float
         The determinants (volume factors) at the current t.
-    azimuth : float
-        Where the camera stands, in degrees about the vertical axis (-28: a little
-        from the right); the camera orbits when it changes.
+    azimuth, elevation : float
+        The view angle in degrees (:func:`view_rotation`; -28 and 18: a little from the
+        right and above); part of the state, so an app's reset and rollback turn the
+        view back too.
     """
 
     def __init__(
-        self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK, layout=LAYOUT_3D, scene=None
+        self,
+        M0,
+        M1,
+        t=0.0,
+        axis=None,
+        solid=None,
+        style=NOTEBOOK,
+        layout=LAYOUT_3D,
+        scene=None,
+        azimuth=AZIMUTH,
+        elevation=ELEVATION,
     ):
         self.solid = block_f() if solid is None else solid
         self.layout = layout
@@ -165,7 +201,7 @@ class Interp3DScene:
             "polar", Panel((ax + aw / 2, ay, aw / 2, ah), (-half_w, half_w), ylim, frame=False)
         )
         self.t = 0.0
-        self.azimuth = -28.0
+        self.azimuth, self.elevation = _view_angles(azimuth, elevation)
         self.M0 = self.M1 = self.axis = None
         self.update(M0=M0, M1=M1, t=t, axis=axis)
 
@@ -177,30 +213,35 @@ class Interp3DScene:
             "t": self.t,
             "axis": self.axis,
             "azimuth": self.azimuth,
+            "elevation": self.elevation,
         }
 
-    def update(self, M0=None, M1=None, t=None, axis=False, azimuth=None):
-        """Move to `t`; new key frames (or ``axis``, None for none) repaint the statics.
+    def update(self, M0=None, M1=None, t=None, axis=False, azimuth=None, elevation=None):
+        """Move to `t`, new key frames, a new ``axis`` (None for none) or view angle.
 
-        The matrices at `t` are computed before anything is kept.
+        The matrices and faces at `t` are computed before anything is kept.
         """
         M0 = self.M0 if M0 is None else _as_matrix3(M0)
         M1 = self.M1 if M1 is None else _as_matrix3(M1)
         axis = self.axis if axis is False else axis
         t = self.t if t is None else float(t)
-        az = self.azimuth if azimuth is None else float(azimuth)
-        view = _view_rotation(az)
+        az, el = _view_angles(
+            self.azimuth if azimuth is None else azimuth,
+            self.elevation if elevation is None else elevation,
+        )
+        view = view_rotation(az, el)
         M_lerp, M_polar = p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
         ends = self.M0 is None or not (
             np.array_equal(M0, self.M0)
             and np.array_equal(M1, self.M1)
             and np.array_equal(np.asarray(axis, dtype=float), np.asarray(self.axis, dtype=float))
         )
-        turned = az != self.azimuth
+        turned = (az, el) != (self.azimuth, self.elevation)
         # the faces, computed first: a failure keeps the scene as it was
         lerp_faces = solid_faces(self.solid, M_lerp, ROLE["lerp"], view)
         polar_faces = solid_faces(self.solid, M_polar, ROLE["polar"], view)
-        self.M0, self.M1, self.axis, self.t, self.azimuth = M0, M1, axis, t, az
+        self.M0, self.M1, self.axis, self.t = M0, M1, axis, t
+        self.azimuth, self.elevation = az, el
         self._view = view
         # what stands still: with "orbit" the outlines and the axis are live, so the
         # picture behind is the same for every key frame and camera
@@ -211,26 +252,28 @@ class Interp3DScene:
         return self
 
     def _outlines(self):
-        """The axis and the dashed outlines of the F at both ends, as the camera sees them."""
-        muted = ROLE["muted"]
+        """The dashed outlines of the F at both ends, as the camera sees them."""
         items = []
-        if self.axis is not None:
-            n = np.asarray(self.axis, dtype=float) / np.linalg.norm(self.axis)
-            # long enough to stand out of the F on the screen, however it leans
-            reach = self.layout["scale"] * np.linalg.norm(_project(n, self._view)[0])
-            half = min(3.0, 215.0 / max(reach, 1e-9))
-            ends, _ = _project(np.array([-half * n, half * n]), self._view)
-            top = ends[np.argmax(ends[:, 1])]
-            size = self.layout["sizes"]["axis"]
-            items += [
-                Path(ends, muted, 2, dash=(18, 6, 3, 6)),
-                Text(*top, "axis", muted, size, va="top", offset=(12, -8)),
-            ]
-        # faint reference outlines: the front of the F at the start and the end
         for Mk in (self.M0, self.M1):
             outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T, self._view)
             items.append(Poly(outline, edge=ROLE["ref"], lw=2.5, alpha=0.8, dash=(10, 8)))
         return items
+
+    def _axis(self):
+        """The rotation axis through the origin, dash-dotted, labelled at its upper end."""
+        if self.axis is None:
+            return []
+        n = np.asarray(self.axis, dtype=float) / np.linalg.norm(self.axis)
+        # long enough to stand out of the F on the screen, however it leans
+        reach = self.layout["scale"] * np.linalg.norm(_project(n, self._view)[0])
+        half = min(3.0, 215.0 / max(reach, 1e-9))
+        ends, _ = _project(np.array([-half * n, half * n]), self._view)
+        top = ends[np.argmax(ends[:, 1])]
+        size = self.layout["sizes"]["axis"]
+        return [
+            Path(ends, ROLE["ink"], 3, dash=(18, 6, 3, 6)),
+            Text(*top, "axis", ROLE["ink"], size, va="top", offset=(12, -8)),
+        ]
 
     def _static(self):
         muted, ink = ROLE["muted"], ROLE["ink"]
@@ -240,7 +283,7 @@ class Interp3DScene:
         fr = self.p_frame
         fr.static[:] = [
             Path([[aw / 2, below], [aw / 2, ah - above]], ROLE["grid"], 2),
-            Text(12, 14, "dashed: the F at t = 0 and t = 1", muted, sizes["note"], va="bottom"),
+            Text(12, 14, "dashed: the F at\nt = 0 and t = 1", muted, sizes["note"], va="bottom"),
         ]
         panels = (
             (self.p_lerp, "naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"]),
@@ -258,7 +301,7 @@ class Interp3DScene:
                 ),
             ]  # fmt: skip
             if not L["orbit"]:
-                items += self._outlines()
+                items += self._outlines() + self._axis()
             panel.static[:] = items
         self.scene.restatic()
 
@@ -285,8 +328,9 @@ class Interp3DScene:
                 bold=True,
                 frame=True,
             )
-            outlines = self._outlines() if L["orbit"] else []
-            panel.live[:] = [*outlines, *faces, label]
+            # with "orbit" the outlines lie under the faces, the axis over them
+            under, over = (self._outlines(), self._axis()) if L["orbit"] else ([], [])
+            panel.live[:] = [*under, *faces, *over, label]
 
 
 def _as_matrix3(M):
@@ -296,7 +340,7 @@ def _as_matrix3(M):
     return M
 
 
-def build_scene(M0, M1, t, axis=None, solid=None):
+def build_scene(M0, M1, t, axis=None, solid=None, azimuth=AZIMUTH, elevation=ELEVATION):
     """The 3D view's picture at `t` as an :class:`Interp3DScene` (see there).
 
     Examples
@@ -308,4 +352,4 @@ def build_scene(M0, M1, t, axis=None, solid=None):
     >>> sorted(s.scene.panels)
     ['frame', 'lerp', 'polar']
     """
-    return Interp3DScene(M0, M1, t, axis=axis, solid=solid)
+    return Interp3DScene(M0, M1, t, axis=axis, solid=solid, azimuth=azimuth, elevation=elevation)
