@@ -1,4 +1,8 @@
-"""Pieces that several scenes use: shapes as items, limits, legends, number formats."""
+"""Pieces that several scenes use: shapes as items, limits, number formats.
+
+Legends and labels are in :mod:`polar2d.scene.labels` (``legend`` and
+``column_label_sides`` are imported here too).
+"""
 
 import numpy as np
 
@@ -10,6 +14,7 @@ from ..linalg2 import singular_kind
 from ..rotation import wrap_angle
 from ..style import ROLE
 from .core import Panel, Path, Poly, Text
+from .labels import column_label_sides, legend
 from .ticks import nice_limit, reference_scale, rescaled_text, short_number, tick_step
 
 __all__ = [
@@ -21,6 +26,7 @@ __all__ = [
     "rescaled_note",
     "fmt",
     "legend",
+    "column_label_sides",
     "wrap_degrees",
     "det2",
     "collapse_kind",
@@ -142,20 +148,6 @@ def rescaled_note(what, factor, style, why=True):
         bold=True,
         frame=True,
     )
-
-
-def legend(panel, entries, size, y=-0.10, x=0.0, gap=0.06):
-    """Static legend texts below a panel: ``entries`` is ``[(text, colour), ...]``.
-
-    Each entry starts with a coloured mark, so colour and words say the same thing.
-    """
-    items, pos = [], x
-    width = panel.rect[2]
-    for text, color in entries:
-        items.append(Text(pos, y, text, color, size, ha="left", va="top", frame=True))
-        pos += (0.56 * size * (len(text) + 1)) / width + gap
-    panel.static.extend(items)
-    return items
 
 
 def grey_text(x, y, text, size, **kw):
@@ -320,15 +312,3 @@ def matrix_text(panel, fx, fy, label, A, st, colors, color="black"):
                 )
             )
         panel.live.append(Text(fx + 0.80, y, "]", "black", 1.2 * size, va="top", frame=True))
-
-
-def column_label_sides(tips_px, near=90.0):
-    """``[(ha, dx), ...]``: where the labels of two column arrows go, given their tips in
-    picture pixels. Beside each tip on the right; when the tips are within ``near``
-    pixels of each other, the label of the tip further left goes on its left side.
-    """
-    (x0, y0), (x1, y1) = np.asarray(tips_px, dtype=float)
-    sides = [("left", 10.0), ("left", 10.0)]
-    if np.hypot(x1 - x0, y1 - y0) < near:
-        sides[0 if x0 < x1 or (x0 == x1 and y0 > y1) else 1] = ("right", -10.0)
-    return sides

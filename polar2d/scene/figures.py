@@ -17,9 +17,10 @@ from ..interpolate import interp_polar, lerp
 from ..newton import newton_errors
 from ..rotation import rotation
 from ..style import ROLE
-from .common import UNIT_CIRCLE, fmt, legend, nice_limit, tick_step
+from .common import UNIT_CIRCLE, fmt, nice_limit, tick_step
 from .core import Dots, Panel, Path, Scene, Text
 from .interp import ellipse_items
+from .labels import legend
 from .ticks import ticks
 
 __all__ = ["ChordArcScene", "StretchEllipseScene", "NewtonScene"]

@@ -21,11 +21,9 @@ from .common import (
     as_shape,
     collapse_kind,
     collapsed_text,
-    column_label_sides,
     det2,
     fmt,
     frame_of,
-    legend,
     nice_limit,
     shape_extent,
     shape_items,
@@ -33,6 +31,7 @@ from .common import (
     titled_panel,
 )
 from .core import Arrow, Dots, Panel, Path, Scene, Text
+from .labels import column_label_sides, legend
 from .ticks import ticks
 
 __all__ = [

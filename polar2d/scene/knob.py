@@ -21,11 +21,9 @@ from ..shapes import circle
 from ..style import ROLE
 from .common import (
     as_shape,
-    column_label_sides,
     fmt,
     frame_of,
     knob_vector,
-    legend,
     nice_limit,
     reference_scale,
     rescaled_note,
@@ -35,6 +33,7 @@ from .common import (
     wrap_degrees,
 )
 from .core import Arrow, Dots, Panel, Path, Text
+from .labels import column_label_sides, label_extent, label_side, legend, legend_row
 from .ticks import ticks
 
 __all__ = [
@@ -48,6 +47,7 @@ __all__ = [
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
 _CIRCLE = circle(361)
+_CURRENT = "● current θ"  # the residual panel's legend
 
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 KNOB_LAYOUT = {
@@ -163,7 +163,7 @@ class KnobScene:
             y=-0.1,
         )
         if self.p_res is not None:
-            legend(self.p_res, [("● current θ", ROLE["rot"])], st.label, y=-0.12)
+            legend(self.p_res, [(_CURRENT, ROLE["rot"])], st.label, y=-0.12)
         self.update(M=M)
 
     # -- state
@@ -318,13 +318,8 @@ class KnobScene:
                     )
                 )  # fmt: skip
         if show:  # the legend of theta*'s marks, after the static one, when they are shown
-            w = r.rect[2]
-            x, y = 0.56 * st.label * (len("● current θ") + 1) / w + 0.06, -0.12
-            for text in ("◆ θ* = atan2", "◇ θ*±180°"):
-                if x + 0.56 * st.label * len(text) / w > 1.05:  # no room left: a new row
-                    x, y = 0.0, y - 1.3 * st.label / r.rect[3]
-                r.live.append(Text(x, y, text, ROLE["star"], st.label, va="top", frame=True))
-                x += 0.56 * st.label * (len(text) + 1) / w + 0.06
+            marks = [("◆ θ* = atan2", ROLE["star"]), ("◇ θ*±180°", ROLE["star"])]
+            r.live += legend_row(r, marks, st.label, y=-0.12, after=[_CURRENT], right=1.05)
         r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
         if self.degenerate and self.show_curve:
             r.live.append(
@@ -406,50 +401,6 @@ class KnobScene:
 
 #: the length of the current-theta arrow on the unit circle (theta*'s reaches the circle)
 THETA_ARROW = 0.72
-
-
-def label_extent(panel, x, text, size, ha, dx):
-    """The pixel x extent of a label placed by :func:`label_side` (an estimate: 0.56 of
-    the size per character, as the legends measure text)."""
-    px = float(panel.to_pixels([x, 0.0])[0]) + dx
-    w = 0.56 * size * len(text)
-    return {"center": (px - 0.5 * w, px + 0.5 * w), "left": (px, px + w), "right": (px - w, px)}[
-        ha
-    ]
-
-
-def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0, taken=()):
-    """``(ha, dx)`` for a label over data x ``x`` of ``panel`` that keeps clear of the
-    vertical line at data x ``avoid`` (the current theta), of the pixel extents
-    ``taken`` by other labels, and inside the panel.
-
-    Centred over its mark if it can be, else beside it, else just past the line (on
-    the side that has room): the nearest place to the mark that is clear.
-    """
-    px = float(panel.to_pixels([x, 0.0])[0])
-    line = float(panel.to_pixels([avoid, 0.0])[0])
-    left, _, width, _ = panel.rect
-    clear = 0.5 * lw + 4.0
-    candidates = [
-        ("center", 0.0),
-        ("left", gap),
-        ("right", -gap),
-        ("left", max(gap, line + clear + gap - px)),  # all of it right of the line
-        ("right", min(-gap, line - clear - gap - px)),  # all of it left of the line
-    ]
-    free = []
-    for ha, dx in candidates:
-        x0, x1 = label_extent(panel, x, text, size, ha, dx)
-        inside = x0 >= left and x1 <= left + width
-        crosses = x0 - clear < line < x1 + clear
-        meets = any(x0 < b + gap and a - gap < x1 for a, b in taken)
-        if inside and not crosses and not meets:
-            toward = (ha == "left") == (line > px)  # on the line's side of the mark
-            free.append((abs(dx), toward, ha, dx))
-    if not free:
-        return "center", 0.0
-    *_, ha, dx = min(free, key=lambda c: c[:2])
-    return ha, float(dx)
 
 
 def _as_matrix(M):

@@ -23,7 +23,6 @@ from .common import (
     circle_reference,
     det2,
     fmt,
-    legend,
     nice_limit,
     reference_scale,
     rescaled_note,
@@ -33,6 +32,7 @@ from .common import (
 )
 from .core import Panel, Path, Scene, Text
 from .interp import ellipse_items
+from .labels import legend
 
 __all__ = ["ReflectionScene", "REFLECTION_LAYOUT"]
 

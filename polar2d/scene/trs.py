@@ -25,12 +25,12 @@ from .common import (
     as_shape,
     collapsed_text,
     fmt,
-    legend,
     nice_limit,
     shape_items,
 )
 from .core import Arrow, Dots, Panel, Path, Scene, Text
 from .interp import ellipse_items
+from .labels import legend
 
 __all__ = ["TRSScene", "TRS_LAYOUT"]
 
