@@ -13,7 +13,7 @@ from ..linalg2 import det2 as _det2
 from ..linalg2 import singular_kind
 from ..rotation import wrap_angle
 from ..style import ROLE
-from .core import Panel, Path, Poly, Text
+from .core import Panel, Path, Poly, Scene, Text
 from .labels import column_label_sides, legend
 from .ticks import nice_limit, reference_scale, rescaled_text, short_number, tick_step
 
@@ -32,6 +32,7 @@ __all__ = [
     "collapse_kind",
     "knob_vector",
     "UNIT_CIRCLE",
+    "SceneModel",
     "BlendScene",
     "matrix_text",
 ]
@@ -58,6 +59,14 @@ def collapse_kind(L, size=1.0):
     """
     kind = singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size)
     return {"zero": "point", "singular": "line"}.get(kind)
+
+
+def finite_2x2(M):
+    """``M`` as a new float array; a ValueError unless it is a finite 2x2 matrix."""
+    M = np.array(M, dtype=float)
+    if M.shape != (2, 2) or not np.isfinite(M).all():
+        raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
+    return M
 
 
 def wrap_degrees(deg):
@@ -116,6 +125,26 @@ def shape_extent(shape, A):
     kind, base = shape
     pts = base if kind == "polygon" else np.vstack(base)
     return float(np.abs(shapes.transform(A, pts)).max(initial=0.0))
+
+
+def shape_reference(shape, M):
+    """``(size, ref, k)``: how far ``shape`` reaches under ``M`` and on its own, and the
+    power of ten ``k`` that the shape itself (and its turned copies) are drawn at beside
+    M's image (:func:`~polar2d.scene.ticks.reference_scale`)."""
+    size, ref = shape_extent(shape, M), shape_extent(shape, np.eye(2))
+    return size, ref, reference_scale(size, ref)
+
+
+def factor_items(shape, M, U, k, name, style):
+    """The shape three ways: itself (grey), under ``M`` (filled) and under the orthogonal
+    factor ``U`` (outlined); the first and the last at ``k`` times their size, and then a
+    note says so (``name`` is U's image: ``"R F"``)."""
+    items = shape_items(shape, k * np.eye(2), ROLE["ref"], style.lw_ref, fill_alpha=0.15)
+    items += shape_items(shape, M, ROLE["M"], style.lw, fill_alpha=0.35)
+    items += shape_items(shape, k * U, ROLE["rot"], style.lw)
+    if k != 1.0:
+        items.append(rescaled_note(f"F, {name}", k, style))
+    return items
 
 
 def fmt(x, digits=2):
@@ -181,7 +210,54 @@ def collapsed_text(x, y, kind, style):
     )
 
 
-class BlendScene:
+class SceneModel:
+    """What every scene model shares: where it draws, its state, and how it changes.
+
+    :meth:`_start` keeps the style, the layout and the shape, and makes the scene (or
+    takes the caller's). The state is the attributes named by ``STATE`` and the on/off
+    flags named by ``FLAGS``. An ``update`` computes first and commits last: every new
+    number goes into a dict, and only then :meth:`_commit` keeps it with the flags,
+    fits the axes and builds the live items (a subclass's ``_fit_axes()`` and
+    ``_build_live()``, both from the kept attributes). When a computation fails,
+    nothing has been kept: the scene is as it was.
+    """
+
+    STATE = ("M",)
+    FLAGS = ()
+    hold_limits = False  # True while a drag changes a matrix: the axes stay put
+
+    def _start(self, style, layout, shape=None, scene=None):
+        """Keep ``style``, ``layout`` and ``shape``; the scene is ``scene`` or a new one."""
+        self.style, self.layout = style, layout
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        self.shape = as_shape(shape)
+        return self.scene
+
+    def state(self):
+        """What the picture shows: a dict that :meth:`update` takes back."""
+        state = {k: getattr(self, k) for k in (*self.STATE, *self.FLAGS)}
+        return {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in state.items()}
+
+    def _commit(self, new, flags, fit=True):
+        """Keep the computed attributes ``new`` and the ``flags`` that are not None,
+        then fit the axes (``fit``) and build the live items."""
+        self.__dict__.update(new)
+        for f, on in flags.items():
+            if on is not None:
+                setattr(self, f, bool(on))
+        if fit:
+            self._fit_axes()
+        self._build_live()
+        return self
+
+    def release_limits(self):
+        """After a drag: fit the axes to the matrices again."""
+        self.hold_limits = False
+        self._fit_axes()
+        self._build_live()
+
+
+class BlendScene(SceneModel):
     """What the two blend scenes (interpolation, TRS) share: the state and ``update``.
 
     The state is the two ends (named by ``END_NAMES``), ``t`` and the on/off flags
@@ -195,17 +271,8 @@ class BlendScene:
     """
 
     END_NAMES = ("M0", "M1")
+    STATE = (*END_NAMES, "t")
     FLAGS = ("ghosts",)
-
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        n0, n1 = self.END_NAMES
-        return {
-            n0: getattr(self, n0).copy(),
-            n1: getattr(self, n1).copy(),
-            "t": self.t,
-            **{f: getattr(self, f) for f in self.FLAGS},
-        }
 
     def update(self, t=None, **changes):
         """Move to new ends, ``t`` or flags (``ghosts``...); None keeps what is there."""
@@ -227,17 +294,8 @@ class BlendScene:
         t = self.t if t is None else min(max(float(t), 0.0), 1.0)
         new = self._compute_ends(E0, E1) if changed else {}
         new.update(self._compute_t({**self.__dict__, **new}, E0, E1, t))
-        self.__dict__.update(new)
-        setattr(self, n0, E0)
-        setattr(self, n1, E1)
-        self.t = t
-        for f, on in flags.items():
-            if on is not None:
-                setattr(self, f, bool(on))
-        if changed:
-            self._fit_axes()
-        self._build_live()
-        return self
+        new.update({n0: E0, n1: E1, "t": t})
+        return self._commit(new, flags, fit=changed)
 
     def _compute_t(self, attrs, E0, E1, t):
         """The blends at ``t`` (``attrs`` holds the end quantities, new or kept)."""
@@ -266,12 +324,6 @@ class BlendScene:
 
     def set_ghosts(self, on=True):
         return self.update(ghosts=on)
-
-    def release_limits(self):
-        """After a drag: fit the axes to the ends again."""
-        self.hold_limits = False
-        self._fit_axes()
-        self._build_live()
 
     def ends_and_ghosts(self, ends, frames, color):
         """Both ends dashed grey and, with ghosts on, faint frames of the blend."""

@@ -18,7 +18,6 @@ from .common import (
     BLEND_TS,
     UNIT_CIRCLE,
     BlendScene,
-    as_shape,
     collapse_kind,
     collapsed_text,
     det2,
@@ -30,7 +29,7 @@ from .common import (
     tick_step,
     titled_panel,
 )
-from .core import Arrow, Dots, Panel, Path, Scene, Text
+from .core import Arrow, Dots, Panel, Path, Text
 from .labels import column_label_sides, legend
 from .ticks import ticks
 
@@ -156,10 +155,8 @@ class InterpScene(BlendScene):
         show_lerp=True,
         show_polar=True,
     ):
-        self.style = style
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
-        self.shape = as_shape(shape)
-        s, st = self.scene, style
+        s = self._start(style, layout, shape, scene)
+        st = style
         self.p_lerp = self.p_polar = self.p_det = self.p_stretch = None
         if "lerp" in layout:
             self.p_lerp = titled_panel(s, "lerp", layout, "lerp", "naive lerp: (1−t) M0 + t M1")
@@ -203,11 +200,9 @@ class InterpScene(BlendScene):
         self.show_lerp, self.show_polar = bool(show_lerp), bool(show_polar)
         self.ghosts = bool(ghosts)
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
-        self.layout = layout
         self.t = float(t)
         self.M0 = self.M1 = None
         self._half = self._dlim = self._shalf = None
-        self.hold_limits = False  # True while a drag changes M1: the axes stay put
         self.update(M0=M0, M1=M1)
 
     # -- state (see BlendScene.update: compute first, commit last)

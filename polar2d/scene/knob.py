@@ -20,15 +20,14 @@ from ..rotation import rotation
 from ..shapes import circle
 from ..style import ROLE
 from .common import (
-    as_shape,
+    SceneModel,
+    factor_items,
+    finite_2x2,
     fmt,
     frame_of,
     knob_vector,
     nice_limit,
-    reference_scale,
-    rescaled_note,
-    shape_extent,
-    shape_items,
+    shape_reference,
     tick_step,
     wrap_degrees,
 )
@@ -59,7 +58,7 @@ KNOB_LAYOUT = {
 }
 
 
-class KnobScene:
+class KnobScene(SceneModel):
     """The knob picture for matrix ``M`` at angle ``theta`` (radians).
 
     Parameters
@@ -96,8 +95,6 @@ class KnobScene:
     A : ndarray
         ``R(theta)^T M``, what the readouts show, and ``trace`` its trace; ``S`` the
         polar factor of M.
-    v : ndarray, shape (2,)
-        The knob vector ``(m11 + m22, m21 - m12)``: ``theta*`` is its direction.
     ref_scale : float
         1, or the power of ten that the F and R(theta) F are drawn at where M F is
         more than 100 times larger or smaller than the F (the panel says so). The
@@ -117,16 +114,10 @@ class KnobScene:
         show_curve=True,
         show_vector=False,
     ):
-        from .core import Scene
-
-        self.style = style
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        s = self._start(style, layout, shape, scene)
         self.show_answer = bool(show_answer)
         self.show_curve, self.show_vector = bool(show_curve), bool(show_vector)
         self.step = step  # the theta slider's step (degrees): the verdict follows it
-        self.layout = layout
-        self.shape = as_shape(shape)
-        s = self.scene
         self.p_shape = s.add(
             "knob_shape",
             Panel(layout["shape"], title=layout.get("title_shape", "F under M and under R(θ)")),
@@ -151,10 +142,9 @@ class KnobScene:
         self._half = None
         self._top = None
         self._circ = None
-        self.hold_limits = False  # True while a drag changes M: the axes stay put
         self.M = None
         self.theta = float(theta)
-        M = _as_matrix(M)
+        M = finite_2x2(M)
         st = style
         legend(
             self.p_shape,
@@ -167,15 +157,8 @@ class KnobScene:
         self.update(M=M)
 
     # -- state
+    STATE = ("M", "theta")
     FLAGS = ("show_answer", "show_curve", "show_vector")
-
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        return {
-            "M": self.M.copy(),
-            "theta": self.theta,
-            **{f: getattr(self, f) for f in self.FLAGS},
-        }
 
     def update(self, M=None, theta=None, **flags):
         """Move to a new ``M``, ``theta`` (radians) or flags (``show_answer``,
@@ -187,16 +170,9 @@ class KnobScene:
         unknown = set(flags) - set(self.FLAGS)
         if unknown:
             raise TypeError(f"unknown flag {sorted(unknown)}; the flags are {self.FLAGS}")
-        M = self.M if M is None else _as_matrix(M)
+        M = self.M if M is None else finite_2x2(M)
         theta = self.theta if theta is None else float(theta)
-        new = self._compute(M, theta)
-        self.__dict__.update(new)
-        for f, on in flags.items():
-            if on is not None:
-                setattr(self, f, bool(on))
-        self._fit_axes()
-        self._build_live()
-        return self
+        return self._commit(self._compute(M, theta), flags)
 
     def set_matrix(self, M):
         return self.update(M=M)
@@ -207,17 +183,11 @@ class KnobScene:
     def set_show_answer(self, on=True):
         return self.update(show_answer=on)
 
-    def release_limits(self):
-        """After a drag: fit the axes to M again."""
-        self.hold_limits = False
-        self.update()
-
     def _compute(self, M, theta):
         """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
         verdict = knob_verdict(M, theta, step=self.step)
         A = knob_matrix(M, theta)  # R(theta)^T M, the matrix the student reads
-        size, ref = shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2))
-        ref_scale = reference_scale(size, ref)
+        size, ref, ref_scale = shape_reference(self.shape, M)
         v = knob_vector(M)
         v_norm = float(np.hypot(*v))
         return dict(
@@ -262,12 +232,8 @@ class KnobScene:
         st, M = self.style, self.M
         lw = st.lw
         a = self.p_shape
-        k = self.ref_scale  # 1 unless M F is far larger or smaller than the F
-        a.live[:] = shape_items(self.shape, k * np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
-        a.live += shape_items(self.shape, M, ROLE["M"], lw, fill_alpha=0.35)
-        a.live += shape_items(self.shape, k * rotation(self.theta), ROLE["rot"], lw)
-        if k != 1.0:
-            a.live.append(rescaled_note("F, R(θ)F", k, st))
+        # the F and R(theta) F at ref_scale: 1 unless M F is far larger or smaller
+        a.live[:] = factor_items(self.shape, M, rotation(self.theta), self.ref_scale, "R(θ)F", st)
         # M's columns: where M sends e1 and e2 (drag their tips to change M)
         sides = column_label_sides(a.to_pixels(M.T))
         for j, name in enumerate(("Me₁", "Me₂")):
@@ -401,13 +367,6 @@ class KnobScene:
 
 #: the length of the current-theta arrow on the unit circle (theta*'s reaches the circle)
 THETA_ARROW = 0.72
-
-
-def _as_matrix(M):
-    M = np.array(M, dtype=float)
-    if M.shape != (2, 2) or not np.isfinite(M).all():
-        raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
-    return M
 
 
 VERDICTS = {

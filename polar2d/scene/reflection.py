@@ -19,18 +19,19 @@ from ..polar import polar
 from ..rotation import angle
 from ..style import ROLE
 from .common import (
-    as_shape,
+    SceneModel,
     circle_reference,
     det2,
+    factor_items,
+    finite_2x2,
     fmt,
     nice_limit,
-    reference_scale,
-    rescaled_note,
     shape_extent,
     shape_items,
+    shape_reference,
     tick_step,
 )
-from .core import Panel, Path, Scene, Text
+from .core import Panel, Path, Text
 from .interp import ellipse_items
 from .labels import legend
 
@@ -48,7 +49,7 @@ REFLECTION_LAYOUT = {
 }
 
 
-class ReflectionScene:
+class ReflectionScene(SceneModel):
     """Both factorisations of a 2x2 ``M``, side by side.
 
     Attributes
@@ -78,10 +79,8 @@ class ReflectionScene:
     """
 
     def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None, scene=None):
-        self.style, self.layout = style, layout
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
-        self.shape = as_shape(shape)
-        s, st = self.scene, style
+        s = self._start(style, layout, shape, scene)
+        st = style
         self.p_rot = s.add("refl_rot", Panel(layout["rot"], title="M = R S, R a rotation"))
         self.p_S = self.p_P = None
         if "S" in layout:
@@ -100,29 +99,20 @@ class ReflectionScene:
         self.show_factors = True
         self.update(M=M)
 
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        return {"M": self.M.copy(), "show_factors": self.show_factors}
+    FLAGS = ("show_factors",)
 
     def update(self, M=None, show_factors=None):
         """Move to a new ``M`` or ``show_factors`` (None keeps it): computed first, kept last."""
-        if M is not None:
-            new = self._compute(M)
-            self.__dict__.update(new)
-            self._fit_axes()
-        if show_factors is not None:
-            self.show_factors = bool(show_factors)
-        if M is not None or show_factors is not None:
-            self._build_live()
-        return self
+        if M is None and show_factors is None:
+            return self
+        new = {} if M is None else self._compute(M)
+        return self._commit(new, {"show_factors": show_factors}, fit=M is not None)
 
     def set_matrix(self, M):
         return self.update(M=M)
 
     def _compute(self, M):
-        M = np.array(M, dtype=float)
-        if M.shape != (2, 2) or not np.isfinite(M).all():
-            raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
+        M = finite_2x2(M)
         R, S = polar(M)
         Q, P = polar(M, allow_reflection=True)
         new = dict(M=M, R=R, S=S, Q=Q, P=P, det_M=float(det2(M)))
@@ -136,8 +126,8 @@ class ReflectionScene:
             v = V[:, int(np.argmax(w))]
             new["mirror_deg"] = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
         # the F, R F and Q F drawn at this power of ten where M F is far larger or smaller
-        size = shape_extent(self.shape, M)
-        k = new["ref_scale"] = reference_scale(size, shape_extent(self.shape, np.eye(2)))
+        size, _, k = shape_reference(self.shape, M)
+        new["ref_scale"] = k
         ext = max(k * shape_extent(self.shape, A) for A in (R, Q, np.eye(2)))
         new["_want_half"] = nice_limit(max(size, ext))
         ev = float(np.abs(np.concatenate([new["eig_S"], new["eig_P"]])).max())
@@ -164,19 +154,10 @@ class ReflectionScene:
             self.scene.restatic()
 
     # -- items
-    def _shapes(self, panel, U, name):
-        st, k = self.style, self.ref_scale
-        items = shape_items(self.shape, k * np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
-        items += shape_items(self.shape, self.M, ROLE["M"], st.lw, fill_alpha=0.35)
-        items += shape_items(self.shape, k * U, ROLE["rot"], st.lw)
-        if k != 1.0:
-            items.append(rescaled_note(f"F, {name}", k, st))
-        panel.live[:] = items
-
     def _build_live(self):
-        st = self.style
-        self._shapes(self.p_rot, self.R, "R F")
-        self._shapes(self.p_refl, self.Q, "Q F")
+        st, k = self.style, self.ref_scale
+        self.p_rot.live[:] = factor_items(self.shape, self.M, self.R, k, "R F", st)
+        self.p_refl.live[:] = factor_items(self.shape, self.M, self.Q, k, "Q F", st)
         if self.mirror_deg is not None:
             a = np.radians(self.mirror_deg)
             u = 2 * self._half * np.array([np.cos(a), np.sin(a)])

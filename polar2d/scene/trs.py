@@ -22,13 +22,12 @@ from ..style import ROLE
 from . import common
 from .common import (
     BlendScene,
-    as_shape,
     collapsed_text,
     fmt,
     nice_limit,
     shape_items,
 )
-from .core import Arrow, Dots, Panel, Path, Scene, Text
+from .core import Arrow, Dots, Panel, Path, Text
 from .interp import ellipse_items
 from .labels import legend
 
@@ -91,11 +90,8 @@ class TRSScene(BlendScene):
         scene=None,
         show_readoff=False,
     ):
-        self.style = style
-        self.layout = layout
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
-        self.shape = as_shape(shape)
-        s, st = self.scene, style
+        s = self._start(style, layout, shape, scene)
+        st = style
         self.p_lerp = s.add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
         self.p_trs = s.add("trs_pipeline", Panel(layout["trs"], title="TRS: Tₜ · R(θₜ) · Sₜ"))
         x, y, w, h = layout["parts"]
@@ -121,12 +117,12 @@ class TRSScene(BlendScene):
         self.ghosts = bool(ghosts)
         self.t = float(t)
         self._view = None
-        self.hold_limits = False
         self.A0 = self.A1 = None
         self.update(A0=A0, A1=A1)
 
     # -- state (see BlendScene.update: compute first, commit last)
     END_NAMES = ("A0", "A1")
+    STATE = (*END_NAMES, "t")
     FLAGS = ("ghosts", "show_readoff")
     _as_end = staticmethod(lambda A: _affine(A))
 
