@@ -16,7 +16,7 @@ from .base import APPS, App
 __all__ = ["APPS", "App", "app_modules"]
 
 #: modules here that hold no app
-_SUPPORT = {"base", "drag", "inputs"}
+_SUPPORT = {"base", "canvas_size", "drag", "inputs", "pieces"}
 
 
 def app_modules():

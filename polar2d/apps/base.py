@@ -23,6 +23,9 @@ its display bundle, beside a one-line ``text/plain`` (GitHub, nbconvert, a book,
 screen reader: :meth:`App._repr_mimebundle_`); and as a self-contained HTML page over
 its own sweep (:meth:`App.save_html`).
 
+The controls that several apps share (the t row, the theta keys, dragging a matrix)
+are methods of every app too, from :mod:`polar2d.apps.pieces`.
+
 Each subclass with a ``name`` is registered in :data:`APPS` when its module is
 imported (:mod:`polar2d.apps` imports them all).
 """
@@ -33,10 +36,11 @@ import sys
 import ipywidgets as W
 import numpy as np
 
-from ..controls import APP_CSS, PICTURE_MIN_WIDTH, Hotkeys, Player, message_line, say, t_slider
+from ..controls import APP_CSS, PICTURE_MIN_WIDTH, Hotkeys, message_line, say
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
 from .drag import MatrixDrag
+from .pieces import AppPieces
 
 __all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 
@@ -44,7 +48,7 @@ __all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 APPS = {}
 
 
-class App(W.VBox):
+class App(AppPieces, W.VBox):
     """Base of the apps: the construction order, the state, the displays.
 
     Class attributes a registered app sets
@@ -158,8 +162,11 @@ class App(W.VBox):
         """Write the readouts from ``self.model`` (no maths here: read the model)."""
 
     def summary(self):
-        """The state in a few words, for the text line (``"θ = 0°"``)."""
-        return ""
+        """The state in a few words, for the text line (``"θ = 0°"``): by default the
+        value of the ``sweep`` key, as the HTML page labels it (:meth:`sweep_label`)."""
+        if self.sweep is None:
+            return ""
+        return self.sweep_label(self.state()[self.sweep[0]])
 
     def reset(self):
         """Back to the state the app started with, playing stopped."""
@@ -325,65 +332,3 @@ class App(W.VBox):
         from ..export import write_app_html
 
         return write_app_html(self, path, frames=frames, fps=fps)
-
-    # -- pieces several apps have
-    def _make_readout(self):
-        """The readout line ``self.readout`` (class ``p2-readout``, announced when it changes)."""
-        self.readout = W.HTML()
-        self.readout.add_class("p2-readout")
-        return self.readout
-
-    def _make_t_controls(self, t, width="24em", repeat=False, ghosts=True):
-        """The t slider ``self.t``, its ``player`` (``play`` its widget), and ``ghosts``.
-
-        ``ghosts`` is the ghost-frames checkbox (class ``p2-ghosts``); with
-        ``ghosts=False`` there is none.
-        """
-        self.t = t_slider(t, width)
-        self.player = Player(self.t, self._say, repeat=repeat)
-        self.play = self.player.widget
-        if ghosts:
-            self.ghosts = W.Checkbox(
-                value=False,
-                description="ghost frames",
-                indent=False,
-                layout=W.Layout(width="auto"),
-            )
-            self.ghosts.add_class("p2-ghosts")
-
-    def _wire_t(self):
-        """t and the ghosts checkbox (when there is one) set the model's t and ghosts."""
-        self.on_change(self.t, lambda t: self.apply(t=t))
-        if getattr(self, "ghosts", None) is not None:
-            self.on_change(self.ghosts, lambda on: self.apply(ghosts=on))
-
-    def _t_keys(self):
-        """The keys of the t controls: Space plays or pauses, Left/Right step t by 0.05."""
-        return {
-            "Space": self.player.toggle,
-            "ArrowLeft": lambda: self.step(-0.05),
-            "ArrowRight": lambda: self.step(0.05),
-        }
-
-    def step(self, dt):
-        """Move t by ``dt``, staying in [0, 1] (apps with a t slider)."""
-        self.t.value = float(np.clip(round(self.t.value + dt, 6), 0.0, 1.0))
-
-    def turn(self, degrees):
-        """Turn theta by ``degrees``, wrapping round at +-180 (apps with a theta slider)."""
-        value = self.theta.value + degrees
-        self.theta.value = (value + 180.0) % 360.0 - 180.0 if abs(value) > 180 else value
-
-    def _drag_input(self, panel, matrix_input):
-        """Dragging the column tips in the model's panel ``panel`` (a name) sets the input.
-
-        The scene's axes hold still during a drag (see :class:`MatrixDrag`).
-        """
-        self.drag = MatrixDrag(
-            self.live,
-            self.model.handle_at,
-            lambda: getattr(self.model, panel),
-            lambda: matrix_input.value,
-            self.guard(matrix_input.set_value),
-            scenes=[self.model],
-        )

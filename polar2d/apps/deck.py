@@ -17,10 +17,8 @@ that blends a 2x2 pair. The canvas measures itself in the browser and paints one
 canvas pixel per device pixel, crisp from 720p to 4K and at device scale 2.
 """
 
-import anywidget
 import ipywidgets as W
 import numpy as np
-import traitlets
 
 from ..controls import ExactAngle, theta_slider
 from ..knob import knob_angle
@@ -28,6 +26,7 @@ from ..scene.common import wrap_degrees
 from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
 from ..scene.slides import build_slides
 from .base import App
+from .canvas_size import CanvasSize
 from .lecture import _text, parse_matrix
 
 __all__ = ["Deck", "deck", "CanvasSize"]
@@ -63,48 +62,6 @@ body.p2-voila #rendered_cells, body.p2-voila main
 {{ padding: 0 !important; margin: 0 !important; }}
 </style>
 """
-
-_SIZE_ESM = r"""
-function render({ model, el }) {
-  let canvas = null, observer = null, timer = null, tries = 0;
-  function measure() {
-    const host = el.closest(".p2-app");
-    const c = host && host.querySelector(model.get("selector"));
-    if (!c) { if (tries++ < 600) requestAnimationFrame(measure); return; }
-    if (c !== canvas) {
-      canvas = c;
-      if (observer) observer.disconnect();
-      observer = new ResizeObserver(later);
-      observer.observe(c);
-    }
-    const px = Math.round(c.getBoundingClientRect().width * window.devicePixelRatio);
-    if (px > 0 && px !== model.get("device_width")) {
-      model.set("device_width", px);
-      model.save_changes();
-    }
-  }
-  function later() { clearTimeout(timer); timer = setTimeout(measure, 120); }
-  requestAnimationFrame(measure);
-  window.addEventListener("resize", later);
-  return () => {
-    window.removeEventListener("resize", later);
-    if (observer) observer.disconnect();
-  };
-}
-export default { render };
-"""
-
-
-class CanvasSize(anywidget.AnyWidget):
-    """How many device pixels wide the canvas ``selector`` (in this app) is shown.
-
-    The browser measures it when it appears and whenever its box changes (a resize,
-    a zoom, a move to another screen); ``device_width`` follows.
-    """
-
-    _esm = _SIZE_ESM
-    selector = traitlets.Unicode("canvas").tag(sync=True)
-    device_width = traitlets.Int(0).tag(sync=True)
 
 
 class Deck(App):
@@ -187,8 +144,8 @@ class Deck(App):
         return keymap, LEGEND
 
     def _wire(self):
-        self.on_change(self.t, lambda t: self.apply(t=t))
-        self.on_change(self.theta, lambda d: self.apply(theta=np.radians(self._angle.degrees(d))))
+        self._wire_t()
+        self._wire_theta()
         self.on_change(self.scene_menu, self.go)
         self.on_change(self.preset, self._on_preset)
         self.on_change(self.custom_m0, lambda _v: self.show_custom())

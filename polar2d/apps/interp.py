@@ -77,18 +77,12 @@ class InterpExplorer(App):
     def _layout(self):
         return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
-            W.HBox(
-                [self.play, self.t, self.ghosts],
-                layout=W.Layout(align_items="center", grid_gap="8px"),
-            ),
+            self._t_row(self.ghosts),
             self.readout,
             self.message,
             self.picture,
             self.hotkey_widget,
         ]
-
-    def summary(self):
-        return f"t = {self.model.t:.2f}"
 
     def _refresh(self):
         f = self.model

@@ -12,7 +12,6 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import HIGHLIGHT, ExactAngle, highlighted, matrix_html, theta_slider
-from ..knob import knob_angle
 from ..presets import PRESETS
 from ..scene.common import fmt
 from ..scene.knob import KnobScene
@@ -76,19 +75,13 @@ class KnobExplorer(App):
         self._angle = ExactAngle(self.theta)
 
     def _keys(self):
-        keys = {
-            "ArrowUp": lambda: self.turn(5.0),
-            "ArrowDown": lambda: self.turn(-5.0),
-            "s": self.snap_to_atan2,
-            "r": self.reset,
-        }
-        return keys, (
+        return {**self._theta_keys(), "r": self.reset}, (
             "keys (pointer over the app): ↑/↓ turn θ by 5° · S snap · R reset · "
             "drag the tips of Me₁, Me₂ to change M"
         )
 
     def _wire(self):
-        self.on_change(self.theta, self._on_theta)
+        self._wire_theta()
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
         self.on_matrix(self.matrix, "M")
         self._drag_input("p_shape", self.matrix)
@@ -105,9 +98,6 @@ class KnobExplorer(App):
             self.hotkey_widget,
         ]
 
-    def summary(self):
-        return f"θ = {np.degrees(self.model.theta):.1f}°"
-
     def sweep_label(self, value):
         return f"θ = {np.degrees(value):.1f}°"
 
@@ -119,20 +109,13 @@ class KnobExplorer(App):
     # -- actions
     def snap_to_atan2(self):
         """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
-        star = float(np.degrees(knob_angle(self.model.M)))
-        self._angle.exact = star  # the browser rounds the slider; the model keeps theta*
-        self.quietly(self.theta, star)
-        self.apply(theta=np.radians(star), show_answer=True)
+        self._snap_theta(self.model.M, show_answer=True)
 
     def apply(self, **changes):
         """As :meth:`App.apply`; in the exercise mode a new matrix hides theta* again."""
         if self.exercise and changes.get("M") is not None and "show_answer" not in changes:
             changes["show_answer"] = False
         return super().apply(**changes)
-
-    # -- callbacks
-    def _on_theta(self, degrees):
-        self.apply(theta=np.radians(self._angle.degrees(degrees)))
 
     # -- text
     def _refresh(self):

@@ -17,7 +17,6 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import ExactAngle, theta_slider
-from ..knob import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
@@ -144,21 +143,15 @@ class LectureDemo(App):
         self._angle = ExactAngle(self.theta)
 
     def _keys(self):
-        keymap = {
-            **self._t_keys(),
-            "ArrowUp": lambda: self.turn(5.0),
-            "ArrowDown": lambda: self.turn(-5.0),
-            "s": self.snap_to_atan2,
-            "r": self.reset,
-        }
+        keymap = {**self._t_keys(), **self._theta_keys(), "r": self.reset}
         for k, name in enumerate(list(PRESETS)[:9], start=1):
             keymap[str(k)] = lambda name=name: setattr(self.preset, "value", name)
         return keymap, LEGEND
 
     def _wire(self):
         self.on_change(self.preset, self._on_preset)
-        self.on_change(self.t, lambda t: self.apply(t=t))
-        self.on_change(self.theta, self._on_theta)
+        self._wire_t()
+        self._wire_theta()
         self.on_change(self.custom_m0, lambda _v: self.show_custom())
         self.on_change(self.custom_m1, lambda _v: self.show_custom())
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
@@ -215,10 +208,8 @@ class LectureDemo(App):
         self._show_custom_row(self.preset.value == CUSTOM)
 
     def snap_to_atan2(self):
-        star = float(np.degrees(knob_angle(self.M)))
-        self._angle.exact = star
-        self.quietly(self.theta, star)
-        self.apply(theta=np.radians(star))
+        """S, or the Snap button: theta to theta* of M."""
+        self._snap_theta(self.M)
 
     def show_custom(self):
         """Use the typed M0 and M1 (a message, and nothing changes, if one is bad)."""
@@ -241,9 +232,6 @@ class LectureDemo(App):
         return False
 
     # -- callbacks
-    def _on_theta(self, degrees):
-        self.apply(theta=np.radians(self._angle.degrees(degrees)))
-
     def _dragged(self, M):
         msg = singular_message(M, "M1")
         if msg:  # the interpolation needs an invertible end: keep the last good one

@@ -87,17 +87,11 @@ class TRSExplorer(App):
                 [self.start, self.matrix],
                 layout=W.Layout(align_items="flex-start", grid_gap="32px", flex_flow="row wrap"),
             ),
-            W.HBox(
-                [self.player.widget, self.t, self.ghosts],
-                layout=W.Layout(align_items="center", grid_gap="12px"),
-            ),
+            self._t_row(self.ghosts, gap="12px"),
             self.picture,
             self.hotkey_widget,
             self.readout,
         ]
-
-    def summary(self):
-        return f"t = {self.model.t:.2f}"
 
     def _css(self):
         # lower entry rows and no empty message lines: the whole app fits one screen

@@ -106,18 +106,12 @@ class Interp3DView(App):
 
     def _layout(self):
         return [
-            W.HBox(
-                [self.play, self.t, self.preset],
-                layout=W.Layout(align_items="center", grid_gap="8px", flex_flow="row wrap"),
-            ),
+            self._t_row(self.preset, flex_flow="row wrap"),
             self.readout,
             self.message,
             self.picture,
             self.hotkey_widget,
         ]
-
-    def summary(self):
-        return f"t = {self.model.t:.2f}"
 
     def _on_preset(self, name):
         M0, M1, axis = PRESETS_3D[name]
