@@ -24,7 +24,7 @@ from ..style import DECK, ROLE
 from .core import Panel, Scene, Text
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
-__all__ += ["deck_scene", "text_panel", "text_rows"]
+__all__ += ["deck_scene", "slide_layout", "text_panel", "text_rows"]
 
 #: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
 DECK_SIZE = (1920, 1000)
@@ -39,6 +39,24 @@ CUSTOM = "custom…"
 def deck_scene():
     """An empty slide picture: 1920 x 1000, the deck's style."""
     return Scene(*DECK_SIZE, DECK)
+
+
+def slide_layout(panels, **more):
+    """A slide's layout: ``panels`` maps a panel's key to ``(x, width, height)`` or
+    ``(x, width, height, title)``, the panel's top at :data:`PANEL_TOP`; ``more`` (text
+    anchors, flags) goes in as it is.
+
+    >>> slide_layout({"det": (1560, 330, 300, "area (det)")}, readout=(1500, 610))
+    ... # doctest: +NORMALIZE_WHITESPACE
+    {'size': (1920, 1000), 'det': (1560, 190, 330, 300), 'title_det': 'area (det)',
+     'readout': (1500, 610)}
+    """
+    layout = {"size": DECK_SIZE}
+    for key, (x, width, height, *title) in panels.items():
+        layout[key] = (x, PANEL_TOP, width, height)
+        if title:
+            layout["title_" + key] = title[0]
+    return {**layout, **more}
 
 
 def text_panel(scene, rect, fill):

@@ -23,7 +23,16 @@ from ..knob import knob_angle
 from ..presets import PRESETS
 from ..style import DECK, ROLE
 from .common import fmt, matrix_text
-from .deck import CUSTOM, PANEL_TOP, Question, Slide, deck_scene, text_panel, text_rows
+from .deck import (
+    CUSTOM,
+    PANEL_TOP,
+    Question,
+    Slide,
+    deck_scene,
+    slide_layout,
+    text_panel,
+    text_rows,
+)
 from .interp import InterpScene
 from .knob import KnobScene
 from .slides_beyond import jump, mirror, solid, trs
@@ -41,18 +50,12 @@ def _pair(M1, M0=I2):
 
 # -- 1 and 4: blends of a 2x2 pair -------------------------------------------------------
 def shrink(pair=None):
-    layout = {
-        "size": (1920, 1000),
-        "title_lerp": "naive lerp",
-        "lerp": (100, PANEL_TOP, 640, 640),
-        "title_polar": "polar interpolation",
-        "polar": (840, PANEL_TOP, 640, 640),
-        "title_det": "area (det)",
-        "det": (1560, PANEL_TOP, 330, 300),
-        "det_ticks": (0, 0.5, 1),
-        "readout": (1500, 610),
-        "readout_rows": 3,
+    panels = {
+        "lerp": (100, 640, 640, "naive lerp"),
+        "polar": (840, 640, 640, "polar interpolation"),
+        "det": (1560, 330, 300, "area (det)"),
     }
+    layout = slide_layout(panels, det_ticks=(0, 0.5, 1), readout=(1500, 610), readout_rows=3)
     presets = {"rotation 90°": _pair(PRESETS["rotation 90°"])}
     presets["rotation 180°"] = _pair(PRESETS["rotation 180°"])
     model = InterpScene(I2, PRESETS["rotation 90°"], 0.0, DECK, layout=layout,
@@ -80,16 +83,12 @@ def shrink(pair=None):
 
 
 def polar_blend(pair=None):
-    layout = {
-        "size": (1920, 1000),
-        "title_polar": "polar: θₜ turns, Sₜ blends",
-        "polar": (100, PANEL_TOP, 640, 640),
-        "title_det": "area (det)",
-        "det": (870, PANEL_TOP, 540, 330),
-        "det_ticks": (0, 0.5, 1),
-        "stretch": (1500, PANEL_TOP, 390, 390),
-        "readout": (820, 640),
+    panels = {
+        "polar": (100, 640, 640, "polar: θₜ turns, Sₜ blends"),
+        "det": (870, 540, 330, "area (det)"),
+        "stretch": (1500, 390, 390),
     }
+    layout = slide_layout(panels, det_ticks=(0, 0.5, 1), readout=(820, 640))
     presets = {"to 2·R(90°)": _pair(2 * PRESETS["rotation 90°"])}
     presets["shear"] = _pair(PRESETS["shear"])
     presets["rotation + stretch"] = _pair(PRESETS["rotation + stretch"])
@@ -130,14 +129,11 @@ def _pair_slide(name, model, questions, presets, pair):
 # -- 2, 3 and 7: the knob ----------------------------------------------------------------
 def knob():
     scene = deck_scene()
-    layout = {
-        "size": (1920, 1000),
-        "title_shape": "F under M and R(θ)",
-        "shape": (100, PANEL_TOP, 560, 560),
-        "title_residual": "residual r(θ)",
-        "residual": (760, PANEL_TOP, 540, 440),
-        "readout": (1340, PANEL_TOP - 10),
+    panels = {
+        "shape": (100, 560, 560, "F under M and R(θ)"),
+        "residual": (760, 540, 440, "residual r(θ)"),
     }
+    layout = slide_layout(panels, readout=(1340, PANEL_TOP - 10))
     model = KnobScene(LESSON2_M, 0.0, DECK, layout=layout, scene=scene, step=0.1)
     panel = text_panel(scene, (1340, 450, 570, 520), _knob_matrices)
     star2, star_rs = float(knob_angle(LESSON2_M)), float(knob_angle(PRESETS["rotation + stretch"]))
@@ -179,14 +175,11 @@ def _knob_matrices(k, p):
 
 def vector():
     scene = deck_scene()
-    layout = {
-        "size": (1920, 1000),
-        "title_circle": "v = (m11 + m22, m21 − m12)",
-        "circle": (100, PANEL_TOP, 620, 620),
-        "vector": True,
-        "title_shape": "F under M and R(θ)",
-        "shape": (840, PANEL_TOP, 440, 440),
+    panels = {
+        "circle": (100, 620, 620, "v = (m11 + m22, m21 − m12)"),
+        "shape": (840, 440, 440, "F under M and R(θ)"),
     }
+    layout = slide_layout(panels, vector=True)
     model = KnobScene(LESSON2_M, 0.0, DECK, layout=layout, scene=scene, step=0.1)
     panel = text_panel(scene, (1340, PANEL_TOP - 10, 560, 800), _vector_numbers)
     presets = {"lesson 2's M": {"M": LESSON2_M}, "degenerate knob": {}}

@@ -8,7 +8,7 @@ import numpy as np
 from ..presets import PRESETS, PRESETS_3D, TRS_PRESETS
 from ..style import DECK, ROLE
 from .common import matrix_text
-from .deck import PANEL_TOP, Question, Slide, deck_scene, text_panel, text_rows
+from .deck import PANEL_TOP, Question, Slide, deck_scene, slide_layout, text_panel, text_rows
 from .interp import InterpScene
 from .jump import JumpScene
 from .reflection import ReflectionScene
@@ -54,13 +54,12 @@ JUMP_FAMILIES = {
 
 def jump():
     scene = deck_scene()
-    layout = {
-        "size": (1920, 1000),
-        "title_shape": "F under M and R(θ*)",
-        "shape": (100, PANEL_TOP, 600, 600),
-        "title_circle": "direction of v",
-        "circle": (820, PANEL_TOP, 460, 460),
-    }
+    layout = slide_layout(
+        {
+            "shape": (100, 600, 600, "F under M and R(θ*)"),
+            "circle": (820, 460, 460, "direction of v"),
+        }
+    )
     families = list(JUMP_FAMILIES)
     model = EntryKnob(families[0], 0.999, layout, scene)
     panel = text_panel(scene, (1340, PANEL_TOP - 10, 560, 800), _jump_numbers)
@@ -104,13 +103,11 @@ def _jump_numbers(e, p):
 
 # -- 5, 6 and 8 --------------------------------------------------------------------------
 def trs():
-    layout = {
-        "size": (1920, 1000),
-        "lerp": (100, PANEL_TOP, 600, 600),
-        "trs": (790, PANEL_TOP, 600, 600),
-        "parts": (1420, PANEL_TOP - 20, 490, 780),
-        "legend_short": True,
-    }
+    layout = slide_layout(
+        {"lerp": (100, 600, 600), "trs": (790, 600, 600)},
+        parts=(1420, PANEL_TOP - 20, 490, 780),
+        legend_short=True,
+    )
     presets = {name: {"A0": np.eye(3), "A1": TRS_PRESETS[name]} for name in (
         "rotation 90° + translation", "shear + translation", "true TRS")}  # fmt: skip
     model = TRSScene(np.eye(3), TRS_PRESETS["rotation 90° + translation"], 0.0, DECK,
@@ -164,21 +161,18 @@ class MirrorScene:
         return self
 
 
-_MIRROR = {
-    "size": (1920, 1000),
-    "rot": (100, PANEL_TOP, 500, 500),
-    "rot_text": (40, 800),
-    "refl": (720, PANEL_TOP, 500, 500),
-    "refl_text": (660, 800),
-    "short": True,
-}
-_MIRROR_AREA = {
-    "title_det": "area from I to M",
-    "det": (1390, PANEL_TOP, 500, 330),
-    "det_ticks": (0, 0.5, 1),
-    "readout": (1330, 630),
-    "readout_rows": 3,
-}
+_MIRROR = slide_layout(
+    {"rot": (100, 500, 500), "refl": (720, 500, 500)},
+    rot_text=(40, 800),
+    refl_text=(660, 800),
+    short=True,
+)
+_MIRROR_AREA = slide_layout(
+    {"det": (1390, 500, 330, "area from I to M")},
+    det_ticks=(0, 0.5, 1),
+    readout=(1330, 630),
+    readout_rows=3,
+)
 
 
 def mirror():
