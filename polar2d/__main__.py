@@ -42,6 +42,8 @@ from polar2d.cli import (
     PRESET_ALIASES,
     SIGNALS,
     Interrupted,
+    add_command,
+    add_force_option,
     add_lessons_command,
     check_output,
     frame_count,
@@ -132,8 +134,10 @@ def build_parser() -> argparse.ArgumentParser:
         )
     except Exception as exc:  # a broken presets module: the help still works
         preset_lines = f"  (presets unavailable: {exc})"
-    animate = sub.add_parser(
+    animate = add_command(
+        sub,
         "animate",
+        _cmd_animate,
         help="write a GIF or an HTML page of naive lerp vs polar interpolation",
         description="\n\n".join(
             textwrap.fill(par, 79)
@@ -218,11 +222,8 @@ def build_parser() -> argparse.ArgumentParser:
             "button that needs no Python and no network"
         ),
     )
-    animate.add_argument(
-        "--force",
-        "-f",
-        action="store_true",
-        help="overwrite PATH if it exists (without it, an existing file is left alone)",
+    add_force_option(
+        animate, "overwrite PATH if it exists (without it, an existing file is left alone)"
     )
     animate.add_argument(
         "--shape",
@@ -244,7 +245,6 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="large fonts and thick lines, as in the lecture demo (for projected slides)",
     )
-    animate.set_defaults(handler=_cmd_animate, subparser=animate)
     add_lessons_command(sub)
     add_page_command(sub)
     return parser

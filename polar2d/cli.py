@@ -262,10 +262,28 @@ def lesson_files() -> list:
     return []
 
 
+def add_command(sub, name: str, handler, **kwargs) -> argparse.ArgumentParser:
+    """Add subcommand ``name``, run by ``handler(args)``, to the subcommands ``sub``.
+
+    ``kwargs`` go to ``add_parser`` (``help``, ``description``...). The handler finds
+    the subcommand's own parser in ``args.subparser``: its ``error`` names the command.
+    """
+    parser = sub.add_parser(name, **kwargs)
+    parser.set_defaults(handler=handler, subparser=parser)
+    return parser
+
+
+def add_force_option(parser: argparse.ArgumentParser, help: str) -> None:
+    """``--force`` / ``-f``: write over what is there."""
+    parser.add_argument("--force", "-f", action="store_true", help=help)
+
+
 def add_lessons_command(sub) -> None:
     """Add ``lessons DIR [--force]`` to the subcommands ``sub`` of the main parser."""
-    lessons = sub.add_parser(
+    lessons = add_command(
+        sub,
         "lessons",
+        _cmd_lessons,
         help="copy the lessons (Jupyter notebooks) into a folder, to open with JupyterLab",
         description=(
             "Copy the lessons, the notebooks that come with polar2d, into DIR "
@@ -274,13 +292,9 @@ def add_lessons_command(sub) -> None:
         ),
     )
     lessons.add_argument("dir", type=Path, metavar="DIR", help="the folder to copy them into")
-    lessons.add_argument(
-        "--force",
-        "-f",
-        action="store_true",
-        help="overwrite lessons already in DIR (without it, nothing is written then)",
+    add_force_option(
+        lessons, "overwrite lessons already in DIR (without it, nothing is written then)"
     )
-    lessons.set_defaults(handler=_cmd_lessons, subparser=lessons)
 
 
 def _cmd_lessons(args: argparse.Namespace) -> int:

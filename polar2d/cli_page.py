@@ -13,7 +13,14 @@ import errno
 import sys
 from pathlib import Path
 
-from polar2d.cli import check_output, frame_count, number_in, shown
+from polar2d.cli import (
+    add_command,
+    add_force_option,
+    check_output,
+    frame_count,
+    number_in,
+    shown,
+)
 from polar2d.export import MAX_FPS, MIN_FPS
 
 __all__ = ["add_page_command"]
@@ -21,8 +28,10 @@ __all__ = ["add_page_command"]
 
 def add_page_command(sub) -> None:
     """Add ``page APP [-o FILE] [--frames N] [--fps F] [--force] [--list]``."""
-    page = sub.add_parser(
+    page = add_command(
+        sub,
         "page",
+        _cmd_page,
         help="write one app's self-contained HTML page (a slider and Play, no kernel)",
         description=(
             "Write the HTML page of one app: its picture at each step of its own sweep "
@@ -46,8 +55,7 @@ def add_page_command(sub) -> None:
         default=20.0,
         help=f"frames per second when playing, from {MIN_FPS:g} to {MAX_FPS:g}; 20",
     )
-    page.add_argument("--force", "-f", action="store_true", help="overwrite the page")
-    page.set_defaults(handler=_cmd_page, subparser=page)
+    add_force_option(page, "overwrite the page")
 
 
 def _cmd_page(args: argparse.Namespace) -> int:
