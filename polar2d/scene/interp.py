@@ -157,25 +157,17 @@ class InterpScene(BlendScene):
     ):
         s = self._start(style, layout, shape, scene)
         st = style
-        self.p_lerp = self.p_polar = self.p_det = self.p_stretch = None
-        if "lerp" in layout:
-            self.p_lerp = titled_panel(s, "lerp", layout, "lerp", "naive lerp: (1−t) M0 + t M1")
-            legend(
-                self.p_lerp,
-                [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
-                st.label,
-                y=-0.1,
-            )
-        if "polar" in layout:
-            self.p_polar = titled_panel(
-                s, "polar", layout, "polar", "polar: angle and S interpolated"
-            )
-            legend(
-                self.p_polar,
-                [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
-                st.label,
-                y=-0.1,
-            )
+        self.p_det = self.p_stretch = None
+        self.p_lerp = self._blend_panel(
+            "lerp",
+            "naive lerp: (1−t) M0 + t M1",
+            [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
+        )
+        self.p_polar = self._blend_panel(
+            "polar",
+            "polar: angle and S interpolated",
+            [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
+        )
         if "det" in layout:
             self.p_det = s.add(
                 "det",
@@ -204,6 +196,14 @@ class InterpScene(BlendScene):
         self.M0 = self.M1 = None
         self._half = self._dlim = self._shalf = None
         self.update(M0=M0, M1=M1)
+
+    def _blend_panel(self, key, title, entries):
+        """The layout's panel ``key`` with its legend ``entries``; None where it has none."""
+        if key not in self.layout:
+            return None
+        panel = titled_panel(self.scene, key, self.layout, key, title)
+        legend(panel, entries, self.style.label, y=-0.1)
+        return panel
 
     # -- state (see BlendScene.update: compute first, commit last)
     FLAGS = ("ghosts", "show_lerp", "show_polar")
