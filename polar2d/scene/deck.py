@@ -47,7 +47,6 @@ def slide_layout(panels, **more):
     anchors, flags) goes in as it is.
 
     >>> slide_layout({"det": (1560, 330, 300, "area (det)")}, readout=(1500, 610))
-    ... # doctest: +NORMALIZE_WHITESPACE
     {'size': (1920, 1000), 'det': (1560, 190, 330, 300), 'title_det': 'area (det)',
      'readout': (1500, 610)}
     """
