@@ -5,8 +5,8 @@
 - :func:`theta_slider`, :func:`t_slider` -- the one theta and one t of every app.
 - :class:`Player` -- a Play that drives t from 0 to 1 at 25 frames per second and
   holds for a moment at t = 0 and t = 1, so a loop does not jump.
-- :class:`ExactAngle` -- keeps a snapped angle exact although the browser rounds
-  the slider to its step.
+- :class:`SteadySlider` -- the slider of theta and t: its value stays what the kernel
+  set although the browser echoes it back rounded, and late.
 - :class:`Hotkeys` -- keys for the apps: on the whole page (the Voila demo), or while
   the pointer is over the app or it has focus (JupyterLab; Lab's own shortcuts do
   not fire then).
@@ -14,6 +14,7 @@
 
 import functools
 import html
+import time
 
 import anywidget
 import ipywidgets as W
@@ -28,7 +29,7 @@ __all__ = [
     "theta_slider",
     "t_slider",
     "Player",
-    "ExactAngle",
+    "SteadySlider",
     "Hotkeys",
     "message_line",
     "matrix_html",
@@ -68,7 +69,7 @@ _SLIDER_LOOK = dict(continuous_update=True, style={"description_width": "initial
 
 
 def _slider(value, lo, hi, step, description, fmt, cls, width):
-    slider = W.FloatSlider(
+    slider = SteadySlider(
         value=float(value),
         min=lo,
         max=hi,
@@ -151,28 +152,67 @@ class Player:
         play.playing = not play.playing
 
 
-class ExactAngle:
-    """Keep a snapped angle exact although the browser's slider rounds it to its step.
+class SteadySlider(W.FloatSlider):
+    """A FloatSlider that keeps the value the kernel gave it, whatever the browser echoes.
 
-    A FloatSlider in the browser rounds a value set from Python to its step and sends
-    the rounded value back: snapping to ``atan2(-1, 2) = -26.565`` degrees would come
-    back as -26.6 and leave a residual. A value within half a step of the snapped
-    angle is taken to mean that angle; anything farther is a move of the slider.
+    The browser's slider snaps each value it is sent to its step (noUiSlider works in
+    percent of the range) and sends the snapped float back, often one key press later.
+    Keys that turn theta or step t from Python would then build on a stale value: 60
+    presses of ↑ ended 40° short. So the slider remembers the values the kernel set,
+    and a value from the browser that lies
+
+    - within half a step of the value set now is its echo: the exact value stays
+      (a snapped ``atan2`` angle between two steps stays exact too);
+    - within half a step of a value set earlier is a late echo: it is dropped, and
+      the value set now is sent again;
+    - anywhere else is a move in the browser (a drag, the slider's own keys): taken.
+
+    A value set is forgotten once the browser has echoed it or a later one, at a move,
+    and ``memory`` seconds after the kernel last set the slider.
     """
 
-    def __init__(self, slider):
-        self.slider = slider
-        self.exact = None
+    memory = 10.0
 
-    def snap(self, degrees):
-        self.exact = float(degrees)
-        self.slider.value = self.exact
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self._sent, self._last, self._browser = [], 0.0, False
+        self.observe(self._note, names="value")
 
-    def degrees(self, value):
-        if self.exact is not None and abs(value - self.exact) <= 0.5 * self.slider.step + 1e-9:
-            return self.exact
-        self.exact = None
-        return float(value)
+    def _note(self, change):
+        if not self._browser:
+            self._sent = [*self._sent[-255:], float(change["new"])]
+            self._last = time.monotonic()
+
+    def set_state(self, sync_data):
+        """A state from the browser: its value sorted out as the class docstring says."""
+        late = False
+        if "value" in sync_data:
+            echo, late = self._echo(float(sync_data["value"]))
+            if echo:  # the kernel's value stays; so does what the browser echoes to itself
+                sync_data = {k: v for k, v in sync_data.items() if k != "value"}
+        self._browser = True
+        try:
+            super().set_state(sync_data)
+        finally:
+            self._browser = False
+        if late:
+            self.send_state("value")
+            self._sent.append(float(self.value))
+            self._last = time.monotonic()
+
+    def _echo(self, value):
+        """``(echo, late)`` for a value from the browser."""
+        half = 0.5 * self.step + 1e-9 * max(1.0, abs(value))
+        sent = self._sent if time.monotonic() - self._last <= self.memory else []
+        # the browser echoes in order: the first value it matches is the one echoed
+        k = next((k for k, v in enumerate(sent) if abs(value - v) <= half), None)
+        self._sent = sent if k is None else sent[k + 1 :]
+        if abs(value - self.value) <= half:
+            return True, False
+        if k is not None:
+            return True, True
+        self._sent = []
+        return False, False
 
 
 _HOTKEYS_ESM = r"""

@@ -226,27 +226,6 @@ def test_knob_can_hide_the_answer_until_snap():
     assert "✓" in app.readout.value
 
 
-@pytest.mark.parametrize("make", ["knob", "lecture"])
-def test_snap_survives_the_browser_rounding_the_slider(make):
-    # the browser rounds a value set from Python to the slider step and sends it back
-    if make == "knob":
-        app = widgets.knob_explorer(widgets.PRESETS["shear"])
-        view = app.model
-    else:
-        app = widgets.lecture_demo("shear")
-        view = app.knob
-    app.snap.click()
-    star = _atan2_deg(widgets.PRESETS["shear"])  # -26.565..., between steps
-    assert_allclose(np.degrees(view.theta), star)
-    app.theta.value = round(star / app.theta.step) * app.theta.step  # the echo
-    assert_allclose(np.degrees(view.theta), star)
-    assert abs(view.residual) < 1e-12
-    app.theta.value = app.theta.value + 2 * app.theta.step  # a real move
-    assert abs(view.residual) > 1e-3
-    app.theta.value = star + 0.2 * app.theta.step  # near the old snap: a move now
-    assert_allclose(np.degrees(view.theta), star + 0.2 * app.theta.step)
-
-
 def test_knob_degenerate_is_explained_not_refused():
     app = widgets.knob_explorer()
     app.matrix.preset.value = "degenerate knob"

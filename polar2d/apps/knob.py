@@ -11,7 +11,7 @@ where ``trace(R^T M) >= 0``, is ``R^T M`` the stretch S.
 import ipywidgets as W
 import numpy as np
 
-from ..controls import HIGHLIGHT, ExactAngle, matrix_html, theta_slider
+from ..controls import HIGHLIGHT, matrix_html, theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.common import fmt
@@ -76,7 +76,6 @@ class KnobExplorer(App):
             show_answer=bool(show_answer),
             step=self.theta.step,
         )
-        self._angle = ExactAngle(self.theta)
 
     def _keys(self):
         keys = {
@@ -123,7 +122,6 @@ class KnobExplorer(App):
     def snap_to_atan2(self):
         """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
         star = float(np.degrees(knob_angle(self.model.M)))
-        self._angle.exact = star  # the browser rounds the slider; the model keeps theta*
         self.quietly(self.theta, star)
         self.apply(theta=np.radians(star), show_answer=True)
 
@@ -135,7 +133,7 @@ class KnobExplorer(App):
 
     # -- callbacks
     def _on_theta(self, degrees):
-        self.apply(theta=np.radians(self._angle.degrees(degrees)))
+        self.apply(theta=np.radians(degrees))
 
     # -- text
     def _refresh(self):

@@ -16,7 +16,7 @@ the pointer is over the demo (Lab's own shortcuts then stay quiet). The menu's
 import ipywidgets as W
 import numpy as np
 
-from ..controls import ExactAngle, theta_slider
+from ..controls import theta_slider
 from ..polar import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
@@ -142,7 +142,6 @@ class LectureDemo(App):
         )
         self.custom.add_class("p2-custom")
         self.model = LectureScene(M0, M1, step=self.theta.step)
-        self._angle = ExactAngle(self.theta)
 
     def _keys(self):
         keymap = {
@@ -159,7 +158,7 @@ class LectureDemo(App):
     def _wire(self):
         self.on_change(self.preset, self._on_preset)
         self.on_change(self.t, lambda t: self.apply(t=t))
-        self.on_change(self.theta, self._on_theta)
+        self.on_change(self.theta, lambda degrees: self.apply(theta=np.radians(degrees)))
         self.on_change(self.custom_m0, lambda _v: self.show_custom())
         self.on_change(self.custom_m1, lambda _v: self.show_custom())
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
@@ -211,13 +210,11 @@ class LectureDemo(App):
     # -- actions
     def reset(self):
         """t = 0, theta = 0 and the pair the slide started with, playing stopped."""
-        self._angle.exact = None
         super().reset()
         self._show_custom_row(self.preset.value == CUSTOM)
 
     def snap_to_atan2(self):
-        star = float(np.degrees(knob_angle(self.M)))
-        self._angle.exact = star
+        star = float(np.degrees(knob_angle(self.M)))  # the slider keeps it exact
         self.quietly(self.theta, star)
         self.apply(theta=np.radians(star))
 
@@ -234,7 +231,6 @@ class LectureDemo(App):
 
     def _new_pair(self, M0, M1):
         """New ends, theta back to 0 (what a preset or a typed pair does)."""
-        self._angle.exact = None
         self.quietly(self.theta, 0.0)
         if self.apply(M0=M0, M1=M1, theta=0.0):
             self.message.value = ""
@@ -242,9 +238,6 @@ class LectureDemo(App):
         return False
 
     # -- callbacks
-    def _on_theta(self, degrees):
-        self.apply(theta=np.radians(self._angle.degrees(degrees)))
-
     def _dragged(self, M):
         msg = singular_message(M, "M1")
         if msg:  # the interpolation needs an invertible end: keep the last good one
