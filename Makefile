@@ -41,12 +41,16 @@ test: $(VENV)/.installed-test
 # The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's
 # identity provider reads when Voila.auto_token is on), not on the command line,
 # where `ps` would show it to every local user.
+# etc/voila.json (the only Voila config read) hides the code, loads only the lab
+# extensions the slide needs, and culls the kernel of a closed or reloaded page
+# (docs/performance.md, "The lecture demo under load").
 DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
 	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \
 	echo "Lecture demo: open http://127.0.0.1:$(DEMO_PORT)/?token=$$token"; \
 	JUPYTER_TOKEN=$$token $(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser \
-		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True --strip_sources=True
+		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True \
+		--Voila.config_file_paths=$(CURDIR)/etc
 
 bench: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py

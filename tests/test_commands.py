@@ -89,3 +89,21 @@ def test_readme_animate_commands_run(tmp_path):
         if "--help" not in args:
             out = args[args.index("--output") + 1]
             assert (tmp_path / out).stat().st_size > 0
+
+
+def test_the_demo_reads_the_voila_settings_in_etc():
+    """etc/voila.json is the demo's one Voila config (make demo and the browser tests)."""
+    import json
+
+    line = dry_run("demo").replace("\\\n", " ")
+    assert f"--Voila.config_file_paths={ROOT / 'etc'}" in line.split()
+    conf = json.loads((ROOT / "etc" / "voila.json").read_text(encoding="utf-8"))
+    assert conf["VoilaConfiguration"]["strip_sources"] is True  # no code in the app
+    # a closed or reloaded page leaves no kernel: idle kernels without a page are culled
+    km = conf["MappingKernelManager"]
+    assert km["cull_idle_timeout"] > 0 and km["cull_interval"] > 0
+    assert km["cull_connected"] is False  # a slide left open on the projector stays
+    # only the lab extensions the slide needs are loaded (a student's nbgrader cannot
+    # break it); Voila's own widget manager must be one of them
+    allowed = conf["VoilaConfiguration"]["extension_allowlist"]
+    assert "@voila-dashboards/widgets-manager8" in allowed and "ipycanvas" in allowed

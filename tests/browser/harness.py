@@ -29,6 +29,8 @@ import urllib.request
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
+# where the Voila settings of `make demo` and the tests are (etc/voila.json)
+VOILA_CONFIG = REPO / "etc"
 # Debian's Chromium; $POLAR2D_CHROMIUM points elsewhere (another system's browser).
 CHROMIUM = Path(os.environ.get("POLAR2D_CHROMIUM", "/usr/bin/chromium"))
 CHROMIUM_ARGS = [
@@ -171,8 +173,10 @@ class Server:
         notebooks: Path,
         notebook: str | None = None,
         extra: dict[str, list[str]] | None = None,
+        flags: tuple[str, ...] = (),
     ):
         self.kind = kind
+        self.flags = tuple(flags)  # more command-line options (voila only)
         self.home = Path(tempfile.mkdtemp(prefix=f"polar2d-{kind}-"))
         self.root = self.home / "notebooks"
         if Path(notebooks).is_dir():
@@ -216,7 +220,7 @@ class Server:
             ]
         if self.kind == "voila":
             return voila_command(
-                self.root / self.notebook, port=self.port, token=self.token, bindir=bindir
+                self.root / self.notebook, self.port, self.token, bindir, self.flags
             )
         raise ValueError(f"kind must be 'lab' or 'voila', got {self.kind!r}")
 
@@ -393,8 +397,13 @@ def _is_kernel(pid: int) -> bool:
         return False
 
 
-def voila_command(notebook: Path, port: int, token: str, bindir: Path | None = None) -> list[str]:
+def voila_command(
+    notebook: Path, port: int, token: str, bindir: Path | None = None, flags=()
+) -> list[str]:
     """The ``voila`` command line that serves one notebook as an app, no code shown.
+
+    The settings are the repository's ``etc/voila.json`` (as ``make demo`` reads them);
+    ``flags`` are more options, which win over the file.
 
     >>> voila_command(Path("n.ipynb"), 8866, "abc", Path("/v"))[1:]  # doctest: +ELLIPSIS
     ['n.ipynb', '--no-browser', '--Voila.ip=127.0.0.1', '--port=8866', '--token=abc', ...]
@@ -407,8 +416,9 @@ def voila_command(notebook: Path, port: int, token: str, bindir: Path | None = N
         "--Voila.ip=127.0.0.1",
         f"--port={port}",
         f"--token={token}",
-        "--strip_sources=True",
+        f"--Voila.config_file_paths={VOILA_CONFIG}",
         "--show_tracebacks=True",
+        *flags,
     ]
 
 
