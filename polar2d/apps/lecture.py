@@ -134,13 +134,10 @@ class LectureDemo(App):
         self.apply_button.add_class("p2-custom-apply")
         self.custom = W.HBox(
             [self.custom_m0, self.custom_m1, self.apply_button],
-            layout=W.Layout(
-                display="flex" if preset == CUSTOM else "none",
-                justify_content="center",
-                grid_gap="12px",
-            ),
+            layout=W.Layout(justify_content="center", grid_gap="12px"),
         )
         self.custom.add_class("p2-custom")
+        self._show_custom_row(preset == CUSTOM)
         self.model = LectureScene(M0, M1, step=self.theta.step)
 
     def _keys(self):
@@ -227,7 +224,9 @@ class LectureDemo(App):
             self._say(f"{err} The slide keeps the last good matrices.")
             return False
         self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own pair
-        return self._new_pair(M0, M1)
+        shown = self._new_pair(M0, M1)
+        self._show_custom_row(self.preset.value == CUSTOM)  # after a rollback, too
+        return shown
 
     def _new_pair(self, M0, M1):
         """New ends, theta back to 0 (what a preset or a typed pair does)."""
@@ -256,9 +255,10 @@ class LectureDemo(App):
         self._show_custom_row(name == CUSTOM)
         if name == CUSTOM:
             self.show_custom()
-            return
-        if self._new_pair(self.M0, PRESETS[name]):  # a preset change resets theta
+        elif self._new_pair(self.M0, PRESETS[name]):  # a preset change resets theta
             self.quietly(self.custom_m1, _text(PRESETS[name]))
+        else:  # refused: the menu went back to what the slide shows
+            self._show_custom_row(self.preset.value == CUSTOM)
 
 
 def _text(M):

@@ -72,12 +72,14 @@ class LectureScene:
 
     def update(self, M0=None, M1=None, t=None, theta=None, show_answer=None):
         """Both halves move together: if either fails, neither keeps the change."""
-        before = self.interp.state()
+        before = self.interp.state(), self.knob.state()
         try:
             self.interp.update(t=t, M0=M0, M1=M1)
             self.knob.update(M=M1, theta=theta, show_answer=show_answer)
         except Exception:
-            self.interp.update(**before)
+            # the knob may have kept M1 when its picture failed after the numbers
+            self.interp.update(**before[0])
+            self.knob.update(**before[1])
             raise
         self._matrices()
         return self
