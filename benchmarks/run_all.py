@@ -1,4 +1,4 @@
-"""``make bench``: run the benchmarks of issues 2, 5 and 8 and print one combined table.
+"""``make bench``: run the benchmarks of issues 2, 5, 8 and 17 and print one combined table.
 
 Sections, in this order (each one's own table is printed as soon as it finishes):
 
@@ -12,6 +12,11 @@ Sections, in this order (each one's own table is printed as soon as it finishes)
                     fit, width share, hotkey press -> pixels for t and θ against the
                     ipympl floor served the same way (bench_lecture.py)
 5. ``notebooks`` -- each lesson executed from a fresh kernel (bench_notebooks.py)
+6. ``voila_load`` -- the lecture demo with 1, 5, 10 and 20 viewers opening it at once,
+                    cold and with preheated kernels, and a storm of 200 arrow keys
+                    (bench_voila_load.py; heavy: run it alone)
+7. ``memory``    -- every registered app stepped 10,000 times under tracemalloc: the
+                    end within 256 KiB of the start, or the section fails (bench_memory.py)
 
 A section that fails (or whose script is missing) prints one error line and the others
 still run. The exit status is 0 when every section printed its table, 1 otherwise.
@@ -54,12 +59,25 @@ SECTIONS = {
         {"n_moves": 10},
     ),
     "notebooks": ("bench_notebooks", "Notebook execution, fresh kernel", {}, {}),
+    "voila_load": (
+        "bench_voila_load",
+        "Lecture demo in Voila: 1-20 viewers at once, cold and preheated; a key storm",
+        {},
+        {"viewers": (1, 5), "pools": (0, 5)},
+    ),
+    "memory": (
+        "bench_memory",
+        "Memory over 10,000 steps of every app (tracemalloc): flat",
+        {},
+        {"steps": 1000},
+    ),
 }
 
 # keys of a row, looked up in this order for the combined table's columns
 _MEDIAN = (
     ("median_ms", "ms"),
     ("p50_ms", "ms"),
+    ("p50_s", "s"),
     ("median", ""),
     ("seconds", "s"),
     ("median_s", "s"),
