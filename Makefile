@@ -41,9 +41,9 @@ test: $(VENV)/.installed-test
 # The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's
 # identity provider reads when Voila.auto_token is on), not on the command line,
 # where `ps` would show it to every local user.
-# etc/voila.json (the only Voila config read) hides the code, loads only the lab
-# extensions the slide needs, and culls the kernel of a closed or reloaded page
-# (docs/performance.md, "The lecture demo under load").
+# etc/voila.json and etc/voila.py (the only Voila config read) hide the code, load
+# only the lab extensions the slide needs, and cull the kernel of a page that was
+# closed or reloaded (docs/performance.md, "The lecture demo under load").
 DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
 	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \
