@@ -72,12 +72,16 @@ check: $(VENV)/.installed-test
 # The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's
 # identity provider reads when Voila.auto_token is on), not on the command line,
 # where `ps` would show it to every local user.
+# etc/voila.json and etc/voila.py (the only Voila config read) hide the code, load
+# only the lab extensions the slide needs, and cull the kernel of a page that was
+# closed or reloaded (docs/performance.md, "The lecture demo under load").
 DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
 	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \
 	echo "Lecture demo: open http://127.0.0.1:$(DEMO_PORT)/?token=$$token"; \
 	JUPYTER_TOKEN=$$token $(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser \
-		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True --strip_sources=True
+		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True \
+		--Voila.config_file_paths=$(CURDIR)/etc
 
 bench: $(VENV)/.installed-bench
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py
