@@ -974,13 +974,16 @@ def check_every_slider(page, scope="body") -> int:
     The app of a slider is its nearest ancestor that holds an app canvas
     (``canvas.p2-canvas``); when that app has the slider's own figure
     (``p2-knob-figure`` for θ, ``p2-interp-figure`` for t) that figure must change,
-    otherwise any figure of the app. Returns how many sliders were checked.
+    otherwise any figure of the app. A slider its app hides is not checked. Returns how
+    many sliders were checked.
     """
     n = 0
     for slider_cls, figure_cls in SLIDER_FIGURE.items():
         sliders = page.locator(f"{scope} .{slider_cls}")
         for i in range(sliders.count()):
             slider = sliders.nth(i)
+            if not slider.is_visible():  # hidden by its app (the deck, on a scene without it)
+                continue
             app = slider.locator(
                 "xpath=ancestor::div[.//canvas[contains(concat(' ', normalize-space(@class),"
                 " ' '), ' p2-canvas ')]][1]"
