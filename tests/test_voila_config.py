@@ -6,6 +6,7 @@ was culled before its page connected, and that slide never painted.
 """
 
 import asyncio
+import concurrent.futures
 from datetime import timedelta
 from pathlib import Path
 from types import SimpleNamespace
@@ -45,7 +46,10 @@ def idle_kernel(km, kid="k1", idle_s=3600):
 
 
 def cull(km, kid):
-    asyncio.run(km.cull_kernel_if_idle(kid))
+    # a loop of its own, in a thread: an earlier test (Playwright's sync API) may have
+    # left an event loop running in this one
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        pool.submit(asyncio.run, km.cull_kernel_if_idle(kid)).result(timeout=60)
     return kid in km.culled
 
 

@@ -78,7 +78,12 @@ async function p2Run(data, messages, canvases, images) {
       case "switchCanvas": ctx = canvases[args[0]].getContext("2d"); break;
       case "set": ctx[data.attrs[args[0]]] = args[1]; break;
       case "clear": ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height); break;
-      case "drawImage": ctx.drawImage(images[args[0]], args[1], args[2], args[3], args[4]); break;
+      case "drawImage": {  // a picture (an Image widget) or another canvas (a decoded one)
+        const src = images[args[0]] || canvases[args[0]];
+        if (args[3] === undefined || args[3] === null) ctx.drawImage(src, args[1], args[2]);
+        else ctx.drawImage(src, args[1], args[2], args[3], args[4]);
+        break;
+      }
       case "fillPolygon": path(args, buffers, true); ctx.fill(); break;
       case "strokePolygon": path(args, buffers, true); ctx.stroke(); break;
       case "strokeLines": path(args, buffers, false); ctx.stroke(); ctx.closePath(); break;
@@ -108,6 +113,8 @@ function p2Canvas(w, h) {
 async function polar2dReplay(data) {
   const canvases = {};
   for (const ref of Object.keys(data.layers)) canvases[ref] = p2Canvas(data.width, data.height);
+  // canvases off the page (a static picture kept decoded): drawn from, never shown
+  for (const ref of data.offscreen || []) canvases[ref] = p2Canvas(data.width, data.height);
   const images = {};
   for (const [ref, b64] of Object.entries(data.images)) {
     const img = new Image();

@@ -17,7 +17,7 @@ import pytest
 from . import harness
 from .test_lab import assert_clean, run_notebook
 from .test_lab_apps import command_mode
-from .test_voila import DEMO, Demo, assert_console_clean
+from .test_voila import DEMO, DEMO_CELLS, Demo, assert_console_clean
 
 pytestmark = pytest.mark.browser
 
@@ -98,7 +98,9 @@ def hold(page, key: str, n: int, every_ms: float = 33.0) -> None:
 
 @pytest.fixture(scope="module")
 def voila_server(browser):
-    server = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO)
+    server = harness.Server(
+        "voila", harness.notebooks_dir(), notebook=DEMO, extra={DEMO: DEMO_CELLS}
+    )
     try:
         server.start()
         yield server

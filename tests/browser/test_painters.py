@@ -78,6 +78,7 @@ def _small(img, k):
 
 def browser_picture(page, live):
     """The app's picture as Chromium paints it from the recorded wire: (H, W, 3)."""
+    live._decoded.clear()  # so the static picture is decoded again, on the wire recorded
     with record() as messages:
         live._on_client_ready()  # what a new browser view gets: both layers
     data = dict(
@@ -86,7 +87,9 @@ def browser_picture(page, live):
         names=_NAMES,
         attrs=_ATTRS,
         layers={_ref(live.widget[0]): 0, _ref(live.widget[1]): 1},
-        images={_ref(live._image): base64.b64encode(live._image.value).decode()},
+        # the static pictures (Image widgets) and the canvases that hold them decoded
+        images={_ref(im): base64.b64encode(im.value).decode() for im in live._images.values()},
+        offscreen=[_ref(c) for c in live._decoded.values()],
         messages=to_json(messages),
     )
     return _on_white(_png(page.evaluate("d => polar2dReplay(d)", data)))

@@ -20,7 +20,7 @@ import time
 import pytest
 
 from . import harness
-from .test_voila import CANVAS, DEMO, KNOWN_CONSOLE, Demo
+from .test_voila import CANVAS, DEMO, DEMO_CELLS, KNOWN_CONSOLE, Demo
 
 pytestmark = pytest.mark.browser
 
@@ -48,7 +48,9 @@ def wait_kernels(server, want: int, timeout: float) -> tuple[int, float]:
 
 @pytest.fixture
 def server(browser):
-    s = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO, flags=SHORT_CULL)
+    s = harness.Server(
+        "voila", harness.notebooks_dir(), notebook=DEMO, flags=SHORT_CULL, extra={DEMO: DEMO_CELLS}
+    )
     try:
         s.start()
         yield s
@@ -114,7 +116,13 @@ def test_only_the_allowed_extensions_load(browser, tmp_path, allow):
     flags = [f"--VoilaConfiguration.extra_labextensions_path={broken_extension(tmp_path)}"]
     if allow == "all":  # Voila's default: every extension found
         flags.append("--VoilaConfiguration.extension_allowlist=[]")
-    s = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO, flags=tuple(flags))
+    s = harness.Server(
+        "voila",
+        harness.notebooks_dir(),
+        notebook=DEMO,
+        flags=tuple(flags),
+        extra={DEMO: DEMO_CELLS},
+    )
     try:
         s.start()
         if allow == "all":
