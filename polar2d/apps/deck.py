@@ -20,7 +20,7 @@ canvas pixel per device pixel, crisp from 720p to 4K and at device scale 2.
 import ipywidgets as W
 import numpy as np
 
-from ..controls import ExactAngle, theta_slider
+from ..controls import theta_slider
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
 from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
@@ -106,7 +106,6 @@ class Deck(App):
         self._make_t_controls(0.0, "18em", ghosts=False)
         self.theta = theta_slider(0.0, "20em")
         self.theta.description = "θ (°)"
-        self._angle = ExactAngle(self.theta)
         pair = pair or (np.eye(2), np.array([[0.0, -1.0], [1.0, 0.0]]))
         self.custom_m0 = W.Text(_text(pair[0]), description="M0 =", layout=W.Layout(width="14em"))
         self.custom_m1 = W.Text(_text(pair[1]), description="M1 =", layout=W.Layout(width="14em"))
@@ -224,7 +223,6 @@ class Deck(App):
             if "t" in state:
                 self.t.value = state["t"]
             if "theta" in state and abs(np.radians(self.theta.value) - state["theta"]) > 1e-9:
-                self._angle.exact = None
                 self.theta.value = wrap_degrees(np.degrees(state["theta"]))
         finally:
             self._quiet -= 1
@@ -298,7 +296,6 @@ class Deck(App):
     def reset(self):
         """R: the scene shown back to how it started (the deck stays on it)."""
         self.play.playing = False
-        self._angle.exact = None
         self.apply(scene=self.model.index, blank=False, **self.model.slide.start)
 
     # -- a pair of your own

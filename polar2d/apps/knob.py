@@ -11,7 +11,7 @@ where ``trace(R^T M) >= 0``, is ``R^T M`` the stretch S.
 import ipywidgets as W
 import numpy as np
 
-from ..controls import HIGHLIGHT, ExactAngle, highlighted, matrix_html, theta_slider
+from ..controls import HIGHLIGHT, highlighted, matrix_html, theta_slider
 from ..presets import PRESETS
 from ..scene.common import fmt
 from ..scene.knob import KnobScene
@@ -72,7 +72,6 @@ class KnobExplorer(App):
             show_answer=bool(show_answer),
             step=self.theta.step,
         )
-        self._angle = ExactAngle(self.theta)
 
     def _keys(self):
         return {**self._theta_keys(), "r": self.reset}, (

@@ -16,7 +16,7 @@ the pointer is over the demo (Lab's own shortcuts then stay quiet). The menu's
 import ipywidgets as W
 import numpy as np
 
-from ..controls import ExactAngle, theta_slider
+from ..controls import theta_slider
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
@@ -132,15 +132,11 @@ class LectureDemo(App):
         self.apply_button.add_class("p2-custom-apply")
         self.custom = W.HBox(
             [self.custom_m0, self.custom_m1, self.apply_button],
-            layout=W.Layout(
-                display="flex" if preset == CUSTOM else "none",
-                justify_content="center",
-                grid_gap="12px",
-            ),
+            layout=W.Layout(justify_content="center", grid_gap="12px"),
         )
         self.custom.add_class("p2-custom")
+        self._show_custom_row(preset == CUSTOM)
         self.model = LectureScene(M0, M1, step=self.theta.step)
-        self._angle = ExactAngle(self.theta)
 
     def _keys(self):
         keymap = {**self._t_keys(), **self._theta_keys(), "r": self.reset}
@@ -203,7 +199,6 @@ class LectureDemo(App):
     # -- actions
     def reset(self):
         """t = 0, theta = 0 and the pair the slide started with, playing stopped."""
-        self._angle.exact = None
         super().reset()
         self._show_custom_row(self.preset.value == CUSTOM)
 
@@ -220,11 +215,12 @@ class LectureDemo(App):
             self._say(f"{err} The slide keeps the last good matrices.")
             return False
         self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own pair
-        return self._new_pair(M0, M1)
+        shown = self._new_pair(M0, M1)
+        self._show_custom_row(self.preset.value == CUSTOM)  # after a rollback, too
+        return shown
 
     def _new_pair(self, M0, M1):
         """New ends, theta back to 0 (what a preset or a typed pair does)."""
-        self._angle.exact = None
         self.quietly(self.theta, 0.0)
         if self.apply(M0=M0, M1=M1, theta=0.0):
             self.message.value = ""
@@ -250,9 +246,10 @@ class LectureDemo(App):
         self._show_custom_row(name == CUSTOM)
         if name == CUSTOM:
             self.show_custom()
-            return
-        if self._new_pair(self.M0, PRESETS[name]):  # a preset change resets theta
+        elif self._new_pair(self.M0, PRESETS[name]):  # a preset change resets theta
             self.quietly(self.custom_m1, _text(PRESETS[name]))
+        else:  # refused: the menu went back to what the slide shows
+            self._show_custom_row(self.preset.value == CUSTOM)
 
 
 def _text(M):

@@ -77,8 +77,8 @@ class AppPieces:
 
     # -- theta
     def _wire_theta(self):
-        """The theta slider (degrees) sets the model's theta (radians; exact after a snap)."""
-        self.on_change(self.theta, lambda d: self.apply(theta=np.radians(self._angle.degrees(d))))
+        """The theta slider (degrees) sets the model's theta (radians)."""
+        self.on_change(self.theta, lambda d: self.apply(theta=np.radians(d)))
 
     def _theta_keys(self):
         """The keys of the theta controls: Up/Down turn theta by 5 degrees, S snaps it."""
@@ -96,8 +96,7 @@ class AppPieces:
     def _snap_theta(self, M, **changes):
         """Theta to ``theta* = atan2(m21 - m12, m11 + m22)`` of ``M``, with ``changes``."""
         star = float(np.degrees(knob_angle(M)))
-        self._angle.exact = star  # the browser rounds the slider; the model keeps theta*
-        self.quietly(self.theta, star)
+        self.quietly(self.theta, star)  # the steady slider keeps it exact
         return self.apply(theta=np.radians(star), **changes)
 
     # -- dragging
