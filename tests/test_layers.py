@@ -41,6 +41,7 @@ MATHS = {
 TOP_LEVEL = {
     "polar2d.style": "style",
     "polar2d.controls": "controls",
+    "polar2d.hotkeys": "controls",
     "polar2d._html_player": "paint",
     "polar2d.export": "export",
     "polar2d.figures": "export",  # still pictures as PNG, painted by paint.mpl

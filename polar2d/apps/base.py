@@ -36,7 +36,8 @@ import sys
 import ipywidgets as W
 import numpy as np
 
-from ..controls import APP_CSS, PICTURE_MIN_WIDTH, Hotkeys, message_line, say
+from ..controls import APP_CSS, PICTURE_MIN_WIDTH, message_line, say
+from ..hotkeys import Hotkeys
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
 from .drag import MatrixDrag
@@ -83,7 +84,7 @@ class App(AppPieces, W.VBox):
         scrolls sideways when the column is narrower (200 % zoom).
     message : ipywidgets.HTML
         The message line (class ``p2-message``).
-    hotkey_widget : polar2d.controls.Hotkeys
+    hotkey_widget : polar2d.hotkeys.Hotkeys
         The hotkeys, their legend, and the canvas's accessible name.
     """
 

@@ -45,7 +45,8 @@ class InterpExplorer(App):
         det of both ends and of both blends at t (spans of class ``p2-det-lerp`` and
         ``p2-det-polar``), theta_t and S_t (class ``p2-readout``).
     model : polar2d.scene.interp.InterpScene
-        Painted live on ``live.widget`` (class ``p2-interp-figure``).
+        The naive and the polar blend at t (with the det-over-t and stretch panels),
+        painted live on ``live.widget`` (class ``p2-interp-figure``).
     """
 
     name = "interp"

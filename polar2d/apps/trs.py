@@ -48,7 +48,8 @@ class TRSExplorer(App):
         The column-norm read-off of ``A1`` against its polar factors (class
         ``p2-readout``).
     model : polar2d.scene.trs.TRSScene
-        Painted live on ``live.widget`` (class ``p2-trs-figure``).
+        The F under both TRS blends at t and the straight path of the translation; painted
+        live on ``live.widget`` (class ``p2-trs-figure``).
     """
 
     name = "trs"

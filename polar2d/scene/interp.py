@@ -140,21 +140,9 @@ class InterpScene(BlendScene):
         What the naive blend squashes the F to at t ("point", "line" or None).
     """
 
-    def __init__(
-        self,
-        M0,
-        M1,
-        t,
-        style,
-        layout=INTERP_LAYOUT,
-        shape=None,
-        ghosts=False,
-        scene=None,
-        stretch=True,
-        handles=True,
-        show_lerp=True,
-        show_polar=True,
-    ):
+    def __init__(self, M0, M1, t, style, layout=INTERP_LAYOUT, shape=None, ghosts=False,
+                 scene=None, stretch=True, handles=True, show_lerp=True,
+                 show_polar=True):  # fmt: skip
         s = self._start(style, layout, shape, scene)
         st = style
         self.p_det = self.p_stretch = None

@@ -101,19 +101,8 @@ class KnobScene(SceneModel):
         axes are always M's own units, so a drag of a column tip means what it shows.
     """
 
-    def __init__(
-        self,
-        M,
-        theta,
-        style,
-        layout=KNOB_LAYOUT,
-        show_answer=True,
-        shape=None,
-        scene=None,
-        step=None,
-        show_curve=True,
-        show_vector=False,
-    ):
+    def __init__(self, M, theta, style, layout=KNOB_LAYOUT, show_answer=True, shape=None,
+                 scene=None, step=None, show_curve=True, show_vector=False):  # fmt: skip
         s = self._start(style, layout, shape, scene)
         self.show_answer = bool(show_answer)
         self.show_curve, self.show_vector = bool(show_curve), bool(show_vector)

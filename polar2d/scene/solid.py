@@ -171,19 +171,8 @@ class Interp3DScene:
         view back too.
     """
 
-    def __init__(
-        self,
-        M0,
-        M1,
-        t=0.0,
-        axis=None,
-        solid=None,
-        style=NOTEBOOK,
-        layout=LAYOUT_3D,
-        scene=None,
-        azimuth=AZIMUTH,
-        elevation=ELEVATION,
-    ):
+    def __init__(self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK, layout=LAYOUT_3D,
+                 scene=None, azimuth=AZIMUTH, elevation=ELEVATION):  # fmt: skip
         self.solid = block_f() if solid is None else solid
         self.layout = layout
         self.scene = scene if scene is not None else Scene(*layout["size"], style)

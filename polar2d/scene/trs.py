@@ -78,18 +78,8 @@ class TRSScene(BlendScene):
     panels to a scene of the caller's (the deck's).
     """
 
-    def __init__(
-        self,
-        A0,
-        A1,
-        t,
-        style,
-        layout=TRS_LAYOUT,
-        shape=None,
-        ghosts=False,
-        scene=None,
-        show_readoff=False,
-    ):
+    def __init__(self, A0, A1, t, style, layout=TRS_LAYOUT, shape=None, ghosts=False,
+                 scene=None, show_readoff=False):  # fmt: skip
         s = self._start(style, layout, shape, scene)
         st = style
         self.p_lerp = s.add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
