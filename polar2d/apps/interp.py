@@ -45,7 +45,8 @@ class InterpExplorer(App):
         det of both ends and of both blends at t (spans of class ``p2-det-lerp`` and
         ``p2-det-polar``), theta_t and S_t (class ``p2-readout``).
     model : polar2d.scene.interp.InterpScene
-        Painted live on ``live.widget`` (class ``p2-interp-figure``).
+        The naive and the polar blend at t (with the det-over-t and stretch panels),
+        painted live on ``live.widget`` (class ``p2-interp-figure``).
     """
 
     name = "interp"
@@ -77,18 +78,12 @@ class InterpExplorer(App):
     def _layout(self):
         return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
-            W.HBox(
-                [self.play, self.t, self.ghosts],
-                layout=W.Layout(align_items="center", grid_gap="8px"),
-            ),
+            self._t_row(self.ghosts),
             self.readout,
             self.message,
             self.picture,
             self.hotkey_widget,
         ]
-
-    def summary(self):
-        return f"t = {self.model.t:.2f}"
 
     def _refresh(self):
         f = self.model

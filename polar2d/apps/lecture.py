@@ -17,7 +17,6 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import theta_slider
-from ..knob import knob_angle
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
@@ -140,21 +139,15 @@ class LectureDemo(App):
         self.model = LectureScene(M0, M1, step=self.theta.step)
 
     def _keys(self):
-        keymap = {
-            **self._t_keys(),
-            "ArrowUp": lambda: self.turn(5.0),
-            "ArrowDown": lambda: self.turn(-5.0),
-            "s": self.snap_to_atan2,
-            "r": self.reset,
-        }
+        keymap = {**self._t_keys(), **self._theta_keys(), "r": self.reset}
         for k, name in enumerate(list(PRESETS)[:9], start=1):
             keymap[str(k)] = lambda name=name: setattr(self.preset, "value", name)
         return keymap, LEGEND
 
     def _wire(self):
         self.on_change(self.preset, self._on_preset)
-        self.on_change(self.t, lambda t: self.apply(t=t))
-        self.on_change(self.theta, lambda degrees: self.apply(theta=np.radians(degrees)))
+        self._wire_t()
+        self._wire_theta()
         self.on_change(self.custom_m0, lambda _v: self.show_custom())
         self.on_change(self.custom_m1, lambda _v: self.show_custom())
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
@@ -210,9 +203,8 @@ class LectureDemo(App):
         self._show_custom_row(self.preset.value == CUSTOM)
 
     def snap_to_atan2(self):
-        star = float(np.degrees(knob_angle(self.M)))  # the slider keeps it exact
-        self.quietly(self.theta, star)
-        self.apply(theta=np.radians(star))
+        """S, or the Snap button: theta to theta* of M."""
+        self._snap_theta(self.M)
 
     def show_custom(self):
         """Use the typed M0 and M1 (a message, and nothing changes, if one is bad)."""

@@ -48,7 +48,8 @@ class TRSExplorer(App):
         The column-norm read-off of ``A1`` against its polar factors (class
         ``p2-readout``).
     model : polar2d.scene.trs.TRSScene
-        Painted live on ``live.widget`` (class ``p2-trs-figure``).
+        The F under both TRS blends at t and the straight path of the translation; painted
+        live on ``live.widget`` (class ``p2-trs-figure``).
     """
 
     name = "trs"
@@ -87,17 +88,11 @@ class TRSExplorer(App):
                 [self.start, self.matrix],
                 layout=W.Layout(align_items="flex-start", grid_gap="32px", flex_flow="row wrap"),
             ),
-            W.HBox(
-                [self.player.widget, self.t, self.ghosts],
-                layout=W.Layout(align_items="center", grid_gap="12px"),
-            ),
+            self._t_row(self.ghosts, gap="12px"),
             self.picture,
             self.hotkey_widget,
             self.readout,
         ]
-
-    def summary(self):
-        return f"t = {self.model.t:.2f}"
 
     def _css(self):
         # lower entry rows and no empty message lines: the whole app fits one screen

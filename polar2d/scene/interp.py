@@ -18,21 +18,19 @@ from .common import (
     BLEND_TS,
     UNIT_CIRCLE,
     BlendScene,
-    as_shape,
     collapse_kind,
     collapsed_text,
-    column_label_sides,
     det2,
     fmt,
     frame_of,
-    legend,
     nice_limit,
     shape_extent,
     shape_items,
     tick_step,
     titled_panel,
 )
-from .core import Arrow, Dots, Panel, Path, Scene, Text
+from .core import Arrow, Dots, Panel, Path, Text
+from .labels import column_label_sides, legend
 from .ticks import ticks
 
 __all__ = [
@@ -142,44 +140,22 @@ class InterpScene(BlendScene):
         What the naive blend squashes the F to at t ("point", "line" or None).
     """
 
-    def __init__(
-        self,
-        M0,
-        M1,
-        t,
-        style,
-        layout=INTERP_LAYOUT,
-        shape=None,
-        ghosts=False,
-        scene=None,
-        stretch=True,
-        handles=True,
-        show_lerp=True,
-        show_polar=True,
-    ):
-        self.style = style
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
-        self.shape = as_shape(shape)
-        s, st = self.scene, style
-        self.p_lerp = self.p_polar = self.p_det = self.p_stretch = None
-        if "lerp" in layout:
-            self.p_lerp = titled_panel(s, "lerp", layout, "lerp", "naive lerp: (1−t) M0 + t M1")
-            legend(
-                self.p_lerp,
-                [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
-                st.label,
-                y=-0.1,
-            )
-        if "polar" in layout:
-            self.p_polar = titled_panel(
-                s, "polar", layout, "polar", "polar: angle and S interpolated"
-            )
-            legend(
-                self.p_polar,
-                [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
-                st.label,
-                y=-0.1,
-            )
+    def __init__(self, M0, M1, t, style, layout=INTERP_LAYOUT, shape=None, ghosts=False,
+                 scene=None, stretch=True, handles=True, show_lerp=True,
+                 show_polar=True):  # fmt: skip
+        s = self._start(style, layout, shape, scene)
+        st = style
+        self.p_det = self.p_stretch = None
+        self.p_lerp = self._blend_panel(
+            "lerp",
+            "naive lerp: (1−t) M0 + t M1",
+            [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
+        )
+        self.p_polar = self._blend_panel(
+            "polar",
+            "polar: angle and S interpolated",
+            [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
+        )
         if "det" in layout:
             self.p_det = s.add(
                 "det",
@@ -204,12 +180,18 @@ class InterpScene(BlendScene):
         self.show_lerp, self.show_polar = bool(show_lerp), bool(show_polar)
         self.ghosts = bool(ghosts)
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
-        self.layout = layout
         self.t = float(t)
         self.M0 = self.M1 = None
         self._half = self._dlim = self._shalf = None
-        self.hold_limits = False  # True while a drag changes M1: the axes stay put
         self.update(M0=M0, M1=M1)
+
+    def _blend_panel(self, key, title, entries):
+        """The layout's panel ``key`` with its legend ``entries``; None where it has none."""
+        if key not in self.layout:
+            return None
+        panel = titled_panel(self.scene, key, self.layout, key, title)
+        legend(panel, entries, self.style.label, y=-0.1)
+        return panel
 
     # -- state (see BlendScene.update: compute first, commit last)
     FLAGS = ("ghosts", "show_lerp", "show_polar")

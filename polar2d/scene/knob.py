@@ -20,21 +20,19 @@ from ..rotation import rotation
 from ..shapes import circle
 from ..style import ROLE
 from .common import (
-    as_shape,
-    column_label_sides,
+    SceneModel,
+    factor_items,
+    finite_2x2,
     fmt,
     frame_of,
     knob_vector,
-    legend,
     nice_limit,
-    reference_scale,
-    rescaled_note,
-    shape_extent,
-    shape_items,
+    shape_reference,
     tick_step,
     wrap_degrees,
 )
 from .core import Arrow, Dots, Panel, Path, Text
+from .labels import column_label_sides, label_extent, label_side, legend, legend_row
 from .ticks import ticks
 
 __all__ = [
@@ -48,6 +46,7 @@ __all__ = [
 
 _GRID_DEG = np.linspace(-180.0, 180.0, 361)
 _CIRCLE = circle(361)
+_CURRENT = "● current θ"  # the residual panel's legend
 
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
 KNOB_LAYOUT = {
@@ -59,7 +58,7 @@ KNOB_LAYOUT = {
 }
 
 
-class KnobScene:
+class KnobScene(SceneModel):
     """The knob picture for matrix ``M`` at angle ``theta`` (radians).
 
     Parameters
@@ -96,37 +95,18 @@ class KnobScene:
     A : ndarray
         ``R(theta)^T M``, what the readouts show, and ``trace`` its trace; ``S`` the
         polar factor of M.
-    v : ndarray, shape (2,)
-        The knob vector ``(m11 + m22, m21 - m12)``: ``theta*`` is its direction.
     ref_scale : float
         1, or the power of ten that the F and R(theta) F are drawn at where M F is
         more than 100 times larger or smaller than the F (the panel says so). The
         axes are always M's own units, so a drag of a column tip means what it shows.
     """
 
-    def __init__(
-        self,
-        M,
-        theta,
-        style,
-        layout=KNOB_LAYOUT,
-        show_answer=True,
-        shape=None,
-        scene=None,
-        step=None,
-        show_curve=True,
-        show_vector=False,
-    ):
-        from .core import Scene
-
-        self.style = style
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+    def __init__(self, M, theta, style, layout=KNOB_LAYOUT, show_answer=True, shape=None,
+                 scene=None, step=None, show_curve=True, show_vector=False):  # fmt: skip
+        s = self._start(style, layout, shape, scene)
         self.show_answer = bool(show_answer)
         self.show_curve, self.show_vector = bool(show_curve), bool(show_vector)
         self.step = step  # the theta slider's step (degrees): the verdict follows it
-        self.layout = layout
-        self.shape = as_shape(shape)
-        s = self.scene
         self.p_shape = s.add(
             "knob_shape",
             Panel(layout["shape"], title=layout.get("title_shape", "F under M and under R(θ)")),
@@ -151,10 +131,9 @@ class KnobScene:
         self._half = None
         self._top = None
         self._circ = None
-        self.hold_limits = False  # True while a drag changes M: the axes stay put
         self.M = None
         self.theta = float(theta)
-        M = _as_matrix(M)
+        M = finite_2x2(M)
         st = style
         legend(
             self.p_shape,
@@ -163,19 +142,12 @@ class KnobScene:
             y=-0.1,
         )
         if self.p_res is not None:
-            legend(self.p_res, [("● current θ", ROLE["rot"])], st.label, y=-0.12)
+            legend(self.p_res, [(_CURRENT, ROLE["rot"])], st.label, y=-0.12)
         self.update(M=M)
 
     # -- state
+    STATE = ("M", "theta")
     FLAGS = ("show_answer", "show_curve", "show_vector")
-
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        return {
-            "M": self.M.copy(),
-            "theta": self.theta,
-            **{f: getattr(self, f) for f in self.FLAGS},
-        }
 
     def update(self, M=None, theta=None, **flags):
         """Move to a new ``M``, ``theta`` (radians) or flags (``show_answer``,
@@ -187,16 +159,9 @@ class KnobScene:
         unknown = set(flags) - set(self.FLAGS)
         if unknown:
             raise TypeError(f"unknown flag {sorted(unknown)}; the flags are {self.FLAGS}")
-        M = self.M if M is None else _as_matrix(M)
+        M = self.M if M is None else finite_2x2(M)
         theta = self.theta if theta is None else float(theta)
-        new = self._compute(M, theta)
-        self.__dict__.update(new)
-        for f, on in flags.items():
-            if on is not None:
-                setattr(self, f, bool(on))
-        self._fit_axes()
-        self._build_live()
-        return self
+        return self._commit(self._compute(M, theta), flags)
 
     def set_matrix(self, M):
         return self.update(M=M)
@@ -207,17 +172,11 @@ class KnobScene:
     def set_show_answer(self, on=True):
         return self.update(show_answer=on)
 
-    def release_limits(self):
-        """After a drag: fit the axes to M again."""
-        self.hold_limits = False
-        self.update()
-
     def _compute(self, M, theta):
         """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
         verdict = knob_verdict(M, theta, step=self.step)
         A = knob_matrix(M, theta)  # R(theta)^T M, the matrix the student reads
-        size, ref = shape_extent(self.shape, M), shape_extent(self.shape, np.eye(2))
-        ref_scale = reference_scale(size, ref)
+        size, ref, ref_scale = shape_reference(self.shape, M)
         v = knob_vector(M)
         v_norm = float(np.hypot(*v))
         return dict(
@@ -262,12 +221,8 @@ class KnobScene:
         st, M = self.style, self.M
         lw = st.lw
         a = self.p_shape
-        k = self.ref_scale  # 1 unless M F is far larger or smaller than the F
-        a.live[:] = shape_items(self.shape, k * np.eye(2), ROLE["ref"], st.lw_ref, fill_alpha=0.15)
-        a.live += shape_items(self.shape, M, ROLE["M"], lw, fill_alpha=0.35)
-        a.live += shape_items(self.shape, k * rotation(self.theta), ROLE["rot"], lw)
-        if k != 1.0:
-            a.live.append(rescaled_note("F, R(θ)F", k, st))
+        # the F and R(theta) F at ref_scale: 1 unless M F is far larger or smaller
+        a.live[:] = factor_items(self.shape, M, rotation(self.theta), self.ref_scale, "R(θ)F", st)
         # M's columns: where M sends e1 and e2 (drag their tips to change M)
         sides = column_label_sides(a.to_pixels(M.T))
         for j, name in enumerate(("Me₁", "Me₂")):
@@ -318,13 +273,8 @@ class KnobScene:
                     )
                 )  # fmt: skip
         if show:  # the legend of theta*'s marks, after the static one, when they are shown
-            w = r.rect[2]
-            x, y = 0.56 * st.label * (len("● current θ") + 1) / w + 0.06, -0.12
-            for text in ("◆ θ* = atan2", "◇ θ*±180°"):
-                if x + 0.56 * st.label * len(text) / w > 1.05:  # no room left: a new row
-                    x, y = 0.0, y - 1.3 * st.label / r.rect[3]
-                r.live.append(Text(x, y, text, ROLE["star"], st.label, va="top", frame=True))
-                x += 0.56 * st.label * (len(text) + 1) / w + 0.06
+            marks = [("◆ θ* = atan2", ROLE["star"]), ("◇ θ*±180°", ROLE["star"])]
+            r.live += legend_row(r, marks, st.label, y=-0.12, after=[_CURRENT], right=1.05)
         r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
         if self.degenerate and self.show_curve:
             r.live.append(
@@ -406,57 +356,6 @@ class KnobScene:
 
 #: the length of the current-theta arrow on the unit circle (theta*'s reaches the circle)
 THETA_ARROW = 0.72
-
-
-def label_extent(panel, x, text, size, ha, dx):
-    """The pixel x extent of a label placed by :func:`label_side` (an estimate: 0.56 of
-    the size per character, as the legends measure text)."""
-    px = float(panel.to_pixels([x, 0.0])[0]) + dx
-    w = 0.56 * size * len(text)
-    return {"center": (px - 0.5 * w, px + 0.5 * w), "left": (px, px + w), "right": (px - w, px)}[
-        ha
-    ]
-
-
-def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0, taken=()):
-    """``(ha, dx)`` for a label over data x ``x`` of ``panel`` that keeps clear of the
-    vertical line at data x ``avoid`` (the current theta), of the pixel extents
-    ``taken`` by other labels, and inside the panel.
-
-    Centred over its mark if it can be, else beside it, else just past the line (on
-    the side that has room): the nearest place to the mark that is clear.
-    """
-    px = float(panel.to_pixels([x, 0.0])[0])
-    line = float(panel.to_pixels([avoid, 0.0])[0])
-    left, _, width, _ = panel.rect
-    clear = 0.5 * lw + 4.0
-    candidates = [
-        ("center", 0.0),
-        ("left", gap),
-        ("right", -gap),
-        ("left", max(gap, line + clear + gap - px)),  # all of it right of the line
-        ("right", min(-gap, line - clear - gap - px)),  # all of it left of the line
-    ]
-    free = []
-    for ha, dx in candidates:
-        x0, x1 = label_extent(panel, x, text, size, ha, dx)
-        inside = x0 >= left and x1 <= left + width
-        crosses = x0 - clear < line < x1 + clear
-        meets = any(x0 < b + gap and a - gap < x1 for a, b in taken)
-        if inside and not crosses and not meets:
-            toward = (ha == "left") == (line > px)  # on the line's side of the mark
-            free.append((abs(dx), toward, ha, dx))
-    if not free:
-        return "center", 0.0
-    *_, ha, dx = min(free, key=lambda c: c[:2])
-    return ha, float(dx)
-
-
-def _as_matrix(M):
-    M = np.array(M, dtype=float)
-    if M.shape != (2, 2) or not np.isfinite(M).all():
-        raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
-    return M
 
 
 VERDICTS = {
