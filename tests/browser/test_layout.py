@@ -198,10 +198,15 @@ def window_page(browser, lab_server):
             pass
 
 
-def open_case(page, lab_server, case):
-    """Write the case's notebook into the server's folder, run it; the app's root."""
+def open_case(page, lab_server, case, tag=""):
+    """Write the case's notebook into the server's folder, run it; the app's root.
+
+    ``tag`` names a notebook (and so a Lab workspace) of the test's own: opened again
+    after the 200 % zoom test opened it, the view3d notebook never showed an idle kernel
+    (CI, and the two tests run in that order).
+    """
     source, action = CASES[case]
-    notebook = f"zz_layout_{case}.ipynb"
+    notebook = f"zz_layout_{case}{tag}.ipynb"
     path = lab_server.root / notebook
     if not path.exists():
         harness.write_notebook(path, ["from polar2d.apps import APPS", f"app = {source}\napp"])
@@ -348,7 +353,7 @@ def test_orbit_the_3d_view_in_lab(window_page, lab_server, shots):
     """Issue 16.11: drag on the 3D view's picture, or press J/L and I/K over it, and the
     view turns; R turns it back (the view angle is the model's state)."""
     page = window_page()
-    app = open_case(page, lab_server, "view3d")
+    app = open_case(page, lab_server, "view3d", tag="_orbit")
     canvas = app.locator("canvas.p2-canvas").first
     start = harness.wait_pixels_stable(canvas)
     # a drag across the polar panel (picture pixels of the 1600 x 700 canvas)
