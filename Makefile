@@ -64,9 +64,13 @@ test: $(VENV)/.installed-test
 # in pyproject.toml: slow, browser, notebook, site) are left to make test.  One worker a
 # core (pytest-xdist).
 CHECK_MARKERS := not slow and not browser and not notebook and not site
+# check keeps bytecode (a shell with PYTHONDONTWRITEBYTECODE set recompiles every test
+# module and pytest rewrites its asserts again on each run: ~10 s) and leaves nbval's
+# plugin unloaded (it imports the notebook stack, ~7 s, for tests check does not run)
 check: $(VENV)/.installed-test
 	$(LINT)
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q -n auto -m "$(CHECK_MARKERS)"
+	PYTHONDONTWRITEBYTECODE= MPLBACKEND=Agg $(BIN)/python -m pytest -q -n auto -p no:nbval \
+		-m "$(CHECK_MARKERS)"
 
 # Voila does not print its token, so make one and print the address to open.
 # The token goes to Voila in the environment (JUPYTER_TOKEN, which jupyter_server's

@@ -20,9 +20,9 @@ about any of these finds its items.
   that preset when pressed.
 """
 
+import json
 import re
-
-import nbformat
+from pathlib import Path
 
 from polar2d.presets import PRESETS
 from polar2d.style import COLORS, ROLE
@@ -280,8 +280,31 @@ def _check_sentence(name, app, seen, keys, s, colours, styles, counts, key_list)
     return out
 
 
+class _Node(dict):
+    """A notebook's JSON object with attribute access, as nbformat gives it."""
+
+    def __getattr__(self, key):
+        try:
+            return self[key]
+        except KeyError:
+            raise AttributeError(key) from None
+
+    def __setattr__(self, key, value):
+        self[key] = value
+
+
 def read(path):
-    return nbformat.read(path, as_version=4)
+    """The lesson at ``path`` (nbformat 4), its cells' sources joined into one string.
+
+    Plain JSON, not nbformat: importing nbformat imports jsonschema, whose URI format
+    checks compile their grammars at import (about 5 s, for each pytest worker).
+    """
+    nb = json.loads(Path(path).read_text(encoding="utf-8"), object_hook=_Node)
+    assert nb.nbformat == 4, f"{path}: nbformat {nb.nbformat}"
+    for cell in nb.cells:
+        if isinstance(cell.source, list):
+            cell.source = "".join(cell.source)
+    return nb
 
 
 def all_problems(paths):

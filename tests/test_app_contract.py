@@ -195,10 +195,12 @@ def fail_once_after(real_update):
     return update, failed
 
 
-@pytest.mark.parametrize("name", [n for n in NAMES if a_matrix_input(make(n)) is not None])
+@pytest.mark.parametrize("name", NAMES)
 def test_a_refused_matrix_keeps_the_boxes_on_the_last_good_matrix(name, monkeypatch):
     app = make(name)
     box = a_matrix_input(app)
+    if box is None:
+        pytest.skip(f"{name} has no typed matrix")
     good, state, pic = box.value, app.state(), picture(app)
     shown = [e.value for e in box.entries]
     update, failed = fail_once_after(app.model.update)

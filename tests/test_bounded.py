@@ -131,6 +131,7 @@ def test_every_registered_app_has_its_extremes():
     assert all(hasattr(child, f"steps_{name}") for name in APPS)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(APPS))
 def test_the_extremes_of_every_input_draw_in_bounded_time(name):
     result = run_app(name)
@@ -163,6 +164,7 @@ def test_the_extremes_of_every_input_draw_in_bounded_time(name):
         assert all(s["messages"] == [] for s in steps)
 
 
+@pytest.mark.slow
 def test_drags_to_the_corner_grow_the_matrix_until_the_input_refuses_it():
     """Four drags from 5e5: the axes refit after each, and the entry beyond 1e6 is refused."""
     result = run_app("knob")
@@ -184,6 +186,7 @@ CLI_CASES = {
 FRAMES = 5
 
 
+@pytest.mark.slow
 def test_the_command_line_draws_its_extremes_in_the_usual_time_a_frame(tmp_path):
     per_frame = {}
     for k, (name, args) in enumerate(CLI_CASES.items()):

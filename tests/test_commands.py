@@ -39,7 +39,8 @@ def dry_run(target):
 
 
 def pytest_line(target):
-    return next(ln for ln in dry_run(target).splitlines() if " -m pytest" in ln)
+    text = dry_run(target).replace("\\\n", " ")  # join continued lines
+    return next(ln for ln in text.splitlines() if " -m pytest" in ln)
 
 
 # markers of tests that make check does run (none so far)
@@ -53,7 +54,8 @@ def registered_markers():
 
 def test_check_leaves_out_the_slow_kinds_and_test_runs_all():
     line = pytest_line("check")
-    selection = shlex.split(line)[shlex.split(line).index("-m", 3) + 1]
+    tokens = shlex.split(line)
+    selection = tokens[tokens.index("-m", tokens.index("pytest")) + 1]
     left_out = set(re.findall(r"not (\w+)", selection))
     # every marker pyproject.toml registers names a slow kind, which make check leaves out
     assert left_out == registered_markers() - QUICK_MARKERS

@@ -28,9 +28,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-import nbformat
 import numpy as np
 import pytest
+
+from .lazy import lazy_import
+
+nbformat = lazy_import("nbformat")
+
 
 ROOT = Path(__file__).resolve().parents[1]
 COURSE = ROOT / "course"

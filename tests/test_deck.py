@@ -51,6 +51,7 @@ def test_eight_scenes_in_the_order_of_the_notes(app):
     assert APPS["deck"] is type(app) and widgets.deck is deck
 
 
+@pytest.mark.slow
 def test_every_text_is_readable_from_the_back(app):
     """Every Text item of every scene at every step, and every tick label, axis label
     and title (painted from the style), is at least 3.5 % of the picture's height."""
@@ -82,6 +83,7 @@ def test_at_most_three_panels_per_scene(app):
         assert 1 <= len(panels) <= 3, (slide.name, panels)
 
 
+@pytest.mark.slow
 def test_no_text_leaves_the_picture(app):
     """Painted by matplotlib, every text lies inside the 1920 x 1000 picture."""
     W, H = DECK_SIZE

@@ -20,6 +20,7 @@ bench_memory = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(bench_memory)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(APPS))
 def test_memory_stays_flat_while_an_app_steps(name):
     row = bench_memory.measure(name, steps=300, warmup=100, checkpoints=3)

@@ -11,10 +11,13 @@ Any cell that raises fails its notebook.
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-import nbformat
 import pytest
 
+from .lazy import lazy_import
 from .test_notebooks_clean import ALL, NB_DIR, _is_checked, load_expected, run_nbval
+
+nbformat = lazy_import("nbformat")
+
 
 pytestmark = pytest.mark.notebook  # fresh kernels: make test runs these, make check not
 

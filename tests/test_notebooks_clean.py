@@ -52,8 +52,12 @@ import subprocess
 import sys
 from pathlib import Path
 
-import nbformat
 import pytest
+
+from .lazy import lazy_import
+
+nbformat = lazy_import("nbformat")
+
 
 ROOT = Path(__file__).resolve().parents[1]
 NB_DIR = ROOT / "notebooks"

@@ -7,6 +7,7 @@ colours, widths, dashes, marker sizes and clips. ``tests/browser/test_painters.p
 compares the pixels of the same scenes painted in Chromium.
 """
 
+import functools
 import warnings
 from types import SimpleNamespace
 
@@ -24,16 +25,16 @@ from polar2d.style import NOTEBOOK
 from .painted import canvas_marks, commands, painter_differences, record, same_marks
 
 
-def _app_states():
-    """``(id, scene)``: every registered app as built and halfway along its sweep."""
-    for name, cls in APPS.items():
-        app = cls()
-        yield f"{name}-built", app.model.scene
+def _app_scene(name, along):
+    """The scene of app ``name`` as built, or (``along``) at the middle frame of its sweep."""
+    app = APPS[name]()
+    if along:
         frames = app.sweep_frames(3)
-        if len(frames) > 1:
-            app = cls()
-            assert app.apply(**frames[1][1])
-            yield f"{name}-{frames[1][0]}", app.model.scene
+        if len(frames) < 2:
+            pytest.skip(f"{name} sweeps nothing (one frame: {frames[0][0]})")
+        app = APPS[name]()
+        assert app.apply(**frames[1][1])
+    return app.model.scene
 
 
 def every_kind_of_item():
@@ -60,13 +61,23 @@ def every_kind_of_item():
     return s
 
 
-STATES = dict(_app_states())
-STATES["every-kind-of-item"] = every_kind_of_item()
+# every registered app as built and halfway along its sweep, and one scene of every kind
+# of item; built when a test first asks (not while pytest collects)
+STATES = [f"{name}-{when}" for name in APPS for when in ("built", "along")]
+STATES.append("every-kind-of-item")
 
 
-@pytest.mark.parametrize("state", list(STATES))
+@functools.cache
+def scene_of(state):
+    if state == "every-kind-of-item":
+        return every_kind_of_item()
+    name, when = state.rsplit("-", 1)
+    return _app_scene(name, when == "along")
+
+
+@pytest.mark.parametrize("state", STATES)
 def test_both_painters_make_the_same_marks(state):
-    scene = STATES[state]
+    scene = scene_of(state)
     assert len(primitives(scene, "live")) > 5
     assert painter_differences(scene) == []
 
@@ -83,7 +94,7 @@ def _live_marks(scene):
 @pytest.mark.parametrize("state", ["knob-built", "lecture-built", "every-kind-of-item"])
 def test_a_whole_paint_makes_the_marks_of_its_primitives(state):
     """The pen's remembered styles (sent once, across clips) change nothing drawn."""
-    scene = STATES[state]
+    scene = scene_of(state)
     one_by_one = []
     c = ipc.Canvas(width=scene.width, height=scene.height)
     for p in primitives(scene, "live"):
@@ -107,21 +118,21 @@ def test_a_painter_that_resolves_a_default_itself_is_caught(monkeypatch):
         return line
 
     monkeypatch.setattr(mpl, "_SHAPES", {**mpl._SHAPES, "dots": old_dots})
-    problems = painter_differences(STATES["every-kind-of-item"])
+    problems = painter_differences(scene_of("every-kind-of-item"))
     assert len(problems) == 1 and "Marks" in problems[0] and "1 marks against 2" in problems[0]
 
 
 def test_a_diamond_of_another_size_is_caught(monkeypatch):
     """The old matplotlib painter drew diamonds with their tips at 1.77 r, not 1.25 r."""
     monkeypatch.setitem(mpl._MARKER_SIZE, "D", 2.5 * mpl._PT / 1.25)
-    problems = painter_differences(STATES["knob-built"])
+    problems = painter_differences(scene_of("knob-built"))
     assert problems and all("Marks" in p and "shape" in p for p in problems)
 
 
 def test_a_missing_item_is_caught(monkeypatch):
     monkeypatch.setitem(canvas_paint._PAINT, "text", lambda c, pen, p: None)
-    problems = painter_differences(STATES["interp-built"])
-    texts = [p for p in primitives(STATES["interp-built"], "live") if p.kind == "text"]
+    problems = painter_differences(scene_of("interp-built"))
+    texts = [p for p in primitives(scene_of("interp-built"), "live") if p.kind == "text"]
     assert len(problems) == len(texts) > 3
 
 
@@ -159,7 +170,7 @@ def test_changed_private_pieces_fall_back_to_the_public_api_with_one_warning(bro
 
 
 def test_the_public_api_sends_the_same_commands_as_the_fast_path():
-    scene = STATES["every-kind-of-item"]
+    scene = scene_of("every-kind-of-item")
     prims = primitives(scene, "live")
     c = ipc.Canvas(width=scene.width, height=scene.height)
     sent = []

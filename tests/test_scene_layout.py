@@ -106,6 +106,7 @@ def states(name):
             yield f"view {az}, {el}", app
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", NOTEBOOK_APPS)
 def test_no_text_cut_off_or_overlapping(name):
     problems = []

@@ -90,6 +90,7 @@ def test_an_app_with_save_html_gets_its_page_framed(tmp_path):
     assert not re.search(r"(src|href)=\"https?:", html)
 
 
+@pytest.mark.slow
 def test_every_lesson_app_is_framed_from_its_own_save_html(tmp_path):
     from polar2d.widgets import interp_explorer
 

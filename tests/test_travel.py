@@ -14,11 +14,14 @@ import json
 import re
 from pathlib import Path
 
-import nbformat
 import pytest
-from nbclient import NotebookClient
 
+from .lazy import lazy_import
 from .test_notebooks_clean import ALL, NB_DIR
+
+nbformat = lazy_import("nbformat")
+nbclient = lazy_import("nbclient")
+
 
 ROOT = Path(__file__).resolve().parents[1]
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
@@ -33,7 +36,8 @@ def executed(tmp_path_factory):
     out = {}
     for name in ALL:
         nb = nbformat.read(NB_DIR / name, as_version=4)
-        NotebookClient(nb, timeout=300, resources={"metadata": {"path": str(work)}}).execute()
+        resources = {"metadata": {"path": str(work)}}
+        nbclient.NotebookClient(nb, timeout=300, resources=resources).execute()
         out[name] = nb
     return out
 
