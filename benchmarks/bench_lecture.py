@@ -39,6 +39,7 @@ Run: ``.venv/bin/python benchmarks/bench_lecture.py [--n-moves 30] [--deck-moves
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import statistics
 import sys
@@ -186,7 +187,11 @@ def measure(
         "voila", Path("/nonexistent"), notebook=OURS_NB, extra={OURS_NB: OURS_CELLS}
     )
     floor = harness.Server(
-        "voila", Path("/nonexistent"), notebook=FLOOR_NB, extra={FLOOR_NB: B.FLOOR_CELLS}
+        "voila",
+        Path("/nonexistent"),
+        notebook=FLOOR_NB,
+        extra={FLOOR_NB: B.FLOOR_CELLS},
+        flags=floor_flags(),
     )
     deck = harness.Server(
         "voila", Path("/nonexistent"), notebook=DECK_NB, extra={DECK_NB: DECK_CELLS}
@@ -353,6 +358,17 @@ def _sizes(text: str):
         w, h, *s = part.lower().split("x")
         out.append((int(w), int(h), float(s[0]) if s else 1))
     return tuple(out)
+
+
+def floor_flags() -> tuple[str, ...]:
+    """The floor's Voila flags: the allowlist of ``etc/voila.json`` and ipympl's extension.
+
+    ``make demo`` loads only the slide's lab extensions; the floor is an ipympl figure,
+    which draws nothing without ``jupyter-matplotlib``.
+    """
+    conf = json.loads((harness.VOILA_CONFIG / "voila.json").read_text(encoding="utf-8"))
+    allow = [*conf["VoilaConfiguration"]["extension_allowlist"], "jupyter-matplotlib"]
+    return (f"--VoilaConfiguration.extension_allowlist={json.dumps(allow)}",)
 
 
 def main(argv: list[str] | None = None) -> int:
