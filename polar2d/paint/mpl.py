@@ -85,12 +85,21 @@ def _axes_for(fig, scene, panel):
     return ax
 
 
+def figsize(scene):
+    """The scene's size in inches at :data:`DPI`, never a hair short of its pixels.
+
+    820 / 100 * 100 is 819.99...: matplotlib before 3.11 truncates that to 819 rows
+    (3.11 rounds), so the size is nudged up to the next float.
+    """
+    return tuple(float(np.nextafter(n / DPI, np.inf)) for n in (scene.width, scene.height))
+
+
 def figure(scene, live=False):
     """A new figure (Agg canvas, outside pyplot) with the axes and the static items.
 
     With ``live=True`` the live items are painted too (the whole current picture).
     """
-    fig = Figure(figsize=(scene.width / DPI, scene.height / DPI), dpi=DPI)
+    fig = Figure(figsize=figsize(scene), dpi=DPI)
     _Canvas(fig)
     fig.patch.set_facecolor(scene.background)
     for panel in scene.panels.values():
@@ -288,7 +297,7 @@ class FramePainter:
     def __init__(self, scene, scale=1.0):
         self.scene, self.dpi = scene, DPI * float(scale)
         self._key = self._background = None
-        self._live = Figure(figsize=(scene.width / DPI, scene.height / DPI), dpi=self.dpi)
+        self._live = Figure(figsize=figsize(scene), dpi=self.dpi)
         _Canvas(self._live)
         self._live.patch.set_alpha(0.0)
         ov = self._live.add_axes([0, 0, 1, 1])
