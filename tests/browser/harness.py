@@ -362,6 +362,20 @@ class Server:
         self.cleanup()
 
 
+def screen_page(browser, width: int, height: int, scale: float = 1, timeout: float = 30_000):
+    """A page in a browser context of its own at one screen: ``(context, page, console)``.
+
+    ``width`` x ``height`` CSS px at ``device_scale_factor=scale``; ``timeout`` (ms) is the
+    page's default; ``console`` is a :class:`ConsoleLog` of the page.
+    """
+    context = browser.new_context(
+        viewport={"width": width, "height": height}, device_scale_factor=scale
+    )
+    page = context.new_page()
+    page.set_default_timeout(timeout)
+    return context, page, ConsoleLog(page)
+
+
 def open_voila(page, server: Server, timeout: float = 90_000) -> None:
     """Open the Voilà app and wait until its figures are drawn and no cell is running."""
     page.goto(server.url("/"), wait_until="domcontentloaded")

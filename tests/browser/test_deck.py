@@ -67,12 +67,7 @@ class Deck:
 
     def __init__(self, browser, server, width, height, scale=1):
         self.name = f"{width}x{height}" + (f"@{scale}" if scale != 1 else "")
-        self.context = browser.new_context(
-            viewport={"width": width, "height": height}, device_scale_factor=scale
-        )
-        self.page = self.context.new_page()
-        self.page.set_default_timeout(30_000)
-        self.console = harness.ConsoleLog(self.page)
+        self.context, self.page, self.console = harness.screen_page(browser, width, height, scale)
         t0 = time.perf_counter()
         harness.open_voila(self.page, server)
         self.canvas = self.page.locator(CANVAS).first

@@ -52,12 +52,7 @@ class Demo:
     def __init__(self, browser, server, screen: str, size: tuple | None = None):
         width, height, scale = SCREENS[screen] if size is None else size
         self.screen = screen
-        self.context = browser.new_context(
-            viewport={"width": width, "height": height}, device_scale_factor=scale
-        )
-        self.page = self.context.new_page()
-        self.page.set_default_timeout(30_000)
-        self.console = harness.ConsoleLog(self.page)
+        self.context, self.page, self.console = harness.screen_page(browser, width, height, scale)
         t0 = time.perf_counter()
         harness.open_voila(self.page, server)
         self.opened_in = time.perf_counter() - t0
