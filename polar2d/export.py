@@ -306,14 +306,14 @@ def _app_frames(app, steps, scale=APP_PAGE_SCALE):
 
     from polar2d.paint import mpl
 
-    model, good = app.model, app.model.state()
+    model, good = app.model, app.model.frame
     painter = mpl.FramePainter(model.scene, scale)
     try:
         for changes in steps:
             model.update(**changes)
             yield Image.fromarray(painter.frame(), "RGB")
     finally:
-        model.update(**good)
+        model.commit(good)  # the frame shown before: assignments, no maths
 
 
 @contextlib.contextmanager

@@ -24,6 +24,7 @@ __all__ = [
     "det2",
     "singular_ratio",
     "singular_kind",
+    "is_singular",
     "SINGULAR_RTOL",
     "SQUARE_SAFE_MIN",
     "SQUARE_SAFE_MAX",
@@ -225,3 +226,35 @@ def singular_kind(M: npt.ArrayLike, size: float | None = None) -> Kind | np.ndar
             zero = zero | (np.ldexp(sigma1, e) <= SINGULAR_RTOL * size)
     kind = np.where(zero, "zero", np.where(ratio <= SINGULAR_RTOL, "singular", "regular"))
     return kind if kind.ndim else cast(Kind, str(kind))
+
+
+def is_singular(M: npt.ArrayLike) -> bool | np.ndarray:
+    """True where the square matrices `M` (any size) are singular, in the one sense.
+
+    Parameters
+    ----------
+    M : array_like, shape (..., n, n)
+        Linear maps of any dimension (a 3x3 is a map of space here, not an affine
+        matrix of the plane as in :func:`singular_kind`).
+
+    Returns
+    -------
+    bool or ndarray of bool, shape (...)
+        ``sigma_n <= SINGULAR_RTOL * sigma_1`` (the zero matrix too): what
+        :func:`singular_kind` calls ``"singular"`` or ``"zero"`` for a 2x2.
+
+    Examples
+    --------
+    >>> is_singular([[1, 2], [2, 4]]), is_singular(np.diag([1.0, 1e-9, 1.0]))
+    (True, True)
+    >>> is_singular(np.diag([1e-200, 1e-200, 1e-200])), is_singular(np.zeros((3, 3)))
+    (False, True)
+    """
+    M = as_matrix(M, "M")
+    if M.shape[-1] == 2:
+        out = _sigma1_and_ratio(M)[1] <= SINGULAR_RTOL
+    else:
+        Ms, _ = pow2_scaled(M)  # the same ratio, and nothing overflows in the SVD
+        sv = np.linalg.svd(Ms, compute_uv=False)
+        out = sv[..., -1] <= SINGULAR_RTOL * sv[..., 0]
+    return out if np.ndim(out) else bool(out)

@@ -244,14 +244,14 @@ def test_a_failed_pair_leaves_every_scene_as_it_was(monkeypatch):
     d = deck()
     before = [s.state() for s in d.model.slides]
     fourth = d.model.slides[3]
-    real = fourth.model.update
+    real = fourth.model.prepare
 
-    def boom(**changes):
+    def boom(base=None, **changes):
         if changes.get("M1") is not None:
             raise RuntimeError("injected failure")
-        return real(**changes)
+        return real(base, **changes)
 
-    monkeypatch.setattr(fourth.model, "update", boom)
+    monkeypatch.setattr(fourth.model, "prepare", boom)
     d.custom_m1.value = "0, -2; 2, 0"
     assert "injected failure" in d.message.value
     for s, state in zip(d.model.slides, before, strict=True):

@@ -20,14 +20,15 @@ REFUSED = np.array([[3.0, 0.0], [0.0, 3.0]])  # a fine matrix; the injected fail
 
 
 def fail_on(half, M):
-    """Make ``half`` (the slide's knob or interp scene) fail to draw matrix ``M``."""
+    """Make ``half`` (the slide's knob or interp scene) fail to draw matrix ``M``: its
+    items fail to build, after its numbers are computed."""
     build = half._build_live
 
-    def failing():
-        ends = [getattr(half, n, None) for n in ("M", "M1")]
+    def failing(state, numbers, fit, panels):
+        ends = [getattr(state, n, None) for n in ("M", "M1")]
         if any(e is not None and np.allclose(e, M) for e in ends):
             raise MemoryError("injected: Unable to allocate 33.4 GiB")
-        return build()
+        return build(state, numbers, fit, panels)
 
     half._build_live = failing
 

@@ -230,12 +230,12 @@ def check_deck(app):
     assert f"{slide.number} / {slide.count}" in caption, caption
     if getattr(m, "p_res", None) is not None:  # the knob's residual panel
         check_knob_picture(m)
-    elif getattr(m, "M_polar", None) is not None and getattr(m, "p_polar", None) is not None:
-        if getattr(m, "p_lerp", None) is not None:
-            check_blend_picture(m, m.p_lerp, m.p_polar)
     elif hasattr(m, "det_polar") and hasattr(m, "solid"):  # the 3D scene
         dets = re.findall(r"det = " + NUM, painted(m.scene))
         agree(dets, [m.det_lerp, m.det_polar])
+    elif getattr(m, "M_polar", None) is not None and getattr(m, "p_polar", None) is not None:
+        if getattr(m, "p_lerp", None) is not None:
+            check_blend_picture(m, m.p_lerp, m.p_polar)
 
 
 CHECKS = {

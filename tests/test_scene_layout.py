@@ -205,11 +205,11 @@ def test_theta_arc_lies_around_the_F(preset, t):
     arcs = [it for it in f.p_polar.live if isinstance(it, Path) and it.color == ROLE["stretch"]]
     arc = max(arcs, key=lambda it: len(it.points))
     r = np.hypot(*arc.points.T)
-    assert_allclose(r, ARC_RADIUS * f._half)
+    assert_allclose(r, ARC_RADIUS * f.half)
     F = MplPath(shapes.transform(f.M_polar, shapes.letter_f()))
     under = F.contains_points(arc.points)
     assert under.mean() < 0.15, under.mean()  # around the F, not under it
-    assert r[0] > 0.8 * f._half  # and not tiny
+    assert r[0] > 0.8 * f.half  # and not tiny
     assert np.degrees(np.arctan2(*arc.points[-1][::-1])) == pytest.approx(
         np.degrees(f.theta_t), abs=1e-6
     )

@@ -12,11 +12,11 @@ fixed order (a template method); a subclass fills in the hooks:
    and ``self.hotkey_widget``;
 5. :meth:`App._refresh` -- the readouts, read from ``self.model``.
 
-:meth:`App.apply` is the one way the state changes: the model updates (it computes
-first and commits last), the readouts follow, the canvas paints. When anything fails
-on the way, the model, the readouts and every input go back to the last good state and
-the message line says so: the picture, the numbers and the inputs always describe one
-state.
+:meth:`App.apply` is the one way the state changes: the model updates (all or
+nothing: it builds its whole next frame, then shows it), the readouts follow, the
+canvas paints. When anything fails on the way, the app shows its last good frame again
+(model, readouts and every input) and the message line says so: the picture, the
+numbers and the inputs always describe one state.
 
 Every app shows itself three ways from its one scene: live on the canvas; as a PNG in
 its display bundle, beside a one-line ``text/plain`` (GitHub, nbconvert, a book, a
@@ -182,8 +182,11 @@ class App(AppPieces, W.VBox):
     def apply(self, **changes):
         """Change the state: the model computes, the readouts follow, the canvas paints.
 
-        On any failure everything goes back to the last good state (model, readouts,
-        inputs) and the message line says what went wrong. Returns True on success.
+        The model's update is all or nothing (it builds its whole next frame before it
+        shows it: :mod:`polar2d.scene.model`). When the update or the readouts fail,
+        the app shows its last good frame again -- model, readouts and inputs; no maths
+        is done on the way back -- and the message line says what went wrong. Returns
+        True on success.
         """
         try:
             self.model.update(**changes)
@@ -213,11 +216,20 @@ class App(AppPieces, W.VBox):
         return self.model.state()
 
     def _snapshot(self):
-        return self.state(), [read() for _, read, _ in self._inputs]
+        """The frame the model shows and the value of every input: what going back
+        puts back."""
+        return self.model.frame, [read() for _, read, _ in self._inputs]
+
+    def _keep_good(self):
+        """The model changed outside :meth:`apply` (a drag let go refits the axes):
+        this is the last good state now."""
+        self._good = self._snapshot()
 
     def _restore(self, snap):
-        state, values = snap
-        self.model.update(**state)
+        """Show the snapshot ``snap`` again: the model's frame (assignments, no maths),
+        the readouts from it, and the inputs' values."""
+        frame, values = snap
+        self.model.commit(frame)
         self._refresh()
         self._quiet += 1
         try:

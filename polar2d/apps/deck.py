@@ -204,12 +204,12 @@ class Deck(App):
         return jobs
 
     def _keep_picture(self, slide, change):
-        before = slide.state()
+        before = slide.frame
         try:
             slide.update(**change)
             self.live.keep(slide.scene)
         finally:
-            slide.update(**before)
+            slide.commit(before)  # the frame shown before: assignments, no maths
 
     def _refresh(self):
         s, state = self.model.slide, self.model.slide.model.state()

@@ -160,7 +160,7 @@ class LectureDemo(App):
             lambda: self.M,
             self.guard(self._dragged),
             scenes=[self.model.knob, self.model.interp],
-            released=self.guard(lambda: self._show_custom_row(self.preset.value == CUSTOM)),
+            released=self.guard(self._released),
         )
 
     def _layout(self):
@@ -237,6 +237,12 @@ class LectureDemo(App):
             self.quietly(self.custom_m1, _text(M))
             self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M
             # (its entry row opens when the button is let go)
+
+    def _released(self):
+        """The drag is let go: the axes fit M1 again (the last good state now), and the
+        entry row opens when the menu says custom."""
+        self._keep_good()
+        self._show_custom_row(self.preset.value == CUSTOM)
 
     def _show_custom_row(self, on):
         self.custom.layout.display = "flex" if on else "none"

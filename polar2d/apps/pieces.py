@@ -112,4 +112,5 @@ class AppPieces:
             lambda: matrix_input.value,
             self.guard(matrix_input.set_value),
             scenes=[self.model],
+            released=self._keep_good,
         )

@@ -1,19 +1,19 @@
 """Pieces that several scenes use: shapes as items, limits, number formats.
 
 Legends and labels are in :mod:`polar2d.scene.labels` (``legend`` and
-``column_label_sides`` are imported here too).
+``column_label_sides`` are imported here too). The scene models' base is in
+:mod:`polar2d.scene.model`, the blends' in :mod:`polar2d.scene.blend`.
 """
 
 import numpy as np
 
 from .. import shapes
-from ..interpolate import lerp
 from ..knob import knob_vector
 from ..linalg2 import det2 as _det2
 from ..linalg2 import singular_kind
 from ..rotation import wrap_angle
 from ..style import ROLE
-from .core import Panel, Path, Poly, Scene, Text
+from .core import Path, Poly, Text
 from .labels import column_label_sides, legend
 from .ticks import nice_limit, reference_scale, rescaled_text, short_number, tick_step
 
@@ -32,8 +32,6 @@ __all__ = [
     "collapse_kind",
     "knob_vector",
     "UNIT_CIRCLE",
-    "SceneModel",
-    "BlendScene",
     "matrix_text",
 ]
 
@@ -189,11 +187,6 @@ def frame_of(panel, px, py):
     return (px - x) / w, 1.0 - (py - y) / h
 
 
-def titled_panel(scene, name, layout, key, title, **kw):
-    """Add panel ``name`` at ``layout[key]``, titled ``layout["title_" + key]`` or ``title``."""
-    return scene.add(name, Panel(layout[key], title=layout.get("title_" + key, title), **kw))
-
-
 def collapsed_text(x, y, kind, style):
     """The bold label over where a blend squashed the F (``kind`` "point" or "line")."""
     word = "collapsed to a point" if kind == "point" else "collapsed onto a line"
@@ -208,133 +201,6 @@ def collapsed_text(x, y, kind, style):
         bold=True,
         offset=(0, 22),
     )
-
-
-class SceneModel:
-    """What every scene model shares: where it draws, its state, and how it changes.
-
-    :meth:`_start` keeps the style, the layout and the shape, and makes the scene (or
-    takes the caller's). The state is the attributes named by ``STATE`` and the on/off
-    flags named by ``FLAGS``. An ``update`` computes first and commits last: every new
-    number goes into a dict, and only then :meth:`_commit` keeps it with the flags,
-    fits the axes and builds the live items (a subclass's ``_fit_axes()`` and
-    ``_build_live()``, both from the kept attributes). When a computation fails,
-    nothing has been kept: the scene is as it was.
-    """
-
-    STATE = ("M",)
-    FLAGS = ()
-    hold_limits = False  # True while a drag changes a matrix: the axes stay put
-
-    def _start(self, style, layout, shape=None, scene=None):
-        """Keep ``style``, ``layout`` and ``shape``; the scene is ``scene`` or a new one."""
-        self.style, self.layout = style, layout
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
-        self.shape = as_shape(shape)
-        return self.scene
-
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        state = {k: getattr(self, k) for k in (*self.STATE, *self.FLAGS)}
-        return {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in state.items()}
-
-    def _commit(self, new, flags, fit=True):
-        """Keep the computed attributes ``new`` and the ``flags`` that are not None,
-        then fit the axes (``fit``) and build the live items."""
-        self.__dict__.update(new)
-        for f, on in flags.items():
-            if on is not None:
-                setattr(self, f, bool(on))
-        if fit:
-            self._fit_axes()
-        self._build_live()
-        return self
-
-    def release_limits(self):
-        """After a drag: fit the axes to the matrices again."""
-        self.hold_limits = False
-        self._fit_axes()
-        self._build_live()
-
-
-class BlendScene(SceneModel):
-    """What the two blend scenes (interpolation, TRS) share: the state and ``update``.
-
-    The state is the two ends (named by ``END_NAMES``), ``t`` and the on/off flags
-    named by ``FLAGS`` (``ghosts``, and what a scene can hide until it is revealed).
-    An update computes first and commits last: a subclass gives ``_as_end(E)`` and
-    ``_compute_ends(E0, E1)`` (a dict of new attributes, with ``keys``: the ends
-    factored once by :func:`polar2d.interpolate.polar_keys`), ``_fit_axes()`` and
-    ``_build_live()`` (both from the kept attributes); :meth:`_compute_t` reads the
-    blends at t off ``keys``.
-    When a computation fails, the scene is as it was.
-    """
-
-    END_NAMES = ("M0", "M1")
-    STATE = (*END_NAMES, "t")
-    FLAGS = ("ghosts",)
-
-    def update(self, t=None, **changes):
-        """Move to new ends, ``t`` or flags (``ghosts``...); None keeps what is there."""
-        flags = {f: changes.pop(f) for f in self.FLAGS if f in changes}
-        ends = changes
-        unknown = set(ends) - set(self.END_NAMES)
-        if unknown:
-            raise TypeError(
-                f"unknown end {sorted(unknown)}; the ends are {self.END_NAMES} "
-                f"and the flags {self.FLAGS}"
-            )
-        n0, n1 = self.END_NAMES
-        first = getattr(self, n0, None) is None
-        changed = first or any(ends.get(n) is not None for n in self.END_NAMES)
-        E0, E1 = (
-            self._as_end(ends[n]) if ends.get(n) is not None else getattr(self, n)
-            for n in self.END_NAMES
-        )
-        t = self.t if t is None else min(max(float(t), 0.0), 1.0)
-        new = self._compute_ends(E0, E1) if changed else {}
-        new.update(self._compute_t({**self.__dict__, **new}, E0, E1, t))
-        new.update({n0: E0, n1: E1, "t": t})
-        return self._commit(new, flags, fit=changed)
-
-    def _compute_t(self, attrs, E0, E1, t):
-        """The blends at ``t`` (``attrs`` holds the end quantities, new or kept)."""
-        keys = attrs["keys"]
-        M_lerp = lerp(E0, E1, t)
-        T_t, theta_t, S_t = keys.at(t)  # the parts the readouts show ...
-        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
-        return dict(
-            M_lerp=M_lerp,
-            M_polar=M_polar,
-            det_lerp=float(det2(M_lerp)),
-            det_polar=float(det2(M_polar)),
-            T_t=T_t,
-            theta_t=float(theta_t),
-            S_t=S_t,
-            det_S_t=float(det2(S_t)),
-            collapsed=collapse_kind(M_lerp),
-        )
-
-    def set_ends(self, E0=None, E1=None):
-        n0, n1 = self.END_NAMES
-        return self.update(**{n0: E0, n1: E1})
-
-    def set_t(self, t):
-        return self.update(t=t)
-
-    def set_ghosts(self, on=True):
-        return self.update(ghosts=on)
-
-    def ends_and_ghosts(self, ends, frames, color):
-        """Both ends dashed grey and, with ghosts on, faint frames of the blend."""
-        st, items = self.style, []
-        for A in ends:
-            items += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
-        if self.ghosts:
-            for g in GHOSTS:
-                A = frames[int(round(g * (len(BLEND_TS) - 1)))]
-                items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
-        return items
 
 
 def matrix_text(panel, fx, fy, label, A, st, colors, color="black"):

@@ -17,6 +17,7 @@ and :mod:`polar2d.paint.canvas` (the browser, live). Both place data coordinates
 with :meth:`Panel.to_pixels`, so they agree to the pixel.
 """
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,7 +25,8 @@ import numpy as np
 from .ticks import ticks
 from .values import Value, colour, dash_pattern, points, positive, unit, vector
 
-__all__ = ["Poly", "Path", "Dots", "Text", "Arrow", "Panel", "Scene", "HOLLOW", "RING"]
+__all__ = ["Poly", "Path", "Dots", "Text", "Arrow", "Panel", "PanelView", "Scene"]
+__all__ += ["HOLLOW", "RING"]
 
 #: the inside of a hollow marker (a Dots item made with ``face=None``)
 HOLLOW = "white"
@@ -35,6 +37,9 @@ RING = "black"
 
 _VA = ("top", "middle", "bottom")
 _VALUE = dict(frozen=True, slots=True, eq=False, repr=False)
+# every new list of static items gets a number never used before: a picture painted
+# for one list is never taken for another (see Scene.static_key)
+_STATIC_TOKENS = itertools.count(1)
 
 
 @dataclass(**_VALUE)
@@ -181,6 +186,26 @@ class Arrow(Value):
         )
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class PanelView:
+    """What a panel shows at one moment: its axes, its titles and its items.
+
+    A scene model builds the next picture in drafts (:meth:`Panel.draft`), keeps each
+    one as a view (:meth:`Panel.view`) and swaps the views in at the end
+    (:meth:`Panel.show`): only assignments, so nothing can fail half way.
+    """
+
+    xlim: tuple[float, float]
+    ylim: tuple[float, float]
+    xticks: tuple[float, ...]
+    yticks: tuple[float, ...]
+    zero_line: bool
+    title: str
+    static: tuple
+    live: tuple
+    static_token: int
+
+
 class Panel:
     """One rectangle of the picture with its own data coordinates.
 
@@ -219,6 +244,41 @@ class Panel:
         self.ytick_format = "{:g}"
         self.static = []
         self.live = []
+        self.static_token = next(_STATIC_TOKENS)
+
+    # -- the next picture, built aside and swapped in
+    def draft(self, view=None):
+        """A copy to build the next picture in: the same rectangle, axes and items
+        (copies of the lists; those of ``view`` where it is given), so that changing it
+        leaves this panel as it is."""
+        d = Panel(self.rect, self.xlim, self.ylim, self.title, self.xlabel, self.ylabel,
+                  self.xticks, self.yticks, self.tick_format, self.frame,
+                  self.zero_line)  # fmt: skip
+        d.ytick_format = self.ytick_format
+        d.static, d.live = list(self.static), list(self.live)
+        d.static_token = self.static_token
+        if view is not None:
+            d.show(view)
+        return d
+
+    def set_static(self, items):
+        """Replace the static items (the picture behind is painted again)."""
+        self.static = list(items)
+        self.static_token = next(_STATIC_TOKENS)
+
+    def view(self):
+        """What this panel shows now, as a :class:`PanelView`."""
+        return PanelView(self.xlim, self.ylim, self.xticks, self.yticks, self.zero_line,
+                         self.title, tuple(self.static), tuple(self.live),
+                         self.static_token)  # fmt: skip
+
+    def show(self, view):
+        """Show ``view`` (from :meth:`view` of a draft): assignments only."""
+        self.xlim, self.ylim = view.xlim, view.ylim
+        self.xticks, self.yticks = view.xticks, view.yticks
+        self.zero_line, self.title = view.zero_line, view.title
+        self.static, self.live = list(view.static), list(view.live)
+        self.static_token = view.static_token
 
     def square(self, half, center=(0.0, 0.0), step=None):
         """Equal scale on both axes: the shorter side spans ``center +- half``.
@@ -283,13 +343,16 @@ class Scene:
 
     def static_key(self):
         """Changes whenever the static picture must be painted again."""
-        return (self.width, self.height, self.static_version) + tuple(
-            p.axes_key() for p in self.panels.values()
+        panels = self.panels.values()
+        return (
+            (self.width, self.height, self.static_version)
+            + tuple(p.axes_key() for p in panels)
+            + tuple(p.static_token for p in panels)
         )
 
     def restatic(self):
         """Say that static items changed (the background is painted again)."""
-        self.static_version += 1
+        self.static_version = next(_STATIC_TOKENS)
 
     def clear_live(self):
         for p in self.panels.values():

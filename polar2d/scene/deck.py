@@ -14,16 +14,24 @@ A strip along the top of every slide (the panel ``deck_caption``) says the scene
 
 :class:`DeckModel` is the model of the deck app: the slides, which one is shown, and a
 black picture for a blank screen. Its state is the index of the slide shown and that
-slide's state, so an update that fails can be undone. The eight slides of the lecture
-are in :mod:`polar2d.scene.slides`.
+slide's state. Every update computes the next frame of each slide it changes before it
+shows any (:meth:`Slide.prepare`, :meth:`DeckModel.prepare`), so an update that fails
+changes nothing, and going back is showing an earlier frame (``commit``). The eight
+slides of the lecture are in :mod:`polar2d.scene.slides`.
 """
+
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any
 
 import numpy as np
 
 from ..style import DECK, ROLE
-from .core import Panel, Scene, Text
+from .core import Panel, PanelView, Scene, Text
+from .model import Model
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
+__all__ += ["SlideFrame", "DeckFrame"]
 __all__ += ["deck_scene", "slide_layout", "text_panel", "text_rows"]
 
 #: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
@@ -98,7 +106,20 @@ class Question:
         self.before, self.reveal = dict(before or {}), dict(reveal or {})
 
 
-class Slide:
+@dataclass(frozen=True, slots=True, eq=False)
+class SlideFrame:
+    """A slide at one moment: its model's frame, preset, step and presets, its caption
+    and its text panels."""
+
+    model: Any
+    preset: str
+    step: int
+    presets: MappingProxyType
+    caption: PanelView
+    texts: tuple[PanelView, ...]
+
+
+class Slide(Model):
     """One scene of the deck: a scene model, its presets, its questions and its keys.
 
     Parameters
@@ -106,8 +127,8 @@ class Slide:
     name : str
         What the caption calls it ("The shrink").
     model
-        A scene model (``scene``, ``state()``, ``update(**changes)``) built on
-        :func:`deck_scene`.
+        A scene model (``scene``, ``state()``, ``prepare``, ``commit``, ``at``; see
+        :class:`polar2d.scene.model.Model`) built on :func:`deck_scene`.
     questions : list of Question
         Step ``2 q`` asks question ``q``, step ``2 q + 1`` reveals it.
     presets : dict
@@ -125,7 +146,8 @@ class Slide:
 
     Attributes
     ----------
-    preset, step : the preset shown and the step (0 .. ``len(steps) - 1``)
+    preset, step, presets : the preset shown, the step (0 .. ``len(steps) - 1``) and the
+        presets the number keys pick (with "custom…" once a pair of your own is shown)
     start : dict
         The state the slide started in (R goes back to it).
     """
@@ -146,14 +168,14 @@ class Slide:
         self.name, self.model = name, model
         self.scene = model.scene
         self.questions = list(questions)
-        self.presets = dict(presets)
         self.keys, self.sweep, self.pair = frozenset(keys), sweep, bool(pair)
         self.texts, self.entry_step = list(texts), float(entry_step)
         x, y, w, h = CAPTION  # in pixels from the strip's top left
         self.caption = self.scene.add("deck_caption", Panel(CAPTION, (0, w), (h, 0), frame=False))
         self.number, self.count = 1, 1  # where the deck puts it (set by DeckModel)
-        self.preset, self.step = preset or next(iter(self.presets)), 0
-        self.update(preset=self.preset, step=0)
+        presets = MappingProxyType(dict(presets))
+        first = preset or next(iter(presets))
+        self.commit(self._prepare(None, first, 0, presets, {}))
         self.start = self.state()
 
     @property
@@ -165,19 +187,22 @@ class Slide:
         """What the slide shows: its preset, its step and its model's state."""
         return {"preset": self.preset, "step": self.step, **self.model.state()}
 
-    def changes_of(self, preset=None, step=None):
+    def changes_of(self, preset=None, step=None, presets=None, at=None):
         """The model changes that picking ``preset`` or going to ``step`` makes.
 
         One step forward from a question reveals it (only its ``reveal``); any other
         move to a step sets up its question again (``before``, and ``reveal`` if it
-        is an answer step). A ``preset`` given wins over the step's.
+        is an answer step). A ``preset`` given wins over the step's. ``presets`` and
+        ``at`` (the step now) are the slide's own unless given.
         """
+        presets = self.presets if presets is None else presets
+        at = self.step if at is None else at
         changes = {}
         if step is not None:
             if not 0 <= step < len(self.steps):
                 raise ValueError(f"step must be 0 to {len(self.steps) - 1}, got {step}")
             q, shown = self.steps[step]
-            if shown and step == self.step + 1:
+            if shown and step == at + 1:
                 moves = dict(q.reveal)
             else:
                 moves = {**q.before, **(q.reveal if shown else {})}
@@ -185,41 +210,76 @@ class Slide:
             preset = asked if preset is None else preset
             changes.update(moves)
         if preset is not None:
-            if preset not in self.presets:
-                raise ValueError(f"preset must be one of {list(self.presets)}, got {preset!r}")
-            changes = {**self.presets[preset], **changes}
+            if preset not in presets:
+                raise ValueError(f"preset must be one of {list(presets)}, got {preset!r}")
+            changes = {**presets[preset], **changes}
         return preset, changes
+
+    @property
+    def frame(self):
+        """What the slide shows now, as a :class:`SlideFrame`."""
+        return SlideFrame(self.model.frame, self.preset, self.step, self.presets,
+                          self._views[0], self._views[1])  # fmt: skip
+
+    def prepare(self, base=None, preset=None, step=None, presets=None, **changes):
+        """Pick a preset, go to a step, or change the model: the next frame, computed
+        without changing anything (from ``base`` instead of the frame shown, if given)."""
+        base = self.frame if base is None else base
+        return self._prepare(base, preset, step, base.presets if presets is None else presets,
+                             changes)  # fmt: skip
+
+    def _prepare(self, base, preset, step, presets, changes):
+        at = 0 if base is None else base.step
+        preset, moves = self.changes_of(preset, step, presets, at)
+        moves.update({k: v for k, v in changes.items() if v is not None})
+        model = self.model.prepare(None if base is None else base.model, **moves)
+        new_step = at if step is None else int(step)
+        new_preset = base.preset if preset is None else preset
+        caption = self.caption.draft()
+        caption.live[:] = self._caption(new_step)
+        shown = self.model.at(model) if self.texts else None  # as the new frame shows it
+        texts = []
+        for panel, fill in self.texts:
+            draft = panel.draft()
+            draft.live[:] = fill(shown)
+            texts.append(draft.view())
+        if not isinstance(presets, MappingProxyType):
+            presets = MappingProxyType(dict(presets))
+        return SlideFrame(model, new_preset, new_step, presets, caption.view(), tuple(texts))
+
+    def commit(self, frame):
+        """Show ``frame``: assignments only."""
+        self.model.commit(frame.model)
+        self.preset, self.step, self.presets = frame.preset, frame.step, frame.presets
+        self.caption.show(frame.caption)
+        for (panel, _), view in zip(self.texts, frame.texts, strict=True):
+            panel.show(view)
+        self._views = (frame.caption, frame.texts)
+
+    def shows(self, frame):
+        """Whether the slide shows ``frame`` now (no assignment would change it)."""
+        return (
+            self.model.frame is frame.model
+            and (self.preset, self.step) == (frame.preset, frame.step)
+            and self.presets is frame.presets
+            and self._views == (frame.caption, frame.texts)
+        )
 
     def update(self, preset=None, step=None, **changes):
         """Pick a preset, go to a step, or change the model; all or nothing."""
-        preset, moves = self.changes_of(preset, step)
-        moves.update({k: v for k, v in changes.items() if v is not None})
-        before = self.model.state()
-        self.model.update(**moves)
-        try:
-            new_step = self.step if step is None else int(step)
-            new_preset = self.preset if preset is None else preset
-            items = self._caption(new_step)
-            texts = [(panel, fill(self.model)) for panel, fill in self.texts]
-        except Exception:
-            self.model.update(**before)
-            raise
-        self.step, self.preset = new_step, new_preset
-        self.caption.live[:] = items
-        for panel, its in texts:
-            panel.live[:] = its
-        return self
+        return super().update(preset=preset, step=step, **changes)
+
+    def prepare_pair(self, M0, M1, base=None):
+        """The frame that shows the lecturer's pair ``M0, M1`` (a pair slide): the
+        preset "custom…"."""
+        base = self.frame if base is None else base
+        pair = {"M0": np.array(M0, dtype=float), "M1": np.array(M1, dtype=float)}
+        return self.prepare(base, preset=CUSTOM, presets={**base.presets, CUSTOM: pair})
 
     def set_pair(self, M0, M1):
         """Show the lecturer's pair ``M0, M1`` (a pair slide): the preset "custom…"."""
-        pair = {"M0": np.array(M0, dtype=float), "M1": np.array(M1, dtype=float)}
-        presets = self.presets
-        self.presets = {**presets, CUSTOM: pair}
-        try:
-            self.update(preset=CUSTOM)
-        except Exception:
-            self.presets = presets
-            raise
+        self.commit(self.prepare_pair(M0, M1))
+        return self
 
     def _caption(self, step):
         st, (_, _, w, _) = DECK, CAPTION
@@ -236,7 +296,16 @@ class Slide:
         ]  # fmt: skip
 
 
-class DeckModel:
+@dataclass(frozen=True, slots=True, eq=False)
+class DeckFrame:
+    """The deck at one moment: the slide shown, the blank screen, every slide's frame."""
+
+    index: int
+    blank: bool
+    slides: tuple[SlideFrame, ...]
+
+
+class DeckModel(Model):
     """The deck's model: the slides, the one shown, and a black screen.
 
     ``scene`` is the picture to paint now: the slide's, or the black one while
@@ -249,8 +318,13 @@ class DeckModel:
             s.number, s.count = k, len(self.slides)
             s.update()  # the caption says where it is now
             s.start = s.state()
-        self.index, self.blank = 0, False
         self.black = Scene(*DECK_SIZE, DECK, background="black")
+        self.index, self.blank = 0, False
+
+    @property
+    def frame(self):
+        """What the deck shows now, as a :class:`DeckFrame`."""
+        return DeckFrame(self.index, self.blank, tuple(s.frame for s in self.slides))
 
     @property
     def slide(self):
@@ -264,31 +338,35 @@ class DeckModel:
         """The slide shown, whether the screen is blank, and that slide's state."""
         return {"scene": self.index, "blank": self.blank, **self.slide.state()}
 
+    def prepare(self, base=None, scene=None, blank=None, pair=None, **changes):
+        """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
+        slide, and change the slide shown (``changes``): the next frame, all of it
+        computed before anything changes."""
+        base = self.frame if base is None else base
+        changes = {k: v for k, v in changes.items() if v is not None}
+        index = base.index if scene is None else int(scene)
+        if not 0 <= index < len(self.slides):
+            raise ValueError(f"scene must be 0 to {len(self.slides) - 1}, got {scene}")
+        frames = list(base.slides)
+        if pair is not None:
+            for k, s in enumerate(self.slides):
+                if s.pair:
+                    frames[k] = s.prepare_pair(*pair, base=frames[k])
+        if changes:
+            frames[index] = self.slides[index].prepare(frames[index], **changes)
+        return DeckFrame(index, base.blank if blank is None else bool(blank), tuple(frames))
+
+    def commit(self, frame):
+        """Show ``frame``: assignments only (each slide whose frame changed)."""
+        for s, f in zip(self.slides, frame.slides, strict=True):
+            if not s.shows(f):
+                s.commit(f)
+        self.index, self.blank = frame.index, frame.blank
+
     def update(self, scene=None, blank=None, pair=None, **changes):
         """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
         slide, and change the slide shown (``changes``); all or nothing."""
-        changes = {k: v for k, v in changes.items() if v is not None}
-        index = self.index if scene is None else int(scene)
-        if not 0 <= index < len(self.slides):
-            raise ValueError(f"scene must be 0 to {len(self.slides) - 1}, got {scene}")
-        undo = []
-        try:
-            if pair is not None:
-                for s in self.slides:
-                    if s.pair:
-                        undo.append((s, s.state(), s.presets))
-                        s.set_pair(*pair)
-            if changes:
-                self.slides[index].update(**changes)
-        except Exception:
-            for s, state, presets in reversed(undo):
-                s.presets = presets
-                s.update(**state)
-            raise
-        self.index = index
-        if blank is not None:
-            self.blank = bool(blank)
-        return self
+        return super().update(scene=scene, blank=blank, pair=pair, **changes)
 
     def next_step(self, direction):
         """``(scene, step)`` one step on (+1) or back (-1), or None at either end.

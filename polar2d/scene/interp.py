@@ -10,14 +10,16 @@ panel's key leaves that panel out (the deck shows three at most); the flags
 until it is revealed.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from ..interpolate import lerp, polar_keys
+from ..interpolate import PolarKeys, lerp, polar_keys
 from ..style import ROLE
+from .blend import BlendAtT, BlendScene
 from .common import (
     BLEND_TS,
     UNIT_CIRCLE,
-    BlendScene,
     collapse_kind,
     collapsed_text,
     det2,
@@ -27,14 +29,16 @@ from .common import (
     shape_extent,
     shape_items,
     tick_step,
-    titled_panel,
 )
 from .core import Arrow, Dots, Panel, Path, Text
 from .labels import column_label_sides, legend
+from .model import frozen_array
 from .ticks import ticks
 
 __all__ = [
     "InterpScene",
+    "InterpState",
+    "InterpNumbers",
     "INTERP_LAYOUT",
     "collapse_kind",
     "ellipse_items",
@@ -120,12 +124,54 @@ def ellipse_items(S, color, lw, center=(0.0, 0.0)):
     return items, lam
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class InterpState:
+    """The ends ``M0``, ``M1`` (2x2 or 3x3), ``t`` and what the picture shows or hides."""
+
+    M0: np.ndarray
+    M1: np.ndarray
+    t: float
+    ghosts: bool = False
+    show_lerp: bool = True
+    show_polar: bool = True
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class InterpNumbers(BlendAtT):
+    """The blends at t, and what the ends decide: their areas, the frames of both
+    blends over t and the area of each frame (``det_curves``: lerp, polar), the polar
+    area's bulge, and the limits the axes want."""
+
+    keys: PolarKeys
+    det_M0: float
+    det_M1: float
+    lerp_frames: np.ndarray
+    polar_frames: np.ndarray
+    det_curves: tuple[np.ndarray, np.ndarray]
+    bulge: tuple[float, float] | None
+    want_half: float
+    want_det: tuple[float, float]
+    want_shalf: float
+
+
+@dataclass(frozen=True, slots=True)
+class InterpFit:
+    """The axes in force: the F panels' half-width, the area axis, S_t's half-width."""
+
+    half: float | None = None
+    dlim: tuple[float, float] | None = None
+    shalf: float | None = None
+
+
 class InterpScene(BlendScene):
     """The interpolation picture from ``M0`` to ``M1`` at ``t``.
 
     Attributes
     ----------
     scene : Scene
+    frame : polar2d.scene.model.Frame
+        What the picture shows now: an :class:`InterpState` and :class:`InterpNumbers`,
+        each field also an attribute of the scene.
     M0, M1, t, ghosts
     det_M0, det_M1 : float
         Areas of the ends.
@@ -140,10 +186,12 @@ class InterpScene(BlendScene):
         What the naive blend squashes the F to at t ("point", "line" or None).
     """
 
+    Numbers = InterpNumbers
+
     def __init__(self, M0, M1, t, style, layout=INTERP_LAYOUT, shape=None, ghosts=False,
                  scene=None, stretch=True, handles=True, show_lerp=True,
                  show_polar=True):  # fmt: skip
-        s = self._start(style, layout, shape, scene)
+        self._start(style, layout, shape, scene)
         st = style
         self.p_det = self.p_stretch = None
         self.p_lerp = self._blend_panel(
@@ -157,7 +205,7 @@ class InterpScene(BlendScene):
             [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
         )
         if "det" in layout:
-            self.p_det = s.add(
+            self.p_det = self._add(
                 "det",
                 Panel(
                     layout["det"],
@@ -169,7 +217,7 @@ class InterpScene(BlendScene):
                 ),
             )
         if stretch and "stretch" in layout:
-            self.p_stretch = s.add("stretch", Panel(layout["stretch"], title="Sₜ"))
+            self.p_stretch = self._add("stretch", Panel(layout["stretch"], title="Sₜ"))
         if self.p_det is not None and "det_legend" in layout:
             legend(
                 self.p_det,
@@ -177,24 +225,25 @@ class InterpScene(BlendScene):
                 st.label,
                 y=layout["det_legend"],
             )
-        self.show_lerp, self.show_polar = bool(show_lerp), bool(show_polar)
-        self.ghosts = bool(ghosts)
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
-        self.t = float(t)
-        self.M0 = self.M1 = None
-        self._half = self._dlim = self._shalf = None
-        self.update(M0=M0, M1=M1)
+        first = InterpState(
+            frozen_array(self._as_end(M0)),
+            frozen_array(self._as_end(M1)),
+            min(max(float(t), 0.0), 1.0),
+            bool(ghosts),
+            bool(show_lerp),
+            bool(show_polar),
+        )
+        self.commit(self.derive(first))
 
     def _blend_panel(self, key, title, entries):
         """The layout's panel ``key`` with its legend ``entries``; None where it has none."""
         if key not in self.layout:
             return None
-        panel = titled_panel(self.scene, key, self.layout, key, title)
+        title = self.layout.get("title_" + key, title)
+        panel = self._add(key, Panel(self.layout[key], title=title))
         legend(panel, entries, self.style.label, y=-0.1)
         return panel
-
-    # -- state (see BlendScene.update: compute first, commit last)
-    FLAGS = ("ghosts", "show_lerp", "show_polar")
 
     @staticmethod
     def _as_end(M):
@@ -207,136 +256,137 @@ class InterpScene(BlendScene):
         keys = polar_keys(M0, M1)  # both ends factored once: every t reads the parts
         lerps, polars = lerp(M0, M1, _TS), keys.matrix(_TS)
         ext = max(shape_extent(self.shape, A) for A in (*lerps[::10], *polars[::10]))
-        d = np.concatenate([det2(lerps), det2(polars)])
+        curves = (det2(lerps), det2(polars))  # the area of every frame, once
+        d = np.concatenate(curves)
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, keys.S1)]))
         return dict(
             keys=keys,
             det_M0=float(det2(M0)),
             det_M1=float(det2(M1)),
-            _lerp=lerps,
-            _polar=polars,
-            bulge=polar_bulge(_TS, det2(polars)),
-            _want_half=nice_limit(ext),
-            _want_det=(float(d.min()), float(d.max())),
-            _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
+            lerp_frames=lerps,
+            polar_frames=polars,
+            det_curves=curves,
+            bulge=polar_bulge(_TS, curves[1]),
+            want_half=nice_limit(ext),
+            want_det=(float(d.min()), float(d.max())),
+            want_shalf=nice_limit(float(ev.max()), minimum=1.1),
         )
 
-    def _fit_axes(self):
-        if self.hold_limits and self._half is not None:
-            return
-        half = self._want_half
-        if half != self._half:
-            self._half = half
-            for p in (self.p_lerp, self.p_polar):
-                if p is not None:
-                    p.square(half, step=tick_step(half))
+    def _fit_axes(self, s, n, fit, P, hold):
+        fit = fit or InterpFit()
+        if hold and fit.half is not None:
+            return fit
+        half, dlim, shalf = fit.half, fit.dlim, fit.shalf
+        if n.want_half != half:
+            half = n.want_half
+            for name in ("lerp", "polar"):
+                if name in P:
+                    P[name].square(half, step=tick_step(half))
         # the curves' own range (lesson 3's bulges show), rounded: a drag rarely moves it
-        lo, hi = det_limits(*self._want_det)
-        dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
-        if dlim != self._dlim and self.p_det is not None:
-            self._dlim = dlim
-            self.p_det.ylim = dlim
-            self.p_det.yticks = ticks(dlim, tick_step(0.5 * (hi - lo)))
-            self.p_det.zero_line = lo < 0 < hi or lo == 0.0
-        if self.p_stretch is not None and self._want_shalf != self._shalf:
-            self._shalf = self._want_shalf
-            self.p_stretch.square(self._shalf)
+        lo, hi = det_limits(*n.want_det)
+        want = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
+        d = P.get("det")
+        if want != dlim and d is not None:
+            dlim = want
+            d.ylim = dlim
+            d.yticks = ticks(dlim, tick_step(0.5 * (hi - lo)))
+            d.zero_line = lo < 0 < hi or lo == 0.0
+        if "stretch" in P and n.want_shalf != shalf:
+            shalf = n.want_shalf
+            P["stretch"].square(shalf)
+        return InterpFit(half, dlim, shalf)
 
     # -- items
-    def _ends_and_ghosts(self, panel, frames, color):
-        panel.live[:] = self.ends_and_ghosts((self.M0, self.M1), frames, color)
-
-    def _build_live(self):
+    def _build_live(self, s, n, fit, P):
         st = self.style
         lw = st.lw
-        a, b, d = self.p_lerp, self.p_polar, self.p_det
+        a, b, d = P.get("lerp"), P.get("polar"), P.get("det")
         if a is not None:
-            self._lerp_items(a)
+            self._lerp_items(a, s, n)
         if b is not None:
-            self._polar_items(b)
+            self._polar_items(b, s, n, fit)
         if d is not None:
-            d.live[:] = [Path([[self.t, d.ylim[0]], [self.t, d.ylim[1]]], ROLE["ref"], 0.5 * lw)]
+            d.live[:] = [Path([[s.t, d.ylim[0]], [s.t, d.ylim[1]]], ROLE["ref"], 0.5 * lw)]
             shown = (
-                (self.show_lerp, self._lerp, self.det_lerp, ROLE["lerp"]),
-                (self.show_polar, self._polar, self.det_polar, ROLE["polar"]),
+                (s.show_lerp, n.det_curves[0], n.det_lerp, ROLE["lerp"]),
+                (s.show_polar, n.det_curves[1], n.det_polar, ROLE["polar"]),
             )
             d.live += [
-                Path(np.column_stack([_TS, det2(frames)]), color, 0.8 * lw)
-                for on, frames, _, color in shown
+                Path(np.column_stack([_TS, curve]), color, 0.8 * lw)
+                for on, curve, _, color in shown
                 if on
             ]
-            d.live += [Dots([[self.t, v]], color, st.dot) for on, _, v, color in shown if on]
-            if self.bulge is not None and self.show_polar:  # the polar area above both
-                tb, db = self.bulge  # ends: a ring, and a line at the higher end's level
-                ends = float(max(self.det_M0, self.det_M1))
+            d.live += [Dots([[s.t, v]], color, st.dot) for on, _, v, color in shown if on]
+            if n.bulge is not None and s.show_polar:  # the polar area above both
+                tb, db = n.bulge  # ends: a ring, and a line at the higher end's level
+                ends = float(max(n.det_M0, n.det_M1))
                 d.live.insert(0, Path([[0, ends], [1, ends]], ROLE["ref"], 0.3 * lw, dash=(4, 6)))
                 d.live.append(
                     Dots([[tb, db]], None, 0.9 * st.dot, edge=ROLE["polar"], lw=0.4 * lw)
                 )
-        if self.p_stretch is not None:
-            p = self.p_stretch
-            items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.8 * lw)
-            p.live[:] = items
+        if "stretch" in P:
+            items, _ = ellipse_items(n.S_t, ROLE["stretch"], 0.8 * lw)
+            P["stretch"].live[:] = items
         if "readout" in self.layout:
-            self._readout_items()
+            self._readout_items(d or b or a, s, n)
 
-    def _readout_items(self):
+    def _readout_items(self, box, s, n):
         st = self.style
 
         def area(on, value):
             return fmt(value, 3) if on else "?"
 
         rows = [
-            (f"t = {self.t:.2f}", "black", False),
-            (f"lerp det = {area(self.show_lerp, self.det_lerp)}", ROLE["lerp"], True),
-            (f"polar det = {area(self.show_polar, self.det_polar)}", ROLE["polar"], True),
-            (f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["stretch"], True),
-            (f"det Sₜ = {fmt(self.det_S_t, 3)}", ROLE["stretch"], True),
+            (f"t = {s.t:.2f}", "black", False),
+            (f"lerp det = {area(s.show_lerp, n.det_lerp)}", ROLE["lerp"], True),
+            (f"polar det = {area(s.show_polar, n.det_polar)}", ROLE["polar"], True),
+            (f"θₜ = {np.degrees(n.theta_t):.1f}°", ROLE["stretch"], True),
+            (f"det Sₜ = {fmt(n.det_S_t, 3)}", ROLE["stretch"], True),
         ]
-        if self.bulge is not None and self.show_polar and self.layout.get("readout_bulge"):
-            tb, db = self.bulge
+        if n.bulge is not None and s.show_polar and self.layout.get("readout_bulge"):
+            tb, db = n.bulge
             rows.append((f"○ polar max {db:.4f}".rstrip("0"), ROLE["polar"], False))
             rows.append((f"    at t = {tb:.2f}", ROLE["polar"], False))
         x0, y0 = self.layout["readout"]
-        box = self.p_det or self.p_polar or self.p_lerp
         for k, (text, color, bold) in enumerate(rows[: self.layout.get("readout_rows")]):
             fx, fy = frame_of(box, x0, y0 + k * 1.45 * st.readout)
             box.live.append(Text(fx, fy, text, color, st.readout, va="top", bold=bold, frame=True))
 
-    def _lerp_items(self, a):
+    def _lerp_items(self, a, s, n):
         st = self.style
-        self._ends_and_ghosts(a, self._lerp, ROLE["lerp"])
-        a.live += shape_items(self.shape, self.M_lerp, ROLE["lerp"], st.lw, fill_alpha=0.35)
-        if self.collapsed:
-            c = np.asarray(self.M_lerp, dtype=float)
+        a.live[:] = self.ends_and_ghosts(s, (s.M0, s.M1), n.lerp_frames, ROLE["lerp"])
+        a.live += shape_items(self.shape, n.M_lerp, ROLE["lerp"], st.lw, fill_alpha=0.35)
+        if n.collapsed:
+            c = np.asarray(n.M_lerp, dtype=float)
             at = c[:2, 2] if c.shape == (3, 3) else np.zeros(2)
-            if self.collapsed == "point":
+            if n.collapsed == "point":
                 a.live.append(Dots([at], ROLE["lerp"], 1.3 * st.dot))
-            a.live.append(collapsed_text(at[0], at[1], self.collapsed, st))
+            a.live.append(collapsed_text(at[0], at[1], n.collapsed, st))
 
-    def _polar_items(self, b):
+    def _polar_items(self, b, s, n, fit):
         st = self.style
         lw = st.lw
-        self._ends_and_ghosts(b, self._polar, ROLE["polar"])
-        b.live += shape_items(self.shape, self.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
+        b.live[:] = self.ends_and_ghosts(s, (s.M0, s.M1), n.polar_frames, ROLE["polar"])
+        b.live += shape_items(self.shape, n.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
         # theta_t as an arc from the x axis, around the F (not under it), labelled
-        th = self.theta_t
-        r = ARC_RADIUS * self._half
+        th, half = n.theta_t, fit.half
+        r = ARC_RADIUS * half
         a = np.linspace(0, th, 60)
         arc = r * np.column_stack([np.cos(a), np.sin(a)])
-        o = self.M_polar[:2, 2] if np.shape(self.M_polar) == (3, 3) else np.zeros(2)
+        o = n.M_polar[:2, 2] if np.shape(n.M_polar) == (3, 3) else np.zeros(2)
         b.live.append(Path(np.array([o, o + [r, 0]]), ROLE["stretch"], 0.4 * lw, dash=(8, 6)))
         b.live.append(Path(arc + o, ROLE["stretch"], 0.8 * lw))
         if abs(th) > 1e-9:
             tip = arc[-1] + o
             b.live.append(Dots([tip], ROLE["stretch"], 0.8 * st.dot))
-            mid = o + (r - 0.12 * self._half) * np.array([np.cos(0.5 * th), np.sin(0.5 * th)])
+            mid = o + (r - 0.12 * half) * np.array([np.cos(0.5 * th), np.sin(0.5 * th)])
             b.live.append(Text(*mid, "θₜ", ROLE["stretch"], st.label, ha="center", bold=True))
         # M1's columns: drag their tips to change the end keyframe
-        o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
-        sides = column_label_sides(b.to_pixels(o1 + self.M1[:2, :2].T))
+        M1 = s.M1
+        o1 = M1[:2, 2] if M1.shape == (3, 3) else np.zeros(2)
+        sides = column_label_sides(b.to_pixels(o1 + M1[:2, :2].T))
         for j, name in enumerate(("M1e₁", "M1e₂") if self.handles else ()):
-            tip = o1 + self.M1[:2, j]
+            tip = o1 + M1[:2, j]
             ha, dx = sides[j]
             b.live.append(Arrow(o1, tip, ROLE["ref"], 0.5 * lw, head=4 * lw))
             b.live.append(Dots([tip], "white", st.dot, edge=ROLE["ref"], lw=0.45 * lw))

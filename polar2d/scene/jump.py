@@ -5,6 +5,8 @@ at ``theta*``, and it also computes what the jump explorer reads out: the reflec
 form ``M = Q P`` and the halfway angle of a polar interpolation from R(90 degrees).
 """
 
+from dataclasses import dataclass, fields, replace
+
 import numpy as np
 
 from ..interpolate import interp_polar
@@ -12,12 +14,24 @@ from ..knob import knob_angle
 from ..linalg2 import det2
 from ..polar import polar
 from ..rotation import angle, rotation
-from .knob import KnobScene
+from .knob import KnobNumbers, KnobScene
 
-__all__ = ["JumpScene", "JUMP_START"]
+__all__ = ["JumpScene", "JumpNumbers", "JUMP_START"]
 
 #: the other keyframe of the halfway angle: a quarter turn
 JUMP_START = rotation(np.radians(90.0))
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class JumpNumbers(KnobNumbers):
+    """The knob's numbers, and the reflection form and the halfway angle."""
+
+    R: np.ndarray
+    Q: np.ndarray
+    P: np.ndarray
+    det_q: float
+    q_unique: bool
+    halfway: float
 
 
 class JumpScene(KnobScene):
@@ -30,7 +44,7 @@ class JumpScene(KnobScene):
     Q, P : ndarray
         The classical form ``polar(M, allow_reflection=True)``; ``det_q`` is det Q.
     q_unique : bool
-        False where det M = 0: then Q is not determined by M (any choice works).
+        False where M is singular: then Q is not determined by M (any choice works).
     halfway : float
         Degrees of the polar interpolation from R(90 degrees) to M at t = 0.5.
     """
@@ -40,19 +54,22 @@ class JumpScene(KnobScene):
 
     def update(self, M=None, theta=None, **flags):
         """A new ``M`` moves theta to its theta* (``theta`` is ignored: always theta*)."""
-        if M is not None:
-            theta = knob_angle(np.asarray(M, dtype=float))
-        return super().update(M=M, theta=theta, **flags)
+        return super().update(M=M, **flags)
 
-    def _compute(self, M, theta):
-        new = super()._compute(M, theta)
+    def _next(self, old, changes):
+        new = super()._next(old, changes)
+        return replace(new, theta=float(knob_angle(new.M)))
+
+    def _numbers(self, s, old=None):
+        knob = super()._numbers(s, old)
+        M = s.M
         Q, P = polar(M, allow_reflection=True)
-        new.update(
-            R=rotation(new["theta_star"]),
+        return JumpNumbers(
+            **{f.name: getattr(knob, f.name) for f in fields(knob)},
+            R=rotation(knob.theta_star),
             Q=Q,
             P=P,
             det_q=float(det2(Q)),
             q_unique=bool(abs(det2(M)) > 1e-12 * max(float(np.sum(M * M)), 1e-300)),
             halfway=float(np.degrees(angle(polar(interp_polar(JUMP_START, M, 0.5))[0]))),
         )
-        return new

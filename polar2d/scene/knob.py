@@ -12,6 +12,8 @@ and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12
 ``trace(R^T M) >= 0``) is ``R(theta)^T M`` the stretch S of the polar decomposition.
 """
 
+from dataclasses import dataclass, replace
+
 import numpy as np
 
 from ..knob import is_degenerate_knob, knob_angle, knob_matrix, knob_residual, knob_verdict
@@ -20,7 +22,6 @@ from ..rotation import rotation
 from ..shapes import circle
 from ..style import ROLE
 from .common import (
-    SceneModel,
     factor_items,
     finite_2x2,
     fmt,
@@ -33,10 +34,13 @@ from .common import (
 )
 from .core import Arrow, Dots, Panel, Path, Text
 from .labels import column_label_sides, label_extent, label_side, legend, legend_row
+from .model import SceneModel, changed_fields, frozen_array
 from .ticks import ticks
 
 __all__ = [
     "KnobScene",
+    "KnobState",
+    "KnobNumbers",
     "knob_verdict",
     "is_degenerate_knob",
     "KNOB_LAYOUT",
@@ -56,6 +60,48 @@ KNOB_LAYOUT = {
     "circle": (1450, 80, 260, 260),
     "readout": (1350, 420),  # left end and top of the readout lines
 }
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class KnobState:
+    """What the knob picture shows: ``M`` at ``theta`` (radians), and what it hides."""
+
+    M: np.ndarray
+    theta: float
+    show_answer: bool = True
+    show_curve: bool = True
+    show_vector: bool = False
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class KnobNumbers:
+    """What the maths layer says about a :class:`KnobState` (see :class:`KnobScene`)."""
+
+    v: np.ndarray  # (m11 + m22, m21 - m12): theta* is its direction
+    v_norm: float
+    u: np.ndarray
+    theta_star: float
+    degenerate: bool
+    residual: float
+    A: np.ndarray  # R(theta)^T M, the matrix the student reads
+    trace: float
+    S: np.ndarray
+    verdict: str
+    to_step: bool  # a zero reached to the slider's step, not exactly: r is not 0
+    ref_scale: float  # F and R(theta) F drawn at this power of ten
+    want_half: float  # limits: rounded, changed only when M needs more room
+    want_top: float
+    want_circ: float
+
+
+@dataclass(frozen=True, slots=True)
+class KnobFit:
+    """The axes in force: the half-width of the F's panel, the residual's top, the
+    circle panel's half-width (None before the first fit)."""
+
+    half: float | None = None
+    top: float | None = None
+    circ: float | None = None
 
 
 class KnobScene(SceneModel):
@@ -88,6 +134,9 @@ class KnobScene(SceneModel):
     Attributes
     ----------
     scene : Scene
+    frame : polar2d.scene.model.Frame
+        What the picture shows now: its :class:`KnobState`, its :class:`KnobNumbers`
+        (each also an attribute of the scene: ``M``, ``theta``, ``theta_star`` ...).
     M, theta, theta_star, residual, degenerate, verdict
     v : ndarray
         The knob vector ``[m11 + m22, m21 - m12]``; ``v_norm`` its length and ``u``
@@ -103,17 +152,15 @@ class KnobScene(SceneModel):
 
     def __init__(self, M, theta, style, layout=KNOB_LAYOUT, show_answer=True, shape=None,
                  scene=None, step=None, show_curve=True, show_vector=False):  # fmt: skip
-        s = self._start(style, layout, shape, scene)
-        self.show_answer = bool(show_answer)
-        self.show_curve, self.show_vector = bool(show_curve), bool(show_vector)
+        self._start(style, layout, shape, scene)
         self.step = step  # the theta slider's step (degrees): the verdict follows it
-        self.p_shape = s.add(
+        self.p_shape = self._add(
             "knob_shape",
             Panel(layout["shape"], title=layout.get("title_shape", "F under M and under R(θ)")),
         )
         self.p_res = self.p_circ = None
         if "residual" in layout:
-            self.p_res = s.add(
+            self.p_res = self._add(
                 "knob_residual",
                 Panel(
                     layout["residual"],
@@ -126,14 +173,8 @@ class KnobScene(SceneModel):
             )
         if "circle" in layout:
             title = layout.get("title_circle", "direction of\n(m11+m22, m21−m12)")
-            self.p_circ = s.add("knob_circle", Panel(layout["circle"], title=title))
+            self.p_circ = self._add("knob_circle", Panel(layout["circle"], title=title))
             self.p_circ.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
-        self._half = None
-        self._top = None
-        self._circ = None
-        self.M = None
-        self.theta = float(theta)
-        M = finite_2x2(M)
         st = style
         legend(
             self.p_shape,
@@ -143,12 +184,11 @@ class KnobScene(SceneModel):
         )
         if self.p_res is not None:
             legend(self.p_res, [(_CURRENT, ROLE["rot"])], st.label, y=-0.12)
-        self.update(M=M)
+        first = KnobState(finite_2x2(M), float(theta), bool(show_answer), bool(show_curve),
+                          bool(show_vector))  # fmt: skip
+        self.commit(self.derive(self._checked(first)))
 
     # -- state
-    STATE = ("M", "theta")
-    FLAGS = ("show_answer", "show_curve", "show_vector")
-
     def update(self, M=None, theta=None, **flags):
         """Move to a new ``M``, ``theta`` (radians) or flags (``show_answer``,
         ``show_curve``, ``show_vector``); None keeps it.
@@ -156,12 +196,25 @@ class KnobScene(SceneModel):
         Everything is computed before anything is kept: when a computation fails
         the scene is as it was.
         """
-        unknown = set(flags) - set(self.FLAGS)
-        if unknown:
-            raise TypeError(f"unknown flag {sorted(unknown)}; the flags are {self.FLAGS}")
-        M = self.M if M is None else finite_2x2(M)
-        theta = self.theta if theta is None else float(theta)
-        return self._commit(self._compute(M, theta), flags)
+        return super().update(M=M, theta=theta, **flags)
+
+    def _next(self, old, changes):
+        changes = changed_fields(old, changes, "flag")
+        if "M" in changes:
+            changes["M"] = finite_2x2(changes["M"])
+        return self._checked(replace(old, **changes))
+
+    @staticmethod
+    def _checked(state):
+        """``state`` with its matrix frozen and its theta and flags as float and bools."""
+        return replace(
+            state,
+            M=frozen_array(state.M),
+            theta=float(state.theta),
+            show_answer=bool(state.show_answer),
+            show_curve=bool(state.show_curve),
+            show_vector=bool(state.show_vector),
+        )
 
     def set_matrix(self, M):
         return self.update(M=M)
@@ -172,57 +225,55 @@ class KnobScene(SceneModel):
     def set_show_answer(self, on=True):
         return self.update(show_answer=on)
 
-    def _compute(self, M, theta):
-        """The numbers the picture and the readouts show, for ``M`` at ``theta``."""
+    def _numbers(self, s, old=None):
+        """The numbers the picture and the readouts show, for ``s.M`` at ``s.theta``."""
+        M, theta = s.M, s.theta
         verdict = knob_verdict(M, theta, step=self.step)
-        A = knob_matrix(M, theta)  # R(theta)^T M, the matrix the student reads
+        A = knob_matrix(M, theta)
         size, ref, ref_scale = shape_reference(self.shape, M)
         v = knob_vector(M)
         v_norm = float(np.hypot(*v))
-        return dict(
-            v=v,  # (m11 + m22, m21 - m12): theta* is its direction
+        return KnobNumbers(
+            v=v,
             v_norm=v_norm,
             u=v / v_norm if v_norm > 0 else np.array([1.0, 0.0]),
-            _want_circ=nice_limit(v_norm, minimum=1.35) if self.layout.get("vector") else 1.35,
-            M=M,
-            theta=theta,
             theta_star=float(knob_angle(M)),
-            degenerate=is_degenerate_knob(M),
+            degenerate=bool(is_degenerate_knob(M)),
             residual=float(knob_residual(M, theta)),
             A=A,
             trace=float(np.trace(A)),
             S=polar(M)[1],
             verdict=verdict,
-            # a zero reached to the slider's step, not exactly: the residual is not 0
             to_step=verdict in ("polar", "half-turn") and knob_verdict(M, theta) != verdict,
-            # F and R(theta) F drawn at this power of ten where M F is far larger or smaller
             ref_scale=ref_scale,
-            # limits: rounded, changed only when M needs more room
-            _want_half=nice_limit(max(size, ref_scale * ref)),
-            _want_top=nice_limit(v_norm, step=0.5, minimum=0.5),
+            want_half=nice_limit(max(size, ref_scale * ref)),
+            want_top=nice_limit(v_norm, step=0.5, minimum=0.5),
+            want_circ=nice_limit(v_norm, minimum=1.35) if self.layout.get("vector") else 1.35,
         )
 
-    def _fit_axes(self):
-        half, top = self._want_half, self._want_top
-        if half != self._half and not (self.hold_limits and self._half):
-            self._half = half
-            self.p_shape.square(half, step=tick_step(half))
-        if self.p_circ is not None and self._want_circ != self._circ:
-            self._circ = self._want_circ
-            self.p_circ.square(self._circ, step=1.0 if self._circ < 2.5 else tick_step(self._circ))
-        if self.p_res is not None and top != self._top and not (self.hold_limits and self._top):
-            self._top = top
-            p = self.p_res
-            p.ylim = (-top, top)
-            p.yticks = ticks((-top, top), tick_step(top))  # multiples of the step: 0 is one
+    def _fit_axes(self, s, n, fit, P, hold):
+        half, top, circ = (None, None, None) if fit is None else (fit.half, fit.top, fit.circ)
+        if n.want_half != half and not (hold and half):
+            half = n.want_half
+            P["knob_shape"].square(half, step=tick_step(half))
+        c = P.get("knob_circle")
+        if c is not None and n.want_circ != circ:
+            circ = n.want_circ
+            c.square(circ, step=1.0 if circ < 2.5 else tick_step(circ))
+        r = P.get("knob_residual")
+        if r is not None and n.want_top != top and not (hold and top):
+            top = n.want_top
+            r.ylim = (-top, top)
+            r.yticks = ticks((-top, top), tick_step(top))  # multiples of the step: 0 is one
+        return KnobFit(half, top, circ)
 
     # -- items
-    def _build_live(self):
-        st, M = self.style, self.M
+    def _build_live(self, s, n, fit, P):
+        st, M = self.style, s.M
         lw = st.lw
-        a = self.p_shape
+        a = P["knob_shape"]
         # the F and R(theta) F at ref_scale: 1 unless M F is far larger or smaller
-        a.live[:] = factor_items(self.shape, M, rotation(self.theta), self.ref_scale, "R(θ)F", st)
+        a.live[:] = factor_items(self.shape, M, rotation(s.theta), n.ref_scale, "R(θ)F", st)
         # M's columns: where M sends e1 and e2 (drag their tips to change M)
         sides = column_label_sides(a.to_pixels(M.T))
         for j, name in enumerate(("Me₁", "Me₂")):
@@ -233,22 +284,23 @@ class KnobScene(SceneModel):
             a.live.append(
                 Text(*tip, name, ROLE["M"], st.label, ha=ha, va="bottom", offset=(dx, 8))
             )
-        if self.p_res is not None:
-            self._residual_items(self.p_res)
+        r, c = P.get("knob_residual"), P.get("knob_circle")
+        if r is not None:
+            self._residual_items(r, s, n)
         if "readout" in self.layout:
-            self._readout_items()
-        if self.p_circ is not None:
-            self._circle_items(self.p_circ)
+            self._readout_items(r or c or a, s, n)
+        if c is not None:
+            self._circle_items(c, s, n)
 
-    def _residual_items(self, r):
-        st, M = self.style, self.M
+    def _residual_items(self, r, s, n):
+        st, M = self.style, s.M
         lw = st.lw
-        deg = wrap_degrees(np.degrees(self.theta))
-        star = np.degrees(self.theta_star)
+        deg = wrap_degrees(np.degrees(s.theta))
+        star = np.degrees(n.theta_star)
         other = star - 180.0 if star > 0 else star + 180.0
-        show = self.show_answer and not self.degenerate
+        show = s.show_answer and not n.degenerate
         r.live[:] = []
-        if self.show_curve:
+        if s.show_curve:
             curve = np.column_stack([_GRID_DEG, knob_residual(M, np.radians(_GRID_DEG))])
             r.live.append(Path(curve, "black", 0.8 * lw))
         r.live.append(Path([[deg, r.ylim[0]], [deg, r.ylim[1]]], ROLE["rot"], 0.6 * lw))
@@ -275,8 +327,8 @@ class KnobScene(SceneModel):
         if show:  # the legend of theta*'s marks, after the static one, when they are shown
             marks = [("◆ θ* = atan2", ROLE["star"]), ("◇ θ*±180°", ROLE["star"])]
             r.live += legend_row(r, marks, st.label, y=-0.12, after=[_CURRENT], right=1.05)
-        r.live.append(Dots([[deg, self.residual]], ROLE["rot"], st.dot))
-        if self.degenerate and self.show_curve:
+        r.live.append(Dots([[deg, n.residual]], ROLE["rot"], st.dot))
+        if n.degenerate and s.show_curve:
             r.live.append(
                 Text(
                     0.5,
@@ -290,14 +342,13 @@ class KnobScene(SceneModel):
                 )
             )
 
-    def _readout_items(self):
+    def _readout_items(self, host, s, n):
         """θ, r(θ) and the verdict, from the picture pixel ``layout["readout"]``."""
         st = self.style
-        host = self.p_res or self.p_circ or self.p_shape
-        deg = wrap_degrees(np.degrees(self.theta))
-        text, color = self.verdict_text
+        deg = wrap_degrees(np.degrees(s.theta))
+        text, color = verdict_text(n)
         x0, y0 = self.layout["readout"]
-        rows = [(f"θ = {deg:.1f}°", "black"), (f"r(θ) = {fmt(self.residual, 3)}", "black")]
+        rows = [(f"θ = {deg:.1f}°", "black"), (f"r(θ) = {fmt(n.residual, 3)}", "black")]
         rows += [(line, color) for line in text.split("\n")]
         for k, (line, col) in enumerate(rows):
             fx, fy = frame_of(host, x0, y0 + k * 1.45 * st.readout)
@@ -305,16 +356,16 @@ class KnobScene(SceneModel):
                 Text(fx, fy, line, col, st.readout, va="top", frame=True, bold=k >= 2)
             )
 
-    def _circle_items(self, c):
+    def _circle_items(self, c, s, n):
         st = self.style
         lw = st.lw
-        show = self.show_answer and not self.degenerate
+        show = s.show_answer and not n.degenerate
         c.live[:] = []
-        if self.show_vector:  # v itself, at its length: its direction is theta*
-            if self.v_norm > 0:
-                c.live.append(Arrow((0, 0), self.v, ROLE["M"], 0.8 * lw, head=5 * lw))
+        if s.show_vector:  # v itself, at its length: its direction is theta*
+            if n.v_norm > 0:
+                c.live.append(Arrow((0, 0), n.v, ROLE["M"], 0.8 * lw, head=5 * lw))
                 c.live.append(
-                    Text(*self.v, "v", ROLE["M"], st.title, bold=True, va="bottom", offset=(10, 8))
+                    Text(*n.v, "v", ROLE["M"], st.title, bold=True, va="bottom", offset=(10, 8))
                 )
             else:
                 c.live.append(Dots([[0.0, 0.0]], ROLE["bad"], 1.2 * st.dot))
@@ -324,7 +375,7 @@ class KnobScene(SceneModel):
         if show:
             # theta* wide and out to the circle, theta narrower and shorter on top: where
             # they point the same way (after Snap; always in the jump explorer) both show
-            u = np.array([np.cos(self.theta_star), np.sin(self.theta_star)])
+            u = np.array([np.cos(n.theta_star), np.sin(n.theta_star)])
             c.live.append(Arrow((0, 0), u, ROLE["star"], 1.8 * lw, head=6 * lw))
             c.live.append(
                 Text(
@@ -336,14 +387,14 @@ class KnobScene(SceneModel):
                     bold=True,
                 )
             )
-        v = np.array([np.cos(self.theta), np.sin(self.theta)])
+        v = np.array([np.cos(s.theta), np.sin(s.theta)])
         c.live.append(Arrow((0, 0), THETA_ARROW * v, ROLE["rot"], lw, head=5 * lw))
         c.live.append(Text(*(1.2 * v), "θ", ROLE["rot"], st.title, ha="center", bold=True))
 
     @property
     def verdict_text(self):
         """``(text, colour)`` of the verdict, as the picture and the readout say it."""
-        return VERDICTS[self.verdict + ("~" if self.to_step else "")]
+        return verdict_text(self.frame.numbers)
 
     # -- handles
     def handle_at(self, px, py, radius=40.0):
@@ -352,6 +403,11 @@ class KnobScene(SceneModel):
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
         j = int(np.argmin(d))
         return j if d[j] <= radius else None
+
+
+def verdict_text(n):
+    """``(text, colour)`` of the verdict of :class:`KnobNumbers` ``n``."""
+    return VERDICTS[n.verdict + ("~" if n.to_step else "")]
 
 
 #: the length of the current-theta arrow on the unit circle (theta*'s reaches the circle)

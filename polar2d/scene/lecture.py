@@ -6,13 +6,16 @@ the unit vector, and the matrices ``R(theta)^T M`` and ``S`` as numbers. The sli
 painted at this fixed size and scaled by the browser to fill the window.
 """
 
+from dataclasses import dataclass
+
 from ..style import ROLE, SLIDE
 from .common import matrix_text
-from .core import Panel, Scene, Text
+from .core import Panel, PanelView, Scene, Text
 from .interp import InterpScene
 from .knob import KnobScene
+from .model import Frame, Model
 
-__all__ = ["LectureScene", "SLIDE_SIZE"]
+__all__ = ["LectureScene", "LectureFrame", "SLIDE_SIZE"]
 
 SLIDE_SIZE = (2560, 1120)
 
@@ -38,10 +41,21 @@ _KNOB = {
 _MATRICES = (1960, 790, 580, 320)
 
 
-class LectureScene:
+@dataclass(frozen=True, slots=True, eq=False)
+class LectureFrame:
+    """The slide at one moment: both halves' frames and the matrices' panel."""
+
+    interp: Frame
+    knob: Frame
+    matrices: PanelView
+
+
+class LectureScene(Model):
     """Both scenes on one slide; ``interp`` and ``knob`` are their models.
 
     ``step`` is the theta slider's step in degrees: the knob's verdict follows it.
+    An update computes both halves' next frames and the matrices before it shows any
+    (:meth:`prepare`, then :meth:`commit`): if either half fails, neither changes.
     """
 
     def __init__(self, M0, M1, t=0.0, theta=0.0, show_answer=True, step=0.1):
@@ -57,7 +71,14 @@ class LectureScene:
             step=step,
         )
         self.p_mats = self.scene.add("matrices", Panel(_MATRICES, frame=False))
-        self._matrices()
+        self.commit(
+            LectureFrame(self.interp.frame, self.knob.frame, self._matrices(self.knob.frame))
+        )
+
+    @property
+    def frame(self):
+        """What the slide shows now, as a :class:`LectureFrame`."""
+        return LectureFrame(self.interp.frame, self.knob.frame, self._mats)
 
     def state(self):
         """What the slide shows: a dict that :meth:`update` takes back."""
@@ -70,32 +91,37 @@ class LectureScene:
             "show_answer": k["show_answer"],
         }
 
-    def update(self, M0=None, M1=None, t=None, theta=None, show_answer=None):
+    def prepare(self, base=None, M0=None, M1=None, t=None, theta=None, show_answer=None):
+        """The slide's next frame, computed without changing anything (from ``base``
+        instead of the frame shown, when it is given)."""
+        interp = self.interp.prepare(base and base.interp, t=t, M0=M0, M1=M1)
+        knob = self.knob.prepare(base and base.knob, M=M1, theta=theta, show_answer=show_answer)
+        return LectureFrame(interp, knob, self._matrices(knob))
+
+    def commit(self, frame):
+        """Show ``frame`` (from :meth:`prepare`, or one shown before): assignments only."""
+        self.interp.commit(frame.interp)
+        self.knob.commit(frame.knob)
+        self.p_mats.show(frame.matrices)
+        self._mats = frame.matrices
+
+    def update(self, **changes):
         """Both halves move together: if either fails, neither keeps the change."""
-        before = self.interp.state(), self.knob.state()
-        try:
-            self.interp.update(t=t, M0=M0, M1=M1)
-            self.knob.update(M=M1, theta=theta, show_answer=show_answer)
-        except Exception:
-            # the knob may have kept M1 when its picture failed after the numbers
-            self.interp.update(**before[0])
-            self.knob.update(**before[1])
-            raise
-        self._matrices()
-        return self
+        return super().update(**changes)
 
     def set_show_answer(self, on):
         return self.update(show_answer=on)
 
-    def _matrices(self):
-        st, k = SLIDE, self.knob
-        p = self.p_mats
-        A, S = k.A, k.S
+    def _matrices(self, knob):
+        """``R(theta)^T M`` and S as numbers, for the knob's frame ``knob``."""
+        st, n = SLIDE, knob.numbers
+        p = self.p_mats.draft()
         p.live[:] = []
-        matrix_text(p, 0.0, 1.0, "R(θ)ᵀM =", A, st, {(0, 1): ROLE["rot"], (1, 0): ROLE["rot"]})
-        if k.show_answer:
-            matrix_text(p, 0.0, 0.48, "S = R(θ*)ᵀM =", S, st, {}, color=ROLE["star"])
+        matrix_text(p, 0.0, 1.0, "R(θ)ᵀM =", n.A, st, {(0, 1): ROLE["rot"], (1, 0): ROLE["rot"]})
+        if knob.state.show_answer:
+            matrix_text(p, 0.0, 0.48, "S = R(θ*)ᵀM =", n.S, st, {}, color=ROLE["star"])
         else:
             p.live.append(
                 Text(0.0, 0.5, "S = R(θ*)ᵀM = ?", ROLE["star"], st.readout, va="top", frame=True)
             )
+        return p.view()

@@ -13,13 +13,14 @@ symmetric factor as an ellipse with its axes, and the determinant and
 eigenvalues read out. For det M > 0 the two forms agree, and the scene says so.
 """
 
+from dataclasses import dataclass, replace
+
 import numpy as np
 
 from ..polar import polar
 from ..rotation import angle
 from ..style import ROLE
 from .common import (
-    SceneModel,
     circle_reference,
     det2,
     factor_items,
@@ -34,8 +35,9 @@ from .common import (
 from .core import Panel, Path, Text
 from .interp import ellipse_items
 from .labels import legend
+from .model import SceneModel, changed_fields, frozen_array
 
-__all__ = ["ReflectionScene", "REFLECTION_LAYOUT"]
+__all__ = ["ReflectionScene", "ReflectionState", "ReflectionNumbers", "REFLECTION_LAYOUT"]
 
 #: panel rectangles (pixels) of the explorer, 1800 x 720; ``*_text`` are text anchors
 REFLECTION_LAYOUT = {
@@ -49,12 +51,54 @@ REFLECTION_LAYOUT = {
 }
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class ReflectionState:
+    """The matrix ``M``, and whether the eigenvalues of S and P are shown."""
+
+    M: np.ndarray
+    show_factors: bool = True
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ReflectionNumbers:
+    """Both factorisations of a :class:`ReflectionState`'s M (see :class:`ReflectionScene`)."""
+
+    R: np.ndarray
+    S: np.ndarray
+    Q: np.ndarray
+    P: np.ndarray
+    det_M: float
+    det_R: float
+    det_Q: float
+    eig_S: np.ndarray
+    eig_P: np.ndarray
+    theta_R: float
+    mirror_deg: float | None
+    ref_scale: float
+    want_half: float
+    want_shalf: float
+    want_circle: float
+
+
+@dataclass(frozen=True, slots=True)
+class ReflectionFit:
+    """The axes in force: the F panels' half-width, the ellipses' half-width, and the
+    power of ten of the unit circle behind the ellipses."""
+
+    half: float | None = None
+    shalf: float | None = None
+    circle: float | None = None
+
+
 class ReflectionScene(SceneModel):
     """Both factorisations of a 2x2 ``M``, side by side.
 
     Attributes
     ----------
     scene : Scene
+    frame : polar2d.scene.model.Frame
+        What the picture shows now: a :class:`ReflectionState` and
+        :class:`ReflectionNumbers`, each field also an attribute of the scene.
     M : ndarray
     R, S : ndarray
         The rotation form ``M = R S`` (det R = +1; S has a negative eigenvalue when
@@ -79,15 +123,17 @@ class ReflectionScene(SceneModel):
     """
 
     def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None, scene=None):
-        s = self._start(style, layout, shape, scene)
+        self._start(style, layout, shape, scene)
         st = style
-        self.p_rot = s.add("refl_rot", Panel(layout["rot"], title="M = R S, R a rotation"))
+        self.p_rot = self._add("refl_rot", Panel(layout["rot"], title="M = R S, R a rotation"))
         self.p_S = self.p_P = None
         if "S" in layout:
-            self.p_S = s.add("refl_S", Panel(layout["S"], title="S (symmetric)"))
-        self.p_refl = s.add("refl_refl", Panel(layout["refl"], title="M = Q P, Q a reflection"))
+            self.p_S = self._add("refl_S", Panel(layout["S"], title="S (symmetric)"))
+        self.p_refl = self._add(
+            "refl_refl", Panel(layout["refl"], title="M = Q P, Q a reflection")
+        )
         if "P" in layout:
-            self.p_P = s.add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
+            self.p_P = self._add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
         for p, name in ((self.p_rot, "R F"), (self.p_refl, "Q F")):
             legend(
                 p,
@@ -95,134 +141,146 @@ class ReflectionScene(SceneModel):
                 st.label,
                 y=-0.1,
             )
-        self._half = self._shalf = self._circle = None
-        self.show_factors = True
-        self.update(M=M)
-
-    FLAGS = ("show_factors",)
+        self.commit(self.derive(ReflectionState(frozen_array(finite_2x2(M)))))
 
     def update(self, M=None, show_factors=None):
         """Move to a new ``M`` or ``show_factors`` (None keeps it): computed first, kept last."""
-        if M is None and show_factors is None:
-            return self
-        new = {} if M is None else self._compute(M)
-        return self._commit(new, {"show_factors": show_factors}, fit=M is not None)
+        return super().update(M=M, show_factors=show_factors)
+
+    def _next(self, old, changes):
+        changes = changed_fields(old, changes, "change")
+        if "M" in changes:
+            changes["M"] = frozen_array(finite_2x2(changes["M"]))
+        if "show_factors" in changes:
+            changes["show_factors"] = bool(changes["show_factors"])
+        return replace(old, **changes)
 
     def set_matrix(self, M):
         return self.update(M=M)
 
-    def _compute(self, M):
-        M = finite_2x2(M)
+    def _numbers(self, s, old=None):
+        if old is not None and old.state.M is s.M:  # only a flag changed
+            return old.numbers
+        M = s.M
         R, S = polar(M)
         Q, P = polar(M, allow_reflection=True)
-        new = dict(M=M, R=R, S=S, Q=Q, P=P, det_M=float(det2(M)))
-        new["det_R"], new["det_Q"] = float(det2(R)), float(det2(Q))
-        new["eig_S"] = np.linalg.eigvalsh(0.5 * (S + S.T))[::-1]
-        new["eig_P"] = np.linalg.eigvalsh(0.5 * (P + P.T))[::-1]
-        new["theta_R"] = float(np.degrees(angle(R)))
-        new["mirror_deg"] = None
-        if new["det_Q"] < 0:  # the mirror line: the eigenvector of Q with eigenvalue +1
+        det_Q = float(det2(Q))
+        mirror_deg = None
+        if det_Q < 0:  # the mirror line: the eigenvector of Q with eigenvalue +1
             w, V = np.linalg.eigh(0.5 * (Q + Q.T))
             v = V[:, int(np.argmax(w))]
-            new["mirror_deg"] = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
+            mirror_deg = float(np.degrees(np.arctan2(v[1], v[0])) % 180.0)
+        eig_S = np.linalg.eigvalsh(0.5 * (S + S.T))[::-1]
+        eig_P = np.linalg.eigvalsh(0.5 * (P + P.T))[::-1]
         # the F, R F and Q F drawn at this power of ten where M F is far larger or smaller
         size, _, k = shape_reference(self.shape, M)
-        new["ref_scale"] = k
         ext = max(k * shape_extent(self.shape, A) for A in (R, Q, np.eye(2)))
-        new["_want_half"] = nice_limit(max(size, ext))
-        ev = float(np.abs(np.concatenate([new["eig_S"], new["eig_P"]])).max())
-        new["_want_shalf"] = nice_limit(ev, minimum=1.1)
-        new["_want_circle"] = ev
-        return new
+        ev = float(np.abs(np.concatenate([eig_S, eig_P])).max())
+        return ReflectionNumbers(
+            R=R,
+            S=S,
+            Q=Q,
+            P=P,
+            det_M=float(det2(M)),
+            det_R=float(det2(R)),
+            det_Q=det_Q,
+            eig_S=eig_S,
+            eig_P=eig_P,
+            theta_R=float(np.degrees(angle(R))),
+            mirror_deg=mirror_deg,
+            ref_scale=k,
+            want_half=nice_limit(max(size, ext)),
+            want_shalf=nice_limit(ev, minimum=1.1),
+            want_circle=ev,
+        )
 
-    def _fit_axes(self):
-        if self._want_half != self._half:
-            self._half = self._want_half
-            for p in (self.p_rot, self.p_refl):
-                p.square(self._half, step=tick_step(self._half))
-        if self._want_shalf != self._shalf:
-            self._shalf = self._want_shalf
-            for p in (self.p_S, self.p_P):
-                if p is not None:
-                    p.square(self._shalf)
-        items, k = circle_reference(self._want_circle, self.style)
-        if k != self._circle:  # the unit circle behind both ellipses, maybe rescaled
-            self._circle = k
-            for p in (self.p_S, self.p_P):
-                if p is not None:
-                    p.static[:] = list(items)
-            self.scene.restatic()
+    def _fit_axes(self, s, n, fit, P, hold):
+        fit = fit or ReflectionFit()
+        half, shalf, circle = fit.half, fit.shalf, fit.circle
+        if n.want_half != half:
+            half = n.want_half
+            for name in ("refl_rot", "refl_refl"):
+                P[name].square(half, step=tick_step(half))
+        ellipses = [P[name] for name in ("refl_S", "refl_P") if name in P]
+        if n.want_shalf != shalf:
+            shalf = n.want_shalf
+            for p in ellipses:
+                p.square(shalf)
+        items, k = circle_reference(n.want_circle, self.style)
+        if k != circle:  # the unit circle behind both ellipses, maybe rescaled
+            circle = k
+            for p in ellipses:
+                p.set_static(items)
+        return ReflectionFit(half, shalf, circle)
 
     # -- items
-    def _build_live(self):
-        st, k = self.style, self.ref_scale
-        self.p_rot.live[:] = factor_items(self.shape, self.M, self.R, k, "R F", st)
-        self.p_refl.live[:] = factor_items(self.shape, self.M, self.Q, k, "Q F", st)
-        if self.mirror_deg is not None:
-            a = np.radians(self.mirror_deg)
-            u = 2 * self._half * np.array([np.cos(a), np.sin(a)])
-            self.p_refl.live.insert(
-                0, Path(np.array([-u, u]), ROLE["rot"], 0.5 * st.lw, dash=(10, 8))
-            )
-        for p, X in ((self.p_S, self.S), (self.p_P, self.P)):
-            if p is None:
+    def _build_live(self, s, n, fit, P):
+        st, k = self.style, n.ref_scale
+        rot, refl = P["refl_rot"], P["refl_refl"]
+        rot.live[:] = factor_items(self.shape, s.M, n.R, k, "R F", st)
+        refl.live[:] = factor_items(self.shape, s.M, n.Q, k, "Q F", st)
+        if n.mirror_deg is not None:
+            a = np.radians(n.mirror_deg)
+            u = 2 * fit.half * np.array([np.cos(a), np.sin(a)])
+            refl.live.insert(0, Path(np.array([-u, u]), ROLE["rot"], 0.5 * st.lw, dash=(10, 8)))
+        for name, X in (("refl_S", n.S), ("refl_P", n.P)):
+            if name not in P:
                 continue
             # the F under the stretch, faint: a flip in S shows as a mirrored F
             items = shape_items(self.shape, X, ROLE["stretch"], 0.4 * st.lw, fill_alpha=0.12)
-            p.live[:] = items + ellipse_items(X, ROLE["stretch"], 0.7 * st.lw)[0]
-        flip = self.det_M < 0
+            P[name].live[:] = items + ellipse_items(X, ROLE["stretch"], 0.7 * st.lw)[0]
+        flip = n.det_M < 0
+        rot_host, refl_host = P.get("refl_S", rot), P.get("refl_P", refl)
         if self.layout.get("short"):
-            self._short_rows(flip)
+            self._short_rows(rot_host, refl_host, s, n)
         else:
-            self._long_rows(flip)
-        title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
-        if title != self.p_refl.title:
-            self.p_refl.title = title
+            self._long_rows(rot_host, refl_host, rot, refl, n, flip)
+        refl.title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
 
-    def _short_rows(self, flip):
+    def _short_rows(self, rot_host, refl_host, s, n):
         """Two lines per form: the orthogonal factor's det, the symmetric one's eigenvalues."""
-        show = self.show_factors
+        show = s.show_factors
         rot_rows = [
-            (f"det R = {fmt(self.det_R, 0)}, a rotation", ROLE["rot"], True),
-            (f"S: λ = {_pair(self.eig_S, 2) if show else '?, ?'}", ROLE["stretch"], True),
+            (f"det R = {fmt(n.det_R, 0)}, a rotation", ROLE["rot"], True),
+            (f"S: λ = {_pair(n.eig_S, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
-        what = "a mirror" if self.det_Q < 0 else "a rotation"
+        what = "a mirror" if n.det_Q < 0 else "a rotation"
         refl_rows = [
-            (f"det Q = {fmt(self.det_Q, 0)}, {what}", ROLE["rot"], True),
-            (f"P: λ = {_pair(self.eig_P, 2) if show else '?, ?'}", ROLE["stretch"], True),
+            (f"det Q = {fmt(n.det_Q, 0)}, {what}", ROLE["rot"], True),
+            (f"P: λ = {_pair(n.eig_P, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
-        self._rows(self.p_S or self.p_rot, self.layout["rot_text"], rot_rows)
-        self._rows(self.p_P or self.p_refl, self.layout["refl_text"], refl_rows)
+        self._rows(rot_host, self.layout["rot_text"], rot_rows)
+        self._rows(refl_host, self.layout["refl_text"], refl_rows)
 
-    def _long_rows(self, flip):
+    def _long_rows(self, rot_host, refl_host, rot, refl, n, flip):
         st = self.style
         rot_rows = [
-            (f"det R = {fmt(self.det_R, 3)}", ROLE["rot"], True),
-            (f"rotation by {self.theta_R:.1f}°", ROLE["rot"], False),
+            (f"det R = {fmt(n.det_R, 3)}", ROLE["rot"], True),
+            (f"rotation by {n.theta_R:.1f}°", ROLE["rot"], False),
             ("eigenvalues of S:", ROLE["stretch"], True),
-            (_pair(self.eig_S), ROLE["stretch"], False),
+            (_pair(n.eig_S), ROLE["stretch"], False),
             ("one < 0: S flips" if flip else "both ≥ 0: no flip", ROLE["stretch"], False),
         ]
-        if self.mirror_deg is not None:
-            what = f"mirror line: {self.mirror_deg:.1f}°"
+        if n.mirror_deg is not None:
+            what = f"mirror line: {n.mirror_deg:.1f}°"
         else:
             what = "a rotation (det M > 0)"
         refl_rows = [
-            (f"det Q = {fmt(self.det_Q, 3)}", ROLE["rot"], True),
+            (f"det Q = {fmt(n.det_Q, 3)}", ROLE["rot"], True),
             (what, ROLE["rot"], False),
             ("eigenvalues of P:", ROLE["stretch"], True),
-            (_pair(self.eig_P), ROLE["stretch"], False),
+            (_pair(n.eig_P), ROLE["stretch"], False),
             ("both ≥ 0: no flip", ROLE["stretch"], False),
         ]
-        self._rows(self.p_S or self.p_rot, self.layout["rot_text"], rot_rows)
-        self._rows(self.p_P or self.p_refl, self.layout["refl_text"], refl_rows)
+        self._rows(rot_host, self.layout["rot_text"], rot_rows)
+        self._rows(refl_host, self.layout["refl_text"], refl_rows)
         if flip:
             left = "M F = R (S F): S stretches and flips, R turns"
             right = "M F = Q (P F): P stretches, Q mirrors"
         else:
             left = "M F = R (S F): S stretches, R turns"
             right = "det M > 0: Q = R and P = S, one factorisation"
-        for p, text in ((self.p_rot, left), (self.p_refl, right)):
+        for p, text in ((rot, left), (refl, right)):
             p.live.append(Text(0.0, -0.2, text, ROLE["text"], st.label, va="top", frame=True))
 
     def _rows(self, panel, anchor, rows):

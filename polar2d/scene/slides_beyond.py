@@ -3,6 +3,9 @@
 See :mod:`polar2d.scene.slides` (the first four, and :func:`build_slides`).
 """
 
+from dataclasses import dataclass
+from typing import Any
+
 import numpy as np
 
 from ..presets import PRESETS, PRESETS_3D, TRS_PRESETS
@@ -11,6 +14,7 @@ from .common import matrix_text
 from .deck import PANEL_TOP, Question, Slide, deck_scene, slide_layout, text_panel, text_rows
 from .interp import InterpScene
 from .jump import JumpScene
+from .model import Model
 from .reflection import ReflectionScene
 from .solid import LAYOUT_3D, Interp3DScene
 from .trs import TRSScene
@@ -20,7 +24,16 @@ __all__ = ["trs", "mirror", "jump", "solid", "EntryKnob", "MirrorScene", "JUMP_F
 I2 = np.eye(2)
 
 
-class EntryKnob:
+@dataclass(frozen=True, slots=True, eq=False)
+class EntryFrame:
+    """The jump slide's model at one moment: the family, the entry and the knob's frame."""
+
+    family: str
+    x: float
+    knob: Any
+
+
+class EntryKnob(Model):
     """The knob of a keyframe with one moving entry ``x``, at theta* (the jump slide).
 
     ``family`` names how ``x`` makes the matrix (:data:`JUMP_FAMILIES`); ``knob`` is the
@@ -32,17 +45,30 @@ class EntryKnob:
         self.knob = JumpScene(JUMP_FAMILIES[family](self.x), DECK, layout=layout, scene=scene)
         self.scene = scene
 
+    @property
+    def frame(self):
+        return EntryFrame(self.family, self.x, self.knob.frame)
+
     def state(self):
         return {"family": self.family, "x": self.x}
 
-    def update(self, family=None, x=None):
-        family = self.family if family is None else family
-        x = self.x if x is None else float(x)
+    def prepare(self, base=None, family=None, x=None):
+        base = self.frame if base is None else base
+        family = base.family if family is None else family
+        x = base.x if x is None else float(x)
         if family not in JUMP_FAMILIES:
             raise ValueError(f"family must be one of {list(JUMP_FAMILIES)}, got {family!r}")
-        self.knob.update(M=JUMP_FAMILIES[family](x))
-        self.family, self.x = family, x
-        return self
+        return EntryFrame(family, x, self.knob.prepare(base.knob, M=JUMP_FAMILIES[family](x)))
+
+    def commit(self, frame):
+        self.knob.commit(frame.knob)
+        self.family, self.x = frame.family, frame.x
+
+    def at(self, frame):
+        other = EntryKnob.__new__(EntryKnob)
+        other.family, other.x, other.scene = frame.family, frame.x, self.scene
+        other.knob = self.knob.at(frame.knob)
+        return other
 
 
 #: name -> the keyframe of the entry x
@@ -136,7 +162,15 @@ def trs():
                  ("t", 0.0, 1.0))  # fmt: skip
 
 
-class MirrorScene:
+@dataclass(frozen=True, slots=True, eq=False)
+class MirrorFrame:
+    """The det < 0 slide's model at one moment: both of its scenes' frames."""
+
+    forms: Any
+    area: Any
+
+
+class MirrorScene(Model):
     """det M < 0 two ways (:class:`ReflectionScene`) and the area from I to M
     (:class:`InterpScene`, its area panel alone), on one slide."""
 
@@ -145,20 +179,24 @@ class MirrorScene:
         self.forms = ReflectionScene(M, DECK, layout=_MIRROR, scene=scene)
         self.area = InterpScene(I2, M, 0.0, DECK, layout=_MIRROR_AREA, scene=scene)
 
+    @property
+    def frame(self):
+        return MirrorFrame(self.forms.frame, self.area.frame)
+
     def state(self):
         a = self.area.state()
         keep = ("t", "show_lerp", "show_polar")
         return {**self.forms.state(), **{k: a[k] for k in keep}}
 
-    def update(self, M=None, show_factors=None, **area):
-        before = self.forms.state()
-        self.forms.update(M=M, show_factors=show_factors)
-        try:
-            self.area.update(M1=M, **area)
-        except Exception:
-            self.forms.update(**before)
-            raise
-        return self
+    def prepare(self, base=None, M=None, show_factors=None, **area):
+        """Both scenes' next frames: the forms of M and the area from I to M."""
+        base = self.frame if base is None else base
+        forms = self.forms.prepare(base.forms, M=M, show_factors=show_factors)
+        return MirrorFrame(forms, self.area.prepare(base.area, M1=M, **area))
+
+    def commit(self, frame):
+        self.forms.commit(frame.forms)
+        self.area.commit(frame.area)
 
 
 _MIRROR = slide_layout(

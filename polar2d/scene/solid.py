@@ -15,24 +15,27 @@ The faces and the determinants are *live* items; the titles, the dashed start an
 outlines and the rotation axis are *static*: painted once, as the picture behind.
 """
 
+from dataclasses import dataclass, replace
+
 import numpy as np
 
 import polar2d as p2
 
+from ..linalg2 import is_singular
 from ..presets import PRESETS_3D
 from ..shapes3d import block_f
 from ..style import NOTEBOOK, ROLE
 from .core import Panel, Path, Poly, Scene, Text
+from .model import SceneModel, frozen_array
 
 __all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "AZIMUTH", "ELEVATION", "LAYOUT_3D"]
-__all__ += ["Interp3DScene", "build_scene", "view_rotation"]
+__all__ += ["Interp3DScene", "Solid3DState", "Solid3DNumbers", "build_scene", "view_rotation"]
 
 WIDTH, HEIGHT = 1600, 700  # picture pixels; CSS scales the canvas to the page width
 _SCALE = 150.0  # pixels per unit in the picture plane
 _CENTRE_Y = 375.0  # pixel row of the origin
 _CAMERA_DISTANCE = 9.0  # units from the origin: a gentle perspective
 _LIGHT = np.array([-0.35, 0.45, 0.82]) / np.linalg.norm([-0.35, 0.45, 0.82])  # view frame
-_FLAT = 1e-6  # |det M| below this: the F is flat or a stick, no face is "turned away"
 
 
 AZIMUTH, ELEVATION = -28.0, 18.0
@@ -107,7 +110,9 @@ def solid_faces(solid, M, colour, view=_VIEW):
     P = solid.vertices @ M.T
     xy, pv = _project(P, view)
     det = float(np.linalg.det(M))
-    flat = abs(det) < _FLAT
+    # a singular M (polar2d.linalg2.is_singular) makes the F flat or a stick: no face
+    # is "turned away"
+    flat = bool(is_singular(M))
     # outward normals move with the cofactor matrix (the inverse transpose, scaled);
     # a mirroring M (det < 0) turns them inside out, so flip them back
     normals = solid.normals @ _cofactor(M).T * (1.0 if det >= 0 else -1.0)
@@ -155,7 +160,33 @@ LAYOUT_3D = {
 }
 
 
-class Interp3DScene:
+@dataclass(frozen=True, slots=True, eq=False)
+class Solid3DState:
+    """The key frames ``M0``, ``M1`` (3x3), ``t``, the rotation ``axis`` (or None) and
+    the view angle in degrees."""
+
+    M0: np.ndarray
+    M1: np.ndarray
+    t: float
+    axis: np.ndarray | None
+    azimuth: float
+    elevation: float
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Solid3DNumbers:
+    """Both blends at t, their faces as the camera sees them, and their determinants."""
+
+    view: np.ndarray  # world to camera (view_rotation of the state's angles)
+    M_lerp: np.ndarray
+    M_polar: np.ndarray
+    lerp_faces: tuple
+    polar_faces: tuple
+    det_lerp: float
+    det_polar: float
+
+
+class Interp3DScene(SceneModel):
     """The two panels of the 3D view and what they show at `t`.
 
     Attributes
@@ -163,6 +194,9 @@ class Interp3DScene:
     scene : polar2d.scene.core.Scene
         Panels ``"frame"`` (the whole area, in pixels from its bottom left),
         ``"lerp"`` and ``"polar"`` (picture-plane units, the origin in the middle).
+    frame : polar2d.scene.model.Frame
+        What the picture shows now: a :class:`Solid3DState` and
+        :class:`Solid3DNumbers`, each field also an attribute of the scene.
     det_lerp, det_polar : float
         The determinants (volume factors) at the current t.
     azimuth, elevation : float
@@ -174,89 +208,82 @@ class Interp3DScene:
     def __init__(self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK, layout=LAYOUT_3D,
                  scene=None, azimuth=AZIMUTH, elevation=ELEVATION):  # fmt: skip
         self.solid = block_f() if solid is None else solid
-        self.layout = layout
+        self.style, self.layout = style, layout
         self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        self._panels = {}
         ax, ay, aw, ah = layout["area"]
         scale, cy = layout["scale"], layout["centre_y"]
         half_w = aw / 4 / scale
         ylim = (-(ah - cy) / scale, cy / scale)
-        self.p_frame = self.scene.add(
-            "frame", Panel((ax, ay, aw, ah), (0, aw), (0, ah), frame=False)
-        )
-        self.p_lerp = self.scene.add(
+        self.p_frame = self._add("frame", Panel((ax, ay, aw, ah), (0, aw), (0, ah), frame=False))
+        self.p_lerp = self._add(
             "lerp", Panel((ax, ay, aw / 2, ah), (-half_w, half_w), ylim, frame=False)
         )
-        self.p_polar = self.scene.add(
+        self.p_polar = self._add(
             "polar", Panel((ax + aw / 2, ay, aw / 2, ah), (-half_w, half_w), ylim, frame=False)
         )
-        self.t = 0.0
-        self.azimuth, self.elevation = _view_angles(azimuth, elevation)
-        self.M0 = self.M1 = self.axis = None
-        self.update(M0=M0, M1=M1, t=t, axis=axis)
-
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        return {
-            "M0": self.M0.copy(),
-            "M1": self.M1.copy(),
-            "t": self.t,
-            "axis": self.axis,
-            "azimuth": self.azimuth,
-            "elevation": self.elevation,
-        }
+        az, el = _view_angles(azimuth, elevation)
+        first = Solid3DState(_as_matrix3(M0), _as_matrix3(M1), float(t), _as_axis(axis), az, el)
+        self.commit(self.derive(first))
 
     def update(self, M0=None, M1=None, t=None, axis=False, azimuth=None, elevation=None):
         """Move to `t`, new key frames, a new ``axis`` (None for none) or view angle.
 
         The matrices and faces at `t` are computed before anything is kept.
         """
-        M0 = self.M0 if M0 is None else _as_matrix3(M0)
-        M1 = self.M1 if M1 is None else _as_matrix3(M1)
-        axis = self.axis if axis is False else axis
-        t = self.t if t is None else float(t)
-        az, el = _view_angles(
-            self.azimuth if azimuth is None else azimuth,
-            self.elevation if elevation is None else elevation,
-        )
-        view = view_rotation(az, el)
-        M_lerp, M_polar = p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
-        ends = self.M0 is None or not (
-            np.array_equal(M0, self.M0)
-            and np.array_equal(M1, self.M1)
-            and np.array_equal(np.asarray(axis, dtype=float), np.asarray(self.axis, dtype=float))
-        )
-        turned = (az, el) != (self.azimuth, self.elevation)
-        # the faces, computed first: a failure keeps the scene as it was
-        lerp_faces = solid_faces(self.solid, M_lerp, ROLE["lerp"], view)
-        polar_faces = solid_faces(self.solid, M_polar, ROLE["polar"], view)
-        self.M0, self.M1, self.axis, self.t = M0, M1, axis, t
-        self.azimuth, self.elevation = az, el
-        self._view = view
-        # what stands still: with "orbit" the outlines and the axis are live, so the
-        # picture behind is the same for every key frame and camera
-        first = not self.p_lerp.static
-        if first or (not self.layout["orbit"] and (ends or turned)):
-            self._static()
-        self._live(lerp_faces, polar_faces)
-        return self
+        return super().update(M0=M0, M1=M1, t=t, axis=axis, azimuth=azimuth, elevation=elevation)
 
-    def _outlines(self):
+    def _next(self, old, changes):
+        new = {}
+        for name in ("M0", "M1"):
+            if changes.get(name) is not None:
+                new[name] = _as_matrix3(changes[name])
+        if changes.get("t") is not None:
+            new["t"] = float(changes["t"])
+        if changes.get("axis", False) is not False:  # False keeps it, None is no axis
+            new["axis"] = _as_axis(changes["axis"])
+        az, el = changes.get("azimuth"), changes.get("elevation")
+        new["azimuth"], new["elevation"] = _view_angles(
+            old.azimuth if az is None else az, old.elevation if el is None else el
+        )
+        return replace(old, **new)
+
+    def _numbers(self, s, old=None):
+        view = view_rotation(s.azimuth, s.elevation)
+        M_lerp, M_polar = p2.lerp(s.M0, s.M1, s.t), p2.interp_polar3(s.M0, s.M1, s.t)
+        lerp_faces, det_lerp = solid_faces(self.solid, M_lerp, ROLE["lerp"], view)
+        polar_faces, det_polar = solid_faces(self.solid, M_polar, ROLE["polar"], view)
+        return Solid3DNumbers(view, M_lerp, M_polar, tuple(lerp_faces), tuple(polar_faces),
+                              det_lerp, det_polar)  # fmt: skip
+
+    def _fit_axes(self, s, n, fit, P, hold):
+        """The picture behind: built the first time and, without "orbit", again when the
+        key frames, the axis or the view angle change. The fit is what it shows."""
+        # with "orbit" the outlines and the axis are live, so the picture behind is the
+        # same for every key frame and camera
+        shows = True if self.layout["orbit"] else (s.M0, s.M1, s.axis, s.azimuth, s.elevation)
+        if fit is not None and _same(fit, shows):
+            return fit
+        self._static(s, n, P)
+        return shows
+
+    def _outlines(self, s, n):
         """The dashed outlines of the F at both ends, as the camera sees them."""
         items = []
-        for Mk in (self.M0, self.M1):
-            outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T, self._view)
+        for Mk in (s.M0, s.M1):
+            outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T, n.view)
             items.append(Poly(outline, edge=ROLE["ref"], lw=2.5, alpha=0.8, dash=(10, 8)))
         return items
 
-    def _axis(self):
+    def _axis(self, s, n):
         """The rotation axis through the origin, dash-dotted, labelled at its upper end."""
-        if self.axis is None:
+        if s.axis is None:
             return []
-        n = np.asarray(self.axis, dtype=float) / np.linalg.norm(self.axis)
+        axis_n = s.axis / np.linalg.norm(s.axis)
         # long enough to stand out of the F on the screen, however it leans
-        reach = self.layout["scale"] * np.linalg.norm(_project(n, self._view)[0])
+        reach = self.layout["scale"] * np.linalg.norm(_project(axis_n, n.view)[0])
         half = min(3.0, 215.0 / max(reach, 1e-9))
-        ends, _ = _project(np.array([-half * n, half * n]), self._view)
+        ends, _ = _project(np.array([-half * axis_n, half * axis_n]), n.view)
         top = ends[np.argmax(ends[:, 1])]
         size = self.layout["sizes"]["axis"]
         return [
@@ -264,19 +291,21 @@ class Interp3DScene:
             Text(*top, "axis", ROLE["ink"], size, va="top", offset=(12, -8)),
         ]
 
-    def _static(self):
+    def _static(self, s, n, P):
         muted, ink = ROLE["muted"], ROLE["ink"]
         L, sizes = self.layout, self.layout["sizes"]
         _, _, aw, ah = L["area"]
         below, above = L["divider"]
-        fr = self.p_frame
-        fr.static[:] = [
-            Path([[aw / 2, below], [aw / 2, ah - above]], ROLE["grid"], 2),
-            Text(12, 14, "dashed: the F at\nt = 0 and t = 1", muted, sizes["note"], va="bottom"),
-        ]
+        P["frame"].set_static(
+            [
+                Path([[aw / 2, below], [aw / 2, ah - above]], ROLE["grid"], 2),
+                Text(12, 14, "dashed: the F at\nt = 0 and t = 1", muted, sizes["note"],
+                     va="bottom"),
+            ]
+        )  # fmt: skip
         panels = (
-            (self.p_lerp, "naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"]),
-            (self.p_polar, "polar: slerp R, lerp S", "R(t) · S(t)", ROLE["polar"]),
+            (P["lerp"], "naive lerp", "(1 − t) · M0 + t · M1", ROLE["lerp"]),
+            (P["polar"], "polar: slerp R, lerp S", "R(t) · S(t)", ROLE["polar"]),
         )
         for panel, title, formula, colour in panels:
             items = [
@@ -290,22 +319,22 @@ class Interp3DScene:
                 ),
             ]  # fmt: skip
             if not L["orbit"]:
-                items += self._outlines() + self._axis()
-            panel.static[:] = items
-        self.scene.restatic()
+                items += self._outlines(s, n) + self._axis(s, n)
+            panel.set_static(items)
 
-    def _live(self, lerp_faces, polar_faces):
+    def _build_live(self, s, n, fit, P):
         L, sizes = self.layout, self.layout["sizes"]
         _, _, aw, ah = L["area"]
-        self.p_frame.live[:] = [
-            Text(aw / 2, L["t_y"], f"t = {self.t:.2f}", ROLE["ink"], sizes["t"], ha="center",
+        P["frame"].live[:] = [
+            Text(aw / 2, L["t_y"], f"t = {s.t:.2f}", ROLE["ink"], sizes["t"], ha="center",
                  va="bottom")
         ]  # fmt: skip
-        for panel, (faces, det), colour, name in (
-            (self.p_lerp, lerp_faces, ROLE["lerp"], "det_lerp"),
-            (self.p_polar, polar_faces, ROLE["polar"], "det_polar"),
+        # with "orbit" the outlines lie under the faces, the axis over them
+        under, over = (self._outlines(s, n), self._axis(s, n)) if L["orbit"] else ([], [])
+        for name, faces, det, colour in (
+            ("lerp", n.lerp_faces, n.det_lerp, ROLE["lerp"]),
+            ("polar", n.polar_faces, n.det_polar, ROLE["polar"]),
         ):
-            setattr(self, name, det)
             label = Text(
                 0.5,
                 L["det_y"] / ah,
@@ -317,16 +346,34 @@ class Interp3DScene:
                 bold=True,
                 frame=True,
             )
-            # with "orbit" the outlines lie under the faces, the axis over them
-            under, over = (self._outlines(), self._axis()) if L["orbit"] else ([], [])
-            panel.live[:] = [*under, *faces, *over, label]
+            P[name].live[:] = [*under, *faces, *over, label]
+
+
+def _same(fit, shows):
+    """Whether the picture behind, built for ``fit``, is the one for ``shows``."""
+    if fit is True or shows is True:
+        return fit is shows
+    return all(
+        a is b or (a is not None and b is not None and np.array_equal(a, b))
+        for a, b in zip(fit, shows, strict=True)
+    )
+
+
+def _as_axis(axis):
+    """A rotation axis as a read-only 3-vector of length > 0, or None."""
+    if axis is None:
+        return None
+    a = np.array(axis, dtype=float)
+    if a.shape != (3,) or not np.isfinite(a).all() or not np.any(a):
+        raise ValueError(f"the axis must be a finite non-zero 3-vector, got {axis!r}")
+    return frozen_array(a)
 
 
 def _as_matrix3(M):
     M = np.array(M, dtype=float)
     if M.shape != (3, 3) or not np.isfinite(M).all():
         raise ValueError(f"a key frame must be a finite 3x3 matrix, got {M!r}")
-    return M
+    return frozen_array(M)
 
 
 def build_scene(M0, M1, t, axis=None, solid=None, azimuth=AZIMUTH, elevation=ELEVATION):

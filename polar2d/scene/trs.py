@@ -12,26 +12,25 @@ faintly in both panels, with a dot at ``T_t``: both blends move the origin the s
 way; only the linear part differs.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from .. import shapes
 from ..affine import decompose_trs
-from ..interpolate import lerp, polar_keys
+from ..interpolate import PolarKeys, lerp, polar_keys
+from ..linalg2 import det2
+from ..polar import is_rotation
 from ..rotation import rotation
 from ..style import ROLE
 from . import common
-from .common import (
-    BlendScene,
-    collapsed_text,
-    fmt,
-    nice_limit,
-    shape_items,
-)
+from .blend import BlendAtT, BlendScene
+from .common import collapsed_text, fmt, nice_limit, shape_items
 from .core import Arrow, Dots, Panel, Path, Text
 from .interp import ellipse_items
 from .labels import legend
+from .model import frozen_array
 
-__all__ = ["TRSScene", "TRS_LAYOUT"]
+__all__ = ["TRSScene", "TRSState", "TRSNumbers", "TRS_LAYOUT"]
 
 _TS = common.BLEND_TS
 _CIRCLE = common.UNIT_CIRCLE
@@ -48,18 +47,67 @@ TRS_LAYOUT = {
 }
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class TRSState:
+    """The keyframes ``A0``, ``A1`` (3x3 affine), ``t`` and what the picture shows."""
+
+    A0: np.ndarray
+    A1: np.ndarray
+    t: float
+    ghosts: bool = False
+    show_readoff: bool = False
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class TRSNumbers(BlendAtT):
+    """The blends at t, and what the keyframes decide (see :class:`TRSScene`)."""
+
+    keys: PolarKeys
+    A: np.ndarray
+    R_polar: np.ndarray
+    S_polar: np.ndarray
+    theta_polar: float
+    R_trs: np.ndarray
+    scales: np.ndarray
+    gram_trs: np.ndarray
+    trs_is_rotation: bool
+    trs_mirror: bool
+    columns_deg: float
+    lerp_frames: np.ndarray
+    polar_frames: np.ndarray
+    angles: tuple[float, float]
+    want_shalf: float
+    want_circle: float
+    want_view: tuple[float, tuple[float, float]]
+
+
+@dataclass(frozen=True, slots=True)
+class TRSFit:
+    """The axes in force: the F panels' view (half, centre), S_t's half-width, and the
+    power of ten of the unit circle behind S_t."""
+
+    view: tuple[float, tuple[float, float]] | None = None
+    shalf: float | None = None
+    circle: float | None = None
+
+
 class TRSScene(BlendScene):
     """The TRS pipeline picture from ``A0`` to ``A1`` (3x3 affine) at ``t``.
 
     Attributes
     ----------
     scene : Scene
+    frame : polar2d.scene.model.Frame
+        What the picture shows now: a :class:`TRSState` and :class:`TRSNumbers`, each
+        field also an attribute of the scene.
     A0, A1, t, ghosts
     A : ndarray
         ``A1``, the end matrix that the column-norm read-off is about.
     R_trs, scales : ndarray
         The column-norm read-off of ``A1`` (:func:`polar2d.decompose_trs`);
-        ``gram_trs`` is ``R_trs^T R_trs`` and ``trs_is_rotation`` whether it is I.
+        ``gram_trs`` is ``R_trs^T R_trs``, ``trs_is_rotation`` whether ``R_trs`` is a
+        rotation (:func:`polar2d.is_rotation`: the one verdict, which the table and
+        the picture both show) and ``trs_mirror`` whether it mirrors (det < 0).
     R_polar, S_polar : ndarray
         The polar factors of ``A1``'s linear part; ``theta_polar`` the angle of
         ``R_polar`` (radians).
@@ -78,24 +126,26 @@ class TRSScene(BlendScene):
     panels to a scene of the caller's (the deck's).
     """
 
+    END_NAMES = ("A0", "A1")
+    Numbers = TRSNumbers
+    _as_end = staticmethod(lambda A: _affine(A))
+
     def __init__(self, A0, A1, t, style, layout=TRS_LAYOUT, shape=None, ghosts=False,
                  scene=None, show_readoff=False):  # fmt: skip
-        s = self._start(style, layout, shape, scene)
+        self._start(style, layout, shape, scene)
         st = style
-        self.p_lerp = s.add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
-        self.p_trs = s.add("trs_pipeline", Panel(layout["trs"], title="TRS: Tₜ · R(θₜ) · Sₜ"))
+        self.p_lerp = self._add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
+        self.p_trs = self._add("trs_pipeline", Panel(layout["trs"], title="TRS: Tₜ · R(θₜ) · Sₜ"))
         x, y, w, h = layout["parts"]
-        self.p_parts = s.add(
+        self.p_parts = self._add(
             "trs_parts", Panel(layout["parts"], xlim=(0, w), ylim=(0, h), frame=False)
         )
         self.p_dial = self.p_S = None
         if "dial" in layout:
-            self.p_dial = s.add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
+            self.p_dial = self._add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
             self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
         if "stretch" in layout:
-            self.p_S = s.add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
-        self.show_readoff = bool(show_readoff)
-        self._shalf = self._circle = None
+            self.p_S = self._add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
         # (a short legend, "legend_short", leaves out the dot at T_t: the parts say T_t)
         tail = [] if layout.get("legend_short") else [("● Tₜ", "black")]
         for panel, name, color in (
@@ -104,119 +154,123 @@ class TRSScene(BlendScene):
         ):
             entries = [(f"■ {name} F", color), ("- - A0 F, A1 F", ROLE["ref"]), *tail]
             legend(panel, entries, st.label, y=-0.09)
-        self.ghosts = bool(ghosts)
-        self.t = float(t)
-        self._view = None
-        self.A0 = self.A1 = None
-        self.update(A0=A0, A1=A1)
-
-    # -- state (see BlendScene.update: compute first, commit last)
-    END_NAMES = ("A0", "A1")
-    STATE = (*END_NAMES, "t")
-    FLAGS = ("ghosts", "show_readoff")
-    _as_end = staticmethod(lambda A: _affine(A))
+        first = TRSState(
+            frozen_array(_affine(A0)),
+            frozen_array(_affine(A1)),
+            min(max(float(t), 0.0), 1.0),
+            bool(ghosts),
+            bool(show_readoff),
+        )
+        self.commit(self.derive(first))
 
     def _compute_ends(self, A0, A1):
         keys = polar_keys(A0, A1)  # both keyframes factored once: every t reads the parts
         R1, S1 = rotation(keys.theta1), keys.S1
-        new = dict(
+        lerps, polars = lerp(A0, A1, _TS), keys.matrix(_TS)
+        _, R_trs, scales = decompose_trs(A1)
+        # is the read-off a rotation? one verdict, for the table and the picture alike
+        c = np.clip(float(R_trs[:, 0] @ R_trs[:, 1]), -1.0, 1.0)
+        ev = float(np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)])).max())
+        return dict(
             keys=keys,
             A=A1,
             R_polar=R1,
             S_polar=S1,
-            _lerp=lerp(A0, A1, _TS),
-            _polar=keys.matrix(_TS),
-            _angles=(float(keys.theta0), float(keys.theta1)),
+            theta_polar=float(keys.theta1),  # the angle of R_polar
+            R_trs=R_trs,
+            scales=scales,
+            gram_trs=R_trs.T @ R_trs,
+            trs_is_rotation=bool(is_rotation(R_trs)),
+            trs_mirror=bool(det2(R_trs) < 0),
+            columns_deg=float(np.degrees(np.arccos(c))),
+            lerp_frames=lerps,
+            polar_frames=polars,
+            angles=(float(keys.theta0), float(keys.theta1)),
+            want_shalf=nice_limit(ev, minimum=1.1),
+            want_circle=ev,
+            want_view=self._view_of(A0, A1, lerps, polars),
         )
-        _, new["R_trs"], new["scales"] = decompose_trs(A1)
-        # is the read-off a rotation? its columns are orthonormal when R_trs^T R_trs = I
-        new["gram_trs"] = G = new["R_trs"].T @ new["R_trs"]
-        new["trs_is_rotation"] = bool(abs(G[0, 1]) <= 1e-9)
-        new["theta_polar"] = float(keys.theta1)  # the angle of R_polar
-        c = np.clip(float(new["R_trs"][:, 0] @ new["R_trs"][:, 1]), -1.0, 1.0)
-        new["columns_deg"] = float(np.degrees(np.arccos(c)))
-        ev = float(np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, S1)])).max())
-        new["_want_shalf"] = nice_limit(ev, minimum=1.1)
-        new["_want_circle"] = ev
-        new["_want_view"] = self._view_of(A0, A1, new["_lerp"], new["_polar"])
-        return new
 
     def _view_of(self, A0, A1, lerps, polars):
         """(half, centre): one square view over both ends and every frame between."""
         kind, base = self.shape
         pts = base if kind == "polygon" else np.vstack(base)
         frames = np.concatenate([lerps, polars])
-        P = np.concatenate([shapes.transform(A, pts) for A in frames])
-        P = np.vstack([P, [[0.0, 0.0]], A0[:2, 2], A1[:2, 2]])
+        # every frame's F at once: P L^T + t for each frame's linear part L and shift t
+        P = pts @ np.swapaxes(frames[:, :2, :2], -1, -2) + frames[:, None, :2, 2]
+        P = np.vstack([P.reshape(-1, 2), [[0.0, 0.0]], A0[:2, 2], A1[:2, 2]])
         center = np.round(0.5 * (P.min(0) + P.max(0)) / 0.25) * 0.25
         dx, dy = np.abs(P - center).max(axis=0)
         _, _, w, h = self.p_lerp.rect
         half = nice_limit(max(dy, dx * h / w) if w >= h else max(dx, dy * w / h), step=0.25)
-        return float(half), tuple(float(c) for c in center)
+        return float(half), (float(center[0]), float(center[1]))
 
-    def _fit_axes(self):
-        if self._want_view != self._view:
-            self._view = half, center = self._want_view
-            for p in (self.p_lerp, self.p_trs):
-                p.square(half, center=center, step=common.tick_step(half))
-        if self.p_S is not None and self._want_shalf != self._shalf:
-            self._shalf = self._want_shalf
-            self.p_S.square(self._shalf)
-        items, k = common.circle_reference(self._want_circle, self.style)
-        if self.p_S is not None and k != self._circle:  # the unit circle behind S_t, maybe
-            self._circle = k  # rescaled
-            self.p_S.static[:] = items
-            self.scene.restatic()
+    def _fit_axes(self, s, n, fit, P, hold):
+        fit = fit or TRSFit()
+        view, shalf, circle = fit.view, fit.shalf, fit.circle
+        if n.want_view != view:
+            view = half, center = n.want_view
+            for name in ("trs_lerp", "trs_pipeline"):
+                P[name].square(half, center=center, step=common.tick_step(half))
+        S = P.get("trs_stretch")
+        if S is not None and n.want_shalf != shalf:
+            shalf = n.want_shalf
+            S.square(shalf)
+        items, k = common.circle_reference(n.want_circle, self.style)
+        if S is not None and k != circle:  # the unit circle behind S_t, maybe rescaled
+            circle = k
+            S.set_static(items)
+        return TRSFit(view, shalf, circle)
 
     # -- items
-    def _frame_items(self, panel, frames, current, color):
+    def _frame_items(self, panel, s, n, frames, current, color):
         st = self.style
-        items = [Path(np.array([self.A0[:2, 2], self.A1[:2, 2]]), "black", 0.5 * st.lw, alpha=0.3)]
-        items += self.ends_and_ghosts((self.A0, self.A1), frames, color)
+        items = [Path(np.array([s.A0[:2, 2], s.A1[:2, 2]]), "black", 0.5 * st.lw, alpha=0.3)]
+        items += self.ends_and_ghosts(s, (s.A0, s.A1), frames, color)
         items += shape_items(self.shape, current, color, st.lw, fill_alpha=0.35)
-        items.append(Dots([self.T_t], "black", 0.8 * st.dot))
+        items.append(Dots([n.T_t], "black", 0.8 * st.dot))
         panel.live[:] = items
 
-    def _build_live(self):
+    def _build_live(self, s, n, fit, P):
         st = self.style
-        a, b = self.p_lerp, self.p_trs
-        self._frame_items(a, self._lerp, self.M_lerp, ROLE["lerp"])
-        if self.collapsed:
-            a.live.append(collapsed_text(*self.M_lerp[:2, 2], self.collapsed, st))
-        self._frame_items(b, self._polar, self.M_polar, ROLE["polar"])
-        self._parts_items()
-        if self.p_dial is not None:
-            self._dial_items()
-        if self.p_S is not None:
-            items, _ = ellipse_items(self.S_t, ROLE["stretch"], 0.7 * st.lw)
-            self.p_S.live[:] = items
+        a, b = P["trs_lerp"], P["trs_pipeline"]
+        self._frame_items(a, s, n, n.lerp_frames, n.M_lerp, ROLE["lerp"])
+        if n.collapsed:
+            a.live.append(collapsed_text(*n.M_lerp[:2, 2], n.collapsed, st))
+        self._frame_items(b, s, n, n.polar_frames, n.M_polar, ROLE["polar"])
+        self._parts_items(P["trs_parts"], s, n)
+        if "trs_dial" in P:
+            self._dial_items(P["trs_dial"], n)
+        if "trs_stretch" in P:
+            items, _ = ellipse_items(n.S_t, ROLE["stretch"], 0.7 * st.lw)
+            P["trs_stretch"].live[:] = items
 
-    def _dial_items(self):
+    def _dial_items(self, dial, n):
         """R(theta_t): its direction on the unit circle, the arc from 0, both ends grey."""
-        st, th = self.style, self.theta_t
+        st, th = self.style, n.theta_t
         items = []
-        for a in self._angles:
+        for a in n.angles:
             u = np.array([np.cos(a), np.sin(a)])
             items.append(Path(np.array([[0.0, 0.0], u]), ROLE["ref"], 0.5 * st.lw, dash=(8, 6)))
         arc = np.linspace(0.0, th, 40)
         items.append(Path(0.45 * np.column_stack([np.cos(arc), np.sin(arc)]), ROLE["rot"], 3.0))
         items.append(Arrow((0, 0), (np.cos(th), np.sin(th)), ROLE["rot"], 0.8 * st.lw))
-        self.p_dial.live[:] = items
+        dial.live[:] = items
 
-    def _parts_items(self):
-        st, p = self.style, self.p_parts
+    def _parts_items(self, p, s, n):
+        st = self.style
         size = st.readout
         u = size / 26.0  # the rows below are spaced for 26 px text: scale them with it
         h = p.rect[3]
-        T, S = self.T_t, self.S_t
+        T, S = n.T_t, n.S_t
         items = []
 
         def line(y, text, color, bold=False):
             items.append(Text(0, h - u * y, text, color, size, va="middle", bold=bold))
 
-        line(18, f"t = {self.t:.2f}", "black", bold=True)
+        line(18, f"t = {s.t:.2f}", "black", bold=True)
         line(60, f"Tₜ = ({fmt(T[0])}, {fmt(T[1])})", "black")
-        line(100, f"θₜ = {np.degrees(self.theta_t):.1f}°", ROLE["rot"])
+        line(100, f"θₜ = {np.degrees(n.theta_t):.1f}°", ROLE["rot"])
         # S_t as a 2x2 matrix: two rows of numbers between brackets
         line(158, "Sₜ =", ROLE["stretch"])
         for i, y in enumerate((140, 176)):
@@ -233,15 +287,19 @@ class TRSScene(BlendScene):
             pts = np.array([[x0 + d, top], [x0, top], [x0, bot], [x0 + d, bot]])
             items.append(Path(pts, ROLE["stretch"], 2.5 * u))
         line(232, "area (det):", "black")
-        line(270, f"naive blend  {fmt(self.det_lerp, 3)}", ROLE["lerp"], bold=True)
-        line(308, f"TRS pipeline  {fmt(self.det_polar, 3)}", ROLE["polar"], bold=True)
-        if self.show_readoff:  # reading R and the scales off A1's columns
-            ok = abs(self.columns_deg - 90.0) < 1e-6
+        line(270, f"naive blend  {fmt(n.det_lerp, 3)}", ROLE["lerp"], bold=True)
+        line(308, f"TRS pipeline  {fmt(n.det_polar, 3)}", ROLE["polar"], bold=True)
+        if s.show_readoff:  # reading R and the scales off A1's columns
+            ok = n.trs_is_rotation  # the table's verdict too
             color = ROLE["good"] if ok else ROLE["bad"]
             line(366, "A1's columns:", "black", bold=True)
-            line(404, f"{self.columns_deg:.1f}° apart {'✓' if ok else '✗'}", color, bold=True)
-            line(442, f"lengths {fmt(self.scales[0])}, {fmt(self.scales[1])}", "black")
-            line(480, "they give R and S" if ok else "normalised: no rotation", color)
+            line(404, f"{n.columns_deg:.1f}° apart {'✓' if ok else '✗'}", color, bold=True)
+            line(442, f"lengths {fmt(n.scales[0])}, {fmt(n.scales[1])}", "black")
+            if ok:
+                line(480, "they give R and S", color)
+            else:
+                line(480, "normalised: a mirror" if n.trs_mirror else "normalised: no rotation",
+                     color)  # fmt: skip
         p.live[:] = items
 
 

@@ -21,10 +21,10 @@ CELLS = [
     "import numpy as np\nfrom polar2d.apps.lecture import lecture_demo",
     "demo = lecture_demo('shear')\n"
     "knob, build = demo.model.knob, demo.model.knob._build_live\n\n"
-    "def failing():\n"
-    "    if np.allclose(knob.M, [[3, 0], [0, 3]]):\n"
+    "def failing(state, numbers, fit, panels):\n"
+    "    if np.allclose(state.M, [[3, 0], [0, 3]]):\n"
     "        raise MemoryError('injected: Unable to allocate 33.4 GiB')\n"
-    "    return build()\n\n"
+    "    return build(state, numbers, fit, panels)\n\n"
     "knob._build_live = failing\ndemo",
 ]
 

@@ -1,0 +1,142 @@
+"""A scene's update is all or nothing: fail any one maths call, and nothing changed.
+
+For every scene model (the apps', the lecture slide's, each of the deck's slides, the
+deck itself, the 3D solid's) and a few updates of each: count the maths calls the
+update makes (:class:`tests.faults.Faults`), then make call k fail, for every k, and
+check that the model is exactly as it was -- state, numbers (the very same frame),
+axes and items -- and that the same update still works afterwards.
+"""
+
+import numpy as np
+import pytest
+
+from polar2d.presets import PRESETS, PRESETS_3D, TRS_PRESETS
+from polar2d.scene import slides, slides_beyond
+from polar2d.scene.deck import DeckModel
+from polar2d.scene.interp import InterpScene
+from polar2d.scene.jump import JumpScene
+from polar2d.scene.knob import KnobScene
+from polar2d.scene.lecture import LectureScene
+from polar2d.scene.reflection import ReflectionScene
+from polar2d.scene.solid import LAYOUT_3D, Interp3DScene
+from polar2d.scene.trs import TRSScene
+from polar2d.style import NOTEBOOK
+
+from .faults import Faults, Injected, assert_same_state, assert_unchanged, snapshot
+
+I2 = np.eye(2)
+R90 = PRESETS["rotation 90°"]
+TILTED, HALF = PRESETS_3D["120° about a tilted axis"], PRESETS_3D["180° about the vertical axis"]
+
+
+def update(**changes):
+    return lambda m: m.update(**changes)
+
+
+def dragged(M):
+    """A drag held the axes while M moved (made before the update under test)."""
+
+    def setup(m):
+        m.hold_limits = True
+        m.update(M=M)
+
+    return setup
+
+
+def solid(layout=LAYOUT_3D):
+    return lambda: Interp3DScene(*TILTED[:2], 0.2, axis=TILTED[2], layout=layout)
+
+
+# name -> (make the model, {what: change})
+MODELS = {
+    "knob": (
+        lambda: KnobScene(PRESETS["shear"], 0.3, NOTEBOOK),
+        {
+            "M": update(M=PRESETS["rotation + stretch"]),
+            "theta": update(theta=1.0),
+            "flags": update(show_answer=False, show_curve=False, show_vector=True),
+            "release": (dragged(20 * np.eye(2)), lambda m: m.release_limits()),
+        },
+    ),
+    "jump": (
+        lambda: JumpScene(np.array([[0.999, 0.0], [0.0, -1.0]]), NOTEBOOK),
+        {"M": update(M=[[1.001, 0.0], [0.0, -1.0]])},
+    ),
+    "reflection": (
+        lambda: ReflectionScene(PRESETS["reflection"], NOTEBOOK),
+        {"M": update(M=500 * np.array(PRESETS["shear"])), "flag": update(show_factors=False)},
+    ),
+    "interp": (
+        lambda: InterpScene(I2, R90, 0.2, NOTEBOOK),
+        {"M1": update(M1=PRESETS["shear"]), "t": update(t=0.7), "ghosts": update(ghosts=True)},
+    ),
+    "trs": (
+        lambda: TRSScene(
+            np.eye(3), TRS_PRESETS["shear + translation"], 0.2, NOTEBOOK, show_readoff=True
+        ),  # fmt: skip
+        {"A1": update(A1=TRS_PRESETS["true TRS"]), "t": update(t=0.6)},
+    ),
+    "solid": (
+        solid(),
+        {
+            "t": update(t=0.5),
+            "view": update(azimuth=10.0),
+            "ends": update(M0=HALF[0], M1=HALF[1], axis=HALF[2]),
+        },  # fmt: skip
+    ),
+    "solid-fixed-view": (
+        solid({**LAYOUT_3D, "orbit": False}),
+        {"view": update(azimuth=10.0), "ends": update(M0=HALF[0], M1=HALF[1], axis=None)},
+    ),
+    "lecture": (
+        lambda: LectureScene(I2, PRESETS["shear"]),
+        {"M1": update(M1=R90), "t-theta": update(t=0.4, theta=0.5)},
+    ),
+    "deck": (
+        lambda: DeckModel([slides.shrink(), slides.knob(), slides_beyond.jump()]),
+        {
+            "scene-step": update(scene=2, step=1),
+            "pair": update(pair=(I2, 2 * R90)),
+            "step": update(step=1),
+        },
+    ),
+}
+SLIDES = {
+    "shrink": slides.shrink,
+    "knob": slides.knob,
+    "vector": slides.vector,
+    "polar-blend": slides.polar_blend,
+    "trs": slides_beyond.trs,
+    "mirror": slides_beyond.mirror,
+    "jump": slides_beyond.jump,
+    "solid": slides_beyond.solid,
+}
+for _name, _make in SLIDES.items():
+    MODELS[f"slide-{_name}"] = (
+        _make,
+        {"step": update(step=1), "preset": lambda s: s.update(preset=list(s.presets)[-1])},
+    )
+
+CASES = [(name, what) for name, (_, ops) in MODELS.items() for what in ops]
+
+
+@pytest.mark.parametrize(("name", "what"), CASES)
+def test_failing_any_maths_call_of_an_update_leaves_the_model_as_it_was(name, what, monkeypatch):
+    make, ops = MODELS[name]
+    setup, op = ops[what] if isinstance(ops[what], tuple) else (lambda m: None, ops[what])
+    faults = Faults(monkeypatch)
+    done = make()  # the update as it goes when nothing fails: count its maths calls
+    setup(done)
+    with faults.arm():
+        op(done)
+    n = faults.calls
+    assert n > 0, "the update made no maths call that could fail"
+    model = make()
+    setup(model)
+    before = snapshot(model)
+    for k in range(1, n + 1):
+        with faults.arm(fail_at=k), pytest.raises(Injected):
+            op(model)
+        assert_unchanged(model, before)
+    op(model)  # and then the update works, as if nothing had failed
+    assert_same_state(model.state(), done.state())
