@@ -4,12 +4,16 @@ For every scene model (the apps', the lecture slide's, each of the deck's slides
 deck itself, the 3D solid's) and a few updates of each: count the maths calls the
 update makes (:class:`tests.faults.Faults`), then make call k fail, for every k, and
 check that the model is exactly as it was -- state, numbers (the very same frame),
-axes and items -- and that the same update still works afterwards.
+axes and items -- and that the same update still works afterwards. For every app,
+the same with a move a student makes: its inputs (a slider's range and label too),
+readouts and picture are as they were, and the message line says what went wrong.
 """
 
+import ipywidgets as W
 import numpy as np
 import pytest
 
+from polar2d.apps import APPS
 from polar2d.presets import PRESETS, PRESETS_3D, TRS_PRESETS
 from polar2d.scene import slides, slides_beyond
 from polar2d.scene.deck import DeckModel
@@ -140,3 +144,106 @@ def test_failing_any_maths_call_of_an_update_leaves_the_model_as_it_was(name, wh
         assert_unchanged(model, before)
     op(model)  # and then the update works, as if nothing had failed
     assert_same_state(model.state(), done.state())
+
+
+# --------------------------------------------------------------------------- the apps
+def widgets_of(w):
+    out = []
+    for c in getattr(w, "children", ()):
+        out += [c, *widgets_of(c)]
+    return out
+
+
+def app_snapshot(app):
+    """What a student sees of an app: the model (as above), every input -- with a
+    slider's range and label --, every readout and the message-free picture."""
+    inputs = []
+    for widget, read, _ in app._inputs:
+        shown = read()
+        shown = shown.copy() if isinstance(shown, np.ndarray) else shown
+        extra = tuple(getattr(widget, k, None) for k in ("min", "max", "description"))
+        inputs.append((shown, extra))
+    texts = [  # the readouts; not the message lines, which say what went wrong
+        w.value
+        for w in widgets_of(app)
+        if isinstance(w, W.HTML) and "p2-message" not in w._dom_classes
+    ]
+    return snapshot(app.model), inputs, texts
+
+
+def assert_app_unchanged(app, before):
+    model, inputs, texts = before
+    now_model, now_inputs, now_texts = app_snapshot(app)
+    assert_unchanged(app.model, model)
+    for (a, ra), (b, rb) in zip(now_inputs, inputs, strict=True):
+        assert np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b
+        assert ra == rb, "a slider's range or label changed"
+    assert now_texts == texts, "a readout changed"
+
+
+def first_slider(app):
+    return next(w for w, _, _ in app._inputs if isinstance(w, W.FloatSlider))
+
+
+def move_slider(app):
+    w = first_slider(app)
+    value = round(w.min + 0.37 * (w.max - w.min), 3)
+    w.value = value if w.value != value else round(w.min + 0.61 * (w.max - w.min), 3)
+
+
+def type_entry(app):
+    box = next(w for w, _, _ in app._inputs if hasattr(w, "entries"))
+    box.entries[0].value = "1.25" if box.entries[0].value != "1.25" else "1.5"
+
+
+def other_family(app):
+    app.family.value = [f for f in app.family.options if f != app.family.value][0]
+
+
+def custom_pair(app):
+    app.custom_m1.value = "0, -2; 2, 0"
+
+
+# app -> {what: the move a student makes}
+MOVES = {
+    "knob": {"theta": move_slider, "M": type_entry},
+    "interp": {"t": move_slider, "M0": type_entry},
+    "trs": {"t": move_slider, "A1": type_entry},
+    "reflection": {"M": type_entry},
+    "jump": {"entry": move_slider, "family": other_family},
+    "view3d": {
+        "t": move_slider,
+        "preset": lambda a: setattr(a.preset, "value", a.preset.options[-1]),
+    },
+    "lecture": {"t": move_slider, "custom M1": custom_pair},
+    "deck": {"PageDown": lambda a: a.step(+1), "custom pair": custom_pair},
+}
+
+
+def test_every_app_has_moves():
+    assert set(MOVES) == set(APPS)
+
+
+@pytest.mark.parametrize(
+    ("name", "what"), [(name, what) for name, moves in MOVES.items() for what in moves]
+)
+def test_failing_any_maths_call_of_a_move_leaves_the_app_as_it_was(name, what, monkeypatch):
+    move = MOVES[name][what]
+    faults = Faults(monkeypatch)
+    done = APPS[name]()
+    with faults.arm():
+        move(done)
+    n = faults.calls
+    assert n > 0
+    app = APPS[name]()
+    before = app_snapshot(app)
+    for k in range(1, n + 1):
+        with faults.arm(fail_at=k):
+            move(app)
+        assert "injected failure" in app.message.value + "".join(
+            getattr(w, "message", app.message).value for w, _, _ in app._inputs
+        )
+        assert "going back failed" not in app.message.value
+        assert_app_unchanged(app, before)
+    move(app)  # and the same move works afterwards
+    assert_same_state(app.state(), done.state())

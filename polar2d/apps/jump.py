@@ -88,6 +88,8 @@ class KnobJumpExplorer(App):
     def _wire(self):
         self.on_change(self.entry, lambda _v: self.apply(M=self.M))
         self.on_change(self.family, self._on_family)
+        # going back puts the slider's range and label back too, after the family
+        self._track(self.entry, self._entry, self._set_entry)
 
     def _layout(self):
         return [
@@ -119,16 +121,27 @@ class KnobJumpExplorer(App):
 
     def _on_family(self, name):
         label, (lo, hi), _ = FAMILIES[name]
+        self._set_entry((lo, hi, label, _middle(lo, hi)))
+        self.apply(M=self.M)
+
+    def _entry(self):
+        """The entry slider as the student sees it: its range, its label and its value."""
+        e = self.entry
+        return e.min, e.max, e.description, e.value
+
+    def _set_entry(self, shown):
+        """Put the slider's range, label and value (from :meth:`_entry`) back, quietly."""
+        lo, hi, label, value = shown
         self._quiet += 1
         try:
             with self.entry.hold_trait_notifications():
+                # widen first, so that the value is never clamped to the other range
                 self.entry.min, self.entry.max = min(lo, self.entry.min), max(hi, self.entry.max)
-                self.entry.value = _middle(lo, hi)
+                self.entry.value = value
                 self.entry.min, self.entry.max = lo, hi
             self.entry.description = label
         finally:
             self._quiet -= 1
-        self.apply(M=self.M)
 
     def _refresh(self):
         f = self.model
