@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import errno
+import functools
 import signal
 import sys
 import textwrap
@@ -169,14 +170,14 @@ def build_parser() -> argparse.ArgumentParser:
     ends.add_argument(
         "--to",
         dest="M1",
-        type=parse_matrix,
+        type=functools.partial(parse_matrix, name="M1"),
         metavar="MATRIX",
         help='end matrix M1, e.g. "0,-1;1,0" (2x2) or "0,-1,2;1,0,0;0,0,1" (3x3 affine)',
     )
     animate.add_argument(
         "--from",
         dest="M0",
-        type=parse_matrix,
+        type=functools.partial(parse_matrix, name="M0"),
         metavar="MATRIX",
         help='start matrix M0, used with --to (default: the identity), e.g. "1,0;0,1"',
     )

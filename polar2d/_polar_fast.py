@@ -10,6 +10,7 @@ and 1/2). ``tests/test_polar_fast.py`` checks it against the readable form.
 
 import numpy as np
 
+from .knob import knob_theta
 from .linalg2 import SQUARE_SAFE_MAX, SQUARE_SAFE_MIN, pow2_exponent, scale_back
 
 __all__ = ["rotation_form"]
@@ -83,9 +84,9 @@ def _closed_form_block(Mf, method, Rf, Sf, buf):
             Rf[keep], Sf[keep] = Rk, Sk
         return
     if method == "atan2":
-        # + 0.0 turns -0.0 into +0.0, so the degenerate knob atan2(0, 0) gives R = I
+        # + 0.0 turns -0.0 into +0.0; theta* as polar2d.knob computes it
         x += 0.0
-        np.arctan2(y, x, out=t)
+        knob_theta(x, y, out=t)
         np.cos(t, out=c)
         np.sin(t, out=s)
         np.multiply(c, x, out=h)

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from polar2d import export
+from polar2d import entry, export
 
 # ASCII names accepted for the presets of polar2d.presets.PRESETS (whose names contain
 # "°" and spaces, awkward to type in a shell).
@@ -44,14 +44,10 @@ PRESET_ALIASES = {
 }
 
 MATRIX_FORMAT = (
-    "Matrix format: rows separated by ';', entries by ',' or spaces, e.g. "
-    '"1,0;0,1" (identity), "0 -1; 1 0" (rotation by 90°), or numpy style '
-    '"[[0,-1],[1,0]]". A 3x3 matrix is a homogeneous affine [[L, t], [0, 0, 1]]: '
-    '"1,0,2;0,1,1;0,0,1" translates by (2, 1); its last row must be 0,0,1. Entries '
-    f"are at most {export.MAX_ENTRY:g} in size, as in the apps."
+    f"Matrix format: {entry.MATRIX_GRAMMAR}. A 3x3 matrix is a homogeneous affine "
+    '[[L, t], [0, 0, 1]]: "1,0,2;0,1,1;0,0,1" translates by (2, 1); its last row must be '
+    f"0,0,1. Entries are at most {entry.MAX_ENTRY:g} in size, as in the apps."
 )
-
-MATRIX_HINT = 'rows separated by ";", entries by ",", e.g. "0,-1;1,0"'
 
 # --------------------------------------------------------------------------- presets
 
@@ -89,8 +85,9 @@ def resolve_preset(name: str) -> str:
 # --------------------------------------------------------------------------- matrices
 
 
-def parse_matrix(text: str) -> np.ndarray:
-    """Parse ``"a,b;c,d"`` (or 3x3, or ``"[[a,b],[c,d]]"``) into a float array.
+def parse_matrix(text: str, name: str = "M") -> np.ndarray:
+    """The type of ``--from`` and ``--to``: :func:`polar2d.entry.parse_matrix`, the one
+    grammar of the command line, the apps and the deck (2x2, or 3x3 affine).
 
     Examples
     --------
@@ -99,47 +96,17 @@ def parse_matrix(text: str) -> np.ndarray:
            [0., 1.]])
     >>> parse_matrix("[[0, -1], [1, 0]]").tolist()
     [[0.0, -1.0], [1.0, 0.0]]
-    >>> parse_matrix("1 2; 3")  # doctest: +ELLIPSIS
+    >>> parse_matrix("1/2 0; 0 1").tolist()
+    [[0.5, 0.0], [0.0, 1.0]]
+    >>> parse_matrix("1 2; 3", "M1")
     Traceback (most recent call last):
     ...
-    argparse.ArgumentTypeError: rows have different lengths in '1 2; 3' (row 2 has 1 ...
+    argparse.ArgumentTypeError: M1: row 2 has 1 entry and row 1 has 2; every row needs as many.
     """
-    flat = text.replace("],", ";").replace("[", "").replace("]", "").strip()
-    rows = [r.strip() for r in flat.split(";")]
-    if rows and rows[-1] == "":  # allow a trailing ';'
-        rows = rows[:-1]
-    if not rows or any(r == "" for r in rows):
-        raise argparse.ArgumentTypeError(f"empty row in {text!r}; write {MATRIX_HINT}")
-    values = []
-    for i, row in enumerate(rows, 1):
-        entries = [e for e in re.split(r"[,\s]+", row) if e]
-        try:
-            values.append([float(e) for e in entries])
-        except ValueError:
-            raise argparse.ArgumentTypeError(
-                f"row {i} of {text!r} has a non-number; write {MATRIX_HINT}"
-            ) from None
-        if len(values[-1]) != len(values[0]):
-            raise argparse.ArgumentTypeError(
-                f"rows have different lengths in {text!r} "
-                f"(row {i} has {len(values[-1])} entries, row 1 has {len(values[0])})"
-            )
-    M = np.array(values, dtype=float)
-    if M.shape not in ((2, 2), (3, 3)):
-        raise argparse.ArgumentTypeError(
-            f"{text!r} is {M.shape[0]}x{M.shape[1]}; expected 2x2 or 3x3 ({MATRIX_HINT})"
-        )
-    if not np.all(np.isfinite(M)):
-        raise argparse.ArgumentTypeError(f"{text!r} has a NaN or infinite entry")
-    too_large = export.entry_message(M, shown(text))  # what the apps' inputs take, too
-    if too_large:
-        raise argparse.ArgumentTypeError(too_large)
-    if M.shape == (3, 3) and not np.array_equal(M[2], [0.0, 0.0, 1.0]):
-        raise argparse.ArgumentTypeError(
-            f"{text!r}: the last row of a 3x3 affine matrix must be 0,0,1 "
-            f"(got {','.join(f'{v:g}' for v in M[2])})"
-        )
-    return M
+    try:
+        return entry.parse_matrix(text, name)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
 
 
 def shown(text: str, limit: int = 40) -> str:

@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from polar2d._html_player import html_page
+from polar2d.entry import entry_message  # the rules of what is drawn
 
 # Bounds of what an export may ask for: a few minutes of drawing and a file that
 # still opens on a course page. The picture is FIGURE_WIDTH inches wide (aspect 2.5).
@@ -39,7 +40,6 @@ MAX_FRAMES = 600  # frames asked for (an even count is drawn with one more, see 
 MIN_DPI, MAX_DPI = 30.0, 300.0  # 240 x 96 px .. 2400 x 960 px
 MIN_FPS, MAX_FPS = 0.1, 50.0  # a GIF frame lasts a whole number of 1/100 s: 2 .. 1000
 MAX_HOLD = 10.0  # seconds the first and the last frame stay up
-MAX_ENTRY = 1e6  # the largest matrix entry drawn, as in the apps' matrix inputs
 
 #: an app's HTML page shows its scene at this fraction of its pixels (1800 -> 1200 wide)
 APP_PAGE_SCALE = 2.0 / 3.0
@@ -357,28 +357,6 @@ def _signals_held():
         yield
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
-
-
-def entry_message(M: np.ndarray, name: str = "M") -> str | None:
-    """Why ``M`` cannot be drawn (an entry not finite, or beyond ``MAX_ENTRY``), or None.
-
-    The apps' matrix inputs and the command line refuse what this refuses.
-
-    >>> entry_message([[1e7, 0], [0, 1]], "M1")[:62]
-    'M1 has an entry of 1e+07, larger than 1e+06: too large to draw'
-    >>> entry_message([[1e-9, 0], [0, 1e6]]) is None
-    True
-    """
-    M = np.asarray(M, dtype=float)
-    if not np.isfinite(M).all():
-        return f"{name} has an entry that is not a finite number."
-    big = float(np.abs(M).max(initial=0.0))
-    if big > MAX_ENTRY:
-        return (
-            f"{name} has an entry of {big:.3g}, larger than {MAX_ENTRY:g}: too large to "
-            f"draw (the pictures take entries up to {MAX_ENTRY:g}). Scale the matrix down."
-        )
-    return None
 
 
 def _check_bounds(frames: int, fps: float, dpi: float, hold: float) -> None:

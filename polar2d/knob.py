@@ -17,13 +17,14 @@ import numpy as np
 import numpy.typing as npt
 
 from ._validate import as_float, as_matrix, batch_shape, check_tolerance
-from .linalg2 import pow2_scaled, scale_back
+from .linalg2 import SINGULAR_RTOL, pow2_scaled, scale_back
 from .rotation import _rotation, _wrap
 
 __all__ = [
     "knob_vector",
     "knob_residual",
     "knob_angle",
+    "knob_theta",
     "knob_matrix",
     "is_degenerate_knob",
     "knob_verdict",
@@ -142,12 +143,29 @@ def knob_angle(M: npt.ArrayLike) -> np.ndarray:
 
 def _knob_angle(M):
     """:func:`knob_angle` for validated ``(..., 2, 2)`` `M`."""
-    x, y = _knob_xy(pow2_scaled(M)[0])
-    theta = np.arctan2(y, x)
-    # signed zeros: atan2(+-0, -0) is +-pi and atan2(-0, x > 0) is -0; fix both
-    theta = np.where(theta <= -np.pi, np.pi, theta)
-    theta = np.where((x == 0) & (y == 0), 0.0, theta)
+    theta = knob_theta(*_knob_xy(pow2_scaled(M)[0]))
     return theta if theta.ndim else theta[()]
+
+
+def knob_theta(x, y, out=None):
+    """``theta* = atan2(y, x)`` of the knob vector ``(x, y) = (m11 + m22, m21 - m12)``.
+
+    The one formula for the knob angle: :func:`knob_angle`, :func:`polar2d.polar` and
+    its batch kernel all take theta* from here. ``x`` and ``y`` are arrays (of one
+    shape); ``out``, if given, receives the angles. The result is in (-pi, pi], and the
+    degenerate knob (``x = y = 0``, of any signs) gives 0, so that ``R = I``.
+
+    Examples
+    --------
+    >>> knob_theta(np.array([-1.0, -0.0, 0.0]), np.array([-0.0, 0.0, -0.0]))
+    array([3.14159265, 0.        , 0.        ])
+    """
+    theta = np.asarray(np.arctan2(y, x, out=out))
+    # signed zeros: atan2(-0, x < 0) is -pi (not in (-pi, pi]) and atan2(+-0, -0) is
+    # +-pi (the degenerate knob): fix both
+    np.copyto(theta, np.pi, where=theta <= -np.pi)
+    np.copyto(theta, 0.0, where=(np.asarray(x) == 0) & (np.asarray(y) == 0))
+    return theta
 
 
 def knob_matrix(M: npt.ArrayLike, theta: npt.ArrayLike) -> np.ndarray:
@@ -194,7 +212,7 @@ def _knob_matrix(M, theta):
     return scale_back(A, e[..., None, None], "R(theta)^T M")
 
 
-def is_degenerate_knob(M: npt.ArrayLike, rtol: float = 1e-12) -> bool | np.ndarray:
+def is_degenerate_knob(M: npt.ArrayLike, rtol: float = SINGULAR_RTOL) -> bool | np.ndarray:
     """True where ``m11 + m22 = m21 - m12 = 0`` (to `rtol` of the size of `M`).
 
     Then ``R(theta)^T M`` is symmetric for every theta: `M` is symmetric with zero
@@ -205,7 +223,10 @@ def is_degenerate_knob(M: npt.ArrayLike, rtol: float = 1e-12) -> bool | np.ndarr
     M : array_like, shape (..., 2, 2)
     rtol : float
         How short the knob vector may be, relative to the Frobenius norm of `M`
-        (a finite number >= 0).
+        (a finite number >= 0). The default is the package's one threshold,
+        :data:`polar2d.linalg2.SINGULAR_RTOL` (about 1.5e-8): a knob vector that
+        short vanishes when the entries of `M` change in their eighth digit, as a
+        singular value does (:func:`polar2d.linalg2.singular_kind`).
 
     Returns
     -------
@@ -300,7 +321,7 @@ def knob_verdict(
         step = check_tolerance(step, "step")
         if not 0 < step < 180:
             raise ValueError(f"step must be in (0, 180) degrees, got {step!r}")
-    if _is_degenerate_knob(M, 1e-12):
+    if _is_degenerate_knob(M, SINGULAR_RTOL):
         return "degenerate"
     # how far the knob is from theta*, in degrees in (-180, 180]
     off = float(np.degrees(_wrap(theta_a - _knob_angle(M))))

@@ -17,7 +17,7 @@ import numpy.typing as npt
 from . import _polar_fast
 from ._validate import as_matrix, check_bool, check_choice
 from ._validate import check_tolerance as _check_tolerance
-from .knob import _knob_xy
+from .knob import _knob_xy, knob_theta
 from .linalg2 import det2_sign, pow2_scaled, scale_back
 from .newton import _polar_newton, polar_newton
 
@@ -37,12 +37,11 @@ def _rotation_form(M, method):
     """The closed form as the notes write it: ``(R, S)`` for validated ``(..., 2, 2)`` M."""
     # scale by a power of two: exact, and the same R (S is scaled back at the end)
     Ms, e = pow2_scaled(M)
-    # the knob vector [m11 + m22, m21 - m12]; + 0.0 turns -0.0 into +0.0, so that the
-    # degenerate knob gives atan2(0, +0) = 0, R = I
+    # the knob vector [m11 + m22, m21 - m12]; + 0.0 turns -0.0 into +0.0
     x, y = _knob_xy(Ms)
     x = x + 0.0
     if method == "atan2":
-        theta = np.arctan2(y, x)
+        theta = knob_theta(x, y)  # theta* = atan2(m21 - m12, m11 + m22); 0 when degenerate
         c, s = np.cos(theta), np.sin(theta)
     else:
         # normalise (x, y) to (cos theta, sin theta), no trigonometry

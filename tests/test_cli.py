@@ -22,6 +22,7 @@ import numpy as np
 import pytest
 
 from polar2d.__main__ import PRESET_ALIASES, build_parser, main, parse_matrix, resolve_preset
+from polar2d.entry import MATRIX_GRAMMAR
 
 PIL_Image = pytest.importorskip("PIL.Image")
 
@@ -89,6 +90,8 @@ def assert_usage_error(proc, *words):
         ("[[0, -1], [1, 0]]", [[0, -1], [1, 0]]),
         ("2,0,3;0,1,-1;0,0,1;", [[2, 0, 3], [0, 1, -1], [0, 0, 1]]),
         ("1e-3, -2.5; .5, 4", [[1e-3, -2.5], [0.5, 4]]),
+        ("1/2, 0; 0, 1", [[0.5, 0], [0, 1]]),  # fractions, as in the apps
+        ("−1, 0; 0, 1", [[-1, 0], [0, 1]]),  # a Unicode minus
     ],
 )
 def test_parse_matrix_formats(text, expected):
@@ -126,7 +129,7 @@ def test_help_explains_every_option(cli, tmp_path):
         assert action.help, action.option_strings
     assert "examples:" in text and "python -m polar2d animate --from" in text
     assert "rot90" in text and "rotation 90°" in text  # the presets and their aliases
-    assert "rows separated by ';'" in text  # the matrix format is documented
+    assert " ".join(MATRIX_GRAMMAR.split()) in " ".join(text.split())  # the one grammar
 
     top = cli("--help", cwd=tmp_path)
     assert top.returncode == 0 and "animate" in top.stdout and "lessons" in top.stdout
@@ -153,13 +156,15 @@ def test_python_m_polar2d_runs(tmp_path):
 @pytest.mark.parametrize(
     "matrix, words",
     [
-        ("1,2;3", ["different lengths"]),
-        ("a,b;c,d", ["non-number"]),
-        ("1,2,3;4,5,6", ["2x3"]),
-        ("nan,0;0,1", ["NaN"]),
+        ("1,2;3", ["row 2 has 1 entry and row 1 has 2"]),
+        ("a,b;c,d", ['M1 m11: "a" is not a number']),
+        ("1,2,3;4,5,6", ["2x3", "2x2 or 3x3"]),
+        ("nan,0;0,1", ["not a finite number"]),
         ("1,0,0;0,1,0;1,0,1", ["last row"]),
-        ("", ["empty row"]),
-        ("-x,0;0,1", ["non-number"]),  # a leading '-' is read as a matrix, not an option
+        ("", ["M1 is empty"]),
+        ("1,0;;0,1", ["row 2 is empty"]),
+        ("1_000,0;0,1", ['"1_000" is not a number']),
+        ("-x,0;0,1", ['"-x" is not a number']),  # a leading '-' is a matrix, not an option
     ],
 )
 def test_malformed_matrix_is_a_one_line_error(cli, tmp_path, matrix, words):

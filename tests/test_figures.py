@@ -77,9 +77,9 @@ def test_ellipse_flip_is_dashed_and_said():
     assert len(dashed) == 1
     assert_allclose(np.abs(dashed[0].points), [[0.0, 0.5], [0.0, 0.5]], atol=1e-12)
     assert any("λ₂ = -0.50" in t and "flips" in t for t in _texts(view.scene["S"]))
-    with pytest.raises(ValueError, match="S must be"):
+    with pytest.raises(ValueError, match="S is 3x3, but it must be 2x2"):
         StretchEllipseScene(np.eye(3), NOTEBOOK)
-    with pytest.raises(ValueError, match="S must be"):
+    with pytest.raises(ValueError, match="S has an entry that is not a finite number"):
         StretchEllipseScene([[1.0, np.nan], [0.0, 1.0]], NOTEBOOK)
 
 

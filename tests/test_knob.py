@@ -11,6 +11,7 @@ from numpy.testing import assert_allclose
 
 import polar2d as p2
 from polar2d import knob
+from polar2d.linalg2 import SINGULAR_RTOL
 from polar2d.presets import PRESETS, TRS_PRESETS
 from polar2d.scene import knob as scene_knob
 
@@ -191,7 +192,10 @@ def test_degenerate_knob_batches_and_scales():
     assert p2.is_degenerate_knob(Ms).tolist() == [True, False, True]
     assert p2.is_degenerate_knob(1e-300 * Ms[0]) and p2.is_degenerate_knob(1e300 * Ms[0])
     assert p2.is_degenerate_knob([[3.0, 4.0], [4.0, -3.0]]) is True
-    assert not p2.is_degenerate_knob([[3.0, 4.0], [4.0, -3.0 + 1e-9]])
+    # the edge is SINGULAR_RTOL of the size of M (|M| = sqrt(50)), as for "singular"
+    edge = SINGULAR_RTOL * np.sqrt(50.0)
+    assert p2.is_degenerate_knob([[3.0, 4.0], [4.0, -3.0 + 0.9 * edge]])
+    assert not p2.is_degenerate_knob([[3.0, 4.0], [4.0, -3.0 + 1.1 * edge]])
     with pytest.raises(ValueError, match="rtol must be a finite number"):
         p2.is_degenerate_knob(Ms, rtol=-1)
 

@@ -2,8 +2,11 @@
 
 Entries accept decimals, a decimal comma and fractions (:func:`polar2d.entry.parse_entry`).
 A bad entry shows a one-line message under the boxes and the input keeps its last
-good matrix; a ``validate`` function can refuse a matrix (e.g. a singular end) the
-same way. Entry boxes report a change when the student presses Enter or leaves the box.
+good matrix; a matrix the pictures cannot take (:func:`polar2d.entry.matrix_message`)
+is refused the same way, and so is one that a ``validate`` function refuses (e.g. a
+singular end). :meth:`MatrixInput.refusal` says what the input would say of a matrix:
+``App.apply`` asks it too. Entry boxes report a change when the student presses Enter
+or leaves the box.
 """
 
 import html
@@ -12,15 +15,15 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import font
-from ..entry import parse_entry
-from ..export import MAX_ENTRY, entry_message
+from ..entry import entry_message, matrix_message, parse_entry
 from ..linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from ..presets import PRESETS, TRS_PRESETS
 from ..style import ROLE
 
-__all__ = ["MatrixInput", "AffineInput", "singular_message"]
+__all__ = ["MatrixInput", "AffineInput", "singular_message", "KEEPS"]
 
-_MAX_ENTRY = MAX_ENTRY
+#: what an input says after refusing a matrix
+KEEPS = "Still using the last good matrix."
 
 
 def _num(x, digits=6):
@@ -202,10 +205,7 @@ class MatrixInput(W.VBox):
     def _to_matrix(self, M):
         M = np.array(M, dtype=float)
         if M.shape != self._shape:
-            raise ValueError(
-                f"{self.description} must be {self._shape[0]}x{self._shape[1]}, "
-                f"got shape {M.shape}"
-            )
+            raise ValueError(matrix_message(M, self.description, [self._shape]).rstrip("."))
         return M
 
     def _flat(self, M):
@@ -228,15 +228,11 @@ class MatrixInput(W.VBox):
 
         Returns True when accepted.
         """
-        try:
-            M = self._to_matrix(M)
-        except (ValueError, TypeError) as err:
-            self._say(f"{err}. Still using the last good matrix.")
+        refused = self.refusal(M)
+        if refused:
+            self._say(refused)
             return False
-        msg = self._check(M)
-        if msg:
-            self._say(msg + " Still using the last good matrix.")
-            return False
+        M = self._to_matrix(M)
         self._parsed = list(self._flat(M))
         self._show(M)
         self._accept(M)
@@ -260,16 +256,20 @@ class MatrixInput(W.VBox):
 
     def _check(self, M):
         M = np.asarray(M, dtype=float)
-        if not np.isfinite(M).all():
-            return f"{self.description} has an entry that is not a finite number."
-        if np.abs(M).max() > _MAX_ENTRY:
-            return (
-                f"{self.description} has an entry larger than {_MAX_ENTRY:g}: too large to "
-                "draw. Scale the matrix down."
-            )
-        if self._validate is not None:
-            return self._validate(M)
-        return None
+        msg = matrix_message(M, self.description, shapes=[self._shape])
+        if msg is None and self._validate is not None:
+            msg = self._validate(M)
+        return msg
+
+    def refusal(self, M):
+        """The line this input shows when it refuses ``M`` (a matrix the pictures cannot
+        take, or one its ``validate`` refuses), or None when it takes it."""
+        try:
+            M = self._to_matrix(M)
+        except (ValueError, TypeError) as err:
+            return f"{err}. {KEEPS}"
+        msg = self._check(M)
+        return None if msg is None else f"{msg} {KEEPS}"
 
     def _show(self, M):
         self._quiet = True
@@ -288,10 +288,7 @@ class MatrixInput(W.VBox):
                 cb(self.value)
             except Exception as err:  # noqa: BLE001 - never a traceback in the app
                 self._value = old
-                self._say(
-                    f"Could not use this matrix ({type(err).__name__}: {err}). "
-                    "Still using the last good matrix."
-                )
+                self._say(f"Could not use this matrix ({type(err).__name__}: {err}). {KEEPS}")
                 return False
         return True
 
@@ -317,23 +314,21 @@ class MatrixInput(W.VBox):
             value, err = parse_entry(change["new"], self._names[i])
             self._parsed[i] = value
             if err:
-                self._say(err + " Still using the last good matrix.")
+                self._say(f"{err} {KEEPS}")
                 return
             bad = [n for n, v in zip(self._names, self._parsed, strict=True) if v is None]
             if bad:
-                self._say(
-                    f"{', '.join(bad)} still not a number. Still using the last good matrix."
-                )
+                self._say(f"{', '.join(bad)} still not a number. {KEEPS}")
                 return
             M = self._from_flat(self._parsed)
             msg = self._check(M)
             if msg:
-                self._say(msg + " Still using the last good matrix.")
+                self._say(f"{msg} {KEEPS}")
                 return
             self._accept(M)
             self._sync_preset()
         except Exception as err:  # noqa: BLE001
-            self._say(f"Could not read the entries ({err}). Still using the last good matrix.")
+            self._say(f"Could not read the entries ({err}). {KEEPS}")
 
     def _on_preset(self, change):
         if self._quiet or change["new"] not in self._presets:
@@ -380,9 +375,11 @@ class AffineInput(MatrixInput):
             A[:2, :2] = M
             M = A
         if M.shape != (3, 3):
-            raise ValueError(f"{self.description} must be 3x3 affine, got shape {M.shape}")
-        if not np.allclose(M[2], [0.0, 0.0, 1.0]):
-            raise ValueError(f"{self.description}'s last row must be [0, 0, 1]")
+            raise ValueError(matrix_message(M, self.description, [(3, 3)]).rstrip("."))
+        if np.isfinite(M).all():  # not affine? (a non-finite entry is _check's to say)
+            msg = matrix_message(M, self.description, [(3, 3)], max_entry=None)
+            if msg:
+                raise ValueError(msg)
         return M
 
     def _flat(self, M):

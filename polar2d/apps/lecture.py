@@ -17,6 +17,8 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import theta_slider
+from ..entry import matrix_message
+from ..entry import parse_matrix as parse_entries
 from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
@@ -56,24 +58,24 @@ body.p2-voila .jp-MarkdownCell {{ display: none; }}
 """
 
 
-def parse_matrix(text, name):
-    """``"a, b; c, d"`` (or ``[[a, b], [c, d]]``) to a 2x2 array, or a ValueError message."""
-    from ..entry import parse_entry
+#: why the slide and the deck take 2x2 matrices only
+TWO_BY_TWO = "the slide blends linear maps of the plane; the TRS explorer takes 3x3"
 
-    s = str(text).strip().replace("[[", "").replace("]]", "").replace("],", ";")
-    s = s.replace("[", "").replace("]", "")
-    rows = [r for r in s.split(";")]
-    cells = [c for r in rows for c in r.replace(",", " ").split()]
-    if len(rows) != 2 or len(cells) != 4:
-        raise ValueError(f'{name}: type two rows of two numbers, e.g. "0, -1; 1, 0".')
-    vals = []
-    for k, c in enumerate(cells):
-        v, err = parse_entry(c, f"{name}[{k // 2 + 1}{k % 2 + 1}]")
-        if err:
-            raise ValueError(err)
-        vals.append(v)
-    M = np.array(vals).reshape(2, 2)
-    msg = singular_message(M, name)
+
+def matrix_refusal(M, name):
+    """Why the slide (and the deck) refuse ``M`` as an end, or None: what its entry
+    boxes refuse (:func:`polar2d.entry.matrix_message`, 2x2) and a singular end."""
+    return matrix_message(M, name, [(2, 2)], why=TWO_BY_TWO) or singular_message(M, name)
+
+
+def parse_matrix(text, name):
+    """``"a, b; c, d"`` (or ``[[a, b], [c, d]]``) to a 2x2 array, or a ValueError message.
+
+    The grammar is the command line's (:func:`polar2d.entry.parse_matrix`); the slide
+    takes 2x2 matrices that are not singular (:func:`matrix_refusal`).
+    """
+    M = parse_entries(text, name, [(2, 2)], why=TWO_BY_TWO)
+    msg = matrix_refusal(M, name)
     if msg:
         raise ValueError(msg)
     return M

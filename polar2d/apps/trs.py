@@ -113,12 +113,13 @@ class TRSExplorer(App):
     def _refresh(self):
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
         f = self.model
-        bad = not f.trs_is_rotation
-        verdict = (
-            "≠ I: <b>not</b> a rotation<br>(the columns are not perpendicular)"
-            if bad
-            else "= I: here the read-off is a rotation"
-        )
+        bad = not f.trs_is_rotation  # the picture's verdict too: one rule
+        if not bad:
+            verdict = "= I: here the read-off is a rotation"
+        elif f.trs_mirror:
+            verdict = "<b>not</b> a rotation<br>(det R_trs < 0: a mirror)"
+        else:
+            verdict = "≠ I: <b>not</b> a rotation<br>(the columns are not perpendicular)"
         t = f"({fmt(f.A[0, 2])}, {fmt(f.A[1, 2])})"
         td = "<td style='vertical-align:middle'>"
         deg = np.degrees(f.theta_polar)

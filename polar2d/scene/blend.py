@@ -45,10 +45,9 @@ class BlendAtT:
 class BlendScene(SceneModel):
     """A scene of two ends blended at t (see the module).
 
-    A subclass gives its state's dataclass (``_state``), ``_as_end(E)`` (an end,
-    checked), ``_compute_ends(E0, E1)`` (a dict of the ends' numbers, with ``keys``),
-    its numbers' dataclass (``Numbers``, a :class:`BlendAtT` with the ends' fields),
-    ``_fit_axes`` and ``_build_live``.
+    A subclass gives ``_as_end(E, name)`` (an end, checked), ``_compute_ends(E0, E1)``
+    (a dict of the ends' numbers, with ``keys``), its numbers' dataclass (``Numbers``,
+    a :class:`BlendAtT` with the ends' fields), ``_fit_axes`` and ``_build_live``.
     """
 
     END_NAMES = ("M0", "M1")
@@ -62,7 +61,7 @@ class BlendScene(SceneModel):
         changes = changed_fields(old, changes, "end or flag")
         for name in self.END_NAMES:
             if name in changes:
-                changes[name] = frozen_array(self._as_end(changes[name]))
+                changes[name] = frozen_array(self._as_end(changes[name], name))
         if "t" in changes:
             changes["t"] = min(max(float(changes["t"]), 0.0), 1.0)
         flags = {k: bool(v) for k, v in changes.items() if k not in (*self.END_NAMES, "t")}

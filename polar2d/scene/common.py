@@ -8,6 +8,7 @@ Legends and labels are in :mod:`polar2d.scene.labels` (``legend`` and
 import numpy as np
 
 from .. import shapes
+from ..entry import checked_matrix
 from ..knob import knob_vector
 from ..linalg2 import det2 as _det2
 from ..linalg2 import singular_kind
@@ -59,12 +60,10 @@ def collapse_kind(L, size=1.0):
     return {"zero": "point", "singular": "line"}.get(kind)
 
 
-def finite_2x2(M):
-    """``M`` as a new float array; a ValueError unless it is a finite 2x2 matrix."""
-    M = np.array(M, dtype=float)
-    if M.shape != (2, 2) or not np.isfinite(M).all():
-        raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
-    return M
+def finite_2x2(M, name="M"):
+    """``M`` as a new float array; a ValueError unless it is a finite 2x2 matrix
+    (:func:`polar2d.entry.matrix_message`, any size of entry)."""
+    return checked_matrix(M, name, [(2, 2)], max_entry=None)
 
 
 def wrap_degrees(deg):

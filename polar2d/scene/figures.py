@@ -13,6 +13,7 @@ with matplotlib and shows them as pictures in a notebook.
 
 import numpy as np
 
+from ..entry import checked_matrix
 from ..interpolate import interp_polar, lerp
 from ..newton import newton_errors
 from ..rotation import rotation
@@ -163,9 +164,7 @@ class StretchEllipseScene:
     """
 
     def __init__(self, S, style, layout=ELLIPSE_LAYOUT):
-        S = np.array(S, dtype=float)
-        if S.shape != (2, 2) or not np.isfinite(S).all():
-            raise ValueError(f"S must be a finite 2x2 matrix, got shape {S.shape}")
+        S = checked_matrix(S, "S", [(2, 2)], max_entry=None)
         self.S, self.style = S, style
         self.scene = Scene(*layout["size"], style)
         st = style

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..entry import checked_matrix
 from ..interpolate import PolarKeys, lerp, polar_keys
 from ..style import ROLE
 from .blend import BlendAtT, BlendScene
@@ -227,8 +228,8 @@ class InterpScene(BlendScene):
             )
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
         first = InterpState(
-            frozen_array(self._as_end(M0)),
-            frozen_array(self._as_end(M1)),
+            frozen_array(self._as_end(M0, "M0")),
+            frozen_array(self._as_end(M1, "M1")),
             min(max(float(t), 0.0), 1.0),
             bool(ghosts),
             bool(show_lerp),
@@ -246,11 +247,8 @@ class InterpScene(BlendScene):
         return panel
 
     @staticmethod
-    def _as_end(M):
-        M = np.array(M, dtype=float)
-        if M.shape not in ((2, 2), (3, 3)) or not np.isfinite(M).all():
-            raise ValueError(f"an end must be a finite 2x2 or 3x3 matrix, got {M!r}")
-        return M
+    def _as_end(M, name):
+        return checked_matrix(M, name, max_entry=None)  # 2x2, or 3x3 affine
 
     def _compute_ends(self, M0, M1):
         keys = polar_keys(M0, M1)  # both ends factored once: every t reads the parts

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..interpolate import interp_polar
 from ..knob import knob_angle
-from ..linalg2 import det2
+from ..linalg2 import det2, is_singular
 from ..polar import polar
 from ..rotation import angle, rotation
 from .knob import KnobNumbers, KnobScene
@@ -70,6 +70,6 @@ class JumpScene(KnobScene):
             Q=Q,
             P=P,
             det_q=float(det2(Q)),
-            q_unique=bool(abs(det2(M)) > 1e-12 * max(float(np.sum(M * M)), 1e-300)),
+            q_unique=not is_singular(M),  # the one notion of singular
             halfway=float(np.degrees(angle(polar(interp_polar(JUMP_START, M, 0.5))[0]))),
         )

@@ -21,6 +21,7 @@ import numpy as np
 
 import polar2d as p2
 
+from ..entry import checked_matrix
 from ..linalg2 import is_singular
 from ..presets import PRESETS_3D
 from ..shapes3d import block_f
@@ -223,7 +224,9 @@ class Interp3DScene(SceneModel):
             "polar", Panel((ax + aw / 2, ay, aw / 2, ah), (-half_w, half_w), ylim, frame=False)
         )
         az, el = _view_angles(azimuth, elevation)
-        first = Solid3DState(_as_matrix3(M0), _as_matrix3(M1), float(t), _as_axis(axis), az, el)
+        first = Solid3DState(
+            _as_matrix3(M0, "M0"), _as_matrix3(M1, "M1"), float(t), _as_axis(axis), az, el
+        )
         self.commit(self.derive(first))
 
     def update(self, M0=None, M1=None, t=None, axis=False, azimuth=None, elevation=None):
@@ -237,7 +240,7 @@ class Interp3DScene(SceneModel):
         new = {}
         for name in ("M0", "M1"):
             if changes.get(name) is not None:
-                new[name] = _as_matrix3(changes[name])
+                new[name] = _as_matrix3(changes[name], name)
         if changes.get("t") is not None:
             new["t"] = float(changes["t"])
         if changes.get("axis", False) is not False:  # False keeps it, None is no axis
@@ -369,11 +372,9 @@ def _as_axis(axis):
     return frozen_array(a)
 
 
-def _as_matrix3(M):
-    M = np.array(M, dtype=float)
-    if M.shape != (3, 3) or not np.isfinite(M).all():
-        raise ValueError(f"a key frame must be a finite 3x3 matrix, got {M!r}")
-    return frozen_array(M)
+def _as_matrix3(M, name="a key frame"):
+    """A key frame: a finite 3x3 matrix (a linear map of space), read-only."""
+    return frozen_array(checked_matrix(M, name, [(3, 3)], max_entry=None, affine=False))
 
 
 def build_scene(M0, M1, t, axis=None, solid=None, azimuth=AZIMUTH, elevation=ELEVATION):

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..affine import decompose_trs
+from ..entry import checked_matrix
 from ..interpolate import PolarKeys, lerp, polar_keys
 from ..linalg2 import det2
 from ..polar import is_rotation
@@ -128,7 +129,7 @@ class TRSScene(BlendScene):
 
     END_NAMES = ("A0", "A1")
     Numbers = TRSNumbers
-    _as_end = staticmethod(lambda A: _affine(A))
+    _as_end = staticmethod(lambda A, name: _affine(A, name))
 
     def __init__(self, A0, A1, t, style, layout=TRS_LAYOUT, shape=None, ghosts=False,
                  scene=None, show_readoff=False):  # fmt: skip
@@ -155,8 +156,8 @@ class TRSScene(BlendScene):
             entries = [(f"■ {name} F", color), ("- - A0 F, A1 F", ROLE["ref"]), *tail]
             legend(panel, entries, st.label, y=-0.09)
         first = TRSState(
-            frozen_array(_affine(A0)),
-            frozen_array(_affine(A1)),
+            frozen_array(_affine(A0, "A0")),
+            frozen_array(_affine(A1, "A1")),
             min(max(float(t), 0.0), 1.0),
             bool(ghosts),
             bool(show_readoff),
@@ -303,12 +304,11 @@ class TRSScene(BlendScene):
         p.live[:] = items
 
 
-def _affine(A):
+def _affine(A, name="A"):
+    """A keyframe as a 3x3 affine matrix (a 2x2 is its linear part), checked."""
     A = np.array(A, dtype=float)
     if A.shape == (2, 2):
         B = np.eye(3)
         B[:2, :2] = A
         A = B
-    if A.shape != (3, 3) or not np.isfinite(A).all():
-        raise ValueError(f"A must be a finite 3x3 affine matrix, got {A!r}")
-    return A
+    return checked_matrix(A, name, [(3, 3)], max_entry=None)
