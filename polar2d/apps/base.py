@@ -126,6 +126,7 @@ class App(AppPieces, W.VBox):
         self._inputs = []  # (widget, read, write) of every control that sets the state
         self._quiet = 0  # > 0 while the app itself writes its inputs
         self._failed = False  # the message line holds a failure of the app's own
+        self._refusals = {}  # state key -> what the input of that key refuses (refuse)
         self._build(*args, **kwargs)
         self.live = LiveCanvas(self.model.scene, css_class=self.canvas_class)
         self.canvas = self.live.widget
@@ -182,12 +183,19 @@ class App(AppPieces, W.VBox):
     def apply(self, **changes):
         """Change the state: the model computes, the readouts follow, the canvas paints.
 
-        The model's update is all or nothing (it builds its whole next frame before it
-        shows it: :mod:`polar2d.scene.model`). When the update or the readouts fail,
-        the app shows its last good frame again -- model, readouts and inputs; no maths
-        is done on the way back -- and the message line says what went wrong. Returns
-        True on success.
+        What the app's inputs refuse (a matrix too large to draw, a singular end ...),
+        ``apply`` refuses too, with the input's own message (:meth:`refuse`), and
+        nothing changes. The model's update is all or nothing (it builds its whole next
+        frame before it shows it: :mod:`polar2d.scene.model`). When the update or the
+        readouts fail, the app shows its last good frame again -- model, readouts and
+        inputs; no maths is done on the way back -- and the message line says what went
+        wrong. Returns True on success.
         """
+        refused = self._refused(changes)
+        if refused:
+            self._failed = True
+            self._say(refused)
+            return False
         try:
             self.model.update(**changes)
             self._refresh()
@@ -200,6 +208,22 @@ class App(AppPieces, W.VBox):
             self.message.value = ""
         self.repaint()
         return True
+
+    def refuse(self, key, check):
+        """Make :meth:`apply` refuse a value of state ``key`` that ``check(value)`` gives a
+        message for (the line an input shows when it refuses it; None: taken).
+        :meth:`on_matrix` does this for the matrix input of ``key``."""
+        self._refusals[key] = check
+
+    def _refused(self, changes):
+        """The message of the first change an input would refuse, or None."""
+        for key, value in changes.items():
+            check = self._refusals.get(key)
+            if check is not None and value is not None:
+                said = check(value)
+                if said:
+                    return said
+        return None
 
     def _recover(self, err):
         """Go back to the last good state after ``err``; the message that says so."""
@@ -263,6 +287,7 @@ class App(AppPieces, W.VBox):
 
         matrix_input.observe_value(observer)
         self._track(matrix_input, lambda: matrix_input.value, lambda M: matrix_input.show_value(M))
+        self.refuse(key, matrix_input.refusal)  # apply(key=...) refuses what the boxes do
 
     def _track(self, widget, read, write):
         self._inputs.append((widget, read, write))

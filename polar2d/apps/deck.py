@@ -21,13 +21,17 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import theta_slider
+from ..entry import matrix_message
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
 from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
 from ..scene.slides import build_slides
 from .base import App
 from .canvas_size import CanvasSize
-from .lecture import _text, parse_matrix
+from .lecture import _text, matrix_refusal, parse_matrix
+
+#: what the deck says after refusing a matrix
+KEEPS = "The scenes keep the last good matrices."
 
 __all__ = ["Deck", "deck", "CanvasSize"]
 
@@ -143,6 +147,11 @@ class Deck(App):
         return keymap, LEGEND
 
     def _wire(self):
+        # apply refuses what the custom boxes refuse (a pair), and what no matrix input
+        # of the apps would take (the other matrices of the scenes)
+        self.refuse("pair", self._pair_refusal)
+        for key in ("M", "M0", "M1", "A0", "A1"):
+            self.refuse(key, lambda M, key=key: self._matrix_refusal(key, M))
         self._wire_t()
         self._wire_theta()
         self.on_change(self.scene_menu, self.go)
@@ -298,6 +307,29 @@ class Deck(App):
         self.play.playing = False
         self.apply(scene=self.model.index, blank=False, **self.model.slide.start)
 
+    # -- what apply refuses
+    @staticmethod
+    def _pair_refusal(pair):
+        for name, M in zip(("M0", "M1"), pair, strict=True):
+            msg = matrix_refusal(M, name)
+            if msg:
+                return f"{msg} {KEEPS}"
+        return None
+
+    def _matrix_refusal(self, key, M):
+        """The scene shown: a pair of its own as the custom boxes take it, the 3D key
+        frames as 3x3 maps of space, the TRS keyframes as 3x3 affine, a knob's M 2x2."""
+        s = self.model.slide
+        if s.pair and key in ("M0", "M1"):
+            msg = matrix_refusal(M, key)
+        elif key in ("M0", "M1"):
+            msg = matrix_message(M, key, [(3, 3)], affine=False)
+        elif key in ("A0", "A1"):
+            msg = matrix_message(M, key, [(3, 3)])
+        else:
+            msg = matrix_message(M, key, [(2, 2)])
+        return None if msg is None else f"{msg} {KEEPS}"
+
     # -- a pair of your own
     def show_custom(self):
         """Carry the typed M0, M1 to every scene that blends a 2x2 pair."""
@@ -305,7 +337,7 @@ class Deck(App):
             pair = (parse_matrix(self.custom_m0.value, "M0"),
                     parse_matrix(self.custom_m1.value, "M1"))  # fmt: skip
         except ValueError as err:
-            self._say(f"{err} The scenes keep the last good matrices.")
+            self._say(f"{err} {KEEPS}")
             return False
         if not self.apply(pair=pair):
             return False

@@ -18,9 +18,11 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import matrix_html
+from ..entry import matrix_message
 from ..scene.jump import JumpScene
 from ..style import NOTEBOOK
 from .base import App
+from .inputs import KEEPS
 
 __all__ = ["KnobJumpExplorer", "knob_jump_explorer", "FAMILIES"]
 
@@ -90,6 +92,7 @@ class KnobJumpExplorer(App):
         self.on_change(self.family, self._on_family)
         # going back puts the slider's range and label back too, after the family
         self._track(self.entry, self._entry, self._set_entry)
+        self.refuse("M", _matrix_refusal)  # the slider makes none, and apply takes none
 
     def _layout(self):
         return [
@@ -159,6 +162,13 @@ class KnobJumpExplorer(App):
             "halfway from R(90°) by polar interpolation: "
             f"<b class='p2-halfway'>{f.halfway:.1f}°</b></div>"
         )
+
+
+def _matrix_refusal(M):
+    """What the explorer refuses of a keyframe given to ``apply(M=...)``: what the
+    matrix inputs of the other apps refuse (2x2, entries up to 1e6)."""
+    msg = matrix_message(M, "M", [(2, 2)])
+    return None if msg is None else f"{msg} {KEEPS}"
 
 
 def _middle(lo, hi):

@@ -68,6 +68,20 @@ def matrix_refusal(M, name):
     return matrix_message(M, name, [(2, 2)], why=TWO_BY_TWO) or singular_message(M, name)
 
 
+#: what the slide (and the deck) says after refusing a matrix
+KEEPS = "The slide keeps the last good matrices."
+
+
+def end_refusal(name, keeps=KEEPS):
+    """``check(M)`` for :meth:`App.refuse`: the line the custom boxes show for ``M``."""
+
+    def check(M):
+        msg = matrix_refusal(M, name)
+        return None if msg is None else f"{msg} {keeps}"
+
+    return check
+
+
 def parse_matrix(text, name):
     """``"a, b; c, d"`` (or ``[[a, b], [c, d]]``) to a 2x2 array, or a ValueError message.
 
@@ -147,6 +161,8 @@ class LectureDemo(App):
         return keymap, LEGEND
 
     def _wire(self):
+        for key in ("M0", "M1"):  # apply refuses what the custom boxes refuse
+            self.refuse(key, end_refusal(key))
         self.on_change(self.preset, self._on_preset)
         self._wire_t()
         self._wire_theta()
@@ -214,7 +230,7 @@ class LectureDemo(App):
             M0 = parse_matrix(self.custom_m0.value, "M0")
             M1 = parse_matrix(self.custom_m1.value, "M1")
         except ValueError as err:
-            self._say(f"{err} The slide keeps the last good matrices.")
+            self._say(f"{err} {KEEPS}")
             return False
         self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own pair
         shown = self._new_pair(M0, M1)
@@ -231,10 +247,7 @@ class LectureDemo(App):
 
     # -- callbacks
     def _dragged(self, M):
-        msg = singular_message(M, "M1")
-        if msg:  # the interpolation needs an invertible end: keep the last good one
-            self._say(msg + " The slide keeps the last good matrix.")
-            return
+        # a singular end is refused (the interpolation needs an invertible one)
         if self.apply(M1=M):
             self.quietly(self.custom_m1, _text(M))
             self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M

@@ -16,6 +16,7 @@ Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 
 import ipywidgets as W
 
+from ..entry import matrix_message
 from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
 from .base import App
@@ -88,6 +89,8 @@ class Interp3DView(App):
     def _wire(self):
         self._wire_t()
         self.on_change(self.preset, self._on_preset)
+        for key in ("M0", "M1"):  # the menu gives none of these: apply refuses them
+            self.refuse(key, _key_frame_refusal(key))
         self.orbit = Orbit(self.live, self.view_angle, self.guard(self.orbit_to))
 
     # -- the view angle
@@ -126,6 +129,17 @@ class Interp3DView(App):
             f"<span style='color:{ROLE['polar']}'>polar det = "
             f"<b class='p2-det-polar'>{m.det_polar + 0.0:.3f}</b></span>"
         )
+
+
+def _key_frame_refusal(name):
+    """``check(M)`` for :meth:`App.refuse`: a key frame is a 3x3 map of space with
+    entries up to 1e6, as the matrix inputs of the 2D apps take."""
+
+    def check(M):
+        msg = matrix_message(M, name, [(3, 3)], affine=False)
+        return None if msg is None else f"{msg} The view keeps its last good key frames."
+
+    return check
 
 
 class Orbit:
