@@ -181,16 +181,6 @@ def assert_app_unchanged(app, before):
     assert now_texts == texts, "a readout changed"
 
 
-def first_slider(app):
-    return next(w for w, _, _ in app._inputs if isinstance(w, W.FloatSlider))
-
-
-def move_slider(app):
-    w = first_slider(app)
-    value = round(w.min + 0.37 * (w.max - w.min), 3)
-    w.value = value if w.value != value else round(w.min + 0.61 * (w.max - w.min), 3)
-
-
 def type_entry(app):
     box = next(w for w, _, _ in app._inputs if hasattr(w, "entries"))
     box.entries[0].value = "1.25" if box.entries[0].value != "1.25" else "1.5"
@@ -204,19 +194,17 @@ def custom_pair(app):
     app.custom_m1.value = "0, -2; 2, 0"
 
 
-# app -> {what: the move a student makes}
+# app -> {what: a move a student makes} (the sliders' updates are failed call by call
+# on the scene models above; here, the moves that change what the app's inputs show)
 MOVES = {
-    "knob": {"theta": move_slider, "M": type_entry},
-    "interp": {"t": move_slider, "M0": type_entry},
-    "trs": {"t": move_slider, "A1": type_entry},
+    "knob": {"M": type_entry},
+    "interp": {"M0": type_entry},
+    "trs": {"A1": type_entry},
     "reflection": {"M": type_entry},
-    "jump": {"entry": move_slider, "family": other_family},
-    "view3d": {
-        "t": move_slider,
-        "preset": lambda a: setattr(a.preset, "value", a.preset.options[-1]),
-    },
-    "lecture": {"t": move_slider, "custom M1": custom_pair},
-    "deck": {"PageDown": lambda a: a.step(+1), "custom pair": custom_pair},
+    "jump": {"family": other_family},
+    "view3d": {"preset": lambda a: setattr(a.preset, "value", a.preset.options[-1])},
+    "lecture": {"custom M1": custom_pair},
+    "deck": {"custom pair": custom_pair},
 }
 
 

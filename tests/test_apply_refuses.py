@@ -34,9 +34,9 @@ def the_input_of(app, key):
     return None
 
 
-def still_shows_itself(app):
-    """The display bundle paints, and every frame of the app's HTML page can be made."""
-    assert app._repr_mimebundle_()["image/png"][:4] == b"\x89PNG"
+def still_pages(app):
+    """Every frame of the app's HTML page can be made (the picture itself is as it
+    was, and painted before: tests/test_app_contract.py)."""
     for _, changes in app.sweep_frames(5):
         app.model.prepare(**changes)
 
@@ -62,13 +62,22 @@ def test_apply_refuses_what_the_inputs_refuse(name):
             # and the app still takes a good change
             assert app.apply(**{key: state[key] * 1.0}) is True
     app.apply(**{keys[-1]: BAD["huge"](app.state()[keys[-1]])})
-    still_shows_itself(app)  # after a refusal, the app still paints and pages
+    still_pages(app)  # after a refusal, the app still pages
 
 
 def test_the_trs_page_is_written_after_a_refused_keyframe(tmp_path):
     app = APPS["trs"]()
     assert app.apply(A1=BAD["huge"](app.state()["A1"])) is False
     assert app.save_html(tmp_path / "page.html", frames=3).stat().st_size > 0
+
+
+def test_the_slide_still_shows_itself_after_a_refused_end():
+    app = APPS["lecture"]()
+    assert app.apply(M1=1e300 * np.eye(2)) is False
+    assert "last good" in app.message.value
+    assert app._repr_mimebundle_()["image/png"][:4] == b"\x89PNG"
+    app.hotkey_widget.press("ArrowRight")  # and a key still moves it, without a message
+    assert app.state()["t"] == 0.05 and "going back failed" not in app.message.value
 
 
 def test_the_slide_refuses_a_singular_end_as_its_boxes_do():
@@ -93,4 +102,4 @@ def test_the_deck_refuses_on_every_kind_of_scene(scene):
         assert_same_picture(picture(app), pic)
     assert app.apply(pair=(np.eye(2), 1e300 * np.eye(2))) is False
     assert "M1 has an entry of 1e+300" in app.message.value
-    still_shows_itself(app)
+    still_pages(app)

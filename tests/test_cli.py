@@ -309,6 +309,8 @@ def assert_refused(proc, *words, status):
         (["--output", "anim"], [".gif or .html"]),
         (["--output", "a" * 300 + ".gif"], ["too long", "304 chars"]),
         (["--output", "a" * 5000 + ".html"], ["too long"]),
+        (["--to", "1," * 50_000 + "1"], ["--to", "M1 is too long (100001 characters)"]),
+        (["--from", "1_000,0;0,1", "--to", "1,0;0,1"], ["--from", '"1_000" is not a number']),
     ],
 )
 def test_refusals_are_one_line(cli, tmp_path, args, words):

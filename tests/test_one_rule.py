@@ -11,6 +11,7 @@
 
 import argparse
 import ast
+import functools
 import re
 from pathlib import Path
 
@@ -134,26 +135,26 @@ def cli_refusal(text):
     return None
 
 
-@pytest.mark.parametrize("text", list(TAKEN))
-def test_the_command_line_the_slide_and_the_deck_take_the_same_texts(text):
-    want = np.array(TAKEN[text])
-    assert np.array_equal(cli.parse_matrix(text), want)
-    assert np.array_equal(lecture.parse_matrix(text, "M1"), want)
+def test_the_command_line_the_slide_and_the_deck_take_the_same_texts():
     d = deck()
-    d.custom_m1.value = text
-    assert d.message.value == "" or "scenes" in d.message.value, d.message.value
-    assert np.array_equal(d.model.slides[0].state()["M1"], want)
+    for text, want in TAKEN.items():
+        assert np.array_equal(cli.parse_matrix(text), want)
+        assert np.array_equal(lecture.parse_matrix(text, "M1"), want)
+        d.custom_m1.value = text
+        assert d.message.value == "" or "scenes" in d.message.value, d.message.value
+        assert np.array_equal(d.model.slides[0].state()["M1"], want)
 
 
-@pytest.mark.parametrize("text", REFUSED)
-def test_they_refuse_the_same_texts_in_the_same_words(text):
-    said = cli_refusal(text)
-    assert said is not None and said == app_refusal(text)
-    assert "\n" not in said and len(said) < 240  # one line; a huge text is not echoed
+def test_they_refuse_the_same_texts_in_the_same_words():
     demo = lecture_demo()
-    demo.custom_m1.value = text
-    assert said in demo.message.value  # the slide says it, and keeps its matrices
-    assert "last good" in demo.message.value
+    for text in REFUSED:
+        said = cli_refusal(text)
+        assert said is not None and said == app_refusal(text)
+        assert "\n" not in said and len(said) < 240  # one line; a huge text is not echoed
+        demo.custom_m1.value = text
+        assert said in demo.message.value  # the slide says it, and keeps its matrices
+        assert "last good" in demo.message.value
+        demo.custom_m1.value = "0, -1; 1, 0"
 
 
 def test_the_slide_says_why_it_refuses_a_3x3():
@@ -169,15 +170,23 @@ def test_a_huge_text_is_refused_unread_and_cut_in_the_message():
 
 
 # --------------------------------------------------------------------------- one definition
-def sources(where=("",), skip=()):
-    """``(relative path, tree, text)`` of the package's modules under ``where``."""
+@functools.cache
+def parsed():
+    """``(relative path, tree, text)`` of every module of the package, parsed once."""
     out = []
     for path in sorted(PKG.rglob("*.py")):
-        rel = path.relative_to(PKG).as_posix()
-        if any(rel.startswith(w) for w in where) and not any(rel.startswith(s) for s in skip):
-            text = path.read_text(encoding="utf-8")
-            out.append((rel, ast.parse(text), text))
+        text = path.read_text(encoding="utf-8")
+        out.append((path.relative_to(PKG).as_posix(), ast.parse(text), text))
     return out
+
+
+def sources(where=("",), skip=()):
+    """``(relative path, tree, text)`` of the package's modules under ``where``."""
+    return [
+        (rel, tree, text)
+        for rel, tree, text in parsed()
+        if any(rel.startswith(w) for w in where) and not any(rel.startswith(s) for s in skip)
+    ]
 
 
 # The lessons' self-checks (exercises/) compute what they expect on their own, from the

@@ -230,7 +230,8 @@ class App(AppPieces, W.VBox):
         self._failed = True
         what = f"Something went wrong ({type(err).__name__}: {err})"
         try:
-            self._restore(self._good)
+            # the canvas still shows the good frame: it is painted only after a success
+            self._restore(self._good, paint=False)
         except Exception as again:  # noqa: BLE001
             return f"{what}, and going back failed too ({type(again).__name__}: {again})."
         return f"{what}. The app keeps its last good state."
@@ -249,9 +250,9 @@ class App(AppPieces, W.VBox):
         this is the last good state now."""
         self._good = self._snapshot()
 
-    def _restore(self, snap):
+    def _restore(self, snap, paint=True):
         """Show the snapshot ``snap`` again: the model's frame (assignments, no maths),
-        the readouts from it, and the inputs' values."""
+        the readouts from it, the inputs' values, and (``paint``) the canvas."""
         frame, values = snap
         self.model.commit(frame)
         self._refresh()
@@ -263,7 +264,8 @@ class App(AppPieces, W.VBox):
             self._quiet -= 1
         if snap is not self._good:  # a reset: this is the new good state
             self._good = self._snapshot()
-        self.repaint()
+        if paint:
+            self.repaint()
 
     def on_change(self, widget, handler, names="value"):
         """Call ``handler(new)`` when ``widget``'s value changes (not while the app writes it).
