@@ -117,7 +117,7 @@ class TRSExplorer(App):
         if not bad:
             verdict = "= I: here the read-off is a rotation"
         elif f.trs_mirror:
-            verdict = "<b>not</b> a rotation<br>(det R_trs < 0: a mirror)"
+            verdict = "<b>not</b> a rotation<br>(det R_trs &lt; 0: a mirror)"
         else:
             verdict = "≠ I: <b>not</b> a rotation<br>(the columns are not perpendicular)"
         t = f"({fmt(f.A[0, 2])}, {fmt(f.A[1, 2])})"
