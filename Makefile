@@ -55,8 +55,9 @@ define LINT
 endef
 
 # Everything: unit, property, doctests, the notebooks (nbval), the browser tests, the
-# README's commands and the wheel in a fresh venv.  CI runs this (.ci/run).
-test: $(VENV)/.installed-test
+# README's commands, the wheel in a fresh venv, and every benchmark's smoke run (which
+# measures the ipympl floor too: the bench extra).  CI runs this (.ci/run).
+test: $(VENV)/.installed-bench
 	$(LINT)
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 

@@ -95,3 +95,29 @@ def _numeric(s: str) -> bool:
     except ValueError:
         return False
     return True
+
+
+def _positive(v: object) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and v == v and v > 0
+
+
+def missing_rows(
+    rows: Iterable[dict], key: str, want: Iterable[str], measure: str, where: str = ""
+) -> list[str]:
+    """What is not a measurement: each of ``want`` needs a row whose ``key`` is it and
+    whose ``measure`` is a positive number (not NaN, not missing).
+
+    >>> missing_rows([{"app": "knob", "ms": 1.5}, {"app": "trs", "note": "failed"}],
+    ...              "app", ["knob", "trs", "deck"], "ms")
+    ['trs: no ms (failed)', 'deck: no row']
+    """
+    rows = [r for r in rows if isinstance(r, dict)]
+    out = []
+    for name in want:
+        mine = [r for r in rows if r.get(key) == name]
+        if not mine:
+            out.append(f"{where}{name}: no row")
+        elif not any(_positive(r.get(measure)) for r in mine):
+            note = "; ".join(str(r["note"]) for r in mine if r.get("note"))
+            out.append(f"{where}{name}: no {measure}" + (f" ({note})" if note else ""))
+    return out

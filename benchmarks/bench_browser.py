@@ -6,21 +6,18 @@ the same floor"); round 1 of this benchmark (issue 5) measured the ipympl apps.
 One JupyterLab server, one notebook per case, each in its own kernel and its own tab
 of one browser context (viewport 1400 x 1000), first at device scale 1, then at 2:
 
-* ``floor``      -- a one-line ipympl figure (800 x 360) with a FloatSlider whose
-  observer moves the line (``_browser.FLOOR_CELLS``): ipympl's round trip;
-* ``knob``       -- ``knob_explorer()``, its θ slider (``.p2-theta``), 0.1° a key;
-* ``interp``     -- ``interp_explorer()``, its t slider (``.p2-t``), 0.01 a key;
-* ``lecture``    -- ``lecture_demo()`` in Lab, its t slider (``.p2-t``);
-* ``trs``        -- ``trs_explorer()``, its t slider (``.p2-t``);
-* ``reflection`` -- ``reflection_explorer()`` has no slider: Enter in its m11 box, the
-  entry alternating between two values (the key press is the Enter).
+* ``floor`` -- a one-line ipympl figure (800 x 360) with a FloatSlider whose observer
+  moves the line (``_browser.FLOOR_CELLS``): ipympl's round trip;
+* every app of the registry (:data:`polar2d.apps.APPS`), made by its own factory: the
+  control its ``App.press`` names (the sweep's slider handle, pressed with its two
+  keys alternately, or a typed entry whose Enter is the key press, the entry
+  alternating between two values) and its canvas (``App.canvas_class``). Nothing is
+  named here by hand (:mod:`_product`): a new app is measured, and a renamed class
+  fails the run instead of timing out on a canvas that is not there.
 
-The slider handle (``.noUi-handle``) is focused and ArrowRight / ArrowLeft are
-pressed alternately (the apps' hotkeys leave a focused slider alone). The watched
-canvas is the app's one ``<canvas class="p2-canvas p2-...-figure">`` (ipycanvas
-MultiCanvas), or the floor figure's ipympl canvas. The cases are measured round-robin,
-one move of each in turn. Latency: see ``_browser.py``. An app whose module does not
-import yet is skipped with a note.
+The apps' hotkeys leave a focused slider alone. The cases are measured round-robin,
+one move of each in turn. Latency: see ``_browser.py``. A case whose page does not
+open (twice) gets a row that says why.
 
 Run: ``.venv/bin/python benchmarks/bench_browser.py [--n-moves 30] [--scales 1,2]
 [--cases floor,knob]``; ``run(n_moves=30)`` returns the rows (used by ``run_all.py``).
@@ -29,7 +26,6 @@ Run: ``.venv/bin/python benchmarks/bench_browser.py [--n-moves 30] [--scales 1,2
 from __future__ import annotations
 
 import argparse
-import importlib
 import os
 import statistics
 import sys
@@ -44,7 +40,8 @@ for p in (str(HERE), str(REPO)):
         sys.path.insert(0, p)
 
 import _browser as B  # noqa: E402
-from _common import format_table  # noqa: E402
+import _product as P  # noqa: E402
+from _common import format_table, missing_rows  # noqa: E402
 
 from tests.browser import harness  # noqa: E402
 
@@ -53,76 +50,39 @@ WARMUP = 3
 SCALES = (1, 2)
 TARGET_RATIO = 0.5  # the lecture section's target, printed here for comparison
 
-CSS = ".p2-{}-figure"
+
+def _app_cells(cls) -> list[str]:
+    return [f"from polar2d.apps import APPS\napp = APPS[{cls.name!r}].factory_function()()\napp"]
 
 
-def _app_cells(module: str, factory: str) -> list[str]:
-    return [f"from polar2d.apps.{module} import {factory}\napp = {factory}()\napp"]
+def case_table() -> dict[str, dict]:
+    """The floor, then every registered app: its canvas and the control its ``press``
+    names (read from the product, :mod:`_product`), so a new app is measured too."""
+    from polar2d.apps import APPS
+
+    out = {
+        "floor": {
+            "label": "floor: one-line ipympl figure",
+            "cells": B.FLOOR_CELLS,
+            "target": B.FLOOR_TARGET,
+            "control": B.FLOOR_SLIDER,
+            "keys": ("ArrowRight", "ArrowLeft"),
+        }
+    }
+    for name, cls in APPS.items():
+        control, keys = P.press(cls)
+        how = "Enter in a typed entry" if keys is None else f"{'/'.join(keys)} on {control}"
+        out[name] = {
+            "label": f"{cls.title}, {how}",
+            "cells": _app_cells(cls),
+            "target": P.canvas_selector(cls),
+            "control": f".{cls.css_class} {control}",
+            "keys": keys,
+        }
+    return out
 
 
-CASES = {
-    "floor": {
-        "label": "floor: one-line ipympl figure",
-        "module": None,
-        "cells": B.FLOOR_CELLS,
-        "target": B.FLOOR_TARGET,
-        "control": B.FLOOR_SLIDER,
-    },
-    "knob": {
-        "label": "knob explorer, θ slider",
-        "module": ("knob", "knob_explorer"),
-        "target": "canvas.p2-knob-figure",
-        "control": ".p2-theta .noUi-handle",
-    },
-    "interp": {
-        "label": "interp explorer, t slider",
-        "module": ("interp", "interp_explorer"),
-        "target": "canvas.p2-interp-figure",
-        "control": ".p2-t .noUi-handle",
-    },
-    "lecture": {
-        "label": "lecture demo (in Lab), t slider",
-        "module": ("lecture", "lecture_demo"),
-        "target": "canvas.p2-lecture-figure",
-        "control": ".p2-t .noUi-handle",
-    },
-    "trs": {
-        "label": "TRS explorer, t slider",
-        "module": ("trs", "trs_explorer"),
-        "target": "canvas.p2-trs-figure",
-        "control": ".p2-t .noUi-handle",
-    },
-    "reflection": {
-        "label": "reflection explorer, Enter in m11",
-        "module": ("reflection", "reflection_explorer"),
-        "target": "canvas.p2-reflection-figure",
-        "control": ".p2-matrix-entry input",
-        "entry": True,
-    },
-}
-
-
-def _available(name: str) -> str | None:
-    mod = CASES[name]["module"]
-    if mod is None:
-        return None
-    try:
-        m = importlib.import_module(f"polar2d.apps.{mod[0]}")
-    except Exception as exc:  # noqa: BLE001 - any import failure skips the case
-        return f"polar2d.apps.{mod[0]} does not import ({type(exc).__name__}: {exc})"[:160]
-    if not hasattr(m, mod[1]):
-        return f"polar2d.apps.{mod[0]}.{mod[1]} does not exist"
-    return None
-
-
-def _cells(name: str) -> list[str]:
-    case = CASES[name]
-    return case.get("cells") or _app_cells(*case["module"])
-
-
-def _open(page, server, name: str) -> dict:
-    case = CASES[name]
-    nb = f"{name}_bench.ipynb"
+def _open(page, server, case: dict, nb: str) -> dict:
     harness.open_lab_notebook(page, server, nb)
     harness.run_all_cells(page)
     problems = harness.page_problems(page)
@@ -131,16 +91,18 @@ def _open(page, server, name: str) -> dict:
     B.wait_painted(page, case["target"])
     page.wait_for_timeout(500)
     control = page.locator(case["control"]).first
+    if control.count() == 0:
+        raise RuntimeError(f"{nb}: no {case['control']} on the page")
     state = {"control": control}
-    if case.get("entry"):
+    if case["keys"] is None:
         v = float(control.input_value())
         state["values"] = (f"{v + 0.25:g}", f"{v:g}")
     return state
 
 
-def _presser(page, name: str, state: dict, i: int):
+def _presser(case: dict, state: dict, i: int):
     control = state["control"]
-    if CASES[name].get("entry"):
+    if case["keys"] is None:
         value = state["values"][i % 2]
 
         def press():
@@ -148,25 +110,27 @@ def _presser(page, name: str, state: dict, i: int):
             control.press("Enter")
 
         return press
-    key = ("ArrowRight", "ArrowLeft")[i % 2]
+    key = case["keys"][i % 2]
     return lambda: control.press(key)
 
 
-def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, scales=SCALES, cases=None) -> dict:
+def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, scales=SCALES, names=None) -> dict:
     """``{scale: {case: {"samples": [...], "timeouts": k} or {"note": ...}}}``."""
     problem = harness.chromium_problem()
     if problem:
         raise RuntimeError(problem)
     from playwright.sync_api import sync_playwright
 
-    names = list(cases or CASES)
-    skipped = {n: why for n in names if (why := _available(n))}
-    runnable = [n for n in names if n not in skipped]
+    table = case_table()
+    names = list(names or table)
+    unknown = [n for n in names if n not in table]
+    if unknown:
+        raise ValueError(f"unknown cases {unknown}; choose from {list(table)}")
     out: dict = {}
     with tempfile.TemporaryDirectory(prefix="polar2d-bench-") as tmp:
         tmp = Path(tmp)
-        for n in runnable:
-            harness.write_notebook(tmp / f"{n}_bench.ipynb", _cells(n))
+        for n in names:
+            harness.write_notebook(tmp / f"{n}_bench.ipynb", table[n]["cells"])
         server = harness.Server("lab", tmp)
         try:
             server.start()
@@ -174,17 +138,16 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, scales=SCALES, cases=N
                 browser = harness.launch_browser(pw)
                 try:
                     for scale in scales:
-                        res = out[scale] = {
-                            n: {"note": f"skipped: {w}"} for n, w in skipped.items()
-                        }
+                        res = out[scale] = {}
                         ctx = B.new_context(browser, 1400, 1000, scale)
                         pages, states, live = {}, {}, []
                         try:
-                            for n in runnable:
+                            for n in names:
                                 for attempt in (1, 2):  # a busy machine may miss a page load
                                     page = ctx.new_page()
                                     try:
-                                        states[n] = _open(page, server, n)
+                                        nb = f"{n}_bench.ipynb"
+                                        states[n] = _open(page, server, table[n], nb)
                                     except Exception as exc:  # noqa: BLE001
                                         page.close()
                                         server.shutdown_kernels_of(f"{n}_bench.ipynb")
@@ -199,8 +162,8 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, scales=SCALES, cases=N
                                 for n in live:
                                     got = B.one_move_split(
                                         pages[n],
-                                        CASES[n]["target"],
-                                        _presser(pages[n], n, states[n], i),
+                                        table[n]["target"],
+                                        _presser(table[n], states[n], i),
                                     )
                                     if i < warmup:
                                         continue
@@ -219,18 +182,20 @@ def measure(n_moves: int = N_MOVES, warmup: int = WARMUP, scales=SCALES, cases=N
     return out
 
 
-def run(n_moves: int = N_MOVES, scales=SCALES, cases=None) -> list[dict]:
+def run(n_moves: int = N_MOVES, scales=SCALES, cases=None, warmup: int = WARMUP) -> list[dict]:
     """Rows: per device scale, the floor and every app, medians and ratios to the floor."""
     t0 = time.perf_counter()
     load0 = os.getloadavg()
-    results = measure(n_moves, scales=scales, cases=cases)
+    table = case_table()
+    names = list(cases or table)
+    results = measure(n_moves, warmup=warmup, scales=scales, names=names)
     rows: list[dict] = []
     for scale, res in results.items():
         floor = res.get("floor", {}).get("samples")
         floor_med = statistics.median(floor) if floor else None
-        for n in list(cases or CASES):
+        for n in names:
             r = res.get(n, {})
-            row = {"scale": f"{scale}x", "case": CASES[n]["label"]}
+            row = {"scale": f"{scale}x", "case": table[n]["label"], "app": n}
             if r.get("samples"):
                 s = r["samples"]
                 row.update(B.stats(s))
@@ -254,11 +219,25 @@ def run(n_moves: int = N_MOVES, scales=SCALES, cases=None) -> list[dict]:
     return rows
 
 
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: at each scale, the floor and every registered app
+    need timed moves (a canvas that never changed, or a page that did not open, has
+    none)."""
+    from polar2d.apps import APPS
+
+    scales = sorted({r["scale"] for r in rows if "scale" in r}) or ["(none)"]
+    out = []
+    for scale in scales:
+        mine = [r for r in rows if r.get("scale") == scale]
+        out += missing_rows(mine, "app", ["floor", *APPS], "p50_ms", f"{scale}: ")
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-moves", type=int, default=N_MOVES, help="key presses per case (30)")
     ap.add_argument("--scales", default="1,2", help="device scales (1,2)")
-    ap.add_argument("--cases", default=",".join(CASES), help=f"any of {','.join(CASES)}")
+    ap.add_argument("--cases", default="", help="comma-separated: floor and app names (all)")
     args = ap.parse_args(argv)
     scales = tuple(float(s) if "." in s else int(s) for s in args.scales.split(","))
     cases = [c.strip() for c in args.cases.split(",") if c.strip()]

@@ -53,7 +53,8 @@ for p in (str(HERE), str(REPO)):
         sys.path.insert(0, p)
 
 import _browser as B  # noqa: E402
-from _common import format_table  # noqa: E402
+import _product as P  # noqa: E402
+from _common import format_table, missing_rows  # noqa: E402
 
 from tests.browser import harness  # noqa: E402
 
@@ -66,10 +67,8 @@ SIZES = ((1280, 720, 1), (1920, 1080, 1), (1440, 900, 2))
 OURS_NB = "lecture_bench.ipynb"
 FLOOR_NB = "floor_bench.ipynb"
 OURS_CELLS = ["from polar2d.apps.lecture import lecture_demo\nlecture_demo()"]
-OURS_TARGET = "canvas.p2-lecture-figure"
 DECK_NB = "deck_bench.ipynb"
-DECK_CELLS = ["from polar2d import widgets\n\nwidgets.deck()"]
-DECK_TARGET = "canvas.p2-deck-figure"
+PREFETCH_MS = 12_000  # the deck paints every scene's static picture ahead of time
 DECK_MOVES = 10  # per scene
 SWITCH_TARGET_MS = 100.0
 # the deck's own keys, by what a scene's arrows move (polar2d.scene.deck.Slide.keys)
@@ -96,7 +95,22 @@ FIT_JS = """([appSel, canvasSel]) => {
 }"""
 
 
-def _fit(page, app: str = ".p2-lecture", canvas: str = OURS_TARGET) -> dict:
+def targets() -> dict[str, str]:
+    """The slide's and the deck's app and canvas selectors, and the deck's cells: the
+    deck is what ``make demo`` serves (its notebook's own code), read from the product."""
+    from polar2d.apps import APPS
+
+    lecture, deck = APPS["lecture"], P.demo_app()
+    return {
+        "ours_app": f".{lecture.css_class}",
+        "ours": P.canvas_selector(lecture),
+        "deck_app": f".{deck.css_class}",
+        "deck": P.canvas_selector(deck),
+        "deck_cells": P.notebook_code(P.demo_notebook()),
+    }
+
+
+def _fit(page, app: str, canvas: str) -> dict:
     f = page.evaluate(FIT_JS, [app, canvas])
     if f is None:
         return {"fits": False, "fit_note": f"no {app} / canvas on the page"}
@@ -142,7 +156,7 @@ def _keep(res: dict, name: str, got) -> None:
         res["trips"].setdefault(name, []).append(got[1])
 
 
-def _deck_moves(p_deck, p_floor, handle, res: dict, n_moves: int) -> None:
+def _deck_moves(p_deck, p_floor, handle, res: dict, n_moves: int, target: str) -> None:
     """Every scene's own key ``n_moves`` times, every step, and every switch to the
     next scene and back (3 switches per pair of neighbours); a floor move after every
     third deck move. Results go to ``res`` as "deck k", "step", "switch" and "floor"."""
@@ -152,7 +166,7 @@ def _deck_moves(p_deck, p_floor, handle, res: dict, n_moves: int) -> None:
     count = [0, 0]  # deck moves, floor moves
 
     def move(name: str, key: str) -> None:
-        _keep(res, name, B.one_move_split(p_deck, DECK_TARGET, _press_page(p_deck, key)))
+        _keep(res, name, B.one_move_split(p_deck, target, _press_page(p_deck, key)))
         count[0] += 1
         if count[0] % 3 == 0:  # the floor's slider: right first (it may stand at 0)
             k = ("ArrowRight", "ArrowLeft")[count[1] % 2]
@@ -172,7 +186,11 @@ def _deck_moves(p_deck, p_floor, handle, res: dict, n_moves: int) -> None:
 
 
 def measure(
-    n_moves: int = N_MOVES, warmup: int = WARMUP, sizes=SIZES, deck_moves: int = DECK_MOVES
+    n_moves: int = N_MOVES,
+    warmup: int = WARMUP,
+    sizes=SIZES,
+    deck_moves: int = DECK_MOVES,
+    prefetch_ms: int = PREFETCH_MS,
 ) -> dict:
     """``{(w, h, scale): {"fit": {...}, "deck_fit": {...}, "t": [...], "theta": [...],
     "deck 1" ... "deck 8", "step", "switch": [...], "floor": [...], "timeouts": {...},
@@ -183,6 +201,7 @@ def measure(
     from playwright.sync_api import sync_playwright
 
     out: dict = {}
+    tg = targets()
     ours = harness.Server(
         "voila", Path("/nonexistent"), notebook=OURS_NB, extra={OURS_NB: OURS_CELLS}
     )
@@ -194,7 +213,7 @@ def measure(
         flags=floor_flags(),
     )
     deck = harness.Server(
-        "voila", Path("/nonexistent"), notebook=DECK_NB, extra={DECK_NB: DECK_CELLS}
+        "voila", Path("/nonexistent"), notebook=DECK_NB, extra={DECK_NB: tg["deck_cells"]}
     )
     try:
         ours.start()
@@ -216,14 +235,14 @@ def measure(
                     try:
                         p_ours, p_floor = ctx.new_page(), ctx.new_page()
                         log = harness.ConsoleLog(p_ours)
-                        _open_voila(p_ours, ours, OURS_TARGET)
+                        _open_voila(p_ours, ours, tg["ours"])
                         _open_voila(p_floor, floor, B.FLOOR_TARGET)
                         p_ours.bring_to_front()
-                        res["fit"] = _fit(p_ours)
+                        res["fit"] = _fit(p_ours, tg["ours_app"], tg["ours"])
                         handle = p_floor.locator(B.FLOOR_SLIDER).first
                         cases = {
-                            "t": (p_ours, OURS_TARGET, ("ArrowRight", "ArrowLeft")),
-                            "theta": (p_ours, OURS_TARGET, ("ArrowUp", "ArrowDown")),
+                            "t": (p_ours, tg["ours"], ("ArrowRight", "ArrowLeft")),
+                            "theta": (p_ours, tg["ours"], ("ArrowUp", "ArrowDown")),
                             "floor": (p_floor, B.FLOOR_TARGET, ("ArrowRight", "ArrowLeft")),
                         }
                         for i in range(warmup + n_moves):
@@ -246,12 +265,12 @@ def measure(
                         if deck_moves:
                             p_deck = ctx.new_page()
                             deck_log = harness.ConsoleLog(p_deck)
-                            _open_voila(p_deck, deck, DECK_TARGET)
+                            _open_voila(p_deck, deck, tg["deck"])
                             # the canvas's size reaches the kernel, which paints at one
                             # pixel per device pixel and prefetches every scene's picture
-                            p_deck.wait_for_timeout(12_000)
-                            res["deck_fit"] = _fit(p_deck, ".p2-deck", DECK_TARGET)
-                            _deck_moves(p_deck, p_floor, handle, res, deck_moves)
+                            p_deck.wait_for_timeout(prefetch_ms)
+                            res["deck_fit"] = _fit(p_deck, tg["deck_app"], tg["deck"])
+                            _deck_moves(p_deck, p_floor, handle, res, deck_moves, tg["deck"])
                             log.errors += deck_log.errors
                         res["errors"] = [e for e in log.errors if "ERR_NAME_NOT_RESOLVED" not in e]
                     except Exception as exc:  # one size failing leaves the others
@@ -312,7 +331,13 @@ def _fit_row(screen: str, what: str, fit: dict) -> dict:
     }
 
 
-def run(n_moves: int = N_MOVES, sizes=SIZES, deck_moves: int = DECK_MOVES) -> list[dict]:
+def run(
+    n_moves: int = N_MOVES,
+    sizes=SIZES,
+    deck_moves: int = DECK_MOVES,
+    warmup: int = WARMUP,
+    prefetch_ms: int = PREFETCH_MS,
+) -> list[dict]:
     """Rows: per screen, the floor, the slide (t, theta), each deck scene's key, the
     deck's steps and scene switches, with ratios, and the fits."""
     from polar2d.scene.slides import build_slides
@@ -320,7 +345,7 @@ def run(n_moves: int = N_MOVES, sizes=SIZES, deck_moves: int = DECK_MOVES) -> li
     names = [s.name for s in build_slides()]
     t0 = time.perf_counter()
     load0 = os.getloadavg()
-    results = measure(n_moves, sizes=sizes, deck_moves=deck_moves)
+    results = measure(n_moves, warmup, sizes, deck_moves, prefetch_ms)
     rows: list[dict] = []
     for (w, h, scale), res in results.items():
         screen = f"{w}x{h} @{scale}x"
@@ -369,6 +394,26 @@ def floor_flags() -> tuple[str, ...]:
     conf = json.loads((harness.VOILA_CONFIG / "voila.json").read_text(encoding="utf-8"))
     allow = [*conf["VoilaConfiguration"]["extension_allowlist"], "jupyter-matplotlib"]
     return (f"--VoilaConfiguration.extension_allowlist={json.dumps(allow)}",)
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: at each screen, the floor, the slide's t and theta,
+    every deck scene's key, a step and a switch need timed moves, and both fit rows."""
+    from polar2d.scene.slides import build_slides
+
+    labels = ["floor: one-line ipympl (slider keys)", "ours: t (←/→, page-wide)"]
+    labels += ["ours: θ (↑/↓, page-wide)", "deck: PageDown within a scene"]
+    labels += [f"deck {k}: {s.name}" for k, s in enumerate(build_slides(), start=1)]
+    labels += ["deck: scene switch (PageDown/PageUp)"]
+    screens = sorted({r["screen"] for r in rows if "screen" in r}) or ["(none)"]
+    out = []
+    for screen in screens:
+        mine = [r for r in rows if r.get("screen") == screen]
+        out += missing_rows(mine, "case", labels, "p50_ms", f"{screen}: ")
+        fits = [r for r in mine if str(r.get("case", "")).startswith("fit of the")]
+        if len(fits) != 2:
+            out.append(f"{screen}: {len(fits)} fit rows, not 2 (slide, deck)")
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:

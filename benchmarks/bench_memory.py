@@ -95,12 +95,18 @@ def is_flat(row: dict, bound_kib: float = BOUND_KIB) -> bool:
     return row["failed_steps"] == 0 and abs(row["growth_kib"]) <= bound_kib
 
 
-def run(steps: int = STEPS, apps=None, bound_kib: float = BOUND_KIB) -> list[dict]:
+def run(
+    steps: int = STEPS,
+    apps=None,
+    bound_kib: float = BOUND_KIB,
+    warmup: int = WARMUP,
+    checkpoints: int = CHECKPOINTS,
+) -> list[dict]:
     from polar2d.apps import APPS
 
     rows = []
     for name in apps or list(APPS):
-        row = measure(name, steps)
+        row = measure(name, steps, warmup, checkpoints)
         row["status"] = "flat" if is_flat(row, bound_kib) else "GROWS"
         print(
             f"  {name}: {row['start_kib']:.0f} -> {row['end_kib']:.0f} KiB over {steps} steps"
@@ -111,6 +117,16 @@ def run(steps: int = STEPS, apps=None, bound_kib: float = BOUND_KIB) -> list[dic
     grows = [r["app"] for r in rows if r["status"] != "flat"]
     assert not grows, f"memory is not flat (> {bound_kib} KiB or failed steps): {grows}"
     return rows
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: every registered app stepped, none of its steps failed."""
+    from _common import missing_rows
+
+    from polar2d.apps import APPS
+
+    failed = [f"{r['app']}: {r['failed_steps']} failed steps" for r in rows if r["failed_steps"]]
+    return missing_rows(rows, "app", list(APPS), "steps") + failed
 
 
 def main(argv: list[str] | None = None) -> int:

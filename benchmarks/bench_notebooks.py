@@ -46,9 +46,10 @@ def execute(path: Path, workdir: Path, timeout: int = 300) -> float:
     return time.perf_counter() - t0
 
 
-def run(paths: list[Path] | None = None) -> list[dict]:
-    """One row per notebook: seconds, and whether it met the target or what failed."""
-    paths = sorted(NOTEBOOKS.glob("*.ipynb")) if paths is None else list(paths)
+def run(paths: list[Path] | None = None, limit: int | None = None) -> list[dict]:
+    """One row per notebook (the first ``limit`` lessons when no ``paths`` are given):
+    seconds, and whether it met the target or what failed."""
+    paths = sorted(NOTEBOOKS.glob("*.ipynb"))[:limit] if paths is None else list(paths)
     if not paths:
         return [{"notebook": "(none)", "note": f"no notebooks in {NOTEBOOKS}"}]
     os.environ.setdefault("MPLBACKEND", "Agg")  # inherited by the kernels
@@ -81,6 +82,17 @@ def run(paths: list[Path] | None = None) -> list[dict]:
                 }
             )
     return rows
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: a notebook that failed, or no notebook at all."""
+    if not rows:
+        return ["no notebook ran"]
+    return [
+        f"{r.get('notebook')}: {r.get('note')}"
+        for r in rows
+        if not (isinstance(r.get("seconds"), float) and r["seconds"] > 0)
+    ]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -25,9 +25,9 @@ import time
 import numpy as np
 
 try:
-    from _common import format_table
+    from _common import format_table, missing_rows
 except ImportError:  # imported as benchmarks.bench_polar
-    from benchmarks._common import format_table
+    from benchmarks._common import format_table, missing_rows
 
 N_DEFAULT = 1_000_000
 SCIPY_SAMPLE = 2000
@@ -183,6 +183,13 @@ def run(n: int = N_DEFAULT, repeats: int = 5, scipy_sample: int = SCIPY_SAMPLE) 
                     }
                 )
     return rows
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What in ``rows`` is not a measurement: every way timed, and the SVD ratio."""
+    out = missing_rows(rows, "case", [FLOOR, FLOOR_NEW, OURS, NORMALIZE, SVD], "median_ms")
+    ratio = f"SVD / polar2d (target >= {SVD_TARGET:g})"
+    return out + missing_rows(rows, "case", [ratio], "ratio")
 
 
 def main(argv: list[str] | None = None) -> int:

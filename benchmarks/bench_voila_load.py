@@ -1,9 +1,11 @@
-"""The lecture demo under load: many viewers at once, and a storm of keys (issue 17).
+"""What ``make demo`` serves, under load: many viewers at once, and a storm of keys.
 
-**Viewers.** A Voilà server serves ``06_lecture_demo.ipynb`` with the settings of
-``make demo`` (``etc/voila.json``, ``etc/voila.py``). For 1, 5, 10 and 20 viewers, pages are
+**Viewers.** A Voilà server serves the notebook of ``make demo`` (the Makefile's demo
+target; the deck today) with its settings (``etc/voila.json``, ``etc/voila.py``). The
+notebook, its app and the canvas the viewers wait for are read from the product
+(:mod:`_product`), never named here. For 1, 5, 10 and 20 viewers, pages are
 opened at once in headless Chromium (one context each), and each is timed from its
-``goto`` to the first frame in which the slide's canvas has ink (the kernel started,
+``goto`` to the first frame in which the app's canvas has ink (the kernel started,
 the notebook ran, the widgets rendered, the first paint landed). Then the kernels'
 memory is read (RSS of the server's ipykernel children, ``/proc``), the pages are
 closed as a tab closes (``beforeunload`` runs: Voilà's beacon is refused, voila#1458),
@@ -16,14 +18,10 @@ Two ways of serving: ``cold`` (a kernel starts when a page asks, the default) an
 before anyone asks; a used one is replaced a second later). The round starts when
 the pool has run the notebook (each kernel over 120 MB, and quiet for 2 s).
 
-Before ``etc/voila.py``'s kernel manager, culling stopped kernels whose page had not
-connected yet: with 10 viewers 3 slides never painted (their kernels were culled 11 to
-12 s after their notebook ran, before the page's websocket came: 404), and a
-preheated kernel handed out after waiting in its pool went the same way.
-
-**Key storm.** One viewer; 200 arrow presses as fast as Playwright sends them (the
-pattern of ``tests/browser/test_held_keys.py``); how long after the last press the
-kernel and the sliders show the right t and θ.
+**Key storm.** One viewer of the lecture slide (where t and θ share a screen); 200
+arrow presses as fast as Playwright sends them (the pattern of
+``tests/browser/test_held_keys.py``); how long after the last press the kernel and the
+sliders show the right t and θ.
 
 Heavy: about 10 minutes and 3 GB on two cores. Run it alone, under ``nice``:
 ``MPLBACKEND=Agg nice .venv/bin/python benchmarks/bench_voila_load.py
@@ -46,9 +44,10 @@ for p in (str(HERE), str(REPO)):
     if p not in sys.path:
         sys.path.insert(0, p)
 
+import _product as P  # noqa: E402
+
 from tests.browser import harness  # noqa: E402
 
-DEMO = "06_lecture_demo.ipynb"
 VIEWERS = (1, 5, 10, 20)
 POOLS = (0, 5, 20)  # 0: cold
 CULL = ("--MappingKernelManager.cull_idle_timeout=10", "--MappingKernelManager.cull_interval=5")
@@ -84,23 +83,29 @@ def wait_kernels(server, want: int, timeout: float) -> float:
     return time.monotonic() - t0
 
 
-async def _viewer(browser, url: str) -> tuple[float | None, object]:
+def demo() -> tuple[str, str]:
+    """The notebook ``make demo`` serves and its app's canvas (read from the product)."""
+    return P.demo_notebook().name, P.canvas_selector(P.demo_app())
+
+
+async def _viewer(browser, url: str, target: str, timeout_s: float) -> tuple[float | None, object]:
     context = await browser.new_context(viewport={"width": 1280, "height": 720})
     page = await context.new_page()
     t0 = time.perf_counter()
     try:
-        await page.goto(url, wait_until="commit", timeout=PAINT_TIMEOUT_S * 1e3)
-        await page.wait_for_function(
-            INKED, arg="canvas.p2-lecture-figure", timeout=PAINT_TIMEOUT_S * 1e3, polling=100
-        )
+        await page.goto(url, wait_until="commit", timeout=timeout_s * 1e3)
+        await page.wait_for_function(INKED, arg=target, timeout=timeout_s * 1e3, polling=100)
         return time.perf_counter() - t0, (context, page)
     except Exception as exc:  # noqa: BLE001 - a page that never paints is a result
         print(f"    a viewer failed: {type(exc).__name__}: {str(exc)[:120]}", flush=True)
         return None, (context, page)
 
 
-async def _round(browser, server, n: int) -> tuple[list[float | None], list]:
-    results = await asyncio.gather(*(_viewer(browser, server.url("/")) for _ in range(n)))
+async def _round(browser, server, n: int, timeout_s: float) -> tuple[list[float | None], list]:
+    target = demo()[1]
+    results = await asyncio.gather(
+        *(_viewer(browser, server.url("/"), target, timeout_s) for _ in range(n))
+    )
     return [r[0] for r in results], [r[1] for r in results]
 
 
@@ -137,13 +142,13 @@ def wait_pool(server, pool: int, timeout: float = 900.0) -> float:
     return float("nan")
 
 
-def one_round(pool: int, n: int) -> dict:
+def one_round(pool: int, n: int, timeout_s: float = PAINT_TIMEOUT_S) -> dict:
     """A fresh server (``pool`` preheated kernels, 0: cold); ``n`` viewers open at once."""
     from playwright.async_api import async_playwright
 
     flags = CULL + (("--preheat_kernel=True", f"--pool_size={pool}") if pool else ())
     way = f"preheat {pool}" if pool else "cold"
-    server = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO, flags=flags)
+    server = harness.Server("voila", harness.notebooks_dir(), notebook=demo()[0], flags=flags)
     server.start(timeout=120)
     row = {"way": way, "viewers": n}
     try:
@@ -158,7 +163,7 @@ def one_round(pool: int, n: int) -> dict:
                 )  # fmt: skip
                 try:
                     before = load()
-                    times, opened = await _round(browser, server, n)
+                    times, opened = await _round(browser, server, n, timeout_s)
                     mem = [rss_mb(p) for p in kernels(server)]
                     ok = sorted(t for t in times if t is not None)
                     row.update(
@@ -190,10 +195,14 @@ def key_storm() -> dict:
     """One viewer, 200 fast arrow presses: when the slide shows the right t and θ."""
     from playwright.sync_api import sync_playwright
 
+    from tests.browser import test_held_keys as held
     from tests.browser.test_held_keys import expected, settle_at, storm
     from tests.browser.test_voila import Demo
 
-    server = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO)
+    # the lecture slide, where t and θ share one screen (the deck's scenes have one each)
+    server = harness.Server(
+        "voila", harness.notebooks_dir(), notebook=held.DEMO, extra={held.DEMO: held.DEMO_CELLS}
+    )
     server.start(timeout=120)
     try:
         with sync_playwright() as pw:
@@ -215,7 +224,7 @@ def key_storm() -> dict:
         server.cleanup()
     want = expected(keys)
     return {
-        "way": "key storm",
+        "way": "key storm (the lecture slide)",
         "presses": len(keys),
         "pressed_in_s": pressed,
         "settled_after_s": settled,
@@ -225,12 +234,27 @@ def key_storm() -> dict:
     }
 
 
-def run(viewers=VIEWERS, pools=POOLS, storm_too: bool = True) -> list[dict]:
-    rows = [one_round(pool, n) for pool in pools for n in viewers]
+def run(
+    viewers=VIEWERS, pools=POOLS, storm_too: bool = True, timeout_s: float = PAINT_TIMEOUT_S
+) -> list[dict]:
+    rows = [one_round(pool, n, timeout_s) for pool in pools for n in viewers]
     if storm_too:
         rows.append(key_storm())
         print(f"  {rows[-1]}", flush=True)
     return rows
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: a round in which a viewer's canvas never painted, or a
+    key storm that never settled."""
+    out = []
+    for r in rows:
+        if "viewers" in r:
+            if r.get("painted") != r["viewers"] or not r.get("p50_s", 0) > 0:
+                out.append(f"{r['way']}, {r['viewers']} viewers: {r.get('painted')} painted")
+        elif "presses" in r and not r.get("settled_after_s", float("nan")) >= 0:
+            out.append(f"key storm: settled after {r.get('settled_after_s')}")
+    return out or ([] if rows else ["no rounds ran"])
 
 
 def _ints(text: str) -> tuple[int, ...]:

@@ -34,9 +34,9 @@ import time
 import numpy as np
 
 try:
-    from _common import format_table, summary_ms
+    from _common import format_table, missing_rows, summary_ms
 except ImportError:  # imported as benchmarks.bench_widgets
-    from benchmarks._common import format_table, summary_ms
+    from benchmarks._common import format_table, missing_rows, summary_ms
 
 N_DEFAULT = 60
 
@@ -225,8 +225,12 @@ def _cases(n):
         "lecture demo θ slider": lambda: _slider_case("lecture", "theta", deg, lec_theta_ok),
     }
     for name, cls in APPS.items():
-        cases[f"{name} sweep ({cls.sweep_what})"] = lambda name=name: _sweep_case(name, n)
+        cases[sweep_case_name(name, cls)] = lambda name=name: _sweep_case(name, n)
     return cases
+
+
+def sweep_case_name(name: str, cls) -> str:
+    return f"{name} sweep ({cls.sweep_what})"
 
 
 def run(n: int = N_DEFAULT) -> list[dict]:
@@ -288,6 +292,21 @@ def run(n: int = N_DEFAULT) -> list[dict]:
         {"case": f"(load average {load0[0]:.1f} at start, {os.getloadavg()[0]:.1f} at end)"}
     )
     return rows
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: every registered app stepped, with canvas commands
+    sent on every step, and round 1's ipympl figures drawn where ipympl is installed."""
+    import importlib.util
+
+    from polar2d.apps import APPS
+
+    want = [sweep_case_name(n, c) for n, c in APPS.items()]
+    want += ["knob explorer θ slider", "interp explorer t slider", "lecture demo θ slider"]
+    if importlib.util.find_spec("ipympl") is not None:
+        want += ["knob: old KnobFigure, ipympl draw", "interp: old InterpFigure, ipympl draw"]
+    out = missing_rows(rows, "case", want, "median_ms")
+    return out + missing_rows(rows, "case", want[: len(APPS)], "kB/step", "sent nothing: ")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,4 +1,4 @@
-"""``make bench``: run the benchmarks of issues 2, 5, 8 and 17 and print one combined table.
+"""``make bench``: run every benchmark and print one combined table; record the run.
 
 Sections, in this order (each one's own table is printed as soon as it finishes):
 
@@ -14,17 +14,27 @@ Sections, in this order (each one's own table is printed as soon as it finishes)
                     PageDown steps, scene switches) against the ipympl floor served the
                     same way (bench_lecture.py)
 5. ``notebooks`` -- each lesson executed from a fresh kernel (bench_notebooks.py)
-6. ``voila_load`` -- the lecture demo with 1, 5, 10 and 20 viewers opening it at once,
-                    cold and with preheated kernels, and a storm of 200 arrow keys
-                    (bench_voila_load.py; heavy: run it alone)
+6. ``voila_load`` -- what ``make demo`` serves, with 1, 5, 10 and 20 viewers opening it
+                    at once, cold and with preheated kernels, and a storm of 200 arrow
+                    keys (bench_voila_load.py; heavy: run it alone)
 7. ``memory``    -- every registered app stepped 10,000 times under tracemalloc: the
                     end within 256 KiB of the start, or the section fails (bench_memory.py)
 
-A section that fails (or whose script is missing) prints one error line and the others
-still run. The exit status is 0 when every section printed its table, 1 otherwise.
+Three sizes: the full one (the figures in ``docs/performance.md``), ``--quick`` (a
+quick look) and ``--smoke`` (one viewer, a few frames, a small batch: the same code
+path end to end, in a minute or two; the test suite runs it, ``tests/test_benchmarks.py``).
+Every section also says what in its rows is not a measurement (a page that never
+painted, an app without rows, a NaN where a time should be: its ``problems(rows)``);
+such a row fails the section, as an exception does, and the others still run. The
+exit status is 0 when every section measured what it should, 1 otherwise.
+
+Each run is recorded in ``docs/runs/`` (``--out`` elsewhere; ``--no-record`` not at
+all): one JSON file named by its time and commit, with the commit (and whether the
+tree had changes), the machine, the load average before and after each section, the
+arguments, and every row; ``docs/performance.md`` names the file each figure came from.
 
 Run: ``MPLBACKEND=Agg .venv/bin/python benchmarks/run_all.py [--only polar,widgets]
-[--quick]``.
+[--quick | --smoke] [--out DIR]``.
 """
 
 from __future__ import annotations
@@ -45,35 +55,64 @@ if str(HERE) not in sys.path:
 from _common import format_table  # noqa: E402
 
 SECTIONS = {
-    # name: (module, title, kwargs for run(), kwargs for run() with --quick)
-    "polar": ("bench_polar", "Batch polar decomposition (10⁶ 2x2 matrices)", {}, {"n": 200_000}),
-    "widgets": ("bench_widgets", "Kernel side: one slider step -> canvas commands", {}, {"n": 20}),
+    # name: (module, title, kwargs for run(), with --quick, with --smoke)
+    "polar": (
+        "bench_polar",
+        "Batch polar decomposition (10⁶ 2x2 matrices)",
+        {},
+        {"n": 200_000},
+        {"n": 4096, "repeats": 1, "scipy_sample": 16},
+    ),
+    "widgets": (
+        "bench_widgets",
+        "Kernel side: one slider step -> canvas commands",
+        {},
+        {"n": 20},
+        {"n": 2},
+    ),
     "browser": (
         "bench_browser",
         "JupyterLab: key press -> canvas pixels change, every app, scale 1 and 2",
         {"n_moves": 30},
         {"n_moves": 10},
+        {"n_moves": 2, "warmup": 1, "scales": (1,)},
     ),
     "lecture": (
         "bench_lecture",
         "Lecture slide and deck in Voilà: fit, hotkey -> pixels at three screens",
         {"n_moves": 30},
         {"n_moves": 10},
+        {
+            "n_moves": 1,
+            "warmup": 1,
+            "deck_moves": 1,
+            "sizes": ((1280, 720, 1),),
+            "prefetch_ms": 2000,
+        },
+    ),  # fmt: skip
+    "notebooks": (
+        "bench_notebooks",
+        "Notebook execution, fresh kernel",
+        {},
+        {},
+        {"limit": 1},
     ),
-    "notebooks": ("bench_notebooks", "Notebook execution, fresh kernel", {}, {}),
     "voila_load": (
         "bench_voila_load",
-        "Lecture demo in Voila: 1-20 viewers at once, cold and preheated; a key storm",
+        "The demo in Voila: 1-20 viewers at once, cold and preheated; a key storm",
         {},
         {"viewers": (1, 5), "pools": (0, 5)},
+        {"viewers": (1,), "pools": (0,), "timeout_s": 120.0},
     ),
     "memory": (
         "bench_memory",
         "Memory over 10,000 steps of every app (tracemalloc): flat",
         {},
         {"steps": 1000},
+        {"steps": 30, "warmup": 5, "checkpoints": 3},
     ),
 }
+RUNS = HERE.parent / "docs" / "runs"
 
 # keys of a row, looked up in this order for the combined table's columns
 _MEDIAN = (
@@ -143,54 +182,131 @@ def machine() -> str:
     )
 
 
+def git_commit(repo: Path = HERE.parent) -> tuple[str, bool]:
+    """The commit checked out, and whether the tree has changes (``("unknown", True)``
+    outside a git checkout)."""
+    import subprocess
+
+    try:
+        sha = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=repo, capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=repo,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown", True
+    return sha, bool(dirty)
+
+
+def run_section(name: str, size: str = "full") -> dict:
+    """Run one section at ``size`` (``full``, ``quick`` or ``smoke``): its record, with
+    ``rows``, ``problems`` (empty when it measured what it should), seconds and load."""
+    module, title, full, quick, smoke = SECTIONS[name]
+    kwargs = {"full": full, "quick": quick, "smoke": smoke}[size]
+    record = {"section": name, "title": title, "size": size, "kwargs": repr(kwargs)}
+    record["load_before"] = list(os.getloadavg())
+    t0 = time.perf_counter()
+    rows: list = []
+    try:
+        mod = importlib.import_module(module)
+        rows = list(mod.run(**kwargs))
+        found = mod.problems(rows)
+    except Exception as exc:  # noqa: BLE001 - a section that fails is a result
+        where = traceback.extract_tb(exc.__traceback__)[-1]
+        msg = f"{type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})"
+        found = [msg.splitlines()[0][:300]]
+    record.update(
+        rows=rows,
+        problems=found,
+        seconds=time.perf_counter() - t0,
+        load_after=list(os.getloadavg()),
+    )
+    return record
+
+
+def _jsonable(v):
+    if isinstance(v, float) and v != v:
+        return None
+    if isinstance(v, dict):
+        return {str(k): _jsonable(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_jsonable(x) for x in v]
+    if isinstance(v, (str, int, float, bool)) or v is None:
+        return v
+    return str(v)
+
+
+def record_run(records: list[dict], out: Path, argv: list[str]) -> Path:
+    """Write the run to ``out/<UTC time>-<commit>.json``; its path."""
+    import json
+    from datetime import datetime, timezone
+
+    sha, dirty = git_commit()
+    when = datetime.now(timezone.utc)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{when:%Y%m%dT%H%M%SZ}-{sha[:10]}.json"
+    doc = {
+        "when": when.isoformat(timespec="seconds"),
+        "commit": sha,
+        "tree_had_changes": dirty,
+        "machine": machine(),
+        "cpus": os.cpu_count(),
+        "argv": argv,
+        "sections": records,
+    }
+    path.write_text(json.dumps(_jsonable(doc), indent=1, ensure_ascii=False) + "\n")
+    return path
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--only",
         default=",".join(SECTIONS),
         help=f"comma-separated sections to run (default: all of {','.join(SECTIONS)})",
     )
-    ap.add_argument("--quick", action="store_true", help="smaller sizes, for a quick look")
+    size = ap.add_mutually_exclusive_group()
+    size.add_argument("--quick", action="store_true", help="smaller sizes, for a quick look")
+    size.add_argument(
+        "--smoke", action="store_true", help="the smallest run of each: does it still measure?"
+    )
+    ap.add_argument("--out", type=Path, default=RUNS, help=f"where the run is recorded ({RUNS})")
+    ap.add_argument("--no-record", action="store_true", help="do not write the run's file")
     args = ap.parse_args(argv)
     wanted = [s.strip() for s in args.only.split(",") if s.strip()]
     unknown = [s for s in wanted if s not in SECTIONS]
     if unknown:
         ap.error(f"unknown section(s) {unknown}; choose from {list(SECTIONS)}")
     os.environ.setdefault("MPLBACKEND", "Agg")
+    size_name = "smoke" if args.smoke else "quick" if args.quick else "full"
 
-    print(f"polar2d benchmarks -- {machine()}", flush=True)
+    print(f"polar2d benchmarks ({size_name}) -- {machine()}", flush=True)
     combined: list[dict] = []
-    ok = True
+    records = []
     t_all = time.perf_counter()
     for name in wanted:
-        module, title, kwargs, quick = SECTIONS[name]
-        print(f"\n== {name}: {title}", flush=True)
-        t0 = time.perf_counter()
-        try:
-            mod = importlib.import_module(module)
-        except ImportError as exc:
-            ok = False
-            msg = f"{module}.py not available ({exc})"
-            print(f"SKIPPED: {msg}", flush=True)
-            combined.append({"section": name, "case": "(skipped)", "note": msg})
-            continue
-        try:
-            rows = list(mod.run(**(quick if args.quick else kwargs)))
-        except Exception as exc:
-            ok = False
-            where = traceback.extract_tb(exc.__traceback__)[-1]
-            msg = f"{type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})"
-            msg = msg.splitlines()[0][:200]
-            print(f"FAILED: {msg}", flush=True)
-            combined.append({"section": name, "case": "(failed)", "note": msg})
-            continue
-        print(format_table(rows), flush=True)
-        print(f"({time.perf_counter() - t0:.1f} s)", flush=True)
-        combined.extend(combined_row(name, r) for r in rows)
+        print(f"\n== {name}: {SECTIONS[name][1]}", flush=True)
+        rec = run_section(name, size_name)
+        records.append(rec)
+        if rec["rows"]:
+            print(format_table(rec["rows"]), flush=True)
+            combined.extend(combined_row(name, r) for r in rec["rows"])
+        for p in rec["problems"]:
+            print(f"NOT MEASURED: {p}", flush=True)
+            combined.append({"section": name, "case": "(not measured)", "note": p[:200]})
+        print(f"({rec['seconds']:.1f} s)", flush=True)
 
     print(f"\n== all sections ({time.perf_counter() - t_all:.0f} s)")
     print(format_table(combined))
-    return 0 if ok else 1
+    if not args.no_record:
+        print(f"\nrecorded in {record_run(records, args.out, argv)}")
+    return 0 if not any(r["problems"] for r in records) else 1
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ pytestmark = pytest.mark.skipif(shutil.which("make") is None, reason="needs make
 def dry_run(target):
     # -o: take the install stamps as made, so that a dry run never plans a pip install
     stamps = ["-o", ".venv/.installed", "-o", ".venv/.installed-test"]
+    stamps += ["-o", ".venv/.installed-bench"]
     out = subprocess.run(
         ["make", "-n", *stamps, target], cwd=ROOT, capture_output=True, text=True, check=True
     ).stdout

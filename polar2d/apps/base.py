@@ -70,6 +70,10 @@ class App(AppPieces, W.VBox):
         (:meth:`sweep_frames`); ``sweep_what`` says it in words.
     hint : str
         What a live front-end lets the student do (``"turn θ"``).
+    press : (selector, keys)
+        Where a person presses keys to move the app along its sweep: a CSS selector
+        inside the app and the two keys that step it forth and back, or ``None`` for a
+        box to fill and Enter. The benchmarks and the browser tests press it.
 
     Attributes
     ----------
@@ -98,6 +102,7 @@ class App(AppPieces, W.VBox):
     sweep_what = "t from 0 to 1"
     hint = "move its controls"
     key_scope = "app"
+    press = (".p2-t .noUi-handle", ("ArrowRight", "ArrowLeft"))
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)

@@ -59,6 +59,7 @@ class KnobJumpExplorer(App):
     title = "Jump explorer"
     factory = "knob_jump_explorer"
     lesson = 5
+    press = (".p2-entry-slider .noUi-handle", ("ArrowRight", "ArrowLeft"))
     sweep_what = "the entry across its range"
     hint = "slide the entry across the jump"
 

@@ -35,6 +35,7 @@ class ReflectionExplorer(App):
     title = "Reflection explorer"
     lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
+    press = (".p2-matrix-entry input", None)  # an entry typed, then Enter
     sweep_what = "nothing (one matrix)"
     hint = "type a matrix"
 
