@@ -6,6 +6,7 @@ The apps for the notebooks live in :mod:`polar2d.widgets` and the still pictures
 """
 
 from .affine import compose, decompose, decompose_trs, to_homogeneous
+from .arm import arm_strip, elbow_bones, falloff_weights, polyline_length, strip_area
 from .interpolate import PolarKeys, interp_polar, interp_polar_parts, lerp, polar_keys
 from .knob import (
     is_degenerate_knob,
@@ -18,20 +19,41 @@ from .knob import (
 from .linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from .polar import is_rotation, is_symmetric, polar, polar_newton
 from .quaternion import axis_angle_matrix, quat_from_matrix, quat_to_matrix, slerp
+from .rigid import RIGID_ATOL, centre_of_rotation, dual_complex, dual_complex_matrix
 from .rotation import angle, interp_rotation, rotation, wrap_angle
+from .skinning import (
+    WEIGHT_ATOL,
+    blend_dual,
+    blend_linear,
+    blend_polar,
+    skin_dual,
+    skin_linear,
+    skin_polar,
+)
 from .space import interp_polar3, polar3
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "SINGULAR_RTOL",
     "PolarKeys",
+    "RIGID_ATOL",
+    "SINGULAR_RTOL",
+    "WEIGHT_ATOL",
     "angle",
+    "arm_strip",
     "axis_angle_matrix",
+    "blend_dual",
+    "blend_linear",
+    "blend_polar",
+    "centre_of_rotation",
     "compose",
     "decompose",
     "decompose_trs",
     "det2",
+    "dual_complex",
+    "dual_complex_matrix",
+    "elbow_bones",
+    "falloff_weights",
     "interp_polar",
     "interp_polar3",
     "interp_polar_parts",
@@ -49,12 +71,17 @@ __all__ = [
     "polar3",
     "polar_keys",
     "polar_newton",
+    "polyline_length",
     "quat_from_matrix",
     "quat_to_matrix",
     "rotation",
     "singular_kind",
     "singular_ratio",
+    "skin_dual",
+    "skin_linear",
+    "skin_polar",
     "slerp",
+    "strip_area",
     "to_homogeneous",
     "wrap_angle",
 ]

@@ -25,6 +25,7 @@ MATHS = {
     "polar2d._polar_fast",
     "polar2d._validate",
     "polar2d.affine",
+    "polar2d.arm",
     "polar2d.entry",
     "polar2d.interpolate",
     "polar2d.knob",
@@ -33,9 +34,11 @@ MATHS = {
     "polar2d.polar",
     "polar2d.presets",
     "polar2d.quaternion",
+    "polar2d.rigid",
     "polar2d.rotation",
     "polar2d.shapes",
     "polar2d.shapes3d",
+    "polar2d.skinning",
     "polar2d.space",
 }
 TOP_LEVEL = {
