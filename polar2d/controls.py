@@ -2,7 +2,8 @@
 
 - :func:`guarded` -- a callback whose errors become a one-line message, never a
   traceback (the app keeps its last good state).
-- :func:`theta_slider`, :func:`t_slider` -- the one theta and one t of every app.
+- :func:`theta_slider`, :func:`t_slider` -- the one theta and one t of every app
+  (:func:`steady_slider` makes a slider like them over another range).
 - :class:`Player` -- a Play that drives t from 0 to 1 at 25 frames per second and
   holds for a moment at t = 0 and t = 1, so a loop does not jump.
 - :class:`SteadySlider` -- the slider of theta and t: its value stays what the kernel
@@ -26,6 +27,7 @@ __all__ = [
     "guarded",
     "theta_slider",
     "t_slider",
+    "steady_slider",
     "Player",
     "SteadySlider",
     "message_line",
@@ -88,7 +90,8 @@ def font(widget, size):
 _SLIDER_LOOK = dict(continuous_update=True, style={"description_width": "initial"})
 
 
-def _slider(value, lo, hi, step, description, fmt, cls, width):
+def steady_slider(value, lo, hi, step, description, fmt, cls, width):
+    """A live :class:`SteadySlider` from ``lo`` to ``hi`` (class ``cls``), its label whole."""
     slider = SteadySlider(
         value=float(value),
         min=lo,
@@ -105,12 +108,12 @@ def _slider(value, lo, hi, step, description, fmt, cls, width):
 
 def theta_slider(value=0.0, width="26em"):
     """The theta slider: degrees over a full turn (class ``p2-theta``)."""
-    return _slider(value, -180.0, 180.0, 0.1, "θ (degrees)", ".1f", "p2-theta", width)
+    return steady_slider(value, -180.0, 180.0, 0.1, "θ (degrees)", ".1f", "p2-theta", width)
 
 
 def t_slider(value=0.0, width="24em"):
     """The t slider: 0 to 1 (class ``p2-t``)."""
-    return _slider(value, 0.0, 1.0, 0.01, "t", ".2f", "p2-t", width)
+    return steady_slider(value, 0.0, 1.0, 0.01, "t", ".2f", "p2-t", width)
 
 
 class Player:
@@ -118,11 +121,15 @@ class Player:
 
     The Play counts frames ``0 .. steps + 2 * hold`` every ``interval`` ms; the first
     and last ``hold`` frames keep t at 0 and at 1. Dragging the slider moves the Play
-    along, so Play continues from where t is.
+    along, so Play continues from where t is. ``span = (lo, hi)`` runs a slider over
+    another range the same way (the bend of the skinning app, 0 to 180 degrees).
     """
 
-    def __init__(self, slider, report, steps=50, hold=12, interval=40, repeat=False):
+    def __init__(
+        self, slider, report, steps=50, hold=12, interval=40, repeat=False, span=(0.0, 1.0)
+    ):
         self.slider, self.steps, self.hold = slider, int(steps), int(hold)
+        self.lo, self.hi = float(span[0]), float(span[1])
         self.widget = W.Play(
             value=self._frame(slider.value),
             min=0,
@@ -138,11 +145,13 @@ class Player:
         slider.observe(guarded(report)(self._from_slider), names="value")
 
     def _frame(self, t):
-        return self.hold + int(round(float(t) * self.steps))
+        u = (float(t) - self.lo) / (self.hi - self.lo)
+        return self.hold + int(round(u * self.steps))
 
     def t_of(self, frame):
-        """The t that Play frame ``frame`` shows."""
-        return min(max((frame - self.hold) / self.steps, 0.0), 1.0)
+        """The t that Play frame ``frame`` shows (a value of the span)."""
+        u = min(max((frame - self.hold) / self.steps, 0.0), 1.0)
+        return self.lo + u * (self.hi - self.lo) if (self.lo, self.hi) != (0.0, 1.0) else u
 
     def _from_play(self, change):
         if self._busy:
@@ -167,8 +176,8 @@ class Player:
     def toggle(self):
         """Play or pause (what Space does); a finished run starts again from t = 0."""
         play = self.widget
-        if not play.playing and self.t_of(play.value) >= 1.0:
-            play.value = 0  # a finished run (or t at 1) starts again from t = 0
+        if not play.playing and self.t_of(play.value) >= self.hi:
+            play.value = 0  # a finished run (or t at its end) starts again from the start
         play.playing = not play.playing
 
 

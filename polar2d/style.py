@@ -29,6 +29,7 @@ ROLE = {
     "star": COLORS["green"],  # the atan2 solution theta*
     "lerp": COLORS["vermillion"],  # naive entrywise interpolation
     "polar": COLORS["blue"],  # polar interpolation
+    "dual": COLORS["green"],  # the dual complex (dual quaternion) blend of skinning
     "ref": COLORS["grey"],  # reference outlines: the untransformed shape, start and end
     "stretch": COLORS["purple"],  # S and its principal axes
     "text": COLORS["black"],

@@ -232,6 +232,36 @@ def steps_jump(app):
             )
 
 
+def steps_skin(app):
+    for pose in app.pose.options[1:]:
+        yield pose, lambda p=pose: setattr(app.pose, "value", p)
+    for width in (app.width.min, app.width.max):
+        for deg in (app.phi.min, app.phi.max, 179.5):
+            yield (
+                f"width {width:g}, phi {deg:g}",
+                lambda w=width, d=deg: (
+                    setattr(app.width, "value", w),
+                    setattr(app.phi, "value", d),
+                ),  # fmt: skip
+            )
+    yield "origin: elbow", lambda: setattr(app.origin, "value", "elbow")
+    yield "curves off", lambda: setattr(app.curves, "value", False)
+    for corner in ("top left", "bottom right", "far away"):
+
+        def drag(corner=corner):
+            p = app.model.panels["dual"]
+            x, y = p.to_pixels(app.model.n.hand)
+            app.drag.down(x, y)
+            assert app.drag.active, "the drag did not find the hand"
+            x0, y0, w, h = p.rect
+            to = {"top left": (x0 + 2, y0 + 2), "bottom right": (x0 + w - 2, y0 + h - 2),
+                  "far away": (1e6, -1e6)}[corner]  # fmt: skip
+            app.drag.move(*to)
+            app.drag.up(*to)
+
+        yield f"drag the hand: {corner}", drag
+
+
 def steps_view3d(app):
     for preset in app.preset.options:
         yield preset, lambda p=preset: setattr(app.preset, "value", p)

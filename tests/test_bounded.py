@@ -112,6 +112,7 @@ EXPECTED = {
     "deck": [("1e10: custom", "messages", "M1 has an entry of 1e+10, larger than 1e+06")],
     "jump": [],
     "view3d": [],
+    "skin": [],
 }
 
 
@@ -158,9 +159,9 @@ def test_the_extremes_of_every_input_draw_in_bounded_time(name):
     for label, where, text in EXPECTED[name]:
         found = _step(steps, label)[where]
         assert any(text in item for item in found), (label, found)
-    if name in ("interp", "jump", "view3d"):  # no fixed-size reference in these pictures
+    if name in ("interp", "jump", "view3d", "skin"):  # no fixed-size reference in these
         assert all(s["notes"] == [] for s in steps)
-    if name in ("jump", "view3d"):  # sliders within their ranges and presets: no refusal
+    if name in ("jump", "view3d", "skin"):  # sliders within their ranges, presets: no refusal
         assert all(s["messages"] == [] for s in steps)
 
 

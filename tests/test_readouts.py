@@ -238,8 +238,46 @@ def check_deck(app):
         agree(dets, [m.det_lerp, m.det_polar])
 
 
+def check_skin(app):
+    """Each blend's numbers, shown twice, are the maths layer's; its skin is the blend."""
+    from polar2d import arm_strip, elbow_bones, falloff_weights, skin_dual, skin_linear, skin_polar
+    from polar2d.scene.skin import ORIGINS
+
+    m = app.model
+    s, n = m.s, m.n
+    text = readout(app)
+    agree(shown("φ = NUM°, falloff width NUM", text), [np.degrees(s.phi), s.width])
+    strip = arm_strip(2.0, 0.4, columns=81, rows=5)
+    P = strip.reshape(-1, 2)
+    w = falloff_weights(P[:, 0], 1.0, s.width)
+    bones = elbow_bones(s.phi)
+    skins = {
+        "linear": skin_linear(P, w, bones),
+        "polar": skin_polar(P, w, bones, origin=ORIGINS[s.origin]),
+        "dual": skin_dual(P, w, bones),
+    }
+    for name, skin in skins.items():
+        numbers = [n.det_elbow[name], n.area[name], n.length[name], n.moved[name]]
+        agree(shown(f"{name} : elbow det = NUM , elbow area = NUM, length = NUM, "
+                    "elbow moved NUM", text), numbers)  # fmt: skip
+        pic = painted(m.scene, f"skin_{name}")
+        agree(shown("elbow det = NUM\nelbow area = NUM\nlength = NUM\nelbow moved NUM", pic),
+              numbers)  # fmt: skip
+        assert_allclose(n.skin[name].reshape(-1, 2), skin, atol=1e-12)
+        outline = np.concatenate([n.skin[name][0], n.skin[name][-1, ::-1]])
+        drawn = [it.points for it in m.panels[name].live if isinstance(it, Poly)]
+        assert any(p.shape == outline.shape and np.allclose(p, outline) for p in drawn), name
+        if s.curves:
+            deg = np.degrees(s.phi)
+            has_dot(m.p_area, [deg, n.area[name]])
+            has_dot(m.p_length, [deg, n.length[name]])
+    assert_allclose(n.det_elbow["linear"], np.cos(s.phi / 2) ** 2, atol=1e-12)
+    assert_allclose([n.det_elbow["polar"], n.det_elbow["dual"]], [1.0, 1.0], atol=1e-12)
+
+
 CHECKS = {
     "knob": check_knob,
+    "skin": check_skin,
     "deck": check_deck,
     "jump": check_jump,
     "interp": check_interp,

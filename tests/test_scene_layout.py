@@ -95,6 +95,16 @@ def states(name):
             for x in (lo, 0.5 * (lo + hi), hi):
                 app.entry.value = x
                 yield f"{family}: {x}", app
+    elif name == "skin":
+        for origin in ("shoulder", "elbow"):
+            app.origin.value = origin
+            for pose in app.pose.options[1:]:
+                app.pose.value = pose
+                yield f"{pose}, polar about the {origin}", app
+        for deg in (0.0, 45.0, 135.0, 179.0):
+            app.phi.value = deg
+            app.curves.value = deg != 45.0
+            yield f"phi = {deg}", app
     elif name == "view3d":
         for preset in PRESETS_3D:
             app.preset.value = preset

@@ -1,10 +1,11 @@
-"""Dragging the tips of a matrix's column arrows on a live canvas (the 2D apps)."""
+"""Dragging on a live canvas: the tips of a matrix's column arrows (the 2D apps), or a
+handle that stands for a point (the hand of the skinning app's arm)."""
 
 import numpy as np
 
 from ..scene.core import Panel
 
-__all__ = ["MatrixDrag"]
+__all__ = ["MatrixDrag", "PointDrag"]
 
 
 class MatrixDrag:
@@ -59,3 +60,43 @@ class MatrixDrag:
         self.live.paint()
         if self.released is not None:
             self.released()
+
+
+class PointDrag:
+    """Drag a handle on a live canvas; each move says where the pointer is, in data.
+
+    ``handle_at(x, y)`` (picture pixels) gives the panel of a handle under the pointer,
+    or None; that panel's pixel-to-data map is frozen at mouse-down, as
+    :class:`MatrixDrag` does, and every move (and the release) calls ``moved(point)``
+    with the pointer in its data coordinates. Moves that land on the same point as the
+    last one are dropped.
+    """
+
+    def __init__(self, live, handle_at, moved):
+        self.handle_at, self.moved = handle_at, moved
+        self.live = live
+        self.active = False
+        self._map, self._last = None, None
+        live.on_mouse(down=self.down, move=self.move, up=self.up)
+
+    def down(self, x, y):
+        p = self.handle_at(x, y)
+        self.active = p is not None
+        if self.active:
+            self._map, self._last = Panel(p.rect, p.xlim, p.ylim), None
+
+    def move(self, x, y):
+        if not self.active:
+            return
+        point = self._map.to_data(x, y)
+        if self._last is not None and np.allclose(point, self._last):
+            return
+        self._last = point
+        self.moved(point)
+
+    def up(self, x=None, y=None):
+        if not self.active:
+            return
+        if x is not None and y is not None:
+            self.move(x, y)
+        self.active = False

@@ -1,0 +1,407 @@
+"""Skinning, as a scene: one two-bone arm bent by phi, skinned three ways side by side.
+
+Three panels show the arm's skin (a strip of vertices) under the linear, the polar and
+the dual blend (:mod:`polar2d.skinning`), with its bones, the rest pose, the elbow's
+vertex and the centre its blend turns about; two more show, against phi from 0 to 180
+degrees, the area of the elbow (the square of skin around the joint) and the length of
+the centreline, both as fractions of the rest pose. The curves can be hidden until
+they are revealed (``curves``).
+
+The state is a frozen :class:`SkinState`. An update replaces fields of it, derives
+everything from the new state -- the numbers (:class:`SkinNumbers`, every maths call)
+and then the items -- and only then assigns the three: a failure leaves the scene as
+it was.
+"""
+
+from dataclasses import asdict, dataclass, fields, replace
+
+import numpy as np
+
+from ..arm import arm_strip, elbow_bones, falloff_weights, polyline_length, strip_area
+from ..linalg2 import det2, singular_kind
+from ..rigid import centre_of_rotation
+from ..skinning import blend_dual, blend_linear, blend_polar
+from ..style import ROLE
+from .common import SceneModel, fmt, frame_of
+from .core import Dots, Panel, Path, Poly, Scene, Text
+from .labels import legend, legend_row
+
+__all__ = ["SKIN_LAYOUT", "BLENDS", "SkinNumbers", "SkinScene", "SkinState", "ORIGINS"]
+
+#: the blends, their colours and their panels' titles, in the order they are drawn
+BLENDS = {
+    "linear": (ROLE["lerp"], "linear blend"),
+    "polar": (ROLE["polar"], "polar blend"),
+    "dual": (ROLE["dual"], "dual blend"),
+}
+#: where the polar blend's angles are blended about: name -> point
+ORIGINS = {"shoulder": (0.0, 0.0), "elbow": (1.0, 0.0)}
+#: the arm: 2 long (the elbow at (1, 0)), 0.4 thick
+LENGTH, THICKNESS = 2.0, 0.4
+JOINT = np.array([LENGTH / 2, 0.0])
+WIDTH_RANGE = (0.0, 2.0)
+#: the bends the curves are drawn at (degrees)
+CURVE_DEG = np.arange(0.0, 181.0, 2.0)
+
+#: panel rectangles (pixels) of the explorer, 1800 x 640; ``text`` is the first line
+#: of the numbers under each arm (pixels below the panels' top)
+SKIN_LAYOUT = {
+    "size": (1800, 660),
+    "linear": (60, 60, 360, 330),
+    "polar": (480, 60, 360, 330),
+    "dual": (900, 60, 360, 330),
+    "area": (1370, 60, 390, 170),
+    "length": (1370, 330, 390, 170),
+    "text": 445,
+    "legend": 622,
+}
+
+_STRIP = arm_strip(LENGTH, THICKNESS, columns=81, rows=5)
+_ROWS, _COLS = _STRIP.shape[:2]
+_MID, _ELBOW = _ROWS // 2, _COLS // 2  # the centreline, and the column at the joint
+_POINTS = _STRIP.reshape(-1, 2)
+#: the columns of the elbow: within half the arm's thickness of the joint
+_BAND = np.abs(_STRIP[0, :, 0] - JOINT[0]) <= THICKNESS / 2 + 1e-12
+_REST_AREA = float(strip_area(_STRIP[:, _BAND]))
+_RUNGS = range(0, _COLS, 8)
+
+
+@dataclass(frozen=True)
+class SkinState:
+    """What the picture shows: the bend, the falloff, the polar origin, the curves.
+
+    Attributes
+    ----------
+    phi : float
+        The bend in radians, 0 (straight) to pi (folded).
+    width : float
+        The width of the weights' falloff across the joint (0 to 2: the whole arm).
+    origin : str
+        Where the polar blend's angles are blended about: "shoulder" or "elbow".
+    curves : bool
+        Show the curves against phi (False: hidden until revealed).
+    """
+
+    phi: float = np.pi / 2
+    width: float = 0.8
+    origin: str = "shoulder"
+    curves: bool = True
+
+    def checked(self):
+        """This state with its numbers as floats in range, or a ValueError that says why."""
+        phi, width = float(self.phi), float(self.width)
+        if not (np.isfinite(phi) and np.isfinite(width)):
+            raise ValueError(f"phi and width must be finite numbers, got {phi} and {width}")
+        if self.origin not in ORIGINS:
+            raise ValueError(f"origin must be one of {list(ORIGINS)}, got {self.origin!r}")
+        lo, hi = WIDTH_RANGE
+        return replace(
+            self,
+            phi=min(max(phi, 0.0), np.pi),
+            width=min(max(width, lo), hi),
+            curves=bool(self.curves),
+        )
+
+
+@dataclass(frozen=True)
+class SkinNumbers:
+    """Every number the picture and the readouts show, for one state.
+
+    The dicts are keyed by blend ("linear", "polar", "dual").
+
+    Attributes
+    ----------
+    weights : ndarray, shape (n, 2)
+        The vertices' weights (upper arm, forearm).
+    hand : ndarray, shape (2,)
+        The tip of the forearm.
+    skin : dict of ndarray, shape (rows, columns, 2)
+        The posed strip.
+    det_elbow : dict of float
+        det of the blended transform at the elbow vertex (weights 1/2, 1/2).
+    area : dict of float
+        The elbow's area (the skin within half the thickness of the joint) over its
+        area at rest.
+    length : dict of float
+        The centreline's length over its length at rest.
+    moved : dict of float
+        How far the elbow vertex is from the joint (both bones keep the joint).
+    centre : dict of ndarray or None
+        The centre of the elbow vertex's turn (polar and dual; None when straight).
+    collapsed : bool
+        The linear blend squashes the elbow to a point (at 180 degrees).
+    curve_area, curve_length : dict of ndarray, shape (len(CURVE_DEG),)
+        The area and the length at each bend of :data:`CURVE_DEG`.
+    """
+
+    weights: np.ndarray
+    hand: np.ndarray
+    skin: dict
+    det_elbow: dict
+    area: dict
+    length: dict
+    moved: dict
+    centre: dict
+    collapsed: bool
+    curve_area: dict
+    curve_length: dict
+
+
+def blends(weights, bones, origin):
+    """``{blend: transforms (..., n, 3, 3)}`` of the three blends of ``bones``."""
+    return {
+        "linear": blend_linear(weights, bones),
+        "polar": blend_polar(weights, bones, origin=ORIGINS[origin]),
+        "dual": blend_dual(weights, bones),
+    }
+
+
+def posed(M):
+    """The strip moved by per-vertex transforms ``M (..., n, 3, 3)``: (..., rows, cols, 2)."""
+    P = (M[..., :2, :2] @ _POINTS[..., None])[..., 0] + M[..., :2, 2]
+    return P.reshape(P.shape[:-2] + (_ROWS, _COLS, 2))
+
+
+def measures(skin):
+    """``(area, length)`` of posed strips ``(..., rows, cols, 2)``, as fractions of rest."""
+    area = strip_area(skin[..., _BAND, :]) / _REST_AREA
+    length = polyline_length(skin[..., _MID, :, :]) / LENGTH
+    return area, length
+
+
+def derive(state, before=None):
+    """The :class:`SkinNumbers` of a checked ``state`` (``before``: the numbers of a
+    state with the same width and origin, whose curves are kept)."""
+    weights = falloff_weights(_POINTS[:, 0], JOINT[0], state.width)
+    bones = elbow_bones(state.phi, JOINT)
+    M = blends(weights, bones, state.origin)
+    half = np.array([[0.5, 0.5]])
+    at_elbow = blends(half, bones, state.origin)
+    skin, det_elbow, area, length, moved, centre = {}, {}, {}, {}, {}, {}
+    for name, Mi in M.items():
+        skin[name] = posed(Mi)
+        a, ln = measures(skin[name])
+        area[name], length[name] = float(a), float(ln)
+        E = at_elbow[name][0]
+        det_elbow[name] = float(det2(E[:2, :2]))
+        moved[name] = float(np.hypot(*(skin[name][_MID, _ELBOW] - JOINT)))
+        turns = name != "linear" and state.phi > 0
+        centre[name] = centre_of_rotation(E) if turns else None
+    if before is None:
+        many = blends(weights, elbow_bones(np.radians(CURVE_DEG), JOINT), state.origin)
+        curves = {name: measures(posed(Mi)) for name, Mi in many.items()}
+        curve_area = {name: c[0] for name, c in curves.items()}
+        curve_length = {name: c[1] for name, c in curves.items()}
+    else:
+        curve_area, curve_length = before.curve_area, before.curve_length
+    L = at_elbow["linear"][0, :2, :2]
+    return SkinNumbers(
+        weights=weights,
+        hand=bones[1, :2, :2] @ (JOINT + [1.0, 0.0]) + bones[1, :2, 2],
+        skin=skin,
+        det_elbow=det_elbow,
+        area=area,
+        length=length,
+        moved=moved,
+        centre=centre,
+        collapsed=bool(singular_kind(L, size=THICKNESS) == "zero"),
+        curve_area=curve_area,
+        curve_length=curve_length,
+    )
+
+
+class SkinScene(SceneModel):
+    """The arm skinned three ways at the bend ``phi``, and the curves against phi.
+
+    Attributes
+    ----------
+    scene : Scene
+    s : SkinState
+        What is shown (``state()`` is it as a dict).
+    n : SkinNumbers
+        Its numbers, derived from ``s`` by the maths layer.
+    panels : dict
+        ``{blend: Panel}`` of the three arms; ``p_area`` and ``p_length`` the curves.
+    """
+
+    def __init__(self, style, layout=SKIN_LAYOUT, scene=None, **state):
+        self.style, self.layout = style, layout
+        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        self.panels = {}
+        for name, (_, title) in BLENDS.items():
+            if name in layout:
+                self.panels[name] = self._arm_panel(name, title)
+        self.p_area = self._curve_panel("area", "area of the elbow", (-0.05, 1.12))
+        self.p_length = self._curve_panel("length", "length of the centreline", (0.9, 2.1))
+        if self.p_length is not None:
+            entries = [(f"— {name}", color) for name, (color, _) in BLENDS.items()]
+            legend(self.p_length, entries, style.label, y=-0.46)
+        if "legend" in layout:
+            self._picture_legend()
+        self.s = SkinState()
+        self.n = None
+        self.update(**state)
+
+    # -- the panels
+    def _arm_panel(self, name, title):
+        p = self.scene.add(f"skin_{name}", Panel(self.layout[name], title=title))
+        x, y, w, h = p.rect
+        half = 0.5 * (LENGTH + 0.7) * h / w  # the arm and a margin across, equal scale
+        p.square(half, center=(LENGTH / 2, 0.5), step=0.5)
+        rest = np.concatenate([_STRIP[0], _STRIP[-1, ::-1]])
+        p.static.append(Poly(rest, edge=ROLE["ref"], lw=self.style.lw_ref, dash=(10, 8)))
+        return p
+
+    def _curve_panel(self, key, title, ylim):
+        if key not in self.layout:
+            return None
+        p = self.scene.add(
+            f"skin_{key}",
+            Panel(
+                self.layout[key],
+                xlim=(-6.0, 186.0),
+                ylim=ylim,
+                title=title,
+                xlabel="φ (degrees)",
+                xticks=(0, 45, 90, 135, 180),
+                yticks=(0, 0.5, 1) if key == "area" else (1, 1.5, 2),
+            ),
+        )
+        p.static.append(Path([[-6.0, 1.0], [186.0, 1.0]], ROLE["ref"], 0.3 * self.style.lw,
+                             dash=(4, 6)))  # fmt: skip
+        return p
+
+    def _picture_legend(self):
+        """One row under the arms: what the marks are."""
+        first = next(iter(self.panels.values()), None)
+        if first is None:
+            return
+        st = self.style
+        y = frame_of(first, first.rect[0], self.layout["legend"])[1]
+        first.static += legend_row(
+            first,
+            [
+                ("- - rest pose (curves: 1 = at rest)", ROLE["ref"]),
+                ("— bones", ROLE["ink"]),
+                ("● the elbow's vertex", ROLE["text"]),
+                ("◇ the centre it turns about", ROLE["text"]),
+                ("○ drag the hand", ROLE["ref"]),
+            ],
+            st.label,
+            y=y,
+        )
+
+    # -- state (replace, derive, then assign)
+    def state(self):
+        """What the picture shows, as a dict :meth:`update` takes back."""
+        return asdict(self.s)
+
+    def update(self, **changes):
+        """Move to new ``phi``, ``width``, ``origin`` or ``curves``; None keeps a value."""
+        names = {f.name for f in fields(SkinState)}
+        unknown = set(changes) - names
+        if unknown:
+            raise TypeError(f"unknown state {sorted(unknown)}; the state is {sorted(names)}")
+        new = replace(self.s, **{k: v for k, v in changes.items() if v is not None}).checked()
+        old = self.n
+        same_curves = old is not None and (new.width, new.origin) == (self.s.width, self.s.origin)
+        numbers = derive(new, before=old if same_curves else None)
+        items = self._items(new, numbers)
+        # nothing is kept before here: a failure above leaves the scene as it was
+        self.s, self.n = new, numbers
+        for panel, live in items:
+            panel.live[:] = live
+        return self
+
+    def set_phi(self, phi):
+        return self.update(phi=phi)
+
+    # -- items
+    def _items(self, s, n):
+        out = [(p, self._arm_items(name, p, s, n)) for name, p in self.panels.items()]
+        deg = float(np.degrees(s.phi))
+        for p, values, now in ((self.p_area, n.curve_area, n.area),
+                               (self.p_length, n.curve_length, n.length)):  # fmt: skip
+            if p is not None:
+                out.append((p, self._curve_items(p, values, now, deg, s.curves)))
+        return out
+
+    def _arm_items(self, name, p, s, n):
+        st = self.style
+        color = BLENDS[name][0]
+        P = n.skin[name]
+        # each bone's half of the skin filled apart: where the arm folds over, darker
+        items = []
+        for half in (P[:, : _ELBOW + 1], P[:, _ELBOW:]):
+            ring = np.concatenate([half[0], half[-1, ::-1]])
+            items.append(Poly(ring, face=color, alpha=0.25))
+        outline = np.concatenate([P[0], P[-1, ::-1]])
+        items.append(Poly(outline, edge=color, lw=0.6 * st.lw))
+        band = P[:, _BAND]  # the elbow, whose area the curves show
+        ring = np.concatenate([band[0], band[-1, ::-1]])
+        items.append(Poly(ring, edge=ROLE["ink"], lw=0.3 * st.lw, dash=(5, 4)))
+        items += [Path(P[:, j], color, 0.3 * st.lw) for j in _RUNGS]
+        items.append(Path(P[_MID], ROLE["ink"], 0.35 * st.lw, dash=(6, 5)))
+        # the bones: the upper arm still, the forearm turned about the elbow
+        items.append(Path([[0.0, 0.0], JOINT, n.hand], ROLE["ink"], 0.9 * st.lw))
+        items.append(Dots([[0.0, 0.0], JOINT], "white", 0.7 * st.dot, edge=ROLE["ink"], lw=2.5))
+        items.append(Dots([n.hand], "white", st.dot, edge=ROLE["ref"], lw=3.0))
+        if n.centre[name] is not None:  # under the vertex's dot, which may sit on it
+            c = n.centre[name]
+            items.append(Dots([c], None, 1.1 * st.dot, marker="D", edge=ROLE["text"], lw=2.5))
+        items.append(Dots([P[_MID, _ELBOW]], ROLE["text"], 0.75 * st.dot))
+        if name == "polar":  # where its angles are blended about: a cross, named below
+            o = np.array(ORIGINS[s.origin])
+            r = 0.16
+            items.append(Path([o - [r, 0], o + [r, 0]], ROLE["polar"], 0.6 * st.lw))
+            items.append(Path([o - [0, r], o + [0, r]], ROLE["polar"], 0.6 * st.lw))
+            items.append(Text(o[0] - 0.1, -THICKNESS / 2 - 0.1, f"+ origin: {s.origin}",
+                              ROLE["text"], st.tick, ha="left", va="top"))  # fmt: skip
+        if name == "linear" and n.collapsed:
+            items.append(Text(*JOINT, "collapsed to a point", ROLE["lerp"], st.readout,
+                              ha="center", va="bottom", bold=True, offset=(0, 26)))  # fmt: skip
+        lines = [
+            f"elbow det = {fmt(n.det_elbow[name], 3)}",
+            f"elbow area = {fmt(n.area[name], 3)}",
+            f"length = {fmt(n.length[name], 3)}",
+            f"elbow moved {fmt(n.moved[name], 2)}",
+        ]
+        x0 = p.rect[0]
+        for k, text in enumerate(lines):
+            fx, fy = frame_of(p, x0, self.layout["text"] + k * 1.4 * st.readout)
+            items.append(Text(fx, fy, text, color if k == 0 else ROLE["text"], st.readout,
+                              va="top", bold=k == 0, frame=True))  # fmt: skip
+        return items
+
+    def _curve_items(self, p, values, now, deg, shown):
+        st = self.style
+        lo, hi = p.ylim
+        items = [Path([[deg, lo], [deg, hi]], ROLE["ref"], 0.5 * st.lw)]
+        if not shown:
+            items.append(Text(0.5, 0.5, "? tick “curves” to show", ROLE["ink"], st.label,
+                              ha="center", frame=True))  # fmt: skip
+            return items
+        for name, (color, _) in BLENDS.items():
+            items.append(Path(np.column_stack([CURVE_DEG, values[name]]), color, 0.7 * st.lw))
+        for name, (color, _) in BLENDS.items():
+            items.append(Dots([[deg, now[name]]], color, 0.8 * st.dot))
+        return items
+
+    # -- the drag
+    def hand_at(self, px, py, radius=40.0):
+        """The arm panel whose hand is within ``radius`` picture pixels, or None."""
+        for p in self.panels.values():
+            hx, hy = p.to_pixels(self.n.hand)
+            if np.hypot(hx - px, hy - py) <= radius:
+                return p
+        return None
+
+    @staticmethod
+    def phi_towards(point):
+        """The bend that points the forearm at ``point`` (data), in [0, pi]: an elbow
+        bends one way, so a point below the arm gives the nearer of straight and folded."""
+        v = np.asarray(point, dtype=float) - JOINT
+        a = float(np.arctan2(v[1], v[0]))
+        if a < 0:
+            a = 0.0 if a > -np.pi / 2 else np.pi
+        return a
