@@ -34,14 +34,14 @@ POSES = {
 _CUSTOM = "custom"
 
 
-def _menu(options, value, description, css):
+def _menu(options, value, description, css, width):
     """A Dropdown of class ``css`` with its label whole."""
     menu = W.Dropdown(
         options=options,
         value=value,
         description=description,
         style={"description_width": "initial"},
-        layout=W.Layout(width="17em"),
+        layout=W.Layout(width=width),
     )
     menu.add_class(css)
     return menu
@@ -84,9 +84,8 @@ class SkinExplorer(App):
         self.play = self.player.widget
         lo, hi = WIDTH_RANGE
         self.width = steady_slider(width, lo, hi, 0.05, "falloff width", ".2f", "p2-width", "20em")
-        self.pose = _menu([_CUSTOM, *POSES], _CUSTOM, "pose", "p2-pose")
-        self.origin = _menu([(f"the {o}", o) for o in ORIGINS], origin, "polar blend about",
-                            "p2-origin")  # fmt: skip
+        self.pose = _menu([_CUSTOM, *POSES], _CUSTOM, "pose", "p2-pose", "17em")
+        self.origin = _menu(list(ORIGINS), origin, "polar blend about the", "p2-origin", "20.5em")
         self.curves = W.Checkbox(
             value=bool(curves), description="curves", indent=False, layout=W.Layout(width="auto")
         )
@@ -107,7 +106,7 @@ class SkinExplorer(App):
             "r": self.reset,
         }, (
             "keys (pointer over the app): Space play/pause · ←/→ φ ∓5° · F fold to 180° · "
-            "O polar origin · C curves · R reset · drag the hand"
+            "O origin · C curves · R reset"
         )
 
     def _wire(self):

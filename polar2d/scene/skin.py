@@ -231,8 +231,8 @@ class SkinScene(SceneModel):
         for name, (_, title) in BLENDS.items():
             if name in layout:
                 self.panels[name] = self._arm_panel(name, title)
-        self.p_area = self._curve_panel("area", "area of the elbow", (-0.05, 1.12))
-        self.p_length = self._curve_panel("length", "length of the centreline", (0.9, 2.1))
+        self.p_area = self._curve_panel("area", "area of the elbow ÷ rest", (-0.05, 1.12))
+        self.p_length = self._curve_panel("length", "centreline length ÷ rest", (0.9, 2.1))
         if self.p_length is not None:
             entries = [(f"— {name}", color) for name, (color, _) in BLENDS.items()]
             legend(self.p_length, entries, style.label, y=-0.46)
@@ -281,9 +281,10 @@ class SkinScene(SceneModel):
         first.static += legend_row(
             first,
             [
-                ("- - rest pose (curves: 1 = at rest)", ROLE["ref"]),
+                ("- - rest pose", ROLE["ref"]),
                 ("— bones", ROLE["ink"]),
-                ("● the elbow's vertex", ROLE["text"]),
+                ("┃ across the elbow", ROLE["text"]),
+                ("● its middle", ROLE["text"]),
                 ("◇ the centre it turns about", ROLE["text"]),
                 ("○ drag the hand", ROLE["ref"]),
             ],
@@ -346,6 +347,8 @@ class SkinScene(SceneModel):
         items.append(Path([[0.0, 0.0], JOINT, n.hand], ROLE["ink"], 0.9 * st.lw))
         items.append(Dots([[0.0, 0.0], JOINT], "white", 0.7 * st.dot, edge=ROLE["ink"], lw=2.5))
         items.append(Dots([n.hand], "white", st.dot, edge=ROLE["ref"], lw=3.0))
+        # across the elbow: the column of vertices at the joint (a point when collapsed)
+        items.append(Path(P[:, _ELBOW], ROLE["text"], 0.8 * st.lw))
         if n.centre[name] is not None:  # under the vertex's dot, which may sit on it
             c = n.centre[name]
             items.append(Dots([c], None, 1.1 * st.dot, marker="D", edge=ROLE["text"], lw=2.5))
