@@ -93,7 +93,7 @@ bench: $(VENV)/.installed-bench
 lint: $(VENV)/.installed-test
 	$(LINT)
 
-# The course site: executes the seven lessons and writes static pages that load nothing
+# The course site: executes the eight lessons and writes static pages that load nothing
 # from the network (README: "The course site"). Open build/site/html/index.html.
 SITE_OUT := build/site
 site: $(VENV)/.installed-test

@@ -45,7 +45,7 @@ mathjax3_config = {"svg": {"fontCache": "global"}}
 
 # --- HTML
 html_theme = "furo"
-html_title = "polar2d: the polar decomposition, in seven lessons"
+html_title = "polar2d: the polar decomposition, in eight lessons"
 html_static_path = ["_static"]
 html_extra_path = ["_extra"]  # the players, next to the lesson pages
 html_css_files = ["site.css"]

@@ -97,6 +97,30 @@ CASES = {
         [1, 0, 0, 0],
     ),
     "check_degrees_of_freedom": (lambda a: ex.check_degrees_of_freedom(a, 6), 3, 9),
+    # lesson 8, by complex numbers: smoothstep of v = 1/4; the forearm turns z about 1 by i
+    "check_falloff_weights": (
+        lambda a: ex.check_falloff_weights(a),
+        [27 / 32, 5 / 32],
+        [0.5, 0.5],
+    ),
+    "check_skinned_vertex": (
+        lambda a: ex.check_skinned_vertex(a),
+        (
+            lambda z: [
+                (0.3 * z + 0.7 * ((z - 1) * 1j + 1)).real,
+                (0.3 * z + 0.7 * ((z - 1) * 1j + 1)).imag,
+            ]
+        )(1.2 + 0.1j),  # fmt: skip
+        [1.2, 0.1],
+    ),
+    "check_short_way": (lambda a: ex.check_short_way(a), -180.0, 0.0),
+    "check_dual_complex": (
+        lambda a: ex.check_dual_complex(a),
+        (lambda h, d: [h.real, h.imag, d.real, d.imag])(
+            np.exp(1j * math.pi / 4), 0.5 * np.exp(-1j * math.pi / 4) * (1 - 1j)
+        ),
+        [1, 0, 0, 0],
+    ),
 }
 
 
@@ -416,6 +440,7 @@ AS_TEXT = {
     "check_shortest_arc": ["345/2", "172.5", "−187.5"],  # a Unicode minus, too
     "check_halfway_det_3d": ["1/2", "0.5", "0,5"],
     "check_degrees_of_freedom": ["3", "6/2"],
+    "check_short_way": ["180", "−180", "360/2", "-180.0"],
 }
 
 
@@ -509,6 +534,7 @@ def test_one_module_per_lesson_each_small():
         "lesson4.py",
         "lesson5.py",
         "lesson7.py",
+        "lesson8.py",
     ]
     for p in pkg.glob("*.py"):
         n = len(p.read_text(encoding="utf-8").splitlines())
@@ -522,7 +548,7 @@ def test_every_checker_name_imports_from_the_package():
         assert hasattr(ex, name), name
     # and each lesson module lists what the package re-exports from it
     found = []
-    for n in (1, 2, 3, 4, 5, 7):
+    for n in (1, 2, 3, 4, 5, 7, 8):
         mod = importlib.import_module(f"polar2d.exercises.lesson{n}")
         for name in mod.__all__:
             assert getattr(ex, name) is getattr(mod, name), name

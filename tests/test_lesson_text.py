@@ -53,7 +53,14 @@ PLANTED = [
         "the blue dashed curve the polar one",
         "'blue dashed curve'",
     ),
-    ("01_the_problem.ipynb", "*Lesson 1 of 7*", "*Lesson 1 of 6*", "lesson 1 of 7"),
+    ("01_the_problem.ipynb", "*Lesson 1 of 8*", "*Lesson 1 of 7*", "lesson 1 of 8"),
+    ("08_skinning.ipynb", "press F to fold", "press G to fold", "'G' is not a key"),
+    (
+        "08_skinning.ipynb",
+        "the dual blend in green",
+        "the dual blend in purple",
+        "'purple'",
+    ),
     (
         "02_the_knob.ipynb",
         "the orange outline is turned",
@@ -147,6 +154,17 @@ EXPLAINED = {
         "0.1": 0.5 - 0.4,
     },
     "05_edge_cases_and_3d.ipynb": {"0.002": 1.001 - 0.999, "1.1": 1.1},  # inputs
+    # inputs: the falloff width and the x of self-check 1 (and weights summing to 0.9),
+    # the vertex and weights of self-check 2, the elbow's half width and the ring's radius
+    "08_skinning.ipynb": {
+        "0.4": 0.4,
+        "0.9": 0.9,
+        "1.2": 1.2,
+        "0.1": 0.1,
+        "0.3": 0.3,
+        "0.7": 0.7,
+        "0.2": 0.2,
+    },  # fmt: skip
 }
 
 

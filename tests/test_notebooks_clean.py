@@ -35,7 +35,7 @@ also strips any outputs a notebook was saved with)::
 
 Lesson structure
 ----------------
-Lessons 1-5 and 7 each have: a title ``# Lesson N · ...``; "After this lesson you will
+Lessons 1-5, 7 and 8 each have: a title ``# Lesson N · ...``; "After this lesson you will
 be able to"; links to the previous lesson and to the next notebook (if any); the
 standard first code cell (lesson 7 imports its 3D view instead of the 2D apps); at
 least one "Try it" prompt; at least one self-check (a ``my_... = ...`` placeholder and a
@@ -72,13 +72,12 @@ LESSONS = [
     "05_edge_cases_and_3d.ipynb",
 ]
 DEMO = "06_lecture_demo.ipynb"
-# Lesson 7 (3D) is written on another branch: lesson 5 already links to it, and once it
-# is here every test over ALL (nbval included) takes it in.
 LESSON_7 = "07_polar_in_3d.ipynb"
-ALL = [*LESSONS, DEMO, *([LESSON_7] if (NB_DIR / LESSON_7).is_file() else [])]
+LESSON_8 = "08_skinning.ipynb"
+ALL = [*LESSONS, DEMO, LESSON_7, LESSON_8]
 SETUP = "import numpy as np\n\nimport polar2d as p2\nfrom polar2d import widgets"
-# the lessons with the full structure: 1-5, and 7 once it is here
-STRUCTURED = [*LESSONS, *([LESSON_7] if LESSON_7 in ALL else [])]
+# the lessons with the full structure: all but the lecture demo
+STRUCTURED = [*LESSONS, LESSON_7, LESSON_8]
 
 
 def run_nbval(paths, cwd, *options, timeout=900):
@@ -222,6 +221,7 @@ def test_key_formulas_are_visible():
         "04_affine_and_trs.ipynb": "scales = np.linalg.norm(L, axis=0)",
         "05_edge_cases_and_3d.ipynb": "X = 0.5 * (X + np.linalg.inv(X).T)",
         LESSON_7: "q_t = (np.sin((1 - t) * Omega) * q0 + np.sin(t * Omega) * q1s) / np.sin(Omega)",
+        LESSON_8: "M_w = w[0] * M0 + w[1] * M1",
     }
     for name, formula in expect.items():
         if name not in ALL:
@@ -279,12 +279,19 @@ def test_lecture_demo_is_title_markdown_and_app():
 @pytest.mark.parametrize("name", ALL)
 def test_links_point_to_existing_lessons(name):
     for target in re.findall(r"\]\(([^)]+\.ipynb)\)", _markdown(_read(name))):
-        # lesson 7 may not be merged yet; it is the one link allowed to point ahead
-        assert (NB_DIR / target).is_file() or target == LESSON_7, target
+        assert (NB_DIR / target).is_file(), target
 
 
 def test_lesson_5_links_to_lesson_7():
     assert f"]({LESSON_7})" in _markdown(_read("05_edge_cases_and_3d.ipynb"))
+
+
+def test_lesson_8_hides_the_curves_until_they_are_asked_for():
+    # its predict step asks what the fold to 180 degrees does: the explorer must not
+    # draw the curves against phi (which reach 180 degrees) before the student ticks them
+    apps = [c.source for c in _code_cells(_read(LESSON_8)) if "skin_explorer(" in c.source]
+    assert apps and all("curves=False" in a for a in apps), apps
+    assert "tick **curves**" in _markdown(_read(LESSON_8))
 
 
 @pytest.mark.parametrize("name", STRUCTURED)

@@ -105,8 +105,8 @@ class SkinExplorer(App):
             "c": lambda: setattr(self.curves, "value", not self.curves.value),
             "r": self.reset,
         }, (
-            "keys (pointer over the app): Space play/pause · ←/→ φ ∓5° · F fold to 180° · "
-            "O origin · C curves · R reset"
+            "keys (pointer over the app): Space play/pause · ←/→ φ ∓5° · F fold · O origin · "
+            "C curves · R reset · drag the hand"
         )
 
     def _wire(self):

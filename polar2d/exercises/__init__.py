@@ -28,6 +28,8 @@ module                      checkers
                             ``check_degenerate_matrix``, ``check_shortest_arc``
 :mod:`.lesson7`             ``check_halfway_det_3d``, ``check_quaternion``,
                             ``check_degrees_of_freedom``
+:mod:`.lesson8`             ``check_falloff_weights``, ``check_skinned_vertex``,
+                            ``check_short_way``, ``check_dual_complex``
 :mod:`._feedback`           :class:`Feedback` and the readers they share
 ==========================  ==============================================
 
@@ -54,6 +56,12 @@ from .lesson3 import (
 from .lesson4 import check_column_angle, check_column_scales, check_translation
 from .lesson5 import check_degenerate_matrix, check_negative_eigenvalues, check_shortest_arc
 from .lesson7 import check_degrees_of_freedom, check_halfway_det_3d, check_quaternion
+from .lesson8 import (
+    check_dual_complex,
+    check_falloff_weights,
+    check_short_way,
+    check_skinned_vertex,
+)
 
 __all__ = [
     "Feedback",
@@ -75,4 +83,8 @@ __all__ = [
     "check_halfway_det_3d",
     "check_quaternion",
     "check_degrees_of_freedom",
+    "check_falloff_weights",
+    "check_skinned_vertex",
+    "check_short_way",
+    "check_dual_complex",
 ]

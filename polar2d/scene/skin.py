@@ -286,7 +286,7 @@ class SkinScene(SceneModel):
                 ("┃ across the elbow", ROLE["text"]),
                 ("● its middle", ROLE["text"]),
                 ("◇ the centre it turns about", ROLE["text"]),
-                ("○ drag the hand", ROLE["ref"]),
+                ("○ the hand", ROLE["ref"]),
             ],
             st.label,
             y=y,

@@ -36,6 +36,7 @@ LESSON_APPS = {
     "05_edge_cases_and_3d": "flip",
     "06_lecture_demo": "widgets.deck()",
     "07_polar_in_3d": "view",
+    "08_skinning": "arm",
 }
 
 LESSONS = "lessons"  # the copies, in the source tree
