@@ -359,3 +359,51 @@ def test_overflow_is_refused_not_returned():
 def test_polar_origin_must_be_a_point():
     with pytest.raises(ValueError, match=r"origin must be one point \(x, y\)"):
         p2.skin_polar(POINTS, GOOD, BONES, origin=(1, 2, 3))
+
+
+# ------------------------------------------------------------------ the lesson's arm
+def _arm_measures(width, degrees):
+    strip = p2.arm_strip(2.0, 0.4, columns=81, rows=5)
+    P = strip.reshape(-1, 2)
+    w = p2.falloff_weights(P[:, 0], 1.0, width)
+    band = np.abs(strip[0, :, 0] - 1.0) <= 0.2 + 1e-12
+    bones = p2.elbow_bones(np.radians(degrees))
+    out = {}
+    for name, skin in SKINS.items():
+        posed = skin(P, w, bones).reshape(bones.shape[:-3] + strip.shape)
+        area = p2.strip_area(posed[..., band, :]) / p2.strip_area(strip[:, band])
+        out[name] = (area, p2.polyline_length(posed[..., 2, :, :]) / 2.0)
+    return out
+
+
+def test_the_arm_numbers_the_lesson_states_at_90_and_180_degrees():
+    m = _arm_measures(0.8, [90.0, 180.0])
+    shown = {name: [[round(float(v), 3) for v in q] for q in m[name]] for name in m}
+    assert shown == {
+        "linear": [[0.660, 0.320], [1.011, 1.000]],
+        "polar": [[0.999, 0.995], [1.101, 1.845]],
+        "dual": [[0.999, 0.994], [1.019, 1.057]],
+    }
+
+
+def test_along_the_bend_the_linear_elbow_shrinks_the_dual_keeps_and_the_polar_stretches():
+    deg = np.arange(0.0, 181.0, 5.0)
+    for width in (0.2, 0.8, 2.0):
+        m = _arm_measures(width, deg)
+        lin_area, _ = m["linear"]
+        dual_area, dual_length = m["dual"]
+        _, polar_length = m["polar"]
+        assert np.all(np.diff(lin_area) <= 1e-12) and lin_area[-1] < 0.9  # it only shrinks
+        # the dual elbow keeps its area to 3 % (a narrow falloff folds its inside over),
+        # and its centreline wraps round the joint, longer by less than 15 %
+        assert np.all(np.abs(dual_area - 1) < 0.03)
+        assert np.all(dual_length >= 1 - 1e-12) and dual_length.max() < 1.15
+        assert polar_length[-1] > 1.5  # the polar elbow has left its joint
+
+
+def test_a_wide_falloff_spreads_the_collapse_towards_cos2():
+    # the wider the falloff, the more of the elbow's square sits at weights near 1/2,
+    # so its area tends to cos^2(phi/2), the blend at the elbow itself
+    areas = [float(_arm_measures(width, 180.0)["linear"][0]) for width in (0.2, 0.8, 2.0)]
+    assert areas[0] > areas[1] > areas[2] > 0.0
+    assert areas[2] < 0.1
