@@ -131,3 +131,14 @@ def test_bad_state_is_refused_with_a_message():
         m.update(theta=1.0)
     m.update(phi=7.0, width=-3.0)  # out of range: clamped to what the sliders allow
     assert (m.s.phi, m.s.width) == (np.pi, 0.0)
+
+
+def test_the_numbers_can_wait_for_their_question():
+    m = skin_explorer().model
+    m.update(phi=np.pi, numbers=False)
+    texts = [it.text for p in m.panels.values() for it in p.live if hasattr(it, "text")]
+    assert "elbow det = ?" in texts and "length = ?" in texts
+    assert not any("collapsed" in t or "0.000" in t for t in texts)
+    m.update(numbers=True)
+    texts = [it.text for p in m.panels.values() for it in p.live if hasattr(it, "text")]
+    assert "elbow det = 0.000" in texts and "collapsed to a point" in texts

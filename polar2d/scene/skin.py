@@ -80,12 +80,16 @@ class SkinState:
         Where the polar blend's angles are blended about: "shoulder" or "elbow".
     curves : bool
         Show the curves against phi (False: hidden until revealed).
+    numbers : bool
+        Show the numbers under the arms and the collapse's label (False: "?", while a
+        question about them is asked).
     """
 
     phi: float = np.pi / 2
     width: float = 0.8
     origin: str = "shoulder"
     curves: bool = True
+    numbers: bool = True
 
     def checked(self):
         """This state with its numbers as floats in range, or a ValueError that says why."""
@@ -100,6 +104,7 @@ class SkinState:
             phi=min(max(phi, 0.0), np.pi),
             width=min(max(width, lo), hi),
             curves=bool(self.curves),
+            numbers=bool(self.numbers),
         )
 
 
@@ -298,7 +303,8 @@ class SkinScene(SceneModel):
         return asdict(self.s)
 
     def update(self, **changes):
-        """Move to new ``phi``, ``width``, ``origin`` or ``curves``; None keeps a value."""
+        """Move to new ``phi``, ``width``, ``origin``, ``curves`` or ``numbers``; None
+        keeps a value."""
         names = {f.name for f in fields(SkinState)}
         unknown = set(changes) - names
         if unknown:
@@ -360,14 +366,18 @@ class SkinScene(SceneModel):
             items.append(Path([o - [0, r], o + [0, r]], ROLE["polar"], 0.6 * st.lw))
             items.append(Text(o[0] - 0.1, -THICKNESS / 2 - 0.1, f"+ origin: {s.origin}",
                               ROLE["text"], st.tick, ha="left", va="top"))  # fmt: skip
-        if name == "linear" and n.collapsed:
+        if name == "linear" and n.collapsed and s.numbers:
             items.append(Text(*JOINT, "collapsed to a point", ROLE["lerp"], st.readout,
                               ha="center", va="bottom", bold=True, offset=(0, 26)))  # fmt: skip
+
+        def shown(value, digits):
+            return fmt(value, digits) if s.numbers else "?"
+
         lines = [
-            f"elbow det = {fmt(n.det_elbow[name], 3)}",
-            f"elbow area = {fmt(n.area[name], 3)}",
-            f"length = {fmt(n.length[name], 3)}",
-            f"elbow moved {fmt(n.moved[name], 2)}",
+            f"elbow det = {shown(n.det_elbow[name], 3)}",
+            f"elbow area = {shown(n.area[name], 3)}",
+            f"length = {shown(n.length[name], 3)}",
+            f"elbow moved {shown(n.moved[name], 2)}",
         ]
         x0 = p.rect[0]
         for k, text in enumerate(lines):
