@@ -142,3 +142,12 @@ def test_the_numbers_can_wait_for_their_question():
     m.update(numbers=True)
     texts = [it.text for p in m.panels.values() for it in p.live if hasattr(it, "text")]
     assert "elbow det = 0.000" in texts and "collapsed to a point" in texts
+
+
+def test_the_page_shows_the_curves_even_when_the_app_hides_them(tmp_path):
+    app = skin_explorer(curves=False)
+    frames = app.sweep_frames(5)
+    assert [c["curves"] for _, c in frames] == [True] * 5
+    assert [round(float(np.degrees(c["phi"]))) for _, c in frames] == [0, 45, 90, 135, 180]
+    app.save_html(tmp_path / "page.html", frames=5)
+    assert app.model.s.curves is False  # and the app is put back as it was

@@ -131,6 +131,12 @@ class SkinExplorer(App):
     def sweep_label(self, value):
         return f"φ = {np.degrees(value):.1f}°"
 
+    def sweep_frames(self, frames=41):
+        """The page's frames over φ, with the curves and the numbers shown: a page has
+        no box to tick, so nothing on it waits for a question."""
+        return [(label, {**changes, "curves": True, "numbers": True})
+                for label, changes in super().sweep_frames(frames)]  # fmt: skip
+
     # -- actions
     def bend(self, degrees):
         """Bend the elbow by ``degrees``, within 0 to 180."""
