@@ -73,7 +73,9 @@ class App(AppPieces, W.VBox):
     press : (selector, keys)
         Where a person presses keys to move the app along its sweep: a CSS selector
         inside the app and the two keys that step it forth and back, or ``None`` for a
-        box to fill and Enter. The benchmarks and the browser tests press it.
+        box to fill and Enter. The benchmarks and the browser tests press it. By
+        default the slider of class ``p2-KEY`` for a ``sweep`` of state ``KEY``, or
+        the first matrix entry box for an app with nothing to sweep.
 
     Attributes
     ----------
@@ -102,7 +104,7 @@ class App(AppPieces, W.VBox):
     sweep_what = "t from 0 to 1"
     hint = "move its controls"
     key_scope = "app"
-    press = (".p2-t .noUi-handle", ("ArrowRight", "ArrowLeft"))
+    press = None  # read off the sweep: the slider of class p2-KEY, or a typed entry
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -115,6 +117,12 @@ class App(AppPieces, W.VBox):
             ):
                 if attr not in cls.__dict__:
                     setattr(cls, attr, default)
+            if cls.press is None:
+                cls.press = (
+                    (f".p2-{cls.sweep[0]} .noUi-handle", ("ArrowRight", "ArrowLeft"))
+                    if cls.sweep is not None
+                    else (".p2-matrix-entry input", None)
+                )
             APPS[name] = cls
 
     @classmethod

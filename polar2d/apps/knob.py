@@ -46,7 +46,6 @@ class KnobExplorer(App):
     title = "Knob explorer"
     lesson = 2
     sweep = ("theta", -np.pi, np.pi)
-    press = (".p2-theta .noUi-handle", ("ArrowRight", "ArrowLeft"))
     sweep_what = "θ from −180° to 180°"
     hint = "turn θ"
 

@@ -35,7 +35,6 @@ class ReflectionExplorer(App):
     title = "Reflection explorer"
     lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
-    press = (".p2-matrix-entry input", None)  # an entry typed, then Enter
     sweep_what = "nothing (one matrix)"
     hint = "type a matrix"
 
