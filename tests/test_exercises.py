@@ -260,6 +260,11 @@ def _knob_atan(M):
     return np.cos(th), np.sin(th)
 
 
+def _knob_other_way(M):  # -v / |v|: the other zero, where trace(S) < 0
+    c, s = _knob_right(M)
+    return -c, -s
+
+
 def _knob_not_normalised(M):
     (m11, m12), (m21, m22) = M
     return m11 + m22, m21 - m12
@@ -284,7 +289,8 @@ def _knob_placeholder(M):
     [
         (_knob_right, True, "every test matrix"),
         (_knob_no_degenerate, False, "NaN"),
-        (_knob_atan, False, "other solution"),
+        (_knob_atan, False, "np.arctan, which is trigonometry"),
+        (_knob_other_way, False, "other solution"),
         (_knob_not_normalised, False, "unit vector"),
         (_knob_swapped, False, "not symmetric"),
         (_knob_raises, False, "ZeroDivisionError"),
@@ -463,7 +469,7 @@ def test_knob_function_messages_show_each_matrix_once():
         c, s = _knob_no_degenerate(M)
         return c, s
 
-    for fn in (nan_knob, degenerate_nan, _knob_swapped, _knob_not_normalised, _knob_atan):
+    for fn in (nan_knob, degenerate_nan, _knob_swapped, _knob_not_normalised, _knob_other_way):
         text = ex.check_knob_function(fn).message
         assert text.count("[[") == 1, text
         assert "\n" not in text, text
@@ -503,6 +509,7 @@ def test_one_module_per_lesson_each_small():
     assert names == [
         "__init__.py",
         "_feedback.py",
+        "_forbid.py",
         "lesson1.py",
         "lesson2.py",
         "lesson3.py",

@@ -9,6 +9,7 @@ The expected values are computed here from the lessons' formulas.
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -253,3 +254,55 @@ def test_why_lerp_s_feedback_is_true():
     assert claims == ["b"]
     # and -I, symmetric, really is a half turn: its eigenvalues are both negative
     assert np.all(np.linalg.eigvalsh(-np.eye(2)) < 0)
+
+
+# -- the likeliest misconceptions get their own hint
+
+
+def test_polar_halfway_area_of_one_is_the_rotations_area():
+    # "polar interpolation keeps the area at 1": true between two rotations only
+    text = ex.check_polar_halfway_area(1).message
+    assert "between two rotations" in text and "2 R(90°)" in text
+    assert "2.25" not in text and "9/4" not in text
+    generic = ex.check_polar_halfway_area(0.9).message
+    assert text != generic
+
+
+def test_degrees_of_freedom_swapped_is_named_a_swap():
+    text = ex.check_degrees_of_freedom(6, 3).message
+    assert "swapped" in text and "axis-aligned" not in text
+    assert "3" not in text and "6" not in text  # the hint does not say the counts
+    assert "axis-aligned" in ex.check_degrees_of_freedom(3, 3).message
+
+
+# -- the feedback reads as one sentence after its mark
+
+
+def _every_reply():
+    from tests.test_solutions import checker_replies
+
+    return [
+        (name, text)
+        for name in ex.__all__
+        if name.startswith("check_")
+        for text in checker_replies(name)
+    ]
+
+
+@pytest.mark.parametrize("name, text", _every_reply())
+def test_no_reply_repeats_the_mark(name, text):
+    shown = str(ex.Feedback(False, text))
+    assert not re.match(r"✘ Not yet: (Not|No|Wrong|Incorrect)\b", shown), (name, shown)
+    assert not re.match(r"✘ Not yet: \w+:", shown), (name, shown)  # "Not yet: Close: ..."
+
+
+def test_the_composer_drops_a_repeated_verdict():
+    assert str(ex.Feedback(False, "Not quite. Take it.")) == "✘ Not yet: Take it."
+    assert str(ex.Feedback(False, "Not quite: check it.")) == "✘ Not yet: Check it."
+    assert str(ex.Feedback(False, "No, the other way.")) == "✘ Not yet: The other way."
+    # a sentence that only begins with "No" keeps it, and a right answer is left alone
+    assert ex.Feedback(False, "No negative eigenvalue.").message == "No negative eigenvalue."
+    assert ex.Feedback(True, "not quite: a joke").message == "not quite: a joke"
+    # and so does every checker's reply to a wrong answer
+    for fb in (ex.check_halfway_area(0.25), ex.check_column_scales([[1, 0, 0]] * 3, [7, 7])):
+        assert not str(fb).startswith("✘ Not yet: Not"), str(fb)

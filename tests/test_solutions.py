@@ -45,7 +45,7 @@ FENCE = "```"
 # Replies a checker has that its lesson's question cannot reach, with the reason.
 UNREACHABLE = {
     ("check_knob_angle", "this M is a degenerate case"): "the lesson's M is not degenerate",
-    ("check_knob_angle", "Not quite: check the formula."): "a symmetric R(θ)ᵀM is θ* or θ* + π",
+    ("check_knob_angle", "Check the formula"): "a symmetric R(θ)ᵀM is θ* or θ* + π",
     ("check_knob_function", "my_knob must be a function"): "the cell defines my_knob",
     ("check_knob_function", "Return two numbers: return c, s"): "the cell returns c, s",
     ("check_knob_function", "Return two numbers (c, s); got "): "the cell returns c, s",

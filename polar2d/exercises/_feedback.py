@@ -18,6 +18,7 @@ from ..style import ROLE
 
 __all__ = [
     "Feedback",
+    "without_lead_in",
     "not_answered",
     "is_placeholder",
     "contains_placeholder",
@@ -57,6 +58,8 @@ class Feedback:
         self.ok = bool(ok)
         self.answered = bool(answered)
         self.message = str(message)
+        if answered and not ok:  # the mark already says "Not yet"
+            self.message = without_lead_in(self.message)
 
     @property
     def _kind(self):
@@ -79,6 +82,37 @@ class Feedback:
             f'<div class="p2-feedback" style="border-left: 6px solid {colour}; '
             f'padding: 4px 10px; margin: 4px 0;">{html.escape(str(self))}</div>'
         )
+
+
+#: a verdict a message may open with, which the mark "✘ Not yet:" already gives
+_LEAD_IN = re.compile(
+    r"(?:not quite|not there|not yet|not so|no|wrong|incorrect)\s*[.:;,!]\s*", re.I
+)
+
+
+def without_lead_in(message):
+    """A wrong answer's message without a verdict that repeats its mark.
+
+    The mark of a wrong answer is "✘ Not yet:"; a message that opens with "Not quite."
+    (or "Not there.", "No,", "Wrong:" ...) would read "Not yet: Not quite." The opening
+    verdict goes, and the sentence after it starts with a capital letter.
+
+    Examples
+    --------
+    >>> without_lead_in("Not quite. Take the length of each column.")
+    'Take the length of each column.'
+    >>> without_lead_in("Not quite: check the formula.")
+    'Check the formula.'
+    >>> without_lead_in("No negative eigenvalue here.")  # a sentence, not a verdict
+    'No negative eigenvalue here.'
+    >>> without_lead_in("Not quite.")  # nothing after it: kept
+    'Not quite.'
+    """
+    m = _LEAD_IN.match(message)
+    rest = message[m.end() :] if m else ""
+    if not rest:
+        return message
+    return rest[0].upper() + rest[1:]
 
 
 # ---------------------------------------------------------------------------

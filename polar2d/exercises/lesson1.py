@@ -59,7 +59,7 @@ def check_halfway_area(my_area):
                 "Larger than 1? Look at the area curve in the figure: it dips, it does not rise.",
             ),
         ],
-        "Not quite. Write down the halfway matrix 0.5 * I + 0.5 * R(90°) entry by "
+        "Write down the halfway matrix 0.5 * I + 0.5 * R(90°) entry by "
         "entry and take its determinant (np.linalg.det).",
     )
 
@@ -94,8 +94,7 @@ def check_collapse_t(my_t):
                 "t runs from 0 to 1; the collapse happens in between.",
             ),
         ],
-        "Not there. Here R(180°) = -I, so the lerp is a number times I. "
-        "Which t makes that number zero?",
+        "Here R(180°) = -I, so the lerp is a number times I. Which t makes that number zero?",
     )
 
 
@@ -156,6 +155,6 @@ def check_turn_for_area(my_phi_deg, area=0.6):
         )
     return Feedback(
         False,
-        "Not quite. Set 1 − 2t(1 − t)(1 − cos φ) equal to the area at t = 1/2 and solve "
+        "Set 1 − 2t(1 − t)(1 − cos φ) equal to the area at t = 1/2 and solve "
         "for cos φ, then take np.degrees(np.arccos(...)).",
     )

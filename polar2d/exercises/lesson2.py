@@ -15,6 +15,7 @@ from ._feedback import (
     rot,
     rounded_text,
 )
+from ._forbid import call_switched_off
 
 __all__ = [
     "check_knob_angle",
@@ -93,7 +94,7 @@ def check_knob_angle(M, my_theta):
         )
     r = _residual(M, v)
     if abs(r) <= 1e-6 * scale:  # symmetric, yet not theta* or theta* + pi: cannot happen
-        return Feedback(False, "Not quite: check the formula.")
+        return Feedback(False, "Check the formula: a symmetric R(θ)ᵀM should be θ* or θ* + π.")
     return Feedback(
         False,
         f"At your θ the asymmetry r(θ) is {r:.3g}, not 0. Set r(θ) = 0, solve for tan θ, "
@@ -123,11 +124,31 @@ def _knob_test_matrices():
     return cases
 
 
+def _not_without_trigonometry(used):
+    """The feedback for a knob function that reached what the question leaves out."""
+    first = used[0]
+    if first.startswith(("np.", "math.", "cmath.")):
+        return Feedback(
+            False,
+            f"Your function computes with {first}, which is trigonometry; this question "
+            "asks for (cos θ*, sin θ*) without it. Which vector points along θ*, and how "
+            "do you make it a unit vector?",
+        )
+    return Feedback(
+        False,
+        f"Your function calls {first} from polar2d; this question asks you to compute "
+        "(c, s) yourself, from the four entries of M.",
+    )
+
+
 def check_knob_function(my_knob):
     """Lesson 2: a function ``my_knob(M) -> (c, s)`` written without trigonometry.
 
     It is called on several test matrices (including m11 + m22 = 0, a negative trace,
     det < 0 and the degenerate knob) and must return the cosine and sine of theta*.
+    It runs with numpy's, math's and cmath's trigonometry and every polar2d function
+    switched off (:func:`._forbid.call_switched_off`): a function that reaches one, by
+    any name, alias or default argument, is told so.
 
     Examples
     --------
@@ -135,8 +156,8 @@ def check_knob_function(my_knob):
     ...     (m11, m12), (m21, m22) = M
     ...     th = np.arctan((m21 - m12) / (m11 + m22))
     ...     return np.cos(th), np.sin(th)
-    >>> check_knob_function(knob_with_atan).ok
-    False
+    >>> print(check_knob_function(knob_with_atan).message[:60])
+    Your function computes with np.arctan, which is trigonometry
     """
     if is_placeholder(my_knob):
         return not_answered("a function", "my_knob = ...")
@@ -144,10 +165,11 @@ def check_knob_function(my_knob):
         return Feedback(False, "my_knob must be a function: def my_knob(M): ... return c, s")
     for name, M in _knob_test_matrices():
         shown = _one_line(M)
-        try:
-            with np.errstate(all="ignore"):
-                out = my_knob(M.copy())
-        except Exception as err:  # noqa: BLE001 - any student error becomes feedback
+        with np.errstate(all="ignore"):
+            out, err, used = call_switched_off(my_knob, M.copy())
+        if used:
+            return _not_without_trigonometry(used)
+        if err is not None:
             return Feedback(False, f"On {name}, your function raised {type(err).__name__}: {err}")
         if is_placeholder(out):
             return not_answered("your formula", "c, s = ..., ...")

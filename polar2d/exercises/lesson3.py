@@ -44,6 +44,13 @@ def check_polar_halfway_area(my_area):
                 "the rotation contributes area 1, so only the lerped stretch S counts.",
             ),
             (
+                1.0,
+                False,
+                "1 is the area all the way between two rotations, where S = I at both ends. "
+                "Here M1 = 2 R(90°) also doubles every length: its S is 2 I, of area 4, and "
+                "the polar method blends S from I to 2 I. Find S at t = 0.5, then its det.",
+            ),
+            (
                 lerp_area,
                 False,
                 "That is the area of the naive lerp, which shrinks. Polar interpolation "
@@ -55,14 +62,19 @@ def check_polar_halfway_area(my_area):
                 "That is the average of the two areas (1 and 4). But it is S that is "
                 "lerped, not its determinant: find S at t = 0.5 first.",
             ),
-            (2.0, False, "Not the geometric mean of the areas: find S at t = 0.5, then its det."),
+            (
+                2.0,
+                False,
+                "That is the geometric mean of the two areas (1 and 4). Find S at t = 0.5 "
+                "first, then its det.",
+            ),
             (
                 1.5,
                 False,
                 "That is the scale factor along each axis. Area multiplies the two scales.",
             ),
         ],
-        "Not quite. Split both ends into R and S, lerp S, then det(R_t S_t) = det(S_t).",
+        "Split both ends into R and S, lerp S, then det(R_t S_t) = det(S_t).",
     )
 
 
@@ -162,6 +174,6 @@ def check_stretch_blend_area(my_blend_area):
                 "blend of the two stretches has area at least 1.",
             ),
         ],
-        "Not quite. S_t at t = 0.5 is diagonal: halfway between 1 and 2, and between 1 and "
+        "S_t at t = 0.5 is diagonal: halfway between 1 and 2, and between 1 and "
         "0.5. Its determinant is the product of the diagonal entries.",
     )

@@ -55,7 +55,7 @@ def check_translation(A, my_t):
             *columns,
             (A[2, :2], False, "That is the bottom row, which is [0, 0, 1] for every affine A."),
         ],
-        "Not quite. Where does A put the homogeneous 1 of [x, y, 1]?",
+        "Where does A put the homogeneous 1 of [x, y, 1]?",
     )
 
 
@@ -88,7 +88,7 @@ def check_column_scales(A, my_scales):
             ),
             (lambda v: np.any(v < 0), False, "A length cannot be negative."),
         ],
-        "Not quite. Take the length of each column of the 2x2 part.",
+        "Take the length of each column of the 2x2 part.",
     )
 
 
@@ -124,6 +124,4 @@ def check_column_angle(L, my_angle_deg):
         )
     if close(math.degrees(v), expected, 0.5):
         return Feedback(False, "That looks like radians; the question asks for degrees.")
-    return Feedback(
-        False, "Not quite. Use cos(angle) = a·b / (|a| |b|) with the two columns a and b."
-    )
+    return Feedback(False, "Use cos(angle) = a·b / (|a| |b|) with the two columns a and b.")

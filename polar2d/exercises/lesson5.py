@@ -37,9 +37,9 @@ def check_negative_eigenvalues(my_count):
         )
     return Feedback(
         False,
-        "No negative eigenvalue happens in the classical form M = QP, where the flip "
-        "goes into the orthogonal factor Q. In the rotation form R is a rotation: where "
-        "must the flip go?",
+        "That is the count of the classical form M = QP, whose P has no negative "
+        "eigenvalue: there the flip goes into the orthogonal factor Q. In the rotation "
+        "form R is a rotation: where must the flip go?",
     )
 
 
@@ -143,5 +143,5 @@ def check_shortest_arc(my_angle_deg, theta0_deg=150.0, theta1_deg=-120.0, t=0.25
         return Feedback(False, rounded_text(v, tol))
     return Feedback(
         False,
-        "Not quite. First wrap θ1 - θ0 into (-180°, 180°], then go a fraction t of that from θ0.",
+        "First wrap θ1 - θ0 into (-180°, 180°], then go a fraction t of that from θ0.",
     )

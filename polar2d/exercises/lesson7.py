@@ -89,7 +89,7 @@ def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
         )
     return Feedback(
         False,
-        "Not quite. Build R for the turn, then take np.linalg.det(0.5 * np.eye(3) + 0.5 * R).",
+        "Build R for the turn, then take np.linalg.det(0.5 * np.eye(3) + 0.5 * R).",
     )
 
 
@@ -173,7 +173,7 @@ def check_quaternion(my_q, angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
     if np.allclose(q, expected, atol=0.05) or np.allclose(q, -expected, atol=0.05):
         return Feedback(
             False,
-            "Close: every component is near the answer, but some are off by more than the "
+            "Close. Every component is near the answer, but some are off by more than the "
             "check's ±0.005. Keep 3 decimals, or compute q in a cell.",
         )
     if not close(float(np.linalg.norm(q)), 1.0, 5e-3):
@@ -183,7 +183,7 @@ def check_quaternion(my_q, angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
         )
     return Feedback(
         False,
-        "Not quite. Normalise the axis to n, then q = (cos(φ/2), sin(φ/2) n) with φ in radians.",
+        "Normalise the axis to n, then q = (cos(φ/2), sin(φ/2) n) with φ in radians.",
     )
 
 
@@ -210,6 +210,13 @@ def check_degrees_of_freedom(my_dof_R, my_dof_S):
             True,
             "3 + 6 = 9, every entry of a 3x3 matrix: the polar form loses nothing, "
             "unlike rotation times an axis-aligned scale (3 + 3).",
+        )
+    if (r, s) == (dof_S, dof_R):
+        return Feedback(
+            False,
+            "Right numbers, but swapped: your count for R is the count of S. Which of the "
+            "two is fixed by its entries on and above the diagonal, and which by an axis "
+            "and an angle?",
         )
     if (r, s) == (1, 3):
         return Feedback(
@@ -242,5 +249,5 @@ def check_degrees_of_freedom(my_dof_R, my_dof_S):
         return Feedback(False, f"Those add up to {r + s:g}; a 3x3 matrix has 9 entries.")
     return Feedback(
         False,
-        "Not quite. For S count the entries on and above the diagonal; R gets what is left.",
+        "For S count the entries on and above the diagonal; R gets what is left.",
     )
