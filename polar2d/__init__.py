@@ -18,12 +18,13 @@ from .knob import (
 from .linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from .polar import is_rotation, is_symmetric, polar, polar_newton
 from .quaternion import axis_angle_matrix, quat_from_matrix, quat_to_matrix, slerp
-from .rotation import angle, interp_rotation, rotation, wrap_angle
+from .rotation import HALF_TURN_TOL, angle, interp_rotation, rotation, shortest_turn, wrap_angle
 from .space import interp_polar3, polar3
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "HALF_TURN_TOL",
     "SINGULAR_RTOL",
     "PolarKeys",
     "angle",
@@ -52,6 +53,7 @@ __all__ = [
     "quat_from_matrix",
     "quat_to_matrix",
     "rotation",
+    "shortest_turn",
     "singular_kind",
     "singular_ratio",
     "slerp",

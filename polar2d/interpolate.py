@@ -17,7 +17,7 @@ import numpy.typing as npt
 from ._validate import as_affine, as_float, as_matrix, batch_shape, check_choice
 from .affine import _split, to_homogeneous
 from .polar import _polar
-from .rotation import _angle, _rotation, _wrap
+from .rotation import _angle, _rotation, _shortest, _wrap
 
 __all__ = ["lerp", "interp_polar", "interp_polar_parts", "polar_keys", "PolarKeys"]
 
@@ -146,7 +146,7 @@ class PolarKeys:
     S0: np.ndarray
     S1: np.ndarray
     n: int
-    # the angle from theta0 to theta1 on the shorter arc, in (-pi, pi]
+    # the angle from theta0 to theta1 on the shorter arc, in (-pi, pi] (a half turn: +pi)
     _turn: np.ndarray = field(repr=False)
 
     def at(self, t: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -225,7 +225,7 @@ def polar_keys(A0: npt.ArrayLike, A1: npt.ArrayLike, method: str = "atan2") -> P
         S0=_frozen(S0),
         S1=_frozen(S1),
         n=A0.shape[-1],
-        _turn=_frozen(_wrap(theta1 - theta0)),
+        _turn=_frozen(_shortest(theta1 - theta0)),
     )
 
 

@@ -178,3 +178,98 @@ def test_a_planted_false_number_is_caught():
     cell.source = cell.source.replace("rises to 1.059", "rises to 1.095")
     problems = number_problems(nb, name, load_expected()[name])
     assert problems == [f"{name}: 1.095 is neither printed by a checked cell nor computed"]
+
+
+# -- what the lessons say the package does, against the package
+
+
+def _markdown(name):
+    return "\n".join(c.source for c in lt.read(NB_DIR / name).cells if c.cell_type == "markdown")
+
+
+def _paragraph(text, words):
+    """The one paragraph of ``text`` that holds ``words``."""
+    found = [p for p in re.split(r"\n\s*\n", text) if words in p]
+    assert len(found) == 1, f"{words!r} is in {len(found)} paragraphs"
+    return found[0]
+
+
+def test_lesson_5_says_what_a_half_turn_does():
+    import numpy as np
+
+    import polar2d as p2
+
+    text = _paragraph(_markdown("05_edge_cases_and_3d.ipynb"), "For exactly 180°")
+    assert "counter-clockwise" in text
+    m = re.search(r"`p2\.HALF_TURN_TOL`\s*\n?\(\$10\^\{(-\d+)\}\$ rad\)", text)
+    assert m and 10.0 ** int(m.group(1)) == p2.HALF_TURN_TOL, "the tolerance the text names"
+    # and the package does it: every whole-degree start, half a turn either way
+    for start in range(-360, 361):
+        for other in (start + 180, start - 180):
+            R0, R1 = p2.rotation(np.radians(start)), p2.rotation(np.radians(other))
+            half = np.degrees(p2.angle(p2.interp_rotation(R0, R1, 0.5)))
+            turned = (half - start + 180.0) % 360.0 - 180.0
+            assert abs(turned - 90.0) < 1e-9, (start, other, turned)
+
+
+def test_lesson_5_quotes_what_the_jump_explorer_says_at_det_zero():
+    import numpy as np
+
+    import polar2d as p2
+    from polar2d.apps.jump import FAMILIES
+    from polar2d.widgets import knob_jump_explorer
+
+    text = _paragraph(_markdown("05_edge_cases_and_3d.ipynb"), "At $m_{22} = 0$ exactly")
+    (quoted,) = re.findall(r'the explorer says so: "([^"]+)"', text)
+    family = next(f for f in FAMILIES if "det M = 0" in f)
+    shown = re.sub(r"<[^>]+>", "", knob_jump_explorer(family, 0.0).readout.value)
+    assert quoted in shown, shown
+    assert "Q = I$" in text  # and what p2.polar returns there
+    Q, _ = p2.polar(np.diag([1.0, 0.0]), allow_reflection=True)
+    assert np.array_equal(Q + 0.0, np.eye(2))
+
+
+STRETCH_PROMISE = re.compile(r"honest stretch|turns without shrinking|always a (?:pure )?stretch")
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_a_stretch_is_promised_only_for_keyframes_with_positive_det(name):
+    for s in re.split(r"(?<=[.:;])\s+(?=[A-Z$-])", _markdown(name)):
+        if STRETCH_PROMISE.search(s):
+            assert re.search(r"\\det\s*(?:M\s*)?>\s*0|two rotations", s), s
+
+
+def test_lesson_3_names_where_the_reflection_blend_flattens():
+    import numpy as np
+
+    import polar2d as p2
+    from polar2d.presets import PRESETS
+
+    text = _paragraph(_markdown("03_polar_interpolation.ipynb"), "preset **reflection**")
+    num, den = map(int, re.search(r"passes through 0\s+at \$t = (\d+)/(\d+)\$", text).groups())
+    keys = p2.polar_keys(np.eye(2), PRESETS["reflection"])
+    assert abs(np.linalg.det(keys.at(num / den)[2])) < 1e-12
+    assert np.linalg.det(keys.at(num / den - 0.01)[2]) > 0 > np.linalg.det(keys.at(0.99)[2])
+
+
+def test_the_readme_caption_states_the_area_the_picture_shows():
+    import numpy as np
+
+    import polar2d as p2
+    from polar2d.presets import PRESETS
+
+    readme = (NB_DIR.parent / "README.md").read_text(encoding="utf-8")
+    (caption,) = re.findall(r"!\[([^\]]*)\]\(docs/interp_explorer\.png\)", readme)
+    m = re.search(
+        r"at t = ([\d.]+) .*the preset (.+?): the naive blend \(left\) has lost (\d+) % of its "
+        r"area \(det ([\d.]+)\), polar interpolation \(middle\) keeps it \(det ([\d.]+)\)",
+        caption,
+    )
+    assert m, caption
+    t, preset, lost, lerp_det, polar_det = m.groups()
+    M1 = PRESETS[preset]
+    d_lerp = float(np.linalg.det(p2.lerp(np.eye(2), M1, float(t))))
+    d_polar = float(np.linalg.det(p2.interp_polar(np.eye(2), M1, float(t))))
+    assert int(lost) == round(100 * (1 - d_lerp))
+    assert abs(float(lerp_det) - d_lerp) <= 0.0005 + 1e-12
+    assert abs(float(polar_det) - d_polar) <= 0.0005

@@ -65,6 +65,46 @@ def test_exactly_half_turn_apart_goes_counter_clockwise():
     assert_allclose(R, p2.rotation(np.pi), atol=1e-15)
 
 
+WHOLE_DEGREES = np.arange(-360, 361)
+
+
+def _halfway_turn(start_deg, end_deg, interp):
+    """Degrees turned from the start to halfway, in (-180, 180]."""
+    R0, R1 = p2.rotation(np.radians(start_deg)), p2.rotation(np.radians(end_deg))
+    half = np.degrees(p2.angle(interp(R0, R1)))
+    return (half - start_deg + 180.0) % 360.0 - 180.0
+
+
+@pytest.mark.parametrize(
+    "interp",
+    [
+        lambda R0, R1: p2.interp_rotation(R0, R1, 0.5),
+        lambda R0, R1: p2.polar(p2.interp_polar(R0, R1, 0.5))[0],
+        lambda R0, R1: p2.rotation(p2.polar_keys(R0, R1).at(0.5)[1]),
+    ],
+    ids=["interp_rotation", "interp_polar", "polar_keys"],
+)
+@pytest.mark.parametrize("other_way", [180, -180])
+def test_every_whole_degree_half_turn_goes_counter_clockwise(interp, other_way):
+    # rounding puts some of these a hair past -pi and others past +pi: all are ties
+    ends = WHOLE_DEGREES + other_way
+    turned = [_halfway_turn(a, b, interp) for a, b in zip(WHOLE_DEGREES, ends, strict=True)]
+    assert_allclose(turned, 90.0, atol=1e-9)
+
+
+def test_shortest_turn_ties_within_the_tolerance_only():
+    tol = p2.HALF_TURN_TOL
+    assert p2.shortest_turn(-np.pi) == np.pi
+    assert_allclose(p2.shortest_turn(-np.pi + 0.5 * tol), np.pi + 0.5 * tol, rtol=0, atol=1e-15)
+    assert p2.shortest_turn(-np.pi + 2 * tol) == p2.wrap_angle(-np.pi + 2 * tol) < 0
+    assert p2.shortest_turn(np.pi - 2 * tol) == np.pi - 2 * tol
+    # a turn of 179.9999 degrees keeps its side, clockwise or counter-clockwise
+    assert p2.shortest_turn(np.radians(-179.9999)) < 0 < p2.shortest_turn(np.radians(179.9999))
+    assert p2.shortest_turn(np.array([3 * np.pi, 0.5])).shape == (2,)
+    with pytest.raises(ValueError, match="delta"):
+        p2.shortest_turn("half")
+
+
 def test_interp_rotation_t_shape_rule():
     R0, R1 = p2.rotation(0.2), p2.rotation(1.4)
     assert p2.interp_rotation(R0, R1, 0.5).shape == (2, 2)
