@@ -135,8 +135,9 @@ def app_features(app):
     actions = []
     if hasattr(app, "snap_to_atan2"):
         actions.append(app.snap_to_atan2)
-    if hasattr(app, "ghosts"):
-        actions.append(lambda: setattr(app.ghosts, "value", True))
+    for box in ("ghosts", "area", "curve"):  # what a box shows once it is ticked
+        if hasattr(app, box):
+            actions.append(lambda b=box: setattr(getattr(app, b), "value", True))
     if hasattr(app, "t"):
         actions.append(lambda: setattr(app.t, "value", 0.5))
     menu = getattr(app, "preset", None)

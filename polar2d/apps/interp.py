@@ -2,7 +2,8 @@
 
 Controls: both ends (typed or a preset; the end M1 also by dragging the tips of its
 column arrows in the polar panel), t with Play (25 frames per second, a short hold
-at each end), ghost frames, and keys while the pointer is over the app:
+at each end), ghost frames, the areas' box (an exercise starts with the areas hidden:
+``interp_explorer(..., show_area=False)``), and keys while the pointer is over the app:
 Space plays or pauses, Left/Right step t by 0.05, R resets. The picture shows the
 polar angle theta_t and the blended stretch S_t at the current t, and says when the
 naive blend collapses the F.
@@ -41,6 +42,9 @@ class InterpExplorer(App):
         Runs t from 0 to 1 (class ``p2-play``); ``player`` holds it.
     ghosts : ipywidgets.Checkbox
         Ghost frames at t = 0.25, 0.5, 0.75 (class ``p2-ghosts``).
+    area : ipywidgets.Checkbox
+        Shows the area of both blends (the curves against t, their dots and numbers;
+        class ``p2-show-area``). Unticked, the numbers read "?".
     readout : ipywidgets.HTML
         det of both ends and of both blends at t (spans of class ``p2-det-lerp`` and
         ``p2-det-polar``), theta_t and S_t (class ``p2-readout``).
@@ -54,14 +58,18 @@ class InterpExplorer(App):
     lesson = 3
     hint = "move t and play"
 
-    def _build(self, M0=None, M1=None, t=0.0, shape=None):
+    def _build(self, M0=None, M1=None, t=0.0, shape=None, show_area=True):
         M0 = np.eye(2) if M0 is None else M0
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
         self.end = MatrixInput(M1, "M1", validate=functools.partial(singular_message, name="M1"))
         self._make_t_controls(t, "24em")
+        self.area = self._make_box("area against t", "p2-show-area", show_area)
         self._make_readout()
-        self.model = InterpScene(self.start.value, self.end.value, t, NOTEBOOK, shape=shape)
+        shown = dict(show_lerp=bool(show_area), show_polar=bool(show_area))
+        self.model = InterpScene(
+            self.start.value, self.end.value, t, NOTEBOOK, shape=shape, **shown
+        )
 
     def _keys(self):
         return {**self._t_keys(), "r": self.reset}, (
@@ -71,6 +79,7 @@ class InterpExplorer(App):
 
     def _wire(self):
         self._wire_t()
+        self.on_change(self.area, lambda on: self.apply(show_lerp=on, show_polar=on))
         self.on_matrix(self.start, "M0")
         self.on_matrix(self.end, "M1")
         self._drag_input("p_polar", self.end)
@@ -78,7 +87,7 @@ class InterpExplorer(App):
     def _layout(self):
         return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
-            self._t_row(self.ghosts),
+            self._t_row(self.ghosts, self.area, gap="14px"),
             self.readout,
             self.message,
             self.picture,
@@ -88,14 +97,18 @@ class InterpExplorer(App):
     def _refresh(self):
         f = self.model
         S = f.S_t
+        if self.area.value != f.show_lerp:  # a reset or a rollback moved it
+            self.quietly(self.area, f.show_lerp)
+        lerp_det = fmt(f.det_lerp, 3) if f.show_lerp else "?"
+        polar_det = fmt(f.det_polar, 3) if f.show_polar else "?"
         self.readout.value = (
             "<div style='line-height:1.6'>"
             f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
             f"at t = {f.t:.2f}: "
             f"<span style='color:{ROLE['lerp']}'>lerp det = "
-            f"<b class='p2-det-lerp'>{fmt(f.det_lerp, 3)}</b></span>, "
+            f"<b class='p2-det-lerp'>{lerp_det}</b></span>, "
             f"<span style='color:{ROLE['polar']}'>polar det = "
-            f"<b class='p2-det-polar'>{fmt(f.det_polar, 3)}</b></span> &nbsp;|&nbsp; "
+            f"<b class='p2-det-polar'>{polar_det}</b></span> &nbsp;|&nbsp; "
             f"θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = [[{fmt(S[0, 0])}, {fmt(S[0, 1])}], "
             f"[{fmt(S[1, 0])}, {fmt(S[1, 1])}]]"
             + (
@@ -107,7 +120,7 @@ class InterpExplorer(App):
         )
 
 
-def interp_explorer(M0=None, M1=None):
+def interp_explorer(M0=None, M1=None, show_area=True):
     """The interpolation explorer: t slider, Play, ghosts, both ends editable.
 
     Returns a :class:`InterpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
@@ -116,6 +129,10 @@ def interp_explorer(M0=None, M1=None):
     ----------
     M0, M1 : array_like, shape (2, 2), optional
         The ends (default the identity and a quarter turn).
+    show_area : bool
+        Show the area of both blends from the start. ``False`` for a lesson whose
+        question asks for an area: the box ``area`` shows them when the student is
+        ready.
 
     Examples
     --------
@@ -126,5 +143,11 @@ def interp_explorer(M0=None, M1=None):
     >>> app.end.entries[0].value = "0"; app.end.entries[1].value = "0"
     >>> app.end.message.value[:24]
     'M1 is singular (det = 0)'
+    >>> quiz = interp_explorer(show_area=False)
+    >>> "lerp det = <b class='p2-det-lerp'>?</b>" in quiz.readout.value
+    True
+    >>> quiz.area.value = True
+    >>> round(quiz.model.det_lerp, 3), quiz.model.show_lerp
+    (1.0, True)
     """
-    return InterpExplorer(M0, M1)
+    return InterpExplorer(M0, M1, show_area=show_area)

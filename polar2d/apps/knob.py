@@ -1,11 +1,14 @@
 """The knob explorer: turn theta until ``R(theta)^T M`` is symmetric.
 
 Controls: the matrix (typed, a preset, or dragged by the tips of its two column
-arrows in the picture), the theta slider (degrees), Snap (theta <- atan2), and
-keys while the pointer is over the app: Up/Down turn theta by 5 degrees, S snaps,
-R resets. The readout shows ``R(theta)^T M`` with the two entries that must agree,
-``r(theta)``, and a verdict that tells the two zeros apart: only at ``theta*``,
-where ``trace(R^T M) >= 0``, is ``R^T M`` the stretch S.
+arrows in the picture), the theta slider (degrees), Snap (theta <- atan2), the
+residual curve's box, and keys while the pointer is over the app: Up/Down turn theta
+by 5 degrees, S snaps, R resets. In the exercise mode (``show_answer=False``) theta*
+and the curve (whose two zeros answer "how many angles work?") are hidden until
+Snap, or the box, shows them; a new matrix hides them again. The readout shows
+``R(theta)^T M`` with the two entries that must agree, ``r(theta)``, and a verdict
+that tells the two zeros apart: only at ``theta*``, where ``trace(R^T M) >= 0``, is
+``R^T M`` the stretch S.
 """
 
 import ipywidgets as W
@@ -13,6 +16,7 @@ import numpy as np
 
 from ..controls import HIGHLIGHT, highlighted, matrix_html, theta_slider
 from ..presets import PRESETS
+from ..rotation import wrap_angle
 from ..scene.common import fmt
 from ..scene.knob import KnobScene
 from ..style import NOTEBOOK
@@ -32,7 +36,11 @@ class KnobExplorer(App):
     theta : ipywidgets.FloatSlider
         Degrees, -180 to 180 (class ``p2-theta``).
     snap : ipywidgets.Button
-        Sets theta to ``degrees(atan2(m21 - m12, m11 + m22))`` (class ``p2-snap``).
+        Sets theta to ``degrees(atan2(m21 - m12, m11 + m22))`` (class ``p2-snap``), and
+        shows theta* and the residual curve.
+    curve : ipywidgets.Checkbox
+        Shows the residual ``r(theta)`` over a full turn (class ``p2-show-curve``); in the
+        exercise mode it starts unticked: the dot at the current theta is all there is.
     readout : ipywidgets.HTML
         ``R(theta)^T M`` with its off-diagonal entries highlighted, ``r(theta)`` (class
         ``p2-residual``), the verdict (class ``p2-verdict``) and ``theta*``.
@@ -62,6 +70,7 @@ class KnobExplorer(App):
             layout=W.Layout(width="auto"),
         )
         self.snap.add_class("p2-snap")
+        self.curve = self._make_box("r(θ) over a full turn", "p2-show-curve", show_answer)
         self._make_readout()
         self.note = W.HTML(layout=W.Layout(min_height="1.2em"))
         self.note.add_class("p2-note")
@@ -70,6 +79,7 @@ class KnobExplorer(App):
             np.radians(theta),
             NOTEBOOK,
             show_answer=bool(show_answer),
+            show_curve=bool(show_answer),
             step=self.theta.step,
         )
 
@@ -82,6 +92,7 @@ class KnobExplorer(App):
     def _wire(self):
         self._wire_theta()
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
+        self.on_change(self.curve, lambda on: self.apply(show_curve=on))
         self.on_matrix(self.matrix, "M")
         self._drag_input("p_shape", self.matrix)
 
@@ -91,7 +102,10 @@ class KnobExplorer(App):
                 [self.matrix, self.readout],
                 layout=W.Layout(align_items="flex-start", grid_gap="24px"),
             ),
-            W.HBox([self.theta, self.snap], layout=W.Layout(align_items="center")),
+            W.HBox(
+                [self.theta, self.snap, self.curve],
+                layout=W.Layout(align_items="center", grid_gap="12px"),
+            ),
             self.note,
             self.picture,
             self.hotkey_widget,
@@ -100,6 +114,20 @@ class KnobExplorer(App):
     def sweep_label(self, value):
         return f"θ = {np.degrees(value):.1f}°"
 
+    def sweep_frames(self, frames=41):
+        """The page turns theta once round, stopping at theta* and theta* + 180 too.
+
+        Evenly spaced frames (9 degrees apart, for 41) would step over both zeros of
+        the residual; they are added, so the page's slider reaches the answer.
+        """
+        n = int(frames) + (int(frames) % 2 == 0)
+        star = float(self.model.theta_star)
+        zeros = {star: " = θ*", float(wrap_angle(star + np.pi)): " = θ* ± 180°"}
+        even = np.linspace(self.sweep[1], self.sweep[2], n)
+        keep = [v for v in even if min(abs(v - z) for z in zeros) > 1e-9]
+        out = [(v, "") for v in keep] + list(zeros.items())
+        return [(self.sweep_label(v) + mark, {"theta": v}) for v, mark in sorted(out)]
+
     @property
     def show_answer(self):
         """Whether theta* is shown (False in the exercise mode until Snap)."""
@@ -107,18 +135,23 @@ class KnobExplorer(App):
 
     # -- actions
     def snap_to_atan2(self):
-        """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees."""
-        self._snap_theta(self.model.M, show_answer=True)
+        """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees; theta*
+        and the residual curve show."""
+        self._snap_theta(self.model.M, show_answer=True, show_curve=True)
 
     def apply(self, **changes):
-        """As :meth:`App.apply`; in the exercise mode a new matrix hides theta* again."""
+        """As :meth:`App.apply`; in the exercise mode a new matrix hides theta* and the
+        residual curve again."""
         if self.exercise and changes.get("M") is not None and "show_answer" not in changes:
             changes["show_answer"] = False
+            changes.setdefault("show_curve", False)
         return super().apply(**changes)
 
     # -- text
     def _refresh(self):
         f = self.model
+        if self.curve.value != f.show_curve:  # Snap or a new matrix moved it
+            self.quietly(self.curve, f.show_curve)
         A, (x, y) = f.A, f.v
         text, color = f.verdict_text
         star = np.degrees(f.theta_star)
@@ -163,8 +196,10 @@ def knob_explorer(M=None, show_answer=True):
     M : array_like, shape (2, 2), optional
         Start matrix (default the "rotation + stretch" preset).
     show_answer : bool
-        Show ``theta*`` (its value and marks). ``False`` for an exercise: the student
-        turns theta to find the zero; pressing Snap reveals it.
+        Show ``theta*`` (its value and marks) and the residual curve. ``False`` for an
+        exercise: the student turns theta to find the zeros, with only the dot of the
+        current theta on the residual panel; Snap reveals theta* and the curve, the
+        box ``curve`` the curve alone.
 
     Examples
     --------
@@ -174,5 +209,11 @@ def knob_explorer(M=None, show_answer=True):
     90.0
     >>> abs(app.model.residual) < 1e-12, app.model.verdict
     (True, 'polar')
+    >>> quiz = knob_explorer(show_answer=False)
+    >>> quiz.model.show_curve, quiz.curve.value
+    (False, False)
+    >>> quiz.snap.click()
+    >>> quiz.model.show_curve, quiz.curve.value, quiz.model.show_answer
+    (True, True, True)
     """
     return KnobExplorer(M, show_answer=show_answer)

@@ -42,13 +42,15 @@ class AppPieces:
         self.player = Player(self.t, self._say, repeat=repeat)
         self.play = self.player.widget
         if ghosts:
-            self.ghosts = W.Checkbox(
-                value=False,
-                description="ghost frames",
-                indent=False,
-                layout=W.Layout(width="auto"),
-            )
-            self.ghosts.add_class("p2-ghosts")
+            self.ghosts = self._make_box("ghost frames", "p2-ghosts")
+
+    def _make_box(self, description, css_class, value=False):
+        """A checkbox that shows something in the picture (ghost frames, a hidden curve)."""
+        box = W.Checkbox(
+            value=bool(value), description=description, indent=False, layout=W.Layout(width="auto")
+        )
+        box.add_class(css_class)
+        return box
 
     def _wire_t(self):
         """t and the ghosts checkbox (when there is one) set the model's t and ghosts."""
