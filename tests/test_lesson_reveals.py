@@ -129,3 +129,31 @@ def test_the_knob_page_stops_at_both_zeros(name):
     assert np.all(np.diff(thetas) > 0)
     labels = [label for label, _ in plan]
     assert sum("θ*" in label for label in labels) == 2
+
+
+# -- the text of a lesson: what follows a "Predict" in its cell
+
+
+def _after_predict(source):
+    """What a cell says after its "Predict", outside blockquotes and folded details."""
+    after = source.split("**Predict.**", 1)[1]
+    after = re.sub(r"<details>.*?</details>", "", after, flags=re.S)
+    return [line for line in after.splitlines()[1:] if line.strip() and not line.startswith(">")]
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in NB_DIR.glob("*.ipynb")))
+def test_a_prediction_is_not_answered_in_its_own_cell(name):
+    # after a Predict a cell may only lead on to the cell or app that answers it (one
+    # short line); an answer it gives (a table, numbers) waits in a fold
+    for cell in read(NB_DIR / name).cells:
+        if cell.cell_type == "markdown" and "**Predict.**" in cell.source:
+            rest = _after_predict(cell.source)
+            assert len(rest) <= 2, rest
+            assert not any(re.search(r"\d\.\d", line) for line in rest), rest
+
+
+def test_the_prediction_check_can_tell():
+    planted = "> **Predict.** Will it grow?\n\n| a | b |\n|---|---|\n| 1.059 | 1 |\n"
+    assert len(_after_predict(planted)) == 3
+    folded = "> **Predict.** Will it grow?\n\n<details><summary>x</summary>\n\n1.059\n</details>\n"
+    assert _after_predict(folded) == []
