@@ -16,11 +16,12 @@ stated literal in place of the placeholder's ``...``:
 
 import ast
 import contextlib
+import importlib.util
 import inspect
 import io
 import json
 import re
-from dataclasses import dataclass, field
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -35,12 +36,15 @@ ROOT = Path(__file__).resolve().parents[1]
 SOLUTIONS = ROOT / "course" / "solutions" / "self_checks.md"
 NOTEBOOKS = ROOT / "notebooks"
 
-CELL = re.compile(r"^Cell: `([^`]+)` · `([^`]+)` · `([^`]+)`$")
-ANSWER = re.compile(r"^- Answer: `([^`]+)`(.*)$")
-COMPUTED = re.compile(r"computed: `([^`]+)`")
-NUMBER = re.compile(r"^- Computed: `([^`]+)` = `([^`]+)`")
-CODE_MISTAKE = re.compile(r"^Mistake: (.+) → “(.+)”$")
-FENCE = "```"
+# The file is read by the course site too (it folds each solution under its question),
+# with the same reader: site/_ext/self_checks.py
+_spec = importlib.util.spec_from_file_location(
+    "self_checks", ROOT / "site" / "_ext" / "self_checks.py"
+)
+self_checks = sys.modules.setdefault("self_checks", importlib.util.module_from_spec(_spec))
+_spec.loader.exec_module(self_checks)
+Entry, Section, parse = self_checks.Entry, self_checks.Section, self_checks.parse
+assert self_checks.SOLUTIONS == SOLUTIONS
 
 # Replies a checker has that its lesson's question cannot reach, with the reason.
 UNREACHABLE = {
@@ -52,79 +56,6 @@ UNREACHABLE = {
     ("check_column_angle", "the columns are orthogonal"): "the lesson's matrix is a shear",
 }
 ROUNDED = "agrees with the answer when both are rounded"
-
-
-@dataclass
-class Entry:
-    kind: str  # "answer", "mistake", or "computed": a number of the worked solution
-    typed: str  # the literal, or a code block for the placeholder line
-    code: bool
-    line: int
-    computed: str | None = None
-    says: str | None = None
-
-
-@dataclass
-class Section:
-    notebook: str
-    placeholder: str
-    checker: str
-    line: int
-    entries: list = field(default_factory=list)
-
-
-# -- reading the solutions file
-
-
-def _fenced(lines, i):
-    """The code of the fenced block that starts at line ``i`` (or after blank lines)."""
-    while not lines[i].strip():
-        i += 1
-    assert lines[i].startswith(FENCE), f"line {i + 1}: a ```python block should follow"
-    end = lines.index(FENCE, i + 1)
-    return "\n".join(lines[i + 1 : end])
-
-
-def _cells(row):
-    """The cells of a Markdown table row; ``\\|`` is a literal bar."""
-    parts = re.split(r"(?<!\\)\|", row.strip())[1:-1]
-    return [p.strip().replace("\\|", "|") for p in parts]
-
-
-def _unquote(text, line):
-    m = re.fullmatch(r"“(.+)”", text)
-    assert m, f"line {line}: the checker's reply should be quoted “…”"
-    return m.group(1)
-
-
-def parse(text):
-    sections = []
-    lines = text.splitlines()
-    for i, line in enumerate(lines):
-        n = i + 1
-        if m := CELL.match(line):
-            sections.append(Section(*m.groups(), line=n))
-            continue
-        if not sections:
-            continue
-        entries = sections[-1].entries
-        if line == "Answer:":
-            entries.append(Entry("answer", _fenced(lines, i + 1), True, n))
-        elif m := ANSWER.match(line):
-            computed = COMPUTED.search(m.group(2))
-            entries.append(Entry("answer", m.group(1), False, n, computed and computed.group(1)))
-        elif m := NUMBER.match(line):
-            entries.append(Entry("computed", m.group(1), False, n, m.group(2)))
-        elif m := CODE_MISTAKE.match(line):
-            entries.append(Entry("mistake", _fenced(lines, i + 1), True, n, None, m.group(2)))
-        elif line.startswith("| `"):
-            typed, _, computed, says = _cells(line)
-            assert typed.startswith("`") and typed.endswith("`"), f"line {n}: {typed}"
-            computed = None if computed == "—" else computed.strip("`")
-            entries.append(Entry("mistake", typed[1:-1], False, n, computed, _unquote(says, n)))
-        else:  # a line meant for the test that it cannot read must not be skipped
-            assert not re.match(r"(- )?(Answer|Computed|Mistake)\b", line), f"line {n}: {line}"
-    return sections
 
 
 # -- running the lesson's cell

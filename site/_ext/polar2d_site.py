@@ -2,11 +2,14 @@
 
 The lessons are the repository's ``notebooks/*.ipynb``. They are not kept in ``site/``
 a second time: at ``config-inited`` this extension copies them into ``lessons/`` of
-the source tree (git-ignored, rewritten on every build), and into each copy it puts,
-right after the cell that shows the lesson's main app, one hidden cell. When MyST-NB
-executes the lesson, that cell runs ``player_cell.py`` (its text, then one call) in
-the lesson's own kernel: it writes the app's self-contained HTML player
-(``app.save_html``) next to the page and shows it in an ``<iframe>``.
+the source tree (git-ignored, rewritten on every build). Each copy gets the site's
+wording for a page where nothing runs (``site_text.py``: each self-check's answer
+folded under it, from ``course/solutions/self_checks.md``; a prediction's output
+folded; each "Try it" told for this page), and, right after the cell that shows the
+lesson's main app, one hidden cell. When MyST-NB executes the lesson, that cell runs
+``player_cell.py`` (its text, then one call) in the lesson's own kernel: it writes the
+app's self-contained HTML player (``app.save_html``) next to the page and shows it in
+an ``<iframe>``.
 
 MathJax 3 comes from a package on PyPI (``django-static-mathjax``, which vendors the
 MathJax 3 release and imports no Django): at ``build-finished`` its SVG build is copied
@@ -18,9 +21,12 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 from pathlib import Path
 
+import self_checks
+import site_text
 from sphinx.errors import ExtensionError
 from sphinx.util import logging
 
@@ -54,6 +60,13 @@ def notebooks_dir(confdir: Path) -> Path:
     return Path(os.environ.get("POLAR2D_SITE_NOTEBOOKS") or confdir.parent / "notebooks")
 
 
+def solutions_file(confdir: Path) -> Path:
+    """The self-checks' worked solutions: ``POLAR2D_SITE_SOLUTIONS``, or the ones beside
+    the lessons (``course/solutions/self_checks.md`` of their repository)."""
+    given = os.environ.get("POLAR2D_SITE_SOLUTIONS")
+    return Path(given) if given else notebooks_dir(confdir).parent / self_checks.RELATIVE
+
+
 def _source(cell) -> str:
     src = cell["source"]
     return src if isinstance(src, str) else "".join(src)
@@ -75,20 +88,56 @@ def player_cells(lesson: str, app_expr: str, out_dir: Path, missing_dir: Path) -
     }
 
 
-def with_player(nb: dict, lesson: str, out_dir: Path, missing_dir: Path) -> dict:
-    """``nb`` with the player cell after the cell that displays the lesson's main app."""
+def main_app_cell(nb: dict, lesson: str):
+    """The index of the cell that displays the lesson's main app (None: no main app)."""
     app_expr = LESSON_APPS.get(lesson)
     if app_expr is None:
-        return nb
+        return None
     for i, cell in enumerate(nb["cells"]):
         lines = _source(cell).strip().splitlines()
         if cell["cell_type"] == "code" and lines and lines[-1].strip() == app_expr:
-            nb["cells"].insert(i + 1, player_cells(lesson, app_expr, out_dir, missing_dir))
-            return nb
+            return i
     raise ExtensionError(
         f"{lesson}.ipynb: no code cell ends in {app_expr!r}, the lesson's main app; "
         "update LESSON_APPS in site/_ext/polar2d_site.py"
     )
+
+
+def with_player(nb: dict, lesson: str, out_dir: Path, missing_dir: Path) -> dict:
+    """``nb`` with the player cell after the cell that displays the lesson's main app."""
+    i = main_app_cell(nb, lesson)
+    if i is not None:
+        nb["cells"].insert(i + 1, player_cells(lesson, LESSON_APPS[lesson], out_dir, missing_dir))
+    return nb
+
+
+APP_CELL = re.compile(r"\bwidgets\.(\w+)\(")
+
+
+def is_app_cell(cell) -> bool:
+    """A code cell that shows an app of ``polar2d.widgets``."""
+    return cell["cell_type"] == "code" and bool(APP_CELL.search(_source(cell)))
+
+
+def sweep_what(cell) -> str:
+    """What the player of the app that ``cell`` shows sweeps ("t from 0 to 1")."""
+    from polar2d.apps import APPS
+
+    m = APP_CELL.search(_source(cell))
+    for app in APPS.values():
+        if m and app.factory == m.group(1):
+            return app.sweep_what
+    return "its frames"
+
+
+def for_the_site(nb: dict, lesson: str, sections) -> dict:
+    """The site's copy of a lesson (before its player cell goes in): see site_text."""
+    main = main_app_cell(nb, lesson)
+    what = sweep_what(nb["cells"][main]) if main is not None else ""
+    try:
+        return site_text.for_the_site(nb, lesson, main, what, is_app_cell, sections)
+    except site_text.SiteTextError as err:
+        raise ExtensionError(str(err)) from None
 
 
 def copy_lessons(app, config) -> None:
@@ -102,8 +151,11 @@ def copy_lessons(app, config) -> None:
     found = sorted(notebooks_dir(Path(app.confdir)).glob("*.ipynb"))
     if not found:
         raise ExtensionError(f"no lessons in {notebooks_dir(Path(app.confdir))}")
+    solutions = solutions_file(Path(app.confdir))
+    sections = self_checks.read(solutions) if solutions.is_file() else []
     for path in found:
         nb = json.loads(path.read_text(encoding="utf-8"))
+        nb = for_the_site(nb, path.stem, sections)
         nb = with_player(nb, path.stem, players.resolve(), missing.resolve())
         (lessons / path.name).write_text(json.dumps(nb, indent=1) + "\n", encoding="utf-8")
     logger.info(f"polar2d: {len(found)} lessons copied from {path.parent}")

@@ -309,3 +309,48 @@ def test_the_guard_sees_a_framed_page_ask_the_network(offline_page, tmp_path):
     offline_page.goto((tmp_path / "outer.html").as_uri())
     assert harness.wait_for(lambda: offline_page.outside, 5.0)
     assert offline_page.outside[0].startswith("https://example.invalid/")
+
+
+def self_check_count(lesson: str) -> int:
+    """How many self-check cells the lesson has (a cell that ends by calling check_...)."""
+    nb = json.loads((harness.notebooks_dir() / f"{lesson}.ipynb").read_text(encoding="utf-8"))
+    ends = ["".join(c["source"]).strip().splitlines()[-1] for c in nb["cells"] if c["source"]]
+    return sum(bool(re.match(r"check_\w+\(", e)) for e in ends)
+
+
+@pytest.mark.parametrize("lesson", [n for n in LESSONS if self_check_count(n)])
+def test_each_self_check_folds_its_answer(offline_page, site, shots, lesson):
+    """Under each question a closed fold holds its worked answer: no dead "not answered
+    yet" box, nothing of the answer shown until the fold is opened, its formulas typeset."""
+    page = offline_page
+    open_page(page, site["html"] / "lessons" / f"{lesson}.html")
+    folds = page.locator("details.p2-reveal")
+    assert folds.count() == self_check_count(lesson)
+    assert page.evaluate("() => [...document.querySelectorAll('details')].every(d => !d.open)")
+    assert "Not answered yet" not in page.locator("article").inner_text()
+    first = folds.first
+    accepted = first.get_by_text("Accepted", exact=False).first
+    assert not accepted.is_visible() and not first.locator("table").first.is_visible()
+    first.locator("summary").click()
+    accepted.wait_for(state="visible")
+    assert first.locator("mjx-container svg").count() > 0  # the worked solution's formulas
+    first.scroll_into_view_if_needed()
+    first.screenshot(path=str(shots / f"site_reveal_{lesson}.png"))
+    # the "Try it" of a static page: what it can do, and the live one folded
+    told = page.locator("blockquote", has_text="Try it on this page")
+    live = page.locator("details.p2-live")
+    assert told.count() + page.locator("blockquote", has_text="Try it in the live lesson").count()
+    assert live.count() >= 1 and not live.first.locator("blockquote").is_visible()
+    assert page.outside == [] and page.console.errors == [], page.console.errors
+
+
+def test_the_knob_player_stops_at_both_zeros(offline_page, site):
+    """The knob's player reaches theta* and theta* + 180 (9-degree steps step over both)."""
+    page = offline_page
+    open_page(page, site["html"] / "lessons" / "02_the_knob-player.html")
+    slider, label = page.locator("#p2-t"), page.locator("#p2-label")
+    seen = []
+    for k in range(int(slider.get_attribute("max")) + 1):
+        slider.evaluate(f"(s) => {{ s.value = '{k}'; s.dispatchEvent(new Event('input')); }}")
+        seen.append(label.inner_text())
+    assert [s for s in seen if "θ*" in s] == ["θ = -153.4° = θ* ± 180°", "θ = 26.6° = θ*"]
