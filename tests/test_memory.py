@@ -38,7 +38,9 @@ def test_every_app_has_steps_that_change_its_state():
         start = app.state()
         change = steps[len(steps) // 4]
         assert app.apply(**change), name
+        # the sweep's own key moves (a frame may also pin a flag its page needs)
+        moved = [k for k in change if app.sweep and k == app.sweep[0]] or list(change)
         assert change and all(
             not np.allclose(np.asarray(app.state()[k], float), np.asarray(start[k], float))
-            for k in change
+            for k in moved
         ), name

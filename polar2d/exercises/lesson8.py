@@ -81,7 +81,7 @@ def check_falloff_weights(my_w, x=WEIGHTS_X, joint=float(ELBOW[0]), width=WEIGHT
     return check_answer(
         read,
         cases,
-        "Not quite. Compute v = (x − joint) / width + 1/2, then u = 3v² − 2v³: the weights "
+        "Compute v = (x − joint) / width + 1/2, then u = 3v² − 2v³: the weights "
         "are (1 − u, u).",
     )
 
@@ -129,7 +129,7 @@ def check_skinned_vertex(my_p, p=VERTEX, weights=VERTEX_WEIGHTS, phi_deg=VERTEX_
     return check_answer(
         read,
         cases,
-        "Not quite. Build M₁ = T(c) R(90°) T(−c) as a 3×3 matrix, then "
+        "Build M₁ = T(c) R(90°) T(−c) as a 3×3 matrix, then "
         "p' = (0.3 M₀ + 0.7 M₁) [x, y, 1].",
     )
 
@@ -173,7 +173,7 @@ def check_short_way(my_angle, angles=SHORT_WAY):
     return check_answer(
         read,
         cases,
-        "Not quite. θ = 170° + ½ · wrap(−170° − 170°), with wrap to (−180°, 180°].",
+        "θ = 170° + ½ · wrap(−170° − 170°), with wrap to (−180°, 180°].",
         atol=0.5,
     )
 
@@ -224,5 +224,5 @@ def check_dual_complex(my_q, phi_deg=DUAL_BEND, joint=ELBOW):
     return check_answer(
         read,
         cases,
-        "Not quite. c + i s = e^{iφ/2}, t = c − R c for the elbow c, and d = R(−φ/2) t / 2.",
+        "c + i s = e^{iφ/2}, t = c − R c for the elbow c, and d = R(−φ/2) t / 2.",
     )
