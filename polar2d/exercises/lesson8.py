@@ -81,8 +81,7 @@ def check_falloff_weights(my_w, x=WEIGHTS_X, joint=float(ELBOW[0]), width=WEIGHT
     return check_answer(
         read,
         cases,
-        "Compute v = (x − joint) / width + 1/2, then u = 3v² − 2v³: the weights "
-        "are (1 − u, u).",
+        "Compute v = (x − joint) / width + 1/2, then u = 3v² − 2v³: the weights are (1 − u, u).",
     )
 
 
@@ -129,8 +128,7 @@ def check_skinned_vertex(my_p, p=VERTEX, weights=VERTEX_WEIGHTS, phi_deg=VERTEX_
     return check_answer(
         read,
         cases,
-        "Build M₁ = T(c) R(90°) T(−c) as a 3×3 matrix, then "
-        "p' = (0.3 M₀ + 0.7 M₁) [x, y, 1].",
+        "Build M₁ = T(c) R(90°) T(−c) as a 3×3 matrix, then p' = (0.3 M₀ + 0.7 M₁) [x, y, 1].",
     )
 
 
