@@ -121,6 +121,7 @@ class Deck(App):
         self.custom.add_class("p2-custom")
         self.view_size = CanvasSize(selector=f"canvas.{self.canvas_class}")
         self._prefetched = False
+        self._editing = False  # the entry row stays open after a pair it refused
 
     def _keys(self):
         last = len(self.model.slides) - 1
@@ -229,7 +230,8 @@ class Deck(App):
         for widget, on in ((self.t, "t" in s.keys), (self.play, "t" in s.keys),
                            (self.theta, "theta" in s.keys)):  # fmt: skip
             widget.layout.display = None if on else "none"
-        self.custom.layout.display = "flex" if self.preset.value == CUSTOM else "none"
+        editing = self.preset.value == CUSTOM or (self._editing and s.pair)
+        self.custom.layout.display = "flex" if editing else "none"
         (self.add_class if self.model.blank else self.remove_class)("p2-blank")
 
     # -- the clicker
@@ -300,15 +302,24 @@ class Deck(App):
 
     # -- a pair of your own
     def show_custom(self):
-        """Carry the typed M0, M1 to every scene that blends a 2x2 pair."""
+        """Carry the typed M0, M1 to every scene that blends a 2x2 pair.
+
+        Text that is no pair leaves every scene, the menu and the picture as they were
+        (the entry row stays open to correct it) and says why.
+        """
         try:
             pair = (parse_matrix(self.custom_m0.value, "M0"),
                     parse_matrix(self.custom_m1.value, "M1"))  # fmt: skip
         except ValueError as err:
+            self._editing = True
+            self._refresh()  # the menu back to the preset the picture shows
             self._say(f"{err} The scenes keep the last good matrices.")
             return False
         if not self.apply(pair=pair):
+            self._editing = True
+            self._refresh()
             return False
+        self._editing = False
         if not self.model.slide.pair:
             scenes = ", ".join(str(s.number) for s in self.model.slides if s.pair)
             self._say(f"Your pair is shown in scenes {scenes}.")
@@ -316,10 +327,10 @@ class Deck(App):
 
     def _on_preset(self, name):
         if name == CUSTOM:
-            self.custom.layout.display = "flex"
             self.show_custom()
-        elif name is not None:
-            self.apply(preset=name)
+        elif name is not None and self.apply(preset=name):
+            self._editing = False
+            self._refresh()
 
     # -- the page of the scene shown
     def sweep_frames(self, frames=41):

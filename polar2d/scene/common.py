@@ -138,12 +138,13 @@ def shape_reference(shape, M):
 def factor_items(shape, M, U, k, name, style):
     """The shape three ways: itself (grey), under ``M`` (filled) and under the orthogonal
     factor ``U`` (outlined); the first and the last at ``k`` times their size, and then a
-    note says so (``name`` is U's image: ``"R F"``)."""
+    note says so (``name`` is U's image: ``"R F"``). ``U=None`` leaves the outline out."""
     items = shape_items(shape, k * np.eye(2), ROLE["ref"], style.lw_ref, fill_alpha=0.15)
     items += shape_items(shape, M, ROLE["M"], style.lw, fill_alpha=0.35)
-    items += shape_items(shape, k * U, ROLE["rot"], style.lw)
+    if U is not None:
+        items += shape_items(shape, k * U, ROLE["rot"], style.lw)
     if k != 1.0:
-        items.append(rescaled_note(f"F, {name}", k, style))
+        items.append(rescaled_note("F" if U is None else f"F, {name}", k, style))
     return items
 
 
@@ -314,6 +315,13 @@ class BlendScene(SceneModel):
             det_S_t=float(det2(S_t)),
             collapsed=collapse_kind(M_lerp),
         )
+
+    def blend_at(self, t):
+        """The numbers of both blends at ``t`` (``det_lerp``, ``det_polar``, ``T_t``,
+        ``S_t``, ``collapsed`` ...), computed as the readouts compute them at the scene's
+        own ``t``, without moving it (the deck's answers state them)."""
+        E0, E1 = (getattr(self, n) for n in self.END_NAMES)
+        return self._compute_t(vars(self), E0, E1, min(max(float(t), 0.0), 1.0))
 
     def set_ends(self, E0=None, E1=None):
         n0, n1 = self.END_NAMES

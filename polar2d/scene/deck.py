@@ -34,6 +34,8 @@ CAPTION = (0, 0, DECK_SIZE[0], 128)
 PANEL_TOP = 190
 #: the preset name of a pair of the lecturer's own (the deck's entry row)
 CUSTOM = "custom…"
+#: how many characters of the caption's second line fit the strip at the readout size
+_LINE_CHARS = 76
 
 
 def deck_scene():
@@ -85,17 +87,31 @@ class Question:
 
     Parameters
     ----------
-    ask, answer : str
-        What the caption says before and after the reveal (one line each).
+    ask, answer : str or callable
+        What the caption says before and after the reveal (one line each); a callable
+        ``f(slide)`` writes it from what the slide shows now, so that every number in
+        it is one of the slide's own (a preset's, or a pair of the lecturer's own).
     before : dict
         State changes made when the question is asked (what is hidden, a preset, t).
     reveal : dict
-        State changes that answer it (PageDown): ``{"show_lerp": True}``.
+        State changes that answer it (PageDown): ``{"show_lerp": True}``. A value may be
+        a callable ``f(model)``, read off the model once the other changes are made
+        (``{"t": where the area vanishes}``).
+    general : bool
+        The question is about any pair the slide shows: while the slide shows the
+        lecturer's own pair (:data:`CUSTOM`), asking it keeps that pair instead of
+        switching to the preset in ``before``.
     """
 
-    def __init__(self, ask, answer, before=None, reveal=None):
-        self.ask, self.answer = str(ask), str(answer)
+    def __init__(self, ask, answer, before=None, reveal=None, general=False):
+        self.ask, self.answer = ask, answer
         self.before, self.reveal = dict(before or {}), dict(reveal or {})
+        self.general = bool(general)
+
+    def says(self, slide, shown):
+        """The caption's line for ``slide`` as it is now: the answer if ``shown``."""
+        text = self.answer if shown else self.ask
+        return str(text(slide) if callable(text) else text)
 
 
 class Slide:
@@ -182,6 +198,8 @@ class Slide:
             else:
                 moves = {**q.before, **(q.reveal if shown else {})}
             asked = moves.pop("preset", None)  # the step's preset, unless one is given
+            if q.general and self.preset == CUSTOM:
+                asked = None  # a question about any pair keeps the lecturer's own
             preset = asked if preset is None else preset
             changes.update(moves)
         if preset is not None:
@@ -191,20 +209,27 @@ class Slide:
         return preset, changes
 
     def update(self, preset=None, step=None, **changes):
-        """Pick a preset, go to a step, or change the model; all or nothing."""
+        """Pick a preset, go to a step, or change the model; all or nothing.
+
+        The changes that are callables (a reveal's ``{"t": f}``) are read off the model
+        once the others are made. The caption is written from the model as it is then.
+        """
         preset, moves = self.changes_of(preset, step)
         moves.update({k: v for k, v in changes.items() if v is not None})
-        before = self.model.state()
+        later = {k: moves.pop(k) for k in [k for k, v in moves.items() if callable(v)]}
+        before = self.model.state(), self.step, self.preset
         self.model.update(**moves)
         try:
-            new_step = self.step if step is None else int(step)
-            new_preset = self.preset if preset is None else preset
-            items = self._caption(new_step)
+            if later:
+                self.model.update(**{k: f(self.model) for k, f in later.items()})
+            self.step = self.step if step is None else int(step)
+            self.preset = self.preset if preset is None else preset
+            items = self._caption(self.step)
             texts = [(panel, fill(self.model)) for panel, fill in self.texts]
         except Exception:
-            self.model.update(**before)
+            self.model.update(**before[0])
+            self.step, self.preset = before[1:]
             raise
-        self.step, self.preset = new_step, new_preset
         self.caption.live[:] = items
         for panel, its in texts:
             panel.live[:] = its
@@ -221,18 +246,27 @@ class Slide:
             self.presets = presets
             raise
 
+    def says(self, step=None):
+        """The caption's question or answer at ``step`` (default: the step shown), written
+        from the slide as it is now."""
+        q, shown = self.steps[self.step if step is None else step]
+        return q.says(self, shown)
+
     def _caption(self, step):
         st, (_, _, w, _) = DECK, CAPTION
         q, shown = self.steps[step]
-        line = f"✓ {q.answer}" if shown else f"? {q.ask}"
+        line = ("✓ " if shown else "? ") + q.says(self, shown)
         color = ROLE["good"] if shown else ROLE["text"]
+        # a long line (a pair of the lecturer's own) a little smaller, to fit the strip;
+        # never below 3.5 % of the picture's height
+        size = max(min(st.readout, st.readout * _LINE_CHARS / max(len(line), 1)), 35)
         where = f"{self.number} / {self.count}"
         return [
             Text(28, 14, self.name, ROLE["text"], 44, va="top", bold=True),
             Text(w - 28, 14, where, ROLE["ink"], 44, ha="right", va="top", bold=True),
             Text(w - 170, 14, f"step {step + 1}/{len(self.steps)}", ROLE["muted"], 36,
                  ha="right", va="top"),
-            Text(28, 72, line, color, st.readout, va="top", bold=shown),
+            Text(28, 72, line, color, size, va="top", bold=shown),
         ]  # fmt: skip
 
 

@@ -207,7 +207,7 @@ class InterpScene(BlendScene):
         keys = polar_keys(M0, M1)  # both ends factored once: every t reads the parts
         lerps, polars = lerp(M0, M1, _TS), keys.matrix(_TS)
         ext = max(shape_extent(self.shape, A) for A in (*lerps[::10], *polars[::10]))
-        d = np.concatenate([det2(lerps), det2(polars)])
+        d_lerp, d_polar = det2(lerps), det2(polars)
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, keys.S1)]))
         return dict(
             keys=keys,
@@ -217,7 +217,10 @@ class InterpScene(BlendScene):
             _polar=polars,
             bulge=polar_bulge(_TS, det2(polars)),
             _want_half=nice_limit(ext),
-            _want_det=(float(d.min()), float(d.max())),
+            _want_det={
+                "lerp": (float(d_lerp.min()), float(d_lerp.max())),
+                "polar": (float(d_polar.min()), float(d_polar.max())),
+            },
             _want_shalf=nice_limit(float(ev.max()), minimum=1.1),
         )
 
@@ -230,17 +233,37 @@ class InterpScene(BlendScene):
             for p in (self.p_lerp, self.p_polar):
                 if p is not None:
                     p.square(half, step=tick_step(half))
+        self._fit_det()
+        if self.p_stretch is not None and self._want_shalf != self._shalf:
+            self._shalf = self._want_shalf
+            self.p_stretch.square(self._shalf)
+
+    def det_range(self):
+        """``(lo, hi)`` that the area axis covers: the ends and the curves shown, rounded
+        (:func:`det_limits`). While a curve is hidden the axis also reaches 0, so that
+        its limits say nothing of the hidden curve (a question before its reveal)."""
+        lows, highs = [self.det_M0, self.det_M1], [self.det_M0, self.det_M1]
+        for on, key in ((self.show_lerp, "lerp"), (self.show_polar, "polar")):
+            if on:
+                lows.append(self._want_det[key][0])
+                highs.append(self._want_det[key][1])
+            else:
+                lows.append(0.0)
+                highs.append(0.0)
+        return det_limits(min(lows), max(highs))
+
+    def _fit_det(self):
+        """The area axis for the curves shown (the flags may have changed)."""
+        if self.p_det is None or (self.hold_limits and self._dlim is not None):
+            return
         # the curves' own range (lesson 3's bulges show), rounded: a drag rarely moves it
-        lo, hi = det_limits(*self._want_det)
+        lo, hi = self.det_range()
         dlim = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
-        if dlim != self._dlim and self.p_det is not None:
+        if dlim != self._dlim:
             self._dlim = dlim
             self.p_det.ylim = dlim
             self.p_det.yticks = ticks(dlim, tick_step(0.5 * (hi - lo)))
             self.p_det.zero_line = lo < 0 < hi or lo == 0.0
-        if self.p_stretch is not None and self._want_shalf != self._shalf:
-            self._shalf = self._want_shalf
-            self.p_stretch.square(self._shalf)
 
     # -- items
     def _ends_and_ghosts(self, panel, frames, color):
@@ -255,6 +278,7 @@ class InterpScene(BlendScene):
         if b is not None:
             self._polar_items(b)
         if d is not None:
+            self._fit_det()  # a flag may have shown or hidden a curve
             d.live[:] = [Path([[self.t, d.ylim[0]], [self.t, d.ylim[1]]], ROLE["ref"], 0.5 * lw)]
             shown = (
                 (self.show_lerp, self._lerp, self.det_lerp, ROLE["lerp"]),

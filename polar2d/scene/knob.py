@@ -207,8 +207,10 @@ class KnobScene(SceneModel):
         if half != self._half and not (self.hold_limits and self._half):
             self._half = half
             self.p_shape.square(half, step=tick_step(half))
-        if self.p_circ is not None and self._want_circ != self._circ:
-            self._circ = self._want_circ
+        # sized for v only while v is drawn: a hidden v's length is not given away
+        want = self._want_circ if self.show_vector else 1.35
+        if self.p_circ is not None and want != self._circ:
+            self._circ = want
             self.p_circ.square(self._circ, step=1.0 if self._circ < 2.5 else tick_step(self._circ))
         if self.p_res is not None and top != self._top and not (self.hold_limits and self._top):
             self._top = top

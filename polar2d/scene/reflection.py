@@ -71,7 +71,8 @@ class ReflectionScene(SceneModel):
         1, or the power of ten that F, R F and Q F are drawn at where M F is more than
         100 times larger or smaller than the F (the panels say so).
     show_factors : bool
-        Show the eigenvalues of S and P (False: "?", until the hall has answered).
+        Show the eigenvalues of S and P and what Q is (False: "?", no mirror line, no
+        Q F, a title that does not say "reflection": until the hall has answered).
 
     A layout without ``S`` or ``P`` leaves that panel out; ``short=True`` in it writes
     two short lines per form instead of five (the deck). ``scene`` adds the panels to
@@ -157,8 +158,10 @@ class ReflectionScene(SceneModel):
     def _build_live(self):
         st, k = self.style, self.ref_scale
         self.p_rot.live[:] = factor_items(self.shape, self.M, self.R, k, "R F", st)
-        self.p_refl.live[:] = factor_items(self.shape, self.M, self.Q, k, "Q F", st)
-        if self.mirror_deg is not None:
+        show = self.show_factors  # what Q is, is an answer: hidden, the F and M F only
+        Q = self.Q if show else None
+        self.p_refl.live[:] = factor_items(self.shape, self.M, Q, k, "Q F", st)
+        if self.mirror_deg is not None and show:
             a = np.radians(self.mirror_deg)
             u = 2 * self._half * np.array([np.cos(a), np.sin(a)])
             self.p_refl.live.insert(
@@ -175,7 +178,7 @@ class ReflectionScene(SceneModel):
             self._short_rows(flip)
         else:
             self._long_rows(flip)
-        title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
+        title = "M = Q P, Q a reflection" if flip and show else "M = Q P, Q orthogonal"
         if title != self.p_refl.title:
             self.p_refl.title = title
 
@@ -186,9 +189,9 @@ class ReflectionScene(SceneModel):
             (f"det R = {fmt(self.det_R, 0)}, a rotation", ROLE["rot"], True),
             (f"S: λ = {_pair(self.eig_S, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
-        what = "a mirror" if self.det_Q < 0 else "a rotation"
+        what = ("a mirror" if self.det_Q < 0 else "a rotation") if show else "?"
         refl_rows = [
-            (f"det Q = {fmt(self.det_Q, 0)}, {what}", ROLE["rot"], True),
+            (f"det Q = {fmt(self.det_Q, 0) if show else '?'}, {what}", ROLE["rot"], True),
             (f"P: λ = {_pair(self.eig_P, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
         self._rows(self.p_S or self.p_rot, self.layout["rot_text"], rot_rows)

@@ -3,12 +3,17 @@
 See :mod:`polar2d.scene.slides` (the first four, and :func:`build_slides`).
 """
 
+import re
+
 import numpy as np
 
+from ..knob import knob_angle
+from ..polar import polar
 from ..presets import PRESETS, PRESETS_3D, TRS_PRESETS
 from ..style import DECK, ROLE
-from .common import matrix_text
+from .common import matrix_text, wrap_degrees
 from .deck import PANEL_TOP, Question, Slide, deck_scene, slide_layout, text_panel, text_rows
+from .deck_text import blend_zeros, num
 from .interp import InterpScene
 from .jump import JumpScene
 from .reflection import ReflectionScene
@@ -69,20 +74,52 @@ def jump():
     }
     questions = [
         Question(
-            "m11 goes from 0.999 to 1.001: what happens to θ*?",
-            "It jumps from 180° to 0°: v = (m11 − 1, 0) passes through 0.",
+            lambda s: f"{_entry(s)} goes from {num(0.999)} to {num(1.001)}: what happens to θ*?",
+            lambda s: _what_jumps(s, 0.999, 1.001),
             before={"preset": "m11 across 1"},
             reveal={"x": 1.001},
         ),
         Question(
-            "m22 crosses 0: which form jumps now?",
-            "θ* stays at 0°; the classical Q jumps from a mirror to I.",
+            lambda s: (
+                f"{_entry(s)} goes from {num(-0.001)} to {num(0.001)}: which form jumps now?"
+            ),
+            lambda s: _what_jumps(s, -0.001, 0.001),
             before={"preset": "m22 across 0"},
             reveal={"x": 0.001},
         ),
     ]
     return Slide("Where the factors jump", model, questions, presets, {"entry"}, ("x", 0.99, 1.01),
                  texts=[panel])  # fmt: skip
+
+
+def _entry(slide):
+    """The entry that slides in the family shown (``m11``)."""
+    return re.search(r"m\d\d", slide.model.family).group(0)
+
+
+def _q_is(Q):
+    if np.linalg.det(Q) < 0:
+        return "a mirror"
+    return "I" if np.allclose(Q, np.eye(2), atol=1e-9) else "a rotation"
+
+
+def _what_jumps(slide, x0, x1):
+    """What jumps between the entry at ``x0`` and at ``x1``, in the family shown: the
+    knob's theta* (the rotation form) or the classical form's Q."""
+    make = JUMP_FAMILIES[slide.model.family]
+    M0, M1 = make(x0), make(x1)
+    a, b = (float(np.degrees(knob_angle(M))) for M in (M0, M1))
+    Q0, Q1 = (polar(M, allow_reflection=True)[0] for M in (M0, M1))
+    d0, d1 = (num(np.linalg.det(Q), 0) for Q in (Q0, Q1))
+    if abs(wrap_degrees(b - a)) > 1.0:
+        turn = f"θ* jumps from {num(a, 1)}° to {num(b, 1)}°"
+    else:
+        turn = f"θ* stays at {num(b, 1)}°"
+    if d0 != d1:
+        q = f"Q jumps from {_q_is(Q0)} (det {d0}) to {_q_is(Q1)} (det {d1})"
+    else:
+        q = f"Q stays {_q_is(Q1)} (det {d1})"
+    return f"{turn}; {q}."
 
 
 def _jump_numbers(e, p):
@@ -115,25 +152,40 @@ def trs():
     questions = [
         Question(
             "Where is the F at t = ½, and how big?",
-            "Both at T = (1, 0); the naive F has area 0.5, the pipeline's 1.",
+            _where_and_how_big,
             before={"preset": "rotation 90° + translation", "show_readoff": False, "t": 0.0},
             reveal={"t": 0.5},
         ),
         Question(
             "Can we read R and the scales off the columns of A1?",
-            "For a true T·R·S, yes: its columns are perpendicular.",
+            _read_off,
             before={"preset": "true TRS", "show_readoff": False, "t": 0.0},
             reveal={"show_readoff": True},
         ),
         Question(
-            "And for the shear?",
-            "No: its columns are 45° apart. Normalised, they are no rotation.",
+            lambda s: "And for the shear?" if s.preset.startswith("shear") else "And this A1?",
+            _read_off,
             before={"preset": "shear + translation", "show_readoff": False, "t": 0.0},
             reveal={"show_readoff": True},
         ),
     ]
     return Slide("T·R·S against the naive blend", model, questions, presets, {"t"},
                  ("t", 0.0, 1.0))  # fmt: skip
+
+
+def _where_and_how_big(slide):
+    half = slide.model.blend_at(0.5)
+    T = ", ".join(num(v, 2) for v in half["T_t"])
+    a, p = num(half["det_lerp"]), num(half["det_polar"])
+    return f"Both at T = ({T}); the naive F has area {a}, the pipeline's {p}."
+
+
+def _read_off(slide):
+    m = slide.model
+    apart = f"A1's columns are {num(m.columns_deg, 1)}° apart"
+    if m.trs_is_rotation:
+        return f"Yes: {apart}; their lengths are the scales."
+    return f"No: {apart}. Normalised, they are no rotation."
 
 
 class MirrorScene:
@@ -182,19 +234,38 @@ def mirror():
     questions = [
         Question(
             "R is a rotation, det R = 1. Where does the mirror go?",
-            "Into S: one negative eigenvalue. In M = Q P, Q mirrors.",
+            _where_the_mirror_goes,
             before={"preset": "reflection", "show_factors": False, **hidden},
             reveal={"show_factors": True},
         ),
         Question(
             "Blend I into this M: can the F keep its size all the way?",
-            "No: det goes from 1 to −0.96, through 0 (t = 0.461 naive, 0.556 polar).",
+            _through_zero,
             before={"preset": "reflection", "show_factors": True, **hidden},
             reveal={"show_lerp": True, "show_polar": True},
         ),
     ]
     return Slide("det < 0: M = R S against M = Q P", model, questions, presets, {"t"},
                  ("t", 0.0, 1.0))  # fmt: skip
+
+
+def _where_the_mirror_goes(slide):
+    f = slide.model.forms
+    if f.det_M > 0:
+        return f"There is none: det M = {num(f.det_M)} is positive, and Q = R."
+    s1, s2 = (num(v) for v in f.eig_S)
+    return f"Into S (eigenvalues {s1}, {s2}). In M = Q P, Q mirrors: det Q = {num(f.det_Q, 0)}."
+
+
+def _through_zero(slide):
+    a = slide.model.area
+    ends = f"{num(a.det_M0)} to {num(a.det_M1)}"
+    zeros = [blend_zeros(*(a.blend_at(t)[key] for t in (0.0, 0.5, 1.0)))
+             for key in ("det_lerp", "det_polar")]  # fmt: skip
+    if not all(zeros):
+        return f"Its area goes from {ends} and never vanishes."
+    naive, pol = (num(z[0]) for z in zeros)
+    return f"No: det goes from {ends}, through 0 (t = {naive} naive, {pol} polar)."
 
 
 def solid():
@@ -221,17 +292,44 @@ def solid():
                           layout=layout, scene=deck_scene())  # fmt: skip
     questions = [
         Question(
-            "Halfway from I to a 120° turn: what volume has the naive F?",
-            "0.25 = cos²(60°): along the axis nothing shrinks. Polar keeps 1.",
+            lambda s: f"Halfway from I to {_turn_name(s.model)}: what volume has the naive F?",
+            _halfway_volume,
             before={"preset": "120° about a tilted axis", "t": 0.0},
             reveal={"t": 0.5},
         ),
         Question(
-            "And halfway through a half turn?",
-            "0: the naive F is a stick on the axis. Slerp keeps it whole.",
+            lambda s: f"And halfway through {_turn_name(s.model)}?",
+            _halfway_volume,
             before={"preset": "180° about the vertical axis", "t": 0.0},
             reveal={"t": 0.5},
         ),
     ]
     return Slide("3D: slerp and S against the naive 3×3 blend", model, questions, presets,
                  {"t", "orbit"}, ("t", 0.0, 1.0))  # fmt: skip
+
+
+def _turn_angle(m):
+    """The angle (degrees) of the turn from M0 to M1 (3x3), or None if it is no turn."""
+    R = m.M1 @ m.M0.T
+    if not np.allclose(R.T @ R, np.eye(3), atol=1e-9) or np.linalg.det(R) < 0:
+        return None
+    return float(np.degrees(np.arccos(np.clip(0.5 * (np.trace(R) - 1.0), -1.0, 1.0))))
+
+
+def _turn_name(m):
+    phi = _turn_angle(m)
+    if phi is None:
+        return "M1"
+    return {180.0: "a half turn", 90.0: "a quarter turn"}.get(
+        round(phi, 9), f"a {num(phi, 1)}° turn"
+    )
+
+
+def _halfway_volume(slide):
+    m = slide.model
+    naive, kept = (num(d) for d in m.dets_at(0.5))
+    phi = _turn_angle(m)
+    if phi is None:
+        return f"{naive}; the polar F keeps {kept}."
+    half = num(phi / 2, 1)
+    return f"{naive} = cos²({half}°): only the axis keeps its length. The polar F keeps {kept}."

@@ -219,7 +219,7 @@ class Interp3DScene:
             self.elevation if elevation is None else elevation,
         )
         view = view_rotation(az, el)
-        M_lerp, M_polar = p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
+        M_lerp, M_polar = _blends(M0, M1, t)
         ends = self.M0 is None or not (
             np.array_equal(M0, self.M0)
             and np.array_equal(M1, self.M1)
@@ -239,6 +239,11 @@ class Interp3DScene:
             self._static()
         self._live(lerp_faces, polar_faces)
         return self
+
+    def dets_at(self, t):
+        """``(det_lerp, det_polar)`` at ``t``, as the picture computes them at its own t
+        (:func:`solid_faces`), without moving it (the deck's answers state them)."""
+        return tuple(float(np.linalg.det(M)) for M in _blends(self.M0, self.M1, float(t)))
 
     def _outlines(self):
         """The dashed outlines of the F at both ends, as the camera sees them."""
@@ -320,6 +325,11 @@ class Interp3DScene:
             # with "orbit" the outlines lie under the faces, the axis over them
             under, over = (self._outlines(), self._axis()) if L["orbit"] else ([], [])
             panel.live[:] = [*under, *faces, *over, label]
+
+
+def _blends(M0, M1, t):
+    """The naive and the polar blend of two 3x3 key frames at ``t``."""
+    return p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
 
 
 def _as_matrix3(M):
