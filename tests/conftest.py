@@ -24,3 +24,15 @@ def fail_once(monkeypatch, module, name, message="flaky"):
 
     monkeypatch.setattr(module, name, flaky)
     return calls
+
+
+@pytest.fixture
+def quick_backgrounds(monkeypatch):
+    """The canvas's static layers as one small PNG, for tests that check a scene's items
+    (matplotlib painting every axis of every step would take most of their time)."""
+    from polar2d.paint import mpl
+    from polar2d.scene.core import Scene
+    from polar2d.style import DECK
+
+    png = mpl.background_png(Scene(64, 32, DECK), scale=1.0)
+    monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0: png)

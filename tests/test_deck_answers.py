@@ -28,14 +28,7 @@ PAIRS = [
 ]
 
 
-@pytest.fixture(autouse=True)
-def quick_backgrounds(monkeypatch):
-    """The static layers as one small PNG: what is checked here is the caption, and
-    matplotlib's painting of every axis for every step would take most of the time."""
-    from polar2d.paint import mpl
-
-    png = mpl.background_png(deck().model.black, scale=0.1)
-    monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0: png)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
 
 
 _NUMBER = re.compile(r"(?<![\w.·/^])([−-]?)(\d+(?:\.\d+)?(?:e[−-]?\d+)?|½)")

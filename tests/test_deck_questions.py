@@ -14,14 +14,7 @@ from polar2d.apps.deck import deck
 from polar2d.scene.core import Arrow, Dots, Path, Poly, Text
 from polar2d.style import ROLE
 
-
-@pytest.fixture(autouse=True)
-def quick_backgrounds(monkeypatch):
-    """The static layers as one small PNG (what is checked here are the scene's items)."""
-    from polar2d.paint import mpl
-
-    png = mpl.background_png(deck().model.black, scale=0.1)
-    monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0: png)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
 
 
 def texts(scene, caption=True):

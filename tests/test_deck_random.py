@@ -27,13 +27,7 @@ BAD = ["1, 2", "abc", "1, 1; 1, 1", "1e10, 0; 0, 1", "", "nan, 0; 0, 1"]
 MATRICES = ("M", "M0", "M1", "A0", "A1")
 
 
-@pytest.fixture(autouse=True)
-def quick_backgrounds(monkeypatch):
-    """The static layers as one small PNG: the picture is checked by its items."""
-    from polar2d.paint import mpl
-
-    png = mpl.background_png(deck().model.black, scale=0.1)
-    monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0: png)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
 
 
 def painted_by(d):
