@@ -261,6 +261,39 @@ def test_a_failed_pair_leaves_every_scene_as_it_was(monkeypatch):
             assert np.array_equal(now[k], state[k]), (s.name, k)
 
 
+def test_the_first_scene_paints_before_the_others_are_built():
+    """deck() builds scene 1 alone; a key, the menu or a pair builds the one it needs,
+    and every scene is what it would have been built first (its caption's k / N)."""
+    d = deck()
+    built = lambda: [d.model.slides.built(k) for k in range(8)]  # noqa: E731
+    assert built() == [True] + [False] * 7 and d.live.paints["live"] == 1
+    assert [label for label, _ in d.scene_menu.options][7].endswith("naive 3×3 blend")
+    d.hotkey_widget.press("End")
+    assert built()[7] and not any(built()[1:7])
+    assert "8 / 8" in [it.text for it in d.model.scene["deck_caption"].live]
+    d.scene_menu.value = 4
+    assert d.model.slide.name == SCENES[4] and built()[4]
+    d.custom_m1.value = "0, -2; 2, 0"  # a pair builds the pair scenes it goes to
+    assert built()[3] and d.model.slides[3].preset == CUSTOM
+    d.hotkey_widget.press("Home")
+    for _ in range(6):
+        d.hotkey_widget.press("PageDown")  # past scene 1's last step, into scene 2
+    assert (d.model.index, d.model.slide.step) == (1, 0) and built()[1]
+
+
+def test_a_voila_page_gets_the_widget_without_a_png(monkeypatch):
+    """Voila shows the widget: the deck paints no PNG for it (matplotlib would hold back
+    the first paint); elsewhere (nbconvert, GitHub) the bundle keeps its picture."""
+    d = deck()
+    view = "application/vnd.jupyter.widget-view+json"
+    bundle = d._repr_mimebundle_()
+    assert bundle["image/png"].startswith(b"\x89PNG") and view in bundle
+    monkeypatch.setenv("VOILA_KERNEL_ID", "b5f1")
+    bundle = d._repr_mimebundle_()
+    assert "image/png" not in bundle and view in bundle
+    assert bundle["text/plain"].startswith("Lecture deck, scene 1/8")
+
+
 def test_switching_back_paints_no_picture_again():
     d = deck()
     for k in range(len(d.model.slides)):

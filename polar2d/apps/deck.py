@@ -17,6 +17,8 @@ that blends a 2x2 pair. The canvas measures itself in the browser and paints one
 canvas pixel per device pixel, crisp from 720p to 4K and at device scale 2.
 """
 
+import os
+
 import ipywidgets as W
 import numpy as np
 
@@ -24,7 +26,7 @@ from ..controls import theta_slider
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
 from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
-from ..scene.slides import build_slides
+from ..scene.slides import deck_slides
 from .base import App
 from .canvas_size import CanvasSize
 from .lecture import _text, parse_matrix
@@ -97,8 +99,8 @@ class Deck(App):
         if M1 is not None:
             pair = (np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0"),
                     parse_matrix(_text(M1), "M1"))  # fmt: skip
-        self.model = DeckModel(build_slides(*(pair or ())))
-        names = [(f"{s.number} · {s.name}", k) for k, s in enumerate(self.model.slides)]
+        self.model = DeckModel(deck_slides(*(pair or ())))  # only the first built now
+        names = [(f"{k + 1} · {name}", k) for k, name in enumerate(self.model.slides.names)]
         self.scene_menu = W.Dropdown(options=names, value=0, layout=W.Layout(width="22em"))
         self.scene_menu.add_class("p2-scene")
         self.preset = W.Dropdown(layout=W.Layout(width="14em"))
@@ -177,6 +179,16 @@ class Deck(App):
             what += f", θ = {np.degrees(state['theta']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
+    def _repr_mimebundle_(self, **kwargs):
+        """The widget and a line of text; beside them a PNG, except in a page that Voila
+        serves: there the widget is what shows, and painting a PNG no one sees (a whole
+        picture in matplotlib) would only hold back the deck's first paint."""
+        if _served_by_voila():
+            bundle = W.VBox._repr_mimebundle_(self, **kwargs)
+            bundle["text/plain"] = self.describe()
+            return bundle
+        return super()._repr_mimebundle_(**kwargs)
+
     # -- the picture: the scene shown now
     def repaint(self):
         self.live.scene = self.model.scene
@@ -190,19 +202,22 @@ class Deck(App):
             self._prefetched = self.live.prefetch(self._pictures())
 
     def _pictures(self):
-        """Jobs for :meth:`LiveCanvas.prefetch`: each scene at each of its steps and
-        presets, from the scene shown on; each puts its scene back as it was."""
-        n, here = len(self.model.slides), self.model.index
-        order = [self.model.slides[(here + k) % n] for k in range(n)]
+        """Jobs for :meth:`LiveCanvas.prefetch`, made as it asks for them: each scene at
+        each of its steps and presets, from the scene shown on; each puts its scene back
+        as it was. A scene not built yet is built by its first job, in a turn of its own."""
+        slides = self.model.slides
+        n, here = len(slides), self.model.index
+        order = [(here + k) % n for k in range(n)]
         # first each scene as it is now, decoded (a switch to it copies pixels) ...
-        jobs = [lambda s=slide: self.live.keep(s.scene, decoded=True) for slide in order]
-        jobs.append(lambda: self.live.keep(self.model.black, decoded=True))
+        for k in order:
+            yield lambda k=k: self.live.keep(slides[k].scene, decoded=True)
+        yield lambda: self.live.keep(self.model.black, decoded=True)
         # ... then each at every step and preset (a PNG, decoded when it is shown)
-        for slide in order:
-            moves = [{"step": k} for k in range(len(slide.steps))]
+        for k in order:
+            slide = slides[k]
+            moves = [{"step": j} for j in range(len(slide.steps))]
             moves += [{"preset": p} for p in slide.presets]
-            jobs += [lambda s=slide, m=m: self._keep_picture(s, m) for m in moves]
-        return jobs
+            yield from (lambda s=slide, m=m: self._keep_picture(s, m) for m in moves)
 
     def _keep_picture(self, slide, change):
         before = slide.state()
@@ -321,7 +336,7 @@ class Deck(App):
             return False
         self._editing = False
         if not self.model.slide.pair:
-            scenes = ", ".join(str(s.number) for s in self.model.slides if s.pair)
+            scenes = ", ".join(str(k + 1) for k in self.model.slides.pairs)
             self._say(f"Your pair is shown in scenes {scenes}.")
         return True
 
@@ -343,6 +358,11 @@ class Deck(App):
             text = f"θ = {np.degrees(v):.1f}°" if key == "theta" else label[key].format(v)
             out.append((text, {key: float(v)}))
         return out
+
+
+def _served_by_voila():
+    """Whether this kernel runs a page for Voila (it names its kernel so)."""
+    return "VOILA_KERNEL_ID" in os.environ
 
 
 def deck(M0=None, M1=None, keys="auto"):

@@ -80,7 +80,7 @@ class LiveCanvas:
         self._images = OrderedDict()  # (scene id, static key, resolution) -> Image
         self._decoded = OrderedDict()  # the same keys -> Canvas with the picture drawn
         self._static_key = None
-        self._queue = []
+        self._queue = iter(())
         self.paints = {"static": 0, "live": 0}
         self.rendered = 0
         self.widget.on_client_ready(self._on_client_ready)
@@ -169,26 +169,29 @@ class LiveCanvas:
     def prefetch(self, jobs):
         """Paint static pictures ahead of time, one job per turn of the kernel's event
         loop (key presses are served in between). A job is a scene (:meth:`keep` it)
-        or a callable (it calls :meth:`keep` itself). Without a running event loop (a
-        script, a test) nothing happens: pictures are painted when they are shown.
+        or a callable (it calls :meth:`keep` itself); ``jobs`` may be an iterator, read
+        one job at a time as they run (so making a job may wait for its turn too). A new
+        call replaces the jobs not run yet. Without a running event loop (a script, a
+        test) nothing happens: pictures are painted when they are shown.
         """
         try:
             loop = asyncio.get_running_loop()
         except RuntimeError:
             return False
-        self._queue = list(jobs)
-        loop.call_later(0.05, self._prefetch_one, loop)
+        self._queue = iter(jobs)
+        loop.call_later(0.05, self._prefetch_one, loop, self._queue)
         return True
 
-    def _prefetch_one(self, loop):
-        if not self._queue:
+    def _prefetch_one(self, loop, queue):
+        if queue is not self._queue:  # replaced by a newer prefetch
             return
-        job = self._queue.pop(0)
+        job = next(queue, None)
+        if job is None:
+            return
         try:
             job() if callable(job) else self.keep(job)
         finally:
-            if self._queue:
-                loop.call_later(0.02, self._prefetch_one, loop)
+            loop.call_later(0.02, self._prefetch_one, loop, queue)
 
     # -- events
     def on_mouse(self, down=None, move=None, up=None):

@@ -15,8 +15,13 @@ A strip along the top of every slide (the panel ``deck_caption``) says the scene
 :class:`DeckModel` is the model of the deck app: the slides, which one is shown, and a
 black picture for a blank screen. Its state is the index of the slide shown and that
 slide's state, so an update that fails can be undone. The eight slides of the lecture
-are in :mod:`polar2d.scene.slides`.
+are in :mod:`polar2d.scene.slides`. The deck holds them as :class:`Slides`: each is
+built the first time it is shown (or painted ahead), so the first one paints without
+waiting for the other seven; the scene menu needs only their names
+(:class:`SlideSpec`).
 """
+
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -24,6 +29,7 @@ from ..style import DECK, ROLE
 from .core import Panel, Scene, Text
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
+__all__ += ["SlideSpec", "Slides"]
 __all__ += ["deck_scene", "slide_layout", "text_panel", "text_rows"]
 
 #: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
@@ -270,19 +276,77 @@ class Slide:
         ]  # fmt: skip
 
 
+class SlideSpec:
+    """A slide before it is built: its ``name`` (the scene menu lists it), whether it
+    takes the deck's 2x2 ``pair``, and ``build(name)`` (``build(name, pair)`` for a pair
+    slide) that makes the :class:`Slide`."""
+
+    def __init__(self, name, build, pair=False):
+        self.name, self.build, self.pair = str(name), build, bool(pair)
+
+
+class Slides(Sequence):
+    """The deck's slides in order, each built the first time it is asked for.
+
+    ``items`` are :class:`SlideSpec` (built on demand) or :class:`Slide` (built already);
+    ``pair`` is the lecturer's pair ``(M0, M1)`` that a pair slide starts on, or None.
+    A slide gets its place ("k / N") when it is built. ``names`` and ``pairs`` (the
+    0-based places of the pair slides) need no slide to be built.
+    """
+
+    def __init__(self, items, pair=None):
+        self.pair = pair
+        self._specs, self._slides = [], []
+        for it in items:
+            built = isinstance(it, Slide)
+            self._specs.append(SlideSpec(it.name, None, it.pair) if built else it)
+            self._slides.append(None)
+            if built:
+                self._place(len(self._slides) - 1, it)
+
+    def __len__(self):
+        return len(self._specs)
+
+    def __getitem__(self, k):
+        if isinstance(k, slice):
+            return [self[i] for i in range(len(self))[k]]
+        k = range(len(self))[k]  # a negative place counts from the end; IndexError past it
+        if self._slides[k] is None:
+            spec = self._specs[k]
+            args = (spec.name, self.pair) if spec.pair else (spec.name,)
+            self._place(k, spec.build(*args))
+        return self._slides[k]
+
+    def _place(self, k, slide):
+        slide.number, slide.count = k + 1, len(self._specs)
+        slide.update()  # the caption says where it is now
+        slide.start = slide.state()
+        self._slides[k] = slide
+
+    @property
+    def names(self):
+        return [spec.name for spec in self._specs]
+
+    @property
+    def pairs(self):
+        return [k for k, spec in enumerate(self._specs) if spec.pair]
+
+    def built(self, k):
+        """Whether slide ``k`` (0-based) is built yet."""
+        return self._slides[k] is not None
+
+
 class DeckModel:
     """The deck's model: the slides, the one shown, and a black screen.
 
     ``scene`` is the picture to paint now: the slide's, or the black one while
     ``blank``. The state is ``{"scene": index, "blank": ..., **slide.state()}``.
+    ``slides`` are :class:`Slides` (or a list of slides and specs, made into one): only
+    the slide shown is built at first.
     """
 
     def __init__(self, slides):
-        self.slides = list(slides)
-        for k, s in enumerate(self.slides, start=1):
-            s.number, s.count = k, len(self.slides)
-            s.update()  # the caption says where it is now
-            s.start = s.state()
+        self.slides = slides if isinstance(slides, Slides) else Slides(slides)
         self.index, self.blank = 0, False
         self.black = Scene(*DECK_SIZE, DECK, background="black")
 
@@ -308,10 +372,9 @@ class DeckModel:
         undo = []
         try:
             if pair is not None:
-                for s in self.slides:
-                    if s.pair:
-                        undo.append((s, s.state(), s.presets))
-                        s.set_pair(*pair)
+                for s in (self.slides[k] for k in self.slides.pairs):
+                    undo.append((s, s.state(), s.presets))
+                    s.set_pair(*pair)
             if changes:
                 self.slides[index].update(**changes)
         except Exception:

@@ -31,6 +31,8 @@ from .deck import (
     PANEL_TOP,
     Question,
     Slide,
+    Slides,
+    SlideSpec,
     deck_scene,
     slide_layout,
     text_panel,
@@ -41,7 +43,8 @@ from .interp import InterpScene
 from .knob import KnobScene
 from .slides_beyond import jump, mirror, solid, trs
 
-__all__ = ["build_slides", "LESSON2_M", "shrink", "knob", "vector", "polar_blend"]
+__all__ = ["build_slides", "deck_slides", "SPECS", "LESSON2_M", "shrink", "knob", "vector"]
+__all__ += ["polar_blend"]
 
 I2 = np.eye(2)
 #: lesson 2's matrix: theta* = atan2(1.5, 3) = 26.57 degrees
@@ -125,7 +128,7 @@ def _turn_answer(slide):
     return f"cos²(φ/2): lengths shrink by cos(φ/2). Here cos²({half}°) = {num(a)}."
 
 
-def shrink(pair=None):
+def shrink(name, pair=None):
     panels = {
         "lerp": (100, 640, 640, "naive lerp"),
         "polar": (840, 640, 640, "polar interpolation"),
@@ -160,7 +163,7 @@ def shrink(pair=None):
             reveal={"show_lerp": True, "t": 0.5},
         ),
     ]
-    return _pair_slide("The shrink", model, questions, presets, pair)
+    return _pair_slide(name, model, questions, presets, pair)
 
 
 def _naive_and_polar(slide):
@@ -192,7 +195,7 @@ def _bulge(slide):
     )
 
 
-def polar_blend(pair=None):
+def polar_blend(name, pair=None):
     panels = {
         "polar": (100, 640, 640, "polar: θₜ turns, Sₜ blends"),
         "det": (870, 540, 330, "area (det)"),
@@ -226,7 +229,7 @@ def polar_blend(pair=None):
             general=True,
         ),
     ]
-    return _pair_slide("Polar interpolation", model, questions, presets, pair)
+    return _pair_slide(name, model, questions, presets, pair)
 
 
 def _pair_slide(name, model, questions, presets, pair):
@@ -240,7 +243,7 @@ def _pair_slide(name, model, questions, presets, pair):
 
 
 # -- 2, 3 and 7: the knob ----------------------------------------------------------------
-def knob():
+def knob(name):
     scene = deck_scene()
     panels = {
         "shape": (100, 560, 560, "F under M and R(θ)"),
@@ -272,7 +275,7 @@ def knob():
             reveal={"show_answer": True, "theta": _theta_star},
         ),
     ]
-    return Slide("The knob", model, questions, presets, {"theta"}, ("theta", -np.pi, np.pi),
+    return Slide(name, model, questions, presets, {"theta"}, ("theta", -np.pi, np.pi),
                  texts=[panel])  # fmt: skip
 
 
@@ -315,7 +318,7 @@ def _knob_matrices(k, p):
         text_rows(p, [("S = R(θ*)ᵀM = ?", ROLE["star"], True)], y0=0.52 * p.rect[3])
 
 
-def vector():
+def vector(name):
     scene = deck_scene()
     panels = {
         "circle": (100, 620, 620, "v = (m11 + m22, m21 − m12)"),
@@ -340,7 +343,7 @@ def vector():
             reveal={"preset": "degenerate knob"},
         ),
     ]
-    return Slide("The normalised vector", model, questions, presets, {"theta"},
+    return Slide(name, model, questions, presets, {"theta"},
                  ("theta", -np.pi, np.pi), texts=[panel])  # fmt: skip
 
 
@@ -386,16 +389,31 @@ def _vector_numbers(k, p):
     text_rows(p, rows, y0)
 
 
+#: the eight slides in order: each is built when it is first shown (the names are the
+#: scene menu's before that)
+SPECS = (
+    SlideSpec("The shrink", shrink, pair=True),
+    SlideSpec("The knob", knob),
+    SlideSpec("The normalised vector", vector),
+    SlideSpec("Polar interpolation", polar_blend, pair=True),
+    SlideSpec("T·R·S against the naive blend", trs),
+    SlideSpec("det < 0: M = R S against M = Q P", mirror),
+    SlideSpec("Where the factors jump", jump),
+    SlideSpec("3D: slerp and S against the naive 3×3 blend", solid),
+)
+
+
+def _pair_of(M0, M1):
+    return None if M1 is None else (I2 if M0 is None else M0, M1)
+
+
+def deck_slides(M0=None, M1=None):
+    """The eight slides as :class:`~polar2d.scene.deck.Slides`, none built yet; ``M0, M1``
+    (2x2) start the pair slides on that pair."""
+    return Slides(SPECS, pair=_pair_of(M0, M1))
+
+
 def build_slides(M0=None, M1=None):
-    """The eight slides, in order; ``M0, M1`` (2x2) start the pair slides on that pair."""
-    pair = None if M1 is None else (I2 if M0 is None else M0, M1)
-    return [
-        shrink(pair),
-        knob(),
-        vector(),
-        polar_blend(pair),
-        trs(),
-        mirror(),
-        jump(),
-        solid(),
-    ]
+    """The eight slides, in order, all built now (see :func:`deck_slides`)."""
+    pair = _pair_of(M0, M1)
+    return [spec.build(spec.name, pair) if spec.pair else spec.build(spec.name) for spec in SPECS]

@@ -1,6 +1,6 @@
 """The last four slides of the lecture: T R S, det < 0, the jumps, 3D.
 
-See :mod:`polar2d.scene.slides` (the first four, and :func:`build_slides`).
+See :mod:`polar2d.scene.slides` (the first four, and :data:`SPECS`).
 """
 
 import re
@@ -57,7 +57,7 @@ JUMP_FAMILIES = {
 }
 
 
-def jump():
+def jump(name):
     scene = deck_scene()
     layout = slide_layout(
         {
@@ -88,7 +88,7 @@ def jump():
             reveal={"x": 0.001},
         ),
     ]
-    return Slide("Where the factors jump", model, questions, presets, {"entry"}, ("x", 0.99, 1.01),
+    return Slide(name, model, questions, presets, {"entry"}, ("x", 0.99, 1.01),
                  texts=[panel])  # fmt: skip
 
 
@@ -139,7 +139,7 @@ def _jump_numbers(e, p):
 
 
 # -- 5, 6 and 8 --------------------------------------------------------------------------
-def trs():
+def trs(name):
     layout = slide_layout(
         {"lerp": (100, 600, 600), "trs": (790, 600, 600)},
         parts=(1420, PANEL_TOP - 20, 490, 780),
@@ -169,7 +169,7 @@ def trs():
             reveal={"show_readoff": True},
         ),
     ]
-    return Slide("T·R·S against the naive blend", model, questions, presets, {"t"},
+    return Slide(name, model, questions, presets, {"t"},
                  ("t", 0.0, 1.0))  # fmt: skip
 
 
@@ -227,7 +227,7 @@ _MIRROR_AREA = slide_layout(
 )
 
 
-def mirror():
+def mirror(name):
     model = MirrorScene(PRESETS["reflection"], deck_scene())
     presets = {"reflection": {"M": PRESETS["reflection"]}}
     hidden = {"show_lerp": False, "show_polar": False, "t": 0.0}
@@ -245,7 +245,7 @@ def mirror():
             reveal={"show_lerp": True, "show_polar": True},
         ),
     ]
-    return Slide("det < 0: M = R S against M = Q P", model, questions, presets, {"t"},
+    return Slide(name, model, questions, presets, {"t"},
                  ("t", 0.0, 1.0))  # fmt: skip
 
 
@@ -268,7 +268,7 @@ def _through_zero(slide):
     return f"No: det goes from {ends}, through 0 (t = {naive} naive, {pol} polar)."
 
 
-def solid():
+def solid(name):
     layout = {
         **LAYOUT_3D,
         "size": (1920, 1000),
@@ -284,9 +284,9 @@ def solid():
         "orbit": True,
     }
     presets = {}
-    for name in ("120° about a tilted axis", "180° about the vertical axis"):
-        M0, M1, axis = PRESETS_3D[name]
-        presets[name] = {"M0": M0, "M1": M1, "axis": axis}
+    for key in ("120° about a tilted axis", "180° about the vertical axis"):
+        M0, M1, axis = PRESETS_3D[key]
+        presets[key] = {"M0": M0, "M1": M1, "axis": axis}
     first = presets["120° about a tilted axis"]
     model = Interp3DScene(first["M0"], first["M1"], 0.0, axis=first["axis"], style=DECK,
                           layout=layout, scene=deck_scene())  # fmt: skip
@@ -304,7 +304,7 @@ def solid():
             reveal={"t": 0.5},
         ),
     ]
-    return Slide("3D: slerp and S against the naive 3×3 blend", model, questions, presets,
+    return Slide(name, model, questions, presets,
                  {"t", "orbit"}, ("t", 0.0, 1.0))  # fmt: skip
 
 
