@@ -13,8 +13,11 @@ Up / Down turn theta (or the camera) · S snaps theta to theta* · R resets the 
 
 Each scene keeps its state (t, theta, preset, step) when you leave it. A pair of your
 own (``deck(M0=..., M1=...)``, or "custom…" in the preset menu) goes to every scene
-that blends a 2x2 pair. The canvas measures itself in the browser and paints one
-canvas pixel per device pixel, crisp from 720p to 4K and at device scale 2.
+that blends a 2x2 pair; the answers are written from the matrices on screen, so they
+are your pair's. The canvas measures itself in the browser and paints one canvas pixel
+per device pixel, crisp from 720p to 4K and at device scale 2. Only the first scene is
+built before the first paint; the others when they are first shown, or painted ahead
+once the browser has measured the canvas.
 """
 
 import os
@@ -72,7 +75,8 @@ class Deck(App):
     Attributes
     ----------
     model : polar2d.scene.deck.DeckModel
-        ``model.slides`` the eight scenes; ``model.slide`` the one shown.
+        ``model.slides`` the eight scenes (:class:`~polar2d.scene.deck.Slides`, each
+        built when first asked for); ``model.slide`` the one shown.
     scene_menu, preset : ipywidgets.Dropdown
         The scene (class ``p2-scene``) and its preset (class ``p2-preset``).
     t, play, theta : the t slider and its Play, the theta slider (classes ``p2-t``,
@@ -274,8 +278,9 @@ class Deck(App):
     def pick_preset(self, k):
         """A number key: preset ``k`` (0-based) of the scene shown."""
         names = list(self.model.slide.presets)
-        if k < len(names):
-            self.apply(preset=names[k])
+        if k < len(names) and self.apply(preset=names[k]):
+            self._editing = False  # a preset picked: the entry row closes
+            self._refresh()
 
     def play_pause(self):
         if "t" in self.model.slide.keys:
