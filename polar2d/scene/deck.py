@@ -265,7 +265,8 @@ class Slide:
         color = ROLE["good"] if shown else ROLE["text"]
         # a long line (a pair of the lecturer's own) a little smaller, to fit the strip;
         # never below 3.5 % of the picture's height
-        size = max(min(st.readout, st.readout * _LINE_CHARS / max(len(line), 1)), 35)
+        least = 0.035 * DECK_SIZE[1]
+        size = max(min(st.readout, st.readout * _LINE_CHARS / max(len(line), 1)), least)
         where = f"{self.number} / {self.count}"
         return [
             Text(28, 14, self.name, ROLE["text"], 44, va="top", bold=True),

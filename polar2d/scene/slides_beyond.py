@@ -66,27 +66,23 @@ def jump(name):
         }
     )
     families = list(JUMP_FAMILIES)
+    # each preset: a family, and the entry on one side of the jump, then on the other
+    across = {"m11 across 1": (families[0], 0.999, 1.001)}
+    across["m22 across 0"] = (families[1], -0.001, 0.001)
     model = EntryKnob(families[0], 0.999, layout, scene)
     panel = text_panel(scene, (1340, PANEL_TOP - 10, 560, 800), _jump_numbers)
-    presets = {
-        "m11 across 1": {"family": families[0], "x": 0.999},
-        "m22 across 0": {"family": families[1], "x": -0.001},
-    }
+    presets = {key: {"family": family, "x": x0} for key, (family, x0, _) in across.items()}
+    asks = {"m11 across 1": "what happens to θ*?", "m22 across 0": "which form jumps now?"}
     questions = [
         Question(
-            lambda s: f"{_entry(s)} goes from {num(0.999)} to {num(1.001)}: what happens to θ*?",
-            lambda s: _what_jumps(s, 0.999, 1.001),
-            before={"preset": "m11 across 1"},
-            reveal={"x": 1.001},
-        ),
-        Question(
-            lambda s: (
-                f"{_entry(s)} goes from {num(-0.001)} to {num(0.001)}: which form jumps now?"
+            lambda s, x0=x0, x1=x1, what=asks[key]: (
+                f"{_entry(s)} goes from {num(x0)} to {num(x1)}: {what}"
             ),
-            lambda s: _what_jumps(s, -0.001, 0.001),
-            before={"preset": "m22 across 0"},
-            reveal={"x": 0.001},
-        ),
+            lambda s, x0=x0, x1=x1: _what_jumps(s, x0, x1),
+            before={"preset": key},
+            reveal={"x": x1},
+        )
+        for key, (_, x0, x1) in across.items()
     ]
     return Slide(name, model, questions, presets, {"entry"}, ("x", 0.99, 1.01),
                  texts=[panel])  # fmt: skip
