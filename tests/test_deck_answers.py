@@ -226,13 +226,14 @@ def check_caption(d):
     return text
 
 
-def walk(d):
-    """Every step of every scene, and at each one every preset of the scene; yields."""
+def walk(d, presets=True):
+    """Every step of every scene, and (``presets``) at each one every preset of the
+    scene pressed in turn; yields after each."""
     for index, slide in enumerate(d.model.slides):
         for step in range(len(slide.steps)):
             assert d.apply(scene=index, step=step)
             yield
-            for k in range(len(slide.presets)):
+            for k in range(len(slide.presets) if presets else 0):
                 d.hotkey_widget.press(str(k + 1))
                 yield
             assert d.apply(scene=index, step=step)
@@ -254,10 +255,10 @@ def test_every_caption_states_the_numbers_of_the_presets_shown():
 def test_every_caption_states_the_numbers_of_a_pair_of_your_own(m0, m1):
     d = deck(M0=m0, M1=m1)
     shown = 0
-    for _ in walk(d):
+    for _ in walk(d, presets=(m0, m1) == PAIRS[0]):  # the presets once: custom is key 4
         check_caption(d)
         shown += d.model.slide.preset == "custom…"
-    assert shown >= 12  # the pair scenes' steps, with the pair on screen
+    assert shown >= 10  # the pair scenes' steps, with the pair on screen (not the 120° turn)
 
 
 def test_the_pair_of_the_report_gets_its_own_answer():
