@@ -21,7 +21,8 @@ waiting for the other seven; the scene menu needs only their names
 (:class:`SlideSpec`).
 """
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -152,19 +153,8 @@ class Slide:
         The state the slide started in (R goes back to it).
     """
 
-    def __init__(
-        self,
-        name,
-        model,
-        questions,
-        presets,
-        keys,
-        sweep,
-        pair=False,
-        texts=(),
-        entry_step=0.001,
-        preset=None,
-    ):
+    def __init__(self, name, model, questions, presets, keys, sweep, pair=False, texts=(),
+                 entry_step=0.001, preset=None):  # fmt: skip
         self.name, self.model = name, model
         self.scene = model.scene
         self.questions = list(questions)
@@ -173,7 +163,7 @@ class Slide:
         self.texts, self.entry_step = list(texts), float(entry_step)
         x, y, w, h = CAPTION  # in pixels from the strip's top left
         self.caption = self.scene.add("deck_caption", Panel(CAPTION, (0, w), (h, 0), frame=False))
-        self.number, self.count = 1, 1  # where the deck puts it (set by DeckModel)
+        self.number, self.count = 1, 1  # where the deck puts it (set by Slides)
         self.preset, self.step = preset or next(iter(self.presets)), 0
         self.update(preset=self.preset, step=0)
         self.start = self.state()
@@ -277,13 +267,15 @@ class Slide:
         ]  # fmt: skip
 
 
+@dataclass(frozen=True)
 class SlideSpec:
     """A slide before it is built: its ``name`` (the scene menu lists it), whether it
     takes the deck's 2x2 ``pair``, and ``build(name)`` (``build(name, pair)`` for a pair
     slide) that makes the :class:`Slide`."""
 
-    def __init__(self, name, build, pair=False):
-        self.name, self.build, self.pair = str(name), build, bool(pair)
+    name: str
+    build: Callable | None
+    pair: bool = False
 
 
 class Slides(Sequence):
@@ -309,8 +301,6 @@ class Slides(Sequence):
         return len(self._specs)
 
     def __getitem__(self, k):
-        if isinstance(k, slice):
-            return [self[i] for i in range(len(self))[k]]
         k = range(len(self))[k]  # a negative place counts from the end; IndexError past it
         if self._slides[k] is None:
             spec = self._specs[k]
