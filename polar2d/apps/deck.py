@@ -13,9 +13,14 @@ Up / Down turn theta (or the camera) · S snaps theta to theta* · R resets the 
 
 Each scene keeps its state (t, theta, preset, step) when you leave it. A pair of your
 own (``deck(M0=..., M1=...)``, or "custom…" in the preset menu) goes to every scene
-that blends a 2x2 pair. The canvas measures itself in the browser and paints one
-canvas pixel per device pixel, crisp from 720p to 4K and at device scale 2.
+that blends a 2x2 pair; the answers are written from the matrices on screen, so they
+are your pair's. The canvas measures itself in the browser and paints one canvas pixel
+per device pixel, crisp from 720p to 4K and at device scale 2. Only the first scene is
+built before the first paint; the others when they are first shown, or painted ahead
+once the browser has measured the canvas.
 """
+
+import os
 
 import ipywidgets as W
 import numpy as np
@@ -24,7 +29,7 @@ from ..controls import theta_slider
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
 from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
-from ..scene.slides import build_slides
+from ..scene.slides import deck_slides
 from .base import App
 from .canvas_size import CanvasSize
 from .lecture import _text, parse_matrix
@@ -70,7 +75,8 @@ class Deck(App):
     Attributes
     ----------
     model : polar2d.scene.deck.DeckModel
-        ``model.slides`` the eight scenes; ``model.slide`` the one shown.
+        ``model.slides`` the eight scenes (:class:`~polar2d.scene.deck.Slides`, each
+        built when first asked for); ``model.slide`` the one shown.
     scene_menu, preset : ipywidgets.Dropdown
         The scene (class ``p2-scene``) and its preset (class ``p2-preset``).
     t, play, theta : the t slider and its Play, the theta slider (classes ``p2-t``,
@@ -97,8 +103,8 @@ class Deck(App):
         if M1 is not None:
             pair = (np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0"),
                     parse_matrix(_text(M1), "M1"))  # fmt: skip
-        self.model = DeckModel(build_slides(*(pair or ())))
-        names = [(f"{s.number} · {s.name}", k) for k, s in enumerate(self.model.slides)]
+        self.model = DeckModel(deck_slides(*(pair or ())))  # only the first built now
+        names = [(f"{k + 1} · {name}", k) for k, name in enumerate(self.model.slides.names)]
         self.scene_menu = W.Dropdown(options=names, value=0, layout=W.Layout(width="22em"))
         self.scene_menu.add_class("p2-scene")
         self.preset = W.Dropdown(layout=W.Layout(width="14em"))
@@ -121,6 +127,7 @@ class Deck(App):
         self.custom.add_class("p2-custom")
         self.view_size = CanvasSize(selector=f"canvas.{self.canvas_class}")
         self._prefetched = False
+        self._editing = False  # the entry row stays open after a pair it refused
 
     def _keys(self):
         last = len(self.model.slides) - 1
@@ -176,6 +183,16 @@ class Deck(App):
             what += f", θ = {np.degrees(state['theta']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
+    def _repr_mimebundle_(self, **kwargs):
+        """The widget and a line of text; beside them a PNG, except in a page that Voila
+        serves: there the widget is what shows, and painting a PNG no one sees (a whole
+        picture in matplotlib) would only hold back the deck's first paint."""
+        if _served_by_voila():
+            bundle = W.VBox._repr_mimebundle_(self, **kwargs)
+            bundle["text/plain"] = self.describe()
+            return bundle
+        return super()._repr_mimebundle_(**kwargs)
+
     # -- the picture: the scene shown now
     def repaint(self):
         self.live.scene = self.model.scene
@@ -189,19 +206,22 @@ class Deck(App):
             self._prefetched = self.live.prefetch(self._pictures())
 
     def _pictures(self):
-        """Jobs for :meth:`LiveCanvas.prefetch`: each scene at each of its steps and
-        presets, from the scene shown on; each puts its scene back as it was."""
-        n, here = len(self.model.slides), self.model.index
-        order = [self.model.slides[(here + k) % n] for k in range(n)]
+        """Jobs for :meth:`LiveCanvas.prefetch`, made as it asks for them: each scene at
+        each of its steps and presets, from the scene shown on; each puts its scene back
+        as it was. A scene not built yet is built by its first job, in a turn of its own."""
+        slides = self.model.slides
+        n, here = len(slides), self.model.index
+        order = [(here + k) % n for k in range(n)]
         # first each scene as it is now, decoded (a switch to it copies pixels) ...
-        jobs = [lambda s=slide: self.live.keep(s.scene, decoded=True) for slide in order]
-        jobs.append(lambda: self.live.keep(self.model.black, decoded=True))
+        for k in order:
+            yield lambda k=k: self.live.keep(slides[k].scene, decoded=True)
+        yield lambda: self.live.keep(self.model.black, decoded=True)
         # ... then each at every step and preset (a PNG, decoded when it is shown)
-        for slide in order:
-            moves = [{"step": k} for k in range(len(slide.steps))]
+        for k in order:
+            slide = slides[k]
+            moves = [{"step": j} for j in range(len(slide.steps))]
             moves += [{"preset": p} for p in slide.presets]
-            jobs += [lambda s=slide, m=m: self._keep_picture(s, m) for m in moves]
-        return jobs
+            yield from (lambda s=slide, m=m: self._keep_picture(s, m) for m in moves)
 
     def _keep_picture(self, slide, change):
         before = slide.state()
@@ -229,7 +249,8 @@ class Deck(App):
         for widget, on in ((self.t, "t" in s.keys), (self.play, "t" in s.keys),
                            (self.theta, "theta" in s.keys)):  # fmt: skip
             widget.layout.display = None if on else "none"
-        self.custom.layout.display = "flex" if self.preset.value == CUSTOM else "none"
+        editing = self.preset.value == CUSTOM or (self._editing and s.pair)
+        self.custom.layout.display = "flex" if editing else "none"
         (self.add_class if self.model.blank else self.remove_class)("p2-blank")
 
     # -- the clicker
@@ -257,8 +278,9 @@ class Deck(App):
     def pick_preset(self, k):
         """A number key: preset ``k`` (0-based) of the scene shown."""
         names = list(self.model.slide.presets)
-        if k < len(names):
-            self.apply(preset=names[k])
+        if k < len(names) and self.apply(preset=names[k]):
+            self._editing = False  # a preset picked: the entry row closes
+            self._refresh()
 
     def play_pause(self):
         if "t" in self.model.slide.keys:
@@ -300,26 +322,35 @@ class Deck(App):
 
     # -- a pair of your own
     def show_custom(self):
-        """Carry the typed M0, M1 to every scene that blends a 2x2 pair."""
+        """Carry the typed M0, M1 to every scene that blends a 2x2 pair.
+
+        Text that is no pair leaves every scene, the menu and the picture as they were
+        (the entry row stays open to correct it) and says why.
+        """
         try:
             pair = (parse_matrix(self.custom_m0.value, "M0"),
                     parse_matrix(self.custom_m1.value, "M1"))  # fmt: skip
         except ValueError as err:
+            self._editing = True
+            self._refresh()  # the menu back to the preset the picture shows
             self._say(f"{err} The scenes keep the last good matrices.")
             return False
         if not self.apply(pair=pair):
+            self._editing = True
+            self._refresh()
             return False
+        self._editing = False
         if not self.model.slide.pair:
-            scenes = ", ".join(str(s.number) for s in self.model.slides if s.pair)
+            scenes = ", ".join(str(k + 1) for k in self.model.slides.pairs)
             self._say(f"Your pair is shown in scenes {scenes}.")
         return True
 
     def _on_preset(self, name):
         if name == CUSTOM:
-            self.custom.layout.display = "flex"
             self.show_custom()
-        elif name is not None:
-            self.apply(preset=name)
+        elif name is not None and self.apply(preset=name):
+            self._editing = False
+            self._refresh()
 
     # -- the page of the scene shown
     def sweep_frames(self, frames=41):
@@ -332,6 +363,11 @@ class Deck(App):
             text = f"θ = {np.degrees(v):.1f}°" if key == "theta" else label[key].format(v)
             out.append((text, {key: float(v)}))
         return out
+
+
+def _served_by_voila():
+    """Whether this kernel runs a page for Voila (it names its kernel so)."""
+    return "VOILA_KERNEL_ID" in os.environ
 
 
 def deck(M0=None, M1=None, keys="auto"):

@@ -15,8 +15,14 @@ A strip along the top of every slide (the panel ``deck_caption``) says the scene
 :class:`DeckModel` is the model of the deck app: the slides, which one is shown, and a
 black picture for a blank screen. Its state is the index of the slide shown and that
 slide's state, so an update that fails can be undone. The eight slides of the lecture
-are in :mod:`polar2d.scene.slides`.
+are in :mod:`polar2d.scene.slides`. The deck holds them as :class:`Slides`: each is
+built the first time it is shown (or painted ahead), so the first one paints without
+waiting for the other seven; the scene menu needs only their names
+(:class:`SlideSpec`).
 """
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -24,6 +30,7 @@ from ..style import DECK, ROLE
 from .core import Panel, Scene, Text
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
+__all__ += ["SlideSpec", "Slides"]
 __all__ += ["deck_scene", "slide_layout", "text_panel", "text_rows"]
 
 #: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
@@ -34,6 +41,8 @@ CAPTION = (0, 0, DECK_SIZE[0], 128)
 PANEL_TOP = 190
 #: the preset name of a pair of the lecturer's own (the deck's entry row)
 CUSTOM = "custom…"
+#: how many characters of the caption's second line fit the strip at the readout size
+_LINE_CHARS = 76
 
 
 def deck_scene():
@@ -85,17 +94,31 @@ class Question:
 
     Parameters
     ----------
-    ask, answer : str
-        What the caption says before and after the reveal (one line each).
+    ask, answer : str or callable
+        What the caption says before and after the reveal (one line each); a callable
+        ``f(slide)`` writes it from what the slide shows now, so that every number in
+        it is one of the slide's own (a preset's, or a pair of the lecturer's own).
     before : dict
         State changes made when the question is asked (what is hidden, a preset, t).
     reveal : dict
-        State changes that answer it (PageDown): ``{"show_lerp": True}``.
+        State changes that answer it (PageDown): ``{"show_lerp": True}``. A value may be
+        a callable ``f(model)``, read off the model once the other changes are made
+        (``{"t": where the area vanishes}``).
+    general : bool
+        The question is about any pair the slide shows: while the slide shows the
+        lecturer's own pair (:data:`CUSTOM`), asking it keeps that pair instead of
+        switching to the preset in ``before``.
     """
 
-    def __init__(self, ask, answer, before=None, reveal=None):
-        self.ask, self.answer = str(ask), str(answer)
+    def __init__(self, ask, answer, before=None, reveal=None, general=False):
+        self.ask, self.answer = ask, answer
         self.before, self.reveal = dict(before or {}), dict(reveal or {})
+        self.general = bool(general)
+
+    def says(self, slide, shown):
+        """The caption's line for ``slide`` as it is now: the answer if ``shown``."""
+        text = self.answer if shown else self.ask
+        return str(text(slide) if callable(text) else text)
 
 
 class Slide:
@@ -130,19 +153,8 @@ class Slide:
         The state the slide started in (R goes back to it).
     """
 
-    def __init__(
-        self,
-        name,
-        model,
-        questions,
-        presets,
-        keys,
-        sweep,
-        pair=False,
-        texts=(),
-        entry_step=0.001,
-        preset=None,
-    ):
+    def __init__(self, name, model, questions, presets, keys, sweep, pair=False, texts=(),
+                 entry_step=0.001, preset=None):  # fmt: skip
         self.name, self.model = name, model
         self.scene = model.scene
         self.questions = list(questions)
@@ -151,7 +163,7 @@ class Slide:
         self.texts, self.entry_step = list(texts), float(entry_step)
         x, y, w, h = CAPTION  # in pixels from the strip's top left
         self.caption = self.scene.add("deck_caption", Panel(CAPTION, (0, w), (h, 0), frame=False))
-        self.number, self.count = 1, 1  # where the deck puts it (set by DeckModel)
+        self.number, self.count = 1, 1  # where the deck puts it (set by Slides)
         self.preset, self.step = preset or next(iter(self.presets)), 0
         self.update(preset=self.preset, step=0)
         self.start = self.state()
@@ -182,6 +194,8 @@ class Slide:
             else:
                 moves = {**q.before, **(q.reveal if shown else {})}
             asked = moves.pop("preset", None)  # the step's preset, unless one is given
+            if q.general and self.preset == CUSTOM:
+                asked = None  # a question about any pair keeps the lecturer's own
             preset = asked if preset is None else preset
             changes.update(moves)
         if preset is not None:
@@ -191,20 +205,27 @@ class Slide:
         return preset, changes
 
     def update(self, preset=None, step=None, **changes):
-        """Pick a preset, go to a step, or change the model; all or nothing."""
+        """Pick a preset, go to a step, or change the model; all or nothing.
+
+        The changes that are callables (a reveal's ``{"t": f}``) are read off the model
+        once the others are made. The caption is written from the model as it is then.
+        """
         preset, moves = self.changes_of(preset, step)
         moves.update({k: v for k, v in changes.items() if v is not None})
-        before = self.model.state()
+        later = {k: moves.pop(k) for k in [k for k, v in moves.items() if callable(v)]}
+        before = self.model.state(), self.step, self.preset
         self.model.update(**moves)
         try:
-            new_step = self.step if step is None else int(step)
-            new_preset = self.preset if preset is None else preset
-            items = self._caption(new_step)
+            if later:
+                self.model.update(**{k: f(self.model) for k, f in later.items()})
+            self.step = self.step if step is None else int(step)
+            self.preset = self.preset if preset is None else preset
+            items = self._caption(self.step)
             texts = [(panel, fill(self.model)) for panel, fill in self.texts]
         except Exception:
-            self.model.update(**before)
+            self.model.update(**before[0])
+            self.step, self.preset = before[1:]
             raise
-        self.step, self.preset = new_step, new_preset
         self.caption.live[:] = items
         for panel, its in texts:
             panel.live[:] = its
@@ -221,19 +242,89 @@ class Slide:
             self.presets = presets
             raise
 
+    def says(self, step=None):
+        """The caption's question or answer at ``step`` (default: the step shown), written
+        from the slide as it is now."""
+        q, shown = self.steps[self.step if step is None else step]
+        return q.says(self, shown)
+
     def _caption(self, step):
         st, (_, _, w, _) = DECK, CAPTION
         q, shown = self.steps[step]
-        line = f"✓ {q.answer}" if shown else f"? {q.ask}"
+        line = ("✓ " if shown else "? ") + q.says(self, shown)
         color = ROLE["good"] if shown else ROLE["text"]
+        # a long line (a pair of the lecturer's own) a little smaller, to fit the strip;
+        # never below 3.5 % of the picture's height
+        least = 0.035 * DECK_SIZE[1]
+        size = max(min(st.readout, st.readout * _LINE_CHARS / max(len(line), 1)), least)
         where = f"{self.number} / {self.count}"
         return [
             Text(28, 14, self.name, ROLE["text"], 44, va="top", bold=True),
             Text(w - 28, 14, where, ROLE["ink"], 44, ha="right", va="top", bold=True),
             Text(w - 170, 14, f"step {step + 1}/{len(self.steps)}", ROLE["muted"], 36,
                  ha="right", va="top"),
-            Text(28, 72, line, color, st.readout, va="top", bold=shown),
+            Text(28, 72, line, color, size, va="top", bold=shown),
         ]  # fmt: skip
+
+
+@dataclass(frozen=True)
+class SlideSpec:
+    """A slide before it is built: its ``name`` (the scene menu lists it), whether it
+    takes the deck's 2x2 ``pair``, and ``build(name)`` (``build(name, pair)`` for a pair
+    slide) that makes the :class:`Slide`."""
+
+    name: str
+    build: Callable | None
+    pair: bool = False
+
+
+class Slides(Sequence):
+    """The deck's slides in order, each built the first time it is asked for.
+
+    ``items`` are :class:`SlideSpec` (built on demand) or :class:`Slide` (built already);
+    ``pair`` is the lecturer's pair ``(M0, M1)`` that a pair slide starts on, or None.
+    A slide gets its place ("k / N") when it is built. ``names`` and ``pairs`` (the
+    0-based places of the pair slides) need no slide to be built.
+    """
+
+    def __init__(self, items, pair=None):
+        self.pair = pair
+        self._specs, self._slides = [], []
+        for it in items:
+            built = isinstance(it, Slide)
+            self._specs.append(SlideSpec(it.name, None, it.pair) if built else it)
+            self._slides.append(None)
+            if built:
+                self._place(len(self._slides) - 1, it)
+
+    def __len__(self):
+        return len(self._specs)
+
+    def __getitem__(self, k):
+        k = range(len(self))[k]  # a negative place counts from the end; IndexError past it
+        if self._slides[k] is None:
+            spec = self._specs[k]
+            args = (spec.name, self.pair) if spec.pair else (spec.name,)
+            self._place(k, spec.build(*args))
+        return self._slides[k]
+
+    def _place(self, k, slide):
+        slide.number, slide.count = k + 1, len(self._specs)
+        slide.update()  # the caption says where it is now
+        slide.start = slide.state()
+        self._slides[k] = slide
+
+    @property
+    def names(self):
+        return [spec.name for spec in self._specs]
+
+    @property
+    def pairs(self):
+        return [k for k, spec in enumerate(self._specs) if spec.pair]
+
+    def built(self, k):
+        """Whether slide ``k`` (0-based) is built yet."""
+        return self._slides[k] is not None
 
 
 class DeckModel:
@@ -241,14 +332,12 @@ class DeckModel:
 
     ``scene`` is the picture to paint now: the slide's, or the black one while
     ``blank``. The state is ``{"scene": index, "blank": ..., **slide.state()}``.
+    ``slides`` are :class:`Slides` (or a list of slides and specs, made into one): only
+    the slide shown is built at first.
     """
 
     def __init__(self, slides):
-        self.slides = list(slides)
-        for k, s in enumerate(self.slides, start=1):
-            s.number, s.count = k, len(self.slides)
-            s.update()  # the caption says where it is now
-            s.start = s.state()
+        self.slides = slides if isinstance(slides, Slides) else Slides(slides)
         self.index, self.blank = 0, False
         self.black = Scene(*DECK_SIZE, DECK, background="black")
 
@@ -274,10 +363,9 @@ class DeckModel:
         undo = []
         try:
             if pair is not None:
-                for s in self.slides:
-                    if s.pair:
-                        undo.append((s, s.state(), s.presets))
-                        s.set_pair(*pair)
+                for s in (self.slides[k] for k in self.slides.pairs):
+                    undo.append((s, s.state(), s.presets))
+                    s.set_pair(*pair)
             if changes:
                 self.slides[index].update(**changes)
         except Exception:
