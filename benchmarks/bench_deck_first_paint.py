@@ -39,7 +39,7 @@ REPO = HERE.parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from _common import format_table  # noqa: E402
+from _common import format_table, missing_rows  # noqa: E402
 
 COLD = 6
 WARM = 20
@@ -202,6 +202,13 @@ def run(cold_runs: int = COLD, warm_runs: int = WARM) -> list[dict]:
     ]
     rows.append({"case": f"load average before: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}"})
     return rows
+
+
+def problems(rows: list[dict]) -> list[str]:
+    """What is not a measurement: each path timed, cold and warm."""
+    want = ["cold: import polar2d.widgets", "cold: deck() to its first paint",
+            "cold: display bundle", "warm: deck() to its first paint"]  # fmt: skip
+    return missing_rows(rows, "case", want, "old_ms") + missing_rows(rows, "case", want, "new_ms")
 
 
 def main(argv=None):

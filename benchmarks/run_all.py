@@ -17,7 +17,10 @@ Sections, in this order (each one's own table is printed as soon as it finishes)
 6. ``voila_load`` -- what ``make demo`` serves, with 1, 5, 10 and 20 viewers opening it
                     at once, cold and with preheated kernels, and a storm of 200 arrow
                     keys (bench_voila_load.py; heavy: run it alone)
-7. ``memory``    -- every registered app stepped 10,000 times under tracemalloc: the
+7. ``deck_first_paint`` -- the deck's kernel side up to its first paint, cold (a fresh
+                    process, as a Voilà kernel) and warm, built lazily against every
+                    scene first (bench_deck_first_paint.py)
+8. ``memory``    -- every registered app stepped 10,000 times under tracemalloc: the
                     end within 256 KiB of the start, or the section fails (bench_memory.py)
 
 Three sizes: the full one (the figures in ``docs/performance.md``), ``--quick`` (a
@@ -103,6 +106,13 @@ SECTIONS = {
         {},
         {"viewers": (1, 5), "pools": (0, 5)},
         {"viewers": (1,), "pools": (0,), "timeout_s": 120.0},
+    ),
+    "deck_first_paint": (
+        "bench_deck_first_paint",
+        "The deck's first paint in the kernel: scenes built when shown, against all first",
+        {},
+        {"cold_runs": 3, "warm_runs": 8},
+        {"cold_runs": 1, "warm_runs": 2},
     ),
     "memory": (
         "bench_memory",

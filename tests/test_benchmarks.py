@@ -151,7 +151,7 @@ def test_every_section_has_a_smoke_size():
 
 # -- the smoke runs
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["polar", "widgets", "memory"])
+@pytest.mark.parametrize("name", ["polar", "widgets", "memory", "deck_first_paint"])
 def test_kernel_side_benchmark_smoke(name):
     smoke(name)
 
