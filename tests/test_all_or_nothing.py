@@ -1,8 +1,9 @@
 """A scene's update is all or nothing: fail any one maths call, and nothing changed.
 
 For every scene model (the apps', the lecture slide's, each of the deck's slides, the
-deck itself, the 3D solid's) and a few updates of each: count the maths calls the
-update makes (:class:`tests.faults.Faults`), then make call k fail, for every k, and
+deck itself, the 3D solid's, the skinned arm's) and a few updates of each: count the
+maths calls the update makes (:class:`tests.faults.Faults`), then make call k fail, for
+every k, and
 check that the model is exactly as it was -- state, numbers (the very same frame),
 axes and items -- and that the same update still works afterwards. For every app,
 the same with a move a student makes: its inputs (a slider's range and label too),
@@ -15,13 +16,14 @@ import pytest
 
 from polar2d.apps import APPS
 from polar2d.presets import PRESETS, PRESETS_3D, TRS_PRESETS
-from polar2d.scene import slides, slides_beyond
 from polar2d.scene.deck import DeckModel
 from polar2d.scene.interp import InterpScene
 from polar2d.scene.jump import JumpScene
 from polar2d.scene.knob import KnobScene
 from polar2d.scene.lecture import LectureScene
 from polar2d.scene.reflection import ReflectionScene
+from polar2d.scene.skin import SkinScene
+from polar2d.scene.slides import SPECS
 from polar2d.scene.solid import LAYOUT_3D, Interp3DScene
 from polar2d.scene.trs import TRSScene
 from polar2d.style import NOTEBOOK
@@ -45,6 +47,12 @@ def dragged(M):
         m.update(M=M)
 
     return setup
+
+
+def slide(name):
+    """Make the deck's slide ``name`` (a pair slide on its presets)."""
+    spec = next(s for s in SPECS if s.name == name)
+    return lambda: spec.build(spec.name, None) if spec.pair else spec.build(spec.name)
 
 
 def solid(layout=LAYOUT_3D):
@@ -96,8 +104,19 @@ MODELS = {
         lambda: LectureScene(I2, PRESETS["shear"]),
         {"M1": update(M1=R90), "t-theta": update(t=0.4, theta=0.5)},
     ),
+    "skin": (
+        lambda: SkinScene(NOTEBOOK),
+        {
+            "phi": update(phi=2.5),  # the curves are kept
+            "width": update(width=0.2),  # the curves are made again
+            "origin": update(origin="elbow"),
+            "flags": update(curves=False, numbers=False),
+        },
+    ),
     "deck": (
-        lambda: DeckModel([slides.shrink(), slides.knob(), slides_beyond.jump()]),
+        lambda: DeckModel(
+            [slide(n)() for n in ("The shrink", "The knob", "Where the factors jump")]
+        ),
         {
             "scene-step": update(scene=2, step=1),
             "pair": update(pair=(I2, 2 * R90)),
@@ -105,21 +124,15 @@ MODELS = {
         },
     ),
 }
-SLIDES = {
-    "shrink": slides.shrink,
-    "knob": slides.knob,
-    "vector": slides.vector,
-    "polar-blend": slides.polar_blend,
-    "trs": slides_beyond.trs,
-    "mirror": slides_beyond.mirror,
-    "jump": slides_beyond.jump,
-    "solid": slides_beyond.solid,
-}
-for _name, _make in SLIDES.items():
-    MODELS[f"slide-{_name}"] = (
-        _make,
+for _k, _spec in enumerate(SPECS, start=1):
+    MODELS[f"slide-{_k}"] = (
+        slide(_spec.name),
         {"step": update(step=1), "preset": lambda s: s.update(preset=list(s.presets)[-1])},
     )
+# a reveal read off the model once its other changes are made (the t where the naive
+# area vanishes, where the polar area peaks): both steps of the update are failed
+for _k in (1, 4):
+    MODELS[f"slide-{_k}"][1]["reveal-read-off"] = (update(step=2), update(step=3))
 
 CASES = [(name, what) for name, (_, ops) in MODELS.items() for what in ops]
 
@@ -131,6 +144,7 @@ def test_failing_any_maths_call_of_an_update_leaves_the_model_as_it_was(name, wh
     faults = Faults(monkeypatch)
     done = make()  # the update as it goes when nothing fails: count its maths calls
     setup(done)
+    snapshot(done)  # as for ``model`` below (a deck's snapshot builds every slide)
     with faults.arm():
         op(done)
     n = faults.calls
@@ -205,6 +219,7 @@ MOVES = {
     "view3d": {"preset": lambda a: setattr(a.preset, "value", a.preset.options[-1])},
     "lecture": {"custom M1": custom_pair},
     "deck": {"custom pair": custom_pair},
+    "skin": {"pose": lambda a: setattr(a.pose, "value", "folded, wide falloff")},
 }
 
 
@@ -219,6 +234,7 @@ def test_failing_any_maths_call_of_a_move_leaves_the_app_as_it_was(name, what, m
     move = MOVES[name][what]
     faults = Faults(monkeypatch)
     done = APPS[name]()
+    app_snapshot(done)  # as for ``app`` below: the deck's snapshot builds every slide
     with faults.arm():
         move(done)
     n = faults.calls

@@ -2,7 +2,8 @@
 
 From Python an app takes ``app.apply(M1=...)``; the input boxes refuse a matrix too
 large to draw (1e300), a NaN, a wrong shape, a singular end. Each matrix of every
-registered app's state is given such a value: ``apply`` says what the input would say
+registered app's state is given such a value (an app with no matrix: each of its
+numbers a NaN or an infinity): ``apply`` says what the input would say
 and changes nothing, and the app can still show itself (its display bundle and its
 HTML page), which it could not when the refused state had been saved.
 """
@@ -22,8 +23,15 @@ BAD = {
 }
 
 
+BAD_NUMBERS = {"nan": lambda x: np.nan, "inf": lambda x: np.inf}
+
+
 def matrix_keys(app):
     return [k for k, v in app.state().items() if isinstance(v, np.ndarray) and v.ndim == 2]
+
+
+def number_keys(app):
+    return [k for k, v in app.state().items() if isinstance(v, float)]
 
 
 def the_input_of(app, key):
@@ -44,10 +52,12 @@ def still_pages(app):
 @pytest.mark.parametrize("name", list(APPS))
 def test_apply_refuses_what_the_inputs_refuse(name):
     app = APPS[name]()
-    keys = matrix_keys(app)
-    assert keys, f"{name} has no matrix in its state"
+    keys, bads = matrix_keys(app), BAD
+    if not keys:  # an app of no matrix: its numbers
+        keys, bads = number_keys(app), BAD_NUMBERS
+    assert keys, f"{name} has no matrix and no number in its state"
     for key in keys:
-        for bad, make in BAD.items():
+        for bad, make in bads.items():
             state, pic = app.state(), picture(app)
             value = make(state[key])
             assert app.apply(**{key: value}) is False, (key, bad)
@@ -61,7 +71,7 @@ def test_apply_refuses_what_the_inputs_refuse(name):
                 assert box.message.value == said
             # and the app still takes a good change
             assert app.apply(**{key: state[key] * 1.0}) is True
-    app.apply(**{keys[-1]: BAD["huge"](app.state()[keys[-1]])})
+    app.apply(**{keys[-1]: next(iter(bads.values()))(app.state()[keys[-1]])})
     still_pages(app)  # after a refusal, the app still pages
 
 

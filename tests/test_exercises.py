@@ -97,6 +97,30 @@ CASES = {
         [1, 0, 0, 0],
     ),
     "check_degrees_of_freedom": (lambda a: ex.check_degrees_of_freedom(a, 6), 3, 9),
+    # lesson 8, by complex numbers: smoothstep of v = 1/4; the forearm turns z about 1 by i
+    "check_falloff_weights": (
+        lambda a: ex.check_falloff_weights(a),
+        [27 / 32, 5 / 32],
+        [0.5, 0.5],
+    ),
+    "check_skinned_vertex": (
+        lambda a: ex.check_skinned_vertex(a),
+        (
+            lambda z: [
+                (0.3 * z + 0.7 * ((z - 1) * 1j + 1)).real,
+                (0.3 * z + 0.7 * ((z - 1) * 1j + 1)).imag,
+            ]
+        )(1.2 + 0.1j),  # fmt: skip
+        [1.2, 0.1],
+    ),
+    "check_short_way": (lambda a: ex.check_short_way(a), -180.0, 0.0),
+    "check_dual_complex": (
+        lambda a: ex.check_dual_complex(a),
+        (lambda h, d: [h.real, h.imag, d.real, d.imag])(
+            np.exp(1j * math.pi / 4), 0.5 * np.exp(-1j * math.pi / 4) * (1 - 1j)
+        ),
+        [1, 0, 0, 0],
+    ),
 }
 
 
@@ -260,6 +284,11 @@ def _knob_atan(M):
     return np.cos(th), np.sin(th)
 
 
+def _knob_other_way(M):  # -v / |v|: the other zero, where trace(S) < 0
+    c, s = _knob_right(M)
+    return -c, -s
+
+
 def _knob_not_normalised(M):
     (m11, m12), (m21, m22) = M
     return m11 + m22, m21 - m12
@@ -284,7 +313,8 @@ def _knob_placeholder(M):
     [
         (_knob_right, True, "every test matrix"),
         (_knob_no_degenerate, False, "NaN"),
-        (_knob_atan, False, "other solution"),
+        (_knob_atan, False, "np.arctan, which is trigonometry"),
+        (_knob_other_way, False, "other solution"),
         (_knob_not_normalised, False, "unit vector"),
         (_knob_swapped, False, "not symmetric"),
         (_knob_raises, False, "ZeroDivisionError"),
@@ -416,6 +446,7 @@ AS_TEXT = {
     "check_shortest_arc": ["345/2", "172.5", "−187.5"],  # a Unicode minus, too
     "check_halfway_det_3d": ["1/2", "0.5", "0,5"],
     "check_degrees_of_freedom": ["3", "6/2"],
+    "check_short_way": ["180", "−180", "360/2", "-180.0"],
 }
 
 
@@ -463,7 +494,7 @@ def test_knob_function_messages_show_each_matrix_once():
         c, s = _knob_no_degenerate(M)
         return c, s
 
-    for fn in (nan_knob, degenerate_nan, _knob_swapped, _knob_not_normalised, _knob_atan):
+    for fn in (nan_knob, degenerate_nan, _knob_swapped, _knob_not_normalised, _knob_other_way):
         text = ex.check_knob_function(fn).message
         assert text.count("[[") == 1, text
         assert "\n" not in text, text
@@ -503,12 +534,14 @@ def test_one_module_per_lesson_each_small():
     assert names == [
         "__init__.py",
         "_feedback.py",
+        "_forbid.py",
         "lesson1.py",
         "lesson2.py",
         "lesson3.py",
         "lesson4.py",
         "lesson5.py",
         "lesson7.py",
+        "lesson8.py",
     ]
     for p in pkg.glob("*.py"):
         n = len(p.read_text(encoding="utf-8").splitlines())
@@ -522,7 +555,7 @@ def test_every_checker_name_imports_from_the_package():
         assert hasattr(ex, name), name
     # and each lesson module lists what the package re-exports from it
     found = []
-    for n in (1, 2, 3, 4, 5, 7):
+    for n in (1, 2, 3, 4, 5, 7, 8):
         mod = importlib.import_module(f"polar2d.exercises.lesson{n}")
         for name in mod.__all__:
             assert getattr(ex, name) is getattr(mod, name), name

@@ -197,6 +197,7 @@ ATAN2 = {
     "knob.py": "theta*: knob_theta, the one formula of the knob angle",
     "rotation.py": "the angle of a rotation matrix R",
     "scene/reflection.py": "the direction of the mirror line (an eigenvector of Q)",
+    "scene/skin.py": "the direction from the elbow to the dragged hand",
 }
 
 
@@ -243,13 +244,17 @@ def test_one_validator_of_matrices():
 # a verdict) lives in the maths layer and the views ask it
 EPSILONS = {
     ("apps/deck.py", "1e-09"): "the theta slider's echo, to rounding",
+    ("apps/knob.py", "1e-09"): "a page's frame already at a zero of the residual",
     ("apps/inputs.py", "1e-12"): "an entry box shows 0, not -0 or 1e-17",
     ("paint/canvas.py", "1e-06"): "the canvas resolution did not change",
+    ("scene/deck_text.py", "1e-09"): "a caption writes a turn of 0 degrees as I",
+    ("scene/deck_text.py", "1e-12"): "a caption's 1, 0 or t in [0, 1], to rounding",
     ("scene/figures.py", "1e-12"): "a drawn direction of length 0",
     ("scene/interp.py", "1e-09"): "theta_t's arc has a tip only when it has a length",
     ("scene/interp.py", "1e-300"): "a division by the area of the ends",
     ("scene/primitives.py", "1e-09"): "a zero-length arrow",
     ("scene/primitives.py", "1e-12"): "parallel dash segments",
+    ("scene/skin.py", "1e-12"): "the skin's columns at the elbow, to rounding",
     ("scene/solid.py", "1e-12"): "a face normal of length 0",
     ("scene/ticks.py", "1e-09"): "rounding a tick to its step",
     ("scene/ticks.py", "1e-100"): "the smallest range a panel's axis is drawn for",

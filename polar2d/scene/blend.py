@@ -95,6 +95,13 @@ class BlendScene(SceneModel):
             collapsed=collapse_kind(M_lerp),
         )
 
+    def blend_at(self, t) -> dict:
+        """The numbers of both blends at ``t`` (``det_lerp``, ``det_polar``, ``T_t``,
+        ``S_t``, ``collapsed`` ...), computed as the readouts compute them at the scene's
+        own ``t``, without moving it (the deck's answers state them)."""
+        E0, E1 = (getattr(self, n) for n in self.END_NAMES)
+        return self._compute_t(self.keys, E0, E1, min(max(float(t), 0.0), 1.0))
+
     def set_ends(self, E0=None, E1=None):
         n0, n1 = self.END_NAMES
         return self.update(**{n0: E0, n1: E1})

@@ -135,12 +135,13 @@ def shape_reference(shape, M):
 def factor_items(shape, M, U, k, name, style):
     """The shape three ways: itself (grey), under ``M`` (filled) and under the orthogonal
     factor ``U`` (outlined); the first and the last at ``k`` times their size, and then a
-    note says so (``name`` is U's image: ``"R F"``)."""
+    note says so (``name`` is U's image: ``"R F"``). ``U=None`` leaves the outline out."""
     items = shape_items(shape, k * np.eye(2), ROLE["ref"], style.lw_ref, fill_alpha=0.15)
     items += shape_items(shape, M, ROLE["M"], style.lw, fill_alpha=0.35)
-    items += shape_items(shape, k * U, ROLE["rot"], style.lw)
+    if U is not None:
+        items += shape_items(shape, k * U, ROLE["rot"], style.lw)
     if k != 1.0:
-        items.append(rescaled_note(f"F, {name}", k, style))
+        items.append(rescaled_note("F" if U is None else f"F, {name}", k, style))
     return items
 
 

@@ -17,9 +17,14 @@ black picture for a blank screen. Its state is the index of the slide shown and 
 slide's state. Every update computes the next frame of each slide it changes before it
 shows any (:meth:`Slide.prepare`, :meth:`DeckModel.prepare`), so an update that fails
 changes nothing, and going back is showing an earlier frame (``commit``). The eight
-slides of the lecture are in :mod:`polar2d.scene.slides`.
+slides of the lecture are in :mod:`polar2d.scene.slides`. The deck holds them as
+:class:`Slides`: each is built the first time it is shown (or painted ahead), so the
+first one paints without waiting for the other seven; the scene menu needs only their
+names (:class:`SlideSpec`).
 """
 
+import copy
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
@@ -31,7 +36,7 @@ from .core import Panel, PanelView, Scene, Text
 from .model import Model
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
-__all__ += ["SlideFrame", "DeckFrame"]
+__all__ += ["SlideFrame", "DeckFrame", "SlideSpec", "Slides"]
 __all__ += ["deck_scene", "slide_layout", "text_panel", "text_rows"]
 
 #: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
@@ -42,6 +47,8 @@ CAPTION = (0, 0, DECK_SIZE[0], 128)
 PANEL_TOP = 190
 #: the preset name of a pair of the lecturer's own (the deck's entry row)
 CUSTOM = "custom…"
+#: how many characters of the caption's second line fit the strip at the readout size
+_LINE_CHARS = 76
 
 
 def deck_scene():
@@ -93,17 +100,31 @@ class Question:
 
     Parameters
     ----------
-    ask, answer : str
-        What the caption says before and after the reveal (one line each).
+    ask, answer : str or callable
+        What the caption says before and after the reveal (one line each); a callable
+        ``f(slide)`` writes it from what the slide shows now, so that every number in
+        it is one of the slide's own (a preset's, or a pair of the lecturer's own).
     before : dict
         State changes made when the question is asked (what is hidden, a preset, t).
     reveal : dict
-        State changes that answer it (PageDown): ``{"show_lerp": True}``.
+        State changes that answer it (PageDown): ``{"show_lerp": True}``. A value may be
+        a callable ``f(model)``, read off the model once the other changes are made
+        (``{"t": where the area vanishes}``).
+    general : bool
+        The question is about any pair the slide shows: while the slide shows the
+        lecturer's own pair (:data:`CUSTOM`), asking it keeps that pair instead of
+        switching to the preset in ``before``.
     """
 
-    def __init__(self, ask, answer, before=None, reveal=None):
-        self.ask, self.answer = str(ask), str(answer)
+    def __init__(self, ask, answer, before=None, reveal=None, general=False):
+        self.ask, self.answer = ask, answer
         self.before, self.reveal = dict(before or {}), dict(reveal or {})
+        self.general = bool(general)
+
+    def says(self, slide, shown):
+        """The caption's line for ``slide`` as it is now: the answer if ``shown``."""
+        text = self.answer if shown else self.ask
+        return str(text(slide) if callable(text) else text)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -142,7 +163,8 @@ class Slide(Model):
     pair : bool
         The slide takes a 2x2 pair ``M0, M1``: the deck's own pair carries to it.
     texts : list of (Panel, callable)
-        Panels of readout text that ``f(model)`` fills (a list of items) after each update.
+        Panels of readout text that ``f(model)`` fills (a list of items) after each update;
+        ``model`` is the slide's model as the new frame shows it (``model.at(frame)``).
 
     Attributes
     ----------
@@ -152,19 +174,8 @@ class Slide(Model):
         The state the slide started in (R goes back to it).
     """
 
-    def __init__(
-        self,
-        name,
-        model,
-        questions,
-        presets,
-        keys,
-        sweep,
-        pair=False,
-        texts=(),
-        entry_step=0.001,
-        preset=None,
-    ):
+    def __init__(self, name, model, questions, presets, keys, sweep, pair=False, texts=(),
+                 entry_step=0.001, preset=None):  # fmt: skip
         self.name, self.model = name, model
         self.scene = model.scene
         self.questions = list(questions)
@@ -172,7 +183,7 @@ class Slide(Model):
         self.texts, self.entry_step = list(texts), float(entry_step)
         x, y, w, h = CAPTION  # in pixels from the strip's top left
         self.caption = self.scene.add("deck_caption", Panel(CAPTION, (0, w), (h, 0), frame=False))
-        self.number, self.count = 1, 1  # where the deck puts it (set by DeckModel)
+        self.number, self.count = 1, 1  # where the deck puts it (set by Slides)
         presets = MappingProxyType(dict(presets))
         first = preset or next(iter(presets))
         self.commit(self._prepare(None, first, 0, presets, {}))
@@ -187,16 +198,18 @@ class Slide(Model):
         """What the slide shows: its preset, its step and its model's state."""
         return {"preset": self.preset, "step": self.step, **self.model.state()}
 
-    def changes_of(self, preset=None, step=None, presets=None, at=None):
+    def changes_of(self, preset=None, step=None, presets=None, at=None, now=None):
         """The model changes that picking ``preset`` or going to ``step`` makes.
 
         One step forward from a question reveals it (only its ``reveal``); any other
         move to a step sets up its question again (``before``, and ``reveal`` if it
-        is an answer step). A ``preset`` given wins over the step's. ``presets`` and
-        ``at`` (the step now) are the slide's own unless given.
+        is an answer step). A ``preset`` given wins over the step's; a question about
+        any pair (``general``) keeps the lecturer's own. ``presets``, ``at`` (the step
+        now) and ``now`` (the preset now) are the slide's own unless given.
         """
         presets = self.presets if presets is None else presets
         at = self.step if at is None else at
+        now = self.preset if now is None else now
         changes = {}
         if step is not None:
             if not 0 <= step < len(self.steps):
@@ -207,6 +220,8 @@ class Slide(Model):
             else:
                 moves = {**q.before, **(q.reveal if shown else {})}
             asked = moves.pop("preset", None)  # the step's preset, unless one is given
+            if q.general and now == CUSTOM:
+                asked = None  # a question about any pair keeps the lecturer's own
             preset = asked if preset is None else preset
             changes.update(moves)
         if preset is not None:
@@ -229,23 +244,40 @@ class Slide(Model):
                              changes)  # fmt: skip
 
     def _prepare(self, base, preset, step, presets, changes):
-        at = 0 if base is None else base.step
-        preset, moves = self.changes_of(preset, step, presets, at)
+        """The next frame (see :meth:`update`). The changes that are callables (a
+        reveal's ``{"t": f}``) are read off the model once the others are made; the
+        caption and the text panels are written from the model as the new frame shows
+        it."""
+        at, now = (0, "") if base is None else (base.step, base.preset)
+        preset, moves = self.changes_of(preset, step, presets, at, now)
         moves.update({k: v for k, v in changes.items() if v is not None})
+        later = {k: moves.pop(k) for k in [k for k, v in moves.items() if callable(v)]}
         model = self.model.prepare(None if base is None else base.model, **moves)
+        if later:
+            shown = self.model.at(model)
+            model = self.model.prepare(model, **{k: f(shown) for k, f in later.items()})
         new_step = at if step is None else int(step)
         new_preset = base.preset if preset is None else preset
+        if not isinstance(presets, MappingProxyType):
+            presets = MappingProxyType(dict(presets))
+        # the slide as the new frame shows it: what the caption and the texts are about
+        ahead = self.at(SlideFrame(model, new_preset, new_step, presets, None, ()))
         caption = self.caption.draft()
-        caption.live[:] = self._caption(new_step)
-        shown = self.model.at(model) if self.texts else None  # as the new frame shows it
+        caption.live[:] = ahead._caption(new_step)
         texts = []
         for panel, fill in self.texts:
             draft = panel.draft()
-            draft.live[:] = fill(shown)
+            draft.live[:] = fill(ahead.model)
             texts.append(draft.view())
-        if not isinstance(presets, MappingProxyType):
-            presets = MappingProxyType(dict(presets))
         return SlideFrame(model, new_preset, new_step, presets, caption.view(), tuple(texts))
+
+    def at(self, frame):
+        """The slide as it would be with ``frame`` shown (its model at the frame's
+        model), to write captions and texts from; nothing of the slide changes."""
+        other = copy.copy(self)
+        other.model = self.model.at(frame.model)
+        other.preset, other.step, other.presets = frame.preset, frame.step, frame.presets
+        return other
 
     def commit(self, frame):
         """Show ``frame``: assignments only."""
@@ -266,7 +298,11 @@ class Slide(Model):
         )
 
     def update(self, preset=None, step=None, **changes):
-        """Pick a preset, go to a step, or change the model; all or nothing."""
+        """Pick a preset, go to a step, or change the model; all or nothing.
+
+        The changes that are callables (a reveal's ``{"t": f}``) are read off the model
+        once the others are made. The caption is written from the model as it is then.
+        """
         return super().update(preset=preset, step=step, **changes)
 
     def prepare_pair(self, M0, M1, base=None):
@@ -281,28 +317,112 @@ class Slide(Model):
         self.commit(self.prepare_pair(M0, M1))
         return self
 
+    def says(self, step=None):
+        """The caption's question or answer at ``step`` (default: the step shown), written
+        from the slide as it is now."""
+        q, shown = self.steps[self.step if step is None else step]
+        return q.says(self, shown)
+
     def _caption(self, step):
         st, (_, _, w, _) = DECK, CAPTION
         q, shown = self.steps[step]
-        line = f"✓ {q.answer}" if shown else f"? {q.ask}"
+        line = ("✓ " if shown else "? ") + q.says(self, shown)
         color = ROLE["good"] if shown else ROLE["text"]
+        # a long line (a pair of the lecturer's own) a little smaller, to fit the strip;
+        # never below 3.5 % of the picture's height
+        least = 0.035 * DECK_SIZE[1]
+        size = max(min(st.readout, st.readout * _LINE_CHARS / max(len(line), 1)), least)
         where = f"{self.number} / {self.count}"
         return [
             Text(28, 14, self.name, ROLE["text"], 44, va="top", bold=True),
             Text(w - 28, 14, where, ROLE["ink"], 44, ha="right", va="top", bold=True),
             Text(w - 170, 14, f"step {step + 1}/{len(self.steps)}", ROLE["muted"], 36,
                  ha="right", va="top"),
-            Text(28, 72, line, color, st.readout, va="top", bold=shown),
+            Text(28, 72, line, color, size, va="top", bold=shown),
         ]  # fmt: skip
+
+
+@dataclass(frozen=True)
+class SlideSpec:
+    """A slide before it is built: its ``name`` (the scene menu lists it), whether it
+    takes the deck's 2x2 ``pair``, and ``build(name)`` (``build(name, pair)`` for a pair
+    slide) that makes the :class:`Slide`."""
+
+    name: str
+    build: Callable | None
+    pair: bool = False
+
+
+class Slides(Sequence):
+    """The deck's slides in order, each built the first time it is asked for.
+
+    ``items`` are :class:`SlideSpec` (built on demand) or :class:`Slide` (built already);
+    ``pair`` is the lecturer's pair ``(M0, M1)`` that a pair slide starts on, or None.
+    A slide gets its place ("k / N") when it is built. ``names`` and ``pairs`` (the
+    0-based places of the pair slides) need no slide to be built. :meth:`frames` are
+    the frames the slides show, None for one not built yet (:meth:`first` is the frame
+    it shows once built).
+    """
+
+    def __init__(self, items, pair=None):
+        self.pair = pair
+        self._specs, self._slides, self._first = [], [], []
+        for it in items:
+            built = isinstance(it, Slide)
+            self._specs.append(SlideSpec(it.name, None, it.pair) if built else it)
+            self._slides.append(None)
+            self._first.append(None)
+            if built:
+                self._place(len(self._slides) - 1, it)
+
+    def __len__(self):
+        return len(self._specs)
+
+    def __getitem__(self, k):
+        k = range(len(self))[k]  # a negative place counts from the end; IndexError past it
+        if self._slides[k] is None:
+            spec = self._specs[k]
+            args = (spec.name, self.pair) if spec.pair else (spec.name,)
+            self._place(k, spec.build(*args))
+        return self._slides[k]
+
+    def _place(self, k, slide):
+        slide.number, slide.count = k + 1, len(self._specs)
+        slide.update()  # the caption says where it is now
+        slide.start = slide.state()
+        self._first[k] = slide.frame
+        self._slides[k] = slide
+
+    @property
+    def names(self):
+        return [spec.name for spec in self._specs]
+
+    @property
+    def pairs(self):
+        return [k for k, spec in enumerate(self._specs) if spec.pair]
+
+    def built(self, k):
+        """Whether slide ``k`` (0-based) is built yet."""
+        return self._slides[k] is not None
+
+    def frames(self):
+        """The frame each slide shows now; None for a slide not built yet."""
+        return tuple(None if s is None else s.frame for s in self._slides)
+
+    def first(self, k):
+        """The frame slide ``k`` showed when it was built (built now if it was not)."""
+        self[k]
+        return self._first[k]
 
 
 @dataclass(frozen=True, slots=True, eq=False)
 class DeckFrame:
-    """The deck at one moment: the slide shown, the blank screen, every slide's frame."""
+    """The deck at one moment: the slide shown, the blank screen, every slide's frame
+    (None for a slide not built then: it shows the frame it was built with)."""
 
     index: int
     blank: bool
-    slides: tuple[SlideFrame, ...]
+    slides: tuple[SlideFrame | None, ...]
 
 
 class DeckModel(Model):
@@ -310,21 +430,19 @@ class DeckModel(Model):
 
     ``scene`` is the picture to paint now: the slide's, or the black one while
     ``blank``. The state is ``{"scene": index, "blank": ..., **slide.state()}``.
+    ``slides`` are :class:`Slides` (or a list of slides and specs, made into one): only
+    the slide shown is built at first.
     """
 
     def __init__(self, slides):
-        self.slides = list(slides)
-        for k, s in enumerate(self.slides, start=1):
-            s.number, s.count = k, len(self.slides)
-            s.update()  # the caption says where it is now
-            s.start = s.state()
+        self.slides = slides if isinstance(slides, Slides) else Slides(slides)
         self.black = Scene(*DECK_SIZE, DECK, background="black")
         self.index, self.blank = 0, False
 
     @property
     def frame(self):
-        """What the deck shows now, as a :class:`DeckFrame`."""
-        return DeckFrame(self.index, self.blank, tuple(s.frame for s in self.slides))
+        """What the deck shows now, as a :class:`DeckFrame` (it builds no slide)."""
+        return DeckFrame(self.index, self.blank, self.slides.frames())
 
     @property
     def slide(self):
@@ -348,17 +466,25 @@ class DeckModel(Model):
         if not 0 <= index < len(self.slides):
             raise ValueError(f"scene must be 0 to {len(self.slides) - 1}, got {scene}")
         frames = list(base.slides)
+        touched = [*(self.slides.pairs if pair is not None else ()), *([index] if changes else ())]
+        for k in touched:  # None: not built then; built now, as it would be when shown
+            if frames[k] is None:
+                frames[k] = self.slides.first(k)
         if pair is not None:
-            for k, s in enumerate(self.slides):
-                if s.pair:
-                    frames[k] = s.prepare_pair(*pair, base=frames[k])
+            for k in self.slides.pairs:
+                frames[k] = self.slides[k].prepare_pair(*pair, base=frames[k])
         if changes:
             frames[index] = self.slides[index].prepare(frames[index], **changes)
         return DeckFrame(index, base.blank if blank is None else bool(blank), tuple(frames))
 
     def commit(self, frame):
-        """Show ``frame``: assignments only (each slide whose frame changed)."""
-        for s, f in zip(self.slides, frame.slides, strict=True):
+        """Show ``frame``: assignments only (each built slide whose frame changed; a
+        slide the frame has none for shows the frame it was built with)."""
+        for k, f in enumerate(frame.slides):
+            if not self.slides.built(k):
+                continue
+            f = self.slides.first(k) if f is None else f
+            s = self.slides[k]
             if not s.shows(f):
                 s.commit(f)
         self.index, self.blank = frame.index, frame.blank

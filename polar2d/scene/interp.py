@@ -151,7 +151,7 @@ class InterpNumbers(BlendAtT):
     det_curves: tuple[np.ndarray, np.ndarray]
     bulge: tuple[float, float] | None
     want_half: float
-    want_det: tuple[float, float]
+    want_det: tuple[tuple[float, float], ...]  # (lo, hi) of each curve: lerp, polar
     want_shalf: float
 
 
@@ -255,7 +255,6 @@ class InterpScene(BlendScene):
         lerps, polars = lerp(M0, M1, _TS), keys.matrix(_TS)
         ext = max(shape_extent(self.shape, A) for A in (*lerps[::10], *polars[::10]))
         curves = (det2(lerps), det2(polars))  # the area of every frame, once
-        d = np.concatenate(curves)
         ev = np.abs(np.concatenate([np.linalg.eigvalsh(S) for S in (keys.S0, keys.S1)]))
         return dict(
             keys=keys,
@@ -266,7 +265,7 @@ class InterpScene(BlendScene):
             det_curves=curves,
             bulge=polar_bulge(_TS, curves[1]),
             want_half=nice_limit(ext),
-            want_det=(float(d.min()), float(d.max())),
+            want_det=tuple((float(c.min()), float(c.max())) for c in curves),
             want_shalf=nice_limit(float(ev.max()), minimum=1.1),
         )
 
@@ -281,7 +280,7 @@ class InterpScene(BlendScene):
                 if name in P:
                     P[name].square(half, step=tick_step(half))
         # the curves' own range (lesson 3's bulges show), rounded: a drag rarely moves it
-        lo, hi = det_limits(*n.want_det)
+        lo, hi = self.det_range(s, n)
         want = (lo - 0.12 * (hi - lo), hi + 0.12 * (hi - lo))
         d = P.get("det")
         if want != dlim and d is not None:
@@ -293,6 +292,19 @@ class InterpScene(BlendScene):
             shalf = n.want_shalf
             P["stretch"].square(shalf)
         return InterpFit(half, dlim, shalf)
+
+    def det_range(self, s=None, n=None):
+        """``(lo, hi)`` that the area axis covers for state ``s`` and numbers ``n`` (the
+        frame shown, by default): the ends and the curves shown, rounded
+        (:func:`det_limits`). While a curve is hidden the axis also reaches 0, so that
+        its limits say nothing of the hidden curve (a question before its reveal)."""
+        s = self.frame.state if s is None else s
+        n = self.frame.numbers if n is None else n
+        lows, highs = [n.det_M0, n.det_M1], [n.det_M0, n.det_M1]
+        for on, (lo, hi) in zip((s.show_lerp, s.show_polar), n.want_det, strict=True):
+            lows.append(lo if on else 0.0)
+            highs.append(hi if on else 0.0)
+        return det_limits(min(lows), max(highs))
 
     # -- items
     def _build_live(self, s, n, fit, P):

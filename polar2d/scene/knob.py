@@ -257,8 +257,10 @@ class KnobScene(SceneModel):
             half = n.want_half
             P["knob_shape"].square(half, step=tick_step(half))
         c = P.get("knob_circle")
-        if c is not None and n.want_circ != circ:
-            circ = n.want_circ
+        # sized for v only while v is drawn: a hidden v's length is not given away
+        want = n.want_circ if s.show_vector else 1.35
+        if c is not None and want != circ:
+            circ = want
             c.square(circ, step=1.0 if circ < 2.5 else tick_step(circ))
         r = P.get("knob_residual")
         if r is not None and n.want_top != top and not (hold and top):

@@ -115,7 +115,8 @@ class ReflectionScene(SceneModel):
         1, or the power of ten that F, R F and Q F are drawn at where M F is more than
         100 times larger or smaller than the F (the panels say so).
     show_factors : bool
-        Show the eigenvalues of S and P (False: "?", until the hall has answered).
+        Show the eigenvalues of S and P and what Q is (False: "?", no mirror line, no
+        Q F, a title that does not say "reflection": until the hall has answered).
 
     A layout without ``S`` or ``P`` leaves that panel out; ``short=True`` in it writes
     two short lines per form instead of five (the deck). ``scene`` adds the panels to
@@ -218,8 +219,9 @@ class ReflectionScene(SceneModel):
         st, k = self.style, n.ref_scale
         rot, refl = P["refl_rot"], P["refl_refl"]
         rot.live[:] = factor_items(self.shape, s.M, n.R, k, "R F", st)
-        refl.live[:] = factor_items(self.shape, s.M, n.Q, k, "Q F", st)
-        if n.mirror_deg is not None:
+        show = s.show_factors  # what Q is, is an answer: hidden, the F and M F only
+        refl.live[:] = factor_items(self.shape, s.M, n.Q if show else None, k, "Q F", st)
+        if n.mirror_deg is not None and show:
             a = np.radians(n.mirror_deg)
             u = 2 * fit.half * np.array([np.cos(a), np.sin(a)])
             refl.live.insert(0, Path(np.array([-u, u]), ROLE["rot"], 0.5 * st.lw, dash=(10, 8)))
@@ -235,7 +237,7 @@ class ReflectionScene(SceneModel):
             self._short_rows(rot_host, refl_host, s, n)
         else:
             self._long_rows(rot_host, refl_host, rot, refl, n, flip)
-        refl.title = "M = Q P, Q a reflection" if flip else "M = Q P, Q orthogonal"
+        refl.title = "M = Q P, Q a reflection" if flip and show else "M = Q P, Q orthogonal"
 
     def _short_rows(self, rot_host, refl_host, s, n):
         """Two lines per form: the orthogonal factor's det, the symmetric one's eigenvalues."""
@@ -244,9 +246,9 @@ class ReflectionScene(SceneModel):
             (f"det R = {fmt(n.det_R, 0)}, a rotation", ROLE["rot"], True),
             (f"S: λ = {_pair(n.eig_S, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
-        what = "a mirror" if n.det_Q < 0 else "a rotation"
+        what = ("a mirror" if n.det_Q < 0 else "a rotation") if show else "?"
         refl_rows = [
-            (f"det Q = {fmt(n.det_Q, 0)}, {what}", ROLE["rot"], True),
+            (f"det Q = {fmt(n.det_Q, 0) if show else '?'}, {what}", ROLE["rot"], True),
             (f"P: λ = {_pair(n.eig_P, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
         self._rows(rot_host, self.layout["rot_text"], rot_rows)

@@ -253,7 +253,7 @@ class Interp3DScene(SceneModel):
 
     def _numbers(self, s, old=None):
         view = view_rotation(s.azimuth, s.elevation)
-        M_lerp, M_polar = p2.lerp(s.M0, s.M1, s.t), p2.interp_polar3(s.M0, s.M1, s.t)
+        M_lerp, M_polar = _blends(s.M0, s.M1, s.t)
         lerp_faces, det_lerp = solid_faces(self.solid, M_lerp, ROLE["lerp"], view)
         polar_faces, det_polar = solid_faces(self.solid, M_polar, ROLE["polar"], view)
         return Solid3DNumbers(view, M_lerp, M_polar, tuple(lerp_faces), tuple(polar_faces),
@@ -269,6 +269,11 @@ class Interp3DScene(SceneModel):
             return fit
         self._static(s, n, P)
         return shows
+
+    def dets_at(self, t):
+        """``(det_lerp, det_polar)`` at ``t``, as the picture computes them at its own t
+        (:func:`solid_faces`), without moving it (the deck's answers state them)."""
+        return tuple(float(np.linalg.det(M)) for M in _blends(self.M0, self.M1, float(t)))
 
     def _outlines(self, s, n):
         """The dashed outlines of the F at both ends, as the camera sees them."""
@@ -350,6 +355,11 @@ class Interp3DScene(SceneModel):
                 frame=True,
             )
             P[name].live[:] = [*under, *faces, *over, label]
+
+
+def _blends(M0, M1, t):
+    """The naive and the polar blend of two 3x3 key frames at ``t``."""
+    return p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
 
 
 def _same(fit, shows):
