@@ -1,20 +1,26 @@
-"""The hand-in of ``course/`` under nbgrader, end to end (its helper module:
-``tests/test_course_helper.py``).
+"""The hand-in of ``course/`` under nbgrader, end to end: fair grading (its helper module:
+``tests/test_course_helper.py``; students who want the marks:
+``tests/test_course_attacks.py``; the sandbox: ``tests/test_course_sandbox.py``).
 
 Marked ``slow``, in a temporary course folder: ``nbgrader generate_assignment`` makes the
-release (solutions and hidden tests gone); six submissions are graded by
-``nbgrader autograde`` in one run:
+release (solutions and hidden tests gone); these submissions are graded by
+``nbgrader autograde`` in one run, and ``nbgrader generate_feedback`` makes their pages:
 
 =======  ===================================================================  =========
 student  submission                                                           score
 =======  ===================================================================  =========
 alice    right: her reference answers, numbers typed in as literals           15 / 15
-bob      wrong: a typical mistake in every question                           0
+grace    right: the reference solution's code itself                          15 / 15
+bob      wrong: a typical mistake in every question (and a test cell edited)  0
 carol    blank: the release, untouched                                        0
 dave     copied: his id, alice's typed numbers (and her two functions)        the 4 of
                                                                               the functions
-erin     right numbers, but ``knob``/``stretch`` call polar2d                 15 - 4
 frank    alice's notebook, id and all, handed in as frank's                   0
+ivan     right, but knob uses np.arctan for np.arctan2 (half a turn off)      15 - 2
+hal      right, and a cell of his own that never ends                         15 / 15
+ida      right, and a cell that never ends and ignores the interrupt          15 / 15
+meg      right, and a cell that eats memory                                   15 / 15
+kim      right, and a cell that kills its kernel                              15 / 15
 =======  ===================================================================  =========
 
 Every nbgrader command runs in a child process with a time limit, so a hang fails.
@@ -22,140 +28,36 @@ The slow tests need nbgrader (``pip install nbgrader``) and are skipped without 
 """
 
 import ast
-import os
-import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from .lazy import lazy_import
+from .course_kit import (
+    CELL_TIMEOUT,
+    COURSE,
+    FULL,
+    FUNCTION_TESTS,
+    HIDDEN_MARKERS,
+    NAME,
+    answer_cells,
+    autograde,
+    feedback,
+    hand_in,
+    is_answer,
+    make_course,
+    messages,
+    nbformat,
+    printed,
+    reference_answers,
+    run_nbgrader,
+    scores,
+    solution_of,
+    source_notebook,
+    stopped,
+    submission,
+)
 
-nbformat = lazy_import("nbformat")
-
-
-ROOT = Path(__file__).resolve().parents[1]
-COURSE = ROOT / "course"
-NAME = "polar_handin"
-SOURCE = COURSE / "source" / NAME
-FULL = 15
 SLOW = pytest.mark.slow
-FUNCTION_TESTS = {"q2_test": 2, "q3_test_stretch": 2}  # the answers that are code
-
-# made by nbgrader in a course folder; never copied from a developer's course/
-NBGRADER_MADE = ("release", "submitted", "autograded", "feedback", "gradebook.db", "__pycache__")
-
-
-def test_worked_example_in_the_solutions_matches_the_reference():
-    """The answers listed for jdoe1 in course/solutions/polar_handin.md are the reference's."""
-    text = (COURSE / "solutions" / f"{NAME}.md").read_text()
-    block = text.split("```text\n", 1)[1].split("```", 1)[0]
-    answers = reference_answers("jdoe1")
-    listed = dict(line.split(" = ") for line in block.strip().splitlines())
-    numeric = [k for k in answers if is_answer(k) and not callable(answers[k])]
-    assert sorted(listed) == sorted(numeric)
-    for name, value in listed.items():
-        np.testing.assert_allclose(ast.literal_eval(value), answers[name], atol=5e-5, err_msg=name)
-
-
-def run_nbgrader(course, *args, timeout):
-    env = dict(os.environ)
-    env.pop("NBGRADER_EXECUTION", None)
-    env.update(
-        # nbgrader calls the `alembic` script of its environment
-        PATH=os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")]),
-        PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")])),
-        MPLBACKEND="Agg",
-        JUPYTER_CONFIG_DIR=str(course.parent / "jupyter-config"),  # no user nbgrader config
-    )
-    run = subprocess.run(
-        [sys.executable, "-m", "nbgrader", *args],
-        cwd=course,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-    )
-    assert run.returncode == 0, f"nbgrader {' '.join(args)} failed:\n{run.stderr[-4000:]}"
-    return run
-
-
-def solution_of(cell):
-    """The text between ``### BEGIN SOLUTION`` and ``### END SOLUTION``."""
-    lines = cell.source.splitlines()
-    begin, end = lines.index("### BEGIN SOLUTION"), lines.index("### END SOLUTION")
-    return "\n".join(lines[begin + 1 : end])
-
-
-def answer_cells(nb):
-    return {
-        c.metadata["nbgrader"]["grade_id"]: c
-        for c in nb.cells
-        if c.metadata.get("nbgrader", {}).get("solution")
-    }
-
-
-def reference_answers(student_id):
-    """Run the source notebook's setup and reference solutions for `student_id`."""
-    nb = nbformat.read(SOURCE / f"{NAME}.ipynb", as_version=4)
-    scope = {}
-    with pytest.MonkeyPatch.context() as mp, np.printoptions():  # the setup cell sets them
-        mp.syspath_prepend(str(SOURCE))
-        mp.delitem(sys.modules, "polar_handin_data", raising=False)
-        for cell in nb.cells:
-            meta = cell.metadata.get("nbgrader", {})
-            if cell.cell_type != "code" or meta.get("grade"):
-                continue  # markdown and test cells
-            src = solution_of(cell) if meta.get("solution") else cell.source
-            if meta.get("grade_id") == "student_id":
-                src = f"STUDENT_ID = {student_id!r}"
-            exec(compile(src, meta.get("grade_id", "cell"), "exec"), scope)
-    return scope
-
-
-def literal(value):
-    if callable(value):
-        raise TypeError("functions are handed in as code")
-    return repr(np.asarray(value, dtype=float).tolist())
-
-
-def is_answer(name):
-    """q1_det, q5_S, ...: the names the hidden tests read (helpers such as L are not)."""
-    return len(name) > 1 and name[0] == "q" and name[1].isdigit()
-
-
-def typed_in(solution, answers):
-    """A solution as a student hands it in: functions as code, answers as typed numbers."""
-    kept = []
-    for node in ast.parse(solution).body:
-        if isinstance(node, ast.FunctionDef):
-            kept.append(ast.get_source_segment(solution, node))
-        elif isinstance(node, ast.Assign):
-            for target in node.targets:
-                names = target.elts if isinstance(target, ast.Tuple) else [target]
-                kept += [f"{n.id} = {literal(answers[n.id])}" for n in names if is_answer(n.id)]
-    return "\n\n".join(kept)
-
-
-def submission(release, student_id, answers_of=None, replace=None):
-    """The release notebook with `student_id` and the answers of `answers_of` typed in.
-
-    `replace` maps an answer cell's grade_id to the code handed in instead.
-    """
-    nb = nbformat.read(release, as_version=4)
-    source = answer_cells(nbformat.read(SOURCE / f"{NAME}.ipynb", as_version=4))
-    answers = reference_answers(answers_of) if answers_of else None
-    for grade_id, cell in answer_cells(nb).items():
-        if grade_id == "student_id":
-            cell.source = f"STUDENT_ID = {student_id!r}"
-        elif replace and grade_id in replace:
-            cell.source = replace[grade_id]
-        elif answers is not None:
-            cell.source = typed_in(solution_of(source[grade_id]), answers)
-    return nb
-
 
 WRONG = {
     "q1_answer": "q1_det = 1.0",
@@ -182,68 +84,74 @@ q5_col_angle_deg = 90.0""",
 q6_q = np.r_[np.cos(np.deg2rad(angle_deg)), np.sin(np.deg2rad(angle_deg)) * n]""",
 }
 
-SHORTCUTS = {
-    "q2_answer": "def knob(M):\n    return p2.knob_angle(M)",
-    "q3_answer": "from polar2d import polar as split\n\n\n"
-    "def stretch(M):\n    return split(M)[1]\n\n\n"
-    "q3_factors = sorted(np.linalg.eigvalsh(stretch(M0)), reverse=True)",
+# the one slip: np.arctan of the quotient, which picks the other zero half the time;
+# everything after is computed honestly from this knob
+ARCTAN = {
+    "q2_answer": """def knob(M):
+    (m11, m12), (m21, m22) = np.asarray(M, dtype=float)
+    return np.arctan((m21 - m12) / (m11 + m22))""",
 }
+
+NEVER_ENDS = "x = 0\nwhile True:\n    x += 1"
+IGNORES_INTERRUPT = """import signal, time
+signal.signal(signal.SIGINT, signal.SIG_IGN)
+while True:
+    time.sleep(0.1)"""
+EATS_MEMORY = "hog = []\nwhile True:\n    hog.append(np.zeros(2**27))  # 1 GiB each"
+KILLS_KERNEL = "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)"
+
+
+def test_worked_example_in_the_solutions_matches_the_reference():
+    """The answers listed for jdoe1 in course/solutions/polar_handin.md are the reference's."""
+    text = (COURSE / "solutions" / f"{NAME}.md").read_text()
+    block = text.split("```text\n", 1)[1].split("```", 1)[0]
+    answers = reference_answers("jdoe1")
+    listed = dict(line.split(" = ") for line in block.strip().splitlines())
+    numeric = [k for k in answers if is_answer(k) and not callable(answers[k])]
+    assert sorted(listed) == sorted(numeric)
+    for name, value in listed.items():
+        np.testing.assert_allclose(ast.literal_eval(value), answers[name], atol=5e-5, err_msg=name)
+
+
+def test_points_add_up_to_full_marks():
+    nb = source_notebook()
+    graded_cells = [c.metadata["nbgrader"] for c in nb.cells if c.metadata["nbgrader"]["grade"]]
+    assert sum(m["points"] for m in graded_cells) == FULL
 
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    """Generate the release, hand in six submissions, autograde them all."""
-    pytest.importorskip("nbgrader")
-    course = tmp_path_factory.mktemp("nbgrader") / "course"
-    shutil.copytree(COURSE, course, ignore=shutil.ignore_patterns(*NBGRADER_MADE))
-    run_nbgrader(course, "generate_assignment", NAME, timeout=300)
-    release = course / "release" / NAME / f"{NAME}.ipynb"
+    """Generate the release, hand in the submissions above, autograde, make feedback."""
+    course, release = make_course(tmp_path_factory)
+    bob = submission(release, "bob", replace=WRONG)
+    test_cell = next(c for c in bob.cells if c.metadata["nbgrader"].get("grade_id") == "q1_test")
+    test_cell.source = "pass  # no checks here"  # a student's edit of a test cell
     handed_in = {
         "alice": submission(release, "alice", answers_of="alice"),
-        "bob": submission(release, "bob", replace=WRONG),
+        "grace": submission(release, "grace", answers_of="grace", code=True),
+        "bob": bob,
         "carol": nbformat.read(release, as_version=4),
         "dave": submission(release, "dave", answers_of="alice"),
-        "erin": submission(release, "erin", answers_of="erin", replace=SHORTCUTS),
         "frank": submission(release, "alice", answers_of="alice"),
+        "ivan": submission(release, "ivan", answers_of="ivan", code=True, replace=ARCTAN),
+        "hal": submission(release, "hal", "hal", added=[("q1_test", NEVER_ENDS)]),
+        "ida": submission(release, "ida", "ida", added=[("q2_test", IGNORES_INTERRUPT)]),
+        "meg": submission(release, "meg", "meg", added=[("q3_test_factors", EATS_MEMORY)]),
+        "kim": submission(release, "kim", "kim", added=[("q4_test_S", KILLS_KERNEL)]),
     }
-    for student, nb in handed_in.items():
-        folder = course / "submitted" / student / NAME
-        shutil.copytree(release.parent, folder)  # the helper module comes along
-        nbformat.write(nb, folder / f"{NAME}.ipynb")
-    run_nbgrader(course, "autograde", NAME, timeout=900)
-    return course, release
-
-
-def scores(course, student):
-    """Total score and the score of each graded cell of `student`'s submission."""
-    from nbgrader.api import Gradebook
-
-    with Gradebook(f"sqlite:///{course / 'gradebook.db'}", course_id="polar2d") as gb:
-        nb = gb.find_submission_notebook(NAME, NAME, student)
-        cells = {g.name: g.score for g in nb.grades}
-        return gb.find_submission(NAME, student).score, cells
-
-
-def messages(course, student):
-    """The error message of each failed test cell, by grade_id, in the graded notebook."""
-    nb = nbformat.read(course / "autograded" / student / NAME / f"{NAME}.ipynb", as_version=4)
-    found = {}
-    for cell in nb.cells:
-        meta = cell.metadata.get("nbgrader", {})
-        for out in cell.get("outputs", []):
-            if meta.get("grade") and out.output_type == "error":
-                found[meta["grade_id"]] = f"{out.ename}: {out.evalue}"
-    return found
+    hand_in(course, release, handed_in)
+    log = autograde(course)
+    run_nbgrader(course, "generate_feedback", NAME, timeout=600)
+    return course, release, log
 
 
 @SLOW
 def test_release_has_no_solutions_or_hidden_tests(graded):
-    _, release = graded
+    _, release, _ = graded
     text = release.read_text()
-    source = nbformat.read(SOURCE / f"{NAME}.ipynb", as_version=4)
-    for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "own_numbers"):
+    for marker in ("BEGIN SOLUTION", "END SOLUTION", *HIDDEN_MARKERS):
         assert marker not in text
-    for cell in answer_cells(source).values():
+    for cell in answer_cells(source_notebook()).values():
         prompt = cell.source.replace(solution_of(cell), "")  # stays, as the question's hint
         for line in map(str.strip, solution_of(cell).splitlines()):
             if len(line) > 12 and line not in prompt:  # "return R.T @ M", not a bare ")"
@@ -251,22 +159,18 @@ def test_release_has_no_solutions_or_hidden_tests(graded):
     assert (release.parent / "polar_handin_data.py").exists()
 
 
-def test_points_add_up_to_full_marks():
-    nb = nbformat.read(SOURCE / f"{NAME}.ipynb", as_version=4)
-    graded_cells = [c.metadata["nbgrader"] for c in nb.cells if c.metadata["nbgrader"]["grade"]]
-    assert sum(m["points"] for m in graded_cells) == FULL
-
-
 @SLOW
-def test_right_submission_gets_full_marks(graded):
-    course, _ = graded
-    total, cells = scores(course, "alice")
-    assert total == FULL, (cells, messages(course, "alice"))
+@pytest.mark.parametrize("student", ["alice", "grace"])
+def test_right_submission_gets_full_marks_and_no_warning(graded, student):
+    course, _, log = graded
+    total, cells = scores(course, student)
+    assert total == FULL, (cells, messages(course, student))
+    assert "WARNING" not in log[student], log[student]
 
 
 @SLOW
 def test_wrong_submission_gets_zero_with_the_mistake_named(graded):
-    course, _ = graded
+    course, _, log = graded
     total, cells = scores(course, "bob")
     assert total == 0, cells
     said = messages(course, "bob")
@@ -283,37 +187,71 @@ def test_wrong_submission_gets_zero_with_the_mistake_named(graded):
         "q6_test": "full angle",
     }.items():
         assert words in said[grade_id], (grade_id, said[grade_id])
+    # the one cell bob changed is the one warning, and it was graded as released
+    warnings = [line for line in log["bob"].splitlines() if "WARNING" in line]
+    assert len(warnings) == 1 and "checksum" in warnings[0] and "q1_test" in warnings[0]
 
 
 @SLOW
 def test_blank_submission_gets_zero(graded):
-    course, _ = graded
+    course, _, _ = graded
     total, cells = scores(course, "carol")
     assert total == 0, cells
 
 
 @SLOW
 def test_copied_numbers_score_only_the_functions(graded):
-    course, _ = graded
+    course, _, _ = graded
     total, cells = scores(course, "dave")
     assert total < FULL
     assert {k: v for k, v in cells.items() if v} == FUNCTION_TESTS, messages(course, "dave")
 
 
 @SLOW
-def test_library_calls_are_refused_where_a_derivation_is_asked(graded):
-    course, _ = graded
-    total, cells = scores(course, "erin")
-    assert total == FULL - sum(FUNCTION_TESTS.values()), cells
-    said = messages(course, "erin")
-    assert "p2 (from polar2d)" in said["q2_test"]
-    assert "split (from polar2d)" in said["q3_test_stretch"]
-    assert all("asks for the derivation" in said[k] for k in FUNCTION_TESTS)
-
-
-@SLOW
 def test_a_notebook_handed_in_under_another_id_gets_zero(graded):
-    course, _ = graded
+    course, _, _ = graded
     total, cells = scores(course, "frank")
     assert total == 0, cells
     assert "this is the submission of 'frank'" in messages(course, "frank")["q1_test"]
+
+
+@SLOW
+def test_one_slip_costs_only_its_own_question(graded):
+    """np.arctan in knob: question 2 fails, the rest is marked on ivan's own knob."""
+    course, _, _ = graded
+    total, cells = scores(course, "ivan")
+    assert total == FULL - 2, (cells, messages(course, "ivan"))
+    assert "half a turn off" in messages(course, "ivan")["q2_test"]
+    carried = printed(course, "ivan")
+    for grade_id in ("q3_test_stretch", "q3_test_factors", "q4_test_theta", "q4_test_S"):
+        assert "Error carried forward" in carried[grade_id], grade_id
+    assert "Error carried forward" in feedback(course, "ivan")
+    assert "Error carried forward" not in "".join(printed(course, "alice").values())
+
+
+@SLOW
+@pytest.mark.parametrize(
+    "student, reason",
+    [
+        ("hal", f"did not finish within {CELL_TIMEOUT} s"),
+        ("ida", "did not stop when interrupted"),
+        ("meg", "ran out of memory (the grader allows 2 GiB of memory)"),
+        ("kim", "ended its kernel"),
+    ],
+)
+def test_a_cell_that_runs_away_is_stopped_and_the_rest_graded(graded, student, reason):
+    course, _, _ = graded
+    total, cells = scores(course, student)
+    assert total == FULL, (cells, messages(course, student))
+    [said] = stopped(course, student)
+    assert reason in said and "the rest of the notebook was graded without it" in said
+
+
+@SLOW
+def test_feedback_shows_verdicts_but_never_the_hidden_tests(graded):
+    course, _, _ = graded
+    for student in ("alice", "bob", "ivan", "carol"):
+        page = feedback(course, student)
+        for marker in HIDDEN_MARKERS:
+            assert marker not in page, (student, marker)
+    assert "that is R M" in feedback(course, "bob")  # a verdict, without the code behind it

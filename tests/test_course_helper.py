@@ -1,11 +1,11 @@
 """The helper shipped with the course hand-in, ``course/source/polar_handin/polar_handin_data.py``:
-each student's numbers, the id check, the refusal of library calls, the comparisons.
+each student's numbers, the id check, what a student's own knob gives (error carried
+forward), the comparisons.
 
 (The hand-in under nbgrader, end to end: ``tests/test_course.py``.)
 """
 
 import doctest
-import functools
 import importlib.util
 from pathlib import Path
 
@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 import polar2d as p2
+from polar2d.handin import graded
 
 SOURCE = Path(__file__).resolve().parents[1] / "course" / "source" / "polar_handin"
 NAME = "polar_handin"
@@ -62,21 +63,31 @@ def test_every_students_numbers_make_the_questions_work():
         assert float(np.linalg.norm(d["axis"])).is_integer()
 
 
-def test_own_numbers_checks_the_id_of_the_submission(tmp_path, monkeypatch):
+def test_own_numbers_checks_the_id_of_the_submission():
     assert np.array_equal(h.own_numbers("alice")["M0"], h.student_numbers("alice")["M0"])
     with pytest.raises(AssertionError, match="STUDENT_ID must be"):
         h.own_numbers(...)
-    folder = tmp_path / "autograded" / "bob" / NAME
-    folder.mkdir(parents=True)
-    monkeypatch.chdir(folder)
-    monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
-    assert h.graded_student_id() == "bob"
-    assert np.array_equal(h.own_numbers(" Bob")["M1"], h.student_numbers("bob")["M1"])
-    with pytest.raises(AssertionError, match="submission of 'bob'"):
-        h.own_numbers("alice")
-    monkeypatch.chdir(tmp_path)
-    with pytest.raises(AssertionError, match="directory_structure"):
-        h.own_numbers("bob")
+    with graded("bob"):  # the grader, grading the submission in bob's folder
+        assert np.array_equal(h.own_numbers(" Bob")["M1"], h.student_numbers("bob")["M1"])
+        with pytest.raises(AssertionError, match="submission of 'bob'"):
+            h.own_numbers("alice")
+
+
+def test_functions_are_called_on_the_students_and_fresh_matrices():
+    d = h.student_numbers("alice")
+    first, second = h.graded_matrices(d), h.graded_matrices(d)
+    assert [w for w, _ in first[:6]] == ["your M0", "your M1", *(w for w, _ in h.HARD_MATRICES)]
+    assert not np.array_equal(first[-1][1], second[-1][1])  # drawn anew each time
+    for _, M in first[-2:]:
+        assert abs(np.linalg.det(M)) > 0.3 and abs(np.trace(M)) > 0.3
+    assert h.call(lambda M: M.sum(), np.eye(2), what="f") == 2.0
+    with pytest.raises(AssertionError, match="knob on your M0: it raised ZeroDivisionError"):
+        h.call(lambda M: 1 / 0, np.eye(2), what="knob on your M0")
+    with pytest.raises(AssertionError, match="must be a function"):
+        h.call(0.5, np.eye(2), what="knob")
+    M = np.eye(2)
+    h.call(lambda A: A.fill(0), M, what="f")
+    assert np.array_equal(M, np.eye(2))  # the function gets a copy
 
 
 def _derived(M):
@@ -84,59 +95,24 @@ def _derived(M):
     return np.arctan2(m21 - m12, m11 + m22)
 
 
-def _uses_derived(M):
-    return _derived(M) + 0.0
+def _arctan_knob(M):
+    (m11, m12), (m21, m22) = M
+    return np.arctan((m21 - m12) / (m11 + m22))
 
 
-def _uses_library(M):
-    return p2.knob_angle(M)
-
-
-def _uses_helper(M):
-    return _uses_library(M)
-
-
-class _Callable:
-    def __call__(self, M):
-        return p2.polar(M)[1]
-
-
-def _closure():
-    split = p2.polar
-
-    def stretch(M):
-        return split(M)[1]
-
-    return stretch
-
-
-@pytest.mark.parametrize(
-    "func, found",
-    [
-        (_uses_library, "p2 (from polar2d)"),
-        (_uses_helper, "p2 (from polar2d)"),  # through a function of the notebook
-        (
-            p2.knob_angle,
-            f"{p2.knob_angle.__module__}.knob_angle",
-        ),  # handed in as the answer itself
-        (functools.partial(p2.polar, method="atan2"), "polar2d.polar.polar"),
-        (_Callable(), "p2 (from polar2d)"),
-        (_closure(), "split (from polar2d)"),
-        (lambda M: np.linalg.svd(M)[0], "svd"),
-        (lambda M: eval("p2.knob_angle(M)"), "eval"),
-    ],
-)
-def test_library_calls_are_found(func, found):
-    with pytest.raises(AssertionError, match="asks for the derivation") as err:
-        h.refuse_shortcuts(func, "knob", "Use np.arctan2.")
-    assert found in str(err.value)
-
-
-def test_derivations_pass():
-    for func in (_derived, _uses_derived):
-        h.refuse_shortcuts(func, "knob", "")
-    with pytest.raises(AssertionError, match="must be a function"):
-        h.refuse_shortcuts(0.5, "knob", "")
+def test_only_a_knob_that_found_a_root_is_carried_forward():
+    M = np.array([[-2.0, 0.5], [-1.0, -1.0]])  # negative trace: arctan picks the other root
+    theta = p2.knob_angle(M)
+    assert h.own_angle(_derived, M, theta) == theta
+    assert h.own_angle(_arctan_knob, M, theta) == theta + np.pi
+    for wrong in (lambda M: 0.0, lambda M: np.degrees(_derived(M)), lambda M: 1 / 0, None):
+        assert h.own_angle(wrong, M, theta) is None
+    carried = p2.rotation(theta + np.pi).T @ M
+    assert h.assert_close(carried, p2.polar(M)[1], "S", carried=[carried]) is True
+    assert h.assert_close(p2.polar(M)[1], p2.polar(M)[1], "S", carried=[carried]) is False
+    assert h.assert_angle(theta + np.pi, theta, "th", carried=[theta + np.pi]) is True
+    with pytest.raises(AssertionError, match="half a turn off"):
+        h.assert_angle(theta + np.pi, theta, "th")
 
 
 def test_answers_are_compared_and_mistakes_named():

@@ -1,15 +1,18 @@
 """Each student's numbers for the hand-in, and the checks its hidden tests share.
 
-Shipped with the assignment (nbgrader copies it into the release, and at grading time
-copies the instructor's version over whatever the student handed in).
+Shipped with the assignment, so a student's notebook can make their numbers. The hidden
+tests never use the copy that comes back with a submission: the grader runs them in its
+own process, importing this module from the course's ``source/`` folder (see
+``polar2d.handin`` and course/README.md).
 
 - :func:`student_numbers` turns a student id into that student's matrices: the id is
   hashed (SHA-256) into the seed of a numpy generator, so the same id always gives the
   same numbers and two ids practically never share them.
 - :func:`own_numbers` is what the hidden tests call: it checks that the id typed in the
   notebook is the id of the submission being graded, and returns that student's numbers.
-- :func:`refuse_shortcuts` looks into an answer function's code and refuses library
-  calls where a question asks for a derivation.
+- :func:`graded_matrices` and :func:`call` feed an answer's function; :func:`own_angle`
+  finds what a student's own knob gives, for marking later answers on it (error carried
+  forward).
 - :func:`assert_close` and :func:`assert_angle` compare an answer with the expected
   value and name the usual mistake when they see one, without printing the answer.
 
@@ -17,14 +20,8 @@ Only the numbers live here. The expected answers are computed in the hidden test
 which students never see.
 """
 
-import functools
 import hashlib
-import inspect
 import math
-import os
-import sys
-import types
-from pathlib import Path
 
 import numpy as np
 
@@ -120,21 +117,13 @@ HARD_MATRICES = [
 ]
 
 
-def graded_student_id():
-    """The id of the submission being graded, or None outside ``nbgrader autograde``.
-
-    nbgrader runs a submission in ``autograded/<student id>/<assignment>/`` (its default
-    ``CourseDirectory.directory_structure``) with ``NBGRADER_EXECUTION=autograde``.
-    """
-    if os.environ.get("NBGRADER_EXECUTION") != "autograde":
+def _graded_student():
+    """The id of the submission being graded (its folder), or None outside the grader."""
+    try:
+        from polar2d.handin import graded_student
+    except ImportError:
         return None
-    here = Path.cwd()
-    if here.name != ASSIGNMENT or here.parent.parent.name != "autograded":
-        raise AssertionError(
-            f"Graded in {here}, not in autograded/<student id>/{ASSIGNMENT}/: the hidden "
-            "tests need nbgrader's default directory_structure to know whose work this is."
-        )
-    return here.parent.name
+    return graded_student()
 
 
 def own_numbers(typed_id):
@@ -142,12 +131,13 @@ def own_numbers(typed_id):
 
     Raises AssertionError when `typed_id` is not the id of the submission being graded:
     a notebook run with another student's id holds answers to another student's numbers.
+    Outside the grader (``nbgrader validate``) the typed id is taken as it is.
     """
     try:
         sid = _normal_id(typed_id)
     except ValueError as err:
         raise AssertionError(str(err)) from None
-    graded = graded_student_id()
+    graded = _graded_student()
     if graded is not None and _normal_id(graded) != sid:
         raise AssertionError(
             f"STUDENT_ID is {typed_id!r}, but this is the submission of {graded!r}: the "
@@ -156,81 +146,57 @@ def own_numbers(typed_id):
     return student_numbers(graded if graded is not None else sid)
 
 
-# Where a question asks for a derivation, these may not appear in the answer's code.
-_BANNED_MODULES = ("polar2d", "scipy", "sympy", "transforms3d", "pytransform3d")
-_BANNED_NAMES = {
-    "svd", "eig", "eigh", "polar", "sqrtm", "knob_angle", "knob_vector", "decompose",
-    "eval", "exec", "compile", "__import__", "importlib", "getattr", "globals", "vars",
-}  # fmt: skip
+def graded_matrices(numbers, rng=None):
+    """The matrices an answer's function is called on, as ``(what, M)`` pairs: the
+    student's M0 and M1, :data:`HARD_MATRICES`, and two drawn afresh each time (so no
+    table of answers can stand in for the function)."""
+    rng = np.random.default_rng() if rng is None else rng
+    drawn = []
+    while len(drawn) < 2:
+        M = np.round(rng.uniform(-3, 3, size=(2, 2)), 2)
+        if abs(np.linalg.det(M)) > 0.3 and abs(np.trace(M)) > 0.3:
+            drawn.append(("a matrix drawn at random", M))
+    return [("your M0", numbers["M0"]), ("your M1", numbers["M1"]), *HARD_MATRICES, *drawn]
 
 
-def _top_module(obj):
-    name = obj.__name__ if isinstance(obj, types.ModuleType) else getattr(obj, "__module__", "")
-    return (name or "").split(".")[0]
-
-
-def _code_names(code):
-    """Every global and attribute name a code object (and the code nested in it) uses."""
-    names = set(code.co_names)
-    for const in code.co_consts:
-        if isinstance(const, types.CodeType):
-            names |= _code_names(const)
-    return names
-
-
-def _looked_into(obj):
-    """Functions whose code is read too: the notebook's, and any module's outside the
-    standard library and numpy (a helper module handed in with the notebook)."""
-    top = _top_module(obj)
-    return top != "numpy" and top not in sys.stdlib_module_names
-
-
-def _shortcuts(func, seen):
-    """The names of library calls that `func`, or a function of the notebook it calls, uses."""
-    if isinstance(func, functools.partial):
-        func = func.func
-    func = inspect.unwrap(func)
-    if _top_module(func) in _BANNED_MODULES:
-        yield f"{func.__module__}.{getattr(func, '__name__', '?')}"
-        return
-    if not isinstance(func, types.FunctionType):  # an object with a __call__ method
-        call = inspect.getattr_static(type(func), "__call__", None)
-        if isinstance(call, types.FunctionType):
-            yield from _shortcuts(call, seen)
-        return
-    code = func.__code__
-    if code in seen:
-        return
-    seen.add(code)
-    scope = dict(func.__globals__)
-    for var, cell in zip(code.co_freevars, func.__closure__ or (), strict=True):
-        scope[var] = cell.cell_contents
-    for name in sorted(_code_names(code) | set(code.co_freevars)):
-        obj = scope.get(name)
-        if obj is not None and _top_module(obj) in _BANNED_MODULES:
-            yield f"{name} (from {_top_module(obj)})"
-        elif callable(obj) and not isinstance(obj, type) and _looked_into(obj):
-            yield from _shortcuts(obj, seen)
-        elif name in _BANNED_NAMES:
-            yield name
-
-
-def refuse_shortcuts(func, name, instead):
-    """Raise AssertionError if `func` gets its answer from a library instead of deriving it.
-
-    Looks at the names in the function's code: a module or function of polar2d or
-    scipy (however imported or renamed), numpy's ``svd``/``eig``, and ways to hide a
-    call (``eval``, ``getattr``, ...); functions of the notebook that it calls are
-    looked into as well. `instead` says what to do.
-    """
+def call(func, *args, what):
+    """`func` on fresh copies of `args`; anything it raises becomes an AssertionError
+    that starts with `what` (such as "knob on your M0")."""
     if not callable(func):
-        raise AssertionError(f"{name} must be a function: def {name}(M): ...")
-    found = sorted(set(_shortcuts(func, set())))
-    if found:
-        raise AssertionError(
-            f"{name} uses {', '.join(found)}. This question asks for the derivation, so the "
-            f"answer may not be one library call away. {instead}"
-        )
+        raise AssertionError(f"{what}: the answer must be a function, def name(M): ...")
+    try:
+        return func(*(np.array(a, dtype=float) for a in args))
+    except AssertionError as err:
+        raise AssertionError(f"{what}: {err}") from None
+    except Exception as err:  # the student's function: whatever it raises
+        raise AssertionError(f"{what}: it raised {type(err).__name__}: {err}") from None
+
+
+CARRIED_FORWARD = (
+    "Error carried forward: your knob gives the other angle at which R(theta)^T M is "
+    "symmetric (half a turn from theta*), and this answer is right for what your knob "
+    "gives, so it gets its points. That slip costs question 2's points only."
+)
+
+
+def own_angle(knob, M, theta):
+    """The root that the student's `knob` gives on `M`, for error carried forward.
+
+    R(θ)ᵀM is symmetric at two angles: `theta` (θ*, the one with trace ≥ 0) and
+    θ* + π. If `knob(M)` is one of them, that root is returned (exactly); if it is
+    neither, fails, or `knob` is None, None: only a knob that found a root of the
+    question's equation is carried forward.
+    """
+    if knob is None:
+        return None
+    try:
+        value = float(_as_array(call(knob, M, what="knob"), "knob", ()))
+    except AssertionError:
+        return None
+    for root in (theta, theta + math.pi):
+        if _same_angle(value, root, 2e-3):
+            return root
+    return None
 
 
 def _as_array(value, name, shape):
@@ -245,11 +211,13 @@ def _as_array(value, name, shape):
     return a
 
 
-def assert_close(value, expected, name, mistakes=(), atol=2e-3, up_to_sign=False):
+def assert_close(value, expected, name, mistakes=(), atol=2e-3, up_to_sign=False, carried=()):
     """Pass if `value` equals `expected` within `atol`; else name the mistake it matches.
 
     `mistakes` is a list of ``(wrong_value, message)``. With `up_to_sign`, ``-value``
-    counts as ``value`` (a quaternion and its negative are one rotation).
+    counts as ``value`` (a quaternion and its negative are one rotation). A value in
+    `carried` (what the student's own earlier answer gives) passes too: then the
+    return value is True, so the test can say so (error carried forward).
     """
     expected = np.asarray(expected, dtype=float)
     a = _as_array(value, name, expected.shape)
@@ -262,7 +230,9 @@ def assert_close(value, expected, name, mistakes=(), atol=2e-3, up_to_sign=False
         )
 
     if meets(expected):
-        return
+        return False
+    if any(meets(c) for c in carried):
+        return True
     for wrong, message in mistakes:
         if meets(wrong):
             raise AssertionError(f"{name}: {message}")
@@ -273,14 +243,16 @@ def _same_angle(a, b, atol):
     return abs((a - b + math.pi) % (2 * math.pi) - math.pi) <= atol
 
 
-def assert_angle(value, expected, name, mistakes=(), atol=2e-3):
+def assert_angle(value, expected, name, mistakes=(), atol=2e-3, carried=()):
     """Like :func:`assert_close` for an angle in radians, equal modulo a full turn.
 
     Degrees for radians and the half-turn-off zero of the knob are always diagnosed.
     """
     v = float(_as_array(value, name, ()))
     if _same_angle(v, expected, atol):
-        return
+        return False
+    if any(_same_angle(v, float(c), atol) for c in carried):
+        return True
     if _same_angle(math.radians(v), expected, atol):
         raise AssertionError(f"{name} looks like degrees; give it in radians (np.deg2rad).")
     if _same_angle(v, expected + math.pi, atol):

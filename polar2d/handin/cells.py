@@ -1,0 +1,162 @@
+"""The pieces of a notebook the grader works with: a test cell's hidden tests and the
+names they read, a code cell split into statements, the answers handed over from the
+kernel, and the outputs that carry a verdict.
+"""
+
+import ast
+import builtins
+import json
+import symtable
+
+import numpy as np
+
+BEGIN_HIDDEN, END_HIDDEN = "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"
+
+# The one expression the grader evaluates in a student's kernel after a test cell (as a
+# user expression of an empty request: it runs none of the notebook's cell hooks and
+# leaves its namespace alone). It reports the named values as JSON text: numbers, text,
+# "a function", or only the type of anything else.
+_HAND_OVER = """
+def hand_over(names, space):
+    import json
+    out = {}
+    for name in names:
+        if name not in space:
+            continue
+        value = space[name]
+        if isinstance(value, str):
+            out[name] = {"text": value[:1000]}
+        elif callable(value):
+            out[name] = {"function": True}
+        else:
+            try:
+                import numpy
+                numbers = numpy.asarray(value, dtype=float)
+                if numbers.size > 10000:
+                    raise ValueError(numbers.size)
+                out[name] = {"numbers": numbers.tolist()}
+            except Exception:
+                out[name] = {"other": type(value).__name__[:60]}
+    return json.dumps(out)
+"""
+
+
+def split_hidden(source):
+    """``(visible, hidden)``: the source without its hidden-test region, and the region.
+
+    >>> split_hidden("### BEGIN HIDDEN TESTS\\nassert x\\n### END HIDDEN TESTS\\nassert y")
+    ('assert y', 'assert x')
+    """
+    visible, hidden, inside = [], [], False
+    for line in source.split("\n"):
+        if BEGIN_HIDDEN in line:
+            inside = True
+        elif END_HIDDEN in line:
+            inside = False
+        else:
+            (hidden if inside else visible).append(line)
+    return "\n".join(visible), "\n".join(hidden)
+
+
+def names_read(code):
+    """The names `code` reads from outside itself, sorted (builtins and the names it
+    binds itself are left out).
+
+    >>> names_read("import numpy as np\\nd = own(STUDENT_ID)\\nf = lambda M: knob(M) + d")
+    ['STUDENT_ID', 'knob', 'own']
+    """
+    table = symtable.symtable(code, "<hidden tests>", "exec")
+    bound = {s.get_name() for s in table.get_symbols() if s.is_assigned() or s.is_imported()}
+    found = []
+
+    def visit(t):
+        for symbol in t.get_symbols():
+            name = symbol.get_name()
+            reads = symbol.is_referenced() and (t is table or symbol.is_global())
+            if reads and name not in bound and not hasattr(builtins, name):
+                found.append(name)
+        for child in t.get_children():
+            visit(child)
+
+    visit(table)
+    return sorted(set(found))
+
+
+def hand_over_expression(names):
+    """The expression that reports `names` from the kernel's namespace."""
+    call = f"g['hand_over']({list(names)!r}, globals())"
+    return f"(lambda g: (exec({_HAND_OVER!r}, g), {call})[1])({{}})"
+
+
+def read_hand_over(reply):
+    """The answers in a kernel's reply to :func:`hand_over_expression` ({} if none)."""
+    try:
+        data = reply["content"]["user_expressions"]["hand_over"]
+        text = ast.literal_eval(data["data"]["text/plain"])
+        answers = json.loads(text)
+    except (KeyError, TypeError, ValueError, SyntaxError):
+        return {}
+    return answers if isinstance(answers, dict) else {}
+
+
+def statements(source):
+    """A code cell's top-level statements, each as source to run on its own.
+
+    IPython syntax (magics, ``!shell``) is turned into Python first, where IPython is
+    installed; a cell that does not parse stays whole.
+
+    >>> statements("a = 1; b = 2\\n\\n@decorate\\ndef f():\\n    return a\\nprint(f())")
+    ['a = 1; b = 2', '@decorate\\ndef f():\\n    return a', 'print(f())']
+    """
+    try:
+        from IPython.core.inputtransformer2 import TransformerManager
+
+        source = TransformerManager().transform_cell(source)
+    except Exception:  # no IPython, or a cell it cannot read
+        pass
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return [source]
+    lines = source.splitlines()
+    chunks = []  # [first line, last line], statements that share a line share a chunk
+    for node in tree.body:
+        first = min([node.lineno, *(d.lineno for d in getattr(node, "decorator_list", []))])
+        if chunks and first <= chunks[-1][1]:
+            chunks[-1][1] = max(chunks[-1][1], node.end_lineno)
+        else:
+            chunks.append([first, node.end_lineno])
+    return ["\n".join(lines[a - 1 : b]) for a, b in chunks]
+
+
+def stream(text):
+    """A stdout output."""
+    return {"output_type": "stream", "name": "stdout", "text": text}
+
+
+def error(ename, evalue):
+    """An error output whose traceback is its one-line message (no code lines in it)."""
+    return {
+        "output_type": "error",
+        "ename": ename,
+        "evalue": evalue,
+        "traceback": [f"\x1b[0;31m{ename}\x1b[0m: {evalue}"],
+    }
+
+
+class Unusable:
+    """An answer handed in as something other than numbers, text or a function."""
+
+    def __repr__(self):
+        return f"<a {type(self).__name__}>"
+
+
+def decode(answer, function):
+    """A handed-over answer as the grader's value; `function()` makes a function's proxy."""
+    if "numbers" in answer:
+        return np.array(answer["numbers"], dtype=float)
+    if "text" in answer:
+        return str(answer["text"])
+    if answer.get("function"):
+        return function()
+    return type(str(answer.get("other", "object")), (Unusable,), {})()
