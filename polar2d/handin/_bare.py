@@ -148,7 +148,7 @@ def _install_guard(read_roots, write_roots, denied, loaded):
         if _type(path) is _bytes:
             path = path.decode()
         if _type(path) is not _str:
-            refuse(f"opening a {_type(path).__name__}")
+            refuse("naming a file by anything but str or bytes")
         raw = path
         text = _str.replace(raw, "\\", "/")
         if not (_str.startswith(text, "/") or text[1:2] == ":"):

@@ -7,6 +7,7 @@ import ast
 import builtins
 import json
 import symtable
+import textwrap
 
 import numpy as np
 
@@ -129,18 +130,27 @@ def statements(source):
     return ["\n".join(lines[a - 1 : b]) for a, b in chunks]
 
 
+def wrapped(text, width=88):
+    """`text` with each long line folded, for a feedback page that does not wrap.
+
+    >>> wrapped("a " * 50, width=20).splitlines()[0]
+    'a a a a a a a a a a'
+    """
+    return "\n".join(textwrap.fill(line, width) if line else line for line in text.split("\n"))
+
+
 def stream(text):
     """A stdout output."""
-    return {"output_type": "stream", "name": "stdout", "text": text}
+    return {"output_type": "stream", "name": "stdout", "text": wrapped(text)}
 
 
 def error(ename, evalue):
-    """An error output whose traceback is its one-line message (no code lines in it)."""
+    """An error output whose traceback is its message alone (no code lines in it)."""
     return {
         "output_type": "error",
         "ename": ename,
         "evalue": evalue,
-        "traceback": [f"\x1b[0;31m{ename}\x1b[0m: {evalue}"],
+        "traceback": [wrapped(f"\x1b[0;31m{ename}\x1b[0m: {evalue}")],
     }
 
 

@@ -124,7 +124,7 @@ class GradeInSandbox(Execute):
             course.submitted_directory, info["student"], info["assignment"]
         )
         self._tests = _tests_of(nb, info)
-        self._handed, self._left_out, self._restarts = {}, set(), 0
+        self._handed, self._left_out, self._restarts, self._count = {}, set(), 0, 0
         if sandbox.confinement() != "Landlock":
             self.log.warning(
                 "Grading with %s: a submission's code can read what this user can "
@@ -192,7 +192,11 @@ class GradeInSandbox(Execute):
             cell.source = test.visible
         memory = f"ran out of memory (the grader allows {self.limits.describe()})"
         try:
-            await self.async_execute_cell(cell, index, store_history=not replay)
+            if replay:
+                await self.async_execute_cell(cell, index, store_history=False)
+            else:  # numbered on from the cells before, across restarts
+                self._count += 1
+                await self.async_execute_cell(cell, index, execution_count=self._count)
             errors = [o.get("ename") for o in cell.outputs if o.output_type == "error"]
             if "MemoryError" in errors:
                 reason = memory
@@ -247,7 +251,10 @@ class GradeInSandbox(Execute):
             for i, cell in enumerate(self.nb.cells[:index]):
                 if cell.cell_type != "code" or i in self._left_out:
                     continue
-                if await self._async_run_cell(copy.deepcopy(cell), i, self._tests.get(i), True):
+                again = copy.deepcopy(cell)
+                stopped = await self._async_run_cell(again, i, self._tests.get(i), replay=True)
+                self.nb.cells[i] = cell  # nbclient puts the copy it ran in the notebook
+                if stopped:
                     self._left_out.add(i)  # it ended the first time, not now: leave it out
                     self._restarts += 1
                     break

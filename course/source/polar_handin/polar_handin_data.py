@@ -173,9 +173,9 @@ def call(func, *args, what):
 
 
 CARRIED_FORWARD = (
-    "Error carried forward: your knob gives the other angle at which R(theta)^T M is "
-    "symmetric (half a turn from theta*), and this answer is right for what your knob "
-    "gives, so it gets its points. That slip costs question 2's points only."
+    "Error carried forward: your knob gives the other angle at which R(θ)ᵀM is symmetric "
+    "(half a turn from θ*), and this answer is right for what your knob gives, so it gets "
+    "its points. That slip costs question 2's points only."
 )
 
 
