@@ -199,13 +199,16 @@ def test_a_statement_that_runs_away_is_left_out(folder):
         assert "did not finish within 2 s" in python.run("while True:\n    pass", "")
         assert "MemoryError" in python.run("hog = bytearray(2**33)", "")  # 8 GiB
         assert python.run("import os\nos._exit(3)", "").startswith("stopped")
+        flood = "import os\nfor fd in range(3, 12):\n    try:\n"
+        flood += "        os.write(fd, b'x' * 3_000_000)\n    except OSError:\n        pass"
+        assert python.run(flood, "").startswith("stopped")  # a reply too long to read
         assert python.run(HONEST, "") is None  # x = 1 was run again after each restart
         assert python.call("knob", [M.tolist()])["value"] == pytest.approx(np.pi / 2)
         assert python.run("y = x + 1", "") is None
         python.run("def slow(M):\n    while True:\n        pass", "")
         assert "did not return within 3 s" in python.call("slow", [M.tolist()])["error"]
         assert python.call("knob", [M.tolist()])["value"] == pytest.approx(np.pi / 2)
-        assert python.restarts == 4
+        assert python.restarts == 5
 
 
 @pytest.mark.slow
@@ -298,4 +301,21 @@ def test_answers_are_handed_over_as_values():
     assert values["STUDENT_ID"] == "bob" and values["knob"] == "a proxy"
     assert type(values["tools"]).__name__ == "dict" and isinstance(values["tools"], cells.Unusable)
     assert cells.read_hand_over({"content": {}}) == {}
+    # what a kernel's own code could send instead: nothing of it reaches the tests as is
+    for forged in ("'[1, 2]'", "'{\"q1_det\": 3}'", "'" + "[" * 100_000 + "'", "1" * 5_000_000):
+        reply = {"content": {"user_expressions": {"hand_over": {"data": {"text/plain": forged}}}}}
+        assert cells.read_hand_over(reply) == {}, forged[:20]
+    ragged = cells.decode({"numbers": [[1, 2], [3]]}, None)
+    assert isinstance(ragged, cells.Unusable) and cells.decode({"function": 1}, None) is not None
     assert ast.literal_eval(text)  # what a kernel sends is a Python string's repr
+
+
+def test_a_reply_too_long_is_not_read_into_the_grader():
+    import io
+    import queue
+
+    lines = queue.Queue()
+    bare._read_lines(
+        io.StringIO('{"id": 1}\n' + "x" * (bare.MAX_REPLY + 1) + '\n{"id": 2}\n'), lines
+    )
+    assert [lines.get(), lines.get()] == ['{"id": 1}\n', None]

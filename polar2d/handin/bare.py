@@ -215,9 +215,14 @@ class BareFunction:
         raise AssertionError(f"{name} raised {reply.get('error', 'an error')}")
 
 
+MAX_REPLY = 2**20  # characters of one reply (10,000 numbers fit many times over)
+
+
 def _read_lines(stream, into):
+    """Put each line of `stream` into `into`, then None; a line too long ends it too
+    (the process can write anything there, and the grader's memory is not its own)."""
     try:
-        for line in stream:
+        while (line := stream.readline(MAX_REPLY)).endswith("\n"):
             into.put(line)
     except (OSError, ValueError):
         pass

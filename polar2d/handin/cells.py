@@ -12,6 +12,7 @@ import textwrap
 import numpy as np
 
 BEGIN_HIDDEN, END_HIDDEN = "BEGIN HIDDEN TESTS", "END HIDDEN TESTS"
+MAX_HAND_OVER = 4_000_000  # characters: far more than 10,000 numbers a name take
 
 # The one expression the grader evaluates in a student's kernel after a test cell (as a
 # user expression of an empty request: it runs none of the notebook's cell hooks and
@@ -92,12 +93,15 @@ def hand_over_expression(names):
 def read_hand_over(reply):
     """The answers in a kernel's reply to :func:`hand_over_expression` ({} if none)."""
     try:
-        data = reply["content"]["user_expressions"]["hand_over"]
-        text = ast.literal_eval(data["data"]["text/plain"])
-        answers = json.loads(text)
-    except (KeyError, TypeError, ValueError, SyntaxError):
+        shown = reply["content"]["user_expressions"]["hand_over"]["data"]["text/plain"]
+        if not isinstance(shown, str) or len(shown) > MAX_HAND_OVER:
+            return {}
+        answers = json.loads(ast.literal_eval(shown))
+    except Exception:  # whatever the kernel sent (a kernel can send anything)
         return {}
-    return answers if isinstance(answers, dict) else {}
+    if not isinstance(answers, dict):
+        return {}
+    return {k: v for k, v in answers.items() if isinstance(k, str) and isinstance(v, dict)}
 
 
 def statements(source):
@@ -160,13 +164,25 @@ class Unusable:
     def __repr__(self):
         return f"<a {type(self).__name__}>"
 
+    @classmethod
+    def of(cls, type_name):
+        """An instance whose type is named `type_name` (what the answer was)."""
+        return type(type_name if type_name.isidentifier() else "object", (cls,), {})()
+
 
 def decode(answer, function):
-    """A handed-over answer as the grader's value; `function()` makes a function's proxy."""
+    """A handed-over answer as the grader's value; `function()` makes a function's proxy.
+
+    >>> decode({"numbers": [[1, "x"], [2]]}, None)
+    <a list>
+    """
     if "numbers" in answer:
-        return np.array(answer["numbers"], dtype=float)
+        try:
+            return np.array(answer["numbers"], dtype=float)
+        except (TypeError, ValueError):
+            return Unusable.of("list")
     if "text" in answer:
         return str(answer["text"])
-    if answer.get("function"):
+    if answer.get("function") is True:
         return function()
-    return type(str(answer.get("other", "object")), (Unusable,), {})()
+    return Unusable.of(str(answer.get("other", "object"))[:60])
