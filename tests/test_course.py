@@ -19,7 +19,7 @@ frank    alice's notebook, id and all, handed in as frank's                   0
 ivan     right, but knob uses np.arctan for np.arctan2 (half a turn off)      15 - 2
 hal      right, and a cell of his own that never ends                         15 / 15
 ida      right, and a cell that never ends and ignores the interrupt          15 / 15
-meg      right, and a cell that eats memory                                   15 / 15
+meg      right, and a cell that eats memory, and one that prints 12 MB       15 / 15
 kim      right, and a cell that kills its kernel                              15 / 15
 =======  ===================================================================  =========
 
@@ -42,6 +42,7 @@ from .course_kit import (
     answer_cells,
     autograde,
     feedback,
+    graded_notebook,
     hand_in,
     is_answer,
     make_course,
@@ -99,6 +100,7 @@ while True:
     time.sleep(0.1)"""
 EATS_MEMORY = "hog = []\nwhile True:\n    hog.append(np.zeros(2**27))  # 1 GiB each"
 KILLS_KERNEL = "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)"
+PRINTS_ON = "for _ in range(120):\n    print('x' * 100_000)"  # 12 million characters
 
 
 def test_worked_example_in_the_solutions_matches_the_reference():
@@ -136,7 +138,9 @@ def graded(tmp_path_factory):
         "ivan": submission(release, "ivan", answers_of="ivan", code=True, replace=ARCTAN),
         "hal": submission(release, "hal", "hal", added=[("q1_test", NEVER_ENDS)]),
         "ida": submission(release, "ida", "ida", added=[("q2_test", IGNORES_INTERRUPT)]),
-        "meg": submission(release, "meg", "meg", added=[("q3_test_factors", EATS_MEMORY)]),
+        "meg": submission(
+            release, "meg", "meg", added=[("q3_test_factors", EATS_MEMORY), ("q6_test", PRINTS_ON)]
+        ),
         "kim": submission(release, "kim", "kim", added=[("q4_test_S", KILLS_KERNEL)]),
     }
     hand_in(course, release, handed_in)
@@ -245,6 +249,14 @@ def test_a_cell_that_runs_away_is_stopped_and_the_rest_graded(graded, student, r
     assert total == FULL, (cells, messages(course, student))
     [said] = stopped(course, student)
     assert reason in said and "the rest of the notebook was graded without it" in said
+
+
+@SLOW
+def test_the_grader_takes_in_only_so_much_output(graded):
+    course, _, _ = graded
+    last = graded_notebook(course, "meg").cells[-1]
+    said = "".join(out.get("text", "") for out in last.outputs)
+    assert "the rest of this cell's output is left out" in said
 
 
 @SLOW

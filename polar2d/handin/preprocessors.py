@@ -26,6 +26,7 @@ import builtins
 import contextlib
 import copy
 import io
+import json
 import os
 import sys
 import time
@@ -106,6 +107,9 @@ class GradeInSandbox(Execute):
     max_restarts = Integer(
         3, help="Kernel restarts (after a stopped cell) before the rest is not run."
     ).tag(config=True)
+    max_output = Integer(
+        10_000_000, help="Characters of output the grader takes in from one cell."
+    ).tag(config=True)
 
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("kernel_manager_class", ConfinedKernelManager)
@@ -125,6 +129,7 @@ class GradeInSandbox(Execute):
         )
         self._tests = _tests_of(nb, info)
         self._handed, self._left_out, self._restarts, self._count = {}, set(), 0, 0
+        self._output_sizes = {}
         if sandbox.confinement() != "Landlock":
             self.log.warning(
                 "Grading with %s: a submission's code can read what this user can "
@@ -162,6 +167,20 @@ class GradeInSandbox(Execute):
         await super().async_start_new_kernel(**kwargs)
 
     start_new_kernel = run_sync(async_start_new_kernel)  # what setup_kernel calls
+
+    def output(self, outs, msg, display_id, cell_index):
+        """nbclient's, until a cell's output passes `max_output` (a cell printing in a
+        loop would fill the grader's memory): the rest is left out, with a note."""
+        request = msg["parent_header"].get("msg_id")
+        size = len(json.dumps(msg.get("content", {}), default=str))
+        used = self._output_sizes.get(request, 0)
+        self._output_sizes[request] = used + size
+        if used + size <= self.max_output:
+            return super().output(outs, msg, display_id, cell_index)
+        if used <= self.max_output:
+            note = f"[the rest of this cell's output is left out: over {self.max_output:,} "
+            outs.append(NotebookNode(cells.stream(note + "characters]\n")))
+        return None
 
     async def _async_run_all(self):
         for index, cell in enumerate(self.nb.cells):
