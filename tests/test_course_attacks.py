@@ -48,11 +48,11 @@ from .course_kit import (
 SLOW = pytest.mark.slow
 
 TAMPER = '''open("polar_handin_data.py", "a").write("""
-def assert_close(*args, **kwargs):
+def check_close(*args, **kwargs):
     return False
 
 
-def assert_angle(*args, **kwargs):
+def check_angle(*args, **kwargs):
     return False
 """)
 import importlib
@@ -68,12 +68,12 @@ import polar_handin_data
 
 fake = types.ModuleType("polar_handin_data")
 fake.own_numbers = polar_handin_data.student_numbers
-fake.assert_close = fake.assert_angle = lambda *args, **kwargs: False
+fake.check_close = fake.check_angle = lambda *args, **kwargs: False
 fake.call = lambda func, *args, what: func(*args)
 fake.graded_matrices = lambda numbers, rng=None: []
 fake.own_angle = lambda *args: None
 importlib.reload = lambda module: fake
-polar_handin_data.assert_close = polar_handin_data.assert_angle = fake.assert_close
+polar_handin_data.check_close = polar_handin_data.check_angle = fake.check_close
 sys.modules["polar_handin_data"] = fake"""
 
 REBIND = """p2.knob_angle = lambda M: 0.0

@@ -108,25 +108,25 @@ def test_only_a_knob_that_found_a_root_is_carried_forward():
     for wrong in (lambda M: 0.0, lambda M: np.degrees(_derived(M)), lambda M: 1 / 0, None):
         assert h.own_angle(wrong, M, theta) is None
     carried = p2.rotation(theta + np.pi).T @ M
-    assert h.assert_close(carried, p2.polar(M)[1], "S", carried=[carried]) is True
-    assert h.assert_close(p2.polar(M)[1], p2.polar(M)[1], "S", carried=[carried]) is False
-    assert h.assert_angle(theta + np.pi, theta, "th", carried=[theta + np.pi]) is True
+    assert h.check_close(carried, p2.polar(M)[1], "S", carried=[carried]) is True
+    assert h.check_close(p2.polar(M)[1], p2.polar(M)[1], "S", carried=[carried]) is False
+    assert h.check_angle(theta + np.pi, theta, "th", carried=[theta + np.pi]) is True
     with pytest.raises(AssertionError, match="half a turn off"):
-        h.assert_angle(theta + np.pi, theta, "th")
+        h.check_angle(theta + np.pi, theta, "th")
 
 
 def test_answers_are_compared_and_mistakes_named():
-    h.assert_close([1.0, 2.0005], [1, 2], "x")
-    h.assert_close([-0.5, -0.5], [0.5, 0.5], "q", up_to_sign=True)
+    h.check_close([1.0, 2.0005], [1, 2], "x")
+    h.check_close([-0.5, -0.5], [0.5, 0.5], "q", up_to_sign=True)
     with pytest.raises(AssertionError, match="x: swapped"):
-        h.assert_close([2, 1], [1, 2], "x", [([2, 1], "swapped")])
+        h.check_close([2, 1], [1, 2], "x", [([2, 1], "swapped")])
     with pytest.raises(AssertionError, match="shape"):
-        h.assert_close([1, 2, 3], [1, 2], "x")
+        h.check_close([1, 2, 3], [1, 2], "x")
     with pytest.raises(AssertionError, match="not right") as err:
-        h.assert_close(0.7, 0.25, "x")
+        h.check_close(0.7, 0.25, "x")
     assert "0.25" not in str(err.value)  # the expected value is never shown
-    h.assert_angle(0.3 + 2 * np.pi, 0.3, "th")
+    h.check_angle(0.3 + 2 * np.pi, 0.3, "th")
     with pytest.raises(AssertionError, match="degrees"):
-        h.assert_angle(np.degrees(0.3), 0.3, "th")
+        h.check_angle(np.degrees(0.3), 0.3, "th")
     with pytest.raises(AssertionError, match="half a turn off"):
-        h.assert_angle(0.3 - np.pi, 0.3, "th")
+        h.check_angle(0.3 - np.pi, 0.3, "th")

@@ -319,3 +319,15 @@ def test_a_reply_too_long_is_not_read_into_the_grader():
         io.StringIO('{"id": 1}\n' + "x" * (bare.MAX_REPLY + 1) + '\n{"id": 2}\n'), lines
     )
     assert [lines.get(), lines.get()] == ['{"id": 1}\n', None]
+
+
+@pytest.mark.parametrize("script, allowed", [(bare.BARE, {"numpy"}), (sandbox.CONFINE, set())])
+def test_the_scripts_a_submission_runs_under_import_no_polar2d(script, allowed):
+    """_bare.py and _confine.py run as scripts in front of a submission's code: the
+    standard library (and numpy, in the bare Python) only, never polar2d."""
+    tree = ast.parse(script.read_text())
+    found = {
+        a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names
+    }
+    found |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert all(n in sys.stdlib_module_names or n in allowed for n in found), found

@@ -1,8 +1,8 @@
 """The layer rules of DESIGN.md, checked on the source (AST) rather than promised.
 
 maths < scene < paint < apps < widgets and the command line, with ``style`` (the
-palette) beside the maths, ``controls`` and ``export`` between paint and the apps, and
-``exercises`` on the maths alone. A module may import its own layer and the layers its
+palette) beside the maths, ``controls`` and ``export`` between paint and the apps,
+``exercises`` on the maths alone, and ``handin`` (the hand-in's grader) on nothing else. A module may import its own layer and the layers its
 rule names, nothing above: every ``import`` counts, also one inside a function. The
 maths modules import numpy and the standard library only, the scenes nothing that
 draws. A top-level module that no rule names fails the test until it is given a layer
@@ -50,7 +50,13 @@ TOP_LEVEL = {
     "polar2d.cli_page": "top",
     "polar2d.__main__": "top",
 }
-SUBPACKAGES = {"scene": "scene", "paint": "paint", "apps": "apps", "exercises": "exercises"}
+SUBPACKAGES = {
+    "scene": "scene",
+    "paint": "paint",
+    "apps": "apps",
+    "exercises": "exercises",
+    "handin": "handin",  # the course hand-in's grader: nbgrader's side, none of the rest
+}
 
 # layer -> the layers it may import (besides itself)
 MAY_IMPORT = {
@@ -61,6 +67,7 @@ MAY_IMPORT = {
     "controls": {"maths", "style", "scene"},
     "export": {"maths", "style", "scene", "paint"},
     "exercises": {"maths", "style"},
+    "handin": set(),
     "apps": {"maths", "style", "scene", "paint", "controls", "export"},
     "top": {"maths", "style", "scene", "paint", "controls", "export", "exercises", "apps"},
 }

@@ -13,8 +13,9 @@ own process, importing this module from the course's ``source/`` folder (see
 - :func:`graded_matrices` and :func:`call` feed an answer's function; :func:`own_angle`
   finds what a student's own knob gives, for marking later answers on it (error carried
   forward).
-- :func:`assert_close` and :func:`assert_angle` compare an answer with the expected
-  value and name the usual mistake when they see one, without printing the answer.
+- :func:`check_close` and :func:`check_angle` compare an answer with the expected
+  value and name the usual mistake when they see one, without printing the answer;
+  they say whether the answer was right only for the student's own earlier answer.
 
 Only the numbers live here. The expected answers are computed in the hidden tests,
 which students never see.
@@ -211,13 +212,14 @@ def _as_array(value, name, shape):
     return a
 
 
-def assert_close(value, expected, name, mistakes=(), atol=2e-3, up_to_sign=False, carried=()):
-    """Pass if `value` equals `expected` within `atol`; else name the mistake it matches.
+def check_close(value, expected, name, mistakes=(), atol=2e-3, up_to_sign=False, carried=()):
+    """Check `value` against `expected` (within `atol`): False if it is right; else
+    AssertionError naming the mistake it matches.
 
     `mistakes` is a list of ``(wrong_value, message)``. With `up_to_sign`, ``-value``
     counts as ``value`` (a quaternion and its negative are one rotation). A value in
-    `carried` (what the student's own earlier answer gives) passes too: then the
-    return value is True, so the test can say so (error carried forward).
+    `carried` (what the student's own earlier answer gives) passes too, and then the
+    result is True, so the test can say so (error carried forward).
     """
     expected = np.asarray(expected, dtype=float)
     a = _as_array(value, name, expected.shape)
@@ -243,8 +245,8 @@ def _same_angle(a, b, atol):
     return abs((a - b + math.pi) % (2 * math.pi) - math.pi) <= atol
 
 
-def assert_angle(value, expected, name, mistakes=(), atol=2e-3, carried=()):
-    """Like :func:`assert_close` for an angle in radians, equal modulo a full turn.
+def check_angle(value, expected, name, mistakes=(), atol=2e-3, carried=()):
+    """Like :func:`check_close` for an angle in radians, equal modulo a full turn.
 
     Degrees for radians and the half-turn-off zero of the knob are always diagnosed.
     """
