@@ -2,12 +2,13 @@
 
 maths < scene < paint < apps < widgets and the command line, with ``style`` (the
 palette) beside the maths, ``controls`` and ``export`` between paint and the apps,
-``exercises`` on the maths alone, and ``handin`` (the hand-in's grader) on nothing else. A module may import its own layer and the layers its
-rule names, nothing above: every ``import`` counts, also one inside a function. The
-maths modules import numpy and the standard library only, the scenes nothing that
-draws. A top-level module that no rule names fails the test until it is given a layer
-here. And ``import polar2d`` loads neither matplotlib nor ipywidgets (a fresh
-interpreter, so nothing else imported them first).
+``exercises`` on the maths alone, and ``handin`` (the hand-in's grader) on nothing
+else. A module may import its own layer and the layers its rule names, nothing above:
+every ``import`` counts, also one inside a function. The maths modules import numpy and
+the standard library only, the scenes nothing that draws. A top-level module that no
+rule names fails the test until it is given a layer here. And ``import polar2d`` loads
+neither matplotlib nor ipywidgets (a fresh interpreter, so nothing else imported them
+first).
 """
 
 import ast
