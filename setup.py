@@ -4,7 +4,7 @@ The lessons are kept once in git, in ``notebooks/``, where ``make lab`` opens th
 the tests run them. A wheel (or an sdist built into one) gets a copy of them under
 ``polar2d/lessons/``, made here at build time, so that a student who pip-installs
 polar2d can run ``python -m polar2d lessons DIR``. An editable install copies nothing:
-``polar2d.cli.lesson_files`` then reads ``notebooks/`` of the checkout itself.
+``polar2d.cli_lessons.lesson_files`` then reads ``notebooks/`` of the checkout itself.
 Everything else about the package is declared in ``pyproject.toml``.
 """
 

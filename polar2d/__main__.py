@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from polar2d import export
+from polar2d import __version__, export
 from polar2d.affine import to_homogeneous
 from polar2d.cli import (
     MATRIX_FORMAT,
@@ -44,7 +44,6 @@ from polar2d.cli import (
     Interrupted,
     add_command,
     add_force_option,
-    add_lessons_command,
     check_output,
     frame_count,
     join_negative_matrices,
@@ -54,7 +53,9 @@ from polar2d.cli import (
     presets,
     resolve_preset,
     shown,
+    terminal_safe_output,
 )
+from polar2d.cli_lessons import add_lessons_command
 from polar2d.cli_page import add_page_command
 
 __all__ = ["PRESET_ALIASES", "build_parser", "main", "parse_matrix", "resolve_preset"]
@@ -125,6 +126,12 @@ def build_parser() -> argparse.ArgumentParser:
             "and the presets."
         ),
         formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "--version",
+        action="version",
+        version=f"polar2d {__version__}",
+        help="print the version of polar2d and stop",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     try:
@@ -338,13 +345,14 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError:  # not the main thread: leave the signals alone
         pass
     try:
-        parser = build_parser()
-        argv = sys.argv[1:] if argv is None else list(argv)
-        args = parser.parse_args(join_negative_matrices(argv))
-        if args.command is None:
-            parser.print_help(sys.stderr)
-            return 2
-        return args.handler(args)
+        with terminal_safe_output():  # no UnicodeEncodeError on a terminal that is not UTF-8
+            parser = build_parser()
+            argv = sys.argv[1:] if argv is None else list(argv)
+            args = parser.parse_args(join_negative_matrices(argv))
+            if args.command is None:
+                parser.print_help(sys.stderr)
+                return 2
+            return args.handler(args)
     except (Interrupted, KeyboardInterrupt) as exc:
         signum = getattr(exc, "signum", signal.SIGINT)
         print(

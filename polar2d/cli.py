@@ -5,21 +5,21 @@ presets by name or alias, typed matrices, bounded numbers. Each refuses bad text
 an ``argparse.ArgumentTypeError`` whose message is one line and never echoes a huge
 argument back.
 
-``python -m polar2d lessons DIR`` copies the lessons that come with the package into
-DIR (see :func:`lesson_files` for where they are found).
+The subcommands' shared pieces (:func:`add_command`, :func:`add_force_option`,
+:func:`check_output`), and the text a terminal of any encoding can show
+(:func:`terminal_safe_output`).
 """
 
 from __future__ import annotations
 
 import argparse
+import codecs
+import contextlib
+import io
 import os
 import re
-import shlex
-import shutil
 import signal
 import sys
-import tempfile
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -64,7 +64,10 @@ def presets() -> dict[str, np.ndarray]:
 
 
 def _normalise_name(name: str) -> str:
-    return re.sub(r"[\s_+°-]+", "", name.lower())
+    # "rotation 90°", "Rotation_90", and "rotation 90deg" (what a terminal that cannot
+    # show "°" prints, see terminal_safe_output) are one name
+    name = re.sub(r"(?<=\d)\s*deg\b", "", name.lower())
+    return re.sub(r"[\s_+°-]+", "", name)
 
 
 def resolve_preset(name: str) -> str:
@@ -238,28 +241,79 @@ SIGNALS = tuple(
 )
 
 
-# --------------------------------------------------------------------------- lessons
+# --------------------------------------------------------------------------- output
+
+# What polar2d's own messages and help print, in ASCII for a terminal that cannot show
+# it (PYTHONIOENCODING=ascii, a Windows pipe, a latin-1 console). Anything else, a file
+# name for one, is printed as Python escapes it ("\\xfc" for "ü"): exact, if not pretty.
+ASCII_SPELLING = {
+    "°": "deg",
+    "θ": "theta",
+    "Θ": "Theta",
+    "π": "pi",
+    "−": "-",
+    "–": "-",
+    "—": "--",
+    "…": "...",
+    "×": "x",
+    "·": "*",
+    "→": "->",
+    "≤": "<=",
+    "≥": ">=",
+    "≈": "~",
+    "‘": "'",
+    "’": "'",
+    "“": '"',
+    "”": '"',
+    "ᵀ": "^T",
+    "⁻": "^-",
+    "¹": "1",
+    "²": "^2",
+    "à": "a",
+    "é": "e",
+    "✓": "ok",
+    "✗": "x",
+}
+OUTPUT_ERRORS = "polar2d.spell"
 
 
-def lesson_files() -> list:
-    """The lessons that come with this copy of polar2d, in order (file-like resources).
+def _spell(exc: UnicodeError):
+    """The codec error handler ``polar2d.spell``: ASCII_SPELLING, else an escape."""
+    if not isinstance(exc, UnicodeEncodeError):
+        raise exc
+    text = exc.object[exc.start : exc.end]
+    out = "".join(
+        ASCII_SPELLING.get(c) or c.encode("ascii", "backslashreplace").decode() for c in text
+    )
+    return out, exc.end
 
-    An installed wheel has them as package data in ``polar2d/lessons/`` (copied there
-    from ``notebooks/`` when the wheel is built, see ``setup.py``); a source checkout
-    (an editable install) has them in the repository's ``notebooks/``. Empty when
-    neither is there.
+
+codecs.register_error(OUTPUT_ERRORS, _spell)
+
+
+@contextlib.contextmanager
+def terminal_safe_output():
+    """While it lasts, what cannot be encoded on stdout and stderr is spelt out.
+
+    A terminal that is not UTF-8 gets "rotation 90deg" for "rotation 90°" and "theta"
+    for "θ" instead of a ``UnicodeEncodeError``; the streams' error handling is put back
+    afterwards (the command line may run inside another program, a notebook say).
     """
-    packaged = resources.files("polar2d") / "lessons"
-    checkout = Path(__file__).resolve().parent.parent / "notebooks"
-    for folder in (packaged, checkout):
-        if folder.is_dir():
-            found = sorted(
-                (f for f in folder.iterdir() if f.name.endswith(".ipynb") and f.is_file()),
-                key=lambda f: f.name,
-            )
-            if found:
-                return found
-    return []
+    changed = []
+    for stream in (sys.stdout, sys.stderr):
+        if isinstance(stream, io.TextIOWrapper) and stream.errors != OUTPUT_ERRORS:
+            with contextlib.suppress(ValueError, OSError):  # e.g. a closed stream
+                changed.append((stream, stream.errors))
+                stream.reconfigure(errors=OUTPUT_ERRORS)
+    try:
+        yield
+    finally:
+        for stream, errors in changed:
+            with contextlib.suppress(ValueError, OSError):
+                stream.reconfigure(errors=errors)
+
+
+# --------------------------------------------------------------------------- subcommands
 
 
 def add_command(sub, name: str, handler, **kwargs) -> argparse.ArgumentParser:
@@ -276,63 +330,6 @@ def add_command(sub, name: str, handler, **kwargs) -> argparse.ArgumentParser:
 def add_force_option(parser: argparse.ArgumentParser, help: str) -> None:
     """``--force`` / ``-f``: write over what is there."""
     parser.add_argument("--force", "-f", action="store_true", help=help)
-
-
-def add_lessons_command(sub) -> None:
-    """Add ``lessons DIR [--force]`` to the subcommands ``sub`` of the main parser."""
-    lessons = add_command(
-        sub,
-        "lessons",
-        _cmd_lessons,
-        help="copy the lessons (Jupyter notebooks) into a folder, to open with JupyterLab",
-        description=(
-            "Copy the lessons, the notebooks that come with polar2d, into DIR "
-            "(created if needed), then open them with 'jupyter lab DIR' "
-            '(pip install "polar2d[lab]" gives JupyterLab).'
-        ),
-    )
-    lessons.add_argument("dir", type=Path, metavar="DIR", help="the folder to copy them into")
-    add_force_option(
-        lessons, "overwrite lessons already in DIR (without it, nothing is written then)"
-    )
-
-
-def _cmd_lessons(args: argparse.Namespace) -> int:
-    error = args.subparser.error
-    target, where = args.dir, shown(str(args.dir), 80)
-    sources = lesson_files()
-    if not sources:
-        print("polar2d lessons: error: this copy of polar2d has no lessons", file=sys.stderr)
-        return 1
-    try:
-        if target.exists() and not target.is_dir():
-            error(f"{where} exists and is not a folder")
-        present = [s.name for s in sources if (target / s.name).exists()]
-    except OSError as exc:
-        error(f"cannot use {where}: {exc.strerror or exc}")
-    if present and not args.force:
-        more = f" (and {len(present) - 1} more)" if len(present) > 1 else ""
-        error(f"{where} already has {present[0]}{more}; pass --force to overwrite")
-    try:
-        target.mkdir(parents=True, exist_ok=True)
-        # write into a temporary folder first, so that a failure leaves no half lesson
-        tmp = Path(tempfile.mkdtemp(prefix=".polar2d-lessons-", dir=target))
-        try:
-            for src in sources:
-                (tmp / src.name).write_bytes(src.read_bytes())
-            for src in sources:
-                os.replace(tmp / src.name, target / src.name)
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
-    except OSError as exc:
-        reason = exc.strerror or exc
-        print(f"polar2d lessons: error: cannot write to {where}: {reason}", file=sys.stderr)
-        return 1
-    print(f"wrote {len(sources)} lessons to {target}{os.sep}:")
-    for src in sources:
-        print(f"  {src.name}")
-    print(f"next: jupyter lab {shlex.quote(str(target))}")
-    return 0
 
 
 def check_output(out: Path, force: bool, error, extensions=".gif or .html") -> None:

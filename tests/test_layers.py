@@ -48,6 +48,7 @@ TOP_LEVEL = {
     "polar2d.widgets": "top",
     "polar2d.cli": "top",
     "polar2d.cli_page": "top",
+    "polar2d.cli_lessons": "top",
     "polar2d.__main__": "top",
 }
 SUBPACKAGES = {"scene": "scene", "paint": "paint", "apps": "apps", "exercises": "exercises"}

@@ -17,8 +17,9 @@ from types import SimpleNamespace
 
 import pytest
 
+from polar2d import cli_lessons
 from polar2d.__main__ import main
-from polar2d.cli import lesson_files
+from polar2d.cli_lessons import lesson_files
 
 ROOT = Path(__file__).resolve().parents[1]
 LESSONS = sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
@@ -76,7 +77,8 @@ def test_an_existing_lesson_is_not_overwritten_without_force(cli, tmp_path):
 
     proc = cli("lessons", str(tmp_path), "--force")
     assert proc.returncode == 0, proc.stderr
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([*LESSONS, "other.txt"])
+    backup = LESSONS[1].replace(".ipynb", ".backup.ipynb")  # the notes are kept
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([*LESSONS, backup, "other.txt"])
     assert (tmp_path / LESSONS[1]).read_bytes() == (ROOT / "notebooks" / LESSONS[1]).read_bytes()
     assert (tmp_path / "other.txt").read_text() == "mine"
 
@@ -116,6 +118,114 @@ def test_a_failed_write_is_one_line_and_leaves_nothing(cli, tmp_path, monkeypatc
     monkeypatch.setattr(Path, "write_bytes", refuse)
     one_line_error(cli("lessons", str(tmp_path / "course")), 1, "cannot write", "denied")
     assert list((tmp_path / "course").iterdir()) == []  # no half-copied lesson, no temp
+
+
+def shipped(name):
+    return (ROOT / "notebooks" / name).read_bytes()
+
+
+def test_force_keeps_a_changed_lesson_and_says_so(cli, tmp_path):
+    assert cli("lessons", str(tmp_path)).returncode == 0
+    edited, same = LESSONS[1], LESSONS[2]
+    (tmp_path / edited).write_text("my answers")
+    proc = cli("lessons", str(tmp_path), "--force")
+    assert proc.returncode == 0, proc.stderr
+    backup = edited.replace(".ipynb", ".backup.ipynb")
+    assert (tmp_path / backup).read_text() == "my answers"
+    assert (tmp_path / edited).read_bytes() == shipped(edited)
+    assert f"  {edited}  (your changed copy is kept as {backup})" in proc.stdout
+    assert "1 lesson you had changed is kept" in proc.stdout
+    assert f"  {same}\n" in proc.stdout  # an unchanged lesson needs no backup
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([*LESSONS, backup])
+
+    (tmp_path / edited).write_text("my second try")  # a backup is never overwritten
+    assert cli("lessons", str(tmp_path), "-f").returncode == 0
+    assert (tmp_path / backup).read_text() == "my answers"
+    second = edited.replace(".ipynb", ".backup-2.ipynb")
+    assert (tmp_path / second).read_text() == "my second try"
+
+
+def test_empty_dir_text_is_refused(cli, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    for text in ("", "  "):
+        one_line_error(cli("lessons", text), 2, "DIR is empty")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_dangling_link_is_there_too(cli, tmp_path):
+    link = tmp_path / LESSONS[0]
+    link.symlink_to(tmp_path / "gone.ipynb")
+    one_line_error(cli("lessons", str(tmp_path)), 2, LESSONS[0], "already has", "--force")
+    assert link.is_symlink() and sorted(p.name for p in tmp_path.iterdir()) == [LESSONS[0]]
+
+    proc = cli("lessons", str(tmp_path), "--force")
+    assert proc.returncode == 0, proc.stderr
+    kept = tmp_path / LESSONS[0].replace(".ipynb", ".backup.ipynb")
+    assert kept.is_symlink() and os.readlink(kept) == str(tmp_path / "gone.ipynb")
+    assert not link.is_symlink() and link.read_bytes() == shipped(LESSONS[0])
+
+
+@pytest.mark.parametrize("force", [[], ["--force"]])
+def test_a_folder_in_a_lessons_place_stops_everything(cli, tmp_path, monkeypatch, force):
+    (tmp_path / "course" / LESSONS[3]).mkdir(parents=True)
+    monkeypatch.chdir(tmp_path)
+    proc = cli("lessons", "course", *force)
+    one_line_error(proc, 2, f"{LESSONS[3]} in 'course' is a folder", "nothing was written")
+    assert [p.name for p in (tmp_path / "course").iterdir()] == [LESSONS[3]]  # not 6 of 7
+
+
+def test_a_failure_half_way_puts_everything_back(cli, tmp_path, monkeypatch):
+    (tmp_path / LESSONS[0]).write_text("mine")
+    real, calls = os.replace, []
+
+    def fail_on_the_third(src, dst):
+        if Path(dst).parent == tmp_path and str(dst).endswith(".ipynb"):
+            calls.append(dst)  # a lesson put in place (not a backup put back)
+        if len(calls) == 3:
+            raise OSError(28, "No space left on device")
+        return real(src, dst)
+
+    monkeypatch.setattr(os, "replace", fail_on_the_third)
+    one_line_error(cli("lessons", str(tmp_path), "--force"), 1, "No space", "nothing was changed")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [LESSONS[0]]
+    assert (tmp_path / LESSONS[0]).read_text() == "mine"
+
+
+def test_the_package_folder_is_refused(cli):
+    inside = cli_lessons.PACKAGE / "lessons"
+    existed = inside.exists()
+    try:
+        one_line_error(cli("lessons", str(inside)), 2, "inside the polar2d package")
+        one_line_error(cli("lessons", str(cli_lessons.PACKAGE)), 2, "inside the polar2d")
+        one_line_error(cli("lessons", str(ROOT / "notebooks")), 2, "keeps its lessons")
+        assert inside.exists() == existed
+    finally:
+        if not existed and inside.is_dir():  # the old code wrote there: clean up
+            shutil.rmtree(inside)
+
+
+def test_a_checkout_reads_only_its_notebooks(tmp_path, monkeypatch):
+    """A copy made into ``polar2d/lessons`` of a checkout by hand is never a source."""
+    repo = tmp_path / "repo"
+    (repo / "notebooks").mkdir(parents=True)
+    (repo / "polar2d" / "lessons").mkdir(parents=True)
+    (repo / "pyproject.toml").write_text("[project]\nname = 'polar2d'\n")
+    (repo / "notebooks" / "01_a.ipynb").write_text("shipped")
+    (repo / "polar2d" / "lessons" / "01_a.ipynb").write_text("a student's copy")
+    (repo / "polar2d" / "lessons" / "99_extra.ipynb").write_text("extra")
+    monkeypatch.setattr(cli_lessons, "PACKAGE", repo / "polar2d")
+    monkeypatch.setattr(cli_lessons, "CHECKOUT", repo)
+    assert [f.read_text() for f in lesson_files()] == ["shipped"]
+
+
+def test_the_next_step_where_jupyterlab_is_missing(cli, tmp_path, monkeypatch):
+    monkeypatch.setattr(cli_lessons.importlib.util, "find_spec", lambda name: None)
+    monkeypatch.setattr(cli_lessons.shutil, "which", lambda name: None)
+    proc = cli("lessons", str(tmp_path / "c"))
+    assert proc.returncode == 0, proc.stderr
+    last = proc.stdout.strip().splitlines()[-1]
+    assert last.startswith('next: pip install "polar2d[lab]" (JupyterLab is not installed')
+    assert f"jupyter lab {tmp_path / 'c'}" in last
 
 
 def test_help_says_what_to_do_next(cli):
@@ -194,4 +304,5 @@ def test_an_installed_wheel_copies_its_lessons(tmp_path):
     assert sorted(p.name for p in (away / "course").iterdir()) == LESSONS
     for name in LESSONS:
         assert (away / "course" / name).read_bytes() == (ROOT / "notebooks" / name).read_bytes()
-    assert proc.stdout.strip().splitlines()[-1] == "next: jupyter lab course"
+    # no JupyterLab in that venv: the next step says how to get it
+    assert proc.stdout.strip().splitlines()[-1].startswith('next: pip install "polar2d[lab]"')
