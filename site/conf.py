@@ -22,11 +22,14 @@ copyright = "the polar2d team"
 extensions = ["myst_nb", "sphinx.ext.mathjax", "sphinx.ext.githubpages", "polar2d_site"]
 exclude_patterns = ["_build", "_extra", "_players_missing", "**.ipynb_checkpoints"]
 
-# --- the lessons: executed at every build, a broken lesson fails it
+# --- the lessons: executed at every build, a broken lesson fails it. It does not raise
+# (Sphinx would name the notebook only, and ask for a bug report): MyST-NB goes on, and
+# polar2d_site names the lesson, its failing cell and the error, and ends the build
+# with exit status 1.
 nb_execution_mode = "force"
-nb_execution_timeout = 600  # seconds per cell
-nb_execution_raise_on_error = True
-nb_execution_show_tb = True
+nb_execution_timeout = 180  # seconds per cell; POLAR2D_SITE_CELL_TIMEOUT overrides it
+nb_execution_raise_on_error = False
+nb_execution_show_tb = False  # polar2d_site shows the cell and its error instead
 nb_execution_in_temp = False  # run in the lesson's folder, as in JupyterLab
 nb_merge_streams = True
 # An app's bundle holds a widget view, an image/png of its scene and a text/plain line:

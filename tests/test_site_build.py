@@ -1,13 +1,18 @@
-"""The course site's build steps (site/_ext), without building the site.
+"""The course site's build steps (site/_ext), without building the course site.
 
-The build itself and the pages in a browser: tests/browser/test_site.py (marker ``site``).
+One test (marker ``site``) builds a tiny site of two broken lessons, to read what the
+build says. The course site itself and its pages in a browser: tests/browser/test_site.py.
 """
 
 from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import re
+import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -109,3 +114,111 @@ def test_an_app_with_no_html_export_says_so(tmp_path):
     player_namespace(shown)["show_player"](object(), str(tmp_path / "p.html"), str(tmp_path / "m"))
     assert shown == [] and not (tmp_path / "p.html").exists()
     assert (tmp_path / "m").read_text().strip() == "object has no save_html(path)"
+
+
+# --------------------------------------------------------------------------- a lesson fails
+
+
+def code_cell(source, outputs=(), count=None):
+    return {"cell_type": "code", "source": source, "outputs": list(outputs),
+            "execution_count": count, "metadata": {}}  # fmt: skip
+
+
+RAISED = {
+    "output_type": "error",
+    "ename": "ValueError",
+    "evalue": "the lesson is broken",
+    "traceback": ["\x1b[31mValueError\x1b[39m Traceback", "Cell In[2], line 2", "----> 2 raise"],
+}
+
+
+def test_a_raising_cell_is_named_with_its_text_and_error():
+    nb = {"cells": [code_cell("x = 1", count=1),
+                    {"cell_type": "markdown", "source": "text"},
+                    code_cell("y = 2\nraise ValueError('the lesson is broken')", [RAISED], 2),
+                    code_cell("z = 3")]}  # fmt: skip
+    text = site.failure_report(nb, "CellExecutionError", "notebooks/02_x.ipynb", 180)
+    head, *rest = text.splitlines()
+    assert head == "notebooks/02_x.ipynb: code cell 2 of 3 raised ValueError: the lesson is broken"
+    assert "    raise ValueError('the lesson is broken')" in rest
+    assert "    ----> 2 raise" in rest  # the traceback, without its colour codes
+    assert "\x1b" not in text
+
+
+def test_a_cell_past_the_limit_is_named_with_the_limit():
+    nb = {"cells": [code_cell("x = 1", count=1), code_cell("while True:\n    pass", count=2),
+                    code_cell("z = 3")]}  # fmt: skip
+    text = site.failure_report(nb, "CellTimeoutError", "notebooks/03_y.ipynb", 7)
+    head = text.splitlines()[0]
+    assert head.startswith("notebooks/03_y.ipynb: code cell 2 of 3 was stopped after running")
+    assert "for 7 s, the limit for one cell" in head and site.TIME_LIMIT_ENV in head
+    assert "    while True:" in text
+
+
+def test_a_long_cell_is_shown_in_part():
+    source = "\n".join(f"line_{i} = {i}" for i in range(40))
+    text = site.failure_report({"cells": [code_cell(source, [RAISED], 1)]}, "E", "l", 1)
+    assert "line_0 = 0" in text and "line_39 = 39" in text and "line_20 = 20" not in text
+
+
+def test_the_time_limit_comes_from_the_environment(monkeypatch):
+    monkeypatch.delenv(site.TIME_LIMIT_ENV, raising=False)
+    assert site.cell_time_limit(180) == 180
+    monkeypatch.setenv(site.TIME_LIMIT_ENV, "5")
+    assert site.cell_time_limit(180) == 5
+    for bad in ("0", "-3", "soon", "1.5"):
+        monkeypatch.setenv(site.TIME_LIMIT_ENV, bad)
+        assert site.cell_time_limit(180) == 180
+
+
+def test_the_configured_limit_is_stated_and_the_errors_shown():
+    conf = (REPO / "site" / "conf.py").read_text()
+    assert "nb_execution_raise_on_error = False" in conf  # Sphinx would only name the file
+    limit = int(re.search(r"^nb_execution_timeout = (\d+)", conf, re.M).group(1))
+    assert 60 <= limit <= 300, limit
+
+
+BROKEN_LESSONS = {
+    "zz_raises": ["x = 1", "y = x + 1\nraise ValueError('the lesson is broken')"],
+    "zz_hangs": ["import time\nwhile True:\n    time.sleep(0.1)", "never = 1"],
+}
+
+
+@pytest.mark.site
+def test_a_broken_lesson_stops_the_build_with_its_cell_and_error(tmp_path):
+    """A tiny site of two lessons, one that raises and one that hangs, built as
+    ``make site`` builds (``-W --keep-going``) with a 5 s limit per cell."""
+    from .browser.harness import write_notebook
+
+    for mod in ("myst_nb", "furo", "mathjax"):
+        pytest.importorskip(mod)
+    lessons = tmp_path / "notebooks"
+    lessons.mkdir()
+    for stem, cells in BROKEN_LESSONS.items():
+        path = write_notebook(lessons / f"{stem}.ipynb", cells)
+        nb = json.loads(path.read_text(encoding="utf-8"))  # a title, for the toctree
+        nb["cells"].insert(0, {"cell_type": "markdown", "id": "t", "metadata": {},
+                               "source": f"# {stem}"})  # fmt: skip
+        path.write_text(json.dumps(nb), encoding="utf-8")
+    src = tmp_path / "src"
+    shutil.copytree(REPO / "site", src, ignore=shutil.ignore_patterns("lessons", "_extra"))
+    toc = "\n".join(f"lessons/{stem}" for stem in BROKEN_LESSONS)
+    (src / "index.md").write_text(f"# Tiny\n\n```{{toctree}}\n{toc}\nlive\n```\n")
+    env = dict(os.environ, MPLBACKEND="Agg", POLAR2D_SITE_NOTEBOOKS=str(lessons))
+    env[site.TIME_LIMIT_ENV] = "5"
+    run = subprocess.run(
+        [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html",
+         "-d", str(tmp_path / "doctrees"), str(src), str(tmp_path / "html")],
+        capture_output=True, text=True, env=env, timeout=300,
+    )  # fmt: skip
+    err = run.stderr
+    assert run.returncode == 1, run.stdout[-2000:] + err[-3000:]
+    raised = f"{lessons / 'zz_raises.ipynb'}: code cell 2 of 2 raised ValueError: the lesson is"
+    assert raised in err, err[-3000:]
+    assert "    raise ValueError('the lesson is broken')" in err
+    hung = f"{lessons / 'zz_hangs.ipynb'}: code cell 1 of 2 was stopped after running for 5 s"
+    assert hung in err, err[-3000:]
+    assert "2 lesson(s) failed" in err
+    assert "a lesson's cell may run for 5 s at most" in run.stdout
+    # (the kernel stopped in its loop may still print its own ZMQError on the way out)
+    assert "report this" not in err.lower() and "sphinx-doc/sphinx/issues" not in err

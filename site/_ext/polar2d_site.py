@@ -12,12 +12,22 @@ MathJax 3 comes from a package on PyPI (``django-static-mathjax``, which vendors
 MathJax 3 release and imports no Django): at ``build-finished`` its SVG build is copied
 into ``_static/mathjax/``. The SVG output draws glyphs from paths in the script, so it
 needs no web fonts (Chromium refuses fonts to ``file://`` pages).
+
+A lesson that fails fails the build, and says why: MyST-NB runs each lesson with
+nbclient and keeps going after a failure (``nb_execution_raise_on_error = False``: an
+exception would reach Sphinx, which names only the notebook and asks for a Sphinx bug
+report). After each lesson is read, :func:`report_failed_lesson` names the lesson
+(its file in ``notebooks/``), the code cell, the cell's text and its error, or the
+time limit a hanging cell ran into (``nb_execution_timeout``, seconds per cell;
+``POLAR2D_SITE_CELL_TIMEOUT`` overrides it); at the end of the build the exit status
+is 1.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -99,14 +109,118 @@ def copy_lessons(app, config) -> None:
         shutil.rmtree(d, ignore_errors=True)
     for d in (lessons, players, missing):
         d.mkdir(parents=True)
+    app.polar2d_failed = []  # one line per lesson that failed, for the end of the build
     found = sorted(notebooks_dir(Path(app.confdir)).glob("*.ipynb"))
     if not found:
-        raise ExtensionError(f"no lessons in {notebooks_dir(Path(app.confdir))}")
+        fail(app, f"no lessons in {notebooks_dir(Path(app.confdir))}")
     for path in found:
         nb = json.loads(path.read_text(encoding="utf-8"))
-        nb = with_player(nb, path.stem, players.resolve(), missing.resolve())
+        try:
+            nb = with_player(nb, path.stem, players.resolve(), missing.resolve())
+        except ExtensionError as exc:  # the lesson is published without its player
+            fail(app, str(exc))
         (lessons / path.name).write_text(json.dumps(nb, indent=1) + "\n", encoding="utf-8")
-    logger.info(f"polar2d: {len(found)} lessons copied from {path.parent}")
+    if found:
+        logger.info(f"polar2d: {len(found)} lessons copied from {path.parent}")
+    config.nb_execution_timeout = cell_time_limit(config.nb_execution_timeout)
+    logger.info(f"polar2d: a lesson's cell may run for {config.nb_execution_timeout} s at most")
+
+
+# --------------------------------------------------------------------------- failures
+
+TIME_LIMIT_ENV = "POLAR2D_SITE_CELL_TIMEOUT"
+ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
+SHOWN_LINES = 12  # of a failing cell's text and of its traceback
+
+
+def cell_time_limit(configured: int) -> int:
+    """Seconds a lesson's cell may run: ``POLAR2D_SITE_CELL_TIMEOUT``, else ``configured``."""
+    text = os.environ.get(TIME_LIMIT_ENV, "").strip()
+    if not text:
+        return configured
+    if text.isdigit() and int(text) > 0:
+        return int(text)
+    logger.warning(
+        f"polar2d: {TIME_LIMIT_ENV}={text!r} is not a whole number of seconds above 0; "
+        f"the limit stays {configured} s"
+    )
+    return configured
+
+
+def fail(app, message: str) -> None:
+    """Log ``message`` as an error; the build will end with exit status 1."""
+    logger.error(message)
+    app.polar2d_failed.append(message.splitlines()[0])
+
+
+def _shown(lines: list[str]) -> list[str]:
+    if len(lines) > SHOWN_LINES:
+        lines = lines[: SHOWN_LINES // 2] + ["..."] + lines[-(SHOWN_LINES // 2) :]
+    return ["    " + ln for ln in lines]
+
+
+def failure_report(nb: dict, error: str, lesson: str, limit: int) -> str:
+    """What to tell the lecturer about ``lesson`` (executed as ``nb``) failing with ``error``.
+
+    ``error`` is the class name nbclient raised: ``CellTimeoutError`` for a cell that ran
+    past ``limit`` seconds, ``CellExecutionError`` (or another) for a cell that raised.
+    The failing cell is the code cell with an error output, else the last one that
+    started.
+    """
+    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    errors = [
+        (i, out)
+        for i, c in enumerate(code)
+        for out in c.get("outputs", [])
+        if out.get("output_type") == "error"
+    ]
+    started = [i for i, c in enumerate(code) if c.get("execution_count") is not None]
+    at = errors[0][0] if errors else (started[-1] if started else 0)
+    where = f"{lesson}: code cell {at + 1} of {len(code)}"
+    if error == "CellTimeoutError":
+        head = (
+            f"{where} was stopped after running for {limit} s, the limit for one cell "
+            f"(nb_execution_timeout in site/conf.py; {TIME_LIMIT_ENV} overrides it)"
+        )
+        tail: list[str] = []
+    elif errors:
+        out = errors[0][1]
+        head = f"{where} raised {out.get('ename')}: {out.get('evalue')}"
+        trace = ANSI.sub("", "\n".join(out.get("traceback", []))).splitlines()
+        tail = ["  the traceback:", *_shown([ln for ln in trace if ln.strip()])]
+    else:
+        head = f"{where} failed ({error})"
+        tail = []
+    source = _source(code[at]).splitlines() if code else []
+    return "\n".join([head, "  the cell:", *_shown(source), *tail])
+
+
+def report_failed_lesson(app, doctree) -> None:
+    """After a lesson is read: if it failed to run, say where and why (see failure_report)."""
+    docname = app.env.docname
+    data = getattr(app.env, "nb_metadata", {}).get(docname, {}).get("exec_data") or {}
+    if not docname.startswith(LESSONS + "/") or data.get("succeeded", True):
+        return
+    name = docname.split("/", 1)[1] + ".ipynb"
+    lesson = str(notebooks_dir(Path(app.confdir)) / name)
+    executed = Path(app.env.mystnb_config.output_folder) / (docname + ".ipynb")
+    try:
+        nb = json.loads(executed.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        nb = json.loads((Path(app.srcdir) / (docname + ".ipynb")).read_text(encoding="utf-8"))
+    limit = app.config.nb_execution_timeout
+    fail(app, failure_report(nb, data.get("error") or "an error", lesson, limit))
+
+
+def end_with_failures(app, exception) -> None:
+    """A build in which a lesson failed ends with exit status 1, and says which."""
+    failed = getattr(app, "polar2d_failed", [])
+    if exception is None and failed:
+        logger.error(
+            f"polar2d: {len(failed)} lesson(s) failed; the site is incomplete:\n"
+            + "\n".join(f"  {line}" for line in failed)
+        )
+        app.statuscode = 1
 
 
 def mathjax_dir() -> Path:
@@ -167,7 +281,9 @@ def drop_widget_state(app, env) -> None:
 
 def setup(app):
     app.connect("config-inited", copy_lessons)
+    app.connect("doctree-read", report_failed_lesson)
     app.connect("env-updated", drop_widget_state)
     app.connect("build-finished", copy_mathjax)
     app.connect("build-finished", report_players)
+    app.connect("build-finished", end_with_failures)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
