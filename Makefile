@@ -14,13 +14,15 @@ $(BIN)/python:
 # The stamps re-run pip whenever pyproject.toml changes.  The package itself needs no
 # Jupyter server; the lab extra brings JupyterLab and Voila (pyproject.toml).
 # JupyterLab in .venv asks no "get notified about Jupyter news?" question over a lesson
-# or a projected demo: etc/lab-overrides.json switches the news and update checks off.
+# or a projected demo: etc/overrides.d/polar2d.json switches the news and update checks
+# off. A wheel installs it there itself (pyproject.toml, data-files); an editable install
+# does not (setuptools skips data files in editable mode), so it is copied here.
 # nbconvert in .venv puts an app's picture before its widget view, so an exported lesson
 # shows a figure for every app (etc/jupyter_nbconvert_config.json).
 LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings
-SETTINGS := etc/lab-overrides.json etc/jupyter_nbconvert_config.json
+SETTINGS := etc/overrides.d/polar2d.json etc/jupyter_nbconvert_config.json
 define SETTLE
-	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
+	mkdir -p $(LAB_SETTINGS)/overrides.d && cp etc/overrides.d/polar2d.json $(LAB_SETTINGS)/overrides.d/
 	mkdir -p $(VENV)/etc/jupyter && cp etc/jupyter_nbconvert_config.json $(VENV)/etc/jupyter/
 endef
 

@@ -36,7 +36,16 @@ _HEAD = """<!DOCTYPE html>
 <h1>{title}</h1>
 <p class="caption">{caption}</p>
 <img id="p2-frame" alt="{alt}" width="{width}" height="{height}">
-<div class="p2-controls">
+{controls}<script>
+"use strict";
+const P2_TIMES = {times};
+const P2_LABELS = {labels};
+const P2_STEP_MS = {step_ms};
+const P2_HOLD_MS = {hold_ms};
+const P2_FRAMES = ["""
+
+# the slider and Play, for a page of more than one frame
+_CONTROLS = """<div class="p2-controls">
   <button id="p2-play" type="button">&#9654; Play</button>
   <input id="p2-t" type="range" min="0" max="{last}" step="1" value="0"
          aria-label="{what}">
@@ -44,13 +53,16 @@ _HEAD = """<!DOCTYPE html>
 </div>
 <p>Drag the slider (or use the arrow keys on it) to scrub {what}; the space
 bar plays and pauses.</p>
-<script>
-"use strict";
-const P2_TIMES = {times};
-const P2_LABELS = {labels};
-const P2_STEP_MS = {step_ms};
-const P2_HOLD_MS = {hold_ms};
-const P2_FRAMES = ["""
+"""
+
+# a page of one frame (an app with nothing to sweep) is its picture, with no controls
+_STILL_TAIL = """
+];
+document.getElementById("p2-frame").src = P2_FRAMES[0];
+</script>
+</body>
+</html>
+"""
 
 _TAIL = """
 ];
@@ -112,7 +124,8 @@ def html_page(
 
     ``labels`` are the texts shown beside the slider, one per frame (default
     ``"t = 0.000"`` from ``times``); ``what`` names what the slider scrubs, ``alt``
-    describes the picture.
+    describes the picture. A page of one frame has no slider and no Play: there is
+    nothing for them to do.
 
     Examples
     --------
@@ -123,26 +136,29 @@ def html_page(
     False
     >>> '"θ = 90.0°"' in html_page("knob", "", [0, 1], 20, 0, labels=["θ = 0.0°", "θ = 90.0°"])[0]
     True
+    >>> 'id="p2-play"' in "".join(html_page("one matrix", "", [0.0], 20, 0.5))
+    False
     """
     if labels is None:
         labels = [f"t = {float(t):.3f}" for t in times]
     labels = [str(x) for x in labels]
     if len(labels) != len(times):
         raise ValueError(f"labels: {len(labels)} for {len(times)} frames")
+    controls = _CONTROLS.format(
+        last=len(times) - 1, what=html.escape(what), first=html.escape(labels[0])
+    )
     head = _HEAD.format(
         title=html.escape(title),
         caption=html.escape(caption),
         width=int(size[0]),
         height=int(size[1]),
-        last=len(times) - 1,
+        controls=controls if len(times) > 1 else "",
         times=json.dumps([round(float(t), 6) for t in times]),
         labels=json.dumps(labels, ensure_ascii=False).replace("</", "<\\/"),
-        first=html.escape(labels[0]),
-        what=html.escape(what),
         alt=html.escape(alt),
         step_ms=round(1000.0 / fps, 3),
         hold_ms=round(1000.0 * hold, 3),
         ink=ROLE["ink"],
         frame=ROLE["grid"],
     )
-    return head, _TAIL
+    return head, (_TAIL if len(times) > 1 else _STILL_TAIL)

@@ -36,8 +36,8 @@ def add_page_command(sub) -> None:
         description=(
             "Write the HTML page of one app: its picture at each step of its own sweep "
             "(t from 0 to 1, or θ for the knob explorer), a slider that scrubs and a Play "
-            "button. The page needs no kernel and loads nothing from the network. "
-            "'--list' lists the apps."
+            "button (an app with nothing to sweep gets its one picture). The page needs no "
+            "kernel and loads nothing from the network. '--list' lists the apps."
         ),
     )
     page.add_argument("app", nargs="?", metavar="APP", help="the app's name (see --list)")
@@ -83,5 +83,8 @@ def _cmd_page(args: argparse.Namespace) -> int:
         )
         return 1
     n = len(app.sweep_frames(args.frames))
-    print(f"wrote {out} ({app.title}, {n} frames over {app.sweep_what})")
+    if n == 1:  # nothing to sweep: the page is the picture, with no slider and no Play
+        print(f"wrote {out} ({app.title}: one picture, it has nothing to sweep)")
+    else:
+        print(f"wrote {out} ({app.title}, {n} frames over {app.sweep_what})")
     return 0

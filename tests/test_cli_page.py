@@ -32,8 +32,19 @@ def test_page_of_every_app(name, tmp_path, capsys):
     page = out.read_text(encoding="utf-8")
     n = page.count('"data:image/png;base64,')
     assert n == len(APPS[name].factory_function()().sweep_frames(3))
-    assert f"wrote {out} ({APPS[name].title}, {n} frames" in text
     assert not re.search(r"(src|href)=\"https?:", page)
+    if n == 1:  # nothing to sweep: a picture, and no control that would do nothing
+        assert f"wrote {out} ({APPS[name].title}: one picture" in text
+        assert not re.search(r"<button|<input|id=\"p2-(play|t)\"|Drag the slider", page)
+        assert 'getElementById("p2-frame").src = P2_FRAMES[0]' in page
+    else:
+        assert f"wrote {out} ({APPS[name].title}, {n} frames" in text
+        assert '<button id="p2-play"' in page and '<input id="p2-t" type="range"' in page
+
+
+def test_some_app_has_nothing_to_sweep():
+    # the case above is not empty: the reflection explorer shows one matrix
+    assert APPS["reflection"].sweep is None
 
 
 @pytest.mark.parametrize(
