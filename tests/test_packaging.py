@@ -12,12 +12,13 @@ from __future__ import annotations
 import json
 import os
 import re
-import subprocess
 import sys
 import tarfile
 from pathlib import Path
 
 import pytest
+
+from .test_lessons import _run as run  # a command that must succeed
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -110,12 +111,6 @@ SDIST_TESTS = [
     "tests/test_cli.py", "tests/test_cli_page.py", "tests/test_packaging.py",
     "tests/test_polar.py", "tests/test_app_contract.py", "polar2d/polar.py",
 ]  # fmt: skip
-
-
-def run(cmd, **kw):
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1500, **kw)
-    assert proc.returncode == 0, (cmd, proc.stdout[-4000:], proc.stderr[-4000:])
-    return proc
 
 
 @pytest.mark.slow
