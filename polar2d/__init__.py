@@ -21,7 +21,7 @@ from .quaternion import axis_angle_matrix, quat_from_matrix, quat_to_matrix, sle
 from .rotation import angle, interp_rotation, rotation, wrap_angle
 from .space import interp_polar3, polar3
 
-__version__ = "0.1.0"
+__version__ = "0.4.0.dev0"  # CHANGELOG.md: what each version changed
 
 __all__ = [
     "SINGULAR_RTOL",
