@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test check demo bench lint clean site
+.PHONY: lab test check demo bench lint clean site lite
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -31,9 +31,15 @@ $(VENV)/.installed: pyproject.toml $(SETTINGS) | $(BIN)/python
 	$(SETTLE)
 	touch $@
 
-# The tests start JupyterLab and Voila, so they get the lab extra too.
+# The tests start JupyterLab and Voila, so they get the lab extra too (and build the
+# course site and the JupyterLite site).
 $(VENV)/.installed-test: pyproject.toml $(SETTINGS) | $(BIN)/python
-	$(BIN)/python -m pip install -e ".[test,lab,site]"
+	$(BIN)/python -m pip install -e ".[test,lab,site,lite]"
+	$(SETTLE)
+	touch $(VENV)/.installed $(VENV)/.installed-lite $@
+
+$(VENV)/.installed-lite: pyproject.toml $(SETTINGS) | $(BIN)/python
+	$(BIN)/python -m pip install -e ".[lab,lite]"
 	$(SETTLE)
 	touch $(VENV)/.installed $@
 
@@ -47,7 +53,7 @@ lab: $(VENV)/.installed
 
 # Lint and format are checked first, so CI fails on either.  The maths modules are
 # type-checked once pyproject.toml has a [tool.mypy] table.
-RUFF_PATHS := polar2d tests benchmarks site setup.py
+RUFF_PATHS := polar2d tests benchmarks site lite setup.py
 define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)
@@ -102,6 +108,12 @@ site: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/sphinx-build -W --keep-going -b html -d $(SITE_OUT)/doctrees \
 		site $(SITE_OUT)/html
 	@echo "The course site is in $(SITE_OUT)/html (start at index.html)"
+
+# The lessons as a JupyterLite site (JupyterLab and Python in the browser, no server):
+# docs/jupyterlite.md. The first build downloads the widgets' wheels once.
+LITE_OUT := build/lite
+lite: $(VENV)/.installed-lite
+	$(BIN)/python lite/build.py --output $(LITE_OUT) --wheels build/lite-wheels
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

@@ -281,8 +281,9 @@ def test_an_installed_wheel_copies_its_lessons(tmp_path):
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     assert "License-Expression: BSD-3-Clause" in meta
     assert "Project-URL" not in meta and "](docs/" not in meta  # no link leading nowhere
-    news = "polar2d-{}.data/data/share/jupyter/lab/settings/overrides.d/polar2d.json"
-    assert any(n.endswith(news.format(meta.split("Version: ")[1].split()[0])) for n in names)
+    version = re.search(r"^Version: (\S+)", meta, re.M).group(1)
+    news = f"polar2d-{version}.data/data/share/jupyter/lab/settings/overrides.d/polar2d.json"
+    assert news in names  # no "Jupyter news?" toast wherever JupyterLab runs beside it
     runtime = [ln for ln in meta.splitlines() if ln.startswith("Requires-Dist:") and ";" not in ln]
     for server in ("jupyterlab", "jupyter_server", "jupyter-server", "voila", "notebook"):
         assert not any(ln.split()[1].lower().startswith(server) for ln in runtime), runtime
