@@ -181,3 +181,6 @@ def test_the_python_classifiers_are_the_tested_ones():
     floor = re.search(r">=\s*3\.(\d+)", pyproject()["project"]["requires-python"]).group(1)
     assert minors and minors[0] == f"3.{floor}"
     assert f"3.{sys.version_info.minor}" in minors  # the one running this test
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    tested = re.search(r"Tested on CPython ([\d., and\n]+?) \(", readme).group(1)
+    assert re.findall(r"3\.\d+", tested) == minors  # what the README says was tested
