@@ -18,7 +18,9 @@ from pathlib import Path
 
 import pytest
 
-ENCODINGS = ["ascii", "latin-1", "utf-8"]
+# ascii, the narrowest, in the quick suite; the other two with the slow tests
+ENCODINGS = ["ascii", pytest.param("latin-1", marks=pytest.mark.slow),
+             pytest.param("utf-8", marks=pytest.mark.slow)]  # fmt: skip
 
 # (argv, the exit status, a word its output must hold); "{dir}" is the child's folder
 CASES = [

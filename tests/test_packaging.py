@@ -53,6 +53,7 @@ def test_the_news_setting_switches_the_toast_off():
     assert setting == {NOTIFICATION: {"fetchNews": "false", "checkForUpdates": False}}
 
 
+@pytest.mark.slow  # jupyterlab.commands imports the whole server
 def test_the_wheel_puts_it_where_jupyterlab_reads_it():
     pytest.importorskip("jupyterlab")
     from jupyterlab.commands import get_app_dir
