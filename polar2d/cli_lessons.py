@@ -64,9 +64,9 @@ def lesson_files() -> list:
 def lesson_dir(text: str) -> Path:
     """An argparse type: the folder DIR, refused when the text is empty."""
     if not text.strip():
-        raise argparse.ArgumentTypeError(
-            "DIR is empty; name the folder to copy the lessons into, e.g. my-lessons "
-            "('.' for this one)"
+        raise argparse.ArgumentTypeError(  # argparse puts "argument DIR: " before it
+            "the name is empty; name the folder to copy the lessons into, e.g. "
+            "my-lessons ('.' for this one)"
         )
     return Path(text)
 

@@ -41,7 +41,7 @@ CASES = [
     (["page"], 2, "name an app"),
     (["page", "knöb"], 2, "no app"),
     (["page", "reflection", "-o", "ü.html", "--frames", "2"], 0, "wrote"),
-    (["lessons", ""], 2, "DIR is empty"),
+    (["lessons", ""], 2, "argument DIR: the name is empty"),
     (["lessons", "leçons"], 0, "wrote"),
     (["lessons", "leçons"], 2, "--force"),
 ]

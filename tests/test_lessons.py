@@ -148,7 +148,7 @@ def test_force_keeps_a_changed_lesson_and_says_so(cli, tmp_path):
 def test_empty_dir_text_is_refused(cli, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     for text in ("", "  "):
-        one_line_error(cli("lessons", text), 2, "DIR is empty")
+        one_line_error(cli("lessons", text), 2, "argument DIR: the name is empty")
     assert list(tmp_path.iterdir()) == []
 
 
