@@ -196,10 +196,14 @@ def test_every_app_page_scrubs_and_plays_offline(offline_page, app_pages, shots,
     )
     assert w >= 900 and h >= 300, (w, h)
     slider = page.locator("#p2-t")
-    last = int(slider.get_attribute("max"))
-    first, first_label = shown_frame(page), label(page)
-    if last > 0:  # an app with a sweep: the slider moves the picture
-        mid = last // 2  # (the knob's -180 and 180 show the same picture)
+    if slider.count() == 0:  # nothing to sweep: the picture, and no control that does nothing
+        from polar2d.apps import APPS
+
+        assert APPS[name].sweep is None, f"{name} sweeps, but its page has no slider"
+        assert page.locator("button, input, #p2-label").count() == 0
+    elif int(slider.get_attribute("max")) > 0:  # a sweep: the slider moves the picture
+        first, first_label = shown_frame(page), label(page)
+        mid = int(slider.get_attribute("max")) // 2  # (the knob's ±180° show one picture)
         slider.evaluate(f"(s) => {{ s.value = '{mid}'; s.dispatchEvent(new Event('input')); }}")
         assert shown_frame(page) != first and label(page) != first_label
         at = label(page)
