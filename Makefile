@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test check demo bench lint clean site
+.PHONY: lab test check demo bench lint clean site lite
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -14,13 +14,15 @@ $(BIN)/python:
 # The stamps re-run pip whenever pyproject.toml changes.  The package itself needs no
 # Jupyter server; the lab extra brings JupyterLab and Voila (pyproject.toml).
 # JupyterLab in .venv asks no "get notified about Jupyter news?" question over a lesson
-# or a projected demo: etc/lab-overrides.json switches the news and update checks off.
+# or a projected demo: etc/overrides.d/polar2d.json switches the news and update checks
+# off. A wheel installs it there itself (pyproject.toml, data-files); an editable install
+# does not (setuptools skips data files in editable mode), so it is copied here.
 # nbconvert in .venv puts an app's picture before its widget view, so an exported lesson
 # shows a figure for every app (etc/jupyter_nbconvert_config.json).
 LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings
-SETTINGS := etc/lab-overrides.json etc/jupyter_nbconvert_config.json
+SETTINGS := etc/overrides.d/polar2d.json etc/jupyter_nbconvert_config.json
 define SETTLE
-	mkdir -p $(LAB_SETTINGS) && cp etc/lab-overrides.json $(LAB_SETTINGS)/overrides.json
+	mkdir -p $(LAB_SETTINGS)/overrides.d && cp etc/overrides.d/polar2d.json $(LAB_SETTINGS)/overrides.d/
 	mkdir -p $(VENV)/etc/jupyter && cp etc/jupyter_nbconvert_config.json $(VENV)/etc/jupyter/
 endef
 
@@ -29,9 +31,15 @@ $(VENV)/.installed: pyproject.toml $(SETTINGS) | $(BIN)/python
 	$(SETTLE)
 	touch $@
 
-# The tests start JupyterLab and Voila, so they get the lab extra too.
+# The tests start JupyterLab and Voila, so they get the lab extra too (and build the
+# course site and the JupyterLite site).
 $(VENV)/.installed-test: pyproject.toml $(SETTINGS) | $(BIN)/python
-	$(BIN)/python -m pip install -e ".[test,lab,site]"
+	$(BIN)/python -m pip install -e ".[test,lab,site,lite]"
+	$(SETTLE)
+	touch $(VENV)/.installed $(VENV)/.installed-lite $@
+
+$(VENV)/.installed-lite: pyproject.toml $(SETTINGS) | $(BIN)/python
+	$(BIN)/python -m pip install -e ".[lab,lite]"
 	$(SETTLE)
 	touch $(VENV)/.installed $@
 
@@ -45,7 +53,7 @@ lab: $(VENV)/.installed
 
 # Lint and format are checked first, so CI fails on either.  The maths modules are
 # type-checked once pyproject.toml has a [tool.mypy] table.
-RUFF_PATHS := polar2d tests benchmarks site setup.py
+RUFF_PATHS := polar2d tests benchmarks site lite setup.py
 define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)
@@ -101,6 +109,12 @@ site: $(VENV)/.installed-test
 	MPLBACKEND=Agg $(BIN)/sphinx-build -W --keep-going -b html -d $(SITE_OUT)/doctrees \
 		site $(SITE_OUT)/html
 	@echo "The course site is in $(SITE_OUT)/html (start at index.html)"
+
+# The lessons as a JupyterLite site (JupyterLab and Python in the browser, no server):
+# docs/jupyterlite.md. The first build downloads the widgets' wheels once.
+LITE_OUT := build/lite
+lite: $(VENV)/.installed-lite
+	$(BIN)/python lite/build.py --output $(LITE_OUT) --wheels build/lite-wheels
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
