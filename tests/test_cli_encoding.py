@@ -33,7 +33,7 @@ CASES = [
     (["page", "--help"], 0, "--list"),
     (["page", "--list"], 0, "knob"),
     (["animate", "--preset", "rotation 45°"], 2, "unknown preset"),
-    (["animate", "--to", "θ,0;0,1"], 2, "non-number"),
+    (["animate", "--to", "θ,0;0,1"], 2, "is not a number"),
     (["animate", "--frames", "1"], 2, "at least 2"),
     (["animate", "-o", "ü.mp4"], 2, ".gif or .html"),
     (["animate", "-o", "ü.gif", "--frames", "2", "--dpi", "30"], 0, "wrote"),
