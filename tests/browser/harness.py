@@ -13,6 +13,7 @@ its update check are switched off through an ``overrides.json``.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -217,6 +218,9 @@ class Server:
                 "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
                 "--LabApp.news_url=",
                 "--ServerApp.open_browser=False",
+                # window.jupyterapp: the tests read the notebook's model and ask the
+                # kernel (kernel_eval) without running a cell
+                "--LabApp.expose_app_in_browser=True",
             ]
         if self.kind == "voila":
             return voila_command(
@@ -376,6 +380,22 @@ def screen_page(browser, width: int, height: int, scale: float = 1, timeout: flo
     return context, page, ConsoleLog(page)
 
 
+@contextlib.contextmanager
+def voila_page(notebook: str, open_page, extra: dict[str, list[str]] | None = None):
+    """A Voila server of its own for ``notebook`` (of ``notebooks/``, or one of
+    ``extra``), and one page of it, ``open_page(server)``; both closed after."""
+    server = Server("voila", notebooks_dir(), notebook=notebook, extra=extra)
+    try:
+        server.start()
+        page = open_page(server)
+        try:
+            yield page
+        finally:
+            page.close()
+    finally:
+        server.cleanup()
+
+
 def open_voila(page, server: Server, timeout: float = 90_000) -> None:
     """Open the Voilà app and wait until its figures are drawn and no cell is running."""
     page.goto(server.url("/"), wait_until="domcontentloaded")
@@ -498,6 +518,36 @@ def open_lab_notebook(page, server: Server, name: str, timeout: float = 60_000) 
     if state == "dialog":
         page.locator(".jp-Dialog .jp-mod-accept").first.click()
         wait_kernel_idle(page, timeout=timeout)
+
+
+# The cells of the notebook in front, from its model: [[type, source], ...].
+NOTEBOOK_CELLS_JS = """() => window.jupyterapp.shell.currentWidget.content.widgets.map(
+    c => [c.model.type, c.model.sharedModel.getSource()])"""
+
+# The repr of a Python expression, evaluated by the kernel of the notebook in front as a
+# user expression of an empty, silent execute request: no cell runs, none changes, and
+# the reply comes after every message the page sent the kernel before it.
+KERNEL_EVAL_JS = """async expr => {
+    const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+    const reply = await kernel.requestExecute({
+        code: '', silent: true, store_history: false, user_expressions: {v: expr}}).done;
+    const v = reply.content.user_expressions.v;
+    if (v.status !== 'ok') throw new Error(`${expr}: ${v.ename}: ${v.evalue}`);
+    return v.data['text/plain'];
+}"""
+
+
+def notebook_cells(page) -> list[list[str]]:
+    """The type and source of every cell of the notebook in front (Lab's model)."""
+    return page.evaluate(NOTEBOOK_CELLS_JS)
+
+
+def kernel_eval(page, expr: str):
+    """The value of Python ``expr`` (a literal: list, dict, str, number) in the kernel
+    of the notebook in front, without running a cell."""
+    import ast
+
+    return ast.literal_eval(page.evaluate(KERNEL_EVAL_JS, expr))
 
 
 def wait_kernel_idle(page, timeout: float = 60_000) -> None:

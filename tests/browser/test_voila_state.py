@@ -31,18 +31,11 @@ CELLS = [
 
 @pytest.fixture
 def demo(browser):
-    server = harness.Server(
-        "voila", harness.notebooks_dir(), notebook=NOTEBOOK, extra={NOTEBOOK: CELLS}
+    opened = harness.voila_page(
+        NOTEBOOK, lambda server: Demo(browser, server, "1080p"), extra={NOTEBOOK: CELLS}
     )
-    try:
-        server.start()
-        d = Demo(browser, server, "1080p")
-        try:
-            yield d
-        finally:
-            d.close()
-    finally:
-        server.cleanup()
+    with opened as d:
+        yield d
 
 
 def test_a_refused_custom_m1_changes_nothing_but_the_message(demo):
