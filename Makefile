@@ -77,8 +77,10 @@ check: $(VENV)/.installed-test
 # identity provider reads when Voila.auto_token is on), not on the command line,
 # where `ps` would show it to every local user.
 # etc/voila.json and etc/voila.py (the only Voila config read) hide the code, load
-# only the lab extensions the slide needs, and cull the kernel of a page that was
-# closed or reloaded (docs/performance.md, "The lecture demo under load").
+# only the lab extensions the slide needs, cull the kernel of a page that was closed,
+# reloaded or never connected, start at most 20 kernels, and serve a page template
+# that loads nothing from another machine (docs/performance.md, "The lecture demo
+# under load").
 DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
 	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \

@@ -142,6 +142,8 @@ def one_round(pool: int, n: int) -> dict:
     from playwright.async_api import async_playwright
 
     flags = CULL + (("--preheat_kernel=True", f"--pool_size={pool}") if pool else ())
+    # room for the pool and every viewer (make demo runs at most 20 kernels at once)
+    flags += (f"--DemoKernelManager.max_kernels={pool + n + pool}",)
     way = f"preheat {pool}" if pool else "cold"
     server = harness.Server("voila", harness.notebooks_dir(), notebook=DEMO, flags=flags)
     server.start(timeout=120)

@@ -82,10 +82,27 @@ def browser():
 
     with sync_playwright() as pw:
         b = harness.launch_browser(pw)
+        harness.watch_requests(b)
         try:
             yield b
         finally:
             b.close()
+    assert not harness.OUTSIDE[_reported[0] :], (  # after the last test, too
+        "requests that left the machine: " + "; ".join(harness.OUTSIDE[_reported[0] :])
+    )
+
+
+_reported = [0]  # how many of harness.OUTSIDE a test has failed on
+
+
+@pytest.fixture(autouse=True)
+def stays_on_this_machine():
+    """Fail a test whose pages (or its fixtures' pages) asked another machine for
+    anything: in a lecture hall with no network, each would be a failed request."""
+    yield
+    new = harness.OUTSIDE[_reported[0] :]
+    _reported[0] = len(harness.OUTSIDE)
+    assert not new, "requests that left the machine: " + "; ".join(new)
 
 
 @pytest.fixture(scope="session")

@@ -26,6 +26,7 @@ import sys
 import tempfile
 import time
 import urllib.error
+import urllib.parse
 import urllib.request
 from pathlib import Path
 
@@ -41,7 +42,15 @@ CHROMIUM_ARGS = [
     "--disable-component-update",
     "--disable-sync",
     "--no-first-run",
+    # a lecture hall with no network: no host name resolves but this machine's
+    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE localhost, EXCLUDE 127.0.0.1",
 ]
+# What a page may load from: this machine, and what the page holds itself.
+LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
+LOCAL_SCHEMES = ("data:", "blob:", "about:", "file:")
+#: every request a test's page made to another machine, as "page <- url"; the browser
+#: tests fail on any (conftest.stays_on_this_machine)
+OUTSIDE: list[str] = []
 INSTALL_HINT = (
     "install Debian's Chromium with `apt-get install -y chromium` (as root) and the "
     "Python driver with `pip install -e '.[test]'` (never `playwright install`)"
@@ -464,6 +473,36 @@ def launch_browser(playwright):
     return playwright.chromium.launch(
         executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS
     )
+
+
+def leaves_machine(url: str) -> bool:
+    """Whether a request for ``url`` goes to another machine.
+
+    >>> leaves_machine("http://127.0.0.1:8866/voila/static/voila.js")
+    False
+    >>> leaves_machine("https://cdn.jsdelivr.net/npm/x/all.min.css"), leaves_machine("data:,")
+    (True, False)
+    """
+    if url.startswith(LOCAL_SCHEMES):
+        return False
+    return urllib.parse.urlsplit(url).hostname not in LOCAL_HOSTS
+
+
+def watch_requests(browser) -> None:
+    """Every context ``browser`` opens from now on adds its pages' requests that leave
+    the machine to :data:`OUTSIDE`."""
+    new_context = browser.new_context
+
+    def seen(request):
+        if leaves_machine(request.url):
+            OUTSIDE.append(f"{request.frame.url} <- {request.url}")
+
+    def watched(*args, **kwargs):
+        context = new_context(*args, **kwargs)
+        context.on("request", seen)
+        return context
+
+    browser.new_context = watched
 
 
 class ConsoleLog:

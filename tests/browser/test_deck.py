@@ -22,7 +22,6 @@ pytestmark = pytest.mark.browser
 
 DEMO = "06_lecture_demo.ipynb"
 CANVAS = "canvas.p2-deck-figure"
-KNOWN_CONSOLE = ("Failed to load resource: net::ERR_NAME_NOT_RESOLVED",)
 
 # what the canvas is shown at, against what it paints: one canvas pixel per device pixel
 CANVAS_JS = """sel => {
@@ -112,7 +111,7 @@ class Deck:
         print(f"screenshot: {path} (quarter: {small})")
 
     def console_problems(self) -> list[str]:
-        return [e for e in self.console.errors if not any(k in e for k in KNOWN_CONSOLE)]
+        return list(self.console.errors)  # a request to another machine is one, too
 
     def close(self):
         self.context.close()

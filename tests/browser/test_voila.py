@@ -31,8 +31,6 @@ SCREENS = {
     "1080p": (1920, 1080, 1),
     "hidpi": (1440, 900, 2),
 }
-# What an offline machine always logs: the page's web fonts cannot be fetched.
-KNOWN_CONSOLE = ("Failed to load resource: net::ERR_NAME_NOT_RESOLVED",)
 
 
 @pytest.fixture(scope="module")
@@ -111,7 +109,7 @@ class Demo:
         return path
 
     def console_problems(self) -> list[str]:
-        return [e for e in self.console.errors if not any(k in e for k in KNOWN_CONSOLE)]
+        return list(self.console.errors)  # a request to another machine is one, too
 
     def close(self) -> None:
         self.context.close()

@@ -20,7 +20,7 @@ import time
 import pytest
 
 from . import harness
-from .test_voila import CANVAS, DEMO, DEMO_CELLS, KNOWN_CONSOLE, Demo
+from .test_voila import CANVAS, DEMO, DEMO_CELLS, Demo
 
 pytestmark = pytest.mark.browser
 
@@ -146,8 +146,7 @@ def test_only_the_allowed_extensions_load(browser, tmp_path, allow):
             d.reset()  # the slide works: R, then → moves t
             d.key("ArrowRight")
             assert d.wait_t(0.05) == pytest.approx(0.05)
-            bad = [e for e in d.console.errors if not any(k in e for k in KNOWN_CONSOLE)]
-            assert not bad, bad
+            assert not d.console_problems(), d.console_problems()
         finally:
             d.close()
     finally:
