@@ -188,7 +188,8 @@ class SteadySlider(W.FloatSlider):
     - anywhere else is a move in the browser (a drag, the slider's own keys): taken.
 
     A value set is forgotten once the browser has echoed it or a later one, at a move,
-    and ``memory`` seconds after the kernel last set the slider.
+    and ``memory`` seconds after the kernel last set the slider or the browser last
+    echoed a value set (a busy browser can echo a storm of keys for longer than that).
     """
 
     memory = 10.0
@@ -227,6 +228,8 @@ class SteadySlider(W.FloatSlider):
         # the browser echoes in order: the first value it matches is the one echoed
         k = next((k for k, v in enumerate(sent) if abs(value - v) <= half), None)
         self._sent = sent if k is None else sent[k + 1 :]
+        if k is not None:  # the browser is still catching up: remember the rest longer
+            self._last = time.monotonic()
         if abs(value - self.value) <= half:
             return True, False
         if k is not None:

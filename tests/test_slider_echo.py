@@ -120,6 +120,27 @@ def test_a_storm_whose_echoes_all_come_after_the_last_press():
     assert_allclose(np.degrees(app.knob.theta), -80.0, atol=1e-12)
 
 
+def test_a_storm_whose_echoes_trickle_in_long_after_the_last_press(monkeypatch):
+    """A busy browser echoed the last values of 200 keys 17 s after the last press
+    (JupyterLab, load 10 on two cores): each echo comes within ``memory`` of the one
+    before, so all are still known as echoes, and none moves theta back."""
+    import polar2d.controls as controls
+
+    clock = [0.0]
+    monkeypatch.setattr(controls.time, "monotonic", lambda: clock[0])
+    app = widgets.lecture_demo()
+    browser = FakeBrowser(app.theta)
+    for _ in range(199):
+        app.hotkey_widget.press("ArrowUp")
+    app.hotkey_widget.press("ArrowDown")
+    while browser.echoes:
+        clock[0] += 0.8 * SteadySlider.memory
+        browser.deliver(1)
+    want = wrap_deg(199 * 5.0 - 5.0)
+    assert app.theta.value == pytest.approx(want, abs=1e-9)
+    assert_allclose(np.degrees(app.knob.theta), want, atol=1e-9)
+
+
 def test_a_move_in_the_browser_is_taken():
     app = widgets.lecture_demo()
     browser = FakeBrowser(app.theta)
