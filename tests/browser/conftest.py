@@ -95,14 +95,21 @@ def browser():
 _reported = [0]  # how many of harness.OUTSIDE a test has failed on
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "asks_another_machine: a test of the network guards, whose page does"
+    )
+
+
 @pytest.fixture(autouse=True)
-def stays_on_this_machine():
+def stays_on_this_machine(request):
     """Fail a test whose pages (or its fixtures' pages) asked another machine for
     anything: in a lecture hall with no network, each would be a failed request."""
     yield
     new = harness.OUTSIDE[_reported[0] :]
     _reported[0] = len(harness.OUTSIDE)
-    assert not new, "requests that left the machine: " + "; ".join(new)
+    if request.node.get_closest_marker("asks_another_machine") is None:
+        assert not new, "requests that left the machine: " + "; ".join(new)
 
 
 @pytest.fixture(scope="session")

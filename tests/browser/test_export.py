@@ -95,6 +95,7 @@ def test_html_export_scrubs_and_plays_offline(offline_page, export_page, shots):
     assert page.console.errors == [], page.console.errors
 
 
+@pytest.mark.asks_another_machine
 def test_the_network_guard_sees_requests(offline_page, tmp_path):
     """The guard above is real: a page that asks the network is caught."""
     page = tmp_path / "leaky.html"

@@ -95,6 +95,22 @@ def test_harness_sees_broken_widgets(lab_page, lab_server):
     assert page.console.widget_errors(), page.console.errors
 
 
+@pytest.mark.asks_another_machine
+def test_harness_sees_a_request_leave_the_machine(browser, tmp_path):
+    """Every page of the tests is watched: conftest.stays_on_this_machine fails a test
+    on any request that leaves the machine (this one is marked as meaning to)."""
+    before = len(harness.OUTSIDE)
+    page = tmp_path / "leaky.html"
+    page.write_text('<!DOCTYPE html><link rel="stylesheet" href="https://cdn.example.org/a.css">')
+    context = browser.new_context()
+    try:
+        context.new_page().goto(page.as_uri())
+        assert harness.wait_for(lambda: len(harness.OUTSIDE) > before, 5.0)
+    finally:
+        context.close()
+    assert harness.OUTSIDE[before].endswith("<- https://cdn.example.org/a.css")
+
+
 @pytest.mark.parametrize("name", NOTEBOOKS)
 def test_notebook_renders_in_lab(lab_page, lab_server, shots, name):
     page = lab_page

@@ -302,6 +302,7 @@ def test_an_app_shows_by_its_picture_and_its_player(offline_page, tmp_path, shot
     check_player(page, shots / "site_player_stand_in.png")
 
 
+@pytest.mark.asks_another_machine
 def test_the_guard_sees_a_framed_page_ask_the_network(offline_page, tmp_path):
     """The network guard covers the players' iframes too."""
     (tmp_path / "inner.html").write_text('<img src="https://example.invalid/x.png">')
