@@ -19,8 +19,8 @@ __all__ = ["Hotkeys"]
 _HOTKEYS_ESM = r"""
 // Which keys are whose. A key goes to the app while the app is active: the focus is in
 // it (a control, the canvas, or the app itself after a click), or the pointer is over
-// it and the focus is on no text box or control elsewhere (scope "app"); in a Voila
-// page (scope "page"), also with nothing focused. While the app is active:
+// it and the focus is nowhere or on a cell of its notebook in command mode (scope
+// "app"); in a Voila page (scope "page"), also with nothing focused. While the app is active:
 // - a key the focused control uses itself stays with it: every key in a text box, the
 //   arrows on a slider or a menu, Space on a button or a menu;
 // - the app's own keys go to the app, and stop there (preventDefault and
@@ -71,6 +71,13 @@ function elsewhereControl(t) {
   return isText(t) || t.tagName === "SELECT" || !!t.closest(".jupyter-widgets, .cm-editor");
 }
 function visible(t) { return t.isConnected && t.getClientRects().length > 0; }
+// the pointer on the app counts while the focus is nowhere or in the app's own notebook
+// (a cell in command mode), not in the file browser or another tab
+function nearby(host, t) {
+  const root = host.closest(".jp-Notebook") || document.body;
+  return !isElement(t) || t === document.body || t === document.documentElement
+    || root.contains(t);
+}
 
 function render({ model, el }) {
   el.classList.add("p2-hotkeys");
@@ -143,7 +150,7 @@ function render({ model, el }) {
     }
     if (isElement(t) && (t.closest(".p2-app") || elsewhereControl(t))) return;
     const page = pageWide();
-    if (!page && !(h && hover)) return;
+    if (!page && !(h && hover && nearby(h, t))) return;
     const key = keyName(e);
     if (keys.has(key)) return take(e, key);
     if (!page) e.stopImmediatePropagation();  // the pointer is on the app: Lab's keys wait

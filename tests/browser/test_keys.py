@@ -17,8 +17,9 @@ every key the app advertises is pressed, and then A, B, M, Y, R, D D and the dig
 
 Before each round the app is moved off its start (the middle of its sweep, or its
 matrices doubled) so that R has something to undo. Then Lab still has its keys: with a
-cell selected and the pointer away from the apps, B inserts a cell and D D deletes it,
-and Ctrl+Shift+C opens the command palette from a focused slider and the canvas.
+cell selected and the pointer away from the apps, B inserts a cell and D D deletes it;
+Ctrl+Shift+C opens the command palette from a focused slider and the canvas; with the
+file browser focused, ↓ moves its selection even with the pointer on an app.
 
 In Voila (the deck of ``make demo``) the keys are the page's: with the scene menu, the t
 slider or the canvas focused, B still blanks the picture and brings it back, PageDown
@@ -307,6 +308,19 @@ def test_lab_keeps_its_own_keys(lab):
         assert opened, f"Ctrl+Shift+C from the knob explorer's {what} did not reach Lab"
         page.wait_for_timeout(300)
     assert harness.notebook_cells(page) == cells
+    # the file browser focused, the pointer on an app: the arrows move the file browser
+    files = page.locator(".jp-DirListing-item")
+    if not files.first.is_visible():
+        page.locator('[data-id="filebrowser"]').first.click()  # open the side bar
+    files.first.click()
+    selected = ".jp-DirListing-item.jp-mod-selected"
+    first = page.locator(selected).first.inner_text()
+    n0 = harness.kernel_eval(page, "len(apps['knob'].hotkey_widget.pressed)")
+    host.locator("canvas.p2-canvas").first.hover()
+    page.keyboard.press("ArrowDown")
+    page.wait_for_timeout(500)
+    assert page.locator(selected).first.inner_text() != first, "↓ did not reach the files"
+    assert harness.kernel_eval(page, f"zz_pressed('knob', {n0})") == []
 
 
 @pytest.fixture(scope="module")
