@@ -19,7 +19,9 @@ Before each round the app is moved off its start (the middle of its sweep, or it
 matrices doubled) so that R has something to undo. Then Lab still has its keys: with a
 cell selected and the pointer away from the apps, B inserts a cell and D D deletes it;
 Ctrl+Shift+C opens the command palette from a focused slider and the canvas; with the
-file browser focused, ↓ moves its selection even with the pointer on an app.
+file browser focused, ↓ moves its selection even with the pointer on an app. A control
+the app hides while it has the focus (the deck's t slider on a scene without t) leaves
+the keys with the app.
 
 In Voila (the deck of ``make demo``) the keys are the page's: with the scene menu, the t
 slider or the canvas focused, B still blanks the picture and brings it back, PageDown
@@ -269,6 +271,28 @@ def test_keys_into_every_control_act_on_the_app_not_the_notebook(lab, name):
     print(f"{name}: {len(checked)} rounds in {took:.1f}s\n  " + "\n  ".join(checked))
     assert len(checked) >= 2
     assert_clean(page, f"{name} keys")
+
+
+def test_a_control_the_app_hides_leaves_the_keys_with_the_app(lab):
+    """The deck's t slider has the focus when the deck goes to a scene without it: the
+    browser drops the focus, and the deck's keys still go to the deck, not to Lab."""
+    page = lab
+    host = app_host(page, "deck")
+    handle = host.locator(".p2-t .noUi-handle").first
+    harness.kernel_eval(page, "apps['deck'].go(0) or 1")
+    handle.wait_for(state="visible")
+    pointer_away(page)
+    handle.focus()
+    cells = harness.notebook_cells(page)
+    n0 = harness.kernel_eval(page, "len(apps['deck'].hotkey_widget.pressed)")
+    harness.kernel_eval(page, "apps['deck'].go(1) or 1")  # "The knob": no t slider
+    handle.wait_for(state="hidden")
+    assert page.evaluate("() => document.activeElement === document.body")
+    for key in ("b", "a", "d", "d", "b"):
+        page.keyboard.press(key)
+    assert harness.kernel_eval(page, f"zz_pressed('deck', {n0})") == ["b", "b"]
+    assert harness.notebook_cells(page) == cells, "a key after the hidden control hit Lab"
+    harness.kernel_eval(page, "apps['deck'].go(0) or 1")
 
 
 def palette_open(page) -> bool:
