@@ -192,7 +192,7 @@ class SteadySlider(W.FloatSlider):
     echoed a value set (a busy browser can echo a storm of keys for longer than that).
     """
 
-    memory = 10.0
+    memory = 60.0  # a busy browser echoed the last of 200 keys 17 s after the kernel set it
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
