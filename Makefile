@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test check demo bench lint clean site
+.PHONY: lab test check demo bench lint clean site hub hub-proxy hub-settings
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -29,11 +29,27 @@ $(VENV)/.installed: pyproject.toml $(SETTINGS) | $(BIN)/python
 	$(SETTLE)
 	touch $@
 
-# The tests start JupyterLab and Voila, so they get the lab extra too.
+# The tests start JupyterLab, Voila and the class hub, so they get the lab and hub extras.
 $(VENV)/.installed-test: pyproject.toml $(SETTINGS) | $(BIN)/python
-	$(BIN)/python -m pip install -e ".[test,lab,site]"
+	$(BIN)/python -m pip install -e ".[test,lab,site,hub]"
+	$(SETTLE)
+	touch $(VENV)/.installed $(VENV)/.installed-hub $@
+
+# The class hub: the lab extra and the hub extra (JupyterHub, its idle culler, nbgrader).
+$(VENV)/.installed-hub: pyproject.toml $(SETTINGS) | $(BIN)/python
+	$(BIN)/python -m pip install -e ".[lab,hub]"
 	$(SETTLE)
 	touch $(VENV)/.installed $@
+
+# JupyterHub's proxy (configurable-http-proxy, Node.js) from npm into hub/node_modules, at
+# the versions of hub/package-lock.json; nothing is installed globally. Node.js 20+.
+HUB_PROXY := hub/node_modules/.bin/configurable-http-proxy
+$(HUB_PROXY): hub/package.json hub/package-lock.json
+	@command -v npm >/dev/null 2>&1 || { echo "make: the class hub's proxy is installed" \
+		"with npm (Node.js 20 or newer): apt-get install nodejs npm, then try again"; exit 2; }
+	cd hub && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+hub-proxy: $(HUB_PROXY)
 
 # The benchmarks also measure the one-line ipympl floor.
 $(VENV)/.installed-bench: $(VENV)/.installed-test
@@ -45,7 +61,7 @@ lab: $(VENV)/.installed
 
 # Lint and format are checked first, so CI fails on either.  The maths modules are
 # type-checked once pyproject.toml has a [tool.mypy] table.
-RUFF_PATHS := polar2d tests benchmarks site setup.py
+RUFF_PATHS := polar2d tests benchmarks site setup.py hub
 define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)
@@ -56,8 +72,12 @@ endef
 
 # Everything: unit, property, doctests, the notebooks (nbval), the browser tests, the
 # README's commands and the wheel in a fresh venv.  CI runs this (.ci/run).
+# The class hub's tests need its proxy: installed here when npm is there (without it they
+# skip, and fail under CI=true).
 test: $(VENV)/.installed-test
 	$(LINT)
+	@if command -v npm >/dev/null 2>&1; then $(MAKE) --no-print-directory hub-proxy; \
+	else echo "npm not found: the class hub's tests cannot run (apt-get install nodejs npm)"; fi
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 
 # The inner loop: lint, and every unit, property and doctest; the slow kinds (markers
@@ -86,6 +106,16 @@ demo: $(VENV)/.installed
 	JUPYTER_TOKEN=$$token $(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser \
 		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True \
 		--Voila.config_file_paths=$(CURDIR)/etc
+
+# A class on JupyterHub (docs/hub.md): http://127.0.0.1:$(HUB_PORT)/, the users of
+# hub/class.txt and `lecturer`, one shared password from HUB_PASSWORD. The settings are
+# checked first (hub-settings, with the system's Python), so that a missing password is
+# said before anything is installed. Ctrl-C stops the hub, its proxy and every server.
+HUB_PORT ?= 8000
+hub-settings:
+	@HUB_PORT=$(HUB_PORT) $(PYTHON) hub/launch.py --check-settings
+hub: hub-settings $(VENV)/.installed-hub $(HUB_PROXY)
+	HUB_PORT=$(HUB_PORT) $(BIN)/python hub/launch.py
 
 bench: $(VENV)/.installed-bench
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py

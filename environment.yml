@@ -1,6 +1,7 @@
-# conda-forge environment for polar2d (also what Binder reads): the runtime
-# dependencies and the lab extra of pyproject.toml, i.e. what `pip install "polar2d[lab]"`
-# gives, so that JupyterLab and Voila run the lessons.
+# conda-forge environment for polar2d (also what Binder reads, and the image of a course
+# hub, docs/hub.md): the runtime dependencies and the lab and hub extras of pyproject.toml,
+# i.e. what `pip install "polar2d[lab,hub]"` gives, so that JupyterLab and Voila run the
+# lessons, and a hub's single-user server and nbgrader's exchange work.
 #   conda env create -f environment.yml
 #   conda activate polar2d
 #   python -m pip install --no-deps -e .
@@ -26,3 +27,8 @@ dependencies:
   - jupyterlab>=4.2.5,<5
   - jupyter_server>=2.14.1
   - voila>=0.5.6
+  # the hub extra: a single-user server for a hub, nbgrader for the hand-in (the culler
+  # runs beside the hub, not in a student's image, but one list is kept)
+  - jupyterhub-singleuser>=5,<7
+  - jupyterhub-idle-culler>=1.4
+  - nbgrader>=0.9.5

@@ -1,7 +1,8 @@
 """environment.yml (conda, and Binder) must name what ``pip install "polar2d[lab]"``
 installs: the runtime dependencies of pyproject.toml plus its ``lab`` extra, with the
 same version bounds. conda cannot be reached from CI, so this is what keeps the
-conda/Binder route true."""
+conda/Binder route true. It names the ``hub`` extra as well: a course hub's single-user
+image is built from it (docs/hub.md)."""
 
 import re
 import sys
@@ -16,10 +17,11 @@ else:  # Python 3.10: the same parser, as the tomli package (the test extra has 
     import tomli as tomllib
 
 ROOT = Path(__file__).resolve().parents[1]
-# pip name -> conda-forge name, where they differ
-CONDA_NAME = {}
+# pip name -> conda-forge name, where they differ: an image needs the single-user part of
+# JupyterHub (conda-forge splits it out; PyPI's jupyterhub holds both)
+CONDA_NAME = {"jupyterhub": "jupyterhub-singleuser"}
 # the extras environment.yml installs besides the runtime dependencies
-CONDA_EXTRAS = ("lab",)
+CONDA_EXTRAS = ("lab", "hub")
 
 
 def parse(req):
@@ -32,10 +34,13 @@ def project(root=ROOT):
     return tomllib.loads((root / "pyproject.toml").read_text(encoding="utf-8"))["project"]
 
 
-def as_specs(reqs):
+def as_specs(reqs, conda_names=False):
+    """``{name: spec}``; with ``conda_names``, pip names become conda-forge's."""
     specs = {}
     for r in reqs:
-        name, spec = parse(CONDA_NAME.get(r, r))
+        name, spec = parse(r)
+        if conda_names:
+            name = CONDA_NAME.get(name, name)
         assert name not in specs, f"{name} is listed twice"
         specs[name] = spec
     return specs
@@ -45,7 +50,8 @@ def pyproject_deps(root=ROOT):
     """Runtime dependencies plus the extras in CONDA_EXTRAS, as ``{name: spec}``."""
     data = project(root)
     extras = data["optional-dependencies"]
-    return as_specs(data["dependencies"] + [r for x in CONDA_EXTRAS for r in extras[x]])
+    reqs = data["dependencies"] + [r for x in CONDA_EXTRAS for r in extras[x]]
+    return as_specs(reqs, conda_names=True)
 
 
 def conda_deps(root=ROOT):
@@ -71,6 +77,8 @@ def test_environment_matches_pyproject():
         ("environment.yml", "  - pip\n", "  - pip\n  - ipympl>=0.9.4\n"),  # one too many
         ("pyproject.toml", '"pillow>=9",', '"pillow>=9",\n    "scipy>=1.9",'),  # runtime grew
         ("pyproject.toml", '"voila>=0.5.6",', '"voila>=0.5.7",'),  # the lab extra changed
+        ("pyproject.toml", '"jupyterhub>=5,<7",', '"jupyterhub>=6,<7",'),  # the hub extra
+        ("environment.yml", "jupyterhub-singleuser", "jupyterhub"),  # the whole hub in an image
     ],
 )
 def test_the_comparison_sees_a_mismatch(tmp_path, file, old, new):

@@ -1,0 +1,29 @@
+"""Every user's Jupyter server on the class hub (the spawner puts this folder on
+JUPYTER_CONFIG_PATH).
+
+The deck (06_lecture_demo.ipynb) opens as a Voila page from the lecturer's own server,
+at /user/lecturer/voila/render/polar2d-lessons/06_lecture_demo.ipynb: only the lecturer
+(logged in to the hub) can open it. It gets the settings of `make demo` (etc/voila.json):
+no code shown, and only the lab extensions the deck needs.
+"""
+
+import json
+import os
+from pathlib import Path
+
+c = get_config()  # noqa: F821 (jupyter_server provides it)
+
+REPO = Path(__file__).resolve().parents[2]
+voila = json.loads((REPO / "etc" / "voila.json").read_text(encoding="utf-8"))
+for name, value in voila["VoilaConfiguration"].items():
+    setattr(c.VoilaConfiguration, name, value)
+
+# Only the lecturer grades: a student's server has no formgrader (its lab menu entries
+# are switched off in student/labconfig/page_config.json).
+if os.environ.get("POLAR2D_ROLE") != "lecturer":
+    c.ServerApp.jpserver_extensions = {"nbgrader.server_extensions.formgrader": False}
+
+# A terminal runs bash as an interactive shell, not a login shell (jupyter_server's
+# default): a login shell reads /etc/profile, which sets PATH anew and loses the
+# environment the lessons run in, so `nbgrader` and `python` would not be found.
+c.ServerApp.terminado_settings = {"shell_command": [os.environ.get("SHELL") or "/bin/bash", "-i"]}
