@@ -119,11 +119,19 @@ def wait_gone(procs: dict[int, int], timeout: float) -> dict[int, int]:
 class Hub:
     """The JupyterHub process and the signals that stop it."""
 
-    def __init__(self, settings: polar2d_hub.Settings):
+    def __init__(self, settings: polar2d_hub.Settings, command: list[str] | None = None):
         self.settings = settings
+        self.command = command or [
+            sys.executable,
+            "-m",
+            "jupyterhub",
+            "-f",
+            str(HERE / "jupyterhub_config.py"),
+        ]
         self.proc: subprocess.Popen | None = None
         self.seen: dict[int, int] = {}  # every process of the hub's, noted at the stop
         self.stopping = False
+        self.grace = 5.0  # seconds its processes have to end on their own after the hub
 
     def start(self) -> None:
         s = self.settings
@@ -131,7 +139,7 @@ class Hub:
             folder.mkdir(parents=True, exist_ok=True)
         os.chmod(s.hub_dir, 0o700)  # the database and the cookie secret are in here
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "jupyterhub", "-f", str(HERE / "jupyterhub_config.py")],
+            self.command,
             cwd=s.hub_dir,
             stdin=subprocess.DEVNULL,
             start_new_session=True,
@@ -172,7 +180,7 @@ class Hub:
                 self.proc.wait(timeout=2)
             except subprocess.TimeoutExpired:
                 pass
-        left = wait_gone(self.seen, 5.0)
+        left = wait_gone(self.seen, self.grace)
         if left:
             kill_all(left, signal.SIGTERM)
             kill_all(wait_gone(left, 10.0), signal.SIGKILL)

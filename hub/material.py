@@ -67,7 +67,8 @@ class Report:
             if names
         ]
         if self.kept:
-            parts.append(f"{len(self.kept)} left as the user changed them ({', '.join(self.kept)})")
+            names = ", ".join(self.kept)
+            parts.append(f"{len(self.kept)} left as the user changed them ({names})")
         return f"{where}: " + (", ".join(parts) or "no material")
 
 

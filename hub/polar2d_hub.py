@@ -1,4 +1,7 @@
-"""The class hub's settings and its spawner; ``jupyterhub_config.py`` calls :func:`configure`.
+"""The class hub's settings; ``jupyterhub_config.py`` calls :func:`configure`.
+
+Standard library only (``make hub`` checks the settings with the system's Python before
+it installs anything); the spawner is in ``class_spawner.py``.
 
 Everything a lecturer sets comes from the environment (``make hub`` passes it on):
 
@@ -15,7 +18,7 @@ Everything a lecturer sets comes from the environment (``make hub`` passes it on
 ``HUB_CULL_IDLE``   seconds a server may sit idle before the culler stops it (default
                     3600; 0 turns the culler off)
 ``HUB_MEM_LIMIT``   the memory a student's process may take, e.g. ``2G`` (default); see
-                    :class:`ClassSpawner` for what that limits here
+                    ``class_spawner.py`` for what that limits here
 ==================  ====================================================================
 """
 
@@ -23,7 +26,6 @@ from __future__ import annotations
 
 import os
 import re
-import resource
 import subprocess
 import sys
 from dataclasses import dataclass, field
@@ -155,70 +157,6 @@ def role(name: str) -> str:
     return "lecturer" if name == LECTURER else "student"
 
 
-# --------------------------------------------------------------------------- the spawner
-
-try:
-    from jupyterhub.spawner import SimpleLocalProcessSpawner
-    from traitlets import Unicode
-except ImportError:  # the settings above import without JupyterHub (unit tests, launch.py)
-    SimpleLocalProcessSpawner = None
-
-
-if SimpleLocalProcessSpawner is not None:
-
-    class ClassSpawner(SimpleLocalProcessSpawner):
-        """Each user's server as a local process with its own home (JupyterHub's
-        ``SimpleLocalProcessSpawner``: every server runs as the Unix user who started the
-        hub, so it isolates nobody; it is for one machine and a first try).
-
-        On top of it:
-
-        - ``mem_limit`` is enforced, which LocalProcessSpawner leaves to others: each
-          process of the server (the server, each kernel, each terminal) may map at most
-          ``mem_limit`` of address space (``RLIMIT_AS``); a cell that asks for more gets a
-          ``MemoryError``. That is a limit per process, not per user: a student with
-          three kernels may use three times it. A limit per user needs a spawner that
-          puts the server in a cgroup (The Littlest JupyterHub's systemd spawner,
-          Kubernetes; ``docs/hub.md``).
-        - the server reads nothing from the terminal the hub runs in (Jupyter would ask
-          "Shutdown this Jupyter server (y/[n])?" there on Ctrl-C),
-        - the environment says where the course lives (``hub/jupyter`` config, the
-          exchange, the lessons, and for the lecturer the course folder).
-        """
-
-        hub_dir = Unicode(config=True, help="The hub's state folder (HUB_DIR).")
-        lessons = Unicode("", config=True, help="A folder of notebooks to hand out.")
-
-        def make_preexec_fn(self, name):
-            home_preexec = super().make_preexec_fn(name)
-            limit = int(self.mem_limit or 0)
-
-            def preexec():
-                home_preexec()
-                if limit:
-                    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-
-            return preexec
-
-        def get_env(self):
-            env = super().get_env()
-            env.pop("MPLBACKEND", None)
-            who = role(self.user.name)
-            bindir = str(Path(sys.executable).parent)
-            config = [HUB / "jupyter" / "student"] if who == "student" else []
-            env.update(
-                PATH=os.pathsep.join([bindir, env.get("PATH", os.defpath)]),
-                JUPYTER_CONFIG_PATH=os.pathsep.join(map(str, [*config, HUB / "jupyter"])),
-                POLAR2D_ROLE=who,
-                POLAR2D_EXCHANGE=str(Path(self.hub_dir) / "exchange"),
-            )
-            if self.lessons:
-                env["POLAR2D_LESSONS"] = self.lessons
-            if who == "lecturer":
-                env["POLAR2D_COURSE"] = str(REPO / "course")
-            return env
-
-
 def configure(c, s: Settings) -> None:
     """Fill JupyterHub's config ``c`` for the class ``s``."""
     hub_dir = s.hub_dir
@@ -242,7 +180,7 @@ def configure(c, s: Settings) -> None:
     c.SharedPasswordAuthenticator.user_password = s.password
     c.Authenticator.allowed_users = set(s.users)
 
-    c.JupyterHub.spawner_class = ClassSpawner
+    c.JupyterHub.spawner_class = "class_spawner.ClassSpawner"  # hub/class_spawner.py
     c.ClassSpawner.home_dir_template = str(s.homes / "{username}")
     c.ClassSpawner.hub_dir = str(hub_dir)
     c.ClassSpawner.lessons = str(s.lessons or "")

@@ -290,3 +290,33 @@ def command_line(pid: int) -> str:
         return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode().strip()
     except OSError:
         return ""
+
+
+# -- over HTTP, without a browser --------------------------------------------------------
+
+
+def http_login(hub: ClassHub, user: str):
+    """A ``requests`` session logged in as ``user`` at the hub's login form (which
+    starts the user's server)."""
+    import requests
+
+    s = requests.Session()
+    s.get(hub.base + "/hub/login", timeout=30)
+    r = s.post(
+        hub.base + "/hub/login",
+        data={"username": user, "password": hub.password, "_xsrf": s.cookies.get("_xsrf")},
+        timeout=300,
+    )
+    r.raise_for_status()
+    return s
+
+
+def server_state(session, hub: ClassHub, user: str) -> dict:
+    """The hub's model of ``user``'s default server ({} when it is not running)."""
+    r = session.get(
+        f"{hub.base}/hub/api/users/{user}",
+        headers={"X-XSRFToken": session.cookies.get("_xsrf", path="/hub/") or ""},
+        timeout=30,
+    )
+    r.raise_for_status()
+    return r.json().get("servers", {}).get("", {})
