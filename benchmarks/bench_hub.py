@@ -101,8 +101,7 @@ def memory(hub) -> dict:
     rss = [sum(_status_kb(p, "VmRSS") for p in tree) / 1024 for tree in per_user.values()]
     pss = [sum(pss_kb(p) for p in tree) / 1024 for tree in per_user.values()]
     kernels = [
-        sum("ipykernel" in hub_harness.command_line(p) for p in tree)
-        for tree in per_user.values()
+        sum("ipykernel" in hub_harness.command_line(p) for p in tree) for tree in per_user.values()
     ]
     return {
         "servers": len(per_user),
@@ -116,7 +115,7 @@ def memory(hub) -> dict:
 
 
 async def _run_all_cells(page) -> None:
-    for attempt in range(3):
+    for _ in range(3):
         await page.locator(".lm-MenuBar-itemLabel", has_text=re.compile(r"^Run$")).click()
         item = page.locator('.lm-Menu-item[data-command="runmenu:run-all"]')
         await item.wait_for(state="visible")
