@@ -335,9 +335,10 @@ def test_a_students_server_has_no_formgrader_and_the_deck_gets_make_demos_settin
         assert dict(c.VoilaConfiguration) == voila
         assert "-l" not in c.ServerApp.terminado_settings["shell_command"]
     assert student.ServerApp.jpserver_extensions == {
-        "nbgrader.server_extensions.formgrader": False
+        "jupyter_lsp": False,
+        "nbgrader.server_extensions.formgrader": False,
     }
-    assert "jpserver_extensions" not in lecturer.ServerApp
+    assert lecturer.ServerApp.jpserver_extensions == {"jupyter_lsp": False}
     page = json.loads((HUB / "jupyter" / "student" / "labconfig" / "page_config.json").read_text())
     assert page["disabledExtensions"]["@jupyter/nbgrader:formgrader"] is True
 

@@ -18,10 +18,14 @@ voila = json.loads((REPO / "etc" / "voila.json").read_text(encoding="utf-8"))
 for name, value in voila["VoilaConfiguration"].items():
     setattr(c.VoilaConfiguration, name, value)
 
+# No language servers: the lessons use none, and looking for them starts npm at every
+# spawn (jupyter_lsp runs `npm prefix -g`), which twenty students logging in at once feel.
+off = {"jupyter_lsp": False}
 # Only the lecturer grades: a student's server has no formgrader (its lab menu entries
 # are switched off in student/labconfig/page_config.json).
 if os.environ.get("POLAR2D_ROLE") != "lecturer":
-    c.ServerApp.jpserver_extensions = {"nbgrader.server_extensions.formgrader": False}
+    off["nbgrader.server_extensions.formgrader"] = False
+c.ServerApp.jpserver_extensions = off
 
 # A terminal runs bash as an interactive shell, not a login shell (jupyter_server's
 # default): a login shell reads /etc/profile, which sets PATH anew and loses the
