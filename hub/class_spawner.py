@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from jupyterhub.spawner import SimpleLocalProcessSpawner
-from polar2d_hub import HUB, REPO, role
+from polar2d_hub import course_env
 from traitlets import Unicode
 
 
@@ -49,17 +49,9 @@ class ClassSpawner(SimpleLocalProcessSpawner):
     def get_env(self):
         env = super().get_env()
         env.pop("MPLBACKEND", None)
-        who = role(self.user.name)
         bindir = str(Path(sys.executable).parent)
-        config = [HUB / "jupyter" / "student"] if who == "student" else []
-        env.update(
-            PATH=os.pathsep.join([bindir, env.get("PATH", os.defpath)]),
-            JUPYTER_CONFIG_PATH=os.pathsep.join(map(str, [*config, HUB / "jupyter"])),
-            POLAR2D_ROLE=who,
-            POLAR2D_EXCHANGE=str(Path(self.hub_dir) / "exchange"),
-        )
+        env["PATH"] = os.pathsep.join([bindir, env.get("PATH", os.defpath)])
+        env.update(course_env(self.user.name, str(Path(self.hub_dir) / "exchange")))
         if self.lessons:
             env["POLAR2D_LESSONS"] = self.lessons
-        if who == "lecturer":
-            env["POLAR2D_COURSE"] = str(REPO / "course")
         return env

@@ -157,6 +157,29 @@ def role(name: str) -> str:
     return "lecturer" if name == LECTURER else "student"
 
 
+def course_env(name: str, exchange: str, hub: Path = HUB, course: Path = REPO / "course"):
+    """What a user's server must know of the course, as environment variables: the hub
+    configuration of ``hub/jupyter`` (and ``hub/jupyter/student`` for a student), the
+    role, nbgrader's exchange, and for the lecturer the course folder to copy.
+
+    The same on every hub: ``class_spawner.py`` here, ``hub/tljh/polar2d.py`` on The
+    Littlest JupyterHub, the hook in ``hub/z2jh/values.yaml`` on Kubernetes.
+
+    >>> course_env("ada", "/x", Path("/r/hub"))["JUPYTER_CONFIG_PATH"]
+    '/r/hub/jupyter/student:/r/hub/jupyter'
+    """
+    who = role(name)
+    config = [hub / "jupyter" / "student"] if who == "student" else []
+    env = {
+        "JUPYTER_CONFIG_PATH": os.pathsep.join(map(str, [*config, hub / "jupyter"])),
+        "POLAR2D_ROLE": who,
+        "POLAR2D_EXCHANGE": str(exchange),
+    }
+    if who == "lecturer":
+        env["POLAR2D_COURSE"] = str(course)
+    return env
+
+
 def configure(c, s: Settings) -> None:
     """Fill JupyterHub's config ``c`` for the class ``s``."""
     hub_dir = s.hub_dir

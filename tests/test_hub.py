@@ -542,3 +542,61 @@ def test_the_idle_culler_stops_a_server_nobody_uses():
             time.sleep(2)
         assert hh.server_state(session, h, "ada") == {}, h.log_tail()
         assert "Culling server ada (inactive for" in h.log_text(), h.log_tail()
+
+
+# -- the same course on The Littlest JupyterHub and on Kubernetes (not run here) ---------
+
+
+class FakeSpawner:
+    def __init__(self, name):
+        self.user = type("User", (), {"name": name})()
+        self.environment = {"KEEP": "1"}
+
+
+def expected_env(name):
+    hub, course = Path("/srv/polar2d/hub"), Path("/srv/polar2d/course")
+    return {"KEEP": "1", **ph.course_env(name, "/srv/nbgrader/exchange", hub, course)}
+
+
+def test_the_kubernetes_values_start_servers_as_make_hub_does():
+    import yaml
+
+    values = yaml.safe_load((HUB / "z2jh" / "values.yaml").read_text())
+    single = values["singleuser"]
+    assert single["cmd"] == ["python", "/srv/polar2d/hub/singleuser.py"]
+    assert single["defaultUrl"] == "/lab/tree/polar2d-lessons"
+    assert single["memory"]["limit"] and single["memory"]["guarantee"]
+    (mount,) = single["storage"]["extraVolumeMounts"]
+    assert mount["mountPath"] == "/srv/nbgrader/exchange"
+    assert values["cull"]["enabled"] and values["cull"]["timeout"] == 3600
+    # the hook gives each server what course_env gives it here
+    from traitlets.config import Config
+
+    c = Config()
+    exec(values["hub"]["extraConfig"]["polar2d"], {"c": c})
+    hook = c.KubeSpawner.pre_spawn_hook
+    for name in ("ada", "lecturer"):
+        s = FakeSpawner(name)
+        hook(s)
+        assert s.environment == expected_env(name), name
+
+
+def test_the_littlest_jupyterhub_snippet_starts_servers_as_make_hub_does():
+    from traitlets.config import Config
+
+    c = Config()
+    path = HUB / "tljh" / "polar2d.py"
+    exec(compile(path.read_text(), str(path), "exec"), {"get_config": lambda: c})
+    assert c.Spawner.cmd == ["/opt/tljh/user/bin/python", "/srv/polar2d/hub/singleuser.py"]
+    for name in ("ada", "lecturer"):
+        s = FakeSpawner(name)
+        c.Spawner.pre_spawn_hook(s)
+        assert s.environment == expected_env(name), name
+
+
+def test_the_hub_modules_doctests():
+    import doctest
+
+    for module in (material, ph):
+        result = doctest.testmod(module)
+        assert result.attempted and not result.failed, module.__name__
