@@ -7,7 +7,9 @@ class does when the lecturer says "log in and open lesson 1":
 
 1. **spawn**: log in at the hub's login page; the hub starts the student's server (the
    lessons are copied into ``~/polar2d-lessons``) and JupyterLab's file browser shows
-   them. Seconds from the login click.
+   them. Seconds from the login click. ``server_start`` is the hub's own part of it
+   (its log's "took S seconds to start": the server answering), the rest is the
+   browser loading JupyterLab.
 2. **first paint**: open ``01_the_problem.ipynb``, wait for its kernel, Run All Cells,
    until the first app canvas has ink. Seconds from the end of 1.
 3. **slider**: ArrowRight on the first ``t`` slider; seconds until its figure's pixels
@@ -190,6 +192,18 @@ async def _student(browser, hub, name: str) -> dict:
     return row
 
 
+STARTED = re.compile(r"User (\S+) took ([\d.]+) seconds to start")
+
+
+def server_starts(log: str) -> list[float]:
+    """The hub's own "User NAME took S seconds to start" (spawn to server answering).
+
+    >>> server_starts("[I ...] User s01 took 25.991 seconds to start")
+    [25.991]
+    """
+    return [float(m.group(2)) for m in STARTED.finditer(log)]
+
+
 def _p50_max(rows: list[dict], key: str) -> tuple[float, float]:
     xs = [r[key] for r in rows if key in r and r.get("ok")]
     return (statistics.median(xs), max(xs)) if xs else (float("nan"), float("nan"))
@@ -235,6 +249,9 @@ def one_round(n: int) -> dict:
         for key in ("spawn_s", "first_paint_s", "slider_s", "total_s"):
             p50, mx = _p50_max(rows, key)
             out[f"{key[:-2]}_p50_s"], out[f"{key[:-2]}_max_s"] = p50, mx
+        started = server_starts(hub.log_text())
+        out["server_start_p50_s"] = statistics.median(started) if started else float("nan")
+        out["server_start_max_s"] = max(started) if started else float("nan")
         fails = [f"{r['name']}@{r['failed_at']}" for r in rows if not r["ok"]]
         out["failures"] = ", ".join(fails)
     finally:
