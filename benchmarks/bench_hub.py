@@ -15,7 +15,10 @@ class does when the lecturer says "log in and open lesson 1":
 3. **slider**: ArrowRight on the first ``t`` slider; seconds until its figure's pixels
    change.
 
-``total`` is login click to the slider's changed figure. A student whose step fails or
+``total`` is login click to the slider's changed figure. A page still saying "Your
+server is starting up" a minute after the hub's log says the server is up is reloaded,
+as a student would press its refresh button (``reloads``; under load the page's scripts
+can miss the hub's "ready" message). A student whose step fails or
 times out is a failure (its error is printed); the times are over those who finished.
 Then the memory: for each student's server, the RSS and the PSS (shared pages split
 among the processes that map them, so PSS adds up; ``/proc/PID/smaps_rollup``) of the
@@ -50,6 +53,7 @@ from tests.browser import harness, hub_harness  # noqa: E402
 STUDENTS = (1, 5, 10, 20)
 LESSON = "polar2d-lessons/01_the_problem.ipynb"
 STEP_TIMEOUT_S = 1200.0
+PENDING_S = 60.0  # "your server is starting" this long after the hub says it is up
 INKED_JS = f"""() => [...document.querySelectorAll('canvas.p2-canvas')]
     .some(c => ({harness.CANVAS_INK_JS})(c) > 0)"""
 
@@ -133,7 +137,9 @@ async def _student(browser, hub, name: str) -> dict:
     context = await browser.new_context(viewport={"width": 1280, "height": 900})
     page = await context.new_page()
     page.set_default_timeout(STEP_TIMEOUT_S * 1e3)
-    row: dict = {"name": name}
+    row: dict = {"name": name, "reloads": 0}
+    console: list[str] = []
+    page.on("console", lambda m: console.append(m.text) if m.type == "error" else None)
     step = "login"
     try:
         await page.goto(hub.base + "/hub/login", wait_until="domcontentloaded")
@@ -142,7 +148,18 @@ async def _student(browser, hub, name: str) -> dict:
         t0 = time.perf_counter()
         await page.click("#login_submit")
         step = "spawn"
-        await page.wait_for_url(f"**/user/{name}/lab**")
+        while True:
+            try:
+                await page.wait_for_url(f"**/user/{name}/lab**", timeout=PENDING_S * 1e3)
+                break
+            except Exception:
+                if time.perf_counter() - t0 > STEP_TIMEOUT_S:
+                    raise
+                # the hub says the server is up, the page still says "starting": as a
+                # student would, press the page's refresh (see docs/performance.md)
+                if "spawn-pending" in page.url and f"User {name} took" in hub.log_text():
+                    row["reloads"] += 1
+                    await page.reload(wait_until="domcontentloaded")
         await page.wait_for_selector(".jp-DirListing-item")
         t1 = time.perf_counter()
         row["spawn_s"] = t1 - t0
@@ -188,6 +205,8 @@ async def _student(browser, hub, name: str) -> dict:
         row["ok"] = False
         row["failed_at"] = step
         print(f"    {name} failed at {step}: {type(exc).__name__}: {str(exc)[:160]}", flush=True)
+    if console and (not row["ok"] or row["reloads"]):
+        print(f"    {name}'s console: " + " | ".join(c[:200] for c in console[:5]), flush=True)
     row["context"] = context
     return row
 
@@ -246,6 +265,7 @@ def one_round(n: int) -> dict:
         ok = [r for r in rows if r["ok"]]
         out["ok"] = len(ok)
         out["failed"] = n - len(ok)
+        out["reloads"] = sum(r["reloads"] for r in rows)
         for key in ("spawn_s", "first_paint_s", "slider_s", "total_s"):
             p50, mx = _p50_max(rows, key)
             out[f"{key[:-2]}_p50_s"], out[f"{key[:-2]}_max_s"] = p50, mx

@@ -170,7 +170,7 @@ class Hub:
         left of them. The exit status: 0 after a stop asked for, else the hub's."""
         deadline = None
         while self.proc.poll() is None:
-            self.seen.update(descendants(self.proc.pid))
+            self.seen = {**alive(self.seen), **descendants(self.proc.pid)}
             if self.stopping and deadline is None:
                 deadline = time.monotonic() + STOP_TIMEOUT
             if deadline is not None and time.monotonic() > deadline:
@@ -185,10 +185,8 @@ class Hub:
             kill_all(left, signal.SIGTERM)
             kill_all(wait_gone(left, 10.0), signal.SIGKILL)
             wait_gone(left, 5.0)
-            print(
-                f"make hub: stopped {len(left)} process(es) the hub left running",
-                file=sys.stderr,
-            )
+            what = "process" if len(left) == 1 else "processes"
+            print(f"make hub: stopped {len(left)} {what} the hub left running", file=sys.stderr)
         return 0 if self.stopping else self.proc.returncode
 
 

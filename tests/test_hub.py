@@ -484,8 +484,11 @@ def test_the_launcher_stops_what_a_hub_leaves_behind(tmp_path):
     kids = launch.descendants(hub.proc.pid)
     assert len(kids) == 1
     hub.on_signal(signal.SIGINT, None)
-    assert hub.wait() == 0
+    with open(out, "w") as f, pytest.MonkeyPatch.context() as mp:
+        mp.setattr(sys, "stderr", f)
+        assert hub.wait() == 0
     assert launch.alive(kids) == {}
+    assert "make hub: stopped 1 process the hub left running" in out.read_text()
 
 
 # -- a whole hub -----------------------------------------------------------------------

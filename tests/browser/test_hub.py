@@ -145,7 +145,9 @@ def test_the_deck_is_the_lecturers_own_page(users, hub, browser, shots):
     # a student asking for the lecturer's page gets no deck
     ada = users["ada"].page
     r = ada.goto(f"{hub.base}/user/{LECTURER}/{DECK}", wait_until="domcontentloaded")
-    assert r.status == 403 or "/hub/" in ada.url, (r.status, ada.url)
+    assert r.status == 403, (r.status, ada.url)
+    assert "403" in ada.locator("body").inner_text()
+    ada.screenshot(path=str(shots / "hub-ada-asks-for-the-deck.png"))
     assert ada.locator("canvas.p2-deck-figure").count() == 0
     # nor does someone who has not logged in: the hub asks them to
     context = browser.new_context()
