@@ -194,6 +194,8 @@ def configure(c, s: Settings) -> None:
     c.JupyterHub.db_url = f"sqlite:///{hub_dir / 'jupyterhub.sqlite'}"
     c.JupyterHub.cookie_secret_file = str(hub_dir / "jupyterhub_cookie_secret")
     c.JupyterHub.pid_file = str(hub_dir / "jupyterhub.pid")
+    # "Your server is starting up" reloads itself, in case its scripts missed "ready"
+    c.JupyterHub.template_paths = [str(HUB / "templates")]
     # Ctrl-C stops every server and the proxy (JupyterHub's defaults, said aloud)
     c.JupyterHub.cleanup_servers = True
     c.JupyterHub.cleanup_proxy = True

@@ -603,3 +603,34 @@ def test_the_hub_modules_doctests():
     for module in (material, ph):
         result = doctest.testmod(module)
         assert result.attempted and not result.failed, module.__name__
+
+
+def test_the_starting_page_reloads_itself():
+    # rendered as JupyterHub renders it: its own templates under "templates/", ours first
+    pytest.importorskip("jupyterhub")
+    from types import SimpleNamespace
+
+    from jinja2 import (
+        ChainableUndefined,
+        ChoiceLoader,
+        Environment,
+        FileSystemLoader,
+        PrefixLoader,
+    )
+    from jupyterhub.app import JupyterHub
+
+    c, _ = configured(Path("/tmp/unused"))
+    default = JupyterHub()._template_paths_default()[0]
+    loader = ChoiceLoader(
+        [
+            PrefixLoader({"templates": FileSystemLoader([default])}, "/"),
+            FileSystemLoader([*c.JupyterHub.template_paths, default]),
+        ]
+    )
+    env = Environment(loader=loader, autoescape=True, undefined=ChainableUndefined)
+    html = env.get_template("spawn_pending.html").render(
+        static_url=lambda *a, **k: "/static", user=SimpleNamespace(name="ada"),
+        progress_url="/hub/api/users/ada/server/progress", base_url="/hub/",
+    )  # fmt: skip
+    assert '<meta http-equiv="refresh" content="15">' in html
+    assert "Your server is starting up" in html  # JupyterHub's page, with the line added
