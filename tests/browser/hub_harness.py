@@ -6,12 +6,12 @@ a class list of its own. It stops the hub as Ctrl-C in a terminal does (SIGINT t
 launcher's process group) and says which of the processes the hub had started are
 still running after it.
 
-The rest is what a user does, in a logged-in browser page: log in at the hub's login
-form; call their own server's REST API with the page's cookies (``server_api``); run a
-shell command in a terminal of their own server (``run_in_terminal``: the terminal REST
-API and its websocket, as JupyterLab's terminal uses them), so that nbgrader runs as
-that user's server runs it, in that user's home, with that user's environment.
-Nothing here imports playwright.
+The rest is what a user does, with a logged-in browser context: log in at the hub's
+login form; call their own server's REST API with the context's session cookies
+(``server_api``); run a shell command in a terminal of their own server
+(``run_in_terminal``: the terminal REST API and its websocket, as JupyterLab's terminal
+uses them), so that nbgrader runs as that user's server runs it, in that user's home,
+with that user's environment. Nothing here imports playwright.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import os
+import re
 import secrets
 import shutil
 import signal
@@ -211,77 +212,76 @@ def login(page, hub: ClassHub, user: str, password: str | None = None, timeout=3
     return time.perf_counter() - t0
 
 
-_XSRF_JS = """() => (document.cookie.split('; ').find(c => c.startsWith('_xsrf=')) || '')
-    .slice('_xsrf='.length)"""
-
-SERVER_API_JS = f"""async ([path, method, body]) => {{
-    const xsrf = decodeURIComponent(({_XSRF_JS})());
-    const r = await fetch(path, {{method, credentials: 'same-origin',
-        headers: {{'X-XSRFToken': xsrf, 'Content-Type': 'application/json'}},
-        body: body === null ? undefined : body}});
-    return {{status: r.status, text: await r.text()}};
-}}"""
+def _cookies(context, user: str) -> tuple[str, str]:
+    """The ``Cookie`` header a browser context sends to ``user``'s server, and the
+    XSRF token among those cookies (jupyter_server wants it back in a header)."""
+    prefix = f"/user/{user}/"
+    jar = [c for c in context.cookies() if prefix.startswith(c.get("path") or "/")]
+    header = "; ".join(f"{c['name']}={c['value']}" for c in jar)
+    xsrf = next((c["value"] for c in jar if c["name"] == "_xsrf" and c["path"] != "/hub/"), "")
+    return header, xsrf
 
 
-def server_api(page, user: str, method: str, path: str, body=None):
-    """``method`` ``/user/<user>/<path>`` from the page (its cookies, its XSRF token).
-
-    Returns the decoded JSON (None for an empty body); raises on a status >= 400.
-    """
-    url = f"/user/{user}/{path.lstrip('/')}"
-    data = None if body is None else json.dumps(body)
-    r = page.evaluate(SERVER_API_JS, [url, method, data])
-    if r["status"] >= 400:
-        raise RuntimeError(f"{method} {url}: HTTP {r['status']}: {r['text'][:300]}")
-    return json.loads(r["text"]) if r["text"] else None
-
-
-TERMINAL_JS = """async ([prefix, command, marker, timeoutMs]) => {
-    const xsrf = decodeURIComponent((document.cookie.split('; ')
-        .find(c => c.startsWith('_xsrf=')) || '').slice('_xsrf='.length));
-    const made = await fetch(prefix + 'api/terminals', {method: 'POST',
-        credentials: 'same-origin', headers: {'X-XSRFToken': xsrf}});
-    if (!made.ok) return {code: null, out: 'POST api/terminals: HTTP ' + made.status};
-    const name = (await made.json()).name;
-    const ws = new WebSocket(`ws://${location.host}${prefix}terminals/websocket/${name}`);
-    let out = '';
-    const done = new RegExp(marker + ' (\\\\d+)');
-    const result = await new Promise(resolve => {
-        const timer = setTimeout(() => resolve({code: null, out}), timeoutMs);
-        ws.onmessage = ev => {
-            const [kind, text] = JSON.parse(ev.data);
-            if (kind !== 'stdout') return;
-            out += text;
-            const m = out.match(done);
-            if (m) { clearTimeout(timer); resolve({code: Number(m[1]), out}); }
-        };
-        ws.onerror = () => {
-            clearTimeout(timer);
-            resolve({code: null, out: out + ' (websocket error)'});
-        };
-        ws.onopen = () => ws.send(JSON.stringify(['stdin', command + '\\r']));
-    });
-    ws.close();
-    await fetch(prefix + 'api/terminals/' + name, {method: 'DELETE',
-        credentials: 'same-origin', headers: {'X-XSRFToken': xsrf}});
-    return result;
-}"""
+def server_api(context, hub: ClassHub, user: str, method: str, path: str, body=None):
+    """``method`` ``/user/<user>/<path>`` with the cookies of a logged-in browser
+    ``context`` (the page's own session, whatever page it shows). Returns the decoded
+    JSON (None for an empty body); raises on a status >= 400."""
+    _, xsrf = _cookies(context, user)
+    url = f"{hub.base}/user/{user}/{path.lstrip('/')}"
+    r = context.request.fetch(
+        url,
+        method=method,
+        headers={"X-XSRFToken": xsrf, "Content-Type": "application/json"},
+        data=None if body is None else json.dumps(body),
+        max_redirects=0,
+    )
+    if r.status >= 300:
+        raise RuntimeError(f"{method} {url}: HTTP {r.status}: {r.text()[:300]}")
+    text = r.text()
+    return json.loads(text) if text else None
 
 
-def run_in_terminal(page, user: str, command: str, timeout: float = 180.0) -> tuple[int, str]:
+def run_in_terminal(
+    context, hub: ClassHub, user: str, command: str, timeout: float = 180.0
+) -> tuple[int, str]:
     """Run ``command`` in a new terminal of ``user``'s server; ``(exit status, output)``.
 
-    The page must be one of ``user``'s (logged in, on their server). The terminal is a
-    login shell of the server, in the user's home; it is closed afterwards.
+    As JupyterLab's terminal does it: ``POST api/terminals``, then the terminal's
+    websocket, with the browser ``context``'s session cookies. The terminal is a shell
+    of the user's server, in the user's home; it is closed afterwards.
     """
+    import websocket  # websocket-client, which jupyter_server depends on
+
+    name = server_api(context, hub, user, "POST", "api/terminals")["name"]
+    header, _ = _cookies(context, user)
     marker = "P2DONE" + secrets.token_hex(4)
     # the marker is printed with a space and the status; the echoed command line shows
     # "$?" there instead, so only the real end matches
-    line = f"{command}; echo {marker} $?"
-    r = page.evaluate(TERMINAL_JS, [f"/user/{user}/", line, marker, timeout * 1000])
-    if r["code"] is None:
-        raise TimeoutError(f"{user}$ {command}: no end after {timeout:.0f}s:\n{r['out'][-3000:]}")
-    return r["code"], r["out"]
+    done = re.compile(marker + r" (\d+)")
+    ws = websocket.create_connection(
+        f"ws://127.0.0.1:{hub.port}/user/{user}/terminals/websocket/{name}",
+        header=[f"Cookie: {header}"],
+        origin=hub.base,
+        timeout=5,
+    )
+    out = ""
+    try:
+        ws.send(json.dumps(["stdin", f"{command}; echo {marker} $?\r"]))
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                kind, *rest = json.loads(ws.recv())
+            except websocket.WebSocketTimeoutException:
+                continue
+            if kind == "stdout":
+                out += rest[0]
+                m = done.search(out)
+                if m:
+                    return int(m.group(1)), out
+        raise TimeoutError(f"{user}$ {command}: no end after {timeout:.0f}s:\n{out[-3000:]}")
+    finally:
+        ws.close()
+        server_api(context, hub, user, "DELETE", f"api/terminals/{name}")
 
 
 def command_line(pid: int) -> str:

@@ -57,6 +57,7 @@ class User:
 
     def __init__(self, browser, hub, name):
         self.name = name
+        self.hub = hub
         self.context = browser.new_context(viewport={"width": 1400, "height": 1100})
         self.page = self.context.new_page()
         self.page.set_default_timeout(60_000)
@@ -64,22 +65,17 @@ class User:
         self.server = hub.server(name)
         self.logged_in_in = hub_harness.login(self.page, hub, name)
 
-    def on_own_server(self) -> None:
-        """Be on a page of this user's server (its cookies and XSRF token are in reach)."""
-        if not self.page.url.startswith(self.server.base + "/"):
-            self.page.goto(self.server.url("/api/status"), wait_until="domcontentloaded")
-
     def sh(self, command: str, timeout: float = 240.0) -> str:
         """Run ``command`` in a terminal of this user's server; it must succeed."""
-        self.on_own_server()
-        code, out = hub_harness.run_in_terminal(self.page, self.name, command, timeout)
+        code, out = hub_harness.run_in_terminal(
+            self.context, self.hub, self.name, command, timeout
+        )
         print(f"{self.name}$ {command}  -> {code}")
         assert code == 0, f"{self.name}$ {command} failed ({code}):\n{out[-3000:]}"
         return out
 
     def api(self, method: str, path: str, body=None):
-        self.on_own_server()
-        return hub_harness.server_api(self.page, self.name, method, path, body)
+        return hub_harness.server_api(self.context, self.hub, self.name, method, path, body)
 
     def save(self, path: str, notebook: dict) -> None:
         """Save ``notebook`` at ``path`` of the home, as JupyterLab's editor saves it."""
@@ -222,16 +218,13 @@ def test_the_hand_in_goes_round_the_exchange(users, hub, shots):
         folder = student.api("GET", f"api/contents/{HANDIN}/feedback")["content"]
         assert len(folder) == 1, folder  # one submission, one feedback
         stamp = folder[0]["name"]
-        page = student.context.new_page()  # a tab of its own (the page is sandboxed)
-        try:
-            page.goto(
-                student.server.url(f"/files/{HANDIN}/feedback/{stamp}/{HANDIN}.html"),
-                wait_until="domcontentloaded",
-            )
-            text = page.locator("body").inner_text()
-            page.screenshot(path=str(shots / f"hub-{student.name}-feedback.png"))
-        finally:
-            page.close()
+        page = student.page
+        page.goto(
+            student.server.url(f"/files/{HANDIN}/feedback/{stamp}/{HANDIN}.html"),
+            wait_until="domcontentloaded",
+        )
+        text = page.locator("body").inner_text()
+        page.screenshot(path=str(shots / f"hub-{student.name}-feedback.png"))
         m = SCORE.search(text)
         assert m, text[:500]
         scores[student.name] = (float(m.group(1)), float(m.group(2)))
