@@ -159,7 +159,10 @@ async def _student(browser, hub, name: str) -> dict:
                 # student would, press the page's refresh (see docs/performance.md)
                 if "spawn-pending" in page.url and f"User {name} took" in hub.log_text():
                     row["reloads"] += 1
-                    await page.reload(wait_until="domcontentloaded")
+                    try:
+                        await page.reload(wait_until="domcontentloaded")
+                    except Exception:  # noqa: BLE001 - the page's own refresh came first
+                        pass
         await page.wait_for_selector(".jp-DirListing-item")
         t1 = time.perf_counter()
         row["spawn_s"] = t1 - t0
