@@ -424,9 +424,14 @@ def test_a_taken_port_is_named(tmp_path):
     import socket
 
     with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
+        for _ in range(50):  # a port whose neighbour below is free (the hub's HUB_PORT)
+            s.bind(("127.0.0.1", 0))
+            port = s.getsockname()[1]
+            if not launch.port_taken(port - 1):
+                break
+            s.close()
+            s = socket.socket()
         s.listen()
-        port = s.getsockname()[1]
         settings = ph.Settings.from_environ({**ENV, "HUB_PORT": str(port - 1)})
         if ph.PROXY.exists():
             with pytest.raises(ph.HubConfigError, match=rf"port {port} \(the proxy's API"):
