@@ -423,19 +423,20 @@ def test_make_hub_without_a_password_says_so_and_starts_nothing():
 def test_a_taken_port_is_named(tmp_path):
     import socket
 
-    with socket.socket() as s:
-        for _ in range(50):  # a port whose neighbour below is free (the hub's HUB_PORT)
-            s.bind(("127.0.0.1", 0))
-            port = s.getsockname()[1]
-            if not launch.port_taken(port - 1):
-                break
-            s.close()
-            s = socket.socket()
+    if not ph.PROXY.exists():
+        pytest.skip("the proxy is checked first: `make hub-proxy`")
+    for _ in range(50):  # a port whose neighbour below (HUB_PORT here) is free
+        s = socket.socket()
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+        if not launch.port_taken(port - 1):
+            break
+        s.close()
+    with s:
         s.listen()
         settings = ph.Settings.from_environ({**ENV, "HUB_PORT": str(port - 1)})
-        if ph.PROXY.exists():
-            with pytest.raises(ph.HubConfigError, match=rf"port {port} \(the proxy's API"):
-                launch.check(settings)
+        with pytest.raises(ph.HubConfigError, match=rf"port {port} \(the proxy's API"):
+            launch.check(settings)
 
 
 def test_descendants_reach_a_grandchild_in_a_session_of_its_own():
