@@ -17,10 +17,13 @@ Sections, in this order (each one's own table is printed as soon as it finishes)
 6. ``voila_load`` -- what ``make demo`` serves, with 1, 5, 10 and 20 viewers opening it
                     at once, cold and with preheated kernels, and a storm of 200 arrow
                     keys (bench_voila_load.py; heavy: run it alone)
-7. ``deck_first_paint`` -- the deck's kernel side up to its first paint, cold (a fresh
+7. ``hub``       -- the class hub (``make hub``): 1, 5, 10 and 20 students at once log
+                    in, spawn, open lesson 1, paint, move its slider (bench_hub.py;
+                    heavy: run it alone)
+8. ``deck_first_paint`` -- the deck's kernel side up to its first paint, cold (a fresh
                     process, as a Voilà kernel) and warm, built lazily against every
                     scene first (bench_deck_first_paint.py)
-8. ``memory``    -- every registered app stepped 10,000 times under tracemalloc: the
+9. ``memory``    -- every registered app stepped 10,000 times under tracemalloc: the
                     end within 256 KiB of the start, or the section fails (bench_memory.py)
 
 Three sizes: the full one (the figures in ``docs/performance.md``), ``--quick`` (a
@@ -106,6 +109,13 @@ SECTIONS = {
         {},
         {"viewers": (1, 5), "pools": (0, 5)},
         {"viewers": (1,), "pools": (0,), "timeout_s": 120.0},
+    ),
+    "hub": (
+        "bench_hub",
+        "The class hub: 1-20 students at once log in, open lesson 1, move its slider",
+        {},
+        {"students": (1, 5)},
+        {"students": (1,)},
     ),
     "deck_first_paint": (
         "bench_deck_first_paint",
