@@ -17,6 +17,17 @@ REPO = Path(__file__).resolve().parents[2]
 voila = json.loads((REPO / "etc" / "voila.json").read_text(encoding="utf-8"))
 for name, value in voila["VoilaConfiguration"].items():
     setattr(c.VoilaConfiguration, name, value)
+# ...and its page template, which links nothing from another machine (Font Awesome comes
+# with Voila's own bundle), found among Jupyter's data directories as `make demo` finds it
+DATA = REPO / "etc" / "jupyter-data"
+if str(DATA) not in os.environ.get("JUPYTER_PATH", "").split(os.pathsep):
+    os.environ["JUPYTER_PATH"] = os.pathsep.join(
+        filter(None, [str(DATA), os.environ.get("JUPYTER_PATH")])
+    )
+c.VoilaConfiguration.template = "polar2d"
+# Standalone Voila gives its page no MathJax address (Voila.mathjax_url is None); served
+# from a Jupyter server, its page would ask cdnjs for MathJax 3 unless told the same.
+c.ServerApp.tornado_settings = {"mathjax_url": None, "mathjax_config": None}
 
 # No language servers: the lessons use none, and looking for them starts npm at every
 # spawn (jupyter_lsp runs `npm prefix -g`), which twenty students logging in at once feel.

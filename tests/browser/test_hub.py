@@ -187,7 +187,13 @@ def filled_in(released: dict, student: str) -> dict:
 SCORE = re.compile(r"Score:\s*([\d.]+)\s*/\s*([\d.]+)")
 
 
+@pytest.mark.asks_another_machine
 def test_the_hand_in_goes_round_the_exchange(users, hub, shots):
+    """The whole hand-in, lecturer to students and back, through the hub's exchange.
+
+    The one thing that leaves the machine is nbgrader's feedback page asking cdnjs for
+    MathJax 2 (its template's, docs/hub.md says so): offline, its formulas stay TeX."""
+    before = len(harness.OUTSIDE)
     lecturer, ada, alan = users[LECTURER], users["ada"], users["alan"]
     # the lecturer's course folder was copied from course/ at the first spawn
     assert (hub.home(LECTURER) / "course" / "source" / HANDIN / f"{HANDIN}.ipynb").is_file()
@@ -232,6 +238,11 @@ def test_the_hand_in_goes_round_the_exchange(users, hub, shots):
         got = hub.home(student.name) / HANDIN / "feedback"
         assert [p.name for p in got.iterdir()] == [stamp]
     print(f"scores: {scores}")
+    outside = harness.OUTSIDE[before:]
+    assert all(
+        "/feedback/" in url and " <- https://cdnjs.cloudflare.com/ajax/libs/mathjax/" in url
+        for url in outside
+    ), outside
     (ada_got, full), (alan_got, _) = scores["ada"], scores["alan"]
     assert full > 0 and ada_got == full
     assert alan_got == 0

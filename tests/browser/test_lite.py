@@ -2,7 +2,7 @@
 
 The site is built as ``make lite`` builds it (tests/test_lite.py) and served over HTTP
 from 127.0.0.1; every request to another address is refused and recorded. JupyterLab
-itself must come up from the site alone, list the seven lessons, offer the Pyodide
+itself must come up from the site alone, list the lessons, offer the Pyodide
 kernel and open a lesson on its install cell. The kernel would then fetch Pyodide from
 its CDN, which this machine cannot reach: that part is not tested here
 (docs/jupyterlite.md).
@@ -41,12 +41,17 @@ def served(lite_site):  # noqa: F811
 
 
 def test_the_site_opens_a_lesson_from_itself(browser, served, shots):
+    from playwright.sync_api import Error as PlaywrightError
+
     context = browser.new_context(viewport={"width": 1280, "height": 800})
     outside: list[str] = []
 
     def route(r):
         if r.request.url.startswith(served):
-            r.continue_()
+            try:
+                r.continue_()
+            except PlaywrightError:  # its page or worker went first (the kernel's, often)
+                pass
         else:
             outside.append(r.request.url)
             r.abort()
