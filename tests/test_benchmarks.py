@@ -38,6 +38,31 @@ def smoke(name: str) -> dict:
     return rec
 
 
+#: the longest a browser benchmark's smoke run may take before it counts as hung (s)
+SMOKE_TIME_LIMIT = 900
+
+
+def smoke_in_child(name: str, tmp_path: Path) -> dict:
+    """The smoke run of ``name`` as ``run_all.py --smoke --only NAME`` runs it, in a
+    child process with a time limit: it drives a browser with Playwright's sync API,
+    which cannot start inside a process whose browser tests hold one open already, and
+    a hung page must fail the test, not stop the suite."""
+    try:
+        proc = subprocess.run(
+            [sys.executable, str(BENCH / "run_all.py"), "--smoke", "--only", name,
+             "--out", str(tmp_path)],
+            capture_output=True, text=True, timeout=SMOKE_TIME_LIMIT, cwd=ROOT,
+        )  # fmt: skip
+    except subprocess.TimeoutExpired as exc:
+        pytest.fail(f"{name}'s smoke run took over {SMOKE_TIME_LIMIT} s: {exc.stdout!r:.2000}")
+    (path,) = tmp_path.glob("*.json")
+    (rec,) = json.loads(path.read_text())["sections"]
+    out = proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert rec["problems"] == [], f"{name}'s smoke run measured nothing: {rec['problems']}\n{out}"
+    assert proc.returncode == 0 and rec["rows"], out
+    return rec
+
+
 # -- what the benchmarks read from the product
 def test_the_demo_is_read_from_the_makefile_and_its_notebook():
     from polar2d.apps import APPS
@@ -164,7 +189,7 @@ def test_notebooks_benchmark_smoke():
 
 @pytest.mark.browser
 @pytest.mark.parametrize("name", ["browser", "lecture", "voila_load", "hub"])
-def test_browser_benchmark_smoke(name):
+def test_browser_benchmark_smoke(name, tmp_path):
     from tests.browser import harness, hub_harness
 
     problem = harness.chromium_problem() or (name == "hub" and hub_harness.hub_problem())
@@ -172,7 +197,7 @@ def test_browser_benchmark_smoke(name):
         from tests.browser.conftest import skip_or_fail
 
         skip_or_fail(problem)
-    smoke(name)
+    smoke_in_child(name, tmp_path)
 
 
 @pytest.mark.slow
