@@ -488,6 +488,19 @@ def leaves_machine(url: str) -> bool:
     return urllib.parse.urlsplit(url).hostname not in LOCAL_HOSTS
 
 
+def asked_by(request) -> str:
+    """The address of the page whose frame asked for ``request``, or "a service
+    worker" (a worker's request has no frame: Playwright raises on ``.frame``)."""
+    from playwright.sync_api import Error
+
+    if request.service_worker is not None:
+        return "a service worker"
+    try:
+        return request.frame.url
+    except Error:
+        return "a worker"
+
+
 def watch_requests(browser) -> None:
     """Every context ``browser`` opens from now on adds its pages' requests that leave
     the machine to :data:`OUTSIDE`."""
@@ -495,7 +508,7 @@ def watch_requests(browser) -> None:
 
     def seen(request):
         if leaves_machine(request.url):
-            OUTSIDE.append(f"{request.frame.url} <- {request.url}")
+            OUTSIDE.append(f"{asked_by(request)} <- {request.url}")
 
     def watched(*args, **kwargs):
         context = new_context(*args, **kwargs)

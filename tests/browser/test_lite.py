@@ -40,6 +40,7 @@ def served(lite_site):  # noqa: F811
         server.server_close()
 
 
+@pytest.mark.asks_another_machine  # Pyodide's CDN, refused: the one host it may ask
 def test_the_site_opens_a_lesson_from_itself(browser, served, shots):
     from playwright.sync_api import Error as PlaywrightError
 
@@ -47,14 +48,14 @@ def test_the_site_opens_a_lesson_from_itself(browser, served, shots):
     outside: list[str] = []
 
     def route(r):
-        if r.request.url.startswith(served):
-            try:
+        try:
+            if r.request.url.startswith(served):
                 r.continue_()
-            except PlaywrightError:  # its page or worker went first (the kernel's, often)
-                pass
-        else:
-            outside.append(r.request.url)
-            r.abort()
+            else:
+                outside.append(r.request.url)
+                r.abort()
+        except PlaywrightError:  # its page or worker went first (the kernel's, often)
+            pass
 
     context.route("**/*", route)
     page = context.new_page()
