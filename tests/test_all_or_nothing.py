@@ -10,6 +10,8 @@ the same with a move a student makes: its inputs (a slider's range and label too
 readouts and picture are as they were, and the message line says what went wrong.
 """
 
+from dataclasses import replace
+
 import ipywidgets as W
 import numpy as np
 import pytest
@@ -97,7 +99,7 @@ MODELS = {
         },  # fmt: skip
     ),
     "solid-fixed-view": (
-        solid({**LAYOUT_3D, "orbit": False}),
+        solid(replace(LAYOUT_3D, orbit=False)),
         {"view": update(azimuth=10.0), "ends": update(M0=HALF[0], M1=HALF[1], axis=None)},
     ),
     "lecture": (

@@ -36,7 +36,7 @@ def test_defaults(app):
     assert "p2-ghosts" in app.ghosts._dom_classes
     assert "p2-readout" in app.readout._dom_classes
     assert app.player.widget.repeat is False
-    assert (app.live.widget.width, app.live.widget.height) == TRS_LAYOUT["size"] == (1800, 668)
+    assert (app.live.widget.width, app.live.widget.height) == TRS_LAYOUT.size == (1800, 668)
     assert app.model.t == 0.0
     assert np.allclose(app.model.M_polar, np.eye(3))
 

@@ -11,8 +11,14 @@ that tells the two zeros apart: only at ``theta*``, where ``trace(R^T M) >= 0``,
 ``R^T M`` the stretch S.
 """
 
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import HIGHLIGHT, highlighted, matrix_html, theta_slider
 from ..presets import PRESETS
@@ -50,6 +56,7 @@ class KnobExplorer(App):
         Painted live on ``live.widget`` (class ``p2-knob-figure``).
     """
 
+    model: KnobScene
     name = "knob"
     title = "Knob explorer"
     lesson = 2
@@ -57,7 +64,9 @@ class KnobExplorer(App):
     sweep_what = "θ from −180° to 180°"
     hint = "turn θ"
 
-    def _build(self, M=None, theta=0.0, show_answer=True):
+    def _build(
+        self, M: npt.ArrayLike | None = None, theta: float = 0.0, show_answer: bool = True
+    ) -> None:
         M = PRESETS["rotation + stretch"] if M is None else M
         self.exercise = not show_answer  # Snap shows theta* until the next matrix
         self.matrix = MatrixInput(M, description="M")
@@ -83,20 +92,20 @@ class KnobExplorer(App):
             step=self.theta.step,
         )
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._theta_keys(), "r": self.reset}, (
             "keys (pointer over the app): ↑/↓ turn θ by 5° · S snap · R reset · "
             "drag the tips of Me₁, Me₂ to change M"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_theta()
         self.snap.on_click(self.guard(lambda _b: self.snap_to_atan2()))
         self.on_change(self.curve, lambda on: self.apply(show_curve=on))
         self.on_matrix(self.matrix, "M")
         self._drag_input("p_shape", self.matrix)
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [
             W.HBox(
                 [self.matrix, self.readout],
@@ -111,17 +120,17 @@ class KnobExplorer(App):
             self.hotkey_widget,
         ]
 
-    def sweep_label(self, value):
+    def sweep_label(self, value: float) -> str:
         return f"θ = {np.degrees(value):.1f}°"
 
-    def sweep_frames(self, frames=41):
+    def sweep_frames(self, frames: int = 41) -> list[tuple[str, dict[str, Any]]]:
         """The page turns theta once round, stopping at theta* and theta* + 180 too.
 
         Evenly spaced frames (9 degrees apart, for 41) would step over both zeros of
         the residual; they are added, so the page's slider reaches the answer.
         """
         n = int(frames) + (int(frames) % 2 == 0)
-        star = float(self.model.theta_star)
+        star = float(self.model.frame.numbers.theta_star)
         zeros = {star: " = θ*", float(wrap_angle(star + np.pi)): " = θ* ± 180°"}
         even = np.linspace(self.sweep[1], self.sweep[2], n)
         keep = [v for v in even if min(abs(v - z) for z in zeros) > 1e-9]
@@ -129,17 +138,17 @@ class KnobExplorer(App):
         return [(self.sweep_label(v) + mark, {"theta": v}) for v, mark in sorted(out)]
 
     @property
-    def show_answer(self):
+    def show_answer(self) -> bool:
         """Whether theta* is shown (False in the exercise mode until Snap)."""
-        return self.model.show_answer
+        return self.model.frame.state.show_answer
 
     # -- actions
-    def snap_to_atan2(self):
+    def snap_to_atan2(self) -> None:
         """What the button does: theta <- atan2(m21 - m12, m11 + m22), in degrees; theta*
         and the residual curve show."""
-        self._snap_theta(self.model.M, show_answer=True, show_curve=True)
+        self._snap_theta(self.model.frame.state.M, show_answer=True, show_curve=True)
 
-    def apply(self, **changes):
+    def apply(self, **changes: Any) -> bool:
         """As :meth:`App.apply`; in the exercise mode a new matrix hides theta* and the
         residual curve again."""
         if self.exercise and changes.get("M") is not None and "show_answer" not in changes:
@@ -148,17 +157,17 @@ class KnobExplorer(App):
         return super().apply(**changes)
 
     # -- text
-    def _refresh(self):
-        f = self.model
-        if self.curve.value != f.show_curve:  # Snap or a new matrix moved it
-            self.quietly(self.curve, f.show_curve)
+    def _refresh(self) -> None:
+        s, f = self.model.frame.state, self.model.frame.numbers
+        if self.curve.value != s.show_curve:  # Snap or a new matrix moved it
+            self.quietly(self.curve, s.show_curve)
         A, (x, y) = f.A, f.v
-        text, color = f.verdict_text
+        text, color = self.model.verdict_text
         star = np.degrees(f.theta_star)
         answer = (
             f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(y)}, {fmt(x)}) = "
             f"<b class='p2-theta-star'>{star:.1f}°</b>"
-            if f.show_answer
+            if s.show_answer
             else "θ* = atan2(m21 − m12, m11 + m22) = ? &nbsp;(turn θ to find it, or Snap)"
         )
         self.readout.value = (
@@ -186,7 +195,7 @@ class KnobExplorer(App):
             self.note.value = ""
 
 
-def knob_explorer(M=None, show_answer=True):
+def knob_explorer(M: npt.ArrayLike | None = None, show_answer: bool = True) -> KnobExplorer:
     """The knob explorer: a theta slider, live ``R(theta)^T M``, residual and snap.
 
     Returns a :class:`KnobExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

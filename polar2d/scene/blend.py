@@ -9,16 +9,40 @@ move of t alone keeps the ends' part of the frame shown now.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol, TypeVar
 
 import numpy as np
+import numpy.typing as npt
 
-from ..interpolate import lerp
+from ..interpolate import PolarKeys, lerp
 from ..style import ROLE
 from .common import BLEND_TS, GHOSTS, collapse_kind, det2, shape_items
-from .model import SceneModel, changed_fields, frozen_array
+from .core import Path, Poly
+from .model import Frame, SceneModel, changed_fields, frozen_array
 
-__all__ = ["BlendScene", "BlendAtT"]
+if TYPE_CHECKING:
+    from typing_extensions import Self
+
+__all__ = ["BlendScene", "BlendAtT", "BlendNumbers", "BlendState"]
+
+
+class BlendState(Protocol):
+    """What every blend's state has (besides its two ends): ``t`` and ``ghosts``."""
+
+    __dataclass_fields__: ClassVar[dict[str, Any]]  # a dataclass
+
+    @property
+    def t(self) -> float: ...
+
+    @property
+    def ghosts(self) -> bool: ...
+
+
+BS = TypeVar("BS", bound=BlendState)
+BN = TypeVar("BN", bound="BlendNumbers")
+BF = TypeVar("BF")
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -42,22 +66,38 @@ class BlendAtT:
     collapsed: str | None
 
 
-class BlendScene(SceneModel):
+@dataclass(frozen=True, slots=True, eq=False)
+class BlendNumbers(BlendAtT):
+    """The blends at t and the ends factored once (``keys``): what every blend's
+    numbers have; a scene adds what its ends decide."""
+
+    keys: PolarKeys
+
+
+class BlendScene(SceneModel[BS, BN, BF]):
     """A scene of two ends blended at t (see the module).
 
     A subclass gives ``_as_end(E, name)`` (an end, checked), ``_compute_ends(E0, E1)``
     (a dict of the ends' numbers, with ``keys``), its numbers' dataclass (``Numbers``,
-    a :class:`BlendAtT` with the ends' fields), ``_fit_axes`` and ``_build_live``.
+    a :class:`BlendNumbers` with the ends' fields), ``_fit_axes`` and ``_build_live``.
     """
 
     END_NAMES = ("M0", "M1")
-    Numbers: type = BlendAtT
+    Numbers: type[Any] = BlendNumbers
 
-    def update(self, t=None, **changes):
+    def update(self, t: float | None = None, **changes: Any) -> Self:
         """Move to new ends, ``t`` or flags (``ghosts``...); None keeps what is there."""
         return super().update(t=t, **changes)
 
-    def _next(self, old, changes):
+    @staticmethod
+    def _as_end(E: npt.ArrayLike, name: str) -> np.ndarray:  # pragma: no cover
+        raise NotImplementedError
+
+    def _compute_ends(self, E0: np.ndarray, E1: np.ndarray) -> dict[str, Any]:  # pragma: no cover
+        raise NotImplementedError
+
+    def _next(self, old: BS | None, changes: dict[str, Any]) -> BS:
+        assert old is not None  # the first state is made in __init__
         changes = changed_fields(old, changes, "end or flag")
         for name in self.END_NAMES:
             if name in changes:
@@ -67,18 +107,18 @@ class BlendScene(SceneModel):
         flags = {k: bool(v) for k, v in changes.items() if k not in (*self.END_NAMES, "t")}
         return replace(old, **{**changes, **flags})
 
-    def _numbers(self, s, old=None):
+    def _numbers(self, s: BS, old: Frame[BS, BN, BF] | None = None) -> BN:
         E0, E1 = (getattr(s, n) for n in self.END_NAMES)
-        same = old is not None and all(
+        if old is not None and all(  # the ends did not move: their numbers are the frame's
             getattr(old.state, n) is getattr(s, n) for n in self.END_NAMES
-        )
-        if same:  # the ends did not move: their numbers are the frame's
+        ):
             return replace(old.numbers, **self._compute_t(old.numbers.keys, E0, E1, s.t))
         ends = self._compute_ends(E0, E1)
-        return self.Numbers(**ends, **self._compute_t(ends["keys"], E0, E1, s.t))
+        numbers: BN = self.Numbers(**ends, **self._compute_t(ends["keys"], E0, E1, s.t))
+        return numbers
 
     @staticmethod
-    def _compute_t(keys, E0, E1, t):
+    def _compute_t(keys: PolarKeys, E0: np.ndarray, E1: np.ndarray, t: float) -> dict[str, Any]:
         """The blends at ``t`` (``keys``: the ends factored, new or kept)."""
         M_lerp = lerp(E0, E1, t)
         T_t, theta_t, S_t = keys.at(t)  # the parts the readouts show ...
@@ -95,27 +135,32 @@ class BlendScene(SceneModel):
             collapsed=collapse_kind(M_lerp),
         )
 
-    def blend_at(self, t) -> dict:
+    def blend_at(self, t: float) -> dict[str, Any]:
         """The numbers of both blends at ``t`` (``det_lerp``, ``det_polar``, ``T_t``,
         ``S_t``, ``collapsed`` ...), computed as the readouts compute them at the scene's
         own ``t``, without moving it (the deck's answers state them)."""
-        E0, E1 = (getattr(self, n) for n in self.END_NAMES)
-        return self._compute_t(self.keys, E0, E1, min(max(float(t), 0.0), 1.0))
+        s, keys = self.frame.state, self.frame.numbers.keys
+        E0, E1 = (getattr(s, n) for n in self.END_NAMES)
+        return self._compute_t(keys, E0, E1, min(max(float(t), 0.0), 1.0))
 
-    def set_ends(self, E0=None, E1=None):
+    def set_ends(self, E0: npt.ArrayLike | None = None, E1: npt.ArrayLike | None = None) -> Self:
         n0, n1 = self.END_NAMES
-        return self.update(**{n0: E0, n1: E1})
+        ends: dict[str, Any] = {n0: E0, n1: E1}
+        return self.update(**ends)
 
-    def set_t(self, t):
+    def set_t(self, t: float) -> Self:
         return self.update(t=t)
 
-    def set_ghosts(self, on=True):
+    def set_ghosts(self, on: bool = True) -> Self:
         return self.update(ghosts=on)
 
-    def ends_and_ghosts(self, s, ends, frames, color):
+    def ends_and_ghosts(
+        self, s: BS, ends: Sequence[np.ndarray], frames: np.ndarray, color: str
+    ) -> list[Poly | Path]:
         """Both ends dashed grey and, with ghosts on (``s.ghosts``), faint frames of the
         blend."""
-        st, items = self.style, []
+        st = self.style
+        items: list[Poly | Path] = []
         for A in ends:
             items += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
         if s.ghosts:

@@ -17,16 +17,24 @@ and :mod:`polar2d.paint.canvas` (the browser, live). Both place data coordinates
 with :meth:`Panel.to_pixels`, so they agree to the pixel.
 """
 
+from __future__ import annotations
+
 import itertools
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from .ticks import ticks
 from .values import Value, colour, dash_pattern, points, positive, unit, vector
 
+if TYPE_CHECKING:
+    from ..style import Style
+
 __all__ = ["Poly", "Path", "Dots", "Text", "Arrow", "Panel", "PanelView", "Scene"]
-__all__ += ["HOLLOW", "RING"]
+__all__ += ["HOLLOW", "RING", "Item", "Layout", "Rect"]
 
 #: the inside of a hollow marker (a Dots item made with ``face=None``)
 HOLLOW = "white"
@@ -37,6 +45,9 @@ RING = "black"
 
 _VA = ("top", "middle", "bottom")
 _VALUE = dict(frozen=True, slots=True, eq=False, repr=False)
+#: a rectangle of the picture in pixels: ``(x, y, width, height)`` from its top-left corner
+Rect = tuple[float, float, float, float]
+
 # every new list of static items gets a number never used before: a picture painted
 # for one list is never taken for another (see Scene.static_key)
 _STATIC_TOKENS = itertools.count(1)
@@ -56,9 +67,21 @@ class Poly(Value):
     edge: str | None = None
     alpha: float = 1.0
     lw: float = 0.0
-    dash: tuple | None = None
+    dash: tuple[float, ...] | None = None
 
-    def __post_init__(self):
+    if TYPE_CHECKING:  # what it is made from (the fields are those resolved)
+
+        def __init__(
+            self,
+            points: npt.ArrayLike,
+            face: str | None = None,
+            edge: str | None = None,
+            alpha: float = 1.0,
+            lw: float = 0.0,
+            dash: Sequence[float] | None = None,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         lw = float(self.lw)
         edge = None if self.edge is None or lw <= 0 else colour(self.edge, "Poly edge")
         face = None if self.face is None else colour(self.face, "Poly face")
@@ -81,10 +104,21 @@ class Path(Value):
     points: np.ndarray
     color: str
     lw: float
-    dash: tuple | None = None
+    dash: tuple[float, ...] | None = None
     alpha: float = 1.0
 
-    def __post_init__(self):
+    if TYPE_CHECKING:
+
+        def __init__(
+            self,
+            points: npt.ArrayLike,
+            color: str,
+            lw: float,
+            dash: Sequence[float] | None = None,
+            alpha: float = 1.0,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         self._resolve(
             points=points(self.points),
             color=colour(self.color, "Path color"),
@@ -105,13 +139,25 @@ class Dots(Value):
     """
 
     points: np.ndarray
-    face: str | None
+    face: str  # resolved: HOLLOW for a hollow marker
     size: float
     marker: str = "o"
     edge: str | None = None
     lw: float = 3.0
 
-    def __post_init__(self):
+    if TYPE_CHECKING:
+
+        def __init__(
+            self,
+            points: npt.ArrayLike,
+            face: str | None,
+            size: float,
+            marker: str = "o",
+            edge: str | None = None,
+            lw: float = 3.0,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         if self.marker not in ("o", "D"):
             raise ValueError(f"marker must be 'o' or 'D', got {self.marker!r}")
         hollow = self.face is None
@@ -144,9 +190,9 @@ class Text(Value):
     va: str = "middle"
     bold: bool = False
     frame: bool = False
-    offset: tuple = (0.0, 0.0)
+    offset: tuple[float, float] = (0.0, 0.0)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.ha not in ("left", "center", "right") or self.va not in (
             "top",
             "middle",
@@ -175,7 +221,18 @@ class Arrow(Value):
     lw: float
     head: float | None = None
 
-    def __post_init__(self):
+    if TYPE_CHECKING:
+
+        def __init__(
+            self,
+            tail: npt.ArrayLike,
+            tip: npt.ArrayLike,
+            color: str,
+            lw: float,
+            head: float | None = None,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         lw = positive(self.lw, "Arrow lw")
         self._resolve(
             tail=vector(self.tail),
@@ -184,6 +241,21 @@ class Arrow(Value):
             lw=lw,
             head=4.0 * lw if self.head is None else positive(self.head, "Arrow head"),
         )
+
+
+@dataclass(frozen=True, kw_only=True)
+class Layout:
+    """Where a scene's panels sit: the picture's ``size`` (width, height) in pixels.
+
+    Each scene model has its own layout record (a subclass) with the :data:`Rect` of
+    each of its panels, None for a panel it leaves out, and the places of its texts.
+    """
+
+    size: tuple[int, int]
+
+
+#: what a panel holds: the scene's items
+Item = Union[Poly, Path, Dots, Text, Arrow]
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -201,8 +273,8 @@ class PanelView:
     yticks: tuple[float, ...]
     zero_line: bool
     title: str
-    static: tuple
-    live: tuple
+    static: tuple[Item, ...]
+    live: tuple[Item, ...]
     static_token: int
 
 
@@ -224,30 +296,32 @@ class Panel:
 
     def __init__(
         self,
-        rect,
-        xlim=(0.0, 1.0),
-        ylim=(0.0, 1.0),
-        title="",
-        xlabel="",
-        ylabel="",
-        xticks=(),
-        yticks=(),
-        tick_format="{:g}",
-        frame=True,
-        zero_line=False,
-    ):
-        self.rect = tuple(float(v) for v in rect)
-        self.xlim, self.ylim = tuple(map(float, xlim)), tuple(map(float, ylim))
+        rect: Sequence[float],
+        xlim: Sequence[float] = (0.0, 1.0),
+        ylim: Sequence[float] = (0.0, 1.0),
+        title: str = "",
+        xlabel: str = "",
+        ylabel: str = "",
+        xticks: Iterable[float] = (),
+        yticks: Iterable[float] = (),
+        tick_format: str = "{:g}",
+        frame: bool = True,
+        zero_line: bool = False,
+    ) -> None:
+        x, y, w, h = (float(v) for v in rect)
+        self.rect: Rect = (x, y, w, h)
+        self.xlim, self.ylim = _limits(xlim), _limits(ylim)
         self.title, self.xlabel, self.ylabel = title, xlabel, ylabel
-        self.xticks, self.yticks = tuple(map(float, xticks)), tuple(map(float, yticks))
+        self.xticks: tuple[float, ...] = tuple(map(float, xticks))
+        self.yticks: tuple[float, ...] = tuple(map(float, yticks))
         self.tick_format, self.frame, self.zero_line = tick_format, bool(frame), bool(zero_line)
         self.ytick_format = "{:g}"
-        self.static = []
-        self.live = []
+        self.static: list[Item] = []
+        self.live: list[Item] = []
         self.static_token = next(_STATIC_TOKENS)
 
     # -- the next picture, built aside and swapped in
-    def draft(self, view=None):
+    def draft(self, view: PanelView | None = None) -> Panel:
         """A copy to build the next picture in: the same rectangle, axes and items
         (copies of the lists; those of ``view`` where it is given), so that changing it
         leaves this panel as it is."""
@@ -261,18 +335,18 @@ class Panel:
             d.show(view)
         return d
 
-    def set_static(self, items):
+    def set_static(self, items: Iterable[Item]) -> None:
         """Replace the static items (the picture behind is painted again)."""
         self.static = list(items)
         self.static_token = next(_STATIC_TOKENS)
 
-    def view(self):
+    def view(self) -> PanelView:
         """What this panel shows now, as a :class:`PanelView`."""
         return PanelView(self.xlim, self.ylim, self.xticks, self.yticks, self.zero_line,
                          self.title, tuple(self.static), tuple(self.live),
                          self.static_token)  # fmt: skip
 
-    def show(self, view):
+    def show(self, view: PanelView) -> None:
         """Show ``view`` (from :meth:`view` of a draft): assignments only."""
         self.xlim, self.ylim = view.xlim, view.ylim
         self.xticks, self.yticks = view.xticks, view.yticks
@@ -280,7 +354,9 @@ class Panel:
         self.static, self.live = list(view.static), list(view.live)
         self.static_token = view.static_token
 
-    def square(self, half, center=(0.0, 0.0), step=None):
+    def square(
+        self, half: float, center: Sequence[float] = (0.0, 0.0), step: float | None = None
+    ) -> Panel:
         """Equal scale on both axes: the shorter side spans ``center +- half``.
 
         With ``step``, ticks at multiples of ``step`` (at most
@@ -295,7 +371,7 @@ class Panel:
             self.yticks = ticks(self.ylim, step)
         return self
 
-    def to_pixels(self, P):
+    def to_pixels(self, P: npt.ArrayLike) -> np.ndarray:
         """Data coordinates ``(..., 2)`` to picture pixels (y down)."""
         P = np.asarray(P, dtype=float)
         x, y, w, h = self.rect
@@ -304,22 +380,22 @@ class Panel:
         py = y + (y1 - P[..., 1]) * (h / (y1 - y0))
         return np.stack([px, py], axis=-1)
 
-    def to_data(self, px, py):
+    def to_data(self, px: float, py: float) -> np.ndarray:
         """Picture pixels to data coordinates (the inverse of :meth:`to_pixels`)."""
         x, y, w, h = self.rect
         (x0, x1), (y0, y1) = self.xlim, self.ylim
         return np.array([x0 + (px - x) * (x1 - x0) / w, y1 - (py - y) * (y1 - y0) / h])
 
-    def frame_to_pixels(self, fx, fy):
+    def frame_to_pixels(self, fx: float, fy: float) -> tuple[float, float]:
         """Fractions of the panel (0..1, y up) to picture pixels."""
         x, y, w, h = self.rect
         return x + fx * w, y + (1.0 - fy) * h
 
-    def contains(self, px, py):
+    def contains(self, px: float, py: float) -> bool:
         x, y, w, h = self.rect
         return x <= px <= x + w and y <= py <= y + h
 
-    def axes_key(self):
+    def axes_key(self) -> tuple[object, ...]:
         """What the static picture of this panel depends on (besides static items)."""
         return (self.rect, self.xlim, self.ylim, self.xticks, self.yticks, self.title)
 
@@ -327,21 +403,21 @@ class Panel:
 class Scene:
     """A picture of ``width x height`` pixels: a background colour and named panels."""
 
-    def __init__(self, width, height, style, background="white"):
+    def __init__(self, width: int, height: int, style: Style, background: str = "white") -> None:
         self.width, self.height = int(width), int(height)
         self.style = style
         self.background = background
-        self.panels = {}
+        self.panels: dict[str, Panel] = {}
         self.static_version = 0
 
-    def add(self, name, panel):
+    def add(self, name: str, panel: Panel) -> Panel:
         self.panels[name] = panel
         return panel
 
-    def __getitem__(self, name):
+    def __getitem__(self, name: str) -> Panel:
         return self.panels[name]
 
-    def static_key(self):
+    def static_key(self) -> tuple[object, ...]:
         """Changes whenever the static picture must be painted again."""
         panels = self.panels.values()
         return (
@@ -350,24 +426,29 @@ class Scene:
             + tuple(p.static_token for p in panels)
         )
 
-    def restatic(self):
+    def restatic(self) -> None:
         """Say that static items changed (the background is painted again)."""
         self.static_version = next(_STATIC_TOKENS)
 
-    def clear_live(self):
+    def clear_live(self) -> None:
         for p in self.panels.values():
             p.live.clear()
 
-    def live_items(self):
+    def live_items(self) -> list[tuple[Panel, Item]]:
         """``[(panel, item), ...]`` in painting order."""
         return [(p, it) for p in self.panels.values() for it in p.live]
 
-    def static_items(self):
+    def static_items(self) -> list[tuple[Panel, Item]]:
         return [(p, it) for p in self.panels.values() for it in p.static]
 
-    def panel_at(self, px, py):
+    def panel_at(self, px: float, py: float) -> str | None:
         """The name of the panel under picture pixel ``(px, py)``, or None."""
         for name, p in self.panels.items():
             if p.contains(px, py):
                 return name
         return None
+
+
+def _limits(lim: Sequence[float]) -> tuple[float, float]:
+    lo, hi = lim
+    return float(lo), float(hi)

@@ -23,21 +23,27 @@ first one paints without waiting for the other seven; the scene menu needs only 
 names (:class:`SlideSpec`).
 """
 
+from __future__ import annotations
+
 import copy
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Any
+from typing import TYPE_CHECKING, Any, Union, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from ..style import DECK, ROLE
-from .core import Panel, PanelView, Scene, Text
+from .core import Item, Panel, PanelView, Rect, Scene, Text
 from .model import Model
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
 __all__ += ["SlideFrame", "DeckFrame", "SlideSpec", "Slides"]
-__all__ += ["deck_scene", "slide_layout", "text_panel", "text_rows"]
+__all__ += ["deck_scene", "deck_rect", "text_panel", "text_rows"]
 
 #: the picture of every slide (pixels); the canvas shows it 1:1 with the device pixels
 DECK_SIZE = (1920, 1000)
@@ -51,33 +57,31 @@ CUSTOM = "custom…"
 _LINE_CHARS = 76
 
 
-def deck_scene():
+def deck_scene() -> Scene:
     """An empty slide picture: 1920 x 1000, the deck's style."""
     return Scene(*DECK_SIZE, DECK)
 
 
-def slide_layout(panels, **more):
-    """A slide's layout: ``panels`` maps a panel's key to ``(x, width, height)`` or
-    ``(x, width, height, title)``, the panel's top at :data:`PANEL_TOP`; ``more`` (text
-    anchors, flags) goes in as it is.
+def deck_rect(x: float, width: float, height: float) -> Rect:
+    """The rectangle of a slide's panel at ``x``, its top at :data:`PANEL_TOP` (the
+    panels of a slide's layout, which is the scene's own layout record at
+    :data:`DECK_SIZE`).
 
-    >>> slide_layout({"det": (1560, 330, 300, "area (det)")}, readout=(1500, 610))
-    {'size': (1920, 1000), 'det': (1560, 190, 330, 300), 'title_det': 'area (det)',
-     'readout': (1500, 610)}
+    >>> deck_rect(1560, 330, 300)
+    (1560, 190, 330, 300)
     """
-    layout = {"size": DECK_SIZE}
-    for key, (x, width, height, *title) in panels.items():
-        layout[key] = (x, PANEL_TOP, width, height)
-        if title:
-            layout["title_" + key] = title[0]
-    return {**layout, **more}
+    return (x, PANEL_TOP, width, height)
 
 
-def text_panel(scene, rect, fill):
+#: a slide's text panel: the panel, and what fills it from the slide's model
+TextPanel = tuple[Panel, Callable[[Any], list[Item]]]
+
+
+def text_panel(scene: Scene, rect: Rect, fill: Callable[[Any, Panel], object]) -> TextPanel:
     """A panel of readout text at ``rect``, written by ``fill(model, panel)``."""
     panel = scene.add(f"deck_text_{len(scene.panels)}", Panel(rect, frame=False))
 
-    def items(model):
+    def items(model: Any) -> list[Item]:
         scratch = Panel(panel.rect, frame=False)
         fill(model, scratch)
         return scratch.live
@@ -85,7 +89,12 @@ def text_panel(scene, rect, fill):
     return panel, items
 
 
-def text_rows(panel, rows, y0=0.0, size=None):
+def text_rows(
+    panel: Panel,
+    rows: Sequence[tuple[str, str, bool]],
+    y0: float = 0.0,
+    size: float | None = None,
+) -> float:
     """Lines of text from the panel's top (``y0`` pixels down), 1.45 lines apart."""
     size = size or DECK.readout
     h = panel.rect[3]
@@ -93,6 +102,10 @@ def text_rows(panel, rows, y0=0.0, size=None):
         y = 1.0 - (y0 + k * 1.45 * size) / h
         panel.live.append(Text(0.0, y, text, color, size, va="top", bold=bold, frame=True))
     return y0 + len(rows) * 1.45 * size
+
+
+#: what a caption says: a line, or ``f(slide)`` that writes it from what the slide shows
+Says = Union[str, Callable[["Slide"], str]]
 
 
 class Question:
@@ -116,12 +129,19 @@ class Question:
         switching to the preset in ``before``.
     """
 
-    def __init__(self, ask, answer, before=None, reveal=None, general=False):
+    def __init__(
+        self,
+        ask: Says,
+        answer: Says,
+        before: Mapping[str, Any] | None = None,
+        reveal: Mapping[str, Any] | None = None,
+        general: bool = False,
+    ) -> None:
         self.ask, self.answer = ask, answer
         self.before, self.reveal = dict(before or {}), dict(reveal or {})
         self.general = bool(general)
 
-    def says(self, slide, shown):
+    def says(self, slide: Slide, shown: bool) -> str:
         """The caption's line for ``slide`` as it is now: the answer if ``shown``."""
         text = self.answer if shown else self.ask
         return str(text(slide) if callable(text) else text)
@@ -135,12 +155,14 @@ class SlideFrame:
     model: Any
     preset: str
     step: int
-    presets: MappingProxyType
+    presets: MappingProxyType[str, Mapping[str, Any]]
     caption: PanelView
     texts: tuple[PanelView, ...]
 
 
-class Slide(Model):
+class Slide(Model[SlideFrame]):
+    scene: Scene
+
     """One scene of the deck: a scene model, its presets, its questions and its keys.
 
     Parameters
@@ -174,8 +196,19 @@ class Slide(Model):
         The state the slide started in (R goes back to it).
     """
 
-    def __init__(self, name, model, questions, presets, keys, sweep, pair=False, texts=(),
-                 entry_step=0.001, preset=None):  # fmt: skip
+    def __init__(
+        self,
+        name: str,
+        model: Any,  # a scene model: its frames and numbers are the captions' to read
+        questions: Iterable[Question],
+        presets: Mapping[str, Mapping[str, Any]],
+        keys: Iterable[str],
+        sweep: tuple[str, float, float],
+        pair: bool = False,
+        texts: Iterable[TextPanel] = (),
+        entry_step: float = 0.001,
+        preset: str | None = None,
+    ) -> None:
         self.name, self.model = name, model
         self.scene = model.scene
         self.questions = list(questions)
@@ -190,15 +223,22 @@ class Slide(Model):
         self.start = self.state()
 
     @property
-    def steps(self):
+    def steps(self) -> list[tuple[Question, bool]]:
         """``[(question, revealed), ...]``: every question asked, then answered."""
         return [(q, shown) for q in self.questions for shown in (False, True)]
 
-    def state(self):
+    def state(self) -> dict[str, Any]:
         """What the slide shows: its preset, its step and its model's state."""
         return {"preset": self.preset, "step": self.step, **self.model.state()}
 
-    def changes_of(self, preset=None, step=None, presets=None, at=None, now=None):
+    def changes_of(
+        self,
+        preset: str | None = None,
+        step: int | None = None,
+        presets: Mapping[str, Mapping[str, Any]] | None = None,
+        at: int | None = None,
+        now: str | None = None,
+    ) -> tuple[str | None, dict[str, Any]]:
         """The model changes that picking ``preset`` or going to ``step`` makes.
 
         One step forward from a question reveals it (only its ``reveal``); any other
@@ -210,7 +250,7 @@ class Slide(Model):
         presets = self.presets if presets is None else presets
         at = self.step if at is None else at
         now = self.preset if now is None else now
-        changes = {}
+        changes: dict[str, Any] = {}
         if step is not None:
             if not 0 <= step < len(self.steps):
                 raise ValueError(f"step must be 0 to {len(self.steps) - 1}, got {step}")
@@ -231,19 +271,33 @@ class Slide(Model):
         return preset, changes
 
     @property
-    def frame(self):
+    def frame(self) -> SlideFrame:
         """What the slide shows now, as a :class:`SlideFrame`."""
         return SlideFrame(self.model.frame, self.preset, self.step, self.presets,
                           self._views[0], self._views[1])  # fmt: skip
 
-    def prepare(self, base=None, preset=None, step=None, presets=None, **changes):
+    def prepare(
+        self,
+        base: SlideFrame | None = None,
+        preset: str | None = None,
+        step: int | None = None,
+        presets: Mapping[str, Mapping[str, Any]] | None = None,
+        **changes: Any,
+    ) -> SlideFrame:
         """Pick a preset, go to a step, or change the model: the next frame, computed
         without changing anything (from ``base`` instead of the frame shown, if given)."""
         base = self.frame if base is None else base
         return self._prepare(base, preset, step, base.presets if presets is None else presets,
                              changes)  # fmt: skip
 
-    def _prepare(self, base, preset, step, presets, changes):
+    def _prepare(
+        self,
+        base: SlideFrame | None,
+        preset: str | None,
+        step: int | None,
+        presets: Mapping[str, Mapping[str, Any]],
+        changes: Mapping[str, Any],
+    ) -> SlideFrame:
         """The next frame (see :meth:`update`). The changes that are callables (a
         reveal's ``{"t": f}``) are read off the model once the others are made; the
         caption and the text panels are written from the model as the new frame shows
@@ -257,11 +311,16 @@ class Slide(Model):
             shown = self.model.at(model)
             model = self.model.prepare(model, **{k: f(shown) for k, f in later.items()})
         new_step = at if step is None else int(step)
-        new_preset = base.preset if preset is None else preset
+        if preset is None:
+            assert base is not None  # the first frame is made with a preset
+            new_preset = base.preset
+        else:
+            new_preset = preset
         if not isinstance(presets, MappingProxyType):
             presets = MappingProxyType(dict(presets))
         # the slide as the new frame shows it: what the caption and the texts are about
-        ahead = self.at(SlideFrame(model, new_preset, new_step, presets, None, ()))
+        caption_now = self.caption.view()  # (the caption shown now: it is written next)
+        ahead = self.at(SlideFrame(model, new_preset, new_step, presets, caption_now, ()))
         caption = self.caption.draft()
         caption.live[:] = ahead._caption(new_step)
         texts = []
@@ -271,7 +330,7 @@ class Slide(Model):
             texts.append(draft.view())
         return SlideFrame(model, new_preset, new_step, presets, caption.view(), tuple(texts))
 
-    def at(self, frame):
+    def at(self, frame: SlideFrame) -> Self:
         """The slide as it would be with ``frame`` shown (its model at the frame's
         model), to write captions and texts from; nothing of the slide changes."""
         other = copy.copy(self)
@@ -279,7 +338,7 @@ class Slide(Model):
         other.preset, other.step, other.presets = frame.preset, frame.step, frame.presets
         return other
 
-    def commit(self, frame):
+    def commit(self, frame: SlideFrame) -> None:
         """Show ``frame``: assignments only."""
         self.model.commit(frame.model)
         self.preset, self.step, self.presets = frame.preset, frame.step, frame.presets
@@ -288,7 +347,7 @@ class Slide(Model):
             panel.show(view)
         self._views = (frame.caption, frame.texts)
 
-    def shows(self, frame):
+    def shows(self, frame: SlideFrame) -> bool:
         """Whether the slide shows ``frame`` now (no assignment would change it)."""
         return (
             self.model.frame is frame.model
@@ -297,7 +356,7 @@ class Slide(Model):
             and self._views == (frame.caption, frame.texts)
         )
 
-    def update(self, preset=None, step=None, **changes):
+    def update(self, preset: str | None = None, step: int | None = None, **changes: Any) -> Self:
         """Pick a preset, go to a step, or change the model; all or nothing.
 
         The changes that are callables (a reveal's ``{"t": f}``) are read off the model
@@ -305,25 +364,27 @@ class Slide(Model):
         """
         return super().update(preset=preset, step=step, **changes)
 
-    def prepare_pair(self, M0, M1, base=None):
+    def prepare_pair(
+        self, M0: npt.ArrayLike, M1: npt.ArrayLike, base: SlideFrame | None = None
+    ) -> SlideFrame:
         """The frame that shows the lecturer's pair ``M0, M1`` (a pair slide): the
         preset "custom…"."""
         base = self.frame if base is None else base
         pair = {"M0": np.array(M0, dtype=float), "M1": np.array(M1, dtype=float)}
         return self.prepare(base, preset=CUSTOM, presets={**base.presets, CUSTOM: pair})
 
-    def set_pair(self, M0, M1):
+    def set_pair(self, M0: npt.ArrayLike, M1: npt.ArrayLike) -> Self:
         """Show the lecturer's pair ``M0, M1`` (a pair slide): the preset "custom…"."""
         self.commit(self.prepare_pair(M0, M1))
         return self
 
-    def says(self, step=None):
+    def says(self, step: int | None = None) -> str:
         """The caption's question or answer at ``step`` (default: the step shown), written
         from the slide as it is now."""
         q, shown = self.steps[self.step if step is None else step]
         return q.says(self, shown)
 
-    def _caption(self, step):
+    def _caption(self, step: int) -> list[Item]:
         st, (_, _, w, _) = DECK, CAPTION
         q, shown = self.steps[step]
         line = ("✓ " if shown else "? ") + q.says(self, shown)
@@ -349,11 +410,11 @@ class SlideSpec:
     slide) that makes the :class:`Slide`."""
 
     name: str
-    build: Callable | None
+    build: Callable[..., Slide] | None
     pair: bool = False
 
 
-class Slides(Sequence):
+class Slides(Sequence[Slide]):
     """The deck's slides in order, each built the first time it is asked for.
 
     ``items`` are :class:`SlideSpec` (built on demand) or :class:`Slide` (built already);
@@ -364,29 +425,44 @@ class Slides(Sequence):
     it shows once built).
     """
 
-    def __init__(self, items, pair=None):
+    def __init__(
+        self, items: Iterable[SlideSpec | Slide], pair: tuple[Any, Any] | None = None
+    ) -> None:
         self.pair = pair
-        self._specs, self._slides, self._first = [], [], []
+        self._specs: list[SlideSpec] = []
+        self._slides: list[Slide | None] = []
+        self._first: list[SlideFrame | None] = []
         for it in items:
-            built = isinstance(it, Slide)
-            self._specs.append(SlideSpec(it.name, None, it.pair) if built else it)
+            self._specs.append(SlideSpec(it.name, None, it.pair) if isinstance(it, Slide) else it)
             self._slides.append(None)
             self._first.append(None)
-            if built:
+            if isinstance(it, Slide):
                 self._place(len(self._slides) - 1, it)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self._specs)
 
-    def __getitem__(self, k):
-        k = range(len(self))[k]  # a negative place counts from the end; IndexError past it
-        if self._slides[k] is None:
-            spec = self._specs[k]
-            args = (spec.name, self.pair) if spec.pair else (spec.name,)
-            self._place(k, spec.build(*args))
-        return self._slides[k]
+    @overload
+    def __getitem__(self, k: int) -> Slide: ...
 
-    def _place(self, k, slide):
+    @overload
+    def __getitem__(self, k: slice) -> Sequence[Slide]: ...
+
+    def __getitem__(self, k: int | slice) -> Slide | Sequence[Slide]:
+        if isinstance(k, slice):
+            return [self[i] for i in range(len(self))[k]]
+        k = range(len(self))[k]  # a negative place counts from the end; IndexError past it
+        slide = self._slides[k]
+        if slide is None:
+            spec = self._specs[k]
+            if spec.build is None:  # pragma: no cover - a spec without a build is built
+                raise RuntimeError(f"slide {spec.name!r} has nothing to build it")
+            args = (spec.name, self.pair) if spec.pair else (spec.name,)
+            slide = spec.build(*args)
+            self._place(k, slide)
+        return slide
+
+    def _place(self, k: int, slide: Slide) -> None:
         slide.number, slide.count = k + 1, len(self._specs)
         slide.update()  # the caption says where it is now
         slide.start = slide.state()
@@ -394,25 +470,27 @@ class Slides(Sequence):
         self._slides[k] = slide
 
     @property
-    def names(self):
+    def names(self) -> list[str]:
         return [spec.name for spec in self._specs]
 
     @property
-    def pairs(self):
+    def pairs(self) -> list[int]:
         return [k for k, spec in enumerate(self._specs) if spec.pair]
 
-    def built(self, k):
+    def built(self, k: int) -> bool:
         """Whether slide ``k`` (0-based) is built yet."""
         return self._slides[k] is not None
 
-    def frames(self):
+    def frames(self) -> tuple[SlideFrame | None, ...]:
         """The frame each slide shows now; None for a slide not built yet."""
         return tuple(None if s is None else s.frame for s in self._slides)
 
-    def first(self, k):
+    def first(self, k: int) -> SlideFrame:
         """The frame slide ``k`` showed when it was built (built now if it was not)."""
         self[k]
-        return self._first[k]
+        first = self._first[k]
+        assert first is not None  # built: _place kept it
+        return first
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -425,7 +503,7 @@ class DeckFrame:
     slides: tuple[SlideFrame | None, ...]
 
 
-class DeckModel(Model):
+class DeckModel(Model[DeckFrame]):
     """The deck's model: the slides, the one shown, and a black screen.
 
     ``scene`` is the picture to paint now: the slide's, or the black one while
@@ -434,29 +512,36 @@ class DeckModel(Model):
     the slide shown is built at first.
     """
 
-    def __init__(self, slides):
+    def __init__(self, slides: Slides | Iterable[SlideSpec | Slide]) -> None:
         self.slides = slides if isinstance(slides, Slides) else Slides(slides)
         self.black = Scene(*DECK_SIZE, DECK, background="black")
         self.index, self.blank = 0, False
 
     @property
-    def frame(self):
+    def frame(self) -> DeckFrame:
         """What the deck shows now, as a :class:`DeckFrame` (it builds no slide)."""
         return DeckFrame(self.index, self.blank, self.slides.frames())
 
     @property
-    def slide(self):
+    def slide(self) -> Slide:
         return self.slides[self.index]
 
     @property
-    def scene(self):
+    def scene(self) -> Scene:
         return self.black if self.blank else self.slide.scene
 
-    def state(self):
+    def state(self) -> dict[str, Any]:
         """The slide shown, whether the screen is blank, and that slide's state."""
         return {"scene": self.index, "blank": self.blank, **self.slide.state()}
 
-    def prepare(self, base=None, scene=None, blank=None, pair=None, **changes):
+    def prepare(
+        self,
+        base: DeckFrame | None = None,
+        scene: int | None = None,
+        blank: bool | None = None,
+        pair: tuple[Any, Any] | None = None,
+        **changes: Any,
+    ) -> DeckFrame:
         """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
         slide, and change the slide shown (``changes``): the next frame, all of it
         computed before anything changes."""
@@ -477,7 +562,7 @@ class DeckModel(Model):
             frames[index] = self.slides[index].prepare(frames[index], **changes)
         return DeckFrame(index, base.blank if blank is None else bool(blank), tuple(frames))
 
-    def commit(self, frame):
+    def commit(self, frame: DeckFrame) -> None:
         """Show ``frame``: assignments only (each built slide whose frame changed; a
         slide the frame has none for shows the frame it was built with)."""
         for k, f in enumerate(frame.slides):
@@ -489,12 +574,18 @@ class DeckModel(Model):
                 s.commit(f)
         self.index, self.blank = frame.index, frame.blank
 
-    def update(self, scene=None, blank=None, pair=None, **changes):
+    def update(
+        self,
+        scene: int | None = None,
+        blank: bool | None = None,
+        pair: tuple[Any, Any] | None = None,
+        **changes: Any,
+    ) -> Self:
         """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
         slide, and change the slide shown (``changes``); all or nothing."""
         return super().update(scene=scene, blank=blank, pair=pair, **changes)
 
-    def next_step(self, direction):
+    def next_step(self, direction: int) -> tuple[int, int | None] | None:
         """``(scene, step)`` one step on (+1) or back (-1), or None at either end.
 
         Within a slide the step moves; past its last (first) step, the next (previous)

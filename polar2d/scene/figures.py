@@ -11,7 +11,13 @@ Everything is a static item: nothing here moves. :mod:`polar2d.figures` paints t
 with matplotlib and shows them as pictures in a notebook.
 """
 
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
 import numpy as np
+import numpy.typing as npt
 
 from ..entry import checked_matrix
 from ..interpolate import interp_polar, lerp
@@ -19,23 +25,34 @@ from ..newton import newton_errors
 from ..rotation import rotation
 from ..style import ROLE
 from .common import UNIT_CIRCLE, fmt, nice_limit, tick_step
-from .core import Dots, Panel, Path, Scene, Text
+from .core import Dots, Layout, Panel, Path, Rect, Scene, Text
 from .interp import ellipse_items
 from .labels import legend
 from .ticks import ticks
 
-__all__ = ["ChordArcScene", "StretchEllipseScene", "NewtonScene"]
+if TYPE_CHECKING:
+    from ..style import Style
 
-#: the axis of the picture and the panel inside it (pixels), for each scene
-CHORD_LAYOUT = {"size": (760, 860), "panel": (110, 60, 600, 600)}
-ELLIPSE_LAYOUT = {"size": (760, 820), "panel": (120, 60, 600, 600)}
-NEWTON_LAYOUT = {"size": (1000, 720), "panel": (150, 60, 810, 480)}
+__all__ = ["ChordArcScene", "StretchEllipseScene", "NewtonScene", "FigureLayout"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class FigureLayout(Layout):
+    """A picture of one ``panel`` (pixels)."""
+
+    panel: Rect
+
+
+#: the size of the picture and the panel inside it (pixels), for each scene
+CHORD_LAYOUT = FigureLayout(size=(760, 860), panel=(110, 60, 600, 600))
+ELLIPSE_LAYOUT = FigureLayout(size=(760, 820), panel=(120, 60, 600, 600))
+NEWTON_LAYOUT = FigureLayout(size=(1000, 720), panel=(150, 60, 810, 480))
 
 #: the bottom of the log axis: exact zeros (and anything below) are drawn here
 LOG_FLOOR = -17.0
 
 
-def _subscript(k):
+def _subscript(k: int) -> str:
     return str(k).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
 
@@ -71,12 +88,12 @@ class ChordArcScene:
     [0.7071, 1.0]
     """
 
-    def __init__(self, phi, style, layout=CHORD_LAYOUT):
+    def __init__(self, phi: float, style: Style, layout: FigureLayout = CHORD_LAYOUT) -> None:
         phi = float(phi)
         if not (np.isfinite(phi) and 0.0 < abs(phi) <= np.pi):
             raise ValueError(f"phi must be a turn in (0, pi] radians (or negative), got {phi!r}")
         self.phi, self.style = phi, style
-        self.scene = Scene(*layout["size"], style)
+        self.scene = Scene(*layout.size, style)
         st = style
         ts = np.linspace(0.0, 1.0, 101)
         I, R = np.eye(2), rotation(phi)
@@ -84,10 +101,10 @@ class ChordArcScene:
         self.chord = lerp(I, R, ts) @ p0  # the naive blend moves the point ...
         self.arc = interp_polar(I, R, ts) @ p0  # ... and the polar one
         half = 50  # the index of t = 1/2
-        self.halfway = tuple(float(np.hypot(*P[half])) for P in (self.chord, self.arc))
+        self.halfway = (float(np.hypot(*self.chord[half])), float(np.hypot(*self.arc[half])))
         deg = np.degrees(phi)
         p = self.scene.add(
-            "path", Panel(layout["panel"], title=f"one point, from R(0°) to R({deg:.0f}°)")
+            "path", Panel(layout.panel, title=f"one point, from R(0°) to R({deg:.0f}°)")
         )
         p.square(1.3, center=(0.0, 0.3 if abs(phi) <= np.pi / 2 else 0.0), step=0.5)
         p.static.append(Path(UNIT_CIRCLE, ROLE["ref"], st.lw_ref, dash=(12, 8)))
@@ -99,17 +116,19 @@ class ChordArcScene:
         c, a = self.chord[half], self.arc[half]
         u = a / np.hypot(*a)  # the halfway direction (the chord's point lies on it too)
         v = np.array([-u[1], u[0]])
+        at = 0.5 * c + 0.13 * v if self.halfway[0] > 0.3 else c - 0.15 * u
         p.static += [
-            Path([[0.0, 0.0], c], ROLE["lerp"], 0.6 * st.lw, dash=(6, 6)),
-            Path([c, a], ROLE["polar"], 0.6 * st.lw, dash=(6, 6)),
-            Text(*(0.5 * c + 0.13 * v if self.halfway[0] > 0.3 else c - 0.15 * u),
-                 fmt(self.halfway[0]), ROLE["lerp"], st.label, ha="center", bold=True),
-            Text(*(1.13 * a), fmt(self.halfway[1]), ROLE["polar"], st.label, ha="center",
+            Path(np.array([[0.0, 0.0], c]), ROLE["lerp"], 0.6 * st.lw, dash=(6, 6)),
+            Path(np.array([c, a]), ROLE["polar"], 0.6 * st.lw, dash=(6, 6)),
+            Text(at[0], at[1], fmt(self.halfway[0]), ROLE["lerp"], st.label, ha="center",
                  bold=True),
+            Text(1.13 * a[0], 1.13 * a[1], fmt(self.halfway[1]), ROLE["polar"], st.label,
+                 ha="center", bold=True),
         ]  # fmt: skip
         p.static.append(Dots([[0.0, 0.0]], "black", 0.6 * st.dot))
         for P, text in ((self.arc[0], "t = 0"), (self.arc[-1], "t = 1")):  # outside the ends
-            p.static.append(Text(*(1.2 * P), text, ROLE["text"], st.label, ha="center"))
+            p.static.append(Text(1.2 * P[0], 1.2 * P[1], text, ROLE["text"], st.label,
+                                 ha="center"))  # fmt: skip
         legend(
             p,
             [("● polar: along the arc", ROLE["polar"]), ("◆ lerp: the chord", ROLE["lerp"])],
@@ -122,7 +141,7 @@ class ChordArcScene:
         ):
             legend(p, [(text, ROLE["ref"])], st.label, y=y)
 
-    def describe(self):
+    def describe(self) -> str:
         """One line that says what the picture shows."""
         chord, arc = self.halfway
         return (
@@ -163,18 +182,18 @@ class StretchEllipseScene:
     [-3.5, 3.5]
     """
 
-    def __init__(self, S, style, layout=ELLIPSE_LAYOUT):
-        S = checked_matrix(S, "S", [(2, 2)], max_entry=None)
-        self.S, self.style = S, style
-        self.scene = Scene(*layout["size"], style)
+    def __init__(
+        self, S: npt.ArrayLike, style: Style, layout: FigureLayout = ELLIPSE_LAYOUT
+    ) -> None:
+        self.S = checked_matrix(S, "S", [(2, 2)], max_entry=None)
+        self.style = style
+        self.scene = Scene(*layout.size, style)
         st = style
-        items, lam = ellipse_items(S, ROLE["stretch"], st.lw)
+        items, lam = ellipse_items(self.S, ROLE["stretch"], st.lw)
         order = np.argsort(-np.abs(lam), kind="stable")
         self.eigenvalues = lam[order]
         half = nice_limit(max(float(np.abs(lam).max()), 1.0))
-        p = self.scene.add(
-            "S", Panel(layout["panel"], title="the stretch S", xlabel="x", ylabel="y")
-        )
+        p = self.scene.add("S", Panel(layout.panel, title="the stretch S", xlabel="x", ylabel="y"))
         p.square(half, step=tick_step(half))
         p.static.append(Path(UNIT_CIRCLE, ROLE["ref"], st.lw_ref, dash=(12, 8)))
         p.static += items
@@ -195,7 +214,7 @@ class StretchEllipseScene:
             Text(0.0, -0.19, values, ROLE["stretch"], st.label, va="top", bold=True, frame=True)
         )
 
-    def _axis_label(self, ends, n):
+    def _axis_label(self, ends: np.ndarray, n: int) -> Text:
         """``lambda_n`` just outside the right (or upper) end of a principal axis."""
         a, b = ends
         tip = b if (b[0], b[1]) > (a[0], a[1]) else a
@@ -206,17 +225,18 @@ class StretchEllipseScene:
         va = "bottom" if u[1] > 0.3 else "top" if u[1] < -0.3 else "middle"
         st = self.style
         return Text(
-            *tip,
+            tip[0],
+            tip[1],
             f"λ{_subscript(n)}",
             ROLE["stretch"],
             st.label,
             ha=ha,
             va=va,
             bold=True,
-            offset=tuple(10.0 * u),
+            offset=(10.0 * u[0], 10.0 * u[1]),
         )
 
-    def describe(self):
+    def describe(self) -> str:
         """One line that says what the picture shows."""
         l1, l2 = self.eigenvalues
         return (
@@ -262,17 +282,19 @@ class NewtonScene:
     (-16.0, '$10^{-16}$')
     """
 
-    def __init__(self, history, style, layout=NEWTON_LAYOUT):
+    def __init__(
+        self, history: npt.ArrayLike, style: Style, layout: FigureLayout = NEWTON_LAYOUT
+    ) -> None:
         self.distance, self.defect = newton_errors(history)
         self.style = style
         self.steps = len(self.distance) - 1
-        self.scene = Scene(*layout["size"], style)
+        self.scene = Scene(*layout.size, style)
         st, k = style, np.arange(self.steps + 1)
         top = np.ceil(np.log10(max(float(self.distance.max()), float(self.defect.max()), 1.0)))
         p = self.scene.add(
             "newton",
             Panel(
-                layout["panel"],
+                layout.panel,
                 xlim=(-0.4, max(self.steps, 1) + 0.4),
                 ylim=(LOG_FLOOR, top + 0.7),
                 title="Newton: X ← (X + X⁻ᵀ)/2",
@@ -285,8 +307,9 @@ class NewtonScene:
         p.ytick_format = "$10^{{{:.0f}}}$"
         eps = np.log10(np.finfo(float).eps)
         p.static.append(
-            Path([[p.xlim[0], eps], [p.xlim[1], eps]], ROLE["ref"], st.lw_ref, dash=(4, 8))
-        )
+            Path(np.array([[p.xlim[0], eps], [p.xlim[1], eps]]), ROLE["ref"], st.lw_ref,
+                 dash=(4, 8))
+        )  # fmt: skip
         p.static.append(
             Text(p.xlim[0], eps, "machine precision", ROLE["ref"], st.tick, va="bottom",
                  offset=(8, 4))
@@ -306,7 +329,7 @@ class NewtonScene:
         ):
             legend(p, [entry], st.label, y=y)
 
-    def describe(self):
+    def describe(self) -> str:
         """One line that says what the picture shows."""
         return (
             f"Newton convergence over {self.steps} steps: |X_k^T X_k - I| from "

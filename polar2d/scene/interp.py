@@ -10,17 +10,22 @@ panel's key leaves that panel out (the deck shows three at most); the flags
 until it is revealed.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..entry import checked_matrix
-from ..interpolate import PolarKeys, lerp, polar_keys
+from ..interpolate import lerp, polar_keys
 from ..style import ROLE
-from .blend import BlendAtT, BlendScene
+from .blend import BlendNumbers, BlendScene
 from .common import (
     BLEND_TS,
     UNIT_CIRCLE,
+    ShapeLike,
     collapse_kind,
     collapsed_text,
     det2,
@@ -31,16 +36,20 @@ from .common import (
     shape_items,
     tick_step,
 )
-from .core import Arrow, Dots, Panel, Path, Text
+from .core import Arrow, Dots, Layout, Panel, Path, Rect, Scene, Text
 from .labels import column_label_sides, legend
 from .model import frozen_array
 from .ticks import ticks
+
+if TYPE_CHECKING:
+    from ..style import Style
 
 __all__ = [
     "InterpScene",
     "InterpState",
     "InterpNumbers",
     "INTERP_LAYOUT",
+    "InterpLayout",
     "collapse_kind",
     "ellipse_items",
     "det_limits",
@@ -49,23 +58,49 @@ __all__ = [
 
 _TS = BLEND_TS
 
+
+@dataclass(frozen=True, kw_only=True)
+class InterpLayout(Layout):
+    """Where the interpolation picture's panels sit (pixels); a panel that is None is
+    left out (the deck shows three at most).
+
+    ``det_legend`` puts the area panel's legend below its t axis (a fraction of the
+    panel; None: no legend); ``readout`` is the left end and top of the readout lines
+    (None: none), ``readout_rows`` how many of them (None: all), ``readout_bulge``
+    two more lines: where the polar area peaks above both ends.
+    """
+
+    lerp: Rect | None = None
+    polar: Rect | None = None
+    det: Rect | None = None
+    stretch: Rect | None = None
+    det_ticks: tuple[float, ...] = (0, 0.25, 0.5, 0.75, 1)
+    det_legend: float | None = None
+    readout: tuple[float, float] | None = None
+    readout_rows: int | None = None
+    readout_bulge: bool = False
+    title_lerp: str = "naive lerp: (1−t) M0 + t M1"
+    title_polar: str = "polar: angle and S interpolated"
+    title_det: str = "area: det against t"
+
+
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
-INTERP_LAYOUT = {
-    "size": (1800, 720),
-    "lerp": (80, 60, 480, 480),
-    "polar": (650, 60, 480, 480),
-    "det": (1290, 60, 470, 230),
-    "det_legend": -0.3,  # the det panel's legend, below its t axis (a fraction of it)
-    "stretch": (1260, 450, 200, 200),
-    "readout": (1490, 430),  # left end and top of the readout lines
-    "readout_bulge": True,  # two more lines: where the polar area peaks above both ends
-}
+INTERP_LAYOUT = InterpLayout(
+    size=(1800, 720),
+    lerp=(80, 60, 480, 480),
+    polar=(650, 60, 480, 480),
+    det=(1290, 60, 470, 230),
+    det_legend=-0.3,
+    stretch=(1260, 450, 200, 200),
+    readout=(1490, 430),
+    readout_bulge=True,
+)
 
 #: the theta_t arc's radius, as a fraction of the panel's half-width: outside the F
 ARC_RADIUS = 0.9
 
 
-def det_limits(dmin, dmax):
+def det_limits(dmin: float, dmax: float) -> tuple[float, float]:
     """``(lo, hi)`` of the area axis for curves between ``dmin`` and ``dmax``.
 
     The axis shows the curves' own range, so that a bulge of a few per cent (the
@@ -95,21 +130,25 @@ def det_limits(dmin, dmax):
     return round(float(lo), 12) + 0.0, round(float(hi), 12) + 0.0
 
 
-def polar_bulge(ts, dets, tol=1e-3):
+def polar_bulge(
+    ts: npt.ArrayLike, dets: npt.ArrayLike, tol: float = 1e-3
+) -> tuple[float, float] | None:
     """``(t, det)`` where the polar area rises highest above both ends, or None.
 
     ``dets`` are the areas at ``ts`` (both ends included); a rise smaller than ``tol``
     times the larger end's size is no bulge.
     """
-    d = np.asarray(dets, dtype=float)
+    t, d = np.asarray(ts, dtype=float), np.asarray(dets, dtype=float)
     k = int(np.argmax(d))
     top = max(d[0], d[-1])
     if 0 < k < len(d) - 1 and d[k] - top > tol * max(abs(top), 1e-300):
-        return float(ts[k]), float(d[k])
+        return float(t[k]), float(d[k])
     return None
 
 
-def ellipse_items(S, color, lw, center=(0.0, 0.0)):
+def ellipse_items(
+    S: npt.ArrayLike, color: str, lw: float, center: npt.ArrayLike = (0.0, 0.0)
+) -> tuple[list[Path], np.ndarray]:
     """S as the image of the unit circle, with its eigenvectors scaled by ``|lambda|``.
 
     An axis with a negative eigenvalue (a flip) is dashed.
@@ -138,12 +177,11 @@ class InterpState:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class InterpNumbers(BlendAtT):
+class InterpNumbers(BlendNumbers):
     """The blends at t, and what the ends decide: their areas, the frames of both
     blends over t and the area of each frame (``det_curves``: lerp, polar), the polar
     area's bulge, and the limits the axes want."""
 
-    keys: PolarKeys
     det_M0: float
     det_M1: float
     lerp_frames: np.ndarray
@@ -164,15 +202,15 @@ class InterpFit:
     shalf: float | None = None
 
 
-class InterpScene(BlendScene):
+class InterpScene(BlendScene[InterpState, InterpNumbers, InterpFit]):
     """The interpolation picture from ``M0`` to ``M1`` at ``t``.
 
     Attributes
     ----------
     scene : Scene
     frame : polar2d.scene.model.Frame
-        What the picture shows now: an :class:`InterpState` and :class:`InterpNumbers`,
-        each field also an attribute of the scene.
+        What the picture shows now: an :class:`InterpState` (``frame.state``) and
+        :class:`InterpNumbers` (``frame.numbers``).
     M0, M1, t, ghosts
     det_M0, det_M1 : float
         Areas of the ends.
@@ -188,43 +226,59 @@ class InterpScene(BlendScene):
     """
 
     Numbers = InterpNumbers
+    layout: InterpLayout
 
-    def __init__(self, M0, M1, t, style, layout=INTERP_LAYOUT, shape=None, ghosts=False,
-                 scene=None, stretch=True, handles=True, show_lerp=True,
-                 show_polar=True):  # fmt: skip
+    def __init__(
+        self,
+        M0: npt.ArrayLike,
+        M1: npt.ArrayLike,
+        t: float,
+        style: Style,
+        layout: InterpLayout = INTERP_LAYOUT,
+        shape: ShapeLike | None = None,
+        ghosts: bool = False,
+        scene: Scene | None = None,
+        stretch: bool = True,
+        handles: bool = True,
+        show_lerp: bool = True,
+        show_polar: bool = True,
+    ) -> None:
         self._start(style, layout, shape, scene)
         st = style
-        self.p_det = self.p_stretch = None
+        self.p_det: Panel | None = None
+        self.p_stretch: Panel | None = None
         self.p_lerp = self._blend_panel(
             "lerp",
-            "naive lerp: (1−t) M0 + t M1",
+            layout.lerp,
+            layout.title_lerp,
             [("■ lerp F", ROLE["lerp"]), ("- - M0 F, M1 F", ROLE["ref"])],
         )
         self.p_polar = self._blend_panel(
             "polar",
-            "polar: angle and S interpolated",
+            layout.polar,
+            layout.title_polar,
             [("■ polar F", ROLE["polar"]), ("◠ θₜ", ROLE["stretch"])],
         )
-        if "det" in layout:
+        if layout.det is not None:
             self.p_det = self._add(
                 "det",
                 Panel(
-                    layout["det"],
+                    layout.det,
                     xlim=(-0.04, 1.04),
-                    title=layout.get("title_det", "area: det against t"),
+                    title=layout.title_det,
                     xlabel="t",
-                    xticks=layout.get("det_ticks", (0, 0.25, 0.5, 0.75, 1)),
+                    xticks=layout.det_ticks,
                     tick_format="{:g}",
                 ),
             )
-        if stretch and "stretch" in layout:
-            self.p_stretch = self._add("stretch", Panel(layout["stretch"], title="Sₜ"))
-        if self.p_det is not None and "det_legend" in layout:
+        if stretch and layout.stretch is not None:
+            self.p_stretch = self._add("stretch", Panel(layout.stretch, title="Sₜ"))
+        if self.p_det is not None and layout.det_legend is not None:
             legend(
                 self.p_det,
                 [("— lerp", ROLE["lerp"]), ("— polar", ROLE["polar"])],
                 st.label,
-                y=layout["det_legend"],
+                y=layout.det_legend,
             )
         self.handles = bool(handles)  # M1's column arrows, to drag (not in files)
         first = InterpState(
@@ -237,20 +291,22 @@ class InterpScene(BlendScene):
         )
         self.commit(self.derive(first))
 
-    def _blend_panel(self, key, title, entries):
-        """The layout's panel ``key`` with its legend ``entries``; None where it has none."""
-        if key not in self.layout:
+    def _blend_panel(
+        self, key: str, rect: Rect | None, title: str, entries: list[tuple[str, str]]
+    ) -> Panel | None:
+        """The panel ``key`` at ``rect`` with its legend ``entries``; None where the
+        layout has none."""
+        if rect is None:
             return None
-        title = self.layout.get("title_" + key, title)
-        panel = self._add(key, Panel(self.layout[key], title=title))
+        panel = self._add(key, Panel(rect, title=title))
         legend(panel, entries, self.style.label, y=-0.1)
         return panel
 
     @staticmethod
-    def _as_end(M, name):
+    def _as_end(M: npt.ArrayLike, name: str) -> np.ndarray:
         return checked_matrix(M, name, max_entry=None)  # 2x2, or 3x3 affine
 
-    def _compute_ends(self, M0, M1):
+    def _compute_ends(self, M0: np.ndarray, M1: np.ndarray) -> dict[str, Any]:
         keys = polar_keys(M0, M1)  # both ends factored once: every t reads the parts
         lerps, polars = lerp(M0, M1, _TS), keys.matrix(_TS)
         ext = max(shape_extent(self.shape, A) for A in (*lerps[::10], *polars[::10]))
@@ -269,7 +325,14 @@ class InterpScene(BlendScene):
             want_shalf=nice_limit(float(ev.max()), minimum=1.1),
         )
 
-    def _fit_axes(self, s, n, fit, P, hold):
+    def _fit_axes(
+        self,
+        s: InterpState,
+        n: InterpNumbers,
+        fit: InterpFit | None,
+        P: dict[str, Panel],
+        hold: bool,
+    ) -> InterpFit:
         fit = fit or InterpFit()
         if hold and fit.half is not None:
             return fit
@@ -293,7 +356,9 @@ class InterpScene(BlendScene):
             P["stretch"].square(shalf)
         return InterpFit(half, dlim, shalf)
 
-    def det_range(self, s=None, n=None):
+    def det_range(
+        self, s: InterpState | None = None, n: InterpNumbers | None = None
+    ) -> tuple[float, float]:
         """``(lo, hi)`` that the area axis covers for state ``s`` and numbers ``n`` (the
         frame shown, by default): the ends and the curves shown, rounded
         (:func:`det_limits`). While a curve is hidden the axis also reaches 0, so that
@@ -307,7 +372,9 @@ class InterpScene(BlendScene):
         return det_limits(min(lows), max(highs))
 
     # -- items
-    def _build_live(self, s, n, fit, P):
+    def _build_live(
+        self, s: InterpState, n: InterpNumbers, fit: InterpFit, P: dict[str, Panel]
+    ) -> None:
         st = self.style
         lw = st.lw
         a, b, d = P.get("lerp"), P.get("polar"), P.get("det")
@@ -337,13 +404,16 @@ class InterpScene(BlendScene):
         if "stretch" in P:
             items, _ = ellipse_items(n.S_t, ROLE["stretch"], 0.8 * lw)
             P["stretch"].live[:] = items
-        if "readout" in self.layout:
-            self._readout_items(d or b or a, s, n)
+        host = d or b or a
+        if self.layout.readout is not None and host is not None:
+            self._readout_items(host, self.layout.readout, s, n)
 
-    def _readout_items(self, box, s, n):
+    def _readout_items(
+        self, box: Panel, at: tuple[float, float], s: InterpState, n: InterpNumbers
+    ) -> None:
         st = self.style
 
-        def area(on, value):
+        def area(on: bool, value: float) -> str:
             return fmt(value, 3) if on else "?"
 
         rows = [
@@ -353,16 +423,16 @@ class InterpScene(BlendScene):
             (f"θₜ = {np.degrees(n.theta_t):.1f}°", ROLE["stretch"], True),
             (f"det Sₜ = {fmt(n.det_S_t, 3)}", ROLE["stretch"], True),
         ]
-        if n.bulge is not None and s.show_polar and self.layout.get("readout_bulge"):
+        if n.bulge is not None and s.show_polar and self.layout.readout_bulge:
             tb, db = n.bulge
             rows.append((f"○ polar max {db:.4f}".rstrip("0"), ROLE["polar"], False))
             rows.append((f"    at t = {tb:.2f}", ROLE["polar"], False))
-        x0, y0 = self.layout["readout"]
-        for k, (text, color, bold) in enumerate(rows[: self.layout.get("readout_rows")]):
+        x0, y0 = at
+        for k, (text, color, bold) in enumerate(rows[: self.layout.readout_rows]):
             fx, fy = frame_of(box, x0, y0 + k * 1.45 * st.readout)
             box.live.append(Text(fx, fy, text, color, st.readout, va="top", bold=bold, frame=True))
 
-    def _lerp_items(self, a, s, n):
+    def _lerp_items(self, a: Panel, s: InterpState, n: InterpNumbers) -> None:
         st = self.style
         a.live[:] = self.ends_and_ghosts(s, (s.M0, s.M1), n.lerp_frames, ROLE["lerp"])
         a.live += shape_items(self.shape, n.M_lerp, ROLE["lerp"], st.lw, fill_alpha=0.35)
@@ -373,13 +443,14 @@ class InterpScene(BlendScene):
                 a.live.append(Dots([at], ROLE["lerp"], 1.3 * st.dot))
             a.live.append(collapsed_text(at[0], at[1], n.collapsed, st))
 
-    def _polar_items(self, b, s, n, fit):
+    def _polar_items(self, b: Panel, s: InterpState, n: InterpNumbers, fit: InterpFit) -> None:
         st = self.style
         lw = st.lw
         b.live[:] = self.ends_and_ghosts(s, (s.M0, s.M1), n.polar_frames, ROLE["polar"])
         b.live += shape_items(self.shape, n.M_polar, ROLE["polar"], lw, fill_alpha=0.35)
         # theta_t as an arc from the x axis, around the F (not under it), labelled
         th, half = n.theta_t, fit.half
+        assert half is not None  # fitted: the F panels have a half-width
         r = ARC_RADIUS * half
         a = np.linspace(0, th, 60)
         arc = r * np.column_stack([np.cos(a), np.sin(a)])
@@ -390,7 +461,8 @@ class InterpScene(BlendScene):
             tip = arc[-1] + o
             b.live.append(Dots([tip], ROLE["stretch"], 0.8 * st.dot))
             mid = o + (r - 0.12 * half) * np.array([np.cos(0.5 * th), np.sin(0.5 * th)])
-            b.live.append(Text(*mid, "θₜ", ROLE["stretch"], st.label, ha="center", bold=True))
+            b.live.append(Text(mid[0], mid[1], "θₜ", ROLE["stretch"], st.label, ha="center",
+                               bold=True))  # fmt: skip
         # M1's columns: drag their tips to change the end keyframe
         M1 = s.M1
         o1 = M1[:2, 2] if M1.shape == (3, 3) else np.zeros(2)
@@ -401,15 +473,17 @@ class InterpScene(BlendScene):
             b.live.append(Arrow(o1, tip, ROLE["ref"], 0.5 * lw, head=4 * lw))
             b.live.append(Dots([tip], "white", st.dot, edge=ROLE["ref"], lw=0.45 * lw))
             b.live.append(
-                Text(*tip, name, ROLE["ref"], st.label, ha=ha, va="bottom", offset=(dx, 6))
-            )
+                Text(tip[0], tip[1], name, ROLE["ref"], st.label, ha=ha, va="bottom",
+                     offset=(dx, 6))
+            )  # fmt: skip
 
-    def handle_at(self, px, py, radius=40.0):
+    def handle_at(self, px: float, py: float, radius: float = 40.0) -> int | None:
         """The column (0 or 1) of M1 whose arrow tip is within ``radius`` pixels, or None."""
         if self.p_polar is None:
             return None
-        o1 = self.M1[:2, 2] if self.M1.shape == (3, 3) else np.zeros(2)
-        tips = self.p_polar.to_pixels(o1 + self.M1[:2, :2].T)
+        M1 = self.frame.state.M1
+        o1 = M1[:2, 2] if M1.shape == (3, 3) else np.zeros(2)
+        tips = self.p_polar.to_pixels(o1 + M1[:2, :2].T)
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
         j = int(np.argmin(d))
         return j if d[j] <= radius else None

@@ -5,16 +5,26 @@ at ``theta*``, and it also computes what the jump explorer reads out: the reflec
 form ``M = Q P`` and the halfway angle of a polar interpolation from R(90 degrees).
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, fields, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..interpolate import interp_polar
 from ..knob import knob_angle
 from ..linalg2 import det2, is_singular
 from ..polar import polar
 from ..rotation import angle, rotation
-from .knob import KnobNumbers, KnobScene
+from .knob import KnobFit, KnobNumbers, KnobScene, KnobState
+from .model import Frame
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
+
+    from ..style import Style
 
 __all__ = ["JumpScene", "JumpNumbers", "JUMP_START"]
 
@@ -49,18 +59,22 @@ class JumpScene(KnobScene):
         Degrees of the polar interpolation from R(90 degrees) to M at t = 0.5.
     """
 
-    def __init__(self, M, style, **kwargs):
-        super().__init__(M, knob_angle(M), style, **kwargs)
+    frame: Frame[KnobState, JumpNumbers, KnobFit]
 
-    def update(self, M=None, theta=None, **flags):
+    def __init__(self, M: npt.ArrayLike, style: Style, **kwargs: Any) -> None:
+        super().__init__(M, float(knob_angle(M)), style, **kwargs)
+
+    def update(
+        self, M: npt.ArrayLike | None = None, theta: float | None = None, **flags: bool | None
+    ) -> Self:
         """A new ``M`` moves theta to its theta* (``theta`` is ignored: always theta*)."""
         return super().update(M=M, **flags)
 
-    def _next(self, old, changes):
+    def _next(self, old: KnobState | None, changes: dict[str, Any]) -> KnobState:
         new = super()._next(old, changes)
         return replace(new, theta=float(knob_angle(new.M)))
 
-    def _numbers(self, s, old=None):
+    def _numbers(self, s: KnobState, old: Frame | None = None) -> JumpNumbers:
         knob = super()._numbers(s, old)
         M = s.M
         Q, P = polar(M, allow_reflection=True)

@@ -12,9 +12,13 @@ and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12
 ``trace(R^T M) >= 0``) is ``R(theta)^T M`` the stretch S of the polar decomposition.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..knob import is_degenerate_knob, knob_angle, knob_matrix, knob_residual, knob_verdict
 from ..polar import polar
@@ -22,6 +26,7 @@ from ..rotation import rotation
 from ..shapes import circle
 from ..style import ROLE
 from .common import (
+    ShapeLike,
     factor_items,
     finite_2x2,
     fmt,
@@ -32,10 +37,15 @@ from .common import (
     tick_step,
     wrap_degrees,
 )
-from .core import Arrow, Dots, Panel, Path, Text
+from .core import Arrow, Dots, Layout, Panel, Path, Rect, Scene, Text
 from .labels import column_label_sides, label_extent, label_side, legend, legend_row
-from .model import SceneModel, changed_fields, frozen_array
+from .model import Frame, SceneModel, changed_fields, frozen_array
 from .ticks import ticks
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
+
+    from ..style import Style
 
 __all__ = [
     "KnobScene",
@@ -44,6 +54,7 @@ __all__ = [
     "knob_verdict",
     "is_degenerate_knob",
     "KNOB_LAYOUT",
+    "KnobLayout",
     "label_side",
     "label_extent",
 ]
@@ -52,14 +63,34 @@ _GRID_DEG = np.linspace(-180.0, 180.0, 361)
 _CIRCLE = circle(361)
 _CURRENT = "● current θ"  # the residual panel's legend
 
+
+@dataclass(frozen=True, kw_only=True)
+class KnobLayout(Layout):
+    """Where the knob picture's panels sit (pixels); a panel that is None is left out
+    (the deck's scenes show two of the three).
+
+    ``readout`` is the left end and top of the readout lines (None: no readout);
+    ``vector`` sizes the circle panel for the knob vector drawn at its length.
+    """
+
+    shape: Rect
+    residual: Rect | None = None
+    circle: Rect | None = None
+    readout: tuple[float, float] | None = None
+    vector: bool = False
+    title_shape: str = "F under M and under R(θ)"
+    title_residual: str = "residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁"
+    title_circle: str = "direction of\n(m11+m22, m21−m12)"
+
+
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 720
-KNOB_LAYOUT = {
-    "size": (1800, 720),
-    "shape": (95, 60, 480, 480),
-    "residual": (720, 60, 600, 480),
-    "circle": (1450, 80, 260, 260),
-    "readout": (1350, 420),  # left end and top of the readout lines
-}
+KNOB_LAYOUT = KnobLayout(
+    size=(1800, 720),
+    shape=(95, 60, 480, 480),
+    residual=(720, 60, 600, 480),
+    circle=(1450, 80, 260, 260),
+    readout=(1350, 420),
+)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -104,7 +135,7 @@ class KnobFit:
     circ: float | None = None
 
 
-class KnobScene(SceneModel):
+class KnobScene(SceneModel[KnobState, KnobNumbers, KnobFit]):
     """The knob picture for matrix ``M`` at angle ``theta`` (radians).
 
     Parameters
@@ -112,17 +143,17 @@ class KnobScene(SceneModel):
     M : array_like, shape (2, 2)
     theta : float
     style : polar2d.style.Style
-    layout : dict
+    layout : KnobLayout
         ``size`` and the rectangles of ``shape``, ``residual`` and ``circle``; a panel
-        whose key is missing is left out (the deck's three-panel scenes); ``readout``
-        (where the readout lines start) too.
+        that is None is left out (the deck's three-panel scenes); ``readout`` (where
+        the readout lines start) too.
     show_answer : bool
         Mark ``theta*``; False hides it (an exercise: find the zero first).
     show_curve : bool
         Draw the residual over a full turn; False hides it (how many zeros?).
     show_vector : bool
         Draw the knob vector ``v = [m11 + m22, m21 - m12]`` itself, at its length, in
-        the circle panel (a layout with ``"vector": True`` sizes the panel for it).
+        the circle panel (a layout with ``vector=True`` sizes the panel for it).
     step : float, optional
         The step (degrees) of the slider that turns theta: the slider value nearest a
         zero gets that zero's verdict (:func:`polar2d.knob.knob_verdict`).
@@ -135,8 +166,9 @@ class KnobScene(SceneModel):
     ----------
     scene : Scene
     frame : polar2d.scene.model.Frame
-        What the picture shows now: its :class:`KnobState`, its :class:`KnobNumbers`
-        (each also an attribute of the scene: ``M``, ``theta``, ``theta_star`` ...).
+        What the picture shows now: its :class:`KnobState` (``frame.state``: ``M``,
+        ``theta`` ...) and its :class:`KnobNumbers` (``frame.numbers``: ``theta_star``,
+        ``residual``, ``verdict`` ...).
     M, theta, theta_star, residual, degenerate, verdict
     v : ndarray
         The knob vector ``[m11 + m22, m21 - m12]``; ``v_norm`` its length and ``u``
@@ -150,30 +182,40 @@ class KnobScene(SceneModel):
         axes are always M's own units, so a drag of a column tip means what it shows.
     """
 
-    def __init__(self, M, theta, style, layout=KNOB_LAYOUT, show_answer=True, shape=None,
-                 scene=None, step=None, show_curve=True, show_vector=False):  # fmt: skip
+    layout: KnobLayout
+
+    def __init__(
+        self,
+        M: npt.ArrayLike,
+        theta: float,
+        style: Style,
+        layout: KnobLayout = KNOB_LAYOUT,
+        show_answer: bool = True,
+        shape: ShapeLike | None = None,
+        scene: Scene | None = None,
+        step: float | None = None,
+        show_curve: bool = True,
+        show_vector: bool = False,
+    ) -> None:
         self._start(style, layout, shape, scene)
         self.step = step  # the theta slider's step (degrees): the verdict follows it
-        self.p_shape = self._add(
-            "knob_shape",
-            Panel(layout["shape"], title=layout.get("title_shape", "F under M and under R(θ)")),
-        )
-        self.p_res = self.p_circ = None
-        if "residual" in layout:
+        self.p_shape = self._add("knob_shape", Panel(layout.shape, title=layout.title_shape))
+        self.p_res: Panel | None = None
+        self.p_circ: Panel | None = None
+        if layout.residual is not None:
             self.p_res = self._add(
                 "knob_residual",
                 Panel(
-                    layout["residual"],
+                    layout.residual,
                     xlim=(-198, 198),
-                    title=layout.get("title_residual", "residual r(θ) = (RᵀM)₁₂ − (RᵀM)₂₁"),
+                    title=layout.title_residual,
                     xticks=(-180, -90, 0, 90, 180),
                     tick_format="{:g}°",
                     zero_line=True,
                 ),
             )
-        if "circle" in layout:
-            title = layout.get("title_circle", "direction of\n(m11+m22, m21−m12)")
-            self.p_circ = self._add("knob_circle", Panel(layout["circle"], title=title))
+        if layout.circle is not None:
+            self.p_circ = self._add("knob_circle", Panel(layout.circle, title=layout.title_circle))
             self.p_circ.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
         st = style
         legend(
@@ -189,7 +231,9 @@ class KnobScene(SceneModel):
         self.commit(self.derive(self._checked(first)))
 
     # -- state
-    def update(self, M=None, theta=None, **flags):
+    def update(
+        self, M: npt.ArrayLike | None = None, theta: float | None = None, **flags: bool | None
+    ) -> Self:
         """Move to a new ``M``, ``theta`` (radians) or flags (``show_answer``,
         ``show_curve``, ``show_vector``); None keeps it.
 
@@ -198,14 +242,15 @@ class KnobScene(SceneModel):
         """
         return super().update(M=M, theta=theta, **flags)
 
-    def _next(self, old, changes):
+    def _next(self, old: KnobState | None, changes: dict[str, Any]) -> KnobState:
+        assert old is not None  # the first state is made in __init__
         changes = changed_fields(old, changes, "flag")
         if "M" in changes:
             changes["M"] = finite_2x2(changes["M"])
         return self._checked(replace(old, **changes))
 
     @staticmethod
-    def _checked(state):
+    def _checked(state: KnobState) -> KnobState:
         """``state`` with its matrix frozen and its theta and flags as float and bools."""
         return replace(
             state,
@@ -216,16 +261,16 @@ class KnobScene(SceneModel):
             show_vector=bool(state.show_vector),
         )
 
-    def set_matrix(self, M):
+    def set_matrix(self, M: npt.ArrayLike) -> Self:
         return self.update(M=M)
 
-    def set_theta(self, theta):
+    def set_theta(self, theta: float) -> Self:
         return self.update(theta=theta)
 
-    def set_show_answer(self, on=True):
+    def set_show_answer(self, on: bool = True) -> Self:
         return self.update(show_answer=on)
 
-    def _numbers(self, s, old=None):
+    def _numbers(self, s: KnobState, old: Frame | None = None) -> KnobNumbers:
         """The numbers the picture and the readouts show, for ``s.M`` at ``s.theta``."""
         M, theta = s.M, s.theta
         verdict = knob_verdict(M, theta, step=self.step)
@@ -248,10 +293,17 @@ class KnobScene(SceneModel):
             ref_scale=ref_scale,
             want_half=nice_limit(max(size, ref_scale * ref)),
             want_top=nice_limit(v_norm, step=0.5, minimum=0.5),
-            want_circ=nice_limit(v_norm, minimum=1.35) if self.layout.get("vector") else 1.35,
+            want_circ=nice_limit(v_norm, minimum=1.35) if self.layout.vector else 1.35,
         )
 
-    def _fit_axes(self, s, n, fit, P, hold):
+    def _fit_axes(
+        self,
+        s: KnobState,
+        n: KnobNumbers,
+        fit: KnobFit | None,
+        P: dict[str, Panel],
+        hold: bool,
+    ) -> KnobFit:
         half, top, circ = (None, None, None) if fit is None else (fit.half, fit.top, fit.circ)
         if n.want_half != half and not (hold and half):
             half = n.want_half
@@ -270,7 +322,7 @@ class KnobScene(SceneModel):
         return KnobFit(half, top, circ)
 
     # -- items
-    def _build_live(self, s, n, fit, P):
+    def _build_live(self, s: KnobState, n: KnobNumbers, fit: KnobFit, P: dict[str, Panel]) -> None:
         st, M = self.style, s.M
         lw = st.lw
         a = P["knob_shape"]
@@ -284,17 +336,17 @@ class KnobScene(SceneModel):
             a.live.append(Arrow((0, 0), tip, ROLE["M"], 0.7 * lw, head=5 * lw))
             a.live.append(Dots([tip], "white", 1.1 * st.dot, edge=ROLE["M"], lw=0.5 * lw))
             a.live.append(
-                Text(*tip, name, ROLE["M"], st.label, ha=ha, va="bottom", offset=(dx, 8))
+                Text(tip[0], tip[1], name, ROLE["M"], st.label, ha=ha, va="bottom", offset=(dx, 8))
             )
         r, c = P.get("knob_residual"), P.get("knob_circle")
         if r is not None:
             self._residual_items(r, s, n)
-        if "readout" in self.layout:
-            self._readout_items(r or c or a, s, n)
+        if self.layout.readout is not None:
+            self._readout_items(r or c or a, self.layout.readout, s, n)
         if c is not None:
             self._circle_items(c, s, n)
 
-    def _residual_items(self, r, s, n):
+    def _residual_items(self, r: Panel, s: KnobState, n: KnobNumbers) -> None:
         st, M = self.style, s.M
         lw = st.lw
         deg = wrap_degrees(np.degrees(s.theta))
@@ -315,7 +367,7 @@ class KnobScene(SceneModel):
             )
             # theta*'s label above the axis, the other zero's below, each beside the
             # current-theta line rather than across it
-            taken = []
+            taken: list[tuple[float, float]] = []
             for x, label, va, dy in ((star, f"θ* = {star:.1f}°", "bottom", 16),
                                      (other, "θ*±180°", "top", -16)):  # fmt: skip
                 ha, dx = label_side(r, x, label, st.label, avoid=deg, lw=0.6 * lw, taken=taken)
@@ -344,12 +396,14 @@ class KnobScene(SceneModel):
                 )
             )
 
-    def _readout_items(self, host, s, n):
-        """θ, r(θ) and the verdict, from the picture pixel ``layout["readout"]``."""
+    def _readout_items(
+        self, host: Panel, at: tuple[float, float], s: KnobState, n: KnobNumbers
+    ) -> None:
+        """θ, r(θ) and the verdict, from the picture pixel ``at`` (the layout's readout)."""
         st = self.style
         deg = wrap_degrees(np.degrees(s.theta))
         text, color = verdict_text(n)
-        x0, y0 = self.layout["readout"]
+        x0, y0 = at
         rows = [(f"θ = {deg:.1f}°", "black"), (f"r(θ) = {fmt(n.residual, 3)}", "black")]
         rows += [(line, color) for line in text.split("\n")]
         for k, (line, col) in enumerate(rows):
@@ -358,7 +412,7 @@ class KnobScene(SceneModel):
                 Text(fx, fy, line, col, st.readout, va="top", frame=True, bold=k >= 2)
             )
 
-    def _circle_items(self, c, s, n):
+    def _circle_items(self, c: Panel, s: KnobState, n: KnobNumbers) -> None:
         st = self.style
         lw = st.lw
         show = s.show_answer and not n.degenerate
@@ -367,8 +421,9 @@ class KnobScene(SceneModel):
             if n.v_norm > 0:
                 c.live.append(Arrow((0, 0), n.v, ROLE["M"], 0.8 * lw, head=5 * lw))
                 c.live.append(
-                    Text(*n.v, "v", ROLE["M"], st.title, bold=True, va="bottom", offset=(10, 8))
-                )
+                    Text(n.v[0], n.v[1], "v", ROLE["M"], st.title, bold=True, va="bottom",
+                         offset=(10, 8))
+                )  # fmt: skip
             else:
                 c.live.append(Dots([[0.0, 0.0]], ROLE["bad"], 1.2 * st.dot))
                 c.live.append(
@@ -379,9 +434,11 @@ class KnobScene(SceneModel):
             # they point the same way (after Snap; always in the jump explorer) both show
             u = np.array([np.cos(n.theta_star), np.sin(n.theta_star)])
             c.live.append(Arrow((0, 0), u, ROLE["star"], 1.8 * lw, head=6 * lw))
+            at = 0.55 * u + 0.4 * np.array([-u[1], u[0]])
             c.live.append(
                 Text(
-                    *(0.55 * u + 0.4 * np.array([-u[1], u[0]])),
+                    at[0],
+                    at[1],
                     "θ*",
                     ROLE["star"],
                     st.title,
@@ -391,23 +448,25 @@ class KnobScene(SceneModel):
             )
         v = np.array([np.cos(s.theta), np.sin(s.theta)])
         c.live.append(Arrow((0, 0), THETA_ARROW * v, ROLE["rot"], lw, head=5 * lw))
-        c.live.append(Text(*(1.2 * v), "θ", ROLE["rot"], st.title, ha="center", bold=True))
+        c.live.append(
+            Text(1.2 * v[0], 1.2 * v[1], "θ", ROLE["rot"], st.title, ha="center", bold=True)
+        )
 
     @property
-    def verdict_text(self):
+    def verdict_text(self) -> tuple[str, str]:
         """``(text, colour)`` of the verdict, as the picture and the readout say it."""
         return verdict_text(self.frame.numbers)
 
     # -- handles
-    def handle_at(self, px, py, radius=40.0):
+    def handle_at(self, px: float, py: float, radius: float = 40.0) -> int | None:
         """The column (0 or 1) whose arrow tip is within ``radius`` pixels, or None."""
-        tips = self.p_shape.to_pixels(self.M.T)
+        tips = self.p_shape.to_pixels(self.frame.state.M.T)
         d = np.hypot(tips[:, 0] - px, tips[:, 1] - py)
         j = int(np.argmin(d))
         return j if d[j] <= radius else None
 
 
-def verdict_text(n):
+def verdict_text(n: KnobNumbers) -> tuple[str, str]:
     """``(text, colour)`` of the verdict of :class:`KnobNumbers` ``n``."""
     return VERDICTS[n.verdict + ("~" if n.to_step else "")]
 

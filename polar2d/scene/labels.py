@@ -6,9 +6,14 @@ mark (:func:`label_side`) is placed where that estimate keeps it clear of a line
 the other labels and of the panel's edges.
 """
 
-import numpy as np
+from __future__ import annotations
 
-from .core import Text
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from .core import Panel, Text
 
 __all__ = [
     "CHAR_WIDTH",
@@ -23,7 +28,16 @@ __all__ = [
 CHAR_WIDTH = 0.56
 
 
-def legend_row(panel, entries, size, y=-0.10, x=0.0, gap=0.06, after=(), right=None):
+def legend_row(
+    panel: Panel,
+    entries: Iterable[tuple[str, str]],
+    size: float,
+    y: float = -0.10,
+    x: float = 0.0,
+    gap: float = 0.06,
+    after: Iterable[str] = (),
+    right: float | None = None,
+) -> list[Text]:
     """The texts of a legend below ``panel``: ``entries`` is ``[(text, colour), ...]``.
 
     Each entry starts with a coloured mark, so colour and words say the same thing.
@@ -44,14 +58,23 @@ def legend_row(panel, entries, size, y=-0.10, x=0.0, gap=0.06, after=(), right=N
     return items
 
 
-def legend(panel, entries, size, y=-0.10, x=0.0, gap=0.06):
+def legend(
+    panel: Panel,
+    entries: Iterable[tuple[str, str]],
+    size: float,
+    y: float = -0.10,
+    x: float = 0.0,
+    gap: float = 0.06,
+) -> list[Text]:
     """Static legend texts below a panel (:func:`legend_row`, added to ``panel.static``)."""
     items = legend_row(panel, entries, size, y=y, x=x, gap=gap)
     panel.static.extend(items)
     return items
 
 
-def label_extent(panel, x, text, size, ha, dx):
+def label_extent(
+    panel: Panel, x: float, text: str, size: float, ha: str, dx: float
+) -> tuple[float, float]:
     """The pixel x extent of a label placed by :func:`label_side` (an estimate:
     :data:`CHAR_WIDTH` of the size per character, as the legends measure text)."""
     px = float(panel.to_pixels([x, 0.0])[0]) + dx
@@ -61,7 +84,16 @@ def label_extent(panel, x, text, size, ha, dx):
     ]
 
 
-def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0, taken=()):
+def label_side(
+    panel: Panel,
+    x: float,
+    text: str,
+    size: float,
+    avoid: float,
+    lw: float = 0.0,
+    gap: float = 12.0,
+    taken: Sequence[tuple[float, float]] = (),
+) -> tuple[str, float]:
     """``(ha, dx)`` for a label over data x ``x`` of ``panel`` that keeps clear of the
     vertical line at data x ``avoid`` (the current theta), of the pixel extents
     ``taken`` by other labels, and inside the panel.
@@ -95,7 +127,7 @@ def label_side(panel, x, text, size, avoid, lw=0.0, gap=12.0, taken=()):
     return ha, float(dx)
 
 
-def column_label_sides(tips_px, near=90.0):
+def column_label_sides(tips_px: npt.ArrayLike, near: float = 90.0) -> list[tuple[str, float]]:
     """``[(ha, dx), ...]``: where the labels of two column arrows go, given their tips in
     picture pixels. Beside each tip on the right; when the tips are within ``near``
     pixels of each other, the label of the tip further left goes on its left side.

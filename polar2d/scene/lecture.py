@@ -6,38 +6,46 @@ the unit vector, and the matrices ``R(theta)^T M`` and ``S`` as numbers. The sli
 painted at this fixed size and scaled by the browser to fill the window.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy.typing as npt
 
 from ..style import ROLE, SLIDE
 from .common import matrix_text
 from .core import Panel, PanelView, Scene, Text
-from .interp import InterpScene
-from .knob import KnobScene
+from .interp import InterpFit, InterpLayout, InterpNumbers, InterpScene, InterpState
+from .knob import KnobFit, KnobLayout, KnobNumbers, KnobScene, KnobState
 from .model import Frame, Model
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
 
 __all__ = ["LectureScene", "LectureFrame", "SLIDE_SIZE"]
 
 SLIDE_SIZE = (2560, 1120)
 
-_INTERP = {
-    "size": SLIDE_SIZE,
-    "title_lerp": "naive lerp",
-    "lerp": (120, 60, 420, 420),
-    "title_polar": "polar interpolation",
-    "polar": (680, 60, 420, 420),
-    "det": (1250, 60, 560, 260),
-    "stretch": (1290, 410, 170, 170),
-    "readout": (1900, 70),
-}
-_KNOB = {
-    "title_shape": "F under M and R(θ)",
-    "shape": (120, 620, 400, 400),
-    "title_residual": "residual r(θ)",
-    "residual": (680, 620, 780, 380),
-    "circle": (1590, 650, 270, 270),
-    "readout": (1960, 575),
-    "size": SLIDE_SIZE,
-}
+_INTERP = InterpLayout(
+    size=SLIDE_SIZE,
+    title_lerp="naive lerp",
+    lerp=(120, 60, 420, 420),
+    title_polar="polar interpolation",
+    polar=(680, 60, 420, 420),
+    det=(1250, 60, 560, 260),
+    stretch=(1290, 410, 170, 170),
+    readout=(1900, 70),
+)
+_KNOB = KnobLayout(
+    size=SLIDE_SIZE,
+    title_shape="F under M and R(θ)",
+    shape=(120, 620, 400, 400),
+    title_residual="residual r(θ)",
+    residual=(680, 620, 780, 380),
+    circle=(1590, 650, 270, 270),
+    readout=(1960, 575),
+)
 _MATRICES = (1960, 790, 580, 320)
 
 
@@ -45,12 +53,12 @@ _MATRICES = (1960, 790, 580, 320)
 class LectureFrame:
     """The slide at one moment: both halves' frames and the matrices' panel."""
 
-    interp: Frame
-    knob: Frame
+    interp: Frame[InterpState, InterpNumbers, InterpFit]
+    knob: Frame[KnobState, KnobNumbers, KnobFit]
     matrices: PanelView
 
 
-class LectureScene(Model):
+class LectureScene(Model[LectureFrame]):
     """Both scenes on one slide; ``interp`` and ``knob`` are their models.
 
     ``step`` is the theta slider's step in degrees: the knob's verdict follows it.
@@ -58,7 +66,17 @@ class LectureScene(Model):
     (:meth:`prepare`, then :meth:`commit`): if either half fails, neither changes.
     """
 
-    def __init__(self, M0, M1, t=0.0, theta=0.0, show_answer=True, step=0.1):
+    scene: Scene
+
+    def __init__(
+        self,
+        M0: npt.ArrayLike,
+        M1: npt.ArrayLike,
+        t: float = 0.0,
+        theta: float = 0.0,
+        show_answer: bool = True,
+        step: float = 0.1,
+    ) -> None:
         self.scene = Scene(*SLIDE_SIZE, SLIDE)
         self.interp = InterpScene(M0, M1, t, SLIDE, layout=_INTERP, scene=self.scene)
         self.knob = KnobScene(
@@ -76,11 +94,11 @@ class LectureScene(Model):
         )
 
     @property
-    def frame(self):
+    def frame(self) -> LectureFrame:
         """What the slide shows now, as a :class:`LectureFrame`."""
         return LectureFrame(self.interp.frame, self.knob.frame, self._mats)
 
-    def state(self):
+    def state(self) -> dict[str, Any]:
         """What the slide shows: a dict that :meth:`update` takes back."""
         i, k = self.interp.state(), self.knob.state()
         return {
@@ -91,28 +109,38 @@ class LectureScene(Model):
             "show_answer": k["show_answer"],
         }
 
-    def prepare(self, base=None, M0=None, M1=None, t=None, theta=None, show_answer=None):
+    def prepare(
+        self,
+        base: LectureFrame | None = None,
+        M0: npt.ArrayLike | None = None,
+        M1: npt.ArrayLike | None = None,
+        t: float | None = None,
+        theta: float | None = None,
+        show_answer: bool | None = None,
+    ) -> LectureFrame:
         """The slide's next frame, computed without changing anything (from ``base``
         instead of the frame shown, when it is given)."""
-        interp = self.interp.prepare(base and base.interp, t=t, M0=M0, M1=M1)
-        knob = self.knob.prepare(base and base.knob, M=M1, theta=theta, show_answer=show_answer)
+        interp = self.interp.prepare(None if base is None else base.interp, t=t, M0=M0, M1=M1)
+        knob = self.knob.prepare(
+            None if base is None else base.knob, M=M1, theta=theta, show_answer=show_answer
+        )
         return LectureFrame(interp, knob, self._matrices(knob))
 
-    def commit(self, frame):
+    def commit(self, frame: LectureFrame) -> None:
         """Show ``frame`` (from :meth:`prepare`, or one shown before): assignments only."""
         self.interp.commit(frame.interp)
         self.knob.commit(frame.knob)
         self.p_mats.show(frame.matrices)
         self._mats = frame.matrices
 
-    def update(self, **changes):
+    def update(self, **changes: Any) -> Self:
         """Both halves move together: if either fails, neither keeps the change."""
         return super().update(**changes)
 
-    def set_show_answer(self, on):
+    def set_show_answer(self, on: bool) -> Self:
         return self.update(show_answer=on)
 
-    def _matrices(self, knob):
+    def _matrices(self, knob: Frame[KnobState, KnobNumbers, KnobFit]) -> PanelView:
         """``R(theta)^T M`` and S as numbers, for the knob's frame ``knob``."""
         st, n = SLIDE, knob.numbers
         p = self.p_mats.draft()

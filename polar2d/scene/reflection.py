@@ -13,14 +13,19 @@ symmetric factor as an ellipse with its axes, and the determinant and
 eigenvalues read out. For det M > 0 the two forms agree, and the scene says so.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..polar import polar
 from ..rotation import angle
 from ..style import ROLE
 from .common import (
+    ShapeLike,
     circle_reference,
     det2,
     factor_items,
@@ -32,23 +37,45 @@ from .common import (
     shape_reference,
     tick_step,
 )
-from .core import Panel, Path, Text
+from .core import Layout, Panel, Path, Rect, Scene, Text
 from .interp import ellipse_items
 from .labels import legend
-from .model import SceneModel, changed_fields, frozen_array
+from .model import Frame, SceneModel, changed_fields, frozen_array
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
+
+    from ..style import Style
 
 __all__ = ["ReflectionScene", "ReflectionState", "ReflectionNumbers", "REFLECTION_LAYOUT"]
+__all__ += ["ReflectionLayout"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class ReflectionLayout(Layout):
+    """Where the mirror picture's panels sit (pixels): each form's F panel and (None:
+    left out) its symmetric factor's ellipse, and the picture pixels where each form's
+    readout lines start. ``short`` writes two short lines per form instead of five."""
+
+    rot: Rect
+    refl: Rect
+    rot_text: tuple[float, float]
+    refl_text: tuple[float, float]
+    S: Rect | None = None
+    P: Rect | None = None
+    short: bool = False
+
 
 #: panel rectangles (pixels) of the explorer, 1800 x 720; ``*_text`` are text anchors
-REFLECTION_LAYOUT = {
-    "size": (1800, 720),
-    "rot": (75, 60, 480, 480),
-    "S": (615, 60, 260, 260),
-    "rot_text": (605, 365),
-    "refl": (975, 60, 480, 480),
-    "P": (1515, 60, 260, 260),
-    "refl_text": (1505, 365),
-}
+REFLECTION_LAYOUT = ReflectionLayout(
+    size=(1800, 720),
+    rot=(75, 60, 480, 480),
+    S=(615, 60, 260, 260),
+    rot_text=(605, 365),
+    refl=(975, 60, 480, 480),
+    P=(1515, 60, 260, 260),
+    refl_text=(1505, 365),
+)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -90,15 +117,15 @@ class ReflectionFit:
     circle: float | None = None
 
 
-class ReflectionScene(SceneModel):
+class ReflectionScene(SceneModel[ReflectionState, ReflectionNumbers, ReflectionFit]):
     """Both factorisations of a 2x2 ``M``, side by side.
 
     Attributes
     ----------
     scene : Scene
     frame : polar2d.scene.model.Frame
-        What the picture shows now: a :class:`ReflectionState` and
-        :class:`ReflectionNumbers`, each field also an attribute of the scene.
+        What the picture shows now: a :class:`ReflectionState` (``frame.state``) and
+        :class:`ReflectionNumbers` (``frame.numbers``).
     M : ndarray
     R, S : ndarray
         The rotation form ``M = R S`` (det R = +1; S has a negative eigenvalue when
@@ -118,23 +145,31 @@ class ReflectionScene(SceneModel):
         Show the eigenvalues of S and P and what Q is (False: "?", no mirror line, no
         Q F, a title that does not say "reflection": until the hall has answered).
 
-    A layout without ``S`` or ``P`` leaves that panel out; ``short=True`` in it writes
+    A layout without an ``S`` or a ``P`` leaves that panel out; ``short=True`` in it writes
     two short lines per form instead of five (the deck). ``scene`` adds the panels to
     a scene of the caller's.
     """
 
-    def __init__(self, M, style, layout=REFLECTION_LAYOUT, shape=None, scene=None):
+    layout: ReflectionLayout
+
+    def __init__(
+        self,
+        M: npt.ArrayLike,
+        style: Style,
+        layout: ReflectionLayout = REFLECTION_LAYOUT,
+        shape: ShapeLike | None = None,
+        scene: Scene | None = None,
+    ) -> None:
         self._start(style, layout, shape, scene)
         st = style
-        self.p_rot = self._add("refl_rot", Panel(layout["rot"], title="M = R S, R a rotation"))
-        self.p_S = self.p_P = None
-        if "S" in layout:
-            self.p_S = self._add("refl_S", Panel(layout["S"], title="S (symmetric)"))
-        self.p_refl = self._add(
-            "refl_refl", Panel(layout["refl"], title="M = Q P, Q a reflection")
-        )
-        if "P" in layout:
-            self.p_P = self._add("refl_P", Panel(layout["P"], title="P (symmetric, ≥ 0)"))
+        self.p_rot = self._add("refl_rot", Panel(layout.rot, title="M = R S, R a rotation"))
+        self.p_S: Panel | None = None
+        self.p_P: Panel | None = None
+        if layout.S is not None:
+            self.p_S = self._add("refl_S", Panel(layout.S, title="S (symmetric)"))
+        self.p_refl = self._add("refl_refl", Panel(layout.refl, title="M = Q P, Q a reflection"))
+        if layout.P is not None:
+            self.p_P = self._add("refl_P", Panel(layout.P, title="P (symmetric, ≥ 0)"))
         for p, name in ((self.p_rot, "R F"), (self.p_refl, "Q F")):
             legend(
                 p,
@@ -144,11 +179,12 @@ class ReflectionScene(SceneModel):
             )
         self.commit(self.derive(ReflectionState(frozen_array(finite_2x2(M)))))
 
-    def update(self, M=None, show_factors=None):
+    def update(self, M: npt.ArrayLike | None = None, show_factors: bool | None = None) -> Self:
         """Move to a new ``M`` or ``show_factors`` (None keeps it): computed first, kept last."""
         return super().update(M=M, show_factors=show_factors)
 
-    def _next(self, old, changes):
+    def _next(self, old: ReflectionState | None, changes: dict[str, Any]) -> ReflectionState:
+        assert old is not None  # the first state is made in __init__
         changes = changed_fields(old, changes, "change")
         if "M" in changes:
             changes["M"] = frozen_array(finite_2x2(changes["M"]))
@@ -156,10 +192,10 @@ class ReflectionScene(SceneModel):
             changes["show_factors"] = bool(changes["show_factors"])
         return replace(old, **changes)
 
-    def set_matrix(self, M):
+    def set_matrix(self, M: npt.ArrayLike) -> Self:
         return self.update(M=M)
 
-    def _numbers(self, s, old=None):
+    def _numbers(self, s: ReflectionState, old: Frame | None = None) -> ReflectionNumbers:
         if old is not None and old.state.M is s.M:  # only a flag changed
             return old.numbers
         M = s.M
@@ -195,7 +231,14 @@ class ReflectionScene(SceneModel):
             want_circle=ev,
         )
 
-    def _fit_axes(self, s, n, fit, P, hold):
+    def _fit_axes(
+        self,
+        s: ReflectionState,
+        n: ReflectionNumbers,
+        fit: ReflectionFit | None,
+        P: dict[str, Panel],
+        hold: bool,
+    ) -> ReflectionFit:
         fit = fit or ReflectionFit()
         half, shalf, circle = fit.half, fit.shalf, fit.circle
         if n.want_half != half:
@@ -215,13 +258,15 @@ class ReflectionScene(SceneModel):
         return ReflectionFit(half, shalf, circle)
 
     # -- items
-    def _build_live(self, s, n, fit, P):
+    def _build_live(
+        self, s: ReflectionState, n: ReflectionNumbers, fit: ReflectionFit, P: dict[str, Panel]
+    ) -> None:
         st, k = self.style, n.ref_scale
         rot, refl = P["refl_rot"], P["refl_refl"]
         rot.live[:] = factor_items(self.shape, s.M, n.R, k, "R F", st)
         show = s.show_factors  # what Q is, is an answer: hidden, the F and M F only
         refl.live[:] = factor_items(self.shape, s.M, n.Q if show else None, k, "Q F", st)
-        if n.mirror_deg is not None and show:
+        if n.mirror_deg is not None and show and fit.half is not None:
             a = np.radians(n.mirror_deg)
             u = 2 * fit.half * np.array([np.cos(a), np.sin(a)])
             refl.live.insert(0, Path(np.array([-u, u]), ROLE["rot"], 0.5 * st.lw, dash=(10, 8)))
@@ -229,17 +274,21 @@ class ReflectionScene(SceneModel):
             if name not in P:
                 continue
             # the F under the stretch, faint: a flip in S shows as a mirrored F
-            items = shape_items(self.shape, X, ROLE["stretch"], 0.4 * st.lw, fill_alpha=0.12)
-            P[name].live[:] = items + ellipse_items(X, ROLE["stretch"], 0.7 * st.lw)[0]
+            P[name].live[:] = [
+                *shape_items(self.shape, X, ROLE["stretch"], 0.4 * st.lw, fill_alpha=0.12),
+                *ellipse_items(X, ROLE["stretch"], 0.7 * st.lw)[0],
+            ]
         flip = n.det_M < 0
         rot_host, refl_host = P.get("refl_S", rot), P.get("refl_P", refl)
-        if self.layout.get("short"):
+        if self.layout.short:
             self._short_rows(rot_host, refl_host, s, n)
         else:
             self._long_rows(rot_host, refl_host, rot, refl, n, flip)
         refl.title = "M = Q P, Q a reflection" if flip and show else "M = Q P, Q orthogonal"
 
-    def _short_rows(self, rot_host, refl_host, s, n):
+    def _short_rows(
+        self, rot_host: Panel, refl_host: Panel, s: ReflectionState, n: ReflectionNumbers
+    ) -> None:
         """Two lines per form: the orthogonal factor's det, the symmetric one's eigenvalues."""
         show = s.show_factors
         rot_rows = [
@@ -251,10 +300,18 @@ class ReflectionScene(SceneModel):
             (f"det Q = {fmt(n.det_Q, 0) if show else '?'}, {what}", ROLE["rot"], True),
             (f"P: λ = {_pair(n.eig_P, 2) if show else '?, ?'}", ROLE["stretch"], True),
         ]
-        self._rows(rot_host, self.layout["rot_text"], rot_rows)
-        self._rows(refl_host, self.layout["refl_text"], refl_rows)
+        self._rows(rot_host, self.layout.rot_text, rot_rows)
+        self._rows(refl_host, self.layout.refl_text, refl_rows)
 
-    def _long_rows(self, rot_host, refl_host, rot, refl, n, flip):
+    def _long_rows(
+        self,
+        rot_host: Panel,
+        refl_host: Panel,
+        rot: Panel,
+        refl: Panel,
+        n: ReflectionNumbers,
+        flip: bool,
+    ) -> None:
         st = self.style
         rot_rows = [
             (f"det R = {fmt(n.det_R, 3)}", ROLE["rot"], True),
@@ -274,8 +331,8 @@ class ReflectionScene(SceneModel):
             (_pair(n.eig_P), ROLE["stretch"], False),
             ("both ≥ 0: no flip", ROLE["stretch"], False),
         ]
-        self._rows(rot_host, self.layout["rot_text"], rot_rows)
-        self._rows(refl_host, self.layout["refl_text"], refl_rows)
+        self._rows(rot_host, self.layout.rot_text, rot_rows)
+        self._rows(refl_host, self.layout.refl_text, refl_rows)
         if flip:
             left = "M F = R (S F): S stretches and flips, R turns"
             right = "M F = Q (P F): P stretches, Q mirrors"
@@ -285,7 +342,9 @@ class ReflectionScene(SceneModel):
         for p, text in ((rot, left), (refl, right)):
             p.live.append(Text(0.0, -0.2, text, ROLE["text"], st.label, va="top", frame=True))
 
-    def _rows(self, panel, anchor, rows):
+    def _rows(
+        self, panel: Panel, anchor: tuple[float, float], rows: list[tuple[str, str, bool]]
+    ) -> None:
         """Readout lines placed at picture pixel ``anchor``, as text of ``panel``."""
         size = self.style.readout
         x, y, w, h = panel.rect
@@ -305,5 +364,5 @@ class ReflectionScene(SceneModel):
             )
 
 
-def _pair(ev, digits=3):
+def _pair(ev: np.ndarray, digits: int = 3) -> str:
     return f"{fmt(ev[0], digits)}, {fmt(ev[1], digits)}"

@@ -13,9 +13,14 @@ The scene is a :class:`~polar2d.scene.model.SceneModel`: its state is a frozen
 before it shows any of it: a failure leaves the scene as it was.
 """
 
+from __future__ import annotations
+
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..arm import arm_strip, elbow_bones, falloff_weights, polyline_length, strip_area
 from ..linalg2 import det2, singular_kind
@@ -23,11 +28,17 @@ from ..rigid import centre_of_rotation
 from ..skinning import blend_dual, blend_linear, blend_polar
 from ..style import ROLE
 from .common import fmt, frame_of
-from .core import Dots, Panel, Path, Poly, Text
+from .core import Dots, Item, Layout, Panel, Path, Poly, Rect, Scene, Text
 from .labels import legend, legend_row
-from .model import SceneModel, changed_fields
+from .model import Frame, SceneModel, changed_fields
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
+
+    from ..style import Style
 
 __all__ = ["SKIN_LAYOUT", "BLENDS", "SkinNumbers", "SkinScene", "SkinState", "ORIGINS"]
+__all__ += ["SkinLayout"]
 
 #: the blends, their colours and their panels' titles, in the order they are drawn
 BLENDS = {
@@ -44,18 +55,38 @@ WIDTH_RANGE = (0.0, 2.0)
 #: the bends the curves are drawn at (degrees)
 CURVE_DEG = np.arange(0.0, 181.0, 2.0)
 
-#: panel rectangles (pixels) of the explorer, 1800 x 640; ``text`` is the first line
-#: of the numbers under each arm (pixels below the panels' top)
-SKIN_LAYOUT = {
-    "size": (1800, 660),
-    "linear": (60, 60, 360, 330),
-    "polar": (480, 60, 360, 330),
-    "dual": (900, 60, 360, 330),
-    "area": (1370, 60, 390, 170),
-    "length": (1370, 330, 390, 170),
-    "text": 445,
-    "legend": 622,
-}
+
+@dataclass(frozen=True, kw_only=True)
+class SkinLayout(Layout):
+    """Where the skinning picture's panels sit (pixels): an arm panel for each blend
+    and the two curves' panels (None: left out); ``text`` is the picture's y of the
+    first line of the numbers under each arm, ``legend`` that of the marks' legend
+    (None: no legend)."""
+
+    linear: Rect | None = None
+    polar: Rect | None = None
+    dual: Rect | None = None
+    area: Rect | None = None
+    length: Rect | None = None
+    text: float = 445
+    legend: float | None = None
+
+    def arm(self, name: str) -> Rect | None:
+        """The rectangle of the arm panel of blend ``name`` ("linear", "polar", "dual")."""
+        return {"linear": self.linear, "polar": self.polar, "dual": self.dual}[name]
+
+
+#: panel rectangles (pixels) of the explorer, 1800 x 660
+SKIN_LAYOUT = SkinLayout(
+    size=(1800, 660),
+    linear=(60, 60, 360, 330),
+    polar=(480, 60, 360, 330),
+    dual=(900, 60, 360, 330),
+    area=(1370, 60, 390, 170),
+    length=(1370, 330, 390, 170),
+    text=445,
+    legend=622,
+)
 
 _STRIP = arm_strip(LENGTH, THICKNESS, columns=81, rows=5)
 _ROWS, _COLS = _STRIP.shape[:2]
@@ -92,7 +123,7 @@ class SkinState:
     curves: bool = True
     numbers: bool = True
 
-    def checked(self):
+    def checked(self) -> SkinState:
         """This state with its numbers as floats in range, or a ValueError that says why."""
         phi, width = float(self.phi), float(self.width)
         if not (np.isfinite(phi) and np.isfinite(width)):
@@ -142,18 +173,18 @@ class SkinNumbers:
 
     weights: np.ndarray
     hand: np.ndarray
-    skin: dict
-    det_elbow: dict
-    area: dict
-    length: dict
-    moved: dict
-    centre: dict
+    skin: dict[str, np.ndarray]
+    det_elbow: dict[str, float]
+    area: dict[str, float]
+    length: dict[str, float]
+    moved: dict[str, float]
+    centre: dict[str, np.ndarray | None]
     collapsed: bool
-    curve_area: dict
-    curve_length: dict
+    curve_area: Mapping[str, np.ndarray]
+    curve_length: Mapping[str, np.ndarray]
 
 
-def blends(weights, bones, origin):
+def blends(weights: npt.ArrayLike, bones: np.ndarray, origin: str) -> dict[str, np.ndarray]:
     """``{blend: transforms (..., n, 3, 3)}`` of the three blends of ``bones``."""
     return {
         "linear": blend_linear(weights, bones),
@@ -162,20 +193,20 @@ def blends(weights, bones, origin):
     }
 
 
-def posed(M):
+def posed(M: np.ndarray) -> np.ndarray:
     """The strip moved by per-vertex transforms ``M (..., n, 3, 3)``: (..., rows, cols, 2)."""
     P = (M[..., :2, :2] @ _POINTS[..., None])[..., 0] + M[..., :2, 2]
     return P.reshape(P.shape[:-2] + (_ROWS, _COLS, 2))
 
 
-def measures(skin):
+def measures(skin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(area, length)`` of posed strips ``(..., rows, cols, 2)``, as fractions of rest."""
     area = strip_area(skin[..., _BAND, :]) / _REST_AREA
     length = polyline_length(skin[..., _MID, :, :]) / LENGTH
     return area, length
 
 
-def skin_numbers(state, before=None):
+def skin_numbers(state: SkinState, before: SkinNumbers | None = None) -> SkinNumbers:
     """The :class:`SkinNumbers` of a checked ``state`` (``before``: the numbers of a
     state with the same width and origin, whose curves are kept)."""
     weights = falloff_weights(_POINTS[:, 0], JOINT[0], state.width)
@@ -183,7 +214,12 @@ def skin_numbers(state, before=None):
     M = blends(weights, bones, state.origin)
     half = np.array([[0.5, 0.5]])
     at_elbow = blends(half, bones, state.origin)
-    skin, det_elbow, area, length, moved, centre = {}, {}, {}, {}, {}, {}
+    skin: dict[str, np.ndarray] = {}
+    det_elbow: dict[str, float] = {}
+    area: dict[str, float] = {}
+    length: dict[str, float] = {}
+    moved: dict[str, float] = {}
+    centre: dict[str, np.ndarray | None] = {}
     for name, Mi in M.items():
         skin[name] = posed(Mi)
         a, ln = measures(skin[name])
@@ -193,6 +229,8 @@ def skin_numbers(state, before=None):
         moved[name] = float(np.hypot(*(skin[name][_MID, _ELBOW] - JOINT)))
         turns = name != "linear" and state.phi > 0
         centre[name] = centre_of_rotation(E) if turns else None
+    curve_area: Mapping[str, np.ndarray]
+    curve_length: Mapping[str, np.ndarray]
     if before is None:
         many = blends(weights, elbow_bones(np.radians(CURVE_DEG), JOINT), state.origin)
         curves = {name: measures(posed(Mi)) for name, Mi in many.items()}
@@ -216,15 +254,15 @@ def skin_numbers(state, before=None):
     )
 
 
-class SkinScene(SceneModel):
+class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
     """The arm skinned three ways at the bend ``phi``, and the curves against phi.
 
     Attributes
     ----------
     scene : Scene
     frame : polar2d.scene.model.Frame
-        What the picture shows now: a :class:`SkinState` and :class:`SkinNumbers`, each
-        field also an attribute of the scene.
+        What the picture shows now: a :class:`SkinState` (``frame.state``) and
+        :class:`SkinNumbers` (``frame.numbers``).
     s : SkinState
         What is shown (``state()`` is it as a dict).
     n : SkinNumbers
@@ -233,19 +271,32 @@ class SkinScene(SceneModel):
         ``{blend: Panel}`` of the three arms; ``p_area`` and ``p_length`` the curves.
     """
 
-    def __init__(self, style, layout=SKIN_LAYOUT, scene=None, **state):
+    layout: SkinLayout
+
+    def __init__(
+        self,
+        style: Style,
+        layout: SkinLayout = SKIN_LAYOUT,
+        scene: Scene | None = None,
+        **state: Any,
+    ) -> None:
         self._start(style, layout, None, scene)
-        self.panels = {}
+        self.panels: dict[str, Panel] = {}
         for name, (_, title) in BLENDS.items():
-            if name in layout:
-                self.panels[name] = self._arm_panel(name, title)
-        self.p_area = self._curve_panel("area", "area of the elbow ÷ rest", (-0.05, 1.12))
-        self.p_length = self._curve_panel("length", "centreline length ÷ rest", (0.9, 2.1))
+            rect = layout.arm(name)
+            if rect is not None:
+                self.panels[name] = self._arm_panel(name, rect, title)
+        self.p_area = self._curve_panel(
+            "area", layout.area, "area of the elbow ÷ rest", (-0.05, 1.12)
+        )
+        self.p_length = self._curve_panel(
+            "length", layout.length, "centreline length ÷ rest", (0.9, 2.1)
+        )
         if self.p_length is not None:
             entries = [(f"— {name}", color) for name, (color, _) in BLENDS.items()]
             legend(self.p_length, entries, style.label, y=-0.46)
-        if "legend" in layout:
-            self._picture_legend()
+        if layout.legend is not None:
+            self._picture_legend(layout.legend)
         first = self._next(SkinState(), state)
         self.commit(self.derive(first))
 
@@ -260,8 +311,8 @@ class SkinScene(SceneModel):
         return self.frame.numbers
 
     # -- the panels
-    def _arm_panel(self, name, title):
-        p = self._add(f"skin_{name}", Panel(self.layout[name], title=title))
+    def _arm_panel(self, name: str, rect: Rect, title: str) -> Panel:
+        p = self._add(f"skin_{name}", Panel(rect, title=title))
         x, y, w, h = p.rect
         half = 0.5 * (LENGTH + 0.7) * h / w  # the arm and a margin across, equal scale
         p.square(half, center=(LENGTH / 2, 0.5), step=0.5)
@@ -269,13 +320,15 @@ class SkinScene(SceneModel):
         p.static.append(Poly(rest, edge=ROLE["ref"], lw=self.style.lw_ref, dash=(10, 8)))
         return p
 
-    def _curve_panel(self, key, title, ylim):
-        if key not in self.layout:
+    def _curve_panel(
+        self, key: str, rect: Rect | None, title: str, ylim: tuple[float, float]
+    ) -> Panel | None:
+        if rect is None:
             return None
         p = self._add(
             f"skin_{key}",
             Panel(
-                self.layout[key],
+                rect,
                 xlim=(-6.0, 186.0),
                 ylim=ylim,
                 title=title,
@@ -288,13 +341,13 @@ class SkinScene(SceneModel):
                              dash=(4, 6)))  # fmt: skip
         return p
 
-    def _picture_legend(self):
-        """One row under the arms: what the marks are."""
+    def _picture_legend(self, at: float) -> None:
+        """One row under the arms, at the picture's y ``at``: what the marks are."""
         first = next(iter(self.panels.values()), None)
         if first is None:
             return
         st = self.style
-        y = frame_of(first, first.rect[0], self.layout["legend"])[1]
+        y = frame_of(first, first.rect[0], at)[1]
         first.static += legend_row(
             first,
             [
@@ -310,27 +363,29 @@ class SkinScene(SceneModel):
         )
 
     # -- state (replace, then derive; the frame is shown by commit)
-    def update(self, **changes):
+    def update(self, **changes: Any) -> Self:
         """Move to new ``phi``, ``width``, ``origin``, ``curves`` or ``numbers``; None
         keeps a value. All or nothing."""
         return super().update(**changes)
 
-    def _next(self, old, changes):
+    def _next(self, old: SkinState | None, changes: dict[str, Any]) -> SkinState:
         old = SkinState() if old is None else old
         return replace(old, **changed_fields(old, changes, "state")).checked()
 
-    def _numbers(self, s, old=None):
+    def _numbers(self, s: SkinState, old: Frame | None = None) -> SkinNumbers:
         # the curves depend on the width and the origin alone: kept while they stay
         same = old is not None and (s.width, s.origin) == (old.state.width, old.state.origin)
-        return skin_numbers(s, before=old.numbers if same else None)
+        return skin_numbers(s, before=old.numbers if old is not None and same else None)
 
-    def _fit_axes(self, s, n, fit, P, hold):
+    def _fit_axes(
+        self, s: SkinState, n: SkinNumbers, fit: None, P: dict[str, Panel], hold: bool
+    ) -> None:
         return None  # the axes are fixed: the arm's reach, fractions of the rest pose
 
-    def _build_live(self, s, n, fit, P):
+    def _build_live(self, s: SkinState, n: SkinNumbers, fit: None, P: dict[str, Panel]) -> None:
         for name in self.panels:
-            d = P[f"skin_{name}"]
-            d.live[:] = self._arm_items(name, d, s, n)
+            arm = P[f"skin_{name}"]
+            arm.live[:] = self._arm_items(name, arm, s, n)
         deg = float(np.degrees(s.phi))
         for key, values, now in (("area", n.curve_area, n.area),
                                  ("length", n.curve_length, n.length)):  # fmt: skip
@@ -338,16 +393,16 @@ class SkinScene(SceneModel):
             if d is not None:
                 d.live[:] = self._curve_items(d, values, now, deg, s.curves)
 
-    def set_phi(self, phi):
+    def set_phi(self, phi: float) -> Self:
         return self.update(phi=phi)
 
     # -- items
-    def _arm_items(self, name, p, s, n):
+    def _arm_items(self, name: str, p: Panel, s: SkinState, n: SkinNumbers) -> list[Item]:
         st = self.style
         color = BLENDS[name][0]
         P = n.skin[name]
         # each bone's half of the skin filled apart: where the arm folds over, darker
-        items = []
+        items: list[Item] = []
         for half in (P[:, : _ELBOW + 1], P[:, _ELBOW:]):
             ring = np.concatenate([half[0], half[-1, ::-1]])
             items.append(Poly(ring, face=color, alpha=0.25))
@@ -359,13 +414,15 @@ class SkinScene(SceneModel):
         items += [Path(P[:, j], color, 0.3 * st.lw) for j in _RUNGS]
         items.append(Path(P[_MID], ROLE["ink"], 0.35 * st.lw, dash=(6, 5)))
         # the bones: the upper arm still, the forearm turned about the elbow
-        items.append(Path([[0.0, 0.0], JOINT, n.hand], ROLE["ink"], 0.9 * st.lw))
-        items.append(Dots([[0.0, 0.0], JOINT], "white", 0.7 * st.dot, edge=ROLE["ink"], lw=2.5))
+        items.append(Path(np.array([[0.0, 0.0], JOINT, n.hand]), ROLE["ink"], 0.9 * st.lw))
+        items.append(
+            Dots(np.array([[0.0, 0.0], JOINT]), "white", 0.7 * st.dot, edge=ROLE["ink"], lw=2.5)
+        )
         items.append(Dots([n.hand], "white", st.dot, edge=ROLE["ref"], lw=3.0))
         # across the elbow: the column of vertices at the joint (a point when collapsed)
         items.append(Path(P[:, _ELBOW], ROLE["text"], 0.8 * st.lw))
-        if n.centre[name] is not None:  # under the vertex's dot, which may sit on it
-            c = n.centre[name]
+        c = n.centre[name]
+        if c is not None:  # under the vertex's dot, which may sit on it
             items.append(Dots([c], None, 1.1 * st.dot, marker="D", edge=ROLE["text"], lw=2.5))
         items.append(Dots([P[_MID, _ELBOW]], ROLE["text"], 0.75 * st.dot))
         if name == "polar":  # where its angles are blended about: a cross, named below
@@ -376,10 +433,11 @@ class SkinScene(SceneModel):
             items.append(Text(o[0] - 0.1, -THICKNESS / 2 - 0.1, f"+ origin: {s.origin}",
                               ROLE["text"], st.tick, ha="left", va="top"))  # fmt: skip
         if name == "linear" and n.collapsed and s.numbers:
-            items.append(Text(*JOINT, "collapsed to a point", ROLE["lerp"], st.readout,
-                              ha="center", va="bottom", bold=True, offset=(0, 26)))  # fmt: skip
+            items.append(Text(JOINT[0], JOINT[1], "collapsed to a point", ROLE["lerp"],
+                              st.readout, ha="center", va="bottom", bold=True,
+                              offset=(0, 26)))  # fmt: skip
 
-        def shown(value, digits):
+        def shown(value: float, digits: int) -> str:
             return fmt(value, digits) if s.numbers else "?"
 
         lines = [
@@ -390,15 +448,22 @@ class SkinScene(SceneModel):
         ]
         x0 = p.rect[0]
         for k, text in enumerate(lines):
-            fx, fy = frame_of(p, x0, self.layout["text"] + k * 1.4 * st.readout)
+            fx, fy = frame_of(p, x0, self.layout.text + k * 1.4 * st.readout)
             items.append(Text(fx, fy, text, color if k == 0 else ROLE["text"], st.readout,
                               va="top", bold=k == 0, frame=True))  # fmt: skip
         return items
 
-    def _curve_items(self, p, values, now, deg, shown):
+    def _curve_items(
+        self,
+        p: Panel,
+        values: Mapping[str, np.ndarray],
+        now: Mapping[str, float],
+        deg: float,
+        shown: bool,
+    ) -> list[Item]:
         st = self.style
         lo, hi = p.ylim
-        items = [Path([[deg, lo], [deg, hi]], ROLE["ref"], 0.5 * st.lw)]
+        items: list[Item] = [Path([[deg, lo], [deg, hi]], ROLE["ref"], 0.5 * st.lw)]
         if not shown:
             items.append(Text(0.5, 0.5, "? tick “curves” to show", ROLE["ink"], st.label,
                               ha="center", frame=True))  # fmt: skip
@@ -410,7 +475,7 @@ class SkinScene(SceneModel):
         return items
 
     # -- the drag
-    def hand_at(self, px, py, radius=40.0):
+    def hand_at(self, px: float, py: float, radius: float = 40.0) -> Panel | None:
         """The arm panel whose hand is within ``radius`` picture pixels, or None."""
         for p in self.panels.values():
             hx, hy = p.to_pixels(self.n.hand)
@@ -419,7 +484,7 @@ class SkinScene(SceneModel):
         return None
 
     @staticmethod
-    def phi_towards(point):
+    def phi_towards(point: npt.ArrayLike) -> float:
         """The bend that points the forearm at ``point`` (data), in [0, pi]: an elbow
         bends one way, so a point below the arm gives the nearer of straight and folded."""
         v = np.asarray(point, dtype=float) - JOINT

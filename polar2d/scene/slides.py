@@ -21,7 +21,10 @@ shows when it is revealed (:mod:`polar2d.scene.deck_text`), a preset's or a pair
 the lecturer's own.
 """
 
+from __future__ import annotations
+
 import numpy as np
+import numpy.typing as npt
 
 from ..polar import is_rotation
 from ..presets import PRESETS
@@ -30,15 +33,16 @@ from ..style import DECK
 from .common import wrap_degrees
 from .deck import (
     CUSTOM,
+    DECK_SIZE,
     Question,
     Slide,
     Slides,
     SlideSpec,
+    deck_rect,
     deck_scene,
-    slide_layout,
 )
 from .deck_text import blend_least, blend_zeros, matrix_name, num, turn_of
-from .interp import InterpScene
+from .interp import InterpLayout, InterpScene
 from .slides_beyond import jump, mirror, solid, trs
 from .slides_knob import LESSON2_M, knob, vector
 
@@ -48,7 +52,7 @@ __all__ += ["polar_blend"]
 I2 = np.eye(2)
 
 
-def _pair(M1, M0=I2):
+def _pair(M1: npt.ArrayLike, M0: npt.ArrayLike = I2) -> dict[str, np.ndarray]:
     return {"M0": np.array(M0, dtype=float), "M1": np.array(M1, dtype=float)}
 
 
@@ -125,13 +129,19 @@ def _turn_answer(slide):
     return f"cos²(φ/2): lengths shrink by cos(φ/2). Here cos²({half}°) = {num(a)}."
 
 
-def shrink(name, pair=None):
-    panels = {
-        "lerp": (100, 640, 640, "naive lerp"),
-        "polar": (840, 640, 640, "polar interpolation"),
-        "det": (1560, 330, 300, "area (det)"),
-    }
-    layout = slide_layout(panels, det_ticks=(0, 0.5, 1), readout=(1500, 610), readout_rows=3)
+def shrink(name: str, pair: tuple[npt.ArrayLike, npt.ArrayLike] | None = None) -> Slide:
+    layout = InterpLayout(
+        size=DECK_SIZE,
+        lerp=deck_rect(100, 640, 640),
+        title_lerp="naive lerp",
+        polar=deck_rect(840, 640, 640),
+        title_polar="polar interpolation",
+        det=deck_rect(1560, 330, 300),
+        title_det="area (det)",
+        det_ticks=(0, 0.5, 1),
+        readout=(1500, 610),
+        readout_rows=3,
+    )
     presets = {"rotation 90°": _pair(PRESETS["rotation 90°"])}
     presets["rotation 180°"] = _pair(PRESETS["rotation 180°"])
     presets["rotation 120°"] = _pair(rotation(np.radians(120.0)))
@@ -192,13 +202,17 @@ def _bulge(slide):
     )
 
 
-def polar_blend(name, pair=None):
-    panels = {
-        "polar": (100, 640, 640, "polar: θₜ turns, Sₜ blends"),
-        "det": (870, 540, 330, "area (det)"),
-        "stretch": (1500, 390, 390),
-    }
-    layout = slide_layout(panels, det_ticks=(0, 0.5, 1), readout=(820, 640))
+def polar_blend(name: str, pair: tuple[npt.ArrayLike, npt.ArrayLike] | None = None) -> Slide:
+    layout = InterpLayout(
+        size=DECK_SIZE,
+        polar=deck_rect(100, 640, 640),
+        title_polar="polar: θₜ turns, Sₜ blends",
+        det=deck_rect(870, 540, 330),
+        title_det="area (det)",
+        stretch=deck_rect(1500, 390, 390),
+        det_ticks=(0, 0.5, 1),
+        readout=(820, 640),
+    )
     presets = {"to 2·R(90°)": _pair(2 * PRESETS["rotation 90°"])}
     presets["shear"] = _pair(PRESETS["shear"])
     presets["rotation + stretch"] = _pair(PRESETS["rotation + stretch"])
@@ -229,7 +243,13 @@ def polar_blend(name, pair=None):
     return _pair_slide(name, model, questions, presets, pair)
 
 
-def _pair_slide(name, model, questions, presets, pair):
+def _pair_slide(
+    name: str,
+    model: InterpScene,
+    questions: list[Question],
+    presets: dict[str, dict[str, np.ndarray]],
+    pair: tuple[npt.ArrayLike, npt.ArrayLike] | None,
+) -> Slide:
     if pair is not None:
         presets = {**presets, CUSTOM: _pair(pair[1], pair[0])}
     slide = Slide(name, model, questions, presets, {"t"}, ("t", 0.0, 1.0), pair=True)
@@ -253,17 +273,25 @@ SPECS = (
 )
 
 
-def _pair_of(M0, M1):
+def _pair_of(
+    M0: npt.ArrayLike | None, M1: npt.ArrayLike | None
+) -> tuple[npt.ArrayLike, npt.ArrayLike] | None:
     return None if M1 is None else (I2 if M0 is None else M0, M1)
 
 
-def deck_slides(M0=None, M1=None):
+def deck_slides(M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None) -> Slides:
     """The eight slides as :class:`~polar2d.scene.deck.Slides`, none built yet; ``M0, M1``
     (2x2) start the pair slides on that pair."""
     return Slides(SPECS, pair=_pair_of(M0, M1))
 
 
-def build_slides(M0=None, M1=None):
+def build_slides(M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None) -> list[Slide]:
     """The eight slides, in order, all built now (see :func:`deck_slides`)."""
     pair = _pair_of(M0, M1)
-    return [spec.build(spec.name, pair) if spec.pair else spec.build(spec.name) for spec in SPECS]
+    return [_build(spec, pair) for spec in SPECS]
+
+
+def _build(spec: SlideSpec, pair: tuple[npt.ArrayLike, npt.ArrayLike] | None) -> Slide:
+    build = spec.build
+    assert build is not None  # every spec of the lecture has its build
+    return build(spec.name, pair) if spec.pair else build(spec.name)

@@ -3,25 +3,41 @@
 See :mod:`polar2d.scene.slides` (the first four, and :data:`SPECS`).
 """
 
+from __future__ import annotations
+
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..knob import knob_angle
 from ..polar import is_rotation, polar
 from ..presets import PRESETS, PRESETS_3D, TRS_PRESETS
 from ..style import DECK, ROLE
 from .common import matrix_text, wrap_degrees
-from .deck import PANEL_TOP, Question, Slide, deck_scene, slide_layout, text_panel, text_rows
+from .core import Scene
+from .deck import (
+    DECK_SIZE,
+    PANEL_TOP,
+    Question,
+    Slide,
+    deck_rect,
+    deck_scene,
+    text_panel,
+    text_rows,
+)
 from .deck_text import blend_zeros, num
-from .interp import InterpScene
+from .interp import InterpLayout, InterpScene
 from .jump import JumpScene
-from .model import Model
-from .reflection import ReflectionScene
-from .solid import LAYOUT_3D, Interp3DScene
-from .trs import TRSScene
+from .knob import KnobLayout
+from .model import Frame, Model
+from .reflection import ReflectionLayout, ReflectionScene
+from .solid import Interp3DScene, Layout3D, TextSizes3D
+from .trs import TRSLayout, TRSScene
 
 __all__ = ["trs", "mirror", "jump", "solid", "EntryKnob", "MirrorScene", "JUMP_FAMILIES"]
 
@@ -34,29 +50,33 @@ class EntryFrame:
 
     family: str
     x: float
-    knob: Any
+    knob: Frame[Any, Any, Any]
 
 
-class EntryKnob(Model):
+class EntryKnob(Model[EntryFrame]):
     """The knob of a keyframe with one moving entry ``x``, at theta* (the jump slide).
 
     ``family`` names how ``x`` makes the matrix (:data:`JUMP_FAMILIES`); ``knob`` is the
     :class:`~polar2d.scene.jump.JumpScene` of that matrix.
     """
 
-    def __init__(self, family, x, layout, scene):
+    scene: Scene
+
+    def __init__(self, family: str, x: float, layout: KnobLayout, scene: Scene) -> None:
         self.family, self.x = family, float(x)
         self.knob = JumpScene(JUMP_FAMILIES[family](self.x), DECK, layout=layout, scene=scene)
         self.scene = scene
 
     @property
-    def frame(self):
+    def frame(self) -> EntryFrame:
         return EntryFrame(self.family, self.x, self.knob.frame)
 
-    def state(self):
+    def state(self) -> dict[str, Any]:
         return {"family": self.family, "x": self.x}
 
-    def prepare(self, base=None, family=None, x=None):
+    def prepare(
+        self, base: EntryFrame | None = None, family: str | None = None, x: float | None = None
+    ) -> EntryFrame:
         base = self.frame if base is None else base
         family = base.family if family is None else family
         x = base.x if x is None else float(x)
@@ -64,11 +84,11 @@ class EntryKnob(Model):
             raise ValueError(f"family must be one of {list(JUMP_FAMILIES)}, got {family!r}")
         return EntryFrame(family, x, self.knob.prepare(base.knob, M=JUMP_FAMILIES[family](x)))
 
-    def commit(self, frame):
+    def commit(self, frame: EntryFrame) -> None:
         self.knob.commit(frame.knob)
         self.family, self.x = frame.family, frame.x
 
-    def at(self, frame):
+    def at(self, frame: EntryFrame) -> EntryKnob:
         other = EntryKnob.__new__(EntryKnob)
         other.family, other.x, other.scene = frame.family, frame.x, self.scene
         other.knob = self.knob.at(frame.knob)
@@ -76,19 +96,20 @@ class EntryKnob(Model):
 
 
 #: name -> the keyframe of the entry x
-JUMP_FAMILIES = {
+JUMP_FAMILIES: dict[str, Callable[[float], np.ndarray]] = {
     "[[m11, 0], [0, −1]]": lambda x: np.array([[x, 0.0], [0.0, -1.0]]),
     "[[1, 0], [0, m22]]": lambda x: np.array([[1.0, 0.0], [0.0, x]]),
 }
 
 
-def jump(name):
+def jump(name: str) -> Slide:
     scene = deck_scene()
-    layout = slide_layout(
-        {
-            "shape": (100, 600, 600, "F under M and R(θ*)"),
-            "circle": (820, 460, 460, "direction of v"),
-        }
+    layout = KnobLayout(
+        size=DECK_SIZE,
+        shape=deck_rect(100, 600, 600),
+        title_shape="F under M and R(θ*)",
+        circle=deck_rect(820, 460, 460),
+        title_circle="direction of v",
     )
     families = list(JUMP_FAMILIES)
     # each preset: a family, and the entry on one side of the jump, then on the other
@@ -100,10 +121,8 @@ def jump(name):
     asks = {"m11 across 1": "what happens to θ*?", "m22 across 0": "which form jumps now?"}
     questions = [
         Question(
-            lambda s, x0=x0, x1=x1, what=asks[key]: (
-                f"{_entry(s)} goes from {num(x0)} to {num(x1)}: {what}"
-            ),
-            lambda s, x0=x0, x1=x1: _what_jumps(s, x0, x1),
+            partial(_entry_moves, x0=x0, x1=x1, what=asks[key]),
+            partial(_what_jumps, x0=x0, x1=x1),
             before={"preset": key},
             reveal={"x": x1},
         )
@@ -113,18 +132,24 @@ def jump(name):
                  texts=[panel])  # fmt: skip
 
 
-def _entry(slide):
+def _entry(slide: Slide) -> str:
     """The entry that slides in the family shown (``m11``)."""
-    return re.search(r"m\d\d", slide.model.family).group(0)
+    found = re.search(r"m\d\d", slide.model.family)
+    return found.group(0) if found else "the entry"
 
 
-def _q_is(Q):
+def _entry_moves(slide: Slide, x0: float, x1: float, what: str) -> str:
+    """The jump slide's question: the entry's move, and what to look for."""
+    return f"{_entry(slide)} goes from {num(x0)} to {num(x1)}: {what}"
+
+
+def _q_is(Q: np.ndarray) -> str:
     if np.linalg.det(Q) < 0:
         return "a mirror"
     return "I" if np.allclose(Q, np.eye(2), atol=1e-9) else "a rotation"
 
 
-def _what_jumps(slide, x0, x1):
+def _what_jumps(slide: Slide, x0: float, x1: float) -> str:
     """What jumps between the entry at ``x0`` and at ``x1``, in the family shown: the
     knob's theta* (the rotation form) or the classical form's Q."""
     make = JUMP_FAMILIES[slide.model.family]
@@ -160,9 +185,11 @@ def _jump_numbers(e, p):
 
 
 # -- 5, 6 and 8 --------------------------------------------------------------------------
-def trs(name):
-    layout = slide_layout(
-        {"lerp": (100, 600, 600), "trs": (790, 600, 600)},
+def trs(name: str) -> Slide:
+    layout = TRSLayout(
+        size=DECK_SIZE,
+        lerp=deck_rect(100, 600, 600),
+        trs=deck_rect(790, 600, 600),
         parts=(1420, PANEL_TOP - 20, 490, 780),
         legend_short=True,
     )
@@ -213,60 +240,72 @@ def _read_off(slide):
 class MirrorFrame:
     """The det < 0 slide's model at one moment: both of its scenes' frames."""
 
-    forms: Any
-    area: Any
+    forms: Frame[Any, Any, Any]
+    area: Frame[Any, Any, Any]
 
 
-class MirrorScene(Model):
+class MirrorScene(Model[MirrorFrame]):
     """det M < 0 two ways (:class:`ReflectionScene`) and the area from I to M
     (:class:`InterpScene`, its area panel alone), on one slide."""
 
-    def __init__(self, M, scene):
+    scene: Scene
+
+    def __init__(self, M: npt.ArrayLike, scene: Scene) -> None:
         self.scene = scene
         self.forms = ReflectionScene(M, DECK, layout=_MIRROR, scene=scene)
         self.area = InterpScene(I2, M, 0.0, DECK, layout=_MIRROR_AREA, scene=scene)
 
     @property
-    def frame(self):
+    def frame(self) -> MirrorFrame:
         return MirrorFrame(self.forms.frame, self.area.frame)
 
-    def state(self):
+    def state(self) -> dict[str, Any]:
         a = self.area.state()
         keep = ("t", "show_lerp", "show_polar")
         return {**self.forms.state(), **{k: a[k] for k in keep}}
 
-    def prepare(self, base=None, M=None, show_factors=None, **area):
+    def prepare(
+        self,
+        base: MirrorFrame | None = None,
+        M: npt.ArrayLike | None = None,
+        show_factors: bool | None = None,
+        **area: Any,
+    ) -> MirrorFrame:
         """Both scenes' next frames: the forms of M and the area from I to M."""
         base = self.frame if base is None else base
         forms = self.forms.prepare(base.forms, M=M, show_factors=show_factors)
         return MirrorFrame(forms, self.area.prepare(base.area, M1=M, **area))
 
-    def commit(self, frame):
+    def commit(self, frame: MirrorFrame) -> None:
         self.forms.commit(frame.forms)
         self.area.commit(frame.area)
 
-    def at(self, frame):
+    def at(self, frame: MirrorFrame) -> MirrorScene:
         other = MirrorScene.__new__(MirrorScene)
         other.scene = self.scene
         other.forms, other.area = self.forms.at(frame.forms), self.area.at(frame.area)
         return other
 
 
-_MIRROR = slide_layout(
-    {"rot": (100, 500, 500), "refl": (720, 500, 500)},
+_MIRROR = ReflectionLayout(
+    size=DECK_SIZE,
+    rot=deck_rect(100, 500, 500),
+    refl=deck_rect(720, 500, 500),
     rot_text=(40, 800),
     refl_text=(660, 800),
     short=True,
 )
-_MIRROR_AREA = slide_layout(
-    {"det": (1390, 500, 330, "area from I to M")},
+_MIRROR_AREA = InterpLayout(
+    size=DECK_SIZE,
+    det=deck_rect(1390, 500, 330),
+    title_det="area from I to M",
     det_ticks=(0, 0.5, 1),
     readout=(1330, 630),
     readout_rows=3,
 )
 
 
-def mirror(name):
+def mirror(name: str) -> Slide:
     model = MirrorScene(PRESETS["reflection"], deck_scene())
     presets = {"reflection": {"M": PRESETS["reflection"]}}
     hidden = {"show_lerp": False, "show_polar": False, "t": 0.0}
@@ -307,22 +346,21 @@ def _through_zero(slide):
     return f"No: det goes from {ends}, through 0 (t = {naive} naive, {pol} polar)."
 
 
-def solid(name):
-    layout = {
-        **LAYOUT_3D,
-        "size": (1920, 1000),
-        "area": (0, 132, 1920, 868),
-        "scale": 230.0,
-        "centre_y": 500.0,
-        "title_y": 48,
-        "formula_y": 104,
-        "t_y": 66,
-        "det_y": 66,
-        "divider": (100, 140),
-        "sizes": {"title": 46, "formula": 38, "note": 36, "axis": 36, "det": 46, "t": 40},
-        "orbit": True,
-    }
-    presets = {}
+def solid(name: str) -> Slide:
+    layout = Layout3D(
+        size=DECK_SIZE,
+        area=(0, 132, 1920, 868),
+        scale=230.0,
+        centre_y=500.0,
+        title_y=48,
+        formula_y=104,
+        t_y=66,
+        det_y=66,
+        divider=(100, 140),
+        sizes=TextSizes3D(title=46, formula=38, note=36, axis=36, det=46, t=40),
+        orbit=True,
+    )
+    presets: dict[str, dict[str, Any]] = {}
     for key in ("120° about a tilted axis", "180° about the vertical axis"):
         M0, M1, axis = PRESETS_3D[key]
         presets[key] = {"M0": M0, "M1": M1, "axis": axis}

@@ -8,9 +8,18 @@ import numpy as np
 from ..presets import PRESETS
 from ..style import DECK, ROLE
 from .common import fmt, matrix_text
-from .deck import PANEL_TOP, Question, Slide, deck_scene, slide_layout, text_panel, text_rows
+from .deck import (
+    DECK_SIZE,
+    PANEL_TOP,
+    Question,
+    Slide,
+    deck_rect,
+    deck_scene,
+    text_panel,
+    text_rows,
+)
 from .deck_text import matrix_name, num
-from .knob import KnobScene
+from .knob import KnobLayout, KnobScene
 
 __all__ = ["knob", "vector", "LESSON2_M"]
 
@@ -20,11 +29,14 @@ LESSON2_M = np.array([[2.0, -1.0], [0.5, 1.0]])
 
 def knob(name):
     scene = deck_scene()
-    panels = {
-        "shape": (100, 560, 560, "F under M and R(θ)"),
-        "residual": (760, 540, 440, "residual r(θ)"),
-    }
-    layout = slide_layout(panels, readout=(1340, PANEL_TOP - 10))
+    layout = KnobLayout(
+        size=DECK_SIZE,
+        shape=deck_rect(100, 560, 560),
+        title_shape="F under M and R(θ)",
+        residual=deck_rect(760, 540, 440),
+        title_residual="residual r(θ)",
+        readout=(1340, PANEL_TOP - 10),
+    )
     model = KnobScene(LESSON2_M, 0.0, DECK, layout=layout, scene=scene, step=0.1)
     panel = text_panel(scene, (1340, 450, 570, 520), _knob_matrices)
     presets = {"lesson 2's M": {"M": LESSON2_M}, "rotation + stretch": {}}
@@ -95,11 +107,14 @@ def _knob_matrices(k, p):
 
 def vector(name):
     scene = deck_scene()
-    panels = {
-        "circle": (100, 620, 620, "v = (m11 + m22, m21 − m12)"),
-        "shape": (840, 440, 440, "F under M and R(θ)"),
-    }
-    layout = slide_layout(panels, vector=True)
+    layout = KnobLayout(
+        size=DECK_SIZE,
+        circle=deck_rect(100, 620, 620),
+        title_circle="v = (m11 + m22, m21 − m12)",
+        shape=deck_rect(840, 440, 440),
+        title_shape="F under M and R(θ)",
+        vector=True,
+    )
     model = KnobScene(LESSON2_M, 0.0, DECK, layout=layout, scene=scene, step=0.1)
     panel = text_panel(scene, (1340, PANEL_TOP - 10, 560, 800), _vector_numbers)
     presets = {"lesson 2's M": {"M": LESSON2_M}, "degenerate knob": {}}

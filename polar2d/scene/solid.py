@@ -15,21 +15,31 @@ The faces and the determinants are *live* items; the titles, the dashed start an
 outlines and the rotation axis are *static*: painted once, as the picture behind.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any, Union
 
 import numpy as np
+import numpy.typing as npt
 
 import polar2d as p2
 
 from ..entry import checked_matrix
 from ..linalg2 import is_singular
 from ..presets import PRESETS_3D
-from ..shapes3d import block_f
+from ..shapes3d import Solid, block_f
 from ..style import NOTEBOOK, ROLE
-from .core import Panel, Path, Poly, Scene, Text
-from .model import SceneModel, frozen_array
+from .core import Item, Layout, Panel, Path, Poly, Rect, Scene, Text
+from .model import Frame, SceneModel, frozen_array
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
+
+    from ..style import Style
 
 __all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "AZIMUTH", "ELEVATION", "LAYOUT_3D"]
+__all__ += ["Layout3D", "TextSizes3D"]
 __all__ += ["Interp3DScene", "Solid3DState", "Solid3DNumbers", "build_scene", "view_rotation"]
 
 WIDTH, HEIGHT = 1600, 700  # picture pixels; CSS scales the canvas to the page width
@@ -44,7 +54,7 @@ AZIMUTH, ELEVATION = -28.0, 18.0
 MAX_ELEVATION = 85.0
 
 
-def view_rotation(azimuth=AZIMUTH, elevation=ELEVATION):
+def view_rotation(azimuth: float = AZIMUTH, elevation: float = ELEVATION) -> np.ndarray:
     """World to camera: turn about the vertical axis, then tip the top towards us.
 
     A larger ``azimuth`` turns the object's front to the right, a larger
@@ -65,7 +75,7 @@ def view_rotation(azimuth=AZIMUTH, elevation=ELEVATION):
 _VIEW = view_rotation()
 
 
-def _view_angles(azimuth, elevation):
+def _view_angles(azimuth: float, elevation: float) -> tuple[float, float]:
     """The view angle as the scene keeps it: azimuth in (-180, 180], elevation clipped."""
     a, e = float(azimuth), float(elevation)
     if not (np.isfinite(a) and np.isfinite(e)):
@@ -74,34 +84,36 @@ def _view_angles(azimuth, elevation):
     return a, float(np.clip(e, -MAX_ELEVATION, MAX_ELEVATION))
 
 
-def _rgb(hex_colour):
+def _rgb(hex_colour: str) -> np.ndarray:
     h = hex_colour.lstrip("#")
     return np.array([int(h[i : i + 2], 16) for i in (0, 2, 4)], dtype=float) / 255
 
 
-def _hex(rgb):
+def _hex(rgb: np.ndarray) -> str:
     r, g, b = (int(round(255 * float(np.clip(c, 0, 1)))) for c in rgb)
     return f"#{r:02x}{g:02x}{b:02x}"
 
 
-def _mix(a, b, w):
+def _mix(a: np.ndarray, b: np.ndarray, w: float) -> np.ndarray:
     return (1 - w) * a + w * b
 
 
-def _project(points, view=_VIEW):
+def _project(points: np.ndarray, view: np.ndarray = _VIEW) -> tuple[np.ndarray, np.ndarray]:
     """World points (..., 3) to the picture plane (..., 2), and the camera frame."""
     pv = points @ view.T
     f = _CAMERA_DISTANCE / (_CAMERA_DISTANCE - pv[..., 2])
     return np.stack([f * pv[..., 0], f * pv[..., 1]], -1), pv
 
 
-def _cofactor(M):
+def _cofactor(M: np.ndarray) -> np.ndarray:
     """``det(M) M^-T`` from cross products of the columns; defined for singular M too."""
     a, b, c = M[:, 0], M[:, 1], M[:, 2]
     return np.column_stack([np.cross(b, c), np.cross(c, a), np.cross(a, b)])
 
 
-def solid_faces(solid, M, colour, view=_VIEW):
+def solid_faces(
+    solid: Solid, M: np.ndarray, colour: str, view: np.ndarray = _VIEW
+) -> tuple[list[Poly], float]:
     """The faces of `solid` under `M`: culled, sorted back to front, shaded.
 
     Returns ``(polys, det)``: :class:`~polar2d.scene.core.Poly` items in
@@ -142,23 +154,59 @@ def solid_faces(solid, M, colour, view=_VIEW):
     return [Poly(xy[face], face=fill, edge=edge, lw=lw) for _, face, fill in faces], det
 
 
-#: where things go in the lesson's picture: the area the two panels share (pixels of
-#: the picture), pixels per unit, the origin's height in the area, rows of text
-#: (pixels from the area's top or bottom) and text sizes; ``orbit`` makes the dashed
-#: outlines and the axis live items, so turning the camera repaints no picture
-LAYOUT_3D = {
-    "size": (WIDTH, HEIGHT),
-    "area": (0, 0, WIDTH, HEIGHT),
-    "scale": _SCALE,
-    "centre_y": _CENTRE_Y,
-    "title_y": 42,
-    "formula_y": 90,
-    "t_y": 38,
-    "det_y": 34,
-    "divider": (90, 20),
-    "sizes": {"title": 44, "formula": 30, "note": 24, "axis": 24, "det": 44, "t": 30},
-    "orbit": True,  # the view turns: the outlines and the axis move with it (live)
-}
+@dataclass(frozen=True)
+class TextSizes3D:
+    """The text sizes of the 3D picture (pixels): the panels' titles and formulas, the
+    note on the dashed outlines, the axis's label, the determinants and t."""
+
+    title: float
+    formula: float
+    note: float
+    axis: float
+    det: float
+    t: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Layout3D(Layout):
+    """Where things go in the 3D picture: the ``area`` the two panels share (pixels of
+    the picture), ``scale`` pixels per unit, the origin's height ``centre_y`` in the
+    area, rows of text (pixels from the area's top: ``title_y``, ``formula_y``; from
+    its bottom: ``t_y``, ``det_y``), the divider's gaps at the bottom and the top, and
+    the text ``sizes``. ``orbit`` makes the dashed outlines and the axis live items,
+    so turning the camera repaints no picture."""
+
+    area: Rect
+    scale: float
+    centre_y: float
+    title_y: float
+    formula_y: float
+    t_y: float
+    det_y: float
+    divider: tuple[float, float]
+    sizes: TextSizes3D
+    orbit: bool = True
+
+
+#: the lesson's picture (see :class:`Layout3D`)
+LAYOUT_3D = Layout3D(
+    size=(WIDTH, HEIGHT),
+    area=(0, 0, WIDTH, HEIGHT),
+    scale=_SCALE,
+    centre_y=_CENTRE_Y,
+    title_y=42,
+    formula_y=90,
+    t_y=38,
+    det_y=34,
+    divider=(90, 20),
+    sizes=TextSizes3D(title=44, formula=30, note=24, axis=24, det=44, t=30),
+    orbit=True,  # the view turns: the outlines and the axis move with it (live)
+)
+
+#: what the picture behind shows (:meth:`Interp3DScene._fit_axes`): True with ``orbit``
+#: (the same picture for every key frame and camera), else the key frames, the axis
+#: and the view angle it was built for
+Shows3D = Union[bool, tuple[Any, ...]]
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -181,13 +229,13 @@ class Solid3DNumbers:
     view: np.ndarray  # world to camera (view_rotation of the state's angles)
     M_lerp: np.ndarray
     M_polar: np.ndarray
-    lerp_faces: tuple
-    polar_faces: tuple
+    lerp_faces: tuple[Poly, ...]
+    polar_faces: tuple[Poly, ...]
     det_lerp: float
     det_polar: float
 
 
-class Interp3DScene(SceneModel):
+class Interp3DScene(SceneModel[Solid3DState, Solid3DNumbers, Shows3D]):
     """The two panels of the 3D view and what they show at `t`.
 
     Attributes
@@ -197,7 +245,7 @@ class Interp3DScene(SceneModel):
         ``"lerp"`` and ``"polar"`` (picture-plane units, the origin in the middle).
     frame : polar2d.scene.model.Frame
         What the picture shows now: a :class:`Solid3DState` and
-        :class:`Solid3DNumbers`, each field also an attribute of the scene.
+        :class:`Solid3DNumbers` (``frame.state``, ``frame.numbers``).
     det_lerp, det_polar : float
         The determinants (volume factors) at the current t.
     azimuth, elevation : float
@@ -206,14 +254,27 @@ class Interp3DScene(SceneModel):
         view back too.
     """
 
-    def __init__(self, M0, M1, t=0.0, axis=None, solid=None, style=NOTEBOOK, layout=LAYOUT_3D,
-                 scene=None, azimuth=AZIMUTH, elevation=ELEVATION):  # fmt: skip
+    layout: Layout3D
+
+    def __init__(
+        self,
+        M0: npt.ArrayLike,
+        M1: npt.ArrayLike,
+        t: float = 0.0,
+        axis: npt.ArrayLike | None = None,
+        solid: Solid | None = None,
+        style: Style = NOTEBOOK,
+        layout: Layout3D = LAYOUT_3D,
+        scene: Scene | None = None,
+        azimuth: float = AZIMUTH,
+        elevation: float = ELEVATION,
+    ) -> None:
         self.solid = block_f() if solid is None else solid
         self.style, self.layout = style, layout
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
+        self.scene = scene if scene is not None else Scene(*layout.size, style)
         self._panels = {}
-        ax, ay, aw, ah = layout["area"]
-        scale, cy = layout["scale"], layout["centre_y"]
+        ax, ay, aw, ah = layout.area
+        scale, cy = layout.scale, layout.centre_y
         half_w = aw / 4 / scale
         ylim = (-(ah - cy) / scale, cy / scale)
         self.p_frame = self._add("frame", Panel((ax, ay, aw, ah), (0, aw), (0, ah), frame=False))
@@ -229,15 +290,24 @@ class Interp3DScene(SceneModel):
         )
         self.commit(self.derive(first))
 
-    def update(self, M0=None, M1=None, t=None, axis=False, azimuth=None, elevation=None):
+    def update(
+        self,
+        M0: npt.ArrayLike | None = None,
+        M1: npt.ArrayLike | None = None,
+        t: float | None = None,
+        axis: npt.ArrayLike | None | bool = False,
+        azimuth: float | None = None,
+        elevation: float | None = None,
+    ) -> Self:
         """Move to `t`, new key frames, a new ``axis`` (None for none) or view angle.
 
         The matrices and faces at `t` are computed before anything is kept.
         """
         return super().update(M0=M0, M1=M1, t=t, axis=axis, azimuth=azimuth, elevation=elevation)
 
-    def _next(self, old, changes):
-        new = {}
+    def _next(self, old: Solid3DState | None, changes: dict[str, Any]) -> Solid3DState:
+        assert old is not None  # the first state is made in __init__
+        new: dict[str, Any] = {}
         for name in ("M0", "M1"):
             if changes.get(name) is not None:
                 new[name] = _as_matrix3(changes[name], name)
@@ -251,7 +321,7 @@ class Interp3DScene(SceneModel):
         )
         return replace(old, **new)
 
-    def _numbers(self, s, old=None):
+    def _numbers(self, s: Solid3DState, old: Frame | None = None) -> Solid3DNumbers:
         view = view_rotation(s.azimuth, s.elevation)
         M_lerp, M_polar = _blends(s.M0, s.M1, s.t)
         lerp_faces, det_lerp = solid_faces(self.solid, M_lerp, ROLE["lerp"], view)
@@ -259,55 +329,66 @@ class Interp3DScene(SceneModel):
         return Solid3DNumbers(view, M_lerp, M_polar, tuple(lerp_faces), tuple(polar_faces),
                               det_lerp, det_polar)  # fmt: skip
 
-    def _fit_axes(self, s, n, fit, P, hold):
+    def _fit_axes(
+        self,
+        s: Solid3DState,
+        n: Solid3DNumbers,
+        fit: Shows3D | None,
+        P: dict[str, Panel],
+        hold: bool,
+    ) -> Shows3D:
         """The picture behind: built the first time and, without "orbit", again when the
         key frames, the axis or the view angle change. The fit is what it shows."""
         # with "orbit" the outlines and the axis are live, so the picture behind is the
         # same for every key frame and camera
-        shows = True if self.layout["orbit"] else (s.M0, s.M1, s.axis, s.azimuth, s.elevation)
+        shows: Shows3D = (
+            True if self.layout.orbit else (s.M0, s.M1, s.axis, s.azimuth, s.elevation)
+        )
         if fit is not None and _same(fit, shows):
             return fit
         self._static(s, n, P)
         return shows
 
-    def dets_at(self, t):
+    def dets_at(self, t: float) -> tuple[float, float]:
         """``(det_lerp, det_polar)`` at ``t``, as the picture computes them at its own t
         (:func:`solid_faces`), without moving it (the deck's answers state them)."""
-        return tuple(float(np.linalg.det(M)) for M in _blends(self.M0, self.M1, float(t)))
+        s = self.frame.state
+        lerp, polar = _blends(s.M0, s.M1, float(t))
+        return float(np.linalg.det(lerp)), float(np.linalg.det(polar))
 
-    def _outlines(self, s, n):
+    def _outlines(self, s: Solid3DState, n: Solid3DNumbers) -> list[Item]:
         """The dashed outlines of the F at both ends, as the camera sees them."""
-        items = []
+        items: list[Item] = []
         for Mk in (s.M0, s.M1):
             outline, _ = _project(self.solid.vertices[self.solid.outline] @ Mk.T, n.view)
             items.append(Poly(outline, edge=ROLE["ref"], lw=2.5, alpha=0.8, dash=(10, 8)))
         return items
 
-    def _axis(self, s, n):
+    def _axis(self, s: Solid3DState, n: Solid3DNumbers) -> list[Item]:
         """The rotation axis through the origin, dash-dotted, labelled at its upper end."""
         if s.axis is None:
             return []
         axis_n = s.axis / np.linalg.norm(s.axis)
         # long enough to stand out of the F on the screen, however it leans
-        reach = self.layout["scale"] * np.linalg.norm(_project(axis_n, n.view)[0])
+        reach = self.layout.scale * np.linalg.norm(_project(axis_n, n.view)[0])
         half = min(3.0, 215.0 / max(reach, 1e-9))
         ends, _ = _project(np.array([-half * axis_n, half * axis_n]), n.view)
         top = ends[np.argmax(ends[:, 1])]
-        size = self.layout["sizes"]["axis"]
+        size = self.layout.sizes.axis
         return [
             Path(ends, ROLE["ink"], 3, dash=(18, 6, 3, 6)),
-            Text(*top, "axis", ROLE["ink"], size, va="top", offset=(12, -8)),
+            Text(top[0], top[1], "axis", ROLE["ink"], size, va="top", offset=(12, -8)),
         ]
 
-    def _static(self, s, n, P):
+    def _static(self, s: Solid3DState, n: Solid3DNumbers, P: dict[str, Panel]) -> None:
         muted, ink = ROLE["muted"], ROLE["ink"]
-        L, sizes = self.layout, self.layout["sizes"]
-        _, _, aw, ah = L["area"]
-        below, above = L["divider"]
+        L, sizes = self.layout, self.layout.sizes
+        _, _, aw, ah = L.area
+        below, above = L.divider
         P["frame"].set_static(
             [
                 Path([[aw / 2, below], [aw / 2, ah - above]], ROLE["grid"], 2),
-                Text(12, 14, "dashed: the F at\nt = 0 and t = 1", muted, sizes["note"],
+                Text(12, 14, "dashed: the F at\nt = 0 and t = 1", muted, sizes.note,
                      va="bottom"),
             ]
         )  # fmt: skip
@@ -316,39 +397,41 @@ class Interp3DScene(SceneModel):
             (P["polar"], "polar: slerp R, lerp S", "R(t) · S(t)", ROLE["polar"]),
         )
         for panel, title, formula, colour in panels:
-            items = [
+            items: list[Item] = [
                 Text(
-                    0.5, 1 - L["title_y"] / ah, title, colour, sizes["title"], ha="center",
+                    0.5, 1 - L.title_y / ah, title, colour, sizes.title, ha="center",
                     bold=True, frame=True,
                 ),
                 Text(
-                    0.5, 1 - L["formula_y"] / ah, formula, ink, sizes["formula"], ha="center",
+                    0.5, 1 - L.formula_y / ah, formula, ink, sizes.formula, ha="center",
                     frame=True,
                 ),
             ]  # fmt: skip
-            if not L["orbit"]:
+            if not L.orbit:
                 items += self._outlines(s, n) + self._axis(s, n)
             panel.set_static(items)
 
-    def _build_live(self, s, n, fit, P):
-        L, sizes = self.layout, self.layout["sizes"]
-        _, _, aw, ah = L["area"]
+    def _build_live(
+        self, s: Solid3DState, n: Solid3DNumbers, fit: Shows3D, P: dict[str, Panel]
+    ) -> None:
+        L, sizes = self.layout, self.layout.sizes
+        _, _, aw, ah = L.area
         P["frame"].live[:] = [
-            Text(aw / 2, L["t_y"], f"t = {s.t:.2f}", ROLE["ink"], sizes["t"], ha="center",
+            Text(aw / 2, L.t_y, f"t = {s.t:.2f}", ROLE["ink"], sizes.t, ha="center",
                  va="bottom")
         ]  # fmt: skip
         # with "orbit" the outlines lie under the faces, the axis over them
-        under, over = (self._outlines(s, n), self._axis(s, n)) if L["orbit"] else ([], [])
+        under, over = (self._outlines(s, n), self._axis(s, n)) if L.orbit else ([], [])
         for name, faces, det, colour in (
             ("lerp", n.lerp_faces, n.det_lerp, ROLE["lerp"]),
             ("polar", n.polar_faces, n.det_polar, ROLE["polar"]),
         ):
             label = Text(
                 0.5,
-                L["det_y"] / ah,
+                L.det_y / ah,
                 f"det = {det + 0.0:.3f}",
                 colour,
-                sizes["det"],
+                sizes.det,
                 ha="center",
                 va="bottom",
                 bold=True,
@@ -357,14 +440,14 @@ class Interp3DScene(SceneModel):
             P[name].live[:] = [*under, *faces, *over, label]
 
 
-def _blends(M0, M1, t):
+def _blends(M0: np.ndarray, M1: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
     """The naive and the polar blend of two 3x3 key frames at ``t``."""
     return p2.lerp(M0, M1, t), p2.interp_polar3(M0, M1, t)
 
 
-def _same(fit, shows):
+def _same(fit: Shows3D, shows: Shows3D) -> bool:
     """Whether the picture behind, built for ``fit``, is the one for ``shows``."""
-    if fit is True or shows is True:
+    if isinstance(fit, bool) or isinstance(shows, bool):
         return fit is shows
     return all(
         a is b or (a is not None and b is not None and np.array_equal(a, b))
@@ -372,7 +455,7 @@ def _same(fit, shows):
     )
 
 
-def _as_axis(axis):
+def _as_axis(axis: npt.ArrayLike | None) -> np.ndarray | None:
     """A rotation axis as a read-only 3-vector of length > 0, or None."""
     if axis is None:
         return None
@@ -382,12 +465,20 @@ def _as_axis(axis):
     return frozen_array(a)
 
 
-def _as_matrix3(M, name="a key frame"):
+def _as_matrix3(M: npt.ArrayLike, name: str = "a key frame") -> np.ndarray:
     """A key frame: a finite 3x3 matrix (a linear map of space), read-only."""
     return frozen_array(checked_matrix(M, name, [(3, 3)], max_entry=None, affine=False))
 
 
-def build_scene(M0, M1, t, axis=None, solid=None, azimuth=AZIMUTH, elevation=ELEVATION):
+def build_scene(
+    M0: npt.ArrayLike,
+    M1: npt.ArrayLike,
+    t: float,
+    axis: npt.ArrayLike | None = None,
+    solid: Solid | None = None,
+    azimuth: float = AZIMUTH,
+    elevation: float = ELEVATION,
+) -> Interp3DScene:
     """The 3D view's picture at `t` as an :class:`Interp3DScene` (see there).
 
     Examples

@@ -34,6 +34,8 @@ Examples
 (1000.0, 1.0, 1e-06)
 """
 
+from collections.abc import Iterable
+
 import numpy as np
 
 __all__ = [
@@ -58,7 +60,7 @@ RESCALE = 100.0
 _TINY = 1e-100
 
 
-def nice_at_least(x):
+def nice_at_least(x: float) -> float:
     """The smallest "nice" number (1, 2 or 5 times a power of ten) that is >= ``x`` > 0."""
     x = float(x)
     base = 10.0 ** np.floor(np.log10(x))
@@ -68,7 +70,7 @@ def nice_at_least(x):
     return float(10.0 * base)  # pragma: no cover - 10 * base >= x always
 
 
-def tick_step(half):
+def tick_step(half: float) -> float:
     """The tick step of an axis that spans ``-half .. half``: about four ticks each side.
 
     The lessons' steps (0.5, 1, 2, 5 up to a half-width of 25) as they have always
@@ -83,12 +85,12 @@ def tick_step(half):
     return nice_at_least(half / (4.0 if 1e-2 <= half < 1e4 else 2.5))
 
 
-def _clean(v):
+def _clean(v: float) -> float:
     """A tick value without float noise (0.30000000000000004 -> 0.3) and without -0."""
     return float(f"{v:.12g}") + 0.0
 
 
-def ticks(lim, step, most=MAX_TICKS):
+def ticks(lim: Iterable[float], step: float, most: int = MAX_TICKS) -> tuple[float, ...]:
     """Multiples of ``step`` inside ``lim`` = (lo, hi): at most ``most`` of them.
 
     A step that would put more than ``most`` ticks on the axis is widened to the
@@ -105,7 +107,7 @@ def ticks(lim, step, most=MAX_TICKS):
     return tuple(float(round(k * step, digits)) + 0.0 for k in range(k0, k1 + 1))
 
 
-def short_number(x, digits=2, strip=True):
+def short_number(x: float, digits: int = 2, strip: bool = True) -> str:
     """``x`` as a short mantissa and exponent: ``2.5e6``, ``-5e-7``, ``1.41e12``.
 
     ``digits`` digits after the mantissa's point; ``strip`` drops trailing zeros
@@ -120,7 +122,7 @@ def short_number(x, digits=2, strip=True):
     return f"{mantissa}e{int(exponent)}"
 
 
-def tick_labels(values, fmt="{:g}"):
+def tick_labels(values: Iterable[float], fmt: str = "{:g}") -> list[str]:
     """The labels of one axis: ``fmt`` of each value, numbers kept short.
 
     Where ``fmt`` holds ``{:g}`` and the axis reaches 10000 or has a tick below
@@ -143,7 +145,7 @@ def tick_labels(values, fmt="{:g}"):
     return labels
 
 
-def nice_limit(r, step=0.5, minimum=1.2):
+def nice_limit(r: float, step: float = 0.5, minimum: float = 1.2) -> float:
     """A half-width with room to spare (12 %), rounded up: limits rarely change.
 
     Up to ``1000 * step`` it is rounded up to ``step``, as the lessons' pictures have
@@ -160,7 +162,7 @@ def nice_limit(r, step=0.5, minimum=1.2):
     return _clean(q * np.ceil(r / q - 1e-9))
 
 
-def nice_range(lo, hi, quantum=0.25):
+def nice_range(lo: float, hi: float, quantum: float = 0.25) -> tuple[float, float]:
     """``(lo, hi)`` widened to multiples of ``quantum`` and to take in 0 (a plot of det).
 
     ``quantum`` shrinks by powers of ten when the data is more than :data:`RESCALE`
@@ -182,7 +184,7 @@ def nice_range(lo, hi, quantum=0.25):
     )
 
 
-def reference_scale(size, ref=1.0):
+def reference_scale(size: float, ref: float = 1.0) -> float:
     """The power of ten to draw a reference of size ``ref`` at, beside shapes of ``size``.
 
     1 while the two are within a factor :data:`RESCALE` of each other (the reference
@@ -198,7 +200,7 @@ def reference_scale(size, ref=1.0):
     return float(10.0 ** np.floor(np.log10(ratio)))
 
 
-def rescaled_text(what, factor, why=True):
+def rescaled_text(what: str, factor: float, why: bool = True) -> str:
     """What a panel says under a reference drawn ``factor`` times its size.
 
     >>> rescaled_text("F, R(θ)F", 1e6)

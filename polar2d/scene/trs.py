@@ -12,40 +12,63 @@ faintly in both panels, with a dot at ``T_t``: both blends move the origin the s
 way; only the linear part differs.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..affine import decompose_trs
 from ..entry import checked_matrix
-from ..interpolate import PolarKeys, lerp, polar_keys
+from ..interpolate import lerp, polar_keys
 from ..linalg2 import det2
 from ..polar import is_rotation
 from ..rotation import rotation
 from ..style import ROLE
 from . import common
-from .blend import BlendAtT, BlendScene
-from .common import collapsed_text, fmt, nice_limit, shape_items
-from .core import Arrow, Dots, Panel, Path, Text
+from .blend import BlendNumbers, BlendScene
+from .common import ShapeLike, collapsed_text, fmt, nice_limit, shape_items
+from .core import Arrow, Dots, Item, Layout, Panel, Path, Rect, Scene, Text
 from .interp import ellipse_items
 from .labels import legend
 from .model import frozen_array
 
-__all__ = ["TRSScene", "TRSState", "TRSNumbers", "TRS_LAYOUT"]
+if TYPE_CHECKING:
+    from ..style import Style
+
+__all__ = ["TRSScene", "TRSState", "TRSNumbers", "TRS_LAYOUT", "TRSLayout"]
 
 _TS = common.BLEND_TS
 _CIRCLE = common.UNIT_CIRCLE
 
+
+@dataclass(frozen=True, kw_only=True)
+class TRSLayout(Layout):
+    """Where the TRS picture's panels sit (pixels): the two F panels, the readout text
+    of the parts, and (None: left out) R(theta_t) on the unit circle and S_t as an
+    ellipse. ``legend_short`` leaves the dot at T_t out of the legends (the parts say
+    T_t)."""
+
+    lerp: Rect
+    trs: Rect
+    parts: Rect
+    dial: Rect | None = None
+    stretch: Rect | None = None
+    legend_short: bool = False
+
+
 #: panel rectangles (pixels) of the lesson explorer, 1800 x 668 (a little lower than the
 #: other explorers': with its two keyframes and its table it must fit one screen)
-TRS_LAYOUT = {
-    "size": (1800, 668),
-    "lerp": (85, 60, 560, 520),
-    "trs": (735, 60, 560, 520),
-    "parts": (1385, 60, 400, 330),  # the readout text
-    "dial": (1395, 450, 170, 170),  # R(theta_t) on the unit circle
-    "stretch": (1605, 450, 170, 170),  # S_t as an ellipse
-}
+TRS_LAYOUT = TRSLayout(
+    size=(1800, 668),
+    lerp=(85, 60, 560, 520),
+    trs=(735, 60, 560, 520),
+    parts=(1385, 60, 400, 330),
+    dial=(1395, 450, 170, 170),
+    stretch=(1605, 450, 170, 170),
+)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -60,10 +83,9 @@ class TRSState:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class TRSNumbers(BlendAtT):
+class TRSNumbers(BlendNumbers):
     """The blends at t, and what the keyframes decide (see :class:`TRSScene`)."""
 
-    keys: PolarKeys
     A: np.ndarray
     R_polar: np.ndarray
     S_polar: np.ndarray
@@ -92,15 +114,15 @@ class TRSFit:
     circle: float | None = None
 
 
-class TRSScene(BlendScene):
+class TRSScene(BlendScene[TRSState, TRSNumbers, TRSFit]):
     """The TRS pipeline picture from ``A0`` to ``A1`` (3x3 affine) at ``t``.
 
     Attributes
     ----------
     scene : Scene
     frame : polar2d.scene.model.Frame
-        What the picture shows now: a :class:`TRSState` and :class:`TRSNumbers`, each
-        field also an attribute of the scene.
+        What the picture shows now: a :class:`TRSState` (``frame.state``) and
+        :class:`TRSNumbers` (``frame.numbers``).
     A0, A1, t, ghosts
     A : ndarray
         ``A1``, the end matrix that the column-norm read-off is about.
@@ -123,32 +145,47 @@ class TRSScene(BlendScene):
         The angle between A1's two columns (degrees): 90 when the column read-off
         is a rotation. ``show_readoff`` writes the read-off under the parts.
 
-    A layout without ``dial`` or ``stretch`` leaves that panel out; ``scene`` adds the
+    A layout without a ``dial`` or a ``stretch`` leaves that panel out; ``scene`` adds the
     panels to a scene of the caller's (the deck's).
     """
 
     END_NAMES = ("A0", "A1")
     Numbers = TRSNumbers
-    _as_end = staticmethod(lambda A, name: _affine(A, name))
+    layout: TRSLayout
 
-    def __init__(self, A0, A1, t, style, layout=TRS_LAYOUT, shape=None, ghosts=False,
-                 scene=None, show_readoff=False):  # fmt: skip
+    @staticmethod
+    def _as_end(A: npt.ArrayLike, name: str) -> np.ndarray:
+        return _affine(A, name)
+
+    def __init__(
+        self,
+        A0: npt.ArrayLike,
+        A1: npt.ArrayLike,
+        t: float,
+        style: Style,
+        layout: TRSLayout = TRS_LAYOUT,
+        shape: ShapeLike | None = None,
+        ghosts: bool = False,
+        scene: Scene | None = None,
+        show_readoff: bool = False,
+    ) -> None:
         self._start(style, layout, shape, scene)
         st = style
-        self.p_lerp = self._add("trs_lerp", Panel(layout["lerp"], title="naive: (1−t) A0 + t A1"))
-        self.p_trs = self._add("trs_pipeline", Panel(layout["trs"], title="TRS: Tₜ · R(θₜ) · Sₜ"))
-        x, y, w, h = layout["parts"]
+        self.p_lerp = self._add("trs_lerp", Panel(layout.lerp, title="naive: (1−t) A0 + t A1"))
+        self.p_trs = self._add("trs_pipeline", Panel(layout.trs, title="TRS: Tₜ · R(θₜ) · Sₜ"))
+        x, y, w, h = layout.parts
         self.p_parts = self._add(
-            "trs_parts", Panel(layout["parts"], xlim=(0, w), ylim=(0, h), frame=False)
+            "trs_parts", Panel(layout.parts, xlim=(0, w), ylim=(0, h), frame=False)
         )
-        self.p_dial = self.p_S = None
-        if "dial" in layout:
-            self.p_dial = self._add("trs_dial", Panel(layout["dial"], title="R(θₜ)").square(1.25))
+        self.p_dial: Panel | None = None
+        self.p_S: Panel | None = None
+        if layout.dial is not None:
+            self.p_dial = self._add("trs_dial", Panel(layout.dial, title="R(θₜ)").square(1.25))
             self.p_dial.static.append(Path(_CIRCLE, ROLE["ref"], style.lw_ref))
-        if "stretch" in layout:
-            self.p_S = self._add("trs_stretch", Panel(layout["stretch"], title="Sₜ"))
-        # (a short legend, "legend_short", leaves out the dot at T_t: the parts say T_t)
-        tail = [] if layout.get("legend_short") else [("● Tₜ", "black")]
+        if layout.stretch is not None:
+            self.p_S = self._add("trs_stretch", Panel(layout.stretch, title="Sₜ"))
+        # (a short legend leaves out the dot at T_t: the parts say T_t)
+        tail = [] if layout.legend_short else [("● Tₜ", "black")]
         for panel, name, color in (
             (self.p_lerp, "naive", ROLE["lerp"]),
             (self.p_trs, "TRS", ROLE["polar"]),
@@ -164,7 +201,7 @@ class TRSScene(BlendScene):
         )
         self.commit(self.derive(first))
 
-    def _compute_ends(self, A0, A1):
+    def _compute_ends(self, A0: np.ndarray, A1: np.ndarray) -> dict[str, Any]:
         keys = polar_keys(A0, A1)  # both keyframes factored once: every t reads the parts
         R1, S1 = rotation(keys.theta1), keys.S1
         lerps, polars = lerp(A0, A1, _TS), keys.matrix(_TS)
@@ -192,10 +229,12 @@ class TRSScene(BlendScene):
             want_view=self._view_of(A0, A1, lerps, polars),
         )
 
-    def _view_of(self, A0, A1, lerps, polars):
+    def _view_of(
+        self, A0: np.ndarray, A1: np.ndarray, lerps: np.ndarray, polars: np.ndarray
+    ) -> tuple[float, tuple[float, float]]:
         """(half, centre): one square view over both ends and every frame between."""
         kind, base = self.shape
-        pts = base if kind == "polygon" else np.vstack(base)
+        pts = base if isinstance(base, np.ndarray) else np.vstack(base)
         frames = np.concatenate([lerps, polars])
         # every frame's F at once: P L^T + t for each frame's linear part L and shift t
         P = pts @ np.swapaxes(frames[:, :2, :2], -1, -2) + frames[:, None, :2, 2]
@@ -206,7 +245,9 @@ class TRSScene(BlendScene):
         half = nice_limit(max(dy, dx * h / w) if w >= h else max(dx, dy * w / h), step=0.25)
         return float(half), (float(center[0]), float(center[1]))
 
-    def _fit_axes(self, s, n, fit, P, hold):
+    def _fit_axes(
+        self, s: TRSState, n: TRSNumbers, fit: TRSFit | None, P: dict[str, Panel], hold: bool
+    ) -> TRSFit:
         fit = fit or TRSFit()
         view, shalf, circle = fit.view, fit.shalf, fit.circle
         if n.want_view != view:
@@ -224,20 +265,31 @@ class TRSScene(BlendScene):
         return TRSFit(view, shalf, circle)
 
     # -- items
-    def _frame_items(self, panel, s, n, frames, current, color):
+    def _frame_items(
+        self,
+        panel: Panel,
+        s: TRSState,
+        n: TRSNumbers,
+        frames: np.ndarray,
+        current: np.ndarray,
+        color: str,
+    ) -> None:
         st = self.style
-        items = [Path(np.array([s.A0[:2, 2], s.A1[:2, 2]]), "black", 0.5 * st.lw, alpha=0.3)]
+        items: list[Item] = [
+            Path(np.array([s.A0[:2, 2], s.A1[:2, 2]]), "black", 0.5 * st.lw, alpha=0.3)
+        ]
         items += self.ends_and_ghosts(s, (s.A0, s.A1), frames, color)
         items += shape_items(self.shape, current, color, st.lw, fill_alpha=0.35)
         items.append(Dots([n.T_t], "black", 0.8 * st.dot))
         panel.live[:] = items
 
-    def _build_live(self, s, n, fit, P):
+    def _build_live(self, s: TRSState, n: TRSNumbers, fit: TRSFit, P: dict[str, Panel]) -> None:
         st = self.style
         a, b = P["trs_lerp"], P["trs_pipeline"]
         self._frame_items(a, s, n, n.lerp_frames, n.M_lerp, ROLE["lerp"])
         if n.collapsed:
-            a.live.append(collapsed_text(*n.M_lerp[:2, 2], n.collapsed, st))
+            x, y = n.M_lerp[:2, 2]
+            a.live.append(collapsed_text(x, y, n.collapsed, st))
         self._frame_items(b, s, n, n.polar_frames, n.M_polar, ROLE["polar"])
         self._parts_items(P["trs_parts"], s, n)
         if "trs_dial" in P:
@@ -246,10 +298,10 @@ class TRSScene(BlendScene):
             items, _ = ellipse_items(n.S_t, ROLE["stretch"], 0.7 * st.lw)
             P["trs_stretch"].live[:] = items
 
-    def _dial_items(self, dial, n):
+    def _dial_items(self, dial: Panel, n: TRSNumbers) -> None:
         """R(theta_t): its direction on the unit circle, the arc from 0, both ends grey."""
         st, th = self.style, n.theta_t
-        items = []
+        items: list[Item] = []
         for a in n.angles:
             u = np.array([np.cos(a), np.sin(a)])
             items.append(Path(np.array([[0.0, 0.0], u]), ROLE["ref"], 0.5 * st.lw, dash=(8, 6)))
@@ -258,15 +310,15 @@ class TRSScene(BlendScene):
         items.append(Arrow((0, 0), (np.cos(th), np.sin(th)), ROLE["rot"], 0.8 * st.lw))
         dial.live[:] = items
 
-    def _parts_items(self, p, s, n):
+    def _parts_items(self, p: Panel, s: TRSState, n: TRSNumbers) -> None:
         st = self.style
         size = st.readout
         u = size / 26.0  # the rows below are spaced for 26 px text: scale them with it
         h = p.rect[3]
         T, S = n.T_t, n.S_t
-        items = []
+        items: list[Item] = []
 
-        def line(y, text, color, bold=False):
+        def line(y: float, text: str, color: str, bold: bool = False) -> None:
             items.append(Text(0, h - u * y, text, color, size, va="middle", bold=bold))
 
         line(18, f"t = {s.t:.2f}", "black", bold=True)
@@ -304,7 +356,7 @@ class TRSScene(BlendScene):
         p.live[:] = items
 
 
-def _affine(A, name="A"):
+def _affine(A: npt.ArrayLike, name: str = "A") -> np.ndarray:
     """A keyframe as a 3x3 affine matrix (a 2x2 is its linear part), checked."""
     A = np.array(A, dtype=float)
     if A.shape == (2, 2):
