@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any, ClassVar, Protocol, TypeVar
+from typing import Any, ClassVar, Protocol, TypeVar
 
 import numpy as np
 import numpy.typing as npt
@@ -22,8 +22,7 @@ from .common import BLEND_TS, GHOSTS, collapse_kind, det2, shape_items
 from .core import Path, Poly
 from .model import Frame, SceneModel, changed_fields, frozen_array
 
-if TYPE_CHECKING:
-    from typing_extensions import Self
+_BlendSceneT = TypeVar("_BlendSceneT", bound="BlendScene")
 
 __all__ = ["BlendScene", "BlendAtT", "BlendNumbers", "BlendState"]
 
@@ -85,7 +84,7 @@ class BlendScene(SceneModel[BS, BN, BF]):
     END_NAMES = ("M0", "M1")
     Numbers: type[Any] = BlendNumbers
 
-    def update(self, t: float | None = None, **changes: Any) -> Self:
+    def update(self: _BlendSceneT, t: float | None = None, **changes: Any) -> _BlendSceneT:
         """Move to new ends, ``t`` or flags (``ghosts``...); None keeps what is there."""
         return super().update(t=t, **changes)
 
@@ -143,15 +142,17 @@ class BlendScene(SceneModel[BS, BN, BF]):
         E0, E1 = (getattr(s, n) for n in self.END_NAMES)
         return self._compute_t(keys, E0, E1, min(max(float(t), 0.0), 1.0))
 
-    def set_ends(self, E0: npt.ArrayLike | None = None, E1: npt.ArrayLike | None = None) -> Self:
+    def set_ends(
+        self: _BlendSceneT, E0: npt.ArrayLike | None = None, E1: npt.ArrayLike | None = None
+    ) -> _BlendSceneT:
         n0, n1 = self.END_NAMES
         ends: dict[str, Any] = {n0: E0, n1: E1}
         return self.update(**ends)
 
-    def set_t(self, t: float) -> Self:
+    def set_t(self: _BlendSceneT, t: float) -> _BlendSceneT:
         return self.update(t=t)
 
-    def set_ghosts(self, on: bool = True) -> Self:
+    def set_ghosts(self: _BlendSceneT, on: bool = True) -> _BlendSceneT:
         return self.update(ghosts=on)
 
     def ends_and_ghosts(

@@ -29,7 +29,7 @@ import copy
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Any, Union, overload
+from typing import Any, TypeVar, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -38,8 +38,8 @@ from ..style import DECK, ROLE
 from .core import Item, Panel, PanelView, Rect, Scene, Text
 from .model import Model
 
-if TYPE_CHECKING:
-    from typing_extensions import Self
+_DeckModelT = TypeVar("_DeckModelT", bound="DeckModel")
+_SlideT = TypeVar("_SlideT", bound="Slide")
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
 __all__ += ["SlideFrame", "DeckFrame", "SlideSpec", "Slides"]
@@ -330,7 +330,7 @@ class Slide(Model[SlideFrame]):
             texts.append(draft.view())
         return SlideFrame(model, new_preset, new_step, presets, caption.view(), tuple(texts))
 
-    def at(self, frame: SlideFrame) -> Self:
+    def at(self: _SlideT, frame: SlideFrame) -> _SlideT:
         """The slide as it would be with ``frame`` shown (its model at the frame's
         model), to write captions and texts from; nothing of the slide changes."""
         other = copy.copy(self)
@@ -356,7 +356,9 @@ class Slide(Model[SlideFrame]):
             and self._views == (frame.caption, frame.texts)
         )
 
-    def update(self, preset: str | None = None, step: int | None = None, **changes: Any) -> Self:
+    def update(
+        self: _SlideT, preset: str | None = None, step: int | None = None, **changes: Any
+    ) -> _SlideT:
         """Pick a preset, go to a step, or change the model; all or nothing.
 
         The changes that are callables (a reveal's ``{"t": f}``) are read off the model
@@ -373,7 +375,7 @@ class Slide(Model[SlideFrame]):
         pair = {"M0": np.array(M0, dtype=float), "M1": np.array(M1, dtype=float)}
         return self.prepare(base, preset=CUSTOM, presets={**base.presets, CUSTOM: pair})
 
-    def set_pair(self, M0: npt.ArrayLike, M1: npt.ArrayLike) -> Self:
+    def set_pair(self: _SlideT, M0: npt.ArrayLike, M1: npt.ArrayLike) -> _SlideT:
         """Show the lecturer's pair ``M0, M1`` (a pair slide): the preset "custom…"."""
         self.commit(self.prepare_pair(M0, M1))
         return self
@@ -575,12 +577,12 @@ class DeckModel(Model[DeckFrame]):
         self.index, self.blank = frame.index, frame.blank
 
     def update(
-        self,
+        self: _DeckModelT,
         scene: int | None = None,
         blank: bool | None = None,
         pair: tuple[Any, Any] | None = None,
         **changes: Any,
-    ) -> Self:
+    ) -> _DeckModelT:
         """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
         slide, and change the slide shown (``changes``); all or nothing."""
         return super().update(scene=scene, blank=blank, pair=pair, **changes)

@@ -8,7 +8,7 @@ form ``M = Q P`` and the halfway angle of a polar interpolation from R(90 degree
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 import numpy.typing as npt
@@ -22,9 +22,9 @@ from .knob import KnobFit, KnobNumbers, KnobScene, KnobState
 from .model import Frame
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
-
     from ..style import Style
+
+_JumpSceneT = TypeVar("_JumpSceneT", bound="JumpScene")
 
 __all__ = ["JumpScene", "JumpNumbers", "JUMP_START"]
 
@@ -65,8 +65,11 @@ class JumpScene(KnobScene):
         super().__init__(M, float(knob_angle(M)), style, **kwargs)
 
     def update(
-        self, M: npt.ArrayLike | None = None, theta: float | None = None, **flags: bool | None
-    ) -> Self:
+        self: _JumpSceneT,
+        M: npt.ArrayLike | None = None,
+        theta: float | None = None,
+        **flags: bool | None,
+    ) -> _JumpSceneT:
         """A new ``M`` moves theta to its theta* (``theta`` is ignored: always theta*)."""
         return super().update(M=M, **flags)
 

@@ -15,7 +15,7 @@ and the two zeros; the unit circle with the direction of ``[m11 + m22, m21 - m12
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 import numpy.typing as npt
@@ -43,9 +43,9 @@ from .model import Frame, SceneModel, changed_fields, frozen_array
 from .ticks import ticks
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
-
     from ..style import Style
+
+_KnobSceneT = TypeVar("_KnobSceneT", bound="KnobScene")
 
 __all__ = [
     "KnobScene",
@@ -232,8 +232,11 @@ class KnobScene(SceneModel[KnobState, KnobNumbers, KnobFit]):
 
     # -- state
     def update(
-        self, M: npt.ArrayLike | None = None, theta: float | None = None, **flags: bool | None
-    ) -> Self:
+        self: _KnobSceneT,
+        M: npt.ArrayLike | None = None,
+        theta: float | None = None,
+        **flags: bool | None,
+    ) -> _KnobSceneT:
         """Move to a new ``M``, ``theta`` (radians) or flags (``show_answer``,
         ``show_curve``, ``show_vector``); None keeps it.
 
@@ -261,13 +264,13 @@ class KnobScene(SceneModel[KnobState, KnobNumbers, KnobFit]):
             show_vector=bool(state.show_vector),
         )
 
-    def set_matrix(self, M: npt.ArrayLike) -> Self:
+    def set_matrix(self: _KnobSceneT, M: npt.ArrayLike) -> _KnobSceneT:
         return self.update(M=M)
 
-    def set_theta(self, theta: float) -> Self:
+    def set_theta(self: _KnobSceneT, theta: float) -> _KnobSceneT:
         return self.update(theta=theta)
 
-    def set_show_answer(self, on: bool = True) -> Self:
+    def set_show_answer(self: _KnobSceneT, on: bool = True) -> _KnobSceneT:
         return self.update(show_answer=on)
 
     def _numbers(self, s: KnobState, old: Frame | None = None) -> KnobNumbers:

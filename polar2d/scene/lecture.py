@@ -9,7 +9,7 @@ painted at this fixed size and scaled by the browser to fill the window.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any, TypeVar
 
 import numpy.typing as npt
 
@@ -20,8 +20,7 @@ from .interp import InterpFit, InterpLayout, InterpNumbers, InterpScene, InterpS
 from .knob import KnobFit, KnobLayout, KnobNumbers, KnobScene, KnobState
 from .model import Frame, Model
 
-if TYPE_CHECKING:
-    from typing_extensions import Self
+_LectureSceneT = TypeVar("_LectureSceneT", bound="LectureScene")
 
 __all__ = ["LectureScene", "LectureFrame", "SLIDE_SIZE"]
 
@@ -133,11 +132,11 @@ class LectureScene(Model[LectureFrame]):
         self.p_mats.show(frame.matrices)
         self._mats = frame.matrices
 
-    def update(self, **changes: Any) -> Self:
+    def update(self: _LectureSceneT, **changes: Any) -> _LectureSceneT:
         """Both halves move together: if either fails, neither keeps the change."""
         return super().update(**changes)
 
-    def set_show_answer(self, on: bool) -> Self:
+    def set_show_answer(self: _LectureSceneT, on: bool) -> _LectureSceneT:
         return self.update(show_answer=on)
 
     def _matrices(self, knob: Frame[KnobState, KnobNumbers, KnobFit]) -> PanelView:

@@ -41,9 +41,10 @@ from .common import Shape, ShapeLike, as_shape
 from .core import Layout, Panel, PanelView, Scene
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
-
     from ..style import Style
+
+_ModelT = TypeVar("_ModelT", bound="Model")
+_SceneModelT = TypeVar("_SceneModelT", bound="SceneModel")
 
 __all__ = ["Frame", "Model", "SceneModel", "frozen_array", "changed_fields"]
 
@@ -101,7 +102,7 @@ class Model(Generic[FrameT]):
         @property
         def scene(self) -> Scene: ...
 
-    def update(self, *args: Any, **changes: Any) -> Self:
+    def update(self: _ModelT, *args: Any, **changes: Any) -> _ModelT:
         """Move to a new state (None keeps a value): all or nothing."""
         self.commit(self.prepare(*args, **changes))
         return self
@@ -116,7 +117,7 @@ class Model(Generic[FrameT]):
     def state(self) -> dict[str, Any]:  # pragma: no cover - every model has its own
         raise NotImplementedError
 
-    def at(self, frame: FrameT) -> Self:  # pragma: no cover - the models a deck reads
+    def at(self: _ModelT, frame: FrameT) -> _ModelT:  # pragma: no cover - the models a deck reads
         """The model as it would be with ``frame`` shown, to read numbers from (a text
         panel filled before the frame is shown)."""
         raise NotImplementedError
@@ -215,7 +216,7 @@ class SceneModel(Model[Frame[S, N, F]]):
             self._panels[name].show(view)
         self.frame = frame
 
-    def at(self, frame: Frame[S, N, F]) -> Self:
+    def at(self: _SceneModelT, frame: Frame[S, N, F]) -> _SceneModelT:
         """The model as it would be with ``frame`` shown, to read numbers from (a text
         panel filled before the frame is shown). Its panels are the model's own."""
         other = copy.copy(self)

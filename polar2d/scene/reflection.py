@@ -16,7 +16,7 @@ eigenvalues read out. For det M > 0 the two forms agree, and the scene says so.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 import numpy.typing as npt
@@ -43,9 +43,9 @@ from .labels import legend
 from .model import Frame, SceneModel, changed_fields, frozen_array
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
-
     from ..style import Style
+
+_ReflectionSceneT = TypeVar("_ReflectionSceneT", bound="ReflectionScene")
 
 __all__ = ["ReflectionScene", "ReflectionState", "ReflectionNumbers", "REFLECTION_LAYOUT"]
 __all__ += ["ReflectionLayout"]
@@ -179,7 +179,9 @@ class ReflectionScene(SceneModel[ReflectionState, ReflectionNumbers, ReflectionF
             )
         self.commit(self.derive(ReflectionState(frozen_array(finite_2x2(M)))))
 
-    def update(self, M: npt.ArrayLike | None = None, show_factors: bool | None = None) -> Self:
+    def update(
+        self: _ReflectionSceneT, M: npt.ArrayLike | None = None, show_factors: bool | None = None
+    ) -> _ReflectionSceneT:
         """Move to a new ``M`` or ``show_factors`` (None keeps it): computed first, kept last."""
         return super().update(M=M, show_factors=show_factors)
 
@@ -192,7 +194,7 @@ class ReflectionScene(SceneModel[ReflectionState, ReflectionNumbers, ReflectionF
             changes["show_factors"] = bool(changes["show_factors"])
         return replace(old, **changes)
 
-    def set_matrix(self, M: npt.ArrayLike) -> Self:
+    def set_matrix(self: _ReflectionSceneT, M: npt.ArrayLike) -> _ReflectionSceneT:
         return self.update(M=M)
 
     def _numbers(self, s: ReflectionState, old: Frame | None = None) -> ReflectionNumbers:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 import numpy.typing as npt
@@ -33,9 +33,9 @@ from .labels import legend, legend_row
 from .model import Frame, SceneModel, changed_fields
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
-
     from ..style import Style
+
+_SkinSceneT = TypeVar("_SkinSceneT", bound="SkinScene")
 
 __all__ = ["SKIN_LAYOUT", "BLENDS", "SkinNumbers", "SkinScene", "SkinState", "ORIGINS"]
 __all__ += ["SkinLayout"]
@@ -363,7 +363,7 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
         )
 
     # -- state (replace, then derive; the frame is shown by commit)
-    def update(self, **changes: Any) -> Self:
+    def update(self: _SkinSceneT, **changes: Any) -> _SkinSceneT:
         """Move to new ``phi``, ``width``, ``origin``, ``curves`` or ``numbers``; None
         keeps a value. All or nothing."""
         return super().update(**changes)
@@ -393,7 +393,7 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
             if d is not None:
                 d.live[:] = self._curve_items(d, values, now, deg, s.curves)
 
-    def set_phi(self, phi: float) -> Self:
+    def set_phi(self: _SkinSceneT, phi: float) -> _SkinSceneT:
         return self.update(phi=phi)
 
     # -- items

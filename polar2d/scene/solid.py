@@ -18,7 +18,7 @@ outlines and the rotation axis are *static*: painted once, as the picture behind
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any, Union
+from typing import TYPE_CHECKING, Any, TypeVar, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -34,9 +34,9 @@ from .core import Item, Layout, Panel, Path, Poly, Rect, Scene, Text
 from .model import Frame, SceneModel, frozen_array
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
-
     from ..style import Style
+
+_Interp3DSceneT = TypeVar("_Interp3DSceneT", bound="Interp3DScene")
 
 __all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "AZIMUTH", "ELEVATION", "LAYOUT_3D"]
 __all__ += ["Layout3D", "TextSizes3D"]
@@ -291,14 +291,14 @@ class Interp3DScene(SceneModel[Solid3DState, Solid3DNumbers, Shows3D]):
         self.commit(self.derive(first))
 
     def update(
-        self,
+        self: _Interp3DSceneT,
         M0: npt.ArrayLike | None = None,
         M1: npt.ArrayLike | None = None,
         t: float | None = None,
         axis: npt.ArrayLike | None | bool = False,
         azimuth: float | None = None,
         elevation: float | None = None,
-    ) -> Self:
+    ) -> _Interp3DSceneT:
         """Move to `t`, new key frames, a new ``axis`` (None for none) or view angle.
 
         The matrices and faces at `t` are computed before anything is kept.
