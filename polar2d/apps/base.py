@@ -30,8 +30,13 @@ Each subclass with a ``name`` is registered in :data:`APPS` when its module is
 imported (:mod:`polar2d.apps` imports them all).
 """
 
+from __future__ import annotations
+
 import io
+import os
 import sys
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import ipywidgets as W
 import numpy as np
@@ -43,10 +48,18 @@ from ..paint.canvas import LiveCanvas
 from .drag import MatrixDrag
 from .pieces import AppPieces
 
+if TYPE_CHECKING:
+    from pathlib import Path
+
+    from .inputs import MatrixInput
+
 __all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 
 #: name -> App subclass, in the order the modules register them
-APPS = {}
+APPS: dict[str, type[App]] = {}
+
+#: what going back puts back: the model's frame and the value of every input
+Snapshot = tuple[Any, list[Any]]
 
 
 class App(AppPieces, W.VBox):
@@ -94,19 +107,21 @@ class App(AppPieces, W.VBox):
         The hotkeys, their legend, and the canvas's accessible name.
     """
 
+    model: Any  # the scene model: each app declares its own (KnobScene ...)
     name = ""
     title = "App"
     factory = ""
     css_class = ""
     canvas_class = "p2-canvas"
     lesson = 0
-    sweep = ("t", 0.0, 1.0)
+    sweep: tuple[str, float, float] | None = ("t", 0.0, 1.0)
     sweep_what = "t from 0 to 1"
     hint = "move its controls"
     key_scope = "app"
-    press = None  # read off the sweep: the slider of class p2-KEY, or a typed entry
+    # read off the sweep: the slider of class p2-KEY, or a typed entry
+    press: tuple[str, tuple[str, str] | None] | None = None
 
-    def __init_subclass__(cls, **kwargs):
+    def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
         name = cls.__dict__.get("name")
         if name:  # what an app does not say is read off its name
@@ -126,20 +141,22 @@ class App(AppPieces, W.VBox):
             APPS[name] = cls
 
     @classmethod
-    def factory_function(cls):
+    def factory_function(cls) -> Callable[..., App]:
         """The module-level function that makes this app (``knob_explorer``)."""
         return getattr(sys.modules[cls.__module__], cls.factory)
 
-    def __init__(self, *args, **kwargs):
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__()
         self.add_class("p2-app")
         if self.css_class:
             self.add_class(self.css_class)
         self.message = message_line()
-        self._inputs = []  # (widget, read, write) of every control that sets the state
+        # (widget, read, write) of every control that sets the state
+        self._inputs: list[tuple[Any, Callable[[], Any], Callable[[Any], object]]] = []
         self._quiet = 0  # > 0 while the app itself writes its inputs
         self._failed = False  # the message line holds a failure of the app's own
-        self._refusals = {}  # state key -> what the input of that key refuses (refuse)
+        # state key -> what the input of that key refuses (refuse)
+        self._refusals: dict[str, Callable[[Any], str | None]] = {}
         self._build(*args, **kwargs)
         self.live = LiveCanvas(self.model.scene, css_class=self.canvas_class)
         self.canvas = self.live.widget
@@ -160,40 +177,40 @@ class App(AppPieces, W.VBox):
         self.repaint()
 
     # -- hooks
-    def _build(self, *args, **kwargs):  # pragma: no cover - every app has its own
+    def _build(self, *args: Any, **kwargs: Any) -> None:  # pragma: no cover - every app's own
         raise NotImplementedError
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         """``({key: action}, legend)``; the base gives R for reset."""
         return {"r": self.reset}, "keys (pointer over the app): R reset"
 
-    def _wire(self):
+    def _wire(self) -> None:
         """Connect the controls (:meth:`on_change`, :meth:`on_matrix`)."""
 
-    def _layout(self):  # pragma: no cover - every app has its own
+    def _layout(self) -> list[W.Widget]:  # pragma: no cover - every app has its own
         raise NotImplementedError
 
-    def _refresh(self):
+    def _refresh(self) -> None:
         """Write the readouts from ``self.model`` (no maths here: read the model)."""
 
-    def summary(self):
+    def summary(self) -> str:
         """The state in a few words, for the text line (``"θ = 0°"``): by default the
         value of the ``sweep`` key, as the HTML page labels it (:meth:`sweep_label`)."""
         if self.sweep is None:
             return ""
         return self.sweep_label(self.state()[self.sweep[0]])
 
-    def reset(self):
+    def reset(self) -> None:
         """Back to the state the app started with, playing stopped."""
         if getattr(self, "play", None) is not None:
             self.play.playing = False
         self._restore(self._start)
 
-    def _css(self):
+    def _css(self) -> str:
         return APP_CSS
 
     # -- the one way the state changes
-    def apply(self, **changes):
+    def apply(self, **changes: Any) -> bool:
         """Change the state: the model computes, the readouts follow, the canvas paints.
 
         What the app's inputs refuse (a matrix too large to draw, a singular end ...),
@@ -222,13 +239,13 @@ class App(AppPieces, W.VBox):
         self.repaint()
         return True
 
-    def refuse(self, key, check):
+    def refuse(self, key: str, check: Callable[[Any], str | None]) -> None:
         """Make :meth:`apply` refuse a value of state ``key`` that ``check(value)`` gives a
         message for (the line an input shows when it refuses it; None: taken).
         :meth:`on_matrix` does this for the matrix input of ``key``."""
         self._refusals[key] = check
 
-    def _refused(self, changes):
+    def _refused(self, changes: dict[str, Any]) -> str | None:
         """The message of the first change an input would refuse, or None."""
         for key, value in changes.items():
             check = self._refusals.get(key)
@@ -238,7 +255,7 @@ class App(AppPieces, W.VBox):
                     return said
         return None
 
-    def _recover(self, err):
+    def _recover(self, err: Exception) -> str:
         """Go back to the last good state after ``err``; the message that says so."""
         self._failed = True
         what = f"Something went wrong ({type(err).__name__}: {err})"
@@ -249,21 +266,21 @@ class App(AppPieces, W.VBox):
             return f"{what}, and going back failed too ({type(again).__name__}: {again})."
         return f"{what}. The app keeps its last good state."
 
-    def state(self):
+    def state(self) -> dict[str, Any]:
         """What the app shows now (the model's state): a dict :meth:`apply` accepts."""
         return self.model.state()
 
-    def _snapshot(self):
+    def _snapshot(self) -> Snapshot:
         """The frame the model shows and the value of every input: what going back
         puts back."""
         return self.model.frame, [read() for _, read, _ in self._inputs]
 
-    def _keep_good(self):
+    def _keep_good(self) -> None:
         """The model changed outside :meth:`apply` (a drag let go refits the axes):
         this is the last good state now."""
         self._good = self._snapshot()
 
-    def _restore(self, snap, paint=True):
+    def _restore(self, snap: Snapshot, paint: bool = True) -> None:
         """Show the snapshot ``snap`` again: the model's frame (assignments, no maths),
         the readouts from it, the inputs' values, and (``paint``) the canvas."""
         frame, values = snap
@@ -280,23 +297,25 @@ class App(AppPieces, W.VBox):
         if paint:
             self.repaint()
 
-    def on_change(self, widget, handler, names="value"):
+    def on_change(
+        self, widget: W.Widget, handler: Callable[[Any], object], names: str = "value"
+    ) -> None:
         """Call ``handler(new)`` when ``widget``'s value changes (not while the app writes it).
 
         ``widget`` counts as an input: a failed update puts its last good value back.
         """
 
-        def observer(change):
+        def observer(change: dict[str, Any]) -> None:
             if not self._quiet:
                 self.guard(handler)(change["new"])
 
         widget.observe(observer, names=names)
         self._track(widget, lambda: getattr(widget, names), lambda v: setattr(widget, names, v))
 
-    def on_matrix(self, matrix_input, key):
+    def on_matrix(self, matrix_input: MatrixInput, key: str) -> None:
         """A typed matrix (:class:`~polar2d.apps.inputs.MatrixInput`) sets state ``key``."""
 
-        def observer(M):
+        def observer(M: np.ndarray) -> None:
             if not self._quiet:
                 self.apply(**{key: M})
 
@@ -304,10 +323,10 @@ class App(AppPieces, W.VBox):
         self._track(matrix_input, lambda: matrix_input.value, lambda M: matrix_input.show_value(M))
         self.refuse(key, matrix_input.refusal)  # apply(key=...) refuses what the boxes do
 
-    def _track(self, widget, read, write):
+    def _track(self, widget: Any, read: Callable[[], Any], write: Callable[[Any], object]) -> None:
         self._inputs.append((widget, read, write))
 
-    def quietly(self, widget, value, name="value"):
+    def quietly(self, widget: W.Widget, value: Any, name: str = "value") -> None:
         """Set an input without its callback (the app already did the work)."""
         self._quiet += 1
         try:
@@ -316,51 +335,51 @@ class App(AppPieces, W.VBox):
             self._quiet -= 1
 
     # -- messages and guards
-    def _say(self, text):
+    def _say(self, text: str) -> None:
         say(self.message, text)
 
-    def guard(self, fn):
+    def guard(self, fn: Callable[..., Any]) -> Callable[..., Any]:
         """``fn`` whose errors become a message line (the app keeps its last good state)."""
 
-        def guarded(*args, **kwargs):
+        def guarded(*args: Any, **kwargs: Any) -> Any:
             try:
                 return fn(*args, **kwargs)
             except Exception as err:  # noqa: BLE001 - never a traceback in the app
                 self._say(self._recover(err))
                 return None
 
-        guarded.__wrapped__ = fn
+        guarded.__wrapped__ = fn  # type: ignore[attr-defined]  # what it guards, for a reader
         return guarded
 
     # -- painting and the three displays
-    def repaint(self):
+    def repaint(self) -> None:
         """Paint the scene as it is now (the live layer; the static one if it changed)."""
         self.live.paint()
         self.hotkey_widget.label = self.describe()
 
-    def describe(self):
+    def describe(self) -> str:
         """One line: what the app is, its state, and how to make it live."""
         where = f", {self.summary()}" if self.summary() else ""
         return f"{self.title}{where}: run the notebook in JupyterLab to {self.hint}."
 
-    def png(self):
+    def png(self) -> bytes:
         """The picture as it is now, as PNG bytes (the matplotlib painter)."""
         buf = io.BytesIO()
         mpl.savefig(self.model.scene, buf, format="png")
         return buf.getvalue()
 
-    def _repr_mimebundle_(self, **kwargs):
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict[str, Any]:
         """The live widget, and beside it a PNG and a line of text for any other front-end."""
         bundle = super()._repr_mimebundle_(**kwargs)
         bundle["text/plain"] = self.describe()
         bundle["image/png"] = self.png()
         return bundle
 
-    def savefig(self, path, **kwargs):
+    def savefig(self, path: str | os.PathLike[str] | io.IOBase, **kwargs: Any) -> None:
         """Write the picture as it is now (the same scene, painted by matplotlib)."""
         return mpl.savefig(self.model.scene, path, **kwargs)
 
-    def sweep_frames(self, frames=41):
+    def sweep_frames(self, frames: int = 41) -> list[tuple[str, dict[str, Any]]]:
         """``[(label, changes), ...]``: the frames of this app's HTML page.
 
         ``sweep = (key, start, stop)`` moves the model's ``key`` evenly from start to
@@ -373,11 +392,12 @@ class App(AppPieces, W.VBox):
         n = int(frames) + (int(frames) % 2 == 0)
         return [(self.sweep_label(v), {key: float(v)}) for v in np.linspace(lo, hi, n)]
 
-    def sweep_label(self, value):
+    def sweep_label(self, value: float) -> str:
         """The text beside the page's slider at ``value`` of the sweep key."""
-        return f"{self.sweep[0]} = {value:.2f}"
+        key = "" if self.sweep is None else self.sweep[0]
+        return f"{key} = {value:.2f}"
 
-    def save_html(self, path, frames=41, fps=20.0):
+    def save_html(self, path: str | os.PathLike[str], frames: int = 41, fps: float = 20.0) -> Path:
         """One self-contained page that sweeps this app's ``sweep`` key (no kernel needed).
 
         The app is swept on its own model and put back to where it was.

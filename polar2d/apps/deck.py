@@ -20,16 +20,22 @@ built before the first paint; the others when they are first shown, or painted a
 once the browser has measured the canvas.
 """
 
+from __future__ import annotations
+
+import functools
 import os
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import theta_slider
 from ..entry import matrix_message
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
-from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
+from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel, Slide
 from ..scene.slides import deck_slides
 from .base import App
 from .canvas_size import CanvasSize
@@ -91,6 +97,7 @@ class Deck(App):
         The canvas's width in device pixels, measured in the browser.
     """
 
+    model: DeckModel
     name = "deck"
     title = "Lecture deck"
     factory = "deck"
@@ -99,7 +106,12 @@ class Deck(App):
     hint = "step through the scenes with PageDown"
     sweep_what = "the scene's own slider"
 
-    def _build(self, M0=None, M1=None, keys="auto"):
+    def _build(
+        self,
+        M0: npt.ArrayLike | str | None = None,
+        M1: npt.ArrayLike | str | None = None,
+        keys: str = "auto",
+    ) -> None:
         self.key_scope = keys  # "auto": page-wide in a Voila page, as the lecture slide
         if M1 is None and M0 is not None:
             raise ValueError("M0 needs an M1: give the pair, deck(M0=..., M1=...)")
@@ -133,9 +145,9 @@ class Deck(App):
         self._prefetched = False
         self._editing = False  # the entry row stays open after a pair it refused
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         last = len(self.model.slides) - 1
-        keymap = {
+        keymap: dict[str, Callable[[], object]] = {
             "PageDown": lambda: self.step(+1),
             "PageUp": lambda: self.step(-1),
             "b": self.toggle_blank,
@@ -150,15 +162,15 @@ class Deck(App):
             "r": self.reset,
         }
         for k in range(1, 10):
-            keymap[str(k)] = lambda k=k: self.pick_preset(k - 1)
+            keymap[str(k)] = functools.partial(self.pick_preset, k - 1)
         return keymap, LEGEND
 
-    def _wire(self):
+    def _wire(self) -> None:
         # apply refuses what the custom boxes refuse (a pair), and what no matrix input
         # of the apps would take (the other matrices of the scenes)
         self.refuse("pair", self._pair_refusal)
         for key in ("M", "M0", "M1", "A0", "A1"):
-            self.refuse(key, lambda M, key=key: self._matrix_refusal(key, M))
+            self.refuse(key, functools.partial(self._matrix_refusal, key))
         self._wire_t()
         self._wire_theta()
         self.on_change(self.scene_menu, self.go)
@@ -169,7 +181,7 @@ class Deck(App):
         self.view_size.observe(self.guard(self._on_size), names="device_width")
         self.live.KEEP = 64  # every step and preset of every scene (about 40 pictures)
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         controls = W.HBox(
             [self.scene_menu, self.preset, self.play, self.t, self.theta],
             layout=W.Layout(align_items="center", grid_gap="8px"),
@@ -179,10 +191,10 @@ class Deck(App):
         chrome.add_class("p2-deck-chrome")
         return [self.canvas, chrome, self.view_size]
 
-    def _css(self):
+    def _css(self) -> str:
         return _CSS
 
-    def summary(self):
+    def summary(self) -> str:
         s = self.model.slide
         what = f"scene {s.number}/{s.count} ({s.name}), step {s.step + 1}/{len(s.steps)}"
         state = s.model.state()
@@ -192,29 +204,29 @@ class Deck(App):
             what += f", θ = {np.degrees(state['theta']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
-    def _repr_mimebundle_(self, **kwargs):
+    def _repr_mimebundle_(self, **kwargs: Any) -> dict[str, Any]:
         """The widget and a line of text; beside them a PNG, except in a page that Voila
         serves: there the widget is what shows, and painting a PNG no one sees (a whole
         picture in matplotlib) would only hold back the deck's first paint."""
         if _served_by_voila():
-            bundle = W.VBox._repr_mimebundle_(self, **kwargs)
+            bundle: dict[str, Any] = W.VBox._repr_mimebundle_(self, **kwargs)
             bundle["text/plain"] = self.describe()
             return bundle
         return super()._repr_mimebundle_(**kwargs)
 
     # -- the picture: the scene shown now
-    def repaint(self):
+    def repaint(self) -> None:
         self.live.scene = self.model.scene
         super().repaint()
 
-    def _on_size(self, change):
+    def _on_size(self, change: dict[str, Any]) -> None:
         """The browser measured the canvas: paint one canvas pixel per device pixel, then
         paint ahead the picture behind every step and preset of every scene."""
         k = min(max(change["new"] / DECK_SIZE[0], 0.25), 2.5)
         if self.live.set_resolution(k) or not self._prefetched:
             self._prefetched = self.live.prefetch(self._pictures())
 
-    def _pictures(self):
+    def _pictures(self) -> Iterator[Callable[[], object]]:
         """Jobs for :meth:`LiveCanvas.prefetch`, made as it asks for them: each scene at
         each of its steps and presets, from the scene shown on; each puts its scene back
         as it was. A scene not built yet is built by its first job, in a turn of its own."""
@@ -223,16 +235,16 @@ class Deck(App):
         order = [(here + k) % n for k in range(n)]
         # first each scene as it is now, decoded (a switch to it copies pixels) ...
         for k in order:
-            yield lambda k=k: self.live.keep(slides[k].scene, decoded=True)
-        yield lambda: self.live.keep(self.model.black, decoded=True)
+            yield functools.partial(self.live.keep, slides[k].scene, decoded=True)
+        yield functools.partial(self.live.keep, self.model.black, decoded=True)
         # ... then each at every step and preset (a PNG, decoded when it is shown)
         for k in order:
             slide = slides[k]
-            moves = [{"step": j} for j in range(len(slide.steps))]
+            moves: list[dict[str, Any]] = [{"step": j} for j in range(len(slide.steps))]
             moves += [{"preset": p} for p in slide.presets]
-            yield from (lambda s=slide, m=m: self._keep_picture(s, m) for m in moves)
+            yield from (functools.partial(self._keep_picture, slide, m) for m in moves)
 
-    def _keep_picture(self, slide, change):
+    def _keep_picture(self, slide: Slide, change: dict[str, Any]) -> None:
         before = slide.frame
         try:
             slide.update(**change)
@@ -240,7 +252,7 @@ class Deck(App):
         finally:
             slide.commit(before)  # the frame shown before: assignments, no maths
 
-    def _refresh(self):
+    def _refresh(self) -> None:
         s, state = self.model.slide, self.model.slide.model.state()
         self._quiet += 1
         try:
@@ -263,7 +275,7 @@ class Deck(App):
         (self.add_class if self.model.blank else self.remove_class)("p2-blank")
 
     # -- the clicker
-    def step(self, direction):
+    def step(self, direction: int) -> None:  # type: ignore[override]  # a step of the deck, not of t
         """PageDown (+1) / PageUp (-1): the next step of the scene, then the next scene."""
         where = self.model.next_step(direction)
         if where is None:
@@ -274,28 +286,28 @@ class Deck(App):
             self.play.playing = False
         self.apply(scene=index, step=step, blank=False)
 
-    def go(self, index):
+    def go(self, index: int) -> None:
         """Show scene ``index`` (0-based) as it was left."""
         if index != self.model.index:
             self.play.playing = False
         self.apply(scene=int(index), blank=False)
 
-    def toggle_blank(self):
+    def toggle_blank(self) -> None:
         """B: a black screen, and back."""
         self.apply(blank=not self.model.blank)
 
-    def pick_preset(self, k):
+    def pick_preset(self, k: int) -> None:
         """A number key: preset ``k`` (0-based) of the scene shown."""
         names = list(self.model.slide.presets)
         if k < len(names) and self.apply(preset=names[k]):
             self._editing = False  # a preset picked: the entry row closes
             self._refresh()
 
-    def play_pause(self):
+    def play_pause(self) -> None:
         if "t" in self.model.slide.keys:
             self.player.toggle()
 
-    def nudge(self, direction):
+    def nudge(self, direction: int) -> None:
         """Left / Right: t by 0.05, theta by 5 degrees, or the sliding entry by a step."""
         s = self.model.slide
         state = s.model.state()
@@ -306,7 +318,7 @@ class Deck(App):
         elif "entry" in s.keys:
             self.apply(x=round(state["x"] + s.entry_step * direction, 9))
 
-    def lift(self, direction):
+    def lift(self, direction: int) -> None:
         """Up / Down: theta by 5 degrees, or the camera by 15 degrees about the vertical."""
         s = self.model.slide
         if "theta" in s.keys:
@@ -314,31 +326,31 @@ class Deck(App):
         elif "orbit" in s.keys:
             self.apply(azimuth=s.model.state()["azimuth"] + 15.0 * direction)
 
-    def turn(self, degrees):
+    def turn(self, degrees: float) -> None:
         theta = np.degrees(self.model.slide.model.state()["theta"]) + degrees
         self.apply(theta=np.radians(wrap_degrees(theta)))
 
-    def snap_to_atan2(self):
+    def snap_to_atan2(self) -> None:
         """S: theta to theta* = atan2(m21 - m12, m11 + m22) (the knob scenes)."""
         s = self.model.slide
         if "theta" in s.keys:
             self.apply(theta=float(knob_angle(s.model.state()["M"])))
 
-    def reset(self):
+    def reset(self) -> None:
         """R: the scene shown back to how it started (the deck stays on it)."""
         self.play.playing = False
         self.apply(scene=self.model.index, blank=False, **self.model.slide.start)
 
     # -- what apply refuses
     @staticmethod
-    def _pair_refusal(pair):
+    def _pair_refusal(pair: tuple[npt.ArrayLike, npt.ArrayLike]) -> str | None:
         for name, M in zip(("M0", "M1"), pair, strict=True):
             msg = matrix_refusal(M, name)
             if msg:
                 return f"{msg} {KEEPS}"
         return None
 
-    def _matrix_refusal(self, key, M):
+    def _matrix_refusal(self, key: str, M: npt.ArrayLike) -> str | None:
         """The scene shown: a pair of its own as the custom boxes take it, the 3D key
         frames as 3x3 maps of space, the TRS keyframes as 3x3 affine, a knob's M 2x2."""
         s = self.model.slide
@@ -353,7 +365,7 @@ class Deck(App):
         return None if msg is None else f"{msg} {KEEPS}"
 
     # -- a pair of your own
-    def show_custom(self):
+    def show_custom(self) -> bool:
         """Carry the typed M0, M1 to every scene that blends a 2x2 pair.
 
         Text that is no pair leaves every scene, the menu and the picture as they were
@@ -377,7 +389,7 @@ class Deck(App):
             self._say(f"Your pair is shown in scenes {scenes}.")
         return True
 
-    def _on_preset(self, name):
+    def _on_preset(self, name: str | None) -> None:
         if name == CUSTOM:
             self.show_custom()
         elif name is not None and self.apply(preset=name):
@@ -385,7 +397,7 @@ class Deck(App):
             self._refresh()
 
     # -- the page of the scene shown
-    def sweep_frames(self, frames=41):
+    def sweep_frames(self, frames: int = 41) -> list[tuple[str, dict[str, Any]]]:
         """The scene's own sweep: t from 0 to 1, theta over a full turn, the entry."""
         key, lo, hi = self.model.slide.sweep
         n = int(frames) + (int(frames) % 2 == 0)
@@ -397,12 +409,16 @@ class Deck(App):
         return out
 
 
-def _served_by_voila():
+def _served_by_voila() -> bool:
     """Whether this kernel runs a page for Voila (it names its kernel so)."""
     return "VOILA_KERNEL_ID" in os.environ
 
 
-def deck(M0=None, M1=None, keys="auto"):
+def deck(
+    M0: npt.ArrayLike | str | None = None,
+    M1: npt.ArrayLike | str | None = None,
+    keys: str = "auto",
+) -> Deck:
     """The lecture deck: eight scenes for the hall, driven by PageDown/PageUp.
 
     Returns a :class:`Deck`, an ``ipywidgets.VBox``: display it last in a cell.

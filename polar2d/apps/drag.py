@@ -1,9 +1,19 @@
 """Dragging on a live canvas: the tips of a matrix's column arrows (the 2D apps), or a
 handle that stands for a point (the hand of the skinning app's arm)."""
 
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING
+
 import numpy as np
+import numpy.typing as npt
 
 from ..scene.core import Panel
+
+if TYPE_CHECKING:
+    from ..paint.canvas import LiveCanvas
+    from ..scene.model import SceneModel
 
 __all__ = ["MatrixDrag", "PointDrag"]
 
@@ -20,15 +30,23 @@ class MatrixDrag:
     """
 
     def __init__(
-        self, live, handle_at, panel, get_matrix, set_matrix, scenes=(), step=0.05, released=None
-    ):
+        self,
+        live: LiveCanvas,
+        handle_at: Callable[[float, float], int | None],
+        panel: Callable[[], Panel],
+        get_matrix: Callable[[], npt.ArrayLike],
+        set_matrix: Callable[[np.ndarray], object],
+        scenes: Iterable[SceneModel] = (),
+        step: float = 0.05,
+        released: Callable[[], object] | None = None,
+    ) -> None:
         self.handle_at, self.panel, self.released = handle_at, panel, released
         self.get_matrix, self.set_matrix, self.step = get_matrix, set_matrix, float(step)
         self.live, self.scenes = live, tuple(scenes)
-        self.column = None
+        self.column: int | None = None
         live.on_mouse(down=self.down, move=self.move, up=self.up)
 
-    def down(self, x, y):
+    def down(self, x: float, y: float) -> None:
         self.column = self.handle_at(x, y)
         if self.column is not None:
             p = self.panel()
@@ -36,7 +54,7 @@ class MatrixDrag:
             for s in self.scenes:  # and the axes with it: no static repaint per move
                 s.hold_limits = True
 
-    def move(self, x, y):
+    def move(self, x: float, y: float) -> None:
         if self.column is None:
             return
         tip = self._map.to_data(x, y)
@@ -49,7 +67,7 @@ class MatrixDrag:
         M[:2, self.column] = tip
         self.set_matrix(M)
 
-    def up(self, x=None, y=None):
+    def up(self, x: float | None = None, y: float | None = None) -> None:
         if self.column is None:
             return
         if x is not None and y is not None:
@@ -72,21 +90,27 @@ class PointDrag:
     last one are dropped.
     """
 
-    def __init__(self, live, handle_at, moved):
+    def __init__(
+        self,
+        live: LiveCanvas,
+        handle_at: Callable[[float, float], Panel | None],
+        moved: Callable[[np.ndarray], object],
+    ) -> None:
         self.handle_at, self.moved = handle_at, moved
         self.live = live
         self.active = False
-        self._map, self._last = None, None
+        self._map: Panel | None = None
+        self._last: np.ndarray | None = None
         live.on_mouse(down=self.down, move=self.move, up=self.up)
 
-    def down(self, x, y):
+    def down(self, x: float, y: float) -> None:
         p = self.handle_at(x, y)
         self.active = p is not None
-        if self.active:
+        if p is not None:
             self._map, self._last = Panel(p.rect, p.xlim, p.ylim), None
 
-    def move(self, x, y):
-        if not self.active:
+    def move(self, x: float, y: float) -> None:
+        if not self.active or self._map is None:
             return
         point = self._map.to_data(x, y)
         if self._last is not None and np.allclose(point, self._last):
@@ -94,7 +118,7 @@ class PointDrag:
         self._last = point
         self.moved(point)
 
-    def up(self, x=None, y=None):
+    def up(self, x: float | None = None, y: float | None = None) -> None:
         if not self.active:
             return
         if x is not None and y is not None:

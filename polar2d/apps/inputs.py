@@ -9,10 +9,15 @@ singular end). :meth:`MatrixInput.refusal` says what the input would say of a ma
 or leaves the box.
 """
 
+from __future__ import annotations
+
 import html
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import font
 from ..entry import entry_message, matrix_message, parse_entry
@@ -26,7 +31,7 @@ __all__ = ["MatrixInput", "AffineInput", "singular_message", "KEEPS"]
 KEEPS = "Still using the last good matrix."
 
 
-def _num(x, digits=6):
+def _num(x: float, digits: int = 6) -> str:
     """A float for an entry box: short, exact for simple numbers, no ``-0``."""
     x = float(x)
     if abs(x) < 1e-12:
@@ -34,13 +39,13 @@ def _num(x, digits=6):
     return f"{x:.{digits}g}"
 
 
-def _menu_width(presets):
+def _menu_width(presets: Iterable[str]) -> str:
     """A preset menu wide enough for its longest name, beside the word "preset"."""
     longest = max(len("custom"), *(len(name) for name in presets))
     return f"{max(14.0, 6.0 + 0.6 * longest):.1f}em"
 
 
-def singular_message(M, name="M"):
+def singular_message(M: npt.ArrayLike, name: str = "M") -> str | None:
     """A plain message when M cannot be drawn or its linear part is singular, else None.
 
     Singular means what :func:`polar2d.linalg2.singular_kind` says: the singular
@@ -57,15 +62,15 @@ def singular_message(M, name="M"):
     >>> singular_message([[1e300, 0], [0, 1e300]], "M1")[:40]
     'M1 has an entry of 1e+300, larger than 1'
     """
-    M = np.asarray(M, dtype=float)
-    too_large = entry_message(M, name)  # what the command line refuses, too
+    A = np.asarray(M, dtype=float)
+    too_large = entry_message(A, name)  # what the command line refuses, too
     if too_large:
         return too_large
-    kind = singular_kind(M)
+    kind = singular_kind(A)
     if kind == "zero":
         return f"{name} is the zero matrix: it squashes the F to a point. Try another matrix."
     if kind == "singular":
-        L = M[..., :2, :2]
+        L = A[..., :2, :2]
         return (
             f"{name} is singular (det = {float(det2(L)):.2g}): it squashes the F onto a "
             f"line. The ratio of its singular values is σ₂/σ₁ = "
@@ -122,12 +127,18 @@ class MatrixInput(W.VBox):
     (np.float64(-2.0), '')
     """
 
-    _names = ("m11", "m12", "m21", "m22")
-    _shape = (2, 2)
+    _names: tuple[str, ...] = ("m11", "m12", "m21", "m22")
+    _shape: tuple[int, int] = (2, 2)
 
     def __init__(
-        self, value=None, description="M", validate=None, presets=None, big=False, **kwargs
-    ):
+        self,
+        value: npt.ArrayLike | None = None,
+        description: str = "M",
+        validate: Callable[[np.ndarray], str | None] | None = None,
+        presets: Mapping[str, npt.ArrayLike] | None = None,
+        big: bool = False,
+        **kwargs: Any,
+    ) -> None:
         preset_below = kwargs.pop("preset_below", False)
         super().__init__(**kwargs)
         self._big = bool(big)
@@ -136,12 +147,12 @@ class MatrixInput(W.VBox):
         presets = PRESETS if presets is None else presets
         # the menu: the presets, and the identity (a natural start for interpolation)
         self._presets = {"identity": np.eye(self._shape[0]), **presets}
-        self._callbacks = []
+        self._callbacks: list[Callable[[np.ndarray], object]] = []
         self._quiet = False
         rows, cols = self._shape
         big = self._big
         width = "6.5em" if big else "4.8em"
-        self.entries = []
+        self.entries: list[W.Text] = []
         for name in self._names:
             e = W.Text(
                 value="0",
@@ -199,31 +210,31 @@ class MatrixInput(W.VBox):
     # subclasses (the affine input) add fixed cells and map entries <-> matrix
     _extra_cols = 0
 
-    def _extra_cells(self, width):
+    def _extra_cells(self, width: str) -> list[W.Widget]:
         return []
 
-    def _to_matrix(self, M):
-        M = np.array(M, dtype=float)
-        if M.shape != self._shape:
-            raise ValueError(matrix_message(M, self.description, [self._shape]).rstrip("."))
-        return M
+    def _to_matrix(self, M: npt.ArrayLike) -> np.ndarray:
+        A = np.array(M, dtype=float)
+        if A.shape != self._shape:
+            raise ValueError(_said(matrix_message(A, self.description, [self._shape])))
+        return A
 
-    def _flat(self, M):
+    def _flat(self, M: npt.ArrayLike) -> np.ndarray:
         return np.asarray(M, dtype=float).ravel()
 
-    def _from_flat(self, vals):
-        return np.array(vals, dtype=float).reshape(self._shape)
+    def _from_flat(self, vals: Iterable[float | None]) -> np.ndarray:
+        return np.array(list(vals), dtype=float).reshape(self._shape)
 
     # -- public
     @property
-    def value(self):
+    def value(self) -> np.ndarray:
         return self._value.copy()
 
-    def observe_value(self, callback):
+    def observe_value(self, callback: Callable[[np.ndarray], object]) -> None:
         """Call ``callback(M)`` with every new good matrix."""
         self._callbacks.append(callback)
 
-    def set_value(self, M):
+    def set_value(self, M: npt.ArrayLike) -> bool:
         """Set the matrix (boxes and value); refused matrices give the message instead.
 
         Returns True when accepted.
@@ -232,46 +243,46 @@ class MatrixInput(W.VBox):
         if refused:
             self._say(refused)
             return False
-        M = self._to_matrix(M)
-        self._parsed = list(self._flat(M))
-        self._show(M)
-        self._accept(M)
+        A = self._to_matrix(M)
+        self._parsed = list(self._flat(A))
+        self._show(A)
+        self._accept(A)
         self._sync_preset()
         return True
 
-    def show_value(self, M):
+    def show_value(self, M: npt.ArrayLike) -> None:
         """Show ``M`` in the boxes and the menu as the value, without calling anyone back.
 
         What an app does when it puts its last good matrix back.
         """
-        M = self._to_matrix(M)
-        self._value = M
-        self._parsed = list(self._flat(M))
-        self._show(M)
+        A = self._to_matrix(M)
+        self._value = A
+        self._parsed = list(self._flat(A))
+        self._show(A)
         self._sync_preset()
 
     # -- internals
-    def _say(self, text):
+    def _say(self, text: str) -> None:
         self.message.value = html.escape(text, quote=False)
 
-    def _check(self, M):
-        M = np.asarray(M, dtype=float)
-        msg = matrix_message(M, self.description, shapes=[self._shape])
+    def _check(self, M: npt.ArrayLike) -> str | None:
+        A = np.asarray(M, dtype=float)
+        msg = matrix_message(A, self.description, shapes=[self._shape])
         if msg is None and self._validate is not None:
-            msg = self._validate(M)
+            msg = self._validate(A)
         return msg
 
-    def refusal(self, M):
+    def refusal(self, M: npt.ArrayLike) -> str | None:
         """The line this input shows when it refuses ``M`` (a matrix the pictures cannot
         take, or one its ``validate`` refuses), or None when it takes it."""
         try:
-            M = self._to_matrix(M)
+            A = self._to_matrix(M)
         except (ValueError, TypeError) as err:
             return f"{err}. {KEEPS}"
-        msg = self._check(M)
+        msg = self._check(A)
         return None if msg is None else f"{msg} {KEEPS}"
 
-    def _show(self, M):
+    def _show(self, M: npt.ArrayLike) -> None:
         self._quiet = True
         try:
             for e, x in zip(self.entries, self._flat(M), strict=True):
@@ -279,7 +290,7 @@ class MatrixInput(W.VBox):
         finally:
             self._quiet = False
 
-    def _accept(self, M):
+    def _accept(self, M: npt.ArrayLike) -> bool:
         old = self._value
         self._value = np.array(M, dtype=float)
         self.message.value = ""
@@ -292,7 +303,7 @@ class MatrixInput(W.VBox):
                 return False
         return True
 
-    def _sync_preset(self):
+    def _sync_preset(self) -> None:
         match = "custom"
         for name, P in self._presets.items():
             if np.asarray(P).shape == self._value.shape and np.allclose(
@@ -306,7 +317,7 @@ class MatrixInput(W.VBox):
         finally:
             self._quiet = False
 
-    def _on_entry(self, change):
+    def _on_entry(self, change: dict[str, Any]) -> None:
         if self._quiet:
             return
         try:
@@ -330,7 +341,7 @@ class MatrixInput(W.VBox):
         except Exception as err:  # noqa: BLE001
             self._say(f"Could not read the entries ({err}). {KEEPS}")
 
-    def _on_preset(self, change):
+    def _on_preset(self, change: dict[str, Any]) -> None:
         if self._quiet or change["new"] not in self._presets:
             return
         try:
@@ -348,7 +359,7 @@ class AffineInput(MatrixInput):
     _names = ("m11", "m12", "tx", "m21", "m22", "ty")
     _shape = (3, 3)
 
-    def _extra_cells(self, width):
+    def _extra_cells(self, width: str) -> list[W.Widget]:
         cells = []
         for _ in range(3):
             c = W.HTML(
@@ -359,7 +370,14 @@ class AffineInput(MatrixInput):
         cells[-1].value = f"<span style='color:{ROLE['muted']}'>1</span>"
         return cells
 
-    def __init__(self, value=None, description="A", validate=None, presets=None, **kwargs):
+    def __init__(
+        self,
+        value: npt.ArrayLike | None = None,
+        description: str = "A",
+        validate: Callable[[np.ndarray], str | None] | None = None,
+        presets: Mapping[str, npt.ArrayLike] | None = None,
+        **kwargs: Any,
+    ) -> None:
         super().__init__(
             value=np.eye(3) if value is None else value,
             description=description,
@@ -368,24 +386,29 @@ class AffineInput(MatrixInput):
             **kwargs,
         )
 
-    def _to_matrix(self, M):
-        M = np.array(M, dtype=float)
-        if M.shape == (2, 2):
-            A = np.eye(3)
-            A[:2, :2] = M
-            M = A
-        if M.shape != (3, 3):
-            raise ValueError(matrix_message(M, self.description, [(3, 3)]).rstrip("."))
-        if np.isfinite(M).all():  # not affine? (a non-finite entry is _check's to say)
-            msg = matrix_message(M, self.description, [(3, 3)], max_entry=None)
+    def _to_matrix(self, M: npt.ArrayLike) -> np.ndarray:
+        A = np.array(M, dtype=float)
+        if A.shape == (2, 2):
+            B = np.eye(3)
+            B[:2, :2] = A
+            A = B
+        if A.shape != (3, 3):
+            raise ValueError(_said(matrix_message(A, self.description, [(3, 3)])))
+        if np.isfinite(A).all():  # not affine? (a non-finite entry is _check's to say)
+            msg = matrix_message(A, self.description, [(3, 3)], max_entry=None)
             if msg:
                 raise ValueError(msg)
-        return M
+        return A
 
-    def _flat(self, M):
+    def _flat(self, M: npt.ArrayLike) -> np.ndarray:
         return np.asarray(M, dtype=float)[:2, :].ravel()
 
-    def _from_flat(self, vals):
+    def _from_flat(self, vals: Iterable[float | None]) -> np.ndarray:
         A = np.eye(3)
-        A[:2, :] = np.array(vals, dtype=float).reshape(2, 3)
+        A[:2, :] = np.array(list(vals), dtype=float).reshape(2, 3)
         return A
+
+
+def _said(message: str | None) -> str:
+    """A refusal's message without its full stop (a ValueError's text)."""
+    return (message or "").rstrip(".")

@@ -9,13 +9,17 @@ polar angle theta_t and the blended stretch S_t at the current t, and says when 
 naive blend collapses the F.
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Callable
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..presets import PRESETS
-from ..scene.common import fmt
+from ..scene.common import ShapeLike, fmt
 from ..scene.interp import InterpScene
 from ..style import NOTEBOOK, ROLE
 from .base import App
@@ -53,12 +57,20 @@ class InterpExplorer(App):
         painted live on ``live.widget`` (class ``p2-interp-figure``).
     """
 
+    model: InterpScene
     name = "interp"
     title = "Interpolation explorer"
     lesson = 3
     hint = "move t and play"
 
-    def _build(self, M0=None, M1=None, t=0.0, shape=None, show_area=True):
+    def _build(
+        self,
+        M0: npt.ArrayLike | None = None,
+        M1: npt.ArrayLike | None = None,
+        t: float = 0.0,
+        shape: ShapeLike | None = None,
+        show_area: bool = True,
+    ) -> None:
         M0 = np.eye(2) if M0 is None else M0
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
@@ -66,25 +78,30 @@ class InterpExplorer(App):
         self._make_t_controls(t, "24em")
         self.area = self._make_box("area against t", "p2-show-area", show_area)
         self._make_readout()
-        shown = dict(show_lerp=bool(show_area), show_polar=bool(show_area))
         self.model = InterpScene(
-            self.start.value, self.end.value, t, NOTEBOOK, shape=shape, **shown
+            self.start.value,
+            self.end.value,
+            t,
+            NOTEBOOK,
+            shape=shape,
+            show_lerp=bool(show_area),
+            show_polar=bool(show_area),
         )
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset · "
             "drag the tips of M1e₁, M1e₂ to change M1"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_change(self.area, lambda on: self.apply(show_lerp=on, show_polar=on))
         self.on_matrix(self.start, "M0")
         self.on_matrix(self.end, "M1")
         self._drag_input("p_polar", self.end)
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
             self._t_row(self.ghosts, self.area, gap="14px"),
@@ -94,17 +111,17 @@ class InterpExplorer(App):
             self.hotkey_widget,
         ]
 
-    def _refresh(self):
-        f = self.model
+    def _refresh(self) -> None:
+        s, f = self.model.frame.state, self.model.frame.numbers
         S = f.S_t
-        if self.area.value != f.show_lerp:  # a reset or a rollback moved it
-            self.quietly(self.area, f.show_lerp)
-        lerp_det = fmt(f.det_lerp, 3) if f.show_lerp else "?"
-        polar_det = fmt(f.det_polar, 3) if f.show_polar else "?"
+        if self.area.value != s.show_lerp:  # a reset or a rollback moved it
+            self.quietly(self.area, s.show_lerp)
+        lerp_det = fmt(f.det_lerp, 3) if s.show_lerp else "?"
+        polar_det = fmt(f.det_polar, 3) if s.show_polar else "?"
         self.readout.value = (
             "<div style='line-height:1.6'>"
             f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
-            f"at t = {f.t:.2f}: "
+            f"at t = {s.t:.2f}: "
             f"<span style='color:{ROLE['lerp']}'>lerp det = "
             f"<b class='p2-det-lerp'>{lerp_det}</b></span>, "
             f"<span style='color:{ROLE['polar']}'>polar det = "
@@ -120,7 +137,9 @@ class InterpExplorer(App):
         )
 
 
-def interp_explorer(M0=None, M1=None, show_area=True):
+def interp_explorer(
+    M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None, show_area: bool = True
+) -> InterpExplorer:
     """The interpolation explorer: t slider, Play, ghosts, both ends editable.
 
     Returns a :class:`InterpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

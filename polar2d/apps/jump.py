@@ -14,8 +14,14 @@ the reflection form Q, P and the halfway angle of a polar interpolation from
 R(90 degrees). Read it with ``polar2d.apps.jump??``.
 """
 
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..entry import matrix_message
@@ -27,7 +33,7 @@ from .inputs import KEEPS
 __all__ = ["KnobJumpExplorer", "knob_jump_explorer", "FAMILIES"]
 
 #: name -> (slider label, slider range, matrix of the slider value)
-FAMILIES = {
+FAMILIES: dict[str, tuple[str, tuple[float, float], Callable[[float], np.ndarray]]] = {
     "near the degenerate knob: [[m11, 0], [0, −1]]": (
         "m11",
         (0.9, 1.1),
@@ -57,6 +63,7 @@ class KnobJumpExplorer(App):
         The knob of M at theta* (canvas class ``p2-jump-figure``).
     """
 
+    model: JumpScene
     name = "jump"
     title = "Jump explorer"
     factory = "knob_jump_explorer"
@@ -65,7 +72,7 @@ class KnobJumpExplorer(App):
     sweep_what = "the entry across its range"
     hint = "slide the entry across the jump"
 
-    def _build(self, family=None, value=None):
+    def _build(self, family: str | None = None, value: float | None = None) -> None:
         family = family or next(iter(FAMILIES))
         if family not in FAMILIES:
             raise ValueError(f"family must be one of {list(FAMILIES)}, got {family!r}")
@@ -88,14 +95,14 @@ class KnobJumpExplorer(App):
         self._make_readout()
         self.model = JumpScene(self.M, NOTEBOOK)
 
-    def _wire(self):
+    def _wire(self) -> None:
         self.on_change(self.entry, lambda _v: self.apply(M=self.M))
         self.on_change(self.family, self._on_family)
         # going back puts the slider's range and label back too, after the family
         self._track(self.entry, self._entry, self._set_entry)
         self.refuse("M", _matrix_refusal)  # the slider makes none, and apply takes none
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [
             W.HBox([self.family, self.entry], layout=W.Layout(align_items="center")),
             self.readout,
@@ -104,36 +111,36 @@ class KnobJumpExplorer(App):
             self.hotkey_widget,
         ]
 
-    def summary(self):
+    def summary(self) -> str:
         return f"{self.entry.description} = {self.entry.value:.3f}"
 
     @property
-    def M(self):
+    def M(self) -> np.ndarray:
         """The keyframe the slider makes."""
         return FAMILIES[self.family.value][2](float(self.entry.value))
 
-    def halfway_angle(self):
+    def halfway_angle(self) -> float:
         """Degrees of the polar interpolation from R(90 degrees) to M at t = 0.5."""
-        return self.model.halfway
+        return self.model.frame.numbers.halfway
 
-    def sweep_frames(self, frames=41):
+    def sweep_frames(self, frames: int = 41) -> list[tuple[str, dict[str, Any]]]:
         """The page sweeps the family's entry over the slider's range, across the jump."""
         _, _, make = FAMILIES[self.family.value]
         n = int(frames) + (int(frames) % 2 == 0)
         values = np.linspace(self.entry.min, self.entry.max, n)
         return [(f"{self.entry.description} = {x:.3f}", {"M": make(x)}) for x in values]
 
-    def _on_family(self, name):
+    def _on_family(self, name: str) -> None:
         label, (lo, hi), _ = FAMILIES[name]
         self._set_entry((lo, hi, label, _middle(lo, hi)))
         self.apply(M=self.M)
 
-    def _entry(self):
+    def _entry(self) -> tuple[float, float, str, float]:
         """The entry slider as the student sees it: its range, its label and its value."""
         e = self.entry
         return e.min, e.max, e.description, e.value
 
-    def _set_entry(self, shown):
+    def _set_entry(self, shown: tuple[float, float, str, float]) -> None:
         """Put the slider's range, label and value (from :meth:`_entry`) back, quietly."""
         lo, hi, label, value = shown
         self._quiet += 1
@@ -147,8 +154,8 @@ class KnobJumpExplorer(App):
         finally:
             self._quiet -= 1
 
-    def _refresh(self):
-        f = self.model
+    def _refresh(self) -> None:
+        s, f = self.model.frame.state, self.model.frame.numbers
         q = (
             f"Q = {matrix_html(f.Q)} (det {f.det_q:+.0f}) &nbsp; P = {matrix_html(f.P)}"
             if f.q_unique
@@ -156,7 +163,7 @@ class KnobJumpExplorer(App):
         )
         self.readout.value = (
             "<div style='line-height:1.7'>"
-            f"M = {matrix_html(f.M)} &nbsp; θ* = <b class='p2-theta-star'>"
+            f"M = {matrix_html(s.M)} &nbsp; θ* = <b class='p2-theta-star'>"
             f"{np.degrees(f.theta_star):.1f}°</b> &nbsp; R = {matrix_html(f.R)} &nbsp; "
             f"S = {matrix_html(f.S)}<br>"
             f"reflection form: {q}<br>"
@@ -165,19 +172,19 @@ class KnobJumpExplorer(App):
         )
 
 
-def _matrix_refusal(M):
+def _matrix_refusal(M: npt.ArrayLike) -> str | None:
     """What the explorer refuses of a keyframe given to ``apply(M=...)``: what the
     matrix inputs of the other apps refuse (2x2, entries up to 1e6)."""
     msg = matrix_message(M, "M", [(2, 2)])
     return None if msg is None else f"{msg} {KEEPS}"
 
 
-def _middle(lo, hi):
+def _middle(lo: float, hi: float) -> float:
     """Where the slider starts: just past the middle of its range, off the jump itself."""
     return 0.5 * (lo + hi) + 0.02 * (hi - lo)
 
 
-def knob_jump_explorer(family=None, value=None):
+def knob_jump_explorer(family: str | None = None, value: float | None = None) -> KnobJumpExplorer:
     """Slide an entry of a keyframe across a jump of its polar factors.
 
     Returns a :class:`KnobJumpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

@@ -13,13 +13,21 @@ the pointer is over the demo (Lab's own shortcuts then stay quiet). The menu's
 "custom…" shows two entry lines for M0 and M1 (format ``a, b; c, d``).
 """
 
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import theta_slider
 from ..entry import matrix_message
 from ..entry import parse_matrix as parse_entries
 from ..presets import PRESETS
+from ..scene.interp import InterpScene
+from ..scene.knob import KnobScene
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
 from .base import App, MatrixDrag
@@ -62,7 +70,7 @@ body.p2-voila .jp-MarkdownCell {{ display: none; }}
 TWO_BY_TWO = "the slide blends linear maps of the plane; the TRS explorer takes 3x3"
 
 
-def matrix_refusal(M, name):
+def matrix_refusal(M: npt.ArrayLike, name: str) -> str | None:
     """Why the slide (and the deck) refuse ``M`` as an end, or None: what its entry
     boxes refuse (:func:`polar2d.entry.matrix_message`, 2x2) and a singular end."""
     return matrix_message(M, name, [(2, 2)], why=TWO_BY_TWO) or singular_message(M, name)
@@ -72,17 +80,17 @@ def matrix_refusal(M, name):
 KEEPS = "The slide keeps the last good matrices."
 
 
-def end_refusal(name, keeps=KEEPS):
+def end_refusal(name: str, keeps: str = KEEPS) -> Callable[[npt.ArrayLike], str | None]:
     """``check(M)`` for :meth:`App.refuse`: the line the custom boxes show for ``M``."""
 
-    def check(M):
+    def check(M: npt.ArrayLike) -> str | None:
         msg = matrix_refusal(M, name)
         return None if msg is None else f"{msg} {keeps}"
 
     return check
 
 
-def parse_matrix(text, name):
+def parse_matrix(text: str, name: str) -> np.ndarray:
     """``"a, b; c, d"`` (or ``[[a, b], [c, d]]``) to a 2x2 array, or a ValueError message.
 
     The grammar is the command line's (:func:`polar2d.entry.parse_matrix`); the slide
@@ -110,6 +118,7 @@ class LectureDemo(App):
         ``model.interp`` and ``model.knob`` hold the numbers the slide shows.
     """
 
+    model: LectureScene
     name = "lecture"
     title = "Lecture slide"
     factory = "lecture_demo"
@@ -117,16 +126,22 @@ class LectureDemo(App):
     hint = "play t and turn θ"
     sweep_what = "t from 0 to 1 (θ stays where it is)"
 
-    def _build(self, preset="rotation 180°", M0=None, M1=None, keys="auto"):
+    def _build(
+        self,
+        preset: str = "rotation 180°",
+        M0: npt.ArrayLike | str | None = None,
+        M1: npt.ArrayLike | str | None = None,
+        keys: str = "auto",
+    ) -> None:
         self.key_scope = keys  # "auto": a Voila page has no Lab shell, so keys are page-wide
-        M0 = np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0")
+        start = np.eye(2) if M0 is None else parse_matrix(_text(M0), "M0")
         if M1 is not None:
             preset = CUSTOM
-            M1 = parse_matrix(_text(M1), "M1")
+            end = parse_matrix(_text(M1), "M1")
         elif preset not in PRESETS:
             raise ValueError(f"preset must be one of {list(PRESETS)}, got {preset!r}")
         else:
-            M1 = PRESETS[preset]
+            end = PRESETS[preset]
         self.preset = W.Dropdown(
             options=[*PRESETS, CUSTOM], value=preset, layout=W.Layout(width="13em")
         )
@@ -138,8 +153,8 @@ class LectureDemo(App):
         self.snap.add_class("p2-snap")
         self.reset_button = W.Button(description="Reset")
         self.reset_button.add_class("p2-reset")
-        self.custom_m0 = W.Text(_text(M0), description="M0 =", layout=W.Layout(width="16em"))
-        self.custom_m1 = W.Text(_text(M1), description="M1 =", layout=W.Layout(width="16em"))
+        self.custom_m0 = W.Text(_text(start), description="M0 =", layout=W.Layout(width="16em"))
+        self.custom_m1 = W.Text(_text(end), description="M1 =", layout=W.Layout(width="16em"))
         self.custom_m0.add_class("p2-custom-m0")
         self.custom_m1.add_class("p2-custom-m1")
         for box in (self.custom_m0, self.custom_m1):  # Enter or leaving the box
@@ -152,15 +167,15 @@ class LectureDemo(App):
         )
         self.custom.add_class("p2-custom")
         self._show_custom_row(preset == CUSTOM)
-        self.model = LectureScene(M0, M1, step=self.theta.step)
+        self.model = LectureScene(start, end, step=self.theta.step)
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         keymap = {**self._t_keys(), **self._theta_keys(), "r": self.reset}
         for k, name in enumerate(list(PRESETS)[:9], start=1):
-            keymap[str(k)] = lambda name=name: setattr(self.preset, "value", name)
+            keymap[str(k)] = functools.partial(setattr, self.preset, "value", name)
         return keymap, LEGEND
 
-    def _wire(self):
+    def _wire(self) -> None:
         for key in ("M0", "M1"):  # apply refuses what the custom boxes refuse
             self.refuse(key, end_refusal(key))
         self.on_change(self.preset, self._on_preset)
@@ -181,7 +196,7 @@ class LectureDemo(App):
             released=self.guard(self._released),
         )
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         controls = W.HBox(
             [self.preset, self.play, self.t, self.theta, self.snap, self.reset_button],
             layout=W.Layout(align_items="center", grid_gap="10px"),
@@ -189,42 +204,43 @@ class LectureDemo(App):
         controls.add_class("p2-controls")
         return [self.canvas, controls, self.custom, self.message, self.hotkey_widget]
 
-    def _css(self):
+    def _css(self) -> str:
         return _CSS
 
-    def summary(self):
-        return f"t = {self.model.interp.t:.2f}, θ = {np.degrees(self.model.knob.theta):.1f}°"
+    def summary(self) -> str:
+        t, theta = self.model.interp.frame.state.t, self.model.knob.frame.state.theta
+        return f"t = {t:.2f}, θ = {np.degrees(theta):.1f}°"
 
     # -- state
     @property
-    def M(self):
+    def M(self) -> np.ndarray:
         """The end matrix M1 (the knob's matrix)."""
-        return self.model.interp.M1.copy()
+        return self.model.interp.frame.state.M1.copy()
 
     @property
-    def M0(self):
+    def M0(self) -> np.ndarray:
         """The start matrix M0."""
-        return self.model.interp.M0.copy()
+        return self.model.interp.frame.state.M0.copy()
 
     @property
-    def interp(self):
+    def interp(self) -> InterpScene:
         return self.model.interp
 
     @property
-    def knob(self):
+    def knob(self) -> KnobScene:
         return self.model.knob
 
     # -- actions
-    def reset(self):
+    def reset(self) -> None:
         """t = 0, theta = 0 and the pair the slide started with, playing stopped."""
         super().reset()
         self._show_custom_row(self.preset.value == CUSTOM)
 
-    def snap_to_atan2(self):
+    def snap_to_atan2(self) -> None:
         """S, or the Snap button: theta to theta* of M."""
         self._snap_theta(self.M)
 
-    def show_custom(self):
+    def show_custom(self) -> bool:
         """Use the typed M0 and M1 (a message, and nothing changes, if one is bad)."""
         try:
             M0 = parse_matrix(self.custom_m0.value, "M0")
@@ -237,7 +253,7 @@ class LectureDemo(App):
         self._show_custom_row(self.preset.value == CUSTOM)  # after a rollback, too
         return shown
 
-    def _new_pair(self, M0, M1):
+    def _new_pair(self, M0: np.ndarray, M1: np.ndarray) -> bool:
         """New ends, theta back to 0 (what a preset or a typed pair does)."""
         self.quietly(self.theta, 0.0)
         if self.apply(M0=M0, M1=M1, theta=0.0):
@@ -246,24 +262,24 @@ class LectureDemo(App):
         return False
 
     # -- callbacks
-    def _dragged(self, M):
+    def _dragged(self, M: np.ndarray) -> None:
         # a singular end is refused (the interpolation needs an invertible one)
         if self.apply(M1=M):
             self.quietly(self.custom_m1, _text(M))
             self.quietly(self.preset, CUSTOM)  # the menu says what is shown: your own M
             # (its entry row opens when the button is let go)
 
-    def _released(self):
+    def _released(self) -> None:
         """The drag is let go: the axes fit M1 again (the last good state now), and the
         entry row opens when the menu says custom."""
         self._keep_good()
         self._show_custom_row(self.preset.value == CUSTOM)
 
-    def _show_custom_row(self, on):
+    def _show_custom_row(self, on: bool) -> None:
         self.custom.layout.display = "flex" if on else "none"
         (self.add_class if on else self.remove_class)("p2-custom-open")
 
-    def _on_preset(self, name):
+    def _on_preset(self, name: str) -> None:
         self._show_custom_row(name == CUSTOM)
         if name == CUSTOM:
             self.show_custom()
@@ -273,14 +289,19 @@ class LectureDemo(App):
             self._show_custom_row(self.preset.value == CUSTOM)
 
 
-def _text(M):
+def _text(M: npt.ArrayLike | str) -> str:
     if isinstance(M, str):
         return M
-    M = np.asarray(M, dtype=float)
-    return "; ".join(", ".join(f"{x + 0.0:.4g}" for x in row) for row in M)
+    A = np.asarray(M, dtype=float)
+    return "; ".join(", ".join(f"{x + 0.0:.4g}" for x in row) for row in A)
 
 
-def lecture_demo(preset="rotation 180°", M0=None, M1=None, keys="auto"):
+def lecture_demo(
+    preset: str = "rotation 180°",
+    M0: npt.ArrayLike | str | None = None,
+    M1: npt.ArrayLike | str | None = None,
+    keys: str = "auto",
+) -> LectureDemo:
     """The lecture demo: one slide that fills the window, with hotkeys.
 
     Returns a :class:`LectureDemo`, an ``ipywidgets.VBox``: display it last in a cell.

@@ -6,7 +6,12 @@ the classical form ``M = Q P`` (``polar(M, allow_reflection=True)``): Q is a
 reflection and P a pure stretch. Type M or choose a preset; R resets (key).
 """
 
+from __future__ import annotations
+
 import functools
+
+import ipywidgets as W
+import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..presets import PRESETS
@@ -31,6 +36,7 @@ class ReflectionExplorer(App):
         Painted live on ``live.widget`` (class ``p2-reflection-figure``).
     """
 
+    model: ReflectionScene
     name = "reflection"
     title = "Reflection explorer"
     lesson = 5
@@ -38,24 +44,24 @@ class ReflectionExplorer(App):
     sweep_what = "nothing (one matrix)"
     hint = "type a matrix"
 
-    def _build(self, M=None):
+    def _build(self, M: npt.ArrayLike | None = None) -> None:
         M = PRESETS["reflection"] if M is None else M
         self.matrix = MatrixInput(M, "M", validate=functools.partial(singular_message, name="M"))
         self.message = self.matrix.message
         self._make_readout()
         self.model = ReflectionScene(self.matrix.value, NOTEBOOK)
 
-    def _wire(self):
+    def _wire(self) -> None:
         self.on_matrix(self.matrix, "M")
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [self.matrix, self.picture, self.hotkey_widget, self.readout]
 
-    def summary(self):
-        return f"det M = {self.model.det_M:.2f}"
+    def summary(self) -> str:
+        return f"det M = {self.model.frame.numbers.det_M:.2f}"
 
-    def _refresh(self):
-        f = self.model
+    def _refresh(self) -> None:
+        f = self.model.frame.numbers
         td = "<td style='padding:4px 14px;vertical-align:middle'>"
         self.readout.value = (
             "<table class='p2-reflection-table' style='border-collapse:collapse'><tr>"
@@ -66,7 +72,7 @@ class ReflectionExplorer(App):
         )
 
 
-def reflection_explorer(M=None):
+def reflection_explorer(M: npt.ArrayLike | None = None) -> ReflectionExplorer:
     """A matrix with det < 0 as ``R S`` (R a rotation) and as ``Q P`` (Q a reflection).
 
     Returns a :class:`ReflectionExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

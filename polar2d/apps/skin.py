@@ -11,8 +11,14 @@ Keys while the pointer is over the app: Space plays or pauses, Left/Right bend b
 or hides the curves, R resets. Read it with ``polar2d.apps.skin??``.
 """
 
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import Player, steady_slider
 from ..scene.common import fmt
@@ -34,7 +40,7 @@ POSES = {
 _CUSTOM = "custom"
 
 
-def _menu(options, value, description, css, width):
+def _menu(options: list[str], value: str, description: str, css: str, width: str) -> W.Dropdown:
     """A Dropdown of class ``css`` with its label whole."""
     menu = W.Dropdown(
         options=options,
@@ -70,6 +76,7 @@ class SkinExplorer(App):
         Painted live on ``live.widget`` (class ``p2-skin-figure``).
     """
 
+    model: SkinScene
     name = "skin"
     title = "Skinning explorer"
     lesson = 8
@@ -77,7 +84,9 @@ class SkinExplorer(App):
     sweep_what = "φ from 0° to 180°"
     hint = "bend the elbow"
 
-    def _build(self, phi=90.0, width=0.8, origin="shoulder", curves=True):
+    def _build(
+        self, phi: float = 90.0, width: float = 0.8, origin: str = "shoulder", curves: bool = True
+    ) -> None:
         # phi keeps the value the kernel sets (Play, keys, the drag), as theta does
         self.phi = steady_slider(phi, 0.0, 180.0, 0.5, "φ (degrees)", ".1f", "p2-phi", "24em")
         self.player = Player(self.phi, self._say, steps=90, span=(0.0, 180.0))
@@ -95,7 +104,7 @@ class SkinExplorer(App):
             NOTEBOOK, phi=np.radians(float(phi)), width=width, origin=origin, curves=curves
         )
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {
             "Space": self.player.toggle,
             "ArrowLeft": lambda: self.bend(-5.0),
@@ -109,7 +118,7 @@ class SkinExplorer(App):
             "C curves · R reset · drag the hand"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self.on_change(self.phi, lambda d: self.apply(phi=np.radians(d)))
         self.on_change(self.width, lambda w: self.apply(width=w))
         self.on_change(self.pose, self.go_to_pose)
@@ -119,7 +128,7 @@ class SkinExplorer(App):
         for key in ("phi", "width", "origin"):  # no input makes a bad one: apply refuses it
             self.refuse(key, _state_refusal(key))
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         row = dict(align_items="center", grid_gap="12px", flex_flow="row wrap")
         return [
             W.HBox([self.play, self.phi, self.width], layout=W.Layout(**row)),
@@ -130,21 +139,21 @@ class SkinExplorer(App):
             self.hotkey_widget,
         ]
 
-    def sweep_label(self, value):
+    def sweep_label(self, value: float) -> str:
         return f"φ = {np.degrees(value):.1f}°"
 
-    def sweep_frames(self, frames=41):
+    def sweep_frames(self, frames: int = 41) -> list[tuple[str, dict[str, Any]]]:
         """The page's frames over φ, with the curves and the numbers shown: a page has
         no box to tick, so nothing on it waits for a question."""
         return [(label, {**changes, "curves": True, "numbers": True})
                 for label, changes in super().sweep_frames(frames)]  # fmt: skip
 
     # -- actions
-    def bend(self, degrees):
+    def bend(self, degrees: float) -> None:
         """Bend the elbow by ``degrees``, within 0 to 180."""
         self.phi.value = float(np.clip(round(self.phi.value + degrees, 6), 0.0, 180.0))
 
-    def go_to_pose(self, name):
+    def go_to_pose(self, name: str) -> bool:
         """Jump to the pose ``name`` of :data:`POSES` ("custom" keeps the sliders)."""
         if name == _CUSTOM:
             return True
@@ -155,19 +164,19 @@ class SkinExplorer(App):
         self.quietly(self.width, width)
         return self.apply(phi=np.radians(deg), width=width)
 
-    def toggle_origin(self):
+    def toggle_origin(self) -> None:
         """Blend the polar blend's angles about the other point (shoulder or elbow)."""
         names = list(ORIGINS)
         self.origin.value = names[(names.index(self.origin.value) + 1) % len(names)]
 
-    def _dragged(self, point):
+    def _dragged(self, point: npt.ArrayLike) -> None:
         """The hand dragged to ``point``: the bend that points the forearm there."""
         deg = round(float(np.degrees(self.model.phi_towards(point))), 1)
         if deg != self.phi.value:
             self.phi.value = deg
 
     # -- text
-    def _refresh(self):
+    def _refresh(self) -> None:
         s, n = self.model.s, self.model.n
         match = [k for k, (d, w) in POSES.items()
                  if np.isclose(np.radians(d), s.phi) and np.isclose(w, s.width)]  # fmt: skip
@@ -191,15 +200,15 @@ class SkinExplorer(App):
             + "</div>"
         )
 
-    def summary(self):
+    def summary(self) -> str:
         return f"φ = {np.degrees(self.model.s.phi):.1f}°"
 
 
-def _state_refusal(key):
+def _state_refusal(key: str) -> Callable[[Any], str | None]:
     """``check(value)`` for :meth:`App.refuse`: what the scene's state refuses of
     ``key`` (:meth:`SkinState.checked`, the one rule), as one line."""
 
-    def check(value):
+    def check(value: Any) -> str | None:
         try:
             SkinState(**{key: value}).checked()
         except (TypeError, ValueError) as err:
@@ -209,7 +218,9 @@ def _state_refusal(key):
     return check
 
 
-def skin_explorer(phi=90.0, width=0.8, origin="shoulder", curves=True):
+def skin_explorer(
+    phi: float = 90.0, width: float = 0.8, origin: str = "shoulder", curves: bool = True
+) -> SkinExplorer:
     """The skinning explorer: bend a two-bone arm and compare three blends.
 
     Returns a :class:`SkinExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

@@ -12,10 +12,14 @@ rotation only when ``A1`` really is ``T R diag(s)``) and the polar decomposition
 (always a rotation).
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Callable
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..presets import TRS_PRESETS
@@ -52,12 +56,15 @@ class TRSExplorer(App):
         live on ``live.widget`` (class ``p2-trs-figure``).
     """
 
+    model: TRSScene
     name = "trs"
     title = "TRS explorer"
     lesson = 4
     hint = "move t and type the keyframes"
 
-    def _build(self, A=None, A0=None, t=0.0):
+    def _build(
+        self, A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None, t: float = 0.0
+    ) -> None:
         A = TRS_PRESETS["shear + translation"] if A is None else A
         A0 = np.eye(3) if A0 is None else A0
         self.matrix = AffineInput(
@@ -71,17 +78,17 @@ class TRSExplorer(App):
         self._make_readout()
         self.model = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_matrix(self.matrix, "A1")
         self.on_matrix(self.start, "A0")
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         # start and end side by side, in the order of t: A0, then A1
         return [
             W.HBox(
@@ -94,7 +101,7 @@ class TRSExplorer(App):
             self.readout,
         ]
 
-    def _css(self):
+    def _css(self) -> str:
         # lower entry rows and no empty message lines: the whole app fits one screen
         return super()._css() + (
             "<style>"
@@ -110,9 +117,9 @@ class TRSExplorer(App):
         )
 
     # -- text
-    def _refresh(self):
+    def _refresh(self) -> None:
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
-        f = self.model
+        f = self.model.frame.numbers
         bad = not f.trs_is_rotation  # the picture's verdict too: one rule
         if not bad:
             verdict = "= I: here the read-off is a rotation"
@@ -142,7 +149,7 @@ class TRSExplorer(App):
         )
 
 
-def trs_explorer(A=None, A0=None):
+def trs_explorer(A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None) -> TRSExplorer:
     """Lesson 4: decompose T, R, S, interpolate each part, compose -- animated.
 
     Returns a :class:`TRSExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

@@ -14,12 +14,21 @@ live view agree.
 Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 """
 
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 import ipywidgets as W
+import numpy.typing as npt
 
 from ..entry import matrix_message
 from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
 from .base import App
+
+if TYPE_CHECKING:
+    from ..paint.canvas import LiveCanvas
 
 __all__ = ["PRESETS_3D", "Interp3DView", "interp3d_view", "Orbit"]
 
@@ -49,6 +58,7 @@ class Interp3DView(App):
         ``p2-det-lerp`` and ``p2-det-polar``).
     """
 
+    model: Interp3DScene
     name = "view3d"
     title = "3D view"
     factory = "interp3d_view"
@@ -57,7 +67,7 @@ class Interp3DView(App):
     lesson = 7
     hint = "move t, play, and turn the view"
 
-    def _build(self, preset="120° about a tilted axis", t=0.0):
+    def _build(self, preset: str = "120° about a tilted axis", t: float = 0.0) -> None:
         if preset not in PRESETS_3D:
             raise ValueError(f"preset must be one of {list(PRESETS_3D)}, got {preset!r}")
         M0, M1, axis = PRESETS_3D[preset]
@@ -72,7 +82,7 @@ class Interp3DView(App):
         self.preset.add_class("p2-preset")
         self._make_readout()
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         keys = {
             **self._t_keys(),
             "j": lambda: self.orbit_by(-KEY_STEP, 0.0),
@@ -86,7 +96,7 @@ class Interp3DView(App):
             "J/L turn, I/K tip the view (or drag it) · R reset"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_change(self.preset, self._on_preset)
         for key in ("M0", "M1"):  # the menu gives none of these: apply refuses them
@@ -94,20 +104,21 @@ class Interp3DView(App):
         self.orbit = Orbit(self.live, self.view_angle, self.guard(self.orbit_to))
 
     # -- the view angle
-    def view_angle(self):
+    def view_angle(self) -> tuple[float, float]:
         """``(azimuth, elevation)`` in degrees."""
-        return self.model.azimuth, self.model.elevation
+        s = self.model.frame.state
+        return s.azimuth, s.elevation
 
-    def orbit_to(self, azimuth, elevation):
+    def orbit_to(self, azimuth: float, elevation: float) -> bool:
         """Look from this view angle (degrees); the model keeps it in range."""
         return self.apply(azimuth=azimuth, elevation=elevation)
 
-    def orbit_by(self, d_azimuth, d_elevation):
+    def orbit_by(self, d_azimuth: float, d_elevation: float) -> bool:
         """Turn the view by these angles (degrees): what J/L and I/K do."""
         az, el = self.view_angle()
         return self.orbit_to(az + d_azimuth, el + d_elevation)
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [
             self._t_row(self.preset, flex_flow="row wrap"),
             self.readout,
@@ -116,14 +127,14 @@ class Interp3DView(App):
             self.hotkey_widget,
         ]
 
-    def _on_preset(self, name):
+    def _on_preset(self, name: str) -> None:
         M0, M1, axis = PRESETS_3D[name]
         self.apply(M0=M0, M1=M1, axis=axis)
 
-    def _refresh(self):
-        m = self.model
+    def _refresh(self) -> None:
+        s, m = self.model.frame.state, self.model.frame.numbers
         self.readout.value = (
-            f"at t = {m.t:.2f}: "
+            f"at t = {s.t:.2f}: "
             f"<span style='color:{ROLE['lerp']}'>naive det = "
             f"<b class='p2-det-lerp'>{m.det_lerp + 0.0:.3f}</b></span>, "
             f"<span style='color:{ROLE['polar']}'>polar det = "
@@ -131,11 +142,11 @@ class Interp3DView(App):
         )
 
 
-def _key_frame_refusal(name):
+def _key_frame_refusal(name: str) -> Callable[[npt.ArrayLike], str | None]:
     """``check(M)`` for :meth:`App.refuse`: a key frame is a 3x3 map of space with
     entries up to 1e6, as the matrix inputs of the 2D apps take."""
 
-    def check(M):
+    def check(M: npt.ArrayLike) -> str | None:
         msg = matrix_message(M, name, [(3, 3)], affine=False)
         return None if msg is None else f"{msg} The view keeps its last good key frames."
 
@@ -149,27 +160,33 @@ class Orbit:
     takes the new one; each picture pixel dragged is :data:`DRAG_STEP` degrees.
     """
 
-    def __init__(self, live, get, set, step=DRAG_STEP):
+    def __init__(
+        self,
+        live: LiveCanvas,
+        get: Callable[[], tuple[float, float]],
+        set: Callable[[float, float], object],
+        step: float = DRAG_STEP,
+    ) -> None:
         self.get, self.set, self.step = get, set, float(step)
-        self.start = None
+        self.start: tuple[float, float, float, float] | None = None
         live.on_mouse(down=self.down, move=self.move, up=self.up)
 
-    def down(self, x, y):
+    def down(self, x: float, y: float) -> None:
         self.start = (float(x), float(y), *self.get())
 
-    def move(self, x, y):
+    def move(self, x: float, y: float) -> None:
         if self.start is None:
             return
         x0, y0, az, el = self.start
         self.set(az + self.step * (x - x0), el + self.step * (y - y0))
 
-    def up(self, x=None, y=None):
+    def up(self, x: float | None = None, y: float | None = None) -> None:
         if self.start is not None and x is not None and y is not None:
             self.move(x, y)
         self.start = None
 
 
-def interp3d_view(preset="120° about a tilted axis", t=0.0):
+def interp3d_view(preset: str = "120° about a tilted axis", t: float = 0.0) -> Interp3DView:
     """The lesson 7 view: naive lerp beside polar interpolation of a 3D block F.
 
     A t slider and Play, and a menu of key frame pairs. Each panel shows its
