@@ -36,7 +36,7 @@ import io
 import os
 import sys
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import ipywidgets as W
 import numpy as np
@@ -375,7 +375,9 @@ class App(AppPieces, W.VBox):
         bundle["image/png"] = self.png()
         return bundle
 
-    def savefig(self, path: str | os.PathLike[str] | io.IOBase, **kwargs: Any) -> None:
+    def savefig(
+        self, path: str | os.PathLike[str] | IO[Any], **kwargs: Any
+    ) -> str | os.PathLike[str] | IO[Any]:
         """Write the picture as it is now (the same scene, painted by matplotlib)."""
         return mpl.savefig(self.model.scene, path, **kwargs)
 

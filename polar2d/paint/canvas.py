@@ -22,17 +22,23 @@ The browser decodes a PNG on every ``drawImage`` of an image widget (100 ms for 
 ``ipycanvas.Canvas`` that is never displayed: showing one again is a copy of pixels.
 """
 
+from __future__ import annotations
+
 import asyncio
 import sys
+import types
 import warnings
 from collections import OrderedDict
+from collections.abc import Callable, Iterable, Iterator
+from typing import Any
 
 import ipycanvas.canvas as _ipycanvas
 import ipywidgets as W
 import numpy as np
 from ipycanvas import Canvas, MultiCanvas, hold_canvas
 
-from ..scene.primitives import primitives
+from ..scene.core import Scene
+from ..scene.primitives import Fill, Label, Marks, Primitive, Stroke, primitives
 from ..style import FONT_FAMILY
 from . import mpl
 
@@ -65,7 +71,7 @@ class LiveCanvas:
     #: how many of them are kept decoded as well (each width x height x 4 bytes)
     DECODED = 10
 
-    def __init__(self, scene, css_class="p2-canvas"):
+    def __init__(self, scene: Scene, css_class: str = "p2-canvas") -> None:
         self.scene = scene
         self.resolution = 1.0
         self.widget = MultiCanvas(
@@ -77,23 +83,25 @@ class LiveCanvas:
         self.widget.add_class("p2-canvas")
         if css_class != "p2-canvas":
             self.widget.add_class(css_class)
-        self._images = OrderedDict()  # (scene id, static key, resolution) -> Image
-        self._decoded = OrderedDict()  # the same keys -> Canvas with the picture drawn
-        self._static_key = None
-        self._queue = iter(())
+        # (scene id, static key, resolution) -> Image
+        self._images: OrderedDict[tuple[object, ...], Any] = OrderedDict()
+        # the same keys -> Canvas with the picture drawn
+        self._decoded: OrderedDict[tuple[object, ...], Any] = OrderedDict()
+        self._static_key: tuple[object, ...] | None = None
+        self._queue: Iterator[Scene | Callable[[], object]] = iter(())
         self.paints = {"static": 0, "live": 0}
         self.rendered = 0
         self.widget.on_client_ready(self._on_client_ready)
 
     # -- painting
-    def paint(self):
+    def paint(self) -> None:
         """Paint what changed: the static layer if its key changed, the live layer always."""
         with hold_canvas():
             if self._key() != self._static_key:
                 self._paint_static()
             self._paint_live()
 
-    def set_resolution(self, k):
+    def set_resolution(self, k: float) -> bool:
         """Paint at ``k`` canvas pixels per picture pixel (the canvas is resized)."""
         k = float(k)
         if not (0.1 <= k <= 8.0):
@@ -107,15 +115,15 @@ class LiveCanvas:
         self.paint()
         return True
 
-    def _key(self):
+    def _key(self) -> tuple[object, ...]:
         return (id(self.scene), self.scene.static_key(), self.resolution)
 
-    def _on_client_ready(self):
+    def _on_client_ready(self) -> None:
         with hold_canvas():
             self._paint_static()
             self._paint_live()
 
-    def _image(self, scene, decoded=False):
+    def _image(self, scene: Scene, decoded: bool = False) -> Any:
         """The static picture of ``scene`` now, at this resolution: kept, or painted;
         with ``decoded``, a canvas that holds it decoded."""
         key = (id(scene), scene.static_key(), self.resolution)
@@ -142,7 +150,7 @@ class LiveCanvas:
         self._decoded.move_to_end(key)
         return picture
 
-    def _paint_static(self):
+    def _paint_static(self) -> None:
         picture = self._image(self.scene, decoded=True)
         self._static_key = self._key()
         bg = self.widget[0]
@@ -150,7 +158,7 @@ class LiveCanvas:
         bg.draw_image(picture, 0, 0)
         self.paints["static"] += 1
 
-    def _paint_live(self):
+    def _paint_live(self) -> None:
         layer = self.widget[1]
         k = self.resolution
         if k != 1.0:  # clear the whole canvas, then paint in picture pixels
@@ -161,12 +169,12 @@ class LiveCanvas:
         paint_primitives(layer, primitives(self.scene, "live"))
         self.paints["live"] += 1
 
-    def keep(self, scene, decoded=False):
+    def keep(self, scene: Scene, decoded: bool = False) -> None:
         """Paint the static picture of ``scene`` as it is now into the kept ones (with
         ``decoded``, decoded in the browser too, ready to be shown)."""
         self._image(scene, decoded)
 
-    def prefetch(self, jobs):
+    def prefetch(self, jobs: Iterable[Scene | Callable[[], object]]) -> bool:
         """Paint static pictures ahead of time, one job per turn of the kernel's event
         loop (key presses are served in between). A job is a scene (:meth:`keep` it)
         or a callable (it calls :meth:`keep` itself); ``jobs`` may be an iterator, read
@@ -182,7 +190,9 @@ class LiveCanvas:
         loop.call_later(0.05, self._prefetch_one, loop, self._queue)
         return True
 
-    def _prefetch_one(self, loop, queue):
+    def _prefetch_one(
+        self, loop: asyncio.AbstractEventLoop, queue: Iterator[Scene | Callable[[], object]]
+    ) -> None:
         if queue is not self._queue:  # replaced by a newer prefetch
             return
         job = next(queue, None)
@@ -194,10 +204,15 @@ class LiveCanvas:
             loop.call_later(0.02, self._prefetch_one, loop, queue)
 
     # -- events
-    def on_mouse(self, down=None, move=None, up=None):
+    def on_mouse(
+        self,
+        down: Callable[[float, float], object] | None = None,
+        move: Callable[[float, float], object] | None = None,
+        up: Callable[[float, float], object] | None = None,
+    ) -> None:
         """Register callbacks ``f(x, y)`` in picture pixels."""
 
-        def picture(f):
+        def picture(f: Callable[[float, float], object]) -> Callable[[float, float], object]:
             return lambda x, y: f(x / self.resolution, y / self.resolution)
 
         if down is not None:
@@ -209,7 +224,7 @@ class LiveCanvas:
             self.widget.on_mouse_out(picture(up))
 
 
-def _font(size, bold):
+def _font(size: float, bold: bool) -> str:
     """The CSS font of a text of ``size`` pixels (not rounded: matplotlib does not round)."""
     return f"{'bold ' if bold else ''}{size:.6g}px {FONT_FAMILY}"
 
@@ -231,7 +246,7 @@ _STYLES = (
 )
 
 
-def fast_styles(module):
+def fast_styles(module: types.ModuleType) -> tuple[int, dict[str, int]] | None:
     """``(set_command, attrs)`` from ipycanvas' canvas module, or None with a warning.
 
     Setting a style through ipycanvas' public API validates and records it on the
@@ -255,7 +270,7 @@ def fast_styles(module):
         and callable(traits)
         and "_canvas_manager" in traits()
     )
-    if ok:
+    if ok and isinstance(commands, dict) and isinstance(attrs, dict):  # (ok says so)
         return commands["set"], dict(attrs)
     version = getattr(sys.modules.get("ipycanvas"), "__version__", "?")
     warnings.warn(
@@ -280,15 +295,17 @@ class _Pen:
     (:func:`fast_styles`) a style goes straight to its canvas manager.
     """
 
-    def __init__(self, c, fast=None):
+    def __init__(self, c: Any, fast: tuple[int, dict[str, int]] | None | bool = None) -> None:
         fast = _FAST if fast is None else fast
-        self.c, self.style, self._stack = c, {}, []
-        self._send = None
-        if fast and isinstance(c, _ipycanvas.Canvas):
+        self.c = c
+        self.style: dict[str, Any] = {}
+        self._stack: list[dict[str, Any]] = []
+        self._send: Callable[[Any, list[Any]], object] | None = None
+        if isinstance(fast, tuple) and isinstance(c, _ipycanvas.Canvas):
             self._set, self._attrs = fast
             self._send = c._canvas_manager.send_command
 
-    def set(self, name, value):
+    def set(self, name: str, value: Any) -> None:
         if self.style.get(name, _UNSET) == value:
             return
         self.style[name] = value
@@ -299,11 +316,11 @@ class _Pen:
         else:
             setattr(self.c, name, value)
 
-    def save(self):
+    def save(self) -> None:
         self._stack.append(dict(self.style))
         self.c.save()
 
-    def restore(self):
+    def restore(self) -> None:
         self.style = self._stack.pop()
         self.c.restore()
 
@@ -311,7 +328,9 @@ class _Pen:
 _UNSET = object()
 
 
-def paint_primitives(c, prims, fast=None):
+def paint_primitives(
+    c: Any, prims: Iterable[Primitive], fast: tuple[int, dict[str, int]] | None | bool = None
+) -> None:
     """Issue the canvas commands for ``prims`` (from :mod:`polar2d.scene.primitives`).
 
     ``fast=False`` sends every style through ipycanvas' public API (see
@@ -322,7 +341,7 @@ def paint_primitives(c, prims, fast=None):
     pen.set("line_join", "round")
     pen.set("line_dash", ())
     pen.set("global_alpha", 1.0)
-    clip = None
+    clip: tuple[float, float, float, float] | None = None
     for p in prims:
         if p.clip != clip:
             if clip is not None:
@@ -340,7 +359,7 @@ def paint_primitives(c, prims, fast=None):
     pen.set("global_alpha", 1.0)
 
 
-def _poly(c, pen, p):
+def _poly(c: Any, pen: _Pen, p: Fill) -> None:
     if p.face is not None:
         pen.set("global_alpha", p.alpha)
         pen.set("fill_style", p.face)
@@ -353,7 +372,7 @@ def _poly(c, pen, p):
         c.stroke_polygon(p.pts)
 
 
-def _path(c, pen, p):
+def _path(c: Any, pen: _Pen, p: Stroke) -> None:
     pen.set("line_dash", p.dash or ())
     pen.set("global_alpha", p.alpha)
     pen.set("stroke_style", p.color)
@@ -361,7 +380,7 @@ def _path(c, pen, p):
     c.stroke_lines(p.pts)
 
 
-def _dots(c, pen, p):
+def _dots(c: Any, pen: _Pen, p: Marks) -> None:
     pen.set("line_dash", ())
     pen.set("global_alpha", 1.0)
     pen.set("fill_style", p.face)
@@ -381,7 +400,7 @@ def _dots(c, pen, p):
             c.stroke_polygon(poly)
 
 
-def _text(c, pen, p):
+def _text(c: Any, pen: _Pen, p: Label) -> None:
     pen.set("global_alpha", 1.0)
     pen.set("fill_style", p.color)
     pen.set("font", _font(p.size, p.bold))
@@ -391,4 +410,9 @@ def _text(c, pen, p):
         c.fill_text(line, p.x, y)
 
 
-_PAINT = {"poly": _poly, "path": _path, "dots": _dots, "text": _text}
+_PAINT: dict[str, Callable[[Any, _Pen, Any], None]] = {
+    "poly": _poly,
+    "path": _path,
+    "dots": _dots,
+    "text": _text,
+}

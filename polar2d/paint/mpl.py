@@ -11,19 +11,29 @@ overlay axes that covers the whole figure: the figure is ``width / dpi`` inches 
 reads the same primitives, agrees with it.
 """
 
+from __future__ import annotations
+
 import dataclasses
 import hashlib
 import io
+import os
+from collections.abc import Callable, Iterable
+from typing import IO, Any
 
 import numpy as np
 from matplotlib import rc_context
+from matplotlib.artist import Artist
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.markers import MarkerStyle
 from matplotlib.patches import Polygon, Rectangle
+from matplotlib.text import Text
 
-from ..scene.primitives import primitives
+from ..scene.core import Panel, Scene
+from ..scene.primitives import Fill, Label, Marks, Primitive, Stroke, primitives
 from ..scene.ticks import tick_labels
 from ..style import ROLE
 
@@ -41,22 +51,30 @@ class _Canvas(FigureCanvasAgg):
     the browser, so a long readout ends a few pixels apart in a file and live.
     """
 
-    def draw(self):
+    def draw(self) -> None:
         with rc_context(_UNHINTED):
             super().draw()
 
-    def print_figure(self, *args, **kwargs):  # savefig
+    def print_figure(self, *args: Any, **kwargs: Any) -> Any:  # savefig
         with rc_context(_UNHINTED):
             return super().print_figure(*args, **kwargs)
 
 
-_UNHINTED = {"text.hinting": "no_hinting"}
+_UNHINTED: dict[Any, Any] = {"text.hinting": "no_hinting"}
 
 
-def _axes_for(fig, scene, panel):
+class SceneFigure(Figure):
+    """A figure of a scene: its overlay axes (the whole figure, in picture pixels) and
+    the artists of the live items painted on it last (:func:`paint_live`)."""
+
+    _p2_overlay: Axes
+    _p2_live: list[Artist]
+
+
+def _axes_for(fig: Figure, scene: Scene, panel: Panel) -> Axes:
     W, H = scene.width, scene.height
     x, y, w, h = panel.rect
-    ax = fig.add_axes([x / W, 1.0 - (y + h) / H, w / W, h / H])
+    ax = fig.add_axes((x / W, 1.0 - (y + h) / H, w / W, h / H))
     ax.set_xlim(*panel.xlim)
     ax.set_ylim(*panel.ylim)
     ax.set_autoscale_on(False)
@@ -85,26 +103,27 @@ def _axes_for(fig, scene, panel):
     return ax
 
 
-def figsize(scene):
+def figsize(scene: Scene) -> tuple[float, float]:
     """The scene's size in inches at :data:`DPI`, never a hair short of its pixels.
 
     820 / 100 * 100 is 819.99...: matplotlib before 3.11 truncates that to 819 rows
     (3.11 rounds), so the size is nudged up to the next float.
     """
-    return tuple(float(np.nextafter(n / DPI, np.inf)) for n in (scene.width, scene.height))
+    w, h = (float(np.nextafter(n / DPI, np.inf)) for n in (scene.width, scene.height))
+    return w, h
 
 
-def figure(scene, live=False):
+def figure(scene: Scene, live: bool = False) -> SceneFigure:
     """A new figure (Agg canvas, outside pyplot) with the axes and the static items.
 
     With ``live=True`` the live items are painted too (the whole current picture).
     """
-    fig = Figure(figsize=figsize(scene), dpi=DPI)
+    fig = SceneFigure(figsize=figsize(scene), dpi=DPI)
     _Canvas(fig)
     fig.patch.set_facecolor(scene.background)
     for panel in scene.panels.values():
         _axes_for(fig, scene, panel)
-    ov = fig.add_axes([0, 0, 1, 1], zorder=10)
+    ov = fig.add_axes((0, 0, 1, 1), zorder=10)
     ov.set_xlim(0, scene.width)
     ov.set_ylim(scene.height, 0)
     ov.set_axis_off()
@@ -117,7 +136,7 @@ def figure(scene, live=False):
     return fig
 
 
-def paint_live(fig, scene):
+def paint_live(fig: SceneFigure, scene: Scene) -> SceneFigure:
     """Replace the live items painted on ``fig`` by those of ``scene`` now."""
     for art in fig._p2_live:
         art.remove()
@@ -126,12 +145,12 @@ def paint_live(fig, scene):
     return fig
 
 
-def _clip(ov, prim):
+def _clip(ov: Axes, prim: Fill | Stroke | Marks) -> Rectangle:
     x, y, w, h = prim.clip
     return Rectangle((x, y), w, h, transform=ov.transData)
 
 
-def _dashes(dash, lw):
+def _dashes(dash: tuple[float, ...] | None, lw: float) -> str | tuple[float, tuple[float, ...]]:
     """A pixel dash pattern as matplotlib's (offset, pattern in line widths)."""
     return "solid" if dash is None else (0, tuple(d / lw for d in dash))
 
@@ -141,7 +160,7 @@ def _dashes(dash, lw):
 _MARKER_SIZE = {"o": 2.0 * _PT, "D": np.sqrt(2.0) * _PT}
 
 
-def _poly(ov, p):
+def _poly(ov: Axes, p: Fill) -> Artist:
     face = "none" if p.face is None else to_rgba(p.face, p.alpha)
     return ov.add_patch(
         Polygon(
@@ -157,7 +176,7 @@ def _poly(ov, p):
     )
 
 
-def _path(ov, p):
+def _path(ov: Axes, p: Stroke) -> Line2D:
     (line,) = ov.plot(
         p.pts[:, 0],
         p.pts[:, 1],
@@ -172,7 +191,7 @@ def _path(ov, p):
     return line
 
 
-def _dots(ov, p):
+def _dots(ov: Axes, p: Marks) -> Line2D:
     (line,) = ov.plot(
         p.pts[:, 0],
         p.pts[:, 1],
@@ -186,7 +205,7 @@ def _dots(ov, p):
     return line
 
 
-def _texts(ov, p):
+def _texts(ov: Axes, p: Label) -> list[Text]:
     return [
         ov.text(
             p.x,
@@ -204,15 +223,16 @@ def _texts(ov, p):
     ]
 
 
-_SHAPES = {"poly": _poly, "path": _path, "dots": _dots}
+_SHAPES: dict[str, Callable[[Axes, Any], Artist]] = {"poly": _poly, "path": _path, "dots": _dots}
 
 
-def _paint(ov, prims, keep):
+def _paint(ov: Axes, prims: Iterable[Primitive], keep: list[Artist]) -> None:
     """Paint ``prims`` on the overlay axes ``ov``; their artists are added to ``keep``."""
     z = 2.0
     for p in prims:
-        if p.kind == "text":
-            arts = _texts(ov, p)
+        arts: list[Artist]
+        if isinstance(p, Label):
+            arts = list(_texts(ov, p))
         else:
             art = _SHAPES[p.kind](ov, p)
             art.set_clip_path(_clip(ov, p))
@@ -223,7 +243,7 @@ def _paint(ov, prims, keep):
             keep.append(art)
 
 
-def background_png(scene, scale=1.0):
+def background_png(scene: Scene, scale: float = 1.0) -> bytes:
     """The static picture of ``scene`` as PNG bytes (axes, ticks, static items).
 
     ``scale`` sizes it: ``scale`` image pixels per picture pixel. Pictures are kept by
@@ -243,11 +263,11 @@ def background_png(scene, scale=1.0):
     return png
 
 
-_BACKGROUNDS = {}  # (static_digest, scale) -> PNG bytes, oldest first
+_BACKGROUNDS: dict[tuple[str, float], bytes] = {}  # (static_digest, scale) -> PNG, oldest first
 _KEEP = 48
 
 
-def static_digest(scene):
+def static_digest(scene: Scene) -> str:
     """A digest of everything the static picture shows: size, style, axes, static items."""
     h = hashlib.sha1()
     st = scene.style
@@ -268,7 +288,9 @@ def static_digest(scene):
     return h.hexdigest()
 
 
-def savefig(scene, path, **kwargs):
+def savefig(
+    scene: Scene, path: str | os.PathLike[str] | IO[Any], **kwargs: Any
+) -> str | os.PathLike[str] | IO[Any]:
     """Write the whole current picture of ``scene`` (static and live) to ``path``."""
     fig = figure(scene, live=True)
     kwargs.setdefault("dpi", DPI)
@@ -277,11 +299,19 @@ def savefig(scene, path, **kwargs):
     return path
 
 
-def rgba(scene):
+def rgba(scene: Scene) -> np.ndarray:
     """The whole current picture as an ``(H, W, 4)`` uint8 array (tests, GIF frames)."""
     fig = figure(scene, live=True)
-    fig.canvas.draw()
-    return np.asarray(fig.canvas.buffer_rgba()).copy()
+    return pixels(fig).copy()
+
+
+def pixels(fig: Figure) -> np.ndarray:
+    """``fig`` drawn on its Agg canvas: its pixels, ``(H, W, 4)`` uint8 (a view of the
+    canvas's buffer: copy it to keep it past the next draw)."""
+    canvas = fig.canvas
+    assert isinstance(canvas, FigureCanvasAgg)  # every figure here is made on one
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())
 
 
 class FramePainter:
@@ -294,30 +324,29 @@ class FramePainter:
     picture (0.5: half the scene's pixels).
     """
 
-    def __init__(self, scene, scale=1.0):
+    def __init__(self, scene: Scene, scale: float = 1.0) -> None:
         self.scene, self.dpi = scene, DPI * float(scale)
-        self._key = self._background = None
-        self._live = Figure(figsize=figsize(scene), dpi=self.dpi)
+        self._key: tuple[object, ...] | None = None
+        self._background: np.ndarray | None = None
+        self._live = SceneFigure(figsize=figsize(scene), dpi=self.dpi)
         _Canvas(self._live)
         self._live.patch.set_alpha(0.0)
-        ov = self._live.add_axes([0, 0, 1, 1])
+        ov = self._live.add_axes((0, 0, 1, 1))
         ov.set_xlim(0, scene.width)
         ov.set_ylim(scene.height, 0)
         ov.set_axis_off()
         ov.patch.set_alpha(0.0)
         self._live._p2_overlay, self._live._p2_live = ov, []
 
-    def frame(self):
+    def frame(self) -> np.ndarray:
         """The whole picture as it is now: an ``(H, W, 3)`` uint8 array."""
-        if self.scene.static_key() != self._key:
+        if self._background is None or self.scene.static_key() != self._key:
             self._key = self.scene.static_key()
             fig = figure(self.scene)
             fig.set_dpi(self.dpi)
-            fig.canvas.draw()
-            self._background = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(np.float32)
+            self._background = pixels(fig)[..., :3].astype(np.float32)
         paint_live(self._live, self.scene)
-        self._live.canvas.draw()
-        top = np.asarray(self._live.canvas.buffer_rgba()).astype(np.float32)
+        top = pixels(self._live).astype(np.float32)
         alpha = top[..., 3:] / 255.0
         out = self._background * (1.0 - alpha) + top[..., :3] * alpha
         return np.clip(out + 0.5, 0, 255).astype(np.uint8)

@@ -9,16 +9,19 @@ The matplotlib painter and the canvas painter paint exactly this list, and map
 each field to their own calls; neither resolves a default.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import ClassVar, Union
 
 import numpy as np
 
-from .core import Arrow, Dots, Path, Poly, Text
+from .core import Arrow, Dots, Item, Panel, Path, Poly, Rect, Scene, Text
 from .values import Value
 
 __all__ = [
     "primitives",
+    "Primitive",
     "Fill",
     "Stroke",
     "Marks",
@@ -51,8 +54,8 @@ class Fill(Value):
     edge: str | None
     alpha: float
     lw: float
-    dash: tuple | None
-    clip: tuple
+    dash: tuple[float, ...] | None
+    clip: Rect
 
 
 @dataclass(**_VALUE)
@@ -63,9 +66,9 @@ class Stroke(Value):
     pts: np.ndarray
     color: str
     lw: float
-    dash: tuple | None
+    dash: tuple[float, ...] | None
     alpha: float
-    clip: tuple
+    clip: Rect
 
 
 @dataclass(**_VALUE)
@@ -81,7 +84,7 @@ class Marks(Value):
     r: float
     marker: str
     lw: float
-    clip: tuple
+    clip: Rect
 
 
 @dataclass(**_VALUE)
@@ -92,8 +95,8 @@ class Label(Value):
     kind: ClassVar[str] = "text"
     x: float
     y: float
-    lines: tuple
-    ys: tuple
+    lines: tuple[str, ...]
+    ys: tuple[float, ...]
     color: str
     size: float
     ha: str
@@ -101,12 +104,19 @@ class Label(Value):
     clip: ClassVar[None] = None
 
 
-def _arrow_parts(tail, tip, head):
-    """Pixel geometry of an arrow: the shaft (shortened) and the head triangle."""
+#: what a painter paints
+Primitive = Union[Fill, Stroke, Marks, Label]
+
+
+def _arrow_parts(
+    tail: np.ndarray, tip: np.ndarray, head: float
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """Pixel geometry of an arrow: the shaft (shortened) and the head triangle; None
+    for an arrow of no length."""
     d = tip - tail
     n = float(np.hypot(*d))
     if n < 1e-9:
-        return None, None
+        return None
     u = d / n
     v = np.array([-u[1], u[0]])
     head = min(head, 0.6 * n)
@@ -115,7 +125,7 @@ def _arrow_parts(tail, tip, head):
     return np.array([tail, base + 0.2 * head * u]), tri
 
 
-def _baselines(y, n, size, va):
+def _baselines(y: float, n: int, size: float, va: str) -> tuple[float, ...]:
     """The baseline of each of ``n`` lines of text whose block is anchored ``va`` at ``y``."""
     step = LINE_SPACING * size
     first = {"top": y, "bottom": y - (n - 1) * step, "middle": y - 0.5 * (n - 1) * step}[va]
@@ -124,7 +134,7 @@ def _baselines(y, n, size, va):
     return tuple(first + drop + k * step for k in range(n))
 
 
-def _label(panel, it):
+def _label(panel: Panel, it: Text) -> Label:
     """A text item at its pixel anchor (frame or data coordinates, plus its offset)."""
     if it.frame:
         x, y = panel.frame_to_pixels(it.x, it.y)
@@ -136,7 +146,7 @@ def _label(panel, it):
     return Label(x, y, lines, ys, it.color, it.size, it.ha, it.bold)
 
 
-def _trim(seg, rect):
+def _trim(seg: np.ndarray, rect: Rect) -> np.ndarray:
     """The part of the segment ``seg`` (2, 2) inside ``rect`` (x, y, w, h), or ``seg``.
 
     A dashed line is dashed from where it starts; matplotlib starts it again where
@@ -158,13 +168,13 @@ def _trim(seg, rect):
     return np.array([p + lo * d, p + hi * d])
 
 
-def _pixels(panel, P):
+def _pixels(panel: Panel, P: np.ndarray) -> np.ndarray:
     px = panel.to_pixels(P)
     px.setflags(write=False)
     return px
 
 
-def _flatten(panel, it):
+def _flatten(panel: Panel, it: Item) -> list[Primitive]:
     """The primitives of one item of ``panel``."""
     clip = panel.rect
     if isinstance(it, Poly):
@@ -182,9 +192,11 @@ def _flatten(panel, it):
     if isinstance(it, Text):
         return [_label(panel, it)]
     if isinstance(it, Arrow):  # a solid opaque shaft and a filled head with no edge
-        shaft, tri = _arrow_parts(panel.to_pixels(it.tail), panel.to_pixels(it.tip), it.head)
-        if shaft is None:
+        assert it.head is not None  # resolved when the arrow was made
+        parts = _arrow_parts(panel.to_pixels(it.tail), panel.to_pixels(it.tip), it.head)
+        if parts is None:
             return []
+        shaft, tri = parts
         return [
             Stroke(shaft, it.color, it.lw, None, 1.0, clip),
             Fill(tri, it.color, None, 1.0, 0.0, None, clip),
@@ -192,7 +204,7 @@ def _flatten(panel, it):
     raise TypeError(f"unknown scene item {it!r}")  # pragma: no cover - items are made above
 
 
-def primitives(scene, layer):
+def primitives(scene: Scene, layer: str) -> list[Primitive]:
     """What a painter paints for ``layer`` ("static" or "live"), in picture pixels.
 
     Returns a list of :class:`Fill`, :class:`Stroke`, :class:`Marks` and
@@ -200,7 +212,7 @@ def primitives(scene, layer):
     shapes are clipped to (text is not clipped). Both painters paint exactly this
     list, so a file and the live view show the same picture.
     """
-    out = []
+    out: list[Primitive] = []
     for panel in scene.panels.values():
         for it in getattr(panel, layer):
             out += _flatten(panel, it)
