@@ -26,8 +26,12 @@ import tempfile
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from polar2d.cli import add_command, add_force_option, shown
+
+if TYPE_CHECKING:
+    from importlib.abc import Traversable
 
 __all__ = ["add_lessons_command", "lesson_files"]
 
@@ -100,7 +104,7 @@ def add_lessons_command(sub) -> None:
 class _Copy:
     """One lesson to write: from ``source`` to ``path``; what is there goes to ``backup``."""
 
-    source: object  # a Traversable: a Path, or a resource in the installed package
+    source: Traversable  # a Path, or a resource in the installed package
     path: Path
     there: bool  # something (a file or a link) is at path already
     backup: Path | None  # where what is there is kept first; None when nothing differs
@@ -138,7 +142,8 @@ def _plan(sources: list, target: Path, error) -> list[_Copy]:
         )
     if sources and isinstance(sources[0], Path) and resolved == sources[0].parent.resolve():
         error(f"{where} is where polar2d keeps its lessons; choose another folder")
-    plan, taken = [], set()
+    plan: list[_Copy] = []
+    taken: set[Path] = set()
     for src in sources:
         path = target / src.name
         there = os.path.lexists(path)
@@ -218,9 +223,9 @@ def _cmd_lessons(args: argparse.Namespace) -> int:
     for c in plan:
         kept = f"  (your changed copy is kept as {c.backup.name})" if c.backup else ""
         print(f"  {c.path.name}{kept}")
-    kept = sum(c.backup is not None for c in plan)
-    if kept:
-        which = "lesson you had changed is" if kept == 1 else "lessons you had changed are"
-        print(f"{kept} {which} kept beside the new one as NAME.backup.ipynb")
+    backups = sum(c.backup is not None for c in plan)
+    if backups:
+        which = "lesson you had changed is" if backups == 1 else "lessons you had changed are"
+        print(f"{backups} {which} kept beside the new one as NAME.backup.ipynb")
     print(_next_step(target))
     return 0

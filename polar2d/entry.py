@@ -254,7 +254,7 @@ def parse_matrix(text, name="M", shapes=((2, 2), (3, 3)), why=None):
         rows = rows[:-1]
     if rows == [""]:
         raise ValueError(f"{name} is empty: type {MATRIX_GRAMMAR.split('; numpy')[0]}.")
-    values = []
+    values: list[list[float | None]] = []
     for i, row in enumerate(rows, 1):
         cells = [c for c in re.split(r"[,\s]+", row) if c]
         if not cells:

@@ -25,13 +25,17 @@ import io
 import os
 import signal
 import tempfile
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Generator, Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from polar2d._html_player import html_page
 from polar2d.entry import entry_message  # the rules of what is drawn
+
+if TYPE_CHECKING:
+    from polar2d.paint.mpl import SceneFigure
 
 # Bounds of what an export may ask for: a few minutes of drawing and a file that
 # still opens on a course page. The picture is FIGURE_WIDTH inches wide (aspect 2.5).
@@ -64,7 +68,7 @@ def render_frame_figure(
     shape: str = "letter",
     presentation: bool = False,
     dpi: float = 100.0,
-) -> tuple[object, Callable[[float], None]]:
+) -> tuple[SceneFigure, Callable[[float], None]]:
     """The side-by-side picture on an Agg figure, and ``update(t)`` that moves it to t.
 
     It is the interpolation explorer's scene (:class:`polar2d.scene.interp.InterpScene`)
@@ -96,15 +100,16 @@ def render_frames(
     shape: str = "letter",
     presentation: bool = False,
     dpi: float = 100.0,
-) -> Iterator:
+) -> Generator[Any, None, None]:
     """Yield one RGB ``PIL.Image`` per ``t``, drawn only when it is asked for."""
     from PIL import Image
+
+    from polar2d.paint import mpl
 
     fig, update = render_frame_figure(M0, M1, shape, presentation, dpi)
     for t in times:
         update(t)
-        fig.canvas.draw()
-        rgba = np.asarray(fig.canvas.buffer_rgba())
+        rgba = mpl.pixels(fig)
         yield Image.fromarray(rgba[..., :3].copy(), "RGB")
 
 
@@ -132,9 +137,13 @@ def write_gif(frames: Iterable, fp, fps: float, hold: float = 0.5) -> int:
 
     step = 1000.0 / fps  # milliseconds; GIF keeps hundredths of a second
     n = 0
-    previous = pending = None  # the last RGB frame; the last encoded one, not yet written
+    # the last RGB frame; the last encoded one (image, offset, transparency, duration),
+    # not yet written
+    previous: Any = None
+    pending: tuple[Any, ...] | None = None
     for im in frames:
-        if previous is None:  # the header (size, loop forever) from the first frame
+        patch: tuple[Any, ...]
+        if previous is None or pending is None:  # the header (size, loop forever) first
             patch = (_palette_image(im), (0, 0), None)
             info = {"loop": 0, "duration": step}
             fp.write(b"".join(GifImagePlugin.getheader(patch[0], info=info)[0]))
@@ -144,8 +153,10 @@ def write_gif(frames: Iterable, fp, fps: float, hold: float = 0.5) -> int:
             patch, duration = _changed_patch(previous, im), step
         previous, pending, n = im, (*patch, duration), n + 1
     if pending is not None:
-        *patch, duration = pending
-        _write_gif_frame(fp, *patch, duration + (1000.0 * hold if n > 1 else 0.0))
+        im, offset, transparency, duration = pending
+        _write_gif_frame(
+            fp, im, offset, transparency, duration + (1000.0 * hold if n > 1 else 0.0)
+        )
     fp.write(b";")
     return n
 
@@ -327,8 +338,8 @@ def _replacing(output: Path, mode: str):
     try:
         with _signals_held():
             fd, tmp = tempfile.mkstemp(suffix=output.suffix, prefix=".polar2d-", dir=output.parent)
-        kw = {} if "b" in mode else {"encoding": "utf-8"}
-        with os.fdopen(fd, mode, **kw) as fp:
+        encoding = None if "b" in mode else "utf-8"
+        with os.fdopen(fd, mode, encoding=encoding) as fp:
             yield fp
         # mkstemp makes the file private (0600); give it the permissions of a new file
         umask = os.umask(0)
