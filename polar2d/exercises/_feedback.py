@@ -6,12 +6,17 @@ Numbers may also be typed as text, as in the apps' entry boxes (``"1/2"``, ``"0,
 :func:`polar2d.entry.parse_entry` reads them.
 """
 
+from __future__ import annotations
+
 import html
 import math
 import numbers
 import re
+from collections.abc import Sequence
+from typing import Any, Union
 
 import numpy as np
+import numpy.typing as npt
 
 from ..entry import parse_entry
 from ..style import ROLE
@@ -32,6 +37,8 @@ __all__ = [
     "angle_close",
     "half_unit",
     "rounded_text",
+    "Reading",
+    "Case",
 ]
 
 
@@ -54,7 +61,7 @@ class Feedback:
     _MARK = {"ok": "✔ Correct:", "wrong": "✘ Not yet:", "todo": "…"}
     _COLOUR = {"ok": ROLE["polar"], "wrong": ROLE["lerp"], "todo": ROLE["muted"]}  # Okabe-Ito
 
-    def __init__(self, ok, message, answered=True):
+    def __init__(self, ok: object, message: object, answered: bool = True) -> None:
         self.ok = bool(ok)
         self.answered = bool(answered)
         self.message = str(message)
@@ -62,21 +69,21 @@ class Feedback:
             self.message = without_lead_in(self.message)
 
     @property
-    def _kind(self):
+    def _kind(self) -> str:
         if not self.answered:
             return "todo"
         return "ok" if self.ok else "wrong"
 
-    def __bool__(self):
+    def __bool__(self) -> bool:
         return self.ok
 
-    def __str__(self):
+    def __str__(self) -> str:
         return f"{self._MARK[self._kind]} {self.message}"
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return str(self)
 
-    def _repr_html_(self):
+    def _repr_html_(self) -> str:
         colour = self._COLOUR[self._kind]
         return (
             f'<div class="p2-feedback" style="border-left: 6px solid {colour}; '
@@ -90,7 +97,7 @@ _LEAD_IN = re.compile(
 )
 
 
-def without_lead_in(message):
+def without_lead_in(message: str) -> str:
     """A wrong answer's message without a verdict that repeats its mark.
 
     The mark of a wrong answer is "✘ Not yet:"; a message that opens with "Not quite."
@@ -120,7 +127,14 @@ def without_lead_in(message):
 # ---------------------------------------------------------------------------
 
 
-def not_answered(what, placeholder):
+#: what a reader returns: ``(value, None)``, or ``(None, the Feedback that says why not)``
+Reading = tuple[Any, Union[Feedback, None]]
+#: one mistake (or the right answer) a checker knows: ``(test, ok, message)``, where
+#: ``test`` is a value (met within a tolerance) or a predicate of the answer
+Case = tuple[Any, bool, str]
+
+
+def not_answered(what: str, placeholder: str) -> Feedback:
     return Feedback(
         False,
         f"Not answered yet: replace the ... in `{placeholder}` with {what}, "
@@ -129,11 +143,11 @@ def not_answered(what, placeholder):
     )
 
 
-def is_placeholder(x):
+def is_placeholder(x: object) -> bool:
     return x is Ellipsis or x is None
 
 
-def contains_placeholder(x):
+def contains_placeholder(x: object) -> bool:
     """True for ``...`` or ``None`` anywhere in nested lists/tuples, e.g. ``[..., ...]``."""
     if is_placeholder(x):
         return True
@@ -151,9 +165,9 @@ class Number(float):
     rounded answer from a wrong one.
     """
 
-    decimals = None
+    decimals: int | None = None
 
-    def __new__(cls, value, decimals=None):
+    def __new__(cls, value: float, decimals: int | None = None) -> Number:
         obj = super().__new__(cls, value)
         obj.decimals = decimals
         return obj
@@ -165,7 +179,7 @@ _PLAIN = re.compile(r"[+-]?\d*(?:[.,](\d*))?")
 _COMPUTED = 10
 
 
-def typed_decimals(x):
+def typed_decimals(x: object) -> int | None:
     """How many decimals ``x`` was typed with (see :class:`Number`), or None.
 
     Examples
@@ -184,7 +198,7 @@ def typed_decimals(x):
     if isinstance(x, (numbers.Integral, np.integer)):
         return 0
     try:
-        text = repr(float(x))
+        text = repr(float(x))  # type: ignore[arg-type]  # whatever was typed: tried
     except (TypeError, ValueError):
         return None
     if "e" in text or "n" in text:  # 1e-05, inf, nan
@@ -195,15 +209,15 @@ def typed_decimals(x):
     return None if len(digits) > _COMPUTED else len(digits)
 
 
-def half_unit(v):
+def half_unit(v: object) -> float:
     """Half a unit in the last typed decimal of ``v`` (0 for a precise value)."""
     d = getattr(v, "decimals", None)
     return 0.0 if d is None else 0.5 * 10.0**-d
 
 
-def rounded_text(v, atol):
+def rounded_text(v: Number, atol: float) -> str:
     """The message for an answer that is right only to the decimals it was typed with."""
-    d = v.decimals
+    d = 0 if v.decimals is None else v.decimals  # (a rounded answer has its decimals)
     places = "a whole number" if d == 0 else f"{d} decimal{'s' if d > 1 else ''}"
     need = max(1, int(math.ceil(-math.log10(atol))))
     return (
@@ -213,11 +227,11 @@ def rounded_text(v, atol):
     )
 
 
-def _short(v):
+def _short(v: Number) -> str:
     return f"{float(v):.{v.decimals}f}" if v.decimals is not None else f"{float(v):g}"
 
 
-def read_number(x, placeholder):
+def read_number(x: Any, placeholder: str) -> Reading:
     """Return ``(value, None)`` or ``(None, Feedback)`` explaining what is wrong.
 
     The value is a :class:`Number`: it remembers the decimals it was typed with.
@@ -247,7 +261,7 @@ def read_number(x, placeholder):
     return Number(v, decimals), None
 
 
-def _parse_text(text):
+def _parse_text(text: str) -> Reading:
     """Read a number typed as text, as the apps' entry boxes do (:func:`parse_entry`).
 
     Returns ``(value, None)`` or ``(None, Feedback)``.
@@ -264,7 +278,7 @@ def _parse_text(text):
     return value, None
 
 
-def _parse_strings(x):
+def _parse_strings(x: Any) -> Reading:
     """Replace the text entries of nested lists/tuples by numbers (``"1/2"`` -> 0.5).
 
     Returns ``(x, None)`` or ``(None, Feedback)``.
@@ -272,7 +286,7 @@ def _parse_strings(x):
     if isinstance(x, str):
         return _parse_text(x)
     if isinstance(x, (list, tuple)):
-        out = []
+        out: list[Any] = []
         for v in x:
             v, problem = _parse_strings(v)
             if problem is not None:
@@ -282,7 +296,7 @@ def _parse_strings(x):
     return x, None
 
 
-def read_array(x, shape, placeholder, what):
+def read_array(x: Any, shape: tuple[int, ...], placeholder: str, what: str) -> Reading:
     """Return ``(array, None)`` or ``(None, Feedback)``."""
     if is_placeholder(x):
         return None, not_answered(what, placeholder)
@@ -310,19 +324,25 @@ def read_array(x, shape, placeholder, what):
     return a, None
 
 
-def read_matrix(M, name="M"):
+def read_matrix(M: npt.ArrayLike, name: str = "M") -> np.ndarray:
     a = np.asarray(M, dtype=float)
     if a.shape != (2, 2):
         raise ValueError(f"{name} must be a 2x2 matrix, got shape {a.shape}")
     return a
 
 
-def rot(theta):
+def rot(theta: float) -> np.ndarray:
     c, s = math.cos(theta), math.sin(theta)
     return np.array([[c, -s], [s, c]])
 
 
-def check_answer(read, cases, otherwise, atol=5e-3, rounding_from=1):
+def check_answer(
+    read: Reading,
+    cases: Sequence[Case],
+    otherwise: str,
+    atol: float = 5e-3,
+    rounding_from: int = 1,
+) -> Feedback:
     """The :class:`Feedback` for an answer, from a table of the mistakes it may show.
 
     ``read`` is what :func:`read_number` or :func:`read_array` returned: a bad answer's
@@ -346,7 +366,7 @@ def check_answer(read, cases, otherwise, atol=5e-3, rounding_from=1):
     return Feedback(False, otherwise)
 
 
-def _first_case(v, cases, atol):
+def _first_case(v: Any, cases: Sequence[Case], atol: float) -> Feedback | None:
     for test, ok, message in cases:
         if callable(test):
             met = test(v)
@@ -359,11 +379,11 @@ def _first_case(v, cases, atol):
     return None
 
 
-def close(a, b, atol):
-    return abs(a - b) <= atol
+def close(a: float, b: float, atol: float) -> bool:
+    return bool(abs(a - b) <= atol)
 
 
-def angle_close(a, b, atol):
+def angle_close(a: float, b: float, atol: float) -> bool:
     """Angles equal modulo 2 pi (radians)."""
     d = (a - b + math.pi) % (2 * math.pi) - math.pi
-    return abs(d) <= atol
+    return bool(abs(d) <= atol)

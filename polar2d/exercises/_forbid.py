@@ -22,12 +22,16 @@ bare ``except`` does not either: the record stays). Everything is put back after
 Numpy only.
 """
 
+from __future__ import annotations
+
 import cmath
 import functools
 import math
 import sys
 import types
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -51,7 +55,7 @@ class SwitchedOff(BaseException):
     """Raised by a switched-off function (a BaseException: ``except Exception`` passes it)."""
 
 
-def switched_off_functions():
+def switched_off_functions() -> dict[str, Callable[..., Any]]:
     """``{name: function}`` of every trigonometric function switched off (``"np.cos"``...)."""
     return {f"{short}.{name}": getattr(mod, name) for short, (mod, names) in TRIG.items()
             for name in names}  # fmt: skip
@@ -241,7 +245,9 @@ class _Switch:
             self.undo.pop()()
 
 
-def call_switched_off(fn, *args):
+def call_switched_off(
+    fn: Callable[..., Any], *args: Any
+) -> tuple[Any, BaseException | None, list[str]]:
     """Call ``fn(*args)`` with trigonometry and polar2d switched off.
 
     Returns ``(result, error, used)``: what ``fn`` returned (None if it raised), the
@@ -269,7 +275,8 @@ def call_switched_off(fn, *args):
     """
     switch = _Switch(getattr(fn, "__module__", None))
     previous = sys.getprofile()
-    result = error = None
+    result: Any = None
+    error: BaseException | None = None
     try:
         switch.switch_modules()
         switch.search(fn)

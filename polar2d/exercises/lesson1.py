@@ -1,6 +1,7 @@
 """Self-checks of lesson 1: the problem."""
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +19,7 @@ from ._feedback import (
 __all__ = ["check_halfway_area", "check_collapse_t", "check_turn_for_area"]
 
 
-def check_halfway_area(my_area):
+def check_halfway_area(my_area: Any) -> Feedback:
     """Lesson 1: area (det) of the naive lerp halfway from a 0 deg to a 90 deg rotation.
 
     Examples
@@ -64,7 +65,7 @@ def check_halfway_area(my_area):
     )
 
 
-def check_collapse_t(my_t):
+def check_collapse_t(my_t: Any) -> Feedback:
     """Lesson 1: the t at which the lerp from R(0) to R(180 deg) has zero area.
 
     Examples
@@ -98,7 +99,7 @@ def check_collapse_t(my_t):
     )
 
 
-def check_turn_for_area(my_phi_deg, area=0.6):
+def check_turn_for_area(my_phi_deg: Any, area: float = 0.6) -> Feedback:
     """Lesson 1: the turn (degrees) between two rotations whose halfway blend has `area`.
 
     At ``t = 1/2`` the area factor is ``1 - (1 - cos phi) / 2``. A turn and the same

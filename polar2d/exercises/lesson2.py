@@ -1,8 +1,10 @@
 """Self-checks of lesson 2: the knob."""
 
 import math
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ._feedback import (
     Feedback,
@@ -29,7 +31,7 @@ def _residual(M, theta):
     return float(A[0, 1] - A[1, 0])
 
 
-def check_knob_angle(M, my_theta):
+def check_knob_angle(M: npt.ArrayLike, my_theta: Any) -> Feedback:
     """Lesson 2: the knob angle theta* of `M`, in radians.
 
     Any angle equal to theta* modulo a full turn is accepted. An angle in degrees,
@@ -141,7 +143,7 @@ def _not_without_trigonometry(used):
     )
 
 
-def check_knob_function(my_knob):
+def check_knob_function(my_knob: Any) -> Feedback:
     """Lesson 2: a function ``my_knob(M) -> (c, s)`` written without trigonometry.
 
     It is called on several test matrices (including m11 + m22 = 0, a negative trace,

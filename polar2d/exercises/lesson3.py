@@ -1,6 +1,7 @@
 """Self-checks of lesson 3: polar interpolation."""
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -22,7 +23,7 @@ __all__ = [
 ]
 
 
-def check_polar_halfway_area(my_area):
+def check_polar_halfway_area(my_area: Any) -> Feedback:
     """Lesson 3: area of the polar interpolation at t = 0.5 from I to 2 R(90 deg).
 
     The answer is one number; text as the apps read it, such as ``"1/2"``, works too.
@@ -108,7 +109,7 @@ _WHY_LERP_S_FEEDBACK = {
 }
 
 
-def check_why_lerp_s(my_choice):
+def check_why_lerp_s(my_choice: Any) -> Feedback:
     """Lesson 3: multiple choice, one of the letters in :data:`WHY_LERP_S_CHOICES`.
 
     Examples
@@ -126,7 +127,7 @@ def check_why_lerp_s(my_choice):
     return Feedback(letter == WHY_LERP_S_RIGHT, _WHY_LERP_S_FEEDBACK[letter])
 
 
-def check_stretch_blend_area(my_blend_area):
+def check_stretch_blend_area(my_blend_area: Any) -> Feedback:
     """Lesson 3: area of the blend halfway from S0 = I to S1 = diag(2, 0.5).
 
     Both ends have area 1; the halfway stretch has more (Minkowski, lesson 3 §4).

@@ -1,22 +1,24 @@
 """Self-checks of lesson 4: affine matrices and TRS."""
 
 import math
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ._feedback import Feedback, check_answer, close, read_array, read_matrix, read_number
 
 __all__ = ["check_translation", "check_column_scales", "check_column_angle"]
 
 
-def _affine(A):
+def _affine(A: npt.ArrayLike) -> np.ndarray:
     a = np.asarray(A, dtype=float)
     if a.shape != (3, 3):
         raise ValueError(f"A must be a 3x3 affine matrix, got shape {a.shape}")
     return a
 
 
-def check_translation(A, my_t):
+def check_translation(A: npt.ArrayLike, my_t: Any) -> Feedback:
     """Lesson 4: the translation ``[tx, ty]`` of a 3x3 affine matrix `A`.
 
     A row ``[tx, ty]``, a column ``[[tx], [ty]]`` and the whole last column
@@ -28,11 +30,11 @@ def check_translation(A, my_t):
     >>> check_translation(A, [0.0, 1.0]).ok
     False
     """
-    A = _affine(A)
-    expected = A[:2, 2]
+    Af = _affine(A)
+    expected = Af[:2, 2]
     columns = [
         (
-            A[:2, j],
+            Af[:2, j],
             False,
             f"That is the {what} column: where the linear part sends an axis. "
             "Translation is the column that multiplies the homogeneous 1.",
@@ -41,7 +43,7 @@ def check_translation(A, my_t):
     ]
     read = read_array(my_t, (2,), "my_t = ...", "two numbers [tx, ty]")
     column, _ = read_array(my_t, (3,), "my_t = ...", "the last column")
-    if column is not None and np.allclose(column, A[:, 2], atol=5e-3):
+    if column is not None and np.allclose(column, Af[:, 2], atol=5e-3):
         return Feedback(
             True,
             "that is the whole last column; the translation is its top two entries "
@@ -53,13 +55,13 @@ def check_translation(A, my_t):
             (expected, True, "translation is the top of the last column."),
             (expected[::-1], False, "Right numbers, wrong order: tx comes first."),
             *columns,
-            (A[2, :2], False, "That is the bottom row, which is [0, 0, 1] for every affine A."),
+            (Af[2, :2], False, "That is the bottom row, which is [0, 0, 1] for every affine A."),
         ],
         "Where does A put the homogeneous 1 of [x, y, 1]?",
     )
 
 
-def check_column_scales(A, my_scales):
+def check_column_scales(A: npt.ArrayLike, my_scales: Any) -> Feedback:
     """Lesson 4: the two scales of a true TRS matrix, read off as column norms.
 
     Examples
@@ -92,7 +94,7 @@ def check_column_scales(A, my_scales):
     )
 
 
-def check_column_angle(L, my_angle_deg):
+def check_column_angle(L: npt.ArrayLike, my_angle_deg: Any) -> Feedback:
     """Lesson 4: the angle between the two columns of `L`, in degrees.
 
     Examples
@@ -100,11 +102,11 @@ def check_column_angle(L, my_angle_deg):
     >>> check_column_angle([[1.0, 1.0], [0.0, 1.0]], 90).ok
     False
     """
-    L = read_matrix(L, "L")
+    Lm = read_matrix(L, "L")
     v, bad = read_number(my_angle_deg, "my_angle_deg = ...")
     if bad is not None:
         return bad
-    a, b = L[:, 0], L[:, 1]
+    a, b = Lm[:, 0], Lm[:, 1]
     expected = math.degrees(
         math.acos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1))
     )

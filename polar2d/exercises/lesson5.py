@@ -1,6 +1,7 @@
 """Self-checks of lesson 5: edge cases and beyond 2D."""
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -9,7 +10,7 @@ from ._feedback import Feedback, angle_close, half_unit, read_array, read_number
 __all__ = ["check_negative_eigenvalues", "check_degenerate_matrix", "check_shortest_arc"]
 
 
-def check_negative_eigenvalues(my_count):
+def check_negative_eigenvalues(my_count: Any) -> Feedback:
     """Lesson 5: how many negative eigenvalues S has in the rotation form when det M < 0.
 
     Examples
@@ -43,7 +44,7 @@ def check_negative_eigenvalues(my_count):
     )
 
 
-def check_degenerate_matrix(my_M):
+def check_degenerate_matrix(my_M: Any) -> Feedback:
     """Lesson 5: a nonzero 2x2 matrix, other than ``diag(1, -1)``, with a degenerate knob.
 
     The zero matrix is degenerate too (every theta works), but it squashes the F to a
@@ -101,7 +102,12 @@ def check_degenerate_matrix(my_M):
     )
 
 
-def check_shortest_arc(my_angle_deg, theta0_deg=150.0, theta1_deg=-120.0, t=0.25):
+def check_shortest_arc(
+    my_angle_deg: Any,
+    theta0_deg: float = 150.0,
+    theta1_deg: float = -120.0,
+    t: float = 0.25,
+) -> Feedback:
     """Lesson 5: the angle (degrees) of the shortest-arc interpolation at `t`.
 
     Any angle equal to the answer modulo 360 is accepted (within 0.1 degrees); the

@@ -16,8 +16,10 @@ False
 """
 
 import math
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from ..quaternion import axis_angle_matrix
 from ._feedback import Feedback, close, read_array, read_number
@@ -36,7 +38,9 @@ QUIZ_ANGLE, QUIZ_AXIS = 90.0, (2.0, 1.0, 2.0)
 # ---------------------------------------------------------------------------
 
 
-def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
+def check_halfway_det_3d(
+    my_det: Any, angle_deg: float = 90.0, axis: npt.ArrayLike = (1.0, 0.0, 0.0)
+) -> Feedback:
     """det of the naive blend halfway between ``I`` and a turn by `angle_deg`.
 
     Examples
@@ -93,13 +97,16 @@ def check_halfway_det_3d(my_det, angle_deg=90.0, axis=(1.0, 0.0, 0.0)):
     )
 
 
-def _quat(angle_rad, direction):
+def _quat(angle_rad: float, direction: npt.ArrayLike) -> np.ndarray:
     """The quaternion (cos(angle/2), sin(angle/2) direction), w first."""
     h = angle_rad / 2
     return np.r_[math.cos(h), math.sin(h) * np.asarray(direction, dtype=float)]
 
 
-def quaternion_mistakes(angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
+def quaternion_mistakes(
+    angle_deg: float = QUIZ_ANGLE,
+    axis: npt.ArrayLike = QUIZ_AXIS,
+) -> list[tuple[str, np.ndarray]]:
     """The classic wrong quaternions for the turn by `angle_deg` about `axis`.
 
     Returns ``[(name, q), ...]``: the full angle in place of the half, the conjugate
@@ -140,7 +147,11 @@ _QUATERNION_HINTS = {
 }
 
 
-def check_quaternion(my_q, angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
+def check_quaternion(
+    my_q: Any,
+    angle_deg: float = QUIZ_ANGLE,
+    axis: npt.ArrayLike = QUIZ_AXIS,
+) -> Feedback:
     """The unit quaternion ``(w, x, y, z)`` of the turn by `angle_deg` about `axis`.
 
     ``q`` and ``-q`` are both right: they are the same rotation; a list, an array, a
@@ -187,7 +198,7 @@ def check_quaternion(my_q, angle_deg=QUIZ_ANGLE, axis=QUIZ_AXIS):
     )
 
 
-def check_degrees_of_freedom(my_dof_R, my_dof_S):
+def check_degrees_of_freedom(my_dof_R: Any, my_dof_S: Any) -> Feedback:
     """How many numbers a 3x3 rotation and a 3x3 symmetric matrix each need.
 
     Examples

@@ -18,10 +18,12 @@ Examples
 """
 
 import math
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
-from ._feedback import check_answer, read_array, read_number, rot
+from ._feedback import Feedback, check_answer, read_array, read_number, rot
 
 __all__ = [
     "check_falloff_weights",
@@ -48,7 +50,12 @@ def _smoothstep_weights(x, joint, width):
     return np.array([1.0 - u, u]), v
 
 
-def check_falloff_weights(my_w, x=WEIGHTS_X, joint=float(ELBOW[0]), width=WEIGHTS_WIDTH):
+def check_falloff_weights(
+    my_w: Any,
+    x: npt.ArrayLike = WEIGHTS_X,
+    joint: float = float(ELBOW[0]),
+    width: float = WEIGHTS_WIDTH,
+) -> Feedback:
     """The two weights (upper arm, forearm) of the vertex at `x` for a falloff `width` wide.
 
     Examples
@@ -91,7 +98,12 @@ def _forearm(phi_deg, joint=ELBOW):
     return R, joint - R @ joint
 
 
-def check_skinned_vertex(my_p, p=VERTEX, weights=VERTEX_WEIGHTS, phi_deg=VERTEX_BEND):
+def check_skinned_vertex(
+    my_p: Any,
+    p: npt.ArrayLike = VERTEX,
+    weights: npt.ArrayLike = VERTEX_WEIGHTS,
+    phi_deg: float = VERTEX_BEND,
+) -> Feedback:
     """Where linear blend skinning moves the vertex `p`, the elbow bent by `phi_deg`.
 
     Examples
@@ -102,26 +114,26 @@ def check_skinned_vertex(my_p, p=VERTEX, weights=VERTEX_WEIGHTS, phi_deg=VERTEX_
     'That turns the forearm about the ori'
     """
     read = read_array(my_p, (2,), "my_p = ...", "two numbers (x, y)")
-    p = np.asarray(p, dtype=float)
-    w0, w1 = weights
+    P = np.asarray(p, dtype=float)
+    w0, w1 = np.asarray(weights, dtype=float)
     R, t = _forearm(phi_deg)
-    moved = R @ p + t  # where the forearm alone takes the vertex
+    moved = R @ P + t  # where the forearm alone takes the vertex
     R_rad = rot(phi_deg)  # degrees fed to cos and sin
     cases = [
-        (w0 * p + w1 * moved, True,
+        (w0 * P + w1 * moved, True,
          "p' = (w₀ M₀ + w₁ M₁) p: the still upper arm's share plus the turned forearm's."),
-        (w0 * p + w1 * (R @ p), False,
+        (w0 * P + w1 * (R @ P), False,
          "That turns the forearm about the origin (the shoulder), not about the elbow: the "
          "forearm's transform T(c) R(φ) T(−c) has the translation c − R c in its last "
          "column. Forgetting the translation is the classic mistake."),
-        (w1 * p + w0 * moved, False,
+        (w1 * P + w0 * moved, False,
          "The weights are swapped: 0.3 belongs to the upper arm, which stays still, and "
          "0.7 to the forearm."),
         (moved, False,
          "That moves the vertex with the forearm alone. Linear blend skinning moves it by "
          "the weighted sum of both bones' transforms."),
-        (p, False, "That is where the vertex is at rest: the forearm has turned."),
-        (w0 * p + w1 * (R_rad @ p + ELBOW - R_rad @ ELBOW), False,
+        (P, False, "That is where the vertex is at rest: the forearm has turned."),
+        (w0 * P + w1 * (R_rad @ P + ELBOW - R_rad @ ELBOW), False,
          "That looks like 90 fed to np.cos and np.sin, which take radians: use "
          "np.radians(90)."),
     ]  # fmt: skip
@@ -136,7 +148,7 @@ def _wrap_deg(a):
     return (a + 180.0) % 360.0 - 180.0 if (a + 180.0) % 360.0 else 180.0
 
 
-def check_short_way(my_angle, angles=SHORT_WAY):
+def check_short_way(my_angle: Any, angles: tuple[float, float] = SHORT_WAY) -> Feedback:
     """The angle (degrees) of the blend, weights 1/2, 1/2, of bones turned by `angles`.
 
     Either name of the answer is right (180° and −180° are the same turn).
@@ -176,7 +188,9 @@ def check_short_way(my_angle, angles=SHORT_WAY):
     )
 
 
-def check_dual_complex(my_q, phi_deg=DUAL_BEND, joint=ELBOW):
+def check_dual_complex(
+    my_q: Any, phi_deg: float = DUAL_BEND, joint: npt.ArrayLike = ELBOW
+) -> Feedback:
     """The dual complex number ``(c, s, dx, dy)`` of the forearm turned by `phi_deg`.
 
     ``q`` and ``-q`` are both right: they are the same transform.
