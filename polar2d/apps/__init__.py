@@ -19,7 +19,7 @@ __all__ = ["APPS", "App", "app_modules"]
 _SUPPORT = {"base", "canvas_size", "drag", "inputs", "pieces"}
 
 
-def app_modules():
+def app_modules() -> list[str]:
     """The names of the modules that hold an app, in file-name order."""
     return sorted(m.name for m in pkgutil.iter_modules(__path__) if m.name not in _SUPPORT)
 

@@ -9,6 +9,7 @@ quadratic in t, so its values at t = 0, 1/2 and 1 fix it.
 """
 
 import numpy as np
+import numpy.typing as npt
 
 from ..polar import is_rotation, polar
 from ..rotation import angle
@@ -20,7 +21,7 @@ __all__ = ["num", "matrix_name", "turn_of", "blend_zeros", "blend_least", "MINUS
 MINUS = "\N{MINUS SIGN}"
 
 
-def num(x, digits=3):
+def num(x: float, digits: int = 3) -> str:
     """``x`` to ``digits`` decimals, trailing zeros dropped, with a true minus sign.
 
     >>> num(0.5), num(-0.96), num(1.0154), num(-0.0001), num(26.565051, 2), num(2e6)
@@ -38,27 +39,27 @@ def num(x, digits=3):
     return text.replace("-", MINUS)
 
 
-def turn_of(M):
+def turn_of(M: npt.ArrayLike) -> tuple[float, float] | None:
     """``(c, degrees)`` where ``M = c R(phi)`` with ``c > 0`` (a 2x2 scaled turn, by
     :func:`polar2d.is_rotation` of ``M / c``), else None.
 
     >>> turn_of([[0, -2], [2, 0]]), turn_of([[1, 1], [0, 1]])
     ((2.0, 90.0), None)
     """
-    M = np.asarray(M, dtype=float)
-    if M.shape != (2, 2):
+    A = np.asarray(M, dtype=float)
+    if A.shape != (2, 2):
         return None
-    c = float(np.hypot(M[0, 0], M[1, 0]))
-    if not (np.isfinite(c) and c > 0) or not is_rotation(M / c):
+    c = float(np.hypot(A[0, 0], A[1, 0]))
+    if not (np.isfinite(c) and c > 0) or not is_rotation(A / c):
         return None
-    return c, float(np.degrees(angle(M / c)))
+    return c, float(np.degrees(angle(A / c)))
 
 
-def _is_one(x):
+def _is_one(x: float) -> bool:
     return abs(x - 1.0) < 1e-12
 
 
-def matrix_name(M, fallback=None):
+def matrix_name(M: npt.ArrayLike, fallback: str | None = None) -> str:
     """A short name of a 2x2 matrix for a caption: ``I``, ``R(90°)``, ``2·R(90°)``,
     ``R(60°) diag(1.5, 0.6)`` (its polar S diagonal), or its entries; ``fallback``
     (``"M1"``) instead of entries longer than 20 characters.
@@ -66,29 +67,29 @@ def matrix_name(M, fallback=None):
     >>> matrix_name(np.eye(2)), matrix_name([[0, -2], [2, 0]]), matrix_name([[1, 1], [0, 1]])
     ('I', '2·R(90°)', '[[1, 1], [0, 1]]')
     """
-    M = np.asarray(M, dtype=float)
-    turn = turn_of(M)
+    A = np.asarray(M, dtype=float)
+    turn = turn_of(A)
     if turn is not None:
         c, phi = turn
         if abs(phi) < 1e-9:
             return "I" if _is_one(c) else f"{num(c)} I"
         rot = f"R({num(phi, 2)}°)"
         return rot if _is_one(c) else f"{num(c)}·{rot}"
-    R, S = polar(M)
+    R, S = polar(A)
     if abs(S[0, 1]) <= 1e-12 * float(np.abs(S).max()):
         phi = float(np.degrees(angle(R)))
         diag = f"diag({num(S[0, 0])}, {num(S[1, 1])})"
         return diag if abs(phi) < 1e-9 else f"R({num(phi, 2)}°) {diag}"
-    text = "[[{}, {}], [{}, {}]]".format(*(num(v) for v in M.ravel()))
+    text = "[[{}, {}], [{}, {}]]".format(*(num(v) for v in A.ravel()))
     return fallback if fallback and len(text) > 20 else text
 
 
-def _quadratic(f0, fh, f1):
+def _quadratic(f0: float, fh: float, f1: float) -> tuple[float, float, float]:
     """``(a, b, c)`` of ``a t² + b t + c`` through ``(0, f0), (1/2, fh), (1, f1)``."""
     return 2.0 * f1 - 4.0 * fh + 2.0 * f0, 4.0 * fh - f1 - 3.0 * f0, float(f0)
 
 
-def blend_zeros(f0, fh, f1):
+def blend_zeros(f0: float, fh: float, f1: float) -> list[float]:
     """The t in [0, 1] where a blend's area vanishes, from its areas at t = 0, 1/2, 1.
 
     >>> blend_zeros(1.0, 0.0, 1.0)  # half a turn: (1 - 2t)^2
@@ -111,7 +112,7 @@ def blend_zeros(f0, fh, f1):
     return [min(max(float(t), 0.0), 1.0) for t in roots if -1e-12 <= t <= 1.0 + 1e-12]
 
 
-def blend_least(f0, fh, f1):
+def blend_least(f0: float, fh: float, f1: float) -> float:
     """The t in [0, 1] where a blend's area is least (see :func:`blend_zeros`).
 
     >>> blend_least(1.0, 0.5, 1.0), blend_least(1.0, 2.0, 4.0)

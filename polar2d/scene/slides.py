@@ -106,12 +106,15 @@ def _vanishes(slide):
     return f"Yes, at t = {num(zeros[0], 3)}{more}: there the blend is {thing}."
 
 
-def _two_turns(m):
+def _two_turns(m: InterpScene) -> float | None:
     """The angle (degrees) from M0 to M1 when both are turns, else None."""
-    if not all(is_rotation(M) for M in (m.M0, m.M1)):
+    s = m.frame.state
+    if not all(is_rotation(M) for M in (s.M0, s.M1)):
         return None
-    turns = [turn_of(M) for M in (m.M0, m.M1)]
-    return wrap_degrees(turns[1][1] - turns[0][1])
+    t0, t1 = turn_of(s.M0), turn_of(s.M1)
+    if t0 is None or t1 is None:  # pragma: no cover - a rotation is a turn
+        return None
+    return wrap_degrees(t1[1] - t0[1])
 
 
 def _turn_ask(slide):

@@ -27,7 +27,7 @@ __all__ = ["knob", "vector", "LESSON2_M"]
 LESSON2_M = np.array([[2.0, -1.0], [0.5, 1.0]])
 
 
-def knob(name):
+def knob(name: str) -> Slide:
     scene = deck_scene()
     layout = KnobLayout(
         size=DECK_SIZE,
@@ -105,7 +105,7 @@ def _knob_matrices(k, p):
         text_rows(p, [("S = R(θ*)ᵀM = ?", ROLE["star"], True)], y0=0.52 * p.rect[3])
 
 
-def vector(name):
+def vector(name: str) -> Slide:
     scene = deck_scene()
     layout = KnobLayout(
         size=DECK_SIZE,
