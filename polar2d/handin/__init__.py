@@ -17,11 +17,12 @@ submission is being graded: the folder nbgrader collected it from.
 """
 
 import contextlib
+from collections.abc import Iterator
 
-_graded = None
+_graded: str | None = None
 
 
-def graded_student():
+def graded_student() -> str | None:
     """The id of the submission being graded (its folder), or None outside the grader.
 
     >>> graded_student() is None
@@ -34,7 +35,7 @@ def graded_student():
 
 
 @contextlib.contextmanager
-def graded(student):
+def graded(student: str) -> Iterator[None]:
     """While the hidden tests of `student`'s submission run."""
     global _graded
     before, _graded = _graded, student

@@ -34,7 +34,7 @@ import sys
 import types
 
 DECOMPOSITIONS = ("svd", "eig", "eigh", "eigvals", "eigvalsh")
-_REFUSED = []  # library functions called during the current request
+_REFUSED: list[str] = []  # library functions called during the current request
 
 
 class Refused(Exception):
@@ -80,7 +80,8 @@ class _LastResort:
     def find_spec(cls, name, path=None, target=None):
         if name.split(".")[0] in sys.stdlib_module_names:
             return None
-        return importlib.machinery.ModuleSpec(name, cls, is_package=True)
+        # the class is the loader (create_module and exec_module below)
+        return importlib.machinery.ModuleSpec(name, cls, is_package=True)  # type: ignore[arg-type]
 
     @staticmethod
     def create_module(spec):
@@ -112,7 +113,9 @@ def _without_decompositions():
     for key in dir(gufuncs):
         if "svd" in key or "eig" in key:
             setattr(gufuncs, key, _Stub(f"numpy.linalg.{key}"))
-    registry = getattr(sys.modules.get("numpy._core.overrides"), "ARRAY_FUNCTIONS", set())
+    registry: set[object] = getattr(
+        sys.modules.get("numpy._core.overrides"), "ARRAY_FUNCTIONS", set()
+    )
     for func in [f for f in registry if id(f) in originals]:
         registry.discard(func)
 
@@ -239,7 +242,7 @@ def _serve(requests, replies, namespace):
         replies.flush()
 
 
-def main():
+def main() -> None:
     work, numpy_dir = (os.path.abspath(p) for p in sys.argv[1:3])
     requests = os.fdopen(os.dup(0), "r", encoding="utf-8")
     replies = os.fdopen(os.dup(1), "w", encoding="utf-8")
@@ -253,7 +256,7 @@ def main():
     _without_decompositions()
     sys.meta_path.append(_LastResort)
     main_module = types.ModuleType("__main__")
-    main_module.__builtins__ = builtins
+    setattr(main_module, "__builtins__", builtins)  # noqa: B010 - what a __main__ has
     sys.modules["__main__"] = main_module
     linalg = os.path.join(numpy_dir, "numpy", "linalg")  # no second, unpatched copy of it
     _install_guard(stdlib + [numpy_dir], [work, os.devnull], [linalg], set(sys.modules))

@@ -39,13 +39,13 @@ _FILE_RIGHTS = _EXECUTE | _WRITE_FILE | _READ_FILE | _TRUNCATE | _IOCTL_DEV  # a
 _DEVICES = _READ | _WRITE_FILE | _IOCTL_DEV  # /dev/null, /dev/urandom, a terminal
 
 
-def _libc():
+def _libc() -> ctypes.CDLL:
     libc = ctypes.CDLL(None, use_errno=True)
     libc.syscall.restype = ctypes.c_long
     return libc
 
 
-def landlock_abi():
+def landlock_abi() -> int:
     """The Landlock ABI version of this kernel, or 0 where there is none.
 
     >>> landlock_abi() >= 0
@@ -60,11 +60,16 @@ def landlock_abi():
     return max(int(abi), 0)
 
 
-def _fs_rights(abi):
+def _fs_rights(abi: int) -> int:
     return _ALL_FS[max(v for v in _ALL_FS if v <= abi)]
 
 
-def landlock(read, write, devices=(), network=True):
+def landlock(
+    read: list[str] | tuple[str, ...],
+    write: list[str] | tuple[str, ...],
+    devices: list[str] | tuple[str, ...] = (),
+    network: bool = True,
+) -> int:
     """Restrict this process (and what it starts) to reading `read` and writing `write`.
 
     `devices` (such as ``/dev``) may be read, written and controlled, but nothing made
@@ -108,7 +113,7 @@ def landlock(read, write, devices=(), network=True):
     return abi
 
 
-def limit(memory=None, file_size=None):
+def limit(memory: int | None = None, file_size: int | None = None) -> None:
     """Cap this process's address space and the size of any file it writes (POSIX)."""
     try:
         import resource
@@ -120,7 +125,7 @@ def limit(memory=None, file_size=None):
             resource.setrlimit(kind, (int(value), int(value)))
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="_confine.py", description=__doc__.splitlines()[0])
     parser.add_argument("--memory", type=int, help="address space limit, bytes")
     parser.add_argument("--file-size", type=int, help="largest file it may write, bytes")

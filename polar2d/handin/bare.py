@@ -6,6 +6,8 @@ left out: the process is started again and every statement that had finished is 
 again, in order.
 """
 
+from __future__ import annotations
+
 import glob
 import itertools
 import json
@@ -14,7 +16,9 @@ import queue
 import subprocess
 import sys
 import threading
+from collections.abc import Iterable
 from pathlib import Path
+from typing import IO, Any
 
 import numpy as np
 
@@ -23,7 +27,7 @@ from . import sandbox
 BARE = Path(__file__).resolve().parent / "_bare.py"
 
 
-def numpy_alone(folder):
+def numpy_alone(folder: Path) -> tuple[Path, list[str]]:
     """A folder that holds numpy and nothing else (links to its installed files), and the
     real folders those links lead to."""
     import numpy
@@ -37,7 +41,7 @@ def numpy_alone(folder):
     return folder, [str(p) for p in names]
 
 
-def _stdlib_roots():
+def _stdlib_roots() -> list[str]:
     """What a Python started with ``-I -S`` reads: the interpreter, its shared library,
     the standard library (with its compiled modules), and the script it runs."""
     roots = {os.path.dirname(os.path.realpath(os.__file__)), os.path.realpath(_interpreter())}
@@ -46,7 +50,7 @@ def _stdlib_roots():
     return sorted(roots) + [str(BARE)]
 
 
-def _interpreter():
+def _interpreter() -> str:
     return getattr(sys, "_base_executable", None) or sys.executable
 
 
@@ -62,22 +66,34 @@ class BarePython:
         Seconds a statement of the notebook may take.
     """
 
-    def __init__(self, folder, name, limits, statement_timeout, skip=()):
+    def __init__(
+        self,
+        folder: str | os.PathLike[str],
+        name: str,
+        limits: sandbox.Limits,
+        statement_timeout: float,
+        skip: Iterable[str] = (),
+    ) -> None:
         self.limits, self.statement_timeout = limits, statement_timeout
         self._copy = sandbox.private_copy(folder, name, skip)
         self.work, self.home = self._copy.__enter__()
         self._numpy, self._numpy_real = numpy_alone(self.home / "numpy-only")
-        self._kept = []  # (source, name) of every statement that finished
+        self._kept: list[tuple[str, str]] = []  # (source, name) of every statement finished
         self._ids = itertools.count(1)
-        self._process = None
+        self._process: subprocess.Popen[str] | None = None
         self.restarts = 0
         self._start()
 
     # -- the process -----------------------------------------------------------------
-    def _start(self):
-        command = [_interpreter(), "-I", "-S", "-B", str(BARE), str(self.work), self._numpy]
-        read = [*_stdlib_roots(), *self._numpy_real, self._numpy, *sandbox.SYSTEM_READ]
-        command = sandbox.confined(command, read, [self.work], self.limits, network=False)
+    def _start(self) -> None:
+        bare = [_interpreter(), "-I", "-S", "-B", str(BARE), str(self.work), str(self._numpy)]
+        read: list[str | os.PathLike[str]] = [
+            *_stdlib_roots(),
+            *self._numpy_real,
+            self._numpy,
+            *sandbox.SYSTEM_READ,
+        ]
+        command = sandbox.confined(bare, read, [self.work], self.limits, network=False)
         self._process = subprocess.Popen(
             command,
             stdin=subprocess.PIPE,
@@ -89,12 +105,12 @@ class BarePython:
             encoding="utf-8",
             start_new_session=True,
         )
-        self._replies = queue.Queue()
+        self._replies: queue.Queue[str | None] = queue.Queue()
         threading.Thread(
             target=_read_lines, args=(self._process.stdout, self._replies), daemon=True
         ).start()
 
-    def _stop(self):
+    def _stop(self) -> None:
         process, self._process = self._process, None
         if process is None:
             return
@@ -108,11 +124,12 @@ class BarePython:
         process.wait()
         for stream in (process.stdin, process.stdout):
             try:
-                stream.close()
+                if stream is not None:
+                    stream.close()
             except OSError:
                 pass
 
-    def _restart(self):
+    def _restart(self) -> None:
         """Start again, and run again every statement that had finished."""
         self.restarts += 1
         for _attempt in range(3):
@@ -125,12 +142,15 @@ class BarePython:
             else:
                 return
 
-    def _ask(self, request, timeout):
+    def _ask(self, request: dict[str, Any], timeout: float) -> dict[str, Any] | None:
         """Send `request`; its reply, or None when none came within `timeout` seconds."""
         request["id"] = next(self._ids)
+        process = self._process
+        if process is None or process.stdin is None:  # pragma: no cover - started in __init__
+            return None
         try:
-            self._process.stdin.write(json.dumps(request) + "\n")
-            self._process.stdin.flush()
+            process.stdin.write(json.dumps(request) + "\n")
+            process.stdin.flush()
         except (OSError, ValueError):
             return None
         while True:
@@ -148,7 +168,7 @@ class BarePython:
                 return reply
 
     # -- what the grader asks ---------------------------------------------------------
-    def run(self, source, name):
+    def run(self, source: str, name: str) -> str | None:
         """Run one statement; None if it finished, else what stopped it."""
         reply = self._ask({"run": source, "name": name}, self.statement_timeout)
         if reply is None:
@@ -161,7 +181,7 @@ class BarePython:
         self._kept.append((source, name))
         return None
 
-    def call(self, name, args):
+    def call(self, name: str, args: list[Any]) -> dict[str, Any]:
         """Call the notebook's function `name`; the reply (``value`` or ``error``,
         ``refused``, ``missing``)."""
         reply = self._ask({"call": name, "args": args}, self.limits.call_timeout)
@@ -171,14 +191,14 @@ class BarePython:
             return {"error": f"it did not return within {seconds:g} s (or ran out of memory)"}
         return reply
 
-    def close(self):
+    def close(self) -> None:
         self._stop()
         self._copy.__exit__(None, None, None)
 
-    def __enter__(self):
+    def __enter__(self) -> BarePython:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 
@@ -186,13 +206,13 @@ class BareFunction:
     """A function of the notebook, as the hidden tests see it: each call runs in the
     bare Python, and a failure there is an AssertionError that says why."""
 
-    def __init__(self, bare, name):
+    def __init__(self, bare: BarePython, name: str) -> None:
         self._bare, self.__name__ = bare, name
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<{self.__name__}, as the grader calls it>"
 
-    def __call__(self, *args):
+    def __call__(self, *args: Any) -> np.ndarray:
         name = self.__name__
         try:
             sent = [np.asarray(a, dtype=float).tolist() for a in args]
@@ -218,7 +238,7 @@ class BareFunction:
 MAX_REPLY = 2**20  # characters of one reply (10,000 numbers fit many times over)
 
 
-def _read_lines(stream, into):
+def _read_lines(stream: IO[str], into: queue.Queue[str | None]) -> None:
     """Put each line of `stream` into `into`, then None; a line too long ends it too
     (the process can write anything there, and the grader's memory is not its own)."""
     try:

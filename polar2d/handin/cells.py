@@ -3,11 +3,15 @@ names they read, a code cell split into statements, the answers handed over from
 kernel, and the outputs that carry a verdict.
 """
 
+from __future__ import annotations
+
 import ast
 import builtins
 import json
 import symtable
 import textwrap
+from collections.abc import Callable, Iterable
+from typing import Any
 
 import numpy as np
 
@@ -43,13 +47,15 @@ def hand_over(names, space):
 """
 
 
-def split_hidden(source):
+def split_hidden(source: str) -> tuple[str, str]:
     """``(visible, hidden)``: the source without its hidden-test region, and the region.
 
     >>> split_hidden("### BEGIN HIDDEN TESTS\\nassert x\\n### END HIDDEN TESTS\\nassert y")
     ('assert y', 'assert x')
     """
-    visible, hidden, inside = [], [], False
+    visible: list[str] = []
+    hidden: list[str] = []
+    inside = False
     for line in source.split("\n"):
         if BEGIN_HIDDEN in line:
             inside = True
@@ -60,7 +66,7 @@ def split_hidden(source):
     return "\n".join(visible), "\n".join(hidden)
 
 
-def names_read(code):
+def names_read(code: str) -> list[str]:
     """The names `code` reads from outside itself, sorted (builtins and the names it
     binds itself are left out).
 
@@ -69,9 +75,9 @@ def names_read(code):
     """
     table = symtable.symtable(code, "<hidden tests>", "exec")
     bound = {s.get_name() for s in table.get_symbols() if s.is_assigned() or s.is_imported()}
-    found = []
+    found: list[str] = []
 
-    def visit(t):
+    def visit(t: symtable.SymbolTable) -> None:
         for symbol in t.get_symbols():
             name = symbol.get_name()
             reads = symbol.is_referenced() and (t is table or symbol.is_global())
@@ -84,13 +90,13 @@ def names_read(code):
     return sorted(set(found))
 
 
-def hand_over_expression(names):
+def hand_over_expression(names: Iterable[str]) -> str:
     """The expression that reports `names` from the kernel's namespace."""
     call = f"g['hand_over']({list(names)!r}, globals())"
     return f"(lambda g: (exec({_HAND_OVER!r}, g), {call})[1])({{}})"
 
 
-def read_hand_over(reply):
+def read_hand_over(reply: Any) -> dict[str, dict[str, Any]]:
     """The answers in a kernel's reply to :func:`hand_over_expression` ({} if none)."""
     try:
         shown = reply["content"]["user_expressions"]["hand_over"]["data"]["text/plain"]
@@ -104,7 +110,7 @@ def read_hand_over(reply):
     return {k: v for k, v in answers.items() if isinstance(k, str) and isinstance(v, dict)}
 
 
-def statements(source):
+def statements(source: str) -> list[str]:
     """A code cell's top-level statements, each as source to run on its own.
 
     IPython syntax (magics, ``!shell``) is turned into Python first, where IPython is
@@ -124,17 +130,17 @@ def statements(source):
     except SyntaxError:
         return [source]
     lines = source.splitlines()
-    chunks = []  # [first line, last line], statements that share a line share a chunk
+    chunks: list[list[int]] = []  # [first, last line]: statements on one line, one chunk
     for node in tree.body:
         first = min([node.lineno, *(d.lineno for d in getattr(node, "decorator_list", []))])
         if chunks and first <= chunks[-1][1]:
-            chunks[-1][1] = max(chunks[-1][1], node.end_lineno)
+            chunks[-1][1] = max(chunks[-1][1], node.end_lineno or first)
         else:
-            chunks.append([first, node.end_lineno])
+            chunks.append([first, node.end_lineno or first])
     return ["\n".join(lines[a - 1 : b]) for a, b in chunks]
 
 
-def wrapped(text, width=88):
+def wrapped(text: str, width: int = 88) -> str:
     """`text` with each long line folded, for a feedback page that does not wrap.
 
     >>> wrapped("a " * 50, width=20).splitlines()[0]
@@ -143,12 +149,12 @@ def wrapped(text, width=88):
     return "\n".join(textwrap.fill(line, width) if line else line for line in text.split("\n"))
 
 
-def stream(text):
+def stream(text: str) -> dict[str, str]:
     """A stdout output."""
     return {"output_type": "stream", "name": "stdout", "text": wrapped(text)}
 
 
-def error(ename, evalue):
+def error(ename: str, evalue: str) -> dict[str, Any]:
     """An error output whose traceback is its message alone (no code lines in it)."""
     return {
         "output_type": "error",
@@ -161,16 +167,16 @@ def error(ename, evalue):
 class Unusable:
     """An answer handed in as something other than numbers, text or a function."""
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<a {type(self).__name__}>"
 
     @classmethod
-    def of(cls, type_name):
+    def of(cls, type_name: str) -> Unusable:
         """An instance whose type is named `type_name` (what the answer was)."""
         return type(type_name if type_name.isidentifier() else "object", (cls,), {})()
 
 
-def decode(answer, function):
+def decode(answer: dict[str, Any], function: Callable[[], Any]) -> Any:
     """A handed-over answer as the grader's value; `function()` makes a function's proxy.
 
     >>> decode({"numbers": [[1, "x"], [2]]}, None)

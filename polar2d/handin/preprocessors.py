@@ -22,16 +22,21 @@ in its output; when the kernel does not recover, it is restarted, the cells befo
 again, and the notebook goes on without the stopped cell.
 """
 
+from __future__ import annotations
+
 import builtins
 import contextlib
 import copy
+import functools
 import io
 import json
 import os
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from jupyter_client.manager import AsyncKernelManager
 from jupyter_core.utils import ensure_async, run_sync
@@ -51,12 +56,14 @@ from .bare import BareFunction, BarePython
 class RestoreHiddenTests(NbGraderPreprocessor):
     """Give a test cell handed in as released its hidden tests back (see the module)."""
 
-    def preprocess(self, nb, resources):
+    def preprocess(self, nb: NotebookNode, resources: dict[str, Any]) -> Any:
         self._where = resources["nbgrader"]["notebook"], resources["nbgrader"]["assignment"]
         with Gradebook(resources["nbgrader"]["db_url"]) as self._gradebook:
             return super().preprocess(nb, resources)
 
-    def preprocess_cell(self, cell, resources, index):
+    def preprocess_cell(
+        self, cell: NotebookNode, resources: dict[str, Any], index: int
+    ) -> tuple[NotebookNode, dict[str, Any]]:
         if not (utils.is_grade(cell) and utils.is_locked(cell)):
             return cell, resources
         try:
@@ -73,9 +80,9 @@ class RestoreHiddenTests(NbGraderPreprocessor):
 class ConfinedKernelManager(AsyncKernelManager):
     """A kernel manager whose kernel starts through ``_confine.py``."""
 
-    confine = None  # (read, write, limits)
+    confine: tuple[list[str], list[str], sandbox.Limits] | None = None  # (read, write, limits)
 
-    def format_kernel_cmd(self, extra_arguments=None):
+    def format_kernel_cmd(self, extra_arguments: list[str] | None = None) -> list[str]:
         command = super().format_kernel_cmd(extra_arguments)
         if self.confine is None:
             return command
@@ -89,7 +96,7 @@ class _Test:
 
     visible: str  # what the kernel runs (as released)
     hidden: str  # what the grader runs
-    names: tuple  # what it reads from the notebook
+    names: tuple[str, ...]  # what it reads from the notebook
 
 
 class GradeInSandbox(Execute):
@@ -111,16 +118,19 @@ class GradeInSandbox(Execute):
         10_000_000, help="Characters of output the grader takes in from one cell."
     ).tag(config=True)
 
-    def __init__(self, *args, **kwargs):
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
         kwargs.setdefault("kernel_manager_class", ConfinedKernelManager)
         super().__init__(*args, **kwargs)
 
     @property
-    def limits(self):
+    def limits(self) -> sandbox.Limits:
         return sandbox.Limits(self.memory_limit, self.file_size_limit, self.call_timeout)
 
     # -- the notebook, in the confined kernel -------------------------------------------
-    def preprocess(self, nb, resources=None, km=None):
+    def preprocess(
+        self, nb: NotebookNode, resources: dict[str, Any] | None = None, km: Any = None
+    ) -> tuple[NotebookNode, dict[str, Any]]:
+        assert resources is not None  # nbgrader always gives the notebook's resources
         info = resources["nbgrader"]
         course = CourseDirectory(config=self.config)
         folder = resources["metadata"]["path"]
@@ -128,8 +138,10 @@ class GradeInSandbox(Execute):
             course.submitted_directory, info["student"], info["assignment"]
         )
         self._tests = _tests_of(nb, info)
-        self._handed, self._left_out, self._restarts, self._count = {}, set(), 0, 0
-        self._output_sizes = {}
+        self._handed: dict[int, dict[str, dict[str, Any]]] = {}  # cell -> handed-over answers
+        self._left_out: set[int] = set()  # cells stopped and left out
+        self._restarts, self._count = 0, 0
+        self._output_sizes: dict[str, int] = {}  # request -> characters of output so far
         if sandbox.confinement() != "Landlock":
             self.log.warning(
                 "Grading with %s: a submission's code can read what this user can "
@@ -154,7 +166,7 @@ class GradeInSandbox(Execute):
         self._grade(nb, folder, info["student"], info["assignment"], os.path.normpath(source))
         return nb, resources
 
-    def create_kernel_manager(self):
+    def create_kernel_manager(self) -> Any:
         km = super().create_kernel_manager()
         km.confine = (self._read, [str(self._work), str(self._home)], self.limits)
         km.connection_file = str(self._home / "kernel.json")
@@ -162,13 +174,15 @@ class GradeInSandbox(Execute):
             km.transport, km.ip = "ipc", str(self._home / "kernel")
         return km
 
-    async def async_start_new_kernel(self, **kwargs):
+    async def async_start_new_kernel(self, **kwargs: Any) -> None:
         kwargs.update(env=sandbox.clean_environment(self._home), cwd=str(self._work))
         await super().async_start_new_kernel(**kwargs)
 
     start_new_kernel = run_sync(async_start_new_kernel)  # what setup_kernel calls
 
-    def output(self, outs, msg, display_id, cell_index):
+    def output(
+        self, outs: list[NotebookNode], msg: dict[str, Any], display_id: str, cell_index: int
+    ) -> NotebookNode | None:
         """nbclient's, until a cell's output passes `max_output` (a cell printing in a
         loop would fill the grader's memory): the rest is left out, with a note."""
         request = msg["parent_header"].get("msg_id")
@@ -314,7 +328,7 @@ class GradeInSandbox(Execute):
                         bare.run(statement, f"<cell {index}, statement {number + 1}>")
                     continue
                 answers = {
-                    name: cells.decode(answer, lambda name=name: BareFunction(bare, name))
+                    name: cells.decode(answer, functools.partial(BareFunction, bare, name))
                     for name, answer in self._handed.get(index, {}).items()
                 }
                 cell.outputs = [NotebookNode(o) for o in run_hidden(test.hidden, answers)]
@@ -354,7 +368,7 @@ def _tests_of(nb, info):
     return tests
 
 
-def run_hidden(code, answers):
+def run_hidden(code: str, answers: dict[str, Any]) -> list[dict[str, Any]]:
     """Run a test cell's hidden tests on `answers`; the outputs that carry the verdict."""
     space = {"__name__": "__hidden_tests__", "__builtins__": builtins, **answers}
     printed = io.StringIO()
@@ -370,7 +384,7 @@ def run_hidden(code, answers):
     return outputs
 
 
-def _say(err):
+def _say(err: BaseException) -> str:
     name = getattr(err, "name", None)
     if isinstance(err, NameError) and name:
         return f"{name} is not defined: run its cell, and keep the name the question gives."
@@ -378,7 +392,7 @@ def _say(err):
 
 
 @contextlib.contextmanager
-def _imports_from(source):
+def _imports_from(source: str) -> Iterator[None]:
     """Hidden tests import the assignment's helper modules from the course's source
     folder (the grader's copy), fresh for each notebook, never from the submission."""
     local = {p.stem for p in Path(source).glob("*.py")}
@@ -393,9 +407,9 @@ def _imports_from(source):
             sys.modules.pop(name, None)
 
 
-def _links_in(folder):
+def _links_in(folder: str) -> set[str]:
     """The names of links (anywhere below) in a submitted folder, relative to it."""
-    found = set()
+    found: set[str] = set()
     for where, dirs, files in os.walk(folder):
         for name in dirs + files:
             path = os.path.join(where, name)
@@ -404,7 +418,7 @@ def _links_in(folder):
     return found
 
 
-def grade_outside_the_submission(c):
+def grade_outside_the_submission(c: Any) -> None:
     """Put :class:`RestoreHiddenTests` and :class:`GradeInSandbox` into nbgrader's
     autograde, in config `c` (``nbgrader_config.py``); nbgrader's other steps stay."""
     from nbgrader.converters import Autograde

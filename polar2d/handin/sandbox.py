@@ -7,6 +7,8 @@ The grader's side only; the confinement itself is applied by ``_confine.py`` in 
 the command, so it holds for the process and everything it starts.
 """
 
+from __future__ import annotations
+
 import contextlib
 import os
 import shutil
@@ -14,6 +16,7 @@ import site
 import sys
 import sysconfig
 import tempfile
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,7 +44,7 @@ class Limits:
     file_size: int = 64 * 2**20
     call_timeout: float = 10.0  # one call of a function in the bare Python
 
-    def describe(self):
+    def describe(self) -> str:
         """
         >>> Limits().describe()
         '2 GiB of memory'
@@ -49,7 +52,7 @@ class Limits:
         return f"{self.memory / 2**30:g} GiB of memory"
 
 
-def confinement():
+def confinement() -> str:
     """How a submission is confined on this machine, in a few words.
 
     >>> confinement() in ("Landlock", "limits only", "a private copy only")
@@ -60,10 +63,16 @@ def confinement():
     return "Landlock" if _confine.landlock_abi() else "limits only"
 
 
-def confined(command, read, write, limits, network=True):
+def confined(
+    command: Iterable[str | os.PathLike[str]],
+    read: Iterable[str | os.PathLike[str]],
+    write: Iterable[str | os.PathLike[str]],
+    limits: Limits,
+    network: bool = True,
+) -> list[str]:
     """`command`, started through ``_confine.py`` (POSIX; elsewhere `command` itself)."""
     if os.name != "posix":
-        return list(command)
+        return [str(c) for c in command]
     args = [sys.executable, "-I", "-S", "-B", str(CONFINE)]
     args += ["--memory", str(limits.memory), "--file-size", str(limits.file_size)]
     for path in read:
@@ -77,12 +86,12 @@ def confined(command, read, write, limits, network=True):
     return [*args, "--", *map(str, command)]
 
 
-def _holds(root, path):
+def _holds(root: str, path: str) -> bool:
     root, path = os.path.realpath(root), os.path.realpath(path)
     return path == root or path.startswith(root.rstrip(os.sep) + os.sep)
 
 
-def environment_roots(hidden=()):
+def environment_roots(hidden: Iterable[str | None] = ()) -> list[str]:
     """The folders of the grader's Python: its prefixes, site-packages, and the packages
     it has loaded from elsewhere (an editable polar2d), and the system's libraries; minus
     any folder that holds a path of `hidden` (the course's source, release, submissions,
@@ -97,28 +106,28 @@ def environment_roots(hidden=()):
             init = Path(file)
             roots.add(str(init.parent if init.name == "__init__.py" else init))
     roots.update(p for p in SYSTEM_READ if os.path.exists(p))
-    hidden = [h for h in hidden if h]
+    kept = [h for h in hidden if h]
     return sorted(
-        os.path.realpath(r) for r in roots if not any(_holds(r, h) or _holds(h, r) for h in hidden)
+        os.path.realpath(r) for r in roots if not any(_holds(r, h) or _holds(h, r) for h in kept)
     )
 
 
-def clean_environment(home):
+def clean_environment(home: str | os.PathLike[str]) -> dict[str, str]:
     """The environment of a submission's processes: a few of the grader's variables, and
     every place a program writes to (HOME, caches, temporary files) inside `home`."""
     env = {k: os.environ[k] for k in KEPT_VARIABLES if k in os.environ}
-    home = str(home)
+    h = str(home)
     env.update(
-        HOME=home,
-        USERPROFILE=home,
-        TMPDIR=home,
-        TEMP=home,
-        TMP=home,
-        IPYTHONDIR=os.path.join(home, ".ipython"),
-        MPLCONFIGDIR=os.path.join(home, ".matplotlib"),
-        JUPYTER_CONFIG_DIR=os.path.join(home, ".jupyter"),
-        JUPYTER_DATA_DIR=os.path.join(home, ".jupyter-data"),
-        JUPYTER_RUNTIME_DIR=os.path.join(home, ".jupyter-runtime"),
+        HOME=h,
+        USERPROFILE=h,
+        TMPDIR=h,
+        TEMP=h,
+        TMP=h,
+        IPYTHONDIR=os.path.join(h, ".ipython"),
+        MPLCONFIGDIR=os.path.join(h, ".matplotlib"),
+        JUPYTER_CONFIG_DIR=os.path.join(h, ".jupyter"),
+        JUPYTER_DATA_DIR=os.path.join(h, ".jupyter-data"),
+        JUPYTER_RUNTIME_DIR=os.path.join(h, ".jupyter-runtime"),
         MPLBACKEND=os.environ.get("MPLBACKEND", "Agg"),
         PYTHONNOUSERSITE="1",
         PYTHONDONTWRITEBYTECODE="1",
@@ -131,7 +140,9 @@ def clean_environment(home):
 
 
 @contextlib.contextmanager
-def private_copy(folder, name, skip=()):
+def private_copy(
+    folder: str | os.PathLike[str], name: str, skip: Iterable[str] = ()
+) -> Iterator[tuple[Path, Path]]:
     """A copy of `folder` as ``<a new temporary folder>/<name>``, removed afterwards.
 
     Yields ``(work, home)``: the copy, and a folder beside it for HOME and caches.
@@ -141,15 +152,15 @@ def private_copy(folder, name, skip=()):
     random: the copy's path says nothing about the course or whose work it is.
     """
     root = Path(tempfile.mkdtemp(prefix="polar2d-grading-"))
-    skip = {os.path.normpath(s) for s in skip}
+    skipped = {os.path.normpath(s) for s in skip}
 
-    def ignore(where, names):
+    def ignore(where: str, names: list[str]) -> list[str]:
         rel = os.path.relpath(where, folder)
         return [
             n
             for n in names
             if os.path.islink(os.path.join(where, n))
-            or os.path.normpath(os.path.join(rel, n)) in skip
+            or os.path.normpath(os.path.join(rel, n)) in skipped
         ]
 
     try:
