@@ -51,8 +51,8 @@ $(VENV)/.installed-bench: $(VENV)/.installed-test
 lab: $(VENV)/.installed
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
 
-# Lint and format are checked first, so CI fails on either.  The maths modules are
-# type-checked once pyproject.toml has a [tool.mypy] table.
+# Lint and format are checked first, so CI fails on either; then mypy type-checks the
+# whole package ([tool.mypy] in pyproject.toml).
 RUFF_PATHS := polar2d tests benchmarks site lite setup.py
 define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
