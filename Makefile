@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test check demo bench lint clean site lite
+.PHONY: lab test check demo bench lint clean site lite hub hub-proxy hub-settings
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -31,17 +31,33 @@ $(VENV)/.installed: pyproject.toml $(SETTINGS) | $(BIN)/python
 	$(SETTLE)
 	touch $@
 
-# The tests start JupyterLab and Voila, so they get the lab extra too (and build the
-# course site and the JupyterLite site).
+# The tests start JupyterLab, Voila and the class hub, so they get the lab and hub extras
+# (and build the course site and the JupyterLite site).
 $(VENV)/.installed-test: pyproject.toml $(SETTINGS) | $(BIN)/python
-	$(BIN)/python -m pip install -e ".[test,lab,site,lite]"
+	$(BIN)/python -m pip install -e ".[test,lab,site,lite,hub]"
 	$(SETTLE)
-	touch $(VENV)/.installed $(VENV)/.installed-lite $@
+	touch $(VENV)/.installed $(VENV)/.installed-lite $(VENV)/.installed-hub $@
+
+# The class hub: the lab extra and the hub extra (JupyterHub, its idle culler, nbgrader).
+$(VENV)/.installed-hub: pyproject.toml $(SETTINGS) | $(BIN)/python
+	$(BIN)/python -m pip install -e ".[lab,hub]"
+	$(SETTLE)
+	touch $(VENV)/.installed $@
 
 $(VENV)/.installed-lite: pyproject.toml $(SETTINGS) | $(BIN)/python
 	$(BIN)/python -m pip install -e ".[lab,lite]"
 	$(SETTLE)
 	touch $(VENV)/.installed $@
+
+# JupyterHub's proxy (configurable-http-proxy, Node.js) from npm into hub/node_modules, at
+# the versions of hub/package-lock.json; nothing is installed globally. Node.js 20+.
+HUB_PROXY := hub/node_modules/.bin/configurable-http-proxy
+$(HUB_PROXY): hub/package.json hub/package-lock.json
+	@command -v npm >/dev/null 2>&1 || { echo "make: the class hub's proxy is installed" \
+		"with npm (Node.js 20 or newer): apt-get install nodejs npm, then try again"; exit 2; }
+	cd hub && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+hub-proxy: $(HUB_PROXY)
 
 # The benchmarks also measure the one-line ipympl floor.
 $(VENV)/.installed-bench: $(VENV)/.installed-test
@@ -53,7 +69,7 @@ lab: $(VENV)/.installed
 
 # Lint and format are checked first, so CI fails on either; then mypy type-checks the
 # whole package ([tool.mypy] in pyproject.toml).
-RUFF_PATHS := polar2d tests benchmarks site lite setup.py
+RUFF_PATHS := polar2d tests benchmarks site lite setup.py hub
 define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)
@@ -65,8 +81,12 @@ endef
 # Everything: unit, property, doctests, the notebooks (nbval), the browser tests, the
 # README's commands, the wheel in a fresh venv, and every benchmark's smoke run (which
 # measures the ipympl floor too: the bench extra).  CI runs this (.ci/run).
+# The class hub's tests need its proxy: installed here when npm is there (without it they
+# skip, and fail under CI=true).
 test: $(VENV)/.installed-bench
 	$(LINT)
+	@if command -v npm >/dev/null 2>&1; then $(MAKE) --no-print-directory hub-proxy; \
+	else echo "npm not found: the class hub's tests cannot run (apt-get install nodejs npm)"; fi
 	MPLBACKEND=Agg $(BIN)/python -m pytest
 
 # The inner loop: lint, and every unit, property and doctest; the slow kinds (markers
@@ -86,8 +106,10 @@ check: $(VENV)/.installed-test
 # identity provider reads when Voila.auto_token is on), not on the command line,
 # where `ps` would show it to every local user.
 # etc/voila.json and etc/voila.py (the only Voila config read) hide the code, load
-# only the lab extensions the slide needs, and cull the kernel of a page that was
-# closed or reloaded (docs/performance.md, "The lecture demo under load").
+# only the lab extensions the slide needs, cull the kernel of a page that was closed,
+# reloaded or never connected, start at most 20 kernels, and serve a page template
+# that loads nothing from another machine (docs/performance.md, "The lecture demo
+# under load").
 DEMO_PORT ?= 8866
 demo: $(VENV)/.installed
 	@token=$$($(BIN)/python -c "import secrets; print(secrets.token_hex(16))"); \
@@ -95,6 +117,16 @@ demo: $(VENV)/.installed
 	JUPYTER_TOKEN=$$token $(BIN)/voila notebooks/06_lecture_demo.ipynb --no-browser \
 		--Voila.ip=127.0.0.1 --port=$(DEMO_PORT) --Voila.auto_token=True \
 		--Voila.config_file_paths=$(CURDIR)/etc
+
+# A class on JupyterHub (docs/hub.md): http://127.0.0.1:$(HUB_PORT)/, the users of
+# hub/class.txt and `lecturer`, one shared password from HUB_PASSWORD. The settings are
+# checked first (hub-settings, with the system's Python), so that a missing password is
+# said before anything is installed. Ctrl-C stops the hub, its proxy and every server.
+HUB_PORT ?= 8000
+hub-settings:
+	@HUB_PORT=$(HUB_PORT) $(PYTHON) hub/launch.py --check-settings
+hub: hub-settings $(VENV)/.installed-hub $(HUB_PROXY)
+	HUB_PORT=$(HUB_PORT) $(BIN)/python hub/launch.py
 
 bench: $(VENV)/.installed-bench
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py

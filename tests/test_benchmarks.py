@@ -163,11 +163,11 @@ def test_notebooks_benchmark_smoke():
 
 
 @pytest.mark.browser
-@pytest.mark.parametrize("name", ["browser", "lecture", "voila_load"])
+@pytest.mark.parametrize("name", ["browser", "lecture", "voila_load", "hub"])
 def test_browser_benchmark_smoke(name):
-    from tests.browser import harness
+    from tests.browser import harness, hub_harness
 
-    problem = harness.chromium_problem()
+    problem = harness.chromium_problem() or (name == "hub" and hub_harness.hub_problem())
     if problem:
         from tests.browser.conftest import skip_or_fail
 
