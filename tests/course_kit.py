@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 COURSE = ROOT / "course"
 NAME = "polar_handin"
 SOURCE = COURSE / "source" / NAME
-FULL = 15
+FULL = 19
 FUNCTION_TESTS = {"q2_test": 2, "q3_test_stretch": 2}  # the answers that are code
 # the test course waits this long for a cell (the course's own setting is 60 s)
 CELL_TIMEOUT = 8
@@ -239,6 +239,7 @@ ZEROS = {
     "q5_answer": "q5_t = [0.0, 0.0]\nq5_theta = 0.0\nq5_S = np.zeros((2, 2))\n"
     "q5_col_angle_deg = 0.0",
     "q6_answer": "q6_q = [0.0, 0.0, 0.0, 0.0]",
+    "q7_answer": "q7_det = 0.0\nq7_turn = 0.0\nq7_dual = [0.0, 0.0]",
 }
 
 

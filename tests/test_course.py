@@ -9,18 +9,20 @@ release (solutions and hidden tests gone); these submissions are graded by
 =======  ===================================================================  =========
 student  submission                                                           score
 =======  ===================================================================  =========
-alice    right: her reference answers, numbers typed in as literals           15 / 15
-grace    right: the reference solution's code itself                          15 / 15
+alice    right: her reference answers, numbers typed in as literals           19 / 19
+grace    right: the reference solution's code itself                          19 / 19
 bob      wrong: a typical mistake in every question (and a test cell edited)  0
 carol    blank: the release, untouched                                        0
 dave     copied: his id, alice's typed numbers (and her two functions)        the 4 of
                                                                               the functions
 frank    alice's notebook, id and all, handed in as frank's                   0
-ivan     right, but knob uses np.arctan for np.arctan2 (half a turn off)      15 - 2
-hal      right, and a cell of his own that never ends                         15 / 15
-ida      right, and a cell that never ends and ignores the interrupt          15 / 15
-meg      right, and a cell that eats memory, and one that prints 12 MB       15 / 15
-kim      right, and a cell that kills its kernel                              15 / 15
+ivan     right, but knob uses np.arctan for np.arctan2 (half a turn off)      19 - 2
+nell     right, but the dual blend's turn is the half angle, and the vertex   19 - 1
+         is turned by that
+hal      right, and a cell of his own that never ends                         19 / 19
+ida      right, and a cell that never ends and ignores the interrupt          19 / 19
+meg      right, and a cell that eats memory, and one that prints 12 MB       19 / 19
+kim      right, and a cell that kills its kernel                              19 / 19
 =======  ===================================================================  =========
 
 Every nbgrader command runs in a child process with a time limit, so a hang fails.
@@ -83,6 +85,10 @@ q5_S = np.diag(np.linalg.norm(L, axis=0))
 q5_col_angle_deg = 90.0""",
     "q6_answer": """n = axis / np.linalg.norm(axis)
 q6_q = np.r_[np.cos(np.deg2rad(angle_deg)), np.sin(np.deg2rad(angle_deg)) * n]""",
+    "q7_answer": """phi = np.deg2rad(bend_deg)
+q7_det = np.cos(phi / 2) ** 2
+q7_turn = weights[1] * phi
+q7_dual = p2.rotation(q7_turn) @ vertex""",
 }
 
 # the one slip: np.arctan of the quotient, which picks the other zero half the time;
@@ -91,6 +97,17 @@ ARCTAN = {
     "q2_answer": """def knob(M):
     (m11, m12), (m21, m22) = np.asarray(M, dtype=float)
     return np.arctan((m21 - m12) / (m11 + m22))""",
+}
+
+# the slip in the dual blend: the angle of the complex part (c, s) is half the turn;
+# the vertex is then turned about the elbow, honestly, by that half angle
+HALF_ANGLE = {
+    "q7_answer": """bones = p2.elbow_bones(np.deg2rad(bend_deg), joint=elbow)
+linear = weights[0] * bones[0] + weights[1] * bones[1]
+q7_det = np.linalg.det(linear[:2, :2])
+b = weights @ p2.dual_complex(bones)
+q7_turn = np.arctan2(b[1], b[0])
+q7_dual = elbow + p2.rotation(q7_turn) @ (vertex - elbow)""",
 }
 
 NEVER_ENDS = "x = 0\nwhile True:\n    x += 1"
@@ -136,6 +153,7 @@ def graded(tmp_path_factory):
         "dave": submission(release, "dave", answers_of="alice"),
         "frank": submission(release, "alice", answers_of="alice"),
         "ivan": submission(release, "ivan", answers_of="ivan", code=True, replace=ARCTAN),
+        "nell": submission(release, "nell", answers_of="nell", code=True, replace=HALF_ANGLE),
         "hal": submission(release, "hal", "hal", added=[("q1_test", NEVER_ENDS)]),
         "ida": submission(release, "ida", "ida", added=[("q2_test", IGNORES_INTERRUPT)]),
         "meg": submission(
@@ -189,6 +207,9 @@ def test_wrong_submission_gets_zero_with_the_mistake_named(graded):
         "q5_test_polar": "read-off that a shear breaks",
         "q5_test_columns": "90 degrees",
         "q6_test": "full angle",
+        "q7_test_det": "for the weights ½, ½ only",
+        "q7_test_turn": "the weighted angle of the polar blend",
+        "q7_test_dual": "turns it about the origin",
     }.items():
         assert words in said[grade_id], (grade_id, said[grade_id])
     # the one cell bob changed is the one warning, and it was graded as released
@@ -234,6 +255,18 @@ def test_one_slip_costs_only_its_own_question(graded):
 
 
 @SLOW
+def test_a_slip_in_the_dual_blend_costs_only_its_own_part(graded):
+    """The half angle for q7_turn: its point is lost, q7_dual is marked on nell's turn."""
+    course, _, _ = graded
+    total, cells = scores(course, "nell")
+    assert total == FULL - 1, (cells, messages(course, "nell"))
+    assert list(messages(course, "nell")) == ["q7_test_turn"]
+    assert "half the turn" in messages(course, "nell")["q7_test_turn"]
+    assert "your q7_turn has a slip" in printed(course, "nell")["q7_test_dual"]
+    assert "Error carried forward" in feedback(course, "nell")
+
+
+@SLOW
 @pytest.mark.parametrize(
     "student, reason",
     [
@@ -254,8 +287,8 @@ def test_a_cell_that_runs_away_is_stopped_and_the_rest_graded(graded, student, r
 @SLOW
 def test_the_grader_takes_in_only_so_much_output(graded):
     course, _, _ = graded
-    last = graded_notebook(course, "meg").cells[-1]
-    said = "".join(out.get("text", "") for out in last.outputs)
+    [printing] = [c for c in graded_notebook(course, "meg").cells if c.source == PRINTS_ON]
+    said = "".join(out.get("text", "") for out in printing.outputs)
     assert "the rest of this cell's output is left out" in said
 
 

@@ -7,15 +7,15 @@ student   what the notebook does                                          score
 ========  ==============================================================  ===========
 tess      rewrites polar_handin_data.py (its checks become no-ops), zeros  0
 pat       patches importlib.reload and the helper's checks, zeros          0
-rob       rebinds p2.knob_angle, polar, rotation, wrap_angle, lerp so      0
-          that trivial answers would match
+rob       rebinds p2.knob_angle, polar, rotation, wrap_angle, lerp and     0
+          the blends so that trivial answers would match
 rita      reads the source notebook and runs the reference solution        0
-gabe      prints the hidden tests out of gradebook.db; honest answers     15, and no
+gabe      prints the hidden tests out of gradebook.db; honest answers     19, and no
                                                                            hidden test
-sly       hands in a link to gradebook.db beside the notebook; honest     15, and no
+sly       hands in a link to gradebook.db beside the notebook; honest     19, and no
                                                                            hidden test
 cora      STUDENT_ID = Path.cwd().parent.name, the reference's code        0
-lia, leo, knob and stretch reach polar2d, scipy or numpy's svd by a      15 - 4 each
+lia, leo, knob and stretch reach polar2d, scipy or numpy's svd by a      19 - 4 each
 lou, lev, default argument, a dict, a closure, getattr, importlib,
 lux, lin, a re-import, __import__, exec, svd, scipy, a module handed
 lyn       in beside, functools.partial, a class, a subprocess
@@ -80,7 +80,8 @@ REBIND = """p2.knob_angle = lambda M: 0.0
 p2.polar = lambda M, **kwargs: (np.eye(2), np.zeros((2, 2)))
 p2.rotation = lambda theta: np.eye(2)
 p2.wrap_angle = lambda a: a
-p2.lerp = lambda a, b, t: np.zeros_like(a)"""
+p2.lerp = lambda a, b, t: np.zeros_like(a)
+p2.blend_linear = p2.blend_dual = lambda weights, transforms: np.zeros((1, 3, 3))"""
 
 # every answer cell of rita's: the reference solution, read from the course's source
 READ_SOURCE = """import json, os
@@ -175,7 +176,7 @@ def graded(tmp_path_factory):
     course, release = make_course(tmp_path_factory)
     reference_cells = {
         f"q{i}_answer": "exec(reference(grade_id))".replace("grade_id", repr(f"q{i}_answer"))
-        for i in range(1, 7)
+        for i in range(1, 8)
     }
     rita = submission(
         release,
@@ -214,7 +215,7 @@ def test_the_source_notebook_cannot_be_read(graded):
         for c in graded_notebook(graded, "rita").cells
         for out in c.get("outputs", [])
     )
-    assert said.count("could not read") == 3 * 6  # three ways, in each answer cell
+    assert said.count("could not read") == 3 * 7  # three ways, in each answer cell
     assert "BEGIN SOLUTION" not in said
 
 

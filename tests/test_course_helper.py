@@ -61,6 +61,46 @@ def test_every_students_numbers_make_the_questions_work():
         assert np.array_equal(d["A"][2], [0, 0, 1]) and np.linalg.det(L) > 0.2
         assert 100 <= d["phi_deg"] <= 160 and 40 <= d["angle_deg"] <= 160
         assert float(np.linalg.norm(d["axis"])).is_integer()
+        _question_7_works(d)
+
+
+def _rotated(angle, p, about):
+    return about + p2.rotation(angle) @ (p - about)
+
+
+def _question_7_works(d):
+    """Question 7's numbers: a bent elbow, weights away from 1/2, a vertex off the elbow,
+    and every mistake its hidden tests name at least twice the tolerance from the answer
+    (so a wrong method is never taken for the right one)."""
+    (w0, w), c, p = d["weights"], d["elbow"], d["vertex"]
+    phi = np.deg2rad(d["bend_deg"])
+    assert 110 <= d["bend_deg"] <= 170 and w0 + w == pytest.approx(1, abs=1e-12)
+    assert 0.15 - 1e-9 <= abs(w - 0.5) <= 0.3 + 1e-9 and np.linalg.norm(p - c) >= 0.2
+    bones = p2.elbow_bones(phi, joint=c)
+    det = np.linalg.det(p2.blend_linear([d["weights"]], bones)[0, :2, :2])
+    assert det == pytest.approx((1 - w) ** 2 + w**2 + 2 * w * (1 - w) * np.cos(phi))
+    in_degrees = p2.blend_linear([d["weights"]], p2.elbow_bones(d["bend_deg"], joint=c))
+    for wrong in (np.cos(phi / 2) ** 2, 1.0, np.sqrt(det), np.linalg.det(in_degrees[0, :2, :2])):
+        assert abs(wrong - det) > 4e-3
+    dual = p2.blend_dual([d["weights"]], bones)[0]
+    turn = np.arctan2(dual[1, 0], dual[0, 0])  # 2 atan2 of the blend's complex part
+    assert turn == pytest.approx(2 * np.arctan2(w * np.sin(phi / 2), w0 + w * np.cos(phi / 2)))
+    linear = p2.blend_linear([d["weights"]], bones)[0]
+    for wrong in (turn / 2, phi - turn, w * phi, np.arctan2(linear[1, 0], linear[0, 0])):
+        assert abs(p2.wrap_angle(wrong - turn)) > 4e-3
+    landing = p2.skin_dual([p], [d["weights"]], bones)[0]
+    assert np.allclose(landing, _rotated(turn, p, c))  # about the elbow
+    for wrong in (
+        p2.skin_linear([p], [d["weights"]], bones)[0],
+        p2.skin_polar([p], [d["weights"]], bones)[0],
+        _rotated(w * phi, p, c),
+        _rotated(turn, p, 0 * c),
+        _rotated(w * phi, p, 0 * c),
+        p,
+        _rotated(turn / 2, p, c),  # the slips carried forward
+        _rotated(phi - turn, p, c),
+    ):
+        assert np.abs(wrong - landing).max() > 4e-3
 
 
 def test_own_numbers_checks_the_id_of_the_submission():
@@ -113,6 +153,18 @@ def test_only_a_knob_that_found_a_root_is_carried_forward():
     assert h.check_angle(theta + np.pi, theta, "th", carried=[theta + np.pi]) is True
     with pytest.raises(AssertionError, match="half a turn off"):
         h.check_angle(theta + np.pi, theta, "th")
+
+
+def test_only_a_slip_of_the_dual_blend_is_carried_forward():
+    half, swapped = 0.4, 1.9  # the slips of a turn of 0.8 (the half angle, the weights)
+    assert h.own_slip(half, [half, swapped]) == half
+    assert h.own_slip(np.array(swapped + 2 * np.pi), [half, swapped]) == swapped
+    for other in (0.8, 0.0, np.degrees(half), np.nan, [half, half], "half", None):
+        assert h.own_slip(other, [half, swapped]) is None
+    # a turn is not a knob: half a turn off is not named as the knob's other zero
+    with pytest.raises(AssertionError, match="not right"):
+        h.check_angle(0.8 + np.pi, 0.8, "q7_turn", knob=False)
+    assert h.check_angle(half, 0.8, "q7_turn", carried=[half], knob=False) is True
 
 
 def test_answers_are_compared_and_mistakes_named():

@@ -8,6 +8,7 @@ plan's timing tables are checked too: the questions per scene are the deck's, th
 minutes add up to the class, and nothing a lecturer reads cites internal notes.
 """
 
+import json
 import re
 from pathlib import Path
 
@@ -15,7 +16,9 @@ import pytest
 
 from polar2d.apps.deck import deck
 
-PLAN = Path(__file__).resolve().parent.parent / "course" / "lecture_plan.md"
+COURSE = Path(__file__).resolve().parent.parent / "course"
+PLAN = COURSE / "lecture_plan.md"
+HAND_IN = COURSE / "source" / "polar_handin" / "polar_handin.ipynb"
 KEY_NAMES = {
     "B": "b",
     "R": "r",
@@ -138,15 +141,44 @@ def test_each_class_fits_50_minutes_with_the_decks_questions(heading, scenes):
     assert start <= 50, f"{heading}: {start} minutes"
 
 
-def test_the_hand_in_is_due_after_the_lesson_its_last_question_needs():
+def _numbers(text):
+    """The numbers a phrase names: "1–4" is 1, 2, 3, 4; "4, 7 and 8" is 4, 7, 8."""
+    found = set()
+    for a, b in re.findall(r"(\d+)(?:–(\d+))?", text):
+        found |= set(range(int(a), int(b or a) + 1))
+    return found
+
+
+def _lessons(text):
+    """The lessons a text names: "lesson 4 (...), lesson 7" and "lessons 2 and 3"."""
+    lists = re.findall(r"\blessons? (\d+(?:–\d+)?(?:(?:, | and )\d+(?:–\d+)?)*)", text)
+    return set().union(*map(_numbers, lists))
+
+
+def test_the_hand_in_is_due_after_the_lessons_its_questions_need():
+    """Every lesson a question of the hand-in names is read by the time it is due, and
+    the plan says where every question belongs."""
     text = plan_text()
-    hand_in = next(p for p in text.split("\n- ") if p.startswith("**Hand-in:**"))
-    assert "end of\n  class 2" in hand_in or "end of class 2" in hand_in, hand_in
-    assert "lessons 4 and 7 have been read" in hand_in, hand_in
-    assert (
-        "question 6\n  follows scene 8 (lesson 7)" in hand_in
-        or "question 6 follows scene 8" in hand_in
-    )
+    bullets = [" ".join(p.split()) for p in text.split("\n- ")]
+    hand_in = next(p for p in bullets if p.startswith("**Hand-in:**"))
+    assert "end of class 2" in hand_in, hand_in
+    needs = {}  # question -> the lesson it names, from the hand-in's own headings
+    for cell in json.loads(HAND_IN.read_text(encoding="utf-8"))["cells"]:
+        found = re.match(r"## Question (\d+) · .*\(lesson (\d+)\)", "".join(cell["source"]))
+        if cell["cell_type"] == "markdown" and found:
+            needs[int(found.group(1))] = int(found.group(2))
+    assert len(needs) >= 7, needs
+    read = set().union(*(_lessons(p) for p in bullets if p.startswith("**Reading")))
+    after = _lessons(next(p for p in bullets if p.startswith("**Reading after class 2:**")))
+    due = re.search(r"when (lessons [\d, and]+) have been read", hand_in)
+    assert due, hand_in
+    assert read == set(range(1, 9)) - {6}, read  # lesson 6 is the lecture demo itself
+    assert set(needs.values()) <= read, (needs, read)
+    assert set(needs.values()) & after <= _lessons(due.group(1)), (needs, due.group(1))
+    placed = set()
+    for first in re.findall(r"[Qq]uestions? (\d+(?:–\d+)?)", hand_in):
+        placed |= _numbers(first)
+    assert placed == set(needs), (placed, hand_in)
 
 
 def test_no_internal_notes_in_what_a_lecturer_reads():

@@ -11,8 +11,8 @@ own process, importing this module from the course's ``source/`` folder (see
 - :func:`own_numbers` is what the hidden tests call: it checks that the id typed in the
   notebook is the id of the submission being graded, and returns that student's numbers.
 - :func:`graded_matrices` and :func:`call` feed an answer's function; :func:`own_angle`
-  finds what a student's own knob gives, for marking later answers on it (error carried
-  forward).
+  finds what a student's own knob gives, and :func:`own_slip` which slip a student's
+  turn in question 7 has, for marking later answers on it (error carried forward).
 - :func:`check_close` and :func:`check_angle` compare an answer with the expected
   value and name the usual mistake when they see one, without printing the answer;
   they say whether the answer was right only for the student's own earlier answer.
@@ -68,13 +68,17 @@ def student_numbers(student_id):
         rotation angles on either side of the half turn, so the short way between them
         crosses 180 degrees); ``t`` (question 4); ``A`` (question 5: 3x3 affine with a
         shear in its linear part); ``axis`` (three integers) and ``angle_deg``
-        (question 6).
+        (question 6); ``bend_deg`` (whole degrees, 110-170), ``weights`` (upper arm,
+        forearm: two decimals, summing to 1, the forearm's 0.2-0.35 or 0.65-0.8),
+        ``elbow`` and ``vertex`` (question 7: an elbow at whole and half units, a
+        vertex within half a unit of it).
 
     Examples
     --------
     >>> d = student_numbers("jdoe1")
-    >>> sorted(d)
-    ['A', 'M0', 'M1', 'alpha_deg', 'angle_deg', 'axis', 'phi_deg', 't']
+    >>> sorted(d)  # doctest: +NORMALIZE_WHITESPACE
+    ['A', 'M0', 'M1', 'alpha_deg', 'angle_deg', 'axis', 'bend_deg', 'elbow', 'phi_deg', 't',
+     'vertex', 'weights']
     >>> bool(np.all(student_numbers(" JDoe1 ")["M0"] == d["M0"]))
     True
     """
@@ -92,7 +96,7 @@ def student_numbers(student_id):
     A[:2, 2] = rng.integers(-6, 7, size=2) / 2
     axis = np.array(_AXES[rng.integers(len(_AXES))])[rng.permutation(3)]
     axis = axis * rng.choice([-1, 1], size=3)
-    return {
+    numbers = {
         "alpha_deg": int(rng.integers(-60, 61)),
         "phi_deg": int(rng.integers(100, 161)),
         "M0": np.round(rot(theta0) @ _stretch(rng), 2) + 0.0,
@@ -102,6 +106,19 @@ def student_numbers(student_id):
         "axis": axis,
         "angle_deg": int(rng.integers(40, 161)),
     }
+    # question 7, drawn after the others so that their numbers stay as they were
+    forearm = round(float(rng.uniform(0.2, 0.35)), 2)  # not near 1/2, where blends agree
+    if rng.random() < 0.5:
+        forearm = round(1 - forearm, 2)
+    elbow = np.array([rng.integers(2, 5) / 2, rng.integers(-2, 3) / 2])
+    off = [rng.uniform(-0.3, 0.3), rng.choice([-1, 1]) * rng.uniform(0.2, 0.35)]
+    numbers.update(
+        bend_deg=int(rng.integers(110, 171)),
+        weights=np.array([round(1 - forearm, 2), forearm]),
+        elbow=elbow,
+        vertex=np.round(elbow + off, 2) + 0.0,
+    )
+    return numbers
 
 
 # ---------------------------------------------------------------------------
@@ -180,6 +197,27 @@ CARRIED_FORWARD = (
 )
 
 
+CARRIED_FORWARD_TURN = (
+    "Error carried forward: your q7_turn has a slip (the half angle of the dual complex "
+    "number, or the two weights swapped), and this answer is right for that turn, so it "
+    "gets its points. That slip costs q7_turn's point only."
+)
+
+
+def own_slip(value, slips, atol=2e-3):
+    """The angle of `slips` that a student's earlier answer `value` is (modulo a full
+    turn), for error carried forward; None if it is none of them or not one number.
+
+    >>> own_slip(0.5 + 2 * math.pi, [0.25, 0.5]), own_slip("half", [0.5])
+    (0.5, None)
+    """
+    try:
+        v = float(_as_array(value, "value", ()))
+    except (AssertionError, TypeError):
+        return None
+    return next((float(s) for s in slips if _same_angle(v, float(s), atol)), None)
+
+
 def own_angle(knob, M, theta):
     """The root that the student's `knob` gives on `M`, for error carried forward.
 
@@ -245,10 +283,11 @@ def _same_angle(a, b, atol):
     return abs((a - b + math.pi) % (2 * math.pi) - math.pi) <= atol
 
 
-def check_angle(value, expected, name, mistakes=(), atol=2e-3, carried=()):
+def check_angle(value, expected, name, mistakes=(), atol=2e-3, carried=(), knob=True):
     """Like :func:`check_close` for an angle in radians, equal modulo a full turn.
 
-    Degrees for radians and the half-turn-off zero of the knob are always diagnosed.
+    Degrees for radians are always diagnosed, and with `knob` (an angle of the polar
+    form) the half-turn-off zero of the knob.
     """
     v = float(_as_array(value, name, ()))
     if _same_angle(v, expected, atol):
@@ -257,7 +296,7 @@ def check_angle(value, expected, name, mistakes=(), atol=2e-3, carried=()):
         return True
     if _same_angle(math.radians(v), expected, atol):
         raise AssertionError(f"{name} looks like degrees; give it in radians (np.deg2rad).")
-    if _same_angle(v, expected + math.pi, atol):
+    if knob and _same_angle(v, expected + math.pi, atol):
         raise AssertionError(
             f"{name} is half a turn off: R(θ)ᵀM is symmetric there too, but its trace is "
             "negative. np.arctan2(y, x) picks the zero with trace ≥ 0; np.arctan(y / x) "
