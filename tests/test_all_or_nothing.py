@@ -195,59 +195,34 @@ def assert_app_unchanged(app, before):
     assert now_texts == texts, "a readout changed"
 
 
-def type_entry(app):
-    box = next(w for w, _, _ in app._inputs if hasattr(w, "entries"))
-    box.entries[0].value = "1.25" if box.entries[0].value != "1.25" else "1.5"
-
-
-def other_family(app):
-    app.family.value = [f for f in app.family.options if f != app.family.value][0]
-
-
-def custom_pair(app):
-    app.custom_m1.value = "0, -2; 2, 0"
-
-
-# app -> {what: a move a student makes} (the sliders' updates are failed call by call
-# on the scene models above; here, the moves that change what the app's inputs show)
-MOVES = {
-    "knob": {"M": type_entry},
-    "interp": {"M0": type_entry},
-    "trs": {"A1": type_entry},
-    "reflection": {"M": type_entry},
-    "jump": {"family": other_family},
-    "view3d": {"preset": lambda a: setattr(a.preset, "value", a.preset.options[-1])},
-    "lecture": {"custom M1": custom_pair},
-    "deck": {"custom pair": custom_pair},
-    "skin": {"pose": lambda a: setattr(a.pose, "value", "folded, wide falloff")},
-}
-
-
-def test_every_app_has_moves():
-    assert set(MOVES) == set(APPS)
-
-
-@pytest.mark.parametrize(
-    ("name", "what"), [(name, what) for name, moves in MOVES.items() for what in moves]
-)
-def test_failing_any_maths_call_of_a_move_leaves_the_app_as_it_was(name, what, monkeypatch):
-    move = MOVES[name][what]
+# each app's moves (App.moves: what a student does that changes what its inputs show;
+# the sliders' updates are failed call by call on the scene models above)
+@pytest.mark.parametrize("name", list(APPS))
+def test_failing_any_maths_call_of_a_move_leaves_the_app_as_it_was(name, monkeypatch):
+    names = list(APPS[name]().moves())
+    assert names, f"{name} has no move (a matrix to type, a menu): declare App.moves"
     faults = Faults(monkeypatch)
+    for what in names:
+        check_move(name, what, faults)
+
+
+def check_move(name, what, faults):
     done = APPS[name]()
     app_snapshot(done)  # as for ``app`` below: the deck's snapshot builds every slide
     with faults.arm():
-        move(done)
+        done.moves()[what]()
     n = faults.calls
-    assert n > 0
+    assert n > 0, what
     app = APPS[name]()
     before = app_snapshot(app)
+    move = app.moves()[what]
     for k in range(1, n + 1):
         with faults.arm(fail_at=k):
-            move(app)
+            move()
         assert "injected failure" in app.message.value + "".join(
             getattr(w, "message", app.message).value for w, _, _ in app._inputs
         )
         assert "going back failed" not in app.message.value
         assert_app_unchanged(app, before)
-    move(app)  # and the same move works afterwards
+    move()  # and the same move works afterwards
     assert_same_state(app.state(), done.state())

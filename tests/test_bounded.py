@@ -1,9 +1,9 @@
 """Every matrix an input or the command line accepts draws in bounded time and memory.
 
-Each app's extremes (``tests/bounded_child.py``) and each command line below run in a
-child process with a wall-clock limit and an address-space limit of 3 GB: a
-regression (a tick every few units of a 1e6 axis, a 33 GiB grid) fails here instead
-of hanging the suite or the machine. The child measures every step; the table is
+Each app's extremes (``App.extremes``, run by ``tests/bounded_child.py``) and each
+command line below run in a child process with a wall-clock limit and an address-space
+limit of 3 GB: a regression (a tick every few units of a 1e6 axis, a 33 GiB grid)
+fails here instead of hanging the suite or the machine. The child measures every step; the table is
 printed (``pytest -s``). On a quiet machine a step takes well under 1 s; the bound
 asserted is generous, as the machine may be shared, and the time limit is the guard.
 """
@@ -22,6 +22,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from polar2d.apps import APPS
+from polar2d.apps.checks import BIG
 from polar2d.scene.ticks import (
     MAX_TICKS,
     nice_at_least,
@@ -31,8 +32,6 @@ from polar2d.scene.ticks import (
     tick_step,
     ticks,
 )
-
-from . import bounded_child as child
 
 ROOT = Path(__file__).resolve().parents[1]
 MEMORY = 3 << 30  # bytes of address space a child may map
@@ -83,53 +82,28 @@ def _step(steps, label):
     return found[0]
 
 
-#: (step, "notes" or "messages", text that must be there); a note says a reference
-#: is drawn rescaled, a message says why an input was refused
-EXPECTED = {
-    "knob": [
-        ("±1e6: M.m22 = 1e+06", "notes", "F, R(θ)F drawn ×1e6 to be seen"),
-        ("1e-6 I: M.m22 = 1e-06", "notes", "F, R(θ)F drawn ×1e-6 to fit"),
-        ("mixed 1e6/1e-6: M.m22 = 0.1", "notes", "drawn ×1e5 to be seen"),
-        ("too large: M.m11 = 1.5e+06", "messages", "too large to draw"),
-    ],
-    "interp": [("too large: M1.m11 = 1.5e+06", "messages", "too large to draw")],
-    "trs": [
-        ("±1e6 moved 1e6: A1.ty = -1e+06", "notes", "circle ×1e6"),
-        ("too large: A1.m11 = 1.5e+06", "messages", "too large to draw"),
-    ],
-    "reflection": [
-        ("±1e6", "notes", "F, R F drawn ×1e6 to be seen"),
-        ("±1e6", "notes", "F, Q F drawn ×1e6 to be seen"),
-        ("±1e6", "notes", "circle ×1e6"),
-        ("1e-6 I", "notes", "F, R F drawn ×1e-6 to fit"),
-        ("too large: M.m11 = 1.5e+06", "messages", "too large to draw"),
-    ],
-    "lecture": [
-        ("limit: custom", "notes", "F, R(θ)F drawn ×1e6 to be seen"),
-        ("1e-6 pair: custom", "notes", "F, R(θ)F drawn ×1e-6 to fit"),
-        ("1e10: custom", "messages", "M1 has an entry of 1e+10, larger than 1e+06"),
-    ],
-    "deck": [("1e10: custom", "messages", "M1 has an entry of 1e+10, larger than 1e+06")],
-    "jump": [],
-    "view3d": [],
-    "skin": [],
-}
+def test_every_registered_app_declares_its_extremes():
+    """Each app's extremes (``App.extremes``): enough steps, each named once, each asking
+    for texts or for none."""
+    for name, cls in APPS.items():
+        steps = list(cls().extremes())
+        labels = [s.label for s in steps]
+        assert len(steps) >= 6, name
+        assert len(set(labels)) == len(labels), [x for x in labels if labels.count(x) > 1]
+        for s in steps:
+            assert callable(s.do), s.label
+            for asked in (s.notes, s.says):
+                assert asked is None or all(isinstance(t, str) and t for t in asked), s
 
 
-#: steps whose matrix is drawn, with no message: the ends of the accepted range
-ACCEPTED = {
-    "interp": ["±1e6: M1", "1e-6 I: M1", "mixed 1e6/1e-6: M1", "fine stretch: M1"],
-    "lecture": ["limit: custom", "±1e6: custom", "1e-6 pair: custom", "fine stretch: custom"],
-    "deck": ["limit: custom", "1e-6 pair: custom"],
-    "reflection": ["±1e6", "-1e6 I", "1e-6 I", "mixed 1e6/1e-6", "flip 1e6"],
-    "knob": ["±1e6: M.m22 = 1e+06", "1e-6 I: M.m22 = 1e-06", "flat: M.m11 = 1e+06"],
-    "trs": ["±1e6 moved 1e6: A1.ty = -1e+06", "1e-6 moved 1e6: A1.ty = 1e+06"],
-}
-
-
-def test_every_registered_app_has_its_extremes():
-    assert set(APPS) == set(EXPECTED)
-    assert all(hasattr(child, f"steps_{name}") for name in APPS)
+def _holds(found, wanted, label, what):
+    """``found`` (the notes, or the messages, after a step) holds each text ``wanted``
+    asks for; ``wanted`` None: there are none."""
+    if wanted is None:
+        assert found == [], (label, what, found)
+        return
+    for text in wanted:
+        assert any(text in item for item in found), (label, what, text, found)
 
 
 @pytest.mark.slow
@@ -153,16 +127,9 @@ def test_the_extremes_of_every_input_draw_in_bounded_time(name):
     # nothing beyond the inputs' range is ever shown: it is refused, with a message
     for s in steps:
         if s["matrix"] is not None:
-            assert np.abs(s["matrix"]).max() <= child.BIG, s["step"]
-    for label in ACCEPTED.get(name, []):
-        assert _step(steps, label)["messages"] == [], label
-    for label, where, text in EXPECTED[name]:
-        found = _step(steps, label)[where]
-        assert any(text in item for item in found), (label, found)
-    if name in ("interp", "jump", "view3d", "skin"):  # no fixed-size reference in these
-        assert all(s["notes"] == [] for s in steps)
-    if name in ("jump", "view3d", "skin"):  # sliders within their ranges, presets: no refusal
-        assert all(s["messages"] == [] for s in steps)
+            assert np.abs(s["matrix"]).max() <= BIG, s["step"]
+        _holds(s["notes"], s["want_notes"], s["step"], "notes")
+        _holds(s["messages"], s["want_says"], s["step"], "messages")
 
 
 @pytest.mark.slow
@@ -171,7 +138,7 @@ def test_drags_to_the_corner_grow_the_matrix_until_the_input_refuses_it():
     result = run_app("knob")
     drags = [_step(result["steps"], f"5e5: drag {k} to the corner") for k in range(1, 5)]
     m11 = [d["matrix"][0][0] for d in drags]
-    assert m11[0] > 5e5 and all(v <= child.BIG for v in m11)
+    assert m11[0] > 5e5 and all(v <= BIG for v in m11)
     refused = [d for d in drags if any("too large" in m for m in d["messages"])]
     assert refused, [d["messages"] for d in drags]
 

@@ -17,17 +17,16 @@ from numpy.testing import assert_allclose
 
 from polar2d import shapes
 from polar2d.apps import APPS
-from polar2d.apps.jump import FAMILIES
-from polar2d.knob import knob_angle
 from polar2d.paint import mpl
-from polar2d.presets import PRESETS, PRESETS_3D, TRS_PRESETS
+from polar2d.presets import PRESETS
 from polar2d.scene.core import HOLLOW, Arrow, Dots, Path, Text
 from polar2d.scene.interp import ARC_RADIUS, det_limits, polar_bulge
 from polar2d.scene.knob import THETA_ARROW, label_extent, label_side
 from polar2d.style import ROLE
 
-#: the apps whose picture sits in a notebook column (the slide and the deck are full-window)
-NOTEBOOK_APPS = sorted(set(APPS) - {"lecture", "deck"})
+#: the apps whose picture sits in a notebook column (not the slide and the deck, which
+#: fill a window: App.full_window)
+NOTEBOOK_APPS = sorted(name for name, cls in APPS.items() if not cls.full_window)
 
 
 def make(name, *args, **kwargs):
@@ -63,57 +62,11 @@ def layout_problems(scene, where):
 
 
 def states(name):
-    """``(label, app)`` in the states a student reaches, one app moved step by step."""
+    """``(label, app)`` in the states a student reaches (``App.layout_states``), one app
+    moved step by step."""
     app = make(name)
-    yield "as built", app
-    if name == "knob":
-        for preset, M in [("lesson 2", [[2.0, -1.0], [0.5, 1.0]]), *PRESETS.items()]:
-            app.matrix.set_value(M)
-            app.snap.click()
-            yield f"{preset}, snapped", app
-            app.theta.value = round(np.degrees(knob_angle(M)) - 180.0, 1) % 360 - 180
-            yield f"{preset}, the other zero", app
-    elif name == "interp":
-        for preset, M in PRESETS.items():
-            if app.end.set_value(M):
-                for t in (0.0, 0.5, 1.0):
-                    app.t.value = t
-                    yield f"{preset}, t = {t}", app
-    elif name == "trs":
-        for preset, A in TRS_PRESETS.items():
-            app.matrix.set_value(A)
-            for t in (0.0, 0.5):
-                app.t.value = t
-                yield f"{preset}, t = {t}", app
-    elif name == "reflection":
-        for preset, M in PRESETS.items():
-            if app.matrix.set_value(M):
-                yield preset, app
-    elif name == "jump":
-        for family, (_, (lo, hi), _) in FAMILIES.items():
-            app.family.value = family
-            for x in (lo, 0.5 * (lo + hi), hi):
-                app.entry.value = x
-                yield f"{family}: {x}", app
-    elif name == "skin":
-        for origin in ("shoulder", "elbow"):
-            app.origin.value = origin
-            for pose in app.pose.options[1:]:
-                app.pose.value = pose
-                yield f"{pose}, polar about the {origin}", app
-        for deg in (0.0, 45.0, 135.0, 179.0):
-            app.phi.value = deg
-            app.curves.value = deg != 45.0
-            yield f"phi = {deg}", app
-    elif name == "view3d":
-        for preset in PRESETS_3D:
-            app.preset.value = preset
-            for t in (0.0, 0.5, 1.0):
-                app.t.value = t
-                yield f"{preset}, t = {t}", app
-        for az, el in ((90.0, 0.0), (180.0, 60.0), (-120.0, -85.0)):
-            app.orbit_to(az, el)
-            yield f"view {az}, {el}", app
+    for label in app.layout_states():
+        yield label, app
 
 
 @pytest.mark.slow

@@ -51,35 +51,67 @@ def lesson(stem: str) -> dict:
     return json.loads((REPO / "notebooks" / f"{stem}.ipynb").read_text(encoding="utf-8"))
 
 
-def test_every_lesson_names_its_main_app():
-    stems = sorted(p.stem for p in (REPO / "notebooks").glob("*.ipynb"))
-    assert sorted(site.LESSON_APPS) == stems
+STEMS = sorted(p.stem for p in (REPO / "notebooks").glob("*.ipynb"))
 
 
-@pytest.mark.parametrize("stem", sorted(site.LESSON_APPS))
+def test_every_lesson_is_some_apps_main_lesson():
+    """``App.lessons`` names every lesson once, and only lessons there are."""
+    from polar2d.apps import APPS
+
+    assert all(site.lesson_app(stem) is not None for stem in STEMS)
+    named = sorted(n for cls in APPS.values() for n in cls.lessons)
+    assert named == sorted(site.lesson_number(stem) for stem in STEMS)
+
+
+@pytest.mark.parametrize("stem", STEMS)
 def test_the_player_cell_follows_the_app(tmp_path, stem):
     nb = lesson(stem)
     n = len(nb["cells"])
+    app = site.lesson_app(stem)
     out = site.with_player(nb, stem, tmp_path / "players", tmp_path / "missing")
     assert len(out["cells"]) == n + 1
     i = next(k for k, c in enumerate(out["cells"]) if c["id"].startswith("p2-site-player"))
-    before = site._source(out["cells"][i - 1]).strip().splitlines()[-1]
-    assert before == site.LESSON_APPS[stem]  # right after the cell that shows the app
+    shows = site._source(out["cells"][i - 1])
+    assert f"{app.factory}(" in shows  # right after the cell that shows the app
+    expr = shows.strip().splitlines()[-1]
+    assert not any(f"{app.factory}(" in site._source(c) for c in out["cells"][: i - 1])
     cell = out["cells"][i]
     assert cell["cell_type"] == "code" and cell["metadata"]["tags"] == ["remove-input"]
     call = cell["source"].strip().splitlines()[-1]
-    assert call.startswith(f"show_player({site.LESSON_APPS[stem]}, ")
+    assert call.startswith(f"show_player({expr}, ")
     assert str(tmp_path / "players" / f"{stem}-player.html") in call
     compile(cell["source"], stem, "exec")  # it parses
+
+
+def test_the_main_apps_are_the_ones_the_site_has_always_shown():
+    expr = {stem: site.main_app_cell(lesson(stem), stem)[1] for stem in STEMS}
+    assert expr == {
+        "01_the_problem": "explorer",
+        "02_the_knob": "knob",
+        "03_polar_interpolation": "explorer",
+        "04_affine_and_trs": "trs",
+        "05_edge_cases_and_3d": "flip",
+        "06_lecture_demo": "widgets.deck()",
+        "07_polar_in_3d": "view",
+        "08_skinning": "arm",
+    }
 
 
 def test_a_lesson_without_its_app_cell_fails_the_build(tmp_path):
     nb = lesson("02_the_knob")
     nb["cells"] = [c for c in nb["cells"] if "knob_explorer" not in site._source(c)]
-    with pytest.raises(ExtensionError, match=r"02_the_knob.*'knob'"):
+    with pytest.raises(ExtensionError, match=r"02_the_knob.*knob_explorer.*Knob explorer"):
         site.with_player(nb, "02_the_knob", tmp_path, tmp_path)
-    other = {"cells": [], "metadata": {}}
+    other = lesson("02_the_knob")
     assert site.with_player(other, "zz_not_a_lesson", tmp_path, tmp_path) is other
+
+
+def test_a_lesson_two_apps_name_fails_the_build(monkeypatch):
+    from polar2d.apps import APPS
+
+    monkeypatch.setattr(APPS["reflection"], "lessons", (5,))
+    with pytest.raises(ExtensionError, match=r"05_edge_cases_and_3d: the main lesson of 2 apps"):
+        site.lesson_app("05_edge_cases_and_3d")
 
 
 def test_an_app_with_save_html_gets_its_page_framed(tmp_path):
@@ -131,7 +163,7 @@ def site_copy(stem: str) -> dict:
 
 
 def test_every_self_check_is_followed_by_its_folded_solution():
-    for stem in sorted(site.LESSON_APPS):
+    for stem in STEMS:
         cells = site_copy(stem)["cells"]
         for i, cell in enumerate(cells):
             checker = cell["cell_type"] == "code" and site_text._checker_call(site._source(cell))
@@ -164,7 +196,7 @@ def _live_words_left(nb: dict) -> list:
     return left
 
 
-@pytest.mark.parametrize("stem", sorted(site.LESSON_APPS))
+@pytest.mark.parametrize("stem", STEMS)
 def test_the_site_asks_for_nothing_a_static_page_cannot_do(stem):
     assert _live_words_left(lesson(stem)), "the notebook itself asks to drag and type"
     assert _live_words_left(site_copy(stem)) == []

@@ -40,7 +40,9 @@ from ..controls import APP_CSS, PICTURE_MIN_WIDTH, message_line, say
 from ..hotkeys import Hotkeys
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
+from .checks import AppChecks
 from .drag import MatrixDrag
+from .inputs import matrix_refusal
 from .pieces import AppPieces
 
 __all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
@@ -49,7 +51,7 @@ __all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
 APPS = {}
 
 
-class App(AppPieces, W.VBox):
+class App(AppPieces, AppChecks, W.VBox):
     """Base of the apps: the construction order, the state, the displays.
 
     Class attributes a registered app sets
@@ -63,8 +65,9 @@ class App(AppPieces, W.VBox):
     css_class, canvas_class : str
         Classes of the app and of its canvas, which tests and styles find (default
         ``p2-NAME-explorer`` and ``p2-NAME-figure``).
-    lesson : int
-        The lesson whose main app it is, or 0.
+    lessons : tuple of int
+        The lessons whose main app it is: the first app each shows, and the one the
+        course site makes the lesson's player of (default none).
     sweep : (key, start, stop) or None
         What its HTML page sweeps: a state key of the model and its range
         (:meth:`sweep_frames`); ``sweep_what`` says it in words.
@@ -99,7 +102,7 @@ class App(AppPieces, W.VBox):
     factory = ""
     css_class = ""
     canvas_class = "p2-canvas"
-    lesson = 0
+    lessons = ()
     sweep = ("t", 0.0, 1.0)
     sweep_what = "t from 0 to 1"
     hint = "move its controls"
@@ -154,6 +157,7 @@ class App(AppPieces, W.VBox):
             report=self._say,
         )
         self._wire()
+        self._refuse_bad_matrices()
         self.children = [W.HTML(self._css()), *self._layout()]
         self._refresh()
         self._good = self._start = self._snapshot()
@@ -227,6 +231,13 @@ class App(AppPieces, W.VBox):
         message for (the line an input shows when it refuses it; None: taken).
         :meth:`on_matrix` does this for the matrix input of ``key``."""
         self._refusals[key] = check
+
+    def _refuse_bad_matrices(self):
+        """A matrix of the state that no input refuses for is refused as an input would
+        refuse it (:func:`~polar2d.apps.inputs.matrix_refusal`, of the shape it has now)."""
+        for key, value in self.model.state().items():
+            if key not in self._refusals and isinstance(value, np.ndarray) and value.ndim == 2:
+                self.refuse(key, matrix_refusal(key, value.shape))
 
     def _refused(self, changes):
         """The message of the first change an input would refuse, or None."""

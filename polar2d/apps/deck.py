@@ -33,7 +33,8 @@ from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel
 from ..scene.slides import deck_slides
 from .base import App
 from .canvas_size import CanvasSize
-from .lecture import _text, matrix_refusal, parse_matrix
+from .checks import Step
+from .lecture import LectureDemo, _text, matrix_refusal, parse_matrix
 
 #: what the deck says after refusing a matrix
 KEEPS = "The scenes keep the last good matrices."
@@ -94,6 +95,7 @@ class Deck(App):
     name = "deck"
     title = "Lecture deck"
     factory = "deck"
+    lessons = (6,)
     css_class = "p2-deck"
     canvas_class = "p2-deck-figure"
     hint = "step through the scenes with PageDown"
@@ -201,6 +203,27 @@ class Deck(App):
             bundle["text/plain"] = self.describe()
             return bundle
         return super()._repr_mimebundle_(**kwargs)
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    full_window = True
+    show_pair = LectureDemo.show_pair
+
+    def moves(self):
+        return {"custom pair": lambda: setattr(self.custom_m1, "value", "0, -2; 2, 0")}
+
+    def extremes(self):
+        pairs = {
+            "limit": ("1, 0; 0, 1", "1e6, 0; 0, 1e6"),
+            "1e-6 pair": ("1e-6, 0; 0, 1e-6", "0, -1e-6; 1e-6, 0"),
+            "1e10": ("1, 0; 0, 1", "1e10, 0; 0, 1e10"),
+        }
+        for name, (m0, m1) in pairs.items():
+            says = ("M1 has an entry of 1e+10, larger than 1e+06",) if name == "1e10" else None
+            yield Step(f"{name}: custom", lambda m0=m0, m1=m1: self.show_pair(m0, m1), says=says)
+            for k in range(12):  # through the steps of the first scenes, with the pair
+                yield Step(f"{name}: PageDown {k + 1}",
+                           lambda: self.hotkey_widget.press("PageDown"))  # fmt: skip
+            yield Step(f"{name}: Home", lambda: self.hotkey_widget.press("Home"))
 
     # -- the picture: the scene shown now
     def repaint(self):

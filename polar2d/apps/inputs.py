@@ -20,7 +20,7 @@ from ..linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from ..presets import PRESETS, TRS_PRESETS
 from ..style import ROLE
 
-__all__ = ["MatrixInput", "AffineInput", "singular_message", "KEEPS"]
+__all__ = ["MatrixInput", "AffineInput", "singular_message", "matrix_refusal", "KEEPS"]
 
 #: what an input says after refusing a matrix
 KEEPS = "Still using the last good matrix."
@@ -38,6 +38,24 @@ def _menu_width(presets):
     """A preset menu wide enough for its longest name, beside the word "preset"."""
     longest = max(len("custom"), *(len(name) for name in presets))
     return f"{max(14.0, 6.0 + 0.6 * longest):.1f}em"
+
+
+def matrix_refusal(key, shape=(2, 2)):
+    """``check(M)`` for :meth:`App.refuse <polar2d.apps.base.App.refuse>`: what a matrix
+    input says of a matrix ``M`` for state ``key`` that is not a ``shape`` matrix the
+    pictures take (:func:`polar2d.entry.matrix_message`; a 3x3 is any map of space), or
+    None.
+
+    >>> check = matrix_refusal("M")
+    >>> check(np.eye(2)) is None, check([[1e7, 0], [0, 1]])[:37]
+    (True, 'M has an entry of 1e+07, larger than')
+    """
+
+    def check(M):
+        msg = matrix_message(M, key, [tuple(shape)], affine=False)
+        return None if msg is None else f"{msg} {KEEPS}"
+
+    return check
 
 
 def singular_message(M, name="M"):

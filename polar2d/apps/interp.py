@@ -10,6 +10,7 @@ naive blend collapses the F.
 """
 
 import functools
+from dataclasses import replace
 
 import ipywidgets as W
 import numpy as np
@@ -17,8 +18,10 @@ import numpy as np
 from ..presets import PRESETS
 from ..scene.common import fmt
 from ..scene.interp import InterpScene
+from ..scene.shown import READOUT, Shown
 from ..style import NOTEBOOK, ROLE
 from .base import App
+from .checks import EXTREMES, FINE_STRETCH, Step
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["InterpExplorer", "interp_explorer"]
@@ -55,7 +58,7 @@ class InterpExplorer(App):
 
     name = "interp"
     title = "Interpolation explorer"
-    lesson = 3
+    lessons = (1, 3, 5)
     hint = "move t and play"
 
     def _build(self, M0=None, M1=None, t=0.0, shape=None, show_area=True):
@@ -93,6 +96,51 @@ class InterpExplorer(App):
             self.picture,
             self.hotkey_widget,
         ]
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        f = self.model
+        out = [Shown(READOUT, "det M0 = NUM, det M1 = NUM", [f.det_M0, f.det_M1])]
+        if f.show_lerp:
+            areas = [f.det_lerp, f.det_polar]
+            out.append(Shown(READOUT, "lerp det = NUM , polar det = NUM", areas))
+        parts = [np.degrees(f.theta_t), *f.S_t.ravel()]
+        out.append(Shown(READOUT, "θₜ = NUM°, Sₜ = [[NUM, NUM], [NUM, NUM]]", parts))
+        return out + f.shown()
+
+    def extremes(self):
+        # no fixed-size reference in this picture: never a note of one drawn rescaled
+        return (replace(step, notes=None) for step in self._extreme_steps())
+
+    def _extreme_steps(self):
+        end = self.end.entries
+        yield Step("1000: M1.m11 = 1000", lambda: setattr(end[0], "value", "1000"))
+        yield Step("1000: M1.m22 = 1000", lambda: setattr(end[3], "value", "1000"))
+        yield from self.t_steps("1000")
+        for name, M in EXTREMES.items():
+            yield Step(f"{name}: M1", lambda M=M: self.end.set_value(M), says=None)
+            yield from self.t_steps(name)
+        yield from self.typed("M0 1e-6 I", self.start, EXTREMES["1e-6 I"])
+        yield Step("M0 1e-6 I: M1 ±1e6", lambda: self.end.set_value(EXTREMES["±1e6"]))
+        yield from self.t_steps("M0 1e-6 I")
+        yield Step("identity", lambda: self.start.set_value(np.eye(2)))
+        yield Step("fine stretch: M1", lambda: self.end.set_value(FINE_STRETCH), says=None)
+        yield from self.t_steps("fine stretch")
+        yield from self.too_large(self.end)
+        yield from self.drag_series(
+            lambda: setattr(self.end.preset, "value", "rotation 90°"),
+            lambda: self.end.set_value(5e5 * np.eye(2)),
+            lambda: self.model.p_polar,
+            lambda: self.model.M1,
+        )
+
+    def layout_states(self):
+        yield "as built"
+        for preset, M in PRESETS.items():
+            if self.end.set_value(M):
+                for t in (0.0, 0.5, 1.0):
+                    self.t.value = t
+                    yield f"{preset}, t = {t}"
 
     def _refresh(self):
         f = self.model

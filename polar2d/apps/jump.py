@@ -18,11 +18,11 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import matrix_html
-from ..entry import matrix_message
 from ..scene.jump import JumpScene
+from ..scene.shown import READOUT, Shown, entries
 from ..style import NOTEBOOK
 from .base import App
-from .inputs import KEEPS
+from .checks import Step
 
 __all__ = ["KnobJumpExplorer", "knob_jump_explorer", "FAMILIES"]
 
@@ -60,7 +60,6 @@ class KnobJumpExplorer(App):
     name = "jump"
     title = "Jump explorer"
     factory = "knob_jump_explorer"
-    lesson = 5
     press = (".p2-entry-slider .noUi-handle", ("ArrowRight", "ArrowLeft"))
     sweep_what = "the entry across its range"
     hint = "slide the entry across the jump"
@@ -93,7 +92,6 @@ class KnobJumpExplorer(App):
         self.on_change(self.family, self._on_family)
         # going back puts the slider's range and label back too, after the family
         self._track(self.entry, self._entry, self._set_entry)
-        self.refuse("M", _matrix_refusal)  # the slider makes none, and apply takes none
 
     def _layout(self):
         return [
@@ -106,6 +104,38 @@ class KnobJumpExplorer(App):
 
     def summary(self):
         return f"{self.entry.description} = {self.entry.value:.3f}"
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        f = self.model
+        star = np.degrees(f.theta_star)
+        out = [Shown(READOUT, f"θ* = NUM° R = {entries(4)} S = {entries(4)}",
+                     [star, *f.R.ravel(), *f.S.ravel()])]  # fmt: skip
+        if f.q_unique:
+            out.append(Shown(READOUT, f"Q = {entries(4)} (det NUM) P = {entries(4)}",
+                             [*f.Q.ravel(), f.det_q, *f.P.ravel()]))  # fmt: skip
+        out.append(Shown(READOUT, "polar interpolation: NUM°", [f.halfway]))
+        return out + f.shown()
+
+    def extremes(self):
+        for family in self.family.options:  # the slider within its range: nothing refused
+            name = family.split(":")[0]
+            yield Step(name, lambda f=family: setattr(self.family, "value", f), None, None)
+            for end in ("min", "max"):
+                yield Step(
+                    f"{name}: entry at its {end}",
+                    lambda end=end: setattr(self.entry, "value", getattr(self.entry, end)),
+                    None,
+                    None,
+                )
+
+    def layout_states(self):
+        yield "as built"
+        for family, (_, (lo, hi), _) in FAMILIES.items():
+            self.family.value = family
+            for x in (lo, 0.5 * (lo + hi), hi):
+                self.entry.value = x
+                yield f"{family}: {x}"
 
     @property
     def M(self):
@@ -163,13 +193,6 @@ class KnobJumpExplorer(App):
             "halfway from R(90°) by polar interpolation: "
             f"<b class='p2-halfway'>{f.halfway:.1f}°</b></div>"
         )
-
-
-def _matrix_refusal(M):
-    """What the explorer refuses of a keyframe given to ``apply(M=...)``: what the
-    matrix inputs of the other apps refuse (2x2, entries up to 1e6)."""
-    msg = matrix_message(M, "M", [(2, 2)])
-    return None if msg is None else f"{msg} {KEEPS}"
 
 
 def _middle(lo, hi):

@@ -15,12 +15,15 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import HIGHLIGHT, highlighted, matrix_html, theta_slider
+from ..knob import knob_angle
 from ..presets import PRESETS
 from ..rotation import wrap_angle
 from ..scene.common import fmt
 from ..scene.knob import KnobScene
+from ..scene.shown import READOUT, Shown, entries
 from ..style import NOTEBOOK
 from .base import App
+from .checks import BIG, EXTREMES, Step
 from .inputs import MatrixInput
 
 __all__ = ["KnobExplorer", "knob_explorer"]
@@ -52,7 +55,7 @@ class KnobExplorer(App):
 
     name = "knob"
     title = "Knob explorer"
-    lesson = 2
+    lessons = (2,)
     sweep = ("theta", -np.pi, np.pi)
     sweep_what = "θ from −180° to 180°"
     hint = "turn θ"
@@ -146,6 +149,47 @@ class KnobExplorer(App):
             changes["show_answer"] = False
             changes.setdefault("show_curve", False)
         return super().apply(**changes)
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        f = self.model
+        out = [
+            Shown(READOUT, f"R(θ)ᵀM = {entries(4)} trace = NUM", [*f.A.ravel(), f.trace]),
+            Shown(READOUT, "r(θ) = NUM − NUM = NUM", [f.A[0, 1], f.A[1, 0], f.residual]),
+        ]
+        if f.show_answer:
+            star = np.degrees(f.theta_star)
+            out.append(Shown(READOUT, "atan2(NUM, NUM) = NUM°", [f.v[1], f.v[0], star]))
+        return out + f.shown()
+
+    def extremes(self):
+        notes = {
+            "±1e6": ("F, R(θ)F drawn ×1e6 to be seen",),
+            "1e-6 I": ("F, R(θ)F drawn ×1e-6 to fit",),
+            "mixed 1e6/1e-6": ("drawn ×1e5 to be seen",),
+        }
+        cases = [*EXTREMES.items(), ("zero", [[0, 0], [0, 0]]), ("flat", [[BIG, 0], [0, 0]])]
+        for name, M in cases:
+            taken = None if name in ("±1e6", "1e-6 I", "flat") else ()  # no message
+            yield from self.typed(name, self.matrix, M, notes=notes.get(name, ()), says=taken)
+            yield Step(f"{name}: theta + 5", lambda: self.hotkey_widget.press("ArrowUp"))
+            yield Step(f"{name}: snap", lambda: self.hotkey_widget.press("s"))
+        yield from self.too_large(self.matrix)
+        yield from self.drag_series(
+            lambda: setattr(self.matrix.preset, "value", "rotation + stretch"),
+            lambda: self.matrix.set_value(5e5 * np.eye(2)),
+            lambda: self.model.p_shape,
+            lambda: self.model.M,
+        )
+
+    def layout_states(self):
+        yield "as built"
+        for preset, M in [("lesson 2", [[2.0, -1.0], [0.5, 1.0]]), *PRESETS.items()]:
+            self.matrix.set_value(M)
+            self.snap.click()
+            yield f"{preset}, snapped"
+            self.theta.value = round(np.degrees(knob_angle(M)) - 180.0, 1) % 360 - 180
+            yield f"{preset}, the other zero"
 
     # -- text
     def _refresh(self):

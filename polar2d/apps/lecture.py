@@ -23,6 +23,7 @@ from ..presets import PRESETS
 from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
 from .base import App, MatrixDrag
+from .checks import Step
 from .inputs import singular_message
 
 __all__ = ["LectureDemo", "lecture_demo", "parse_matrix"]
@@ -194,6 +195,43 @@ class LectureDemo(App):
 
     def summary(self):
         return f"t = {self.model.interp.t:.2f}, θ = {np.degrees(self.model.knob.theta):.1f}°"
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    full_window = True
+
+    def moves(self):
+        return {"custom M1": lambda: setattr(self.custom_m1, "value", "0, -2; 2, 0")}
+
+    def extremes(self):
+        pairs = {
+            "limit": ("1, 0; 0, 1", "1e6, 0; 0, 1e6"),
+            "±1e6": ("1, 0; 0, 1", "1e6, -1e6; 1e6, 1e6"),
+            "1e-6 pair": ("1e-6, 0; 0, 1e-6", "0, -1e-6; 1e-6, 0"),
+            "mixed pair": ("1e-6, 0; 0, 1e-6", "1e6, 1e-6; -1e-6, 0.1"),
+            "fine stretch": ("1, 0; 0, 1", "1000, 0; 0, 0.001"),
+            "1e10": ("1, 0; 0, 1", "1e10, 0; 0, 1e10"),
+        }
+        notes = {"limit": ("F, R(θ)F drawn ×1e6 to be seen",),
+                 "1e-6 pair": ("F, R(θ)F drawn ×1e-6 to fit",)}  # fmt: skip
+        for name, (m0, m1) in pairs.items():
+            taken = None if name in ("limit", "±1e6", "1e-6 pair", "fine stretch") else ()
+            says = ("M1 has an entry of 1e+10, larger than 1e+06",) if name == "1e10" else taken
+            yield Step(f"{name}: custom", lambda m0=m0, m1=m1: self.show_pair(m0, m1),
+                       notes=notes.get(name, ()), says=says)  # fmt: skip
+            yield from self.t_steps(name)
+            yield Step(f"{name}: theta + 5", lambda: self.hotkey_widget.press("ArrowUp"))
+            yield Step(f"{name}: snap", lambda: self.hotkey_widget.press("s"))
+        yield from self.drag_series(
+            lambda: self.hotkey_widget.press("3"),
+            lambda: self.show_pair("1, 0; 0, 1", "5e5, 0; 0, 5e5"),
+            lambda: self.model.knob.p_shape,
+            lambda: self.M,
+        )
+
+    def show_pair(self, m0, m1):
+        """What a lecturer does: types M0, then M1 and Enter (the slide shows the pair)."""
+        self.quietly(self.custom_m0, m0)
+        self.custom_m1.value = m1
 
     # -- state
     @property

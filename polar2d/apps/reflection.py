@@ -11,8 +11,10 @@ import functools
 from ..controls import matrix_html
 from ..presets import PRESETS
 from ..scene.reflection import ReflectionScene
+from ..scene.shown import READOUT, Shown, entries
 from ..style import NOTEBOOK
 from .base import App
+from .checks import BIG, EXTREMES, SMALL, Step
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["ReflectionExplorer", "reflection_explorer"]
@@ -33,7 +35,6 @@ class ReflectionExplorer(App):
 
     name = "reflection"
     title = "Reflection explorer"
-    lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
     sweep_what = "nothing (one matrix)"
     hint = "type a matrix"
@@ -50,6 +51,28 @@ class ReflectionExplorer(App):
 
     def _layout(self):
         return [self.matrix, self.picture, self.hotkey_widget, self.readout]
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        f, four = self.model, entries(4)
+        factors = [*f.R.ravel(), *f.S.ravel(), *f.Q.ravel(), *f.P.ravel()]
+        return [Shown(READOUT, f"R = {four} S = {four} … Q = {four} P = {four}", factors),
+                *f.shown()]  # fmt: skip
+
+    def extremes(self):
+        big = ("F, R F drawn ×1e6 to be seen", "F, Q F drawn ×1e6 to be seen", "circle ×1e6")
+        notes = {"±1e6": big, "1e-6 I": ("F, R F drawn ×1e-6 to fit",)}
+        for name, M in [*EXTREMES.items(), ("flip 1e6", [[BIG, 0.0], [0.0, -BIG]])]:
+            yield Step(name, lambda M=M: self.matrix.set_value(M), notes=notes.get(name, ()),
+                       says=None)  # fmt: skip
+        yield from self.typed("typed 1e-6", self.matrix, [[-SMALL, SMALL], [SMALL, SMALL]])
+        yield from self.too_large(self.matrix)
+
+    def layout_states(self):
+        yield "as built"
+        for preset, M in PRESETS.items():
+            if self.matrix.set_value(M):
+                yield preset
 
     def summary(self):
         return f"det M = {self.model.det_M:.2f}"

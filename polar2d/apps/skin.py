@@ -11,14 +11,18 @@ Keys while the pointer is over the app: Space plays or pauses, Left/Right bend b
 or hides the curves, R resets. Read it with ``polar2d.apps.skin??``.
 """
 
+from dataclasses import replace
+
 import ipywidgets as W
 import numpy as np
 
 from ..controls import Player, steady_slider
 from ..scene.common import fmt
+from ..scene.shown import READOUT, Shown
 from ..scene.skin import BLENDS, ORIGINS, WIDTH_RANGE, SkinScene, SkinState
 from ..style import NOTEBOOK
 from .base import App
+from .checks import Step
 from .drag import PointDrag
 
 __all__ = ["SkinExplorer", "skin_explorer", "POSES"]
@@ -72,7 +76,7 @@ class SkinExplorer(App):
 
     name = "skin"
     title = "Skinning explorer"
-    lesson = 8
+    lessons = (8,)
     sweep = ("phi", 0.0, np.pi)
     sweep_what = "φ from 0° to 180°"
     hint = "bend the elbow"
@@ -193,6 +197,60 @@ class SkinExplorer(App):
 
     def summary(self):
         return f"φ = {np.degrees(self.model.s.phi):.1f}°"
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        s, n = self.model.s, self.model.n
+        out = [Shown(READOUT, "φ = NUM°, falloff width NUM", [np.degrees(s.phi), s.width])]
+        for name in BLENDS:
+            numbers = [n.det_elbow[name], n.area[name], n.length[name], n.moved[name]]
+            said = f"{name} : elbow det = NUM , elbow area = NUM, length = NUM, elbow moved NUM"
+            out.append(Shown(READOUT, said, numbers))
+        return out + self.model.shown()
+
+    def extremes(self):
+        # sliders within their ranges, menus: no refusal; no fixed-size reference: no note
+        return (replace(step, notes=None, says=None) for step in self._extreme_steps())
+
+    def _extreme_steps(self):
+        for pose in self.pose.options[1:]:
+            yield Step(pose, lambda p=pose: setattr(self.pose, "value", p))
+        for width in (self.width.min, self.width.max):
+            for deg in (self.phi.min, self.phi.max, 179.5):
+                yield Step(
+                    f"width {width:g}, phi {deg:g}",
+                    lambda w=width, d=deg: (setattr(self.width, "value", w),
+                                            setattr(self.phi, "value", d)),
+                )  # fmt: skip
+        yield Step("origin: elbow", lambda: setattr(self.origin, "value", "elbow"))
+        yield Step("curves off", lambda: setattr(self.curves, "value", False))
+        for corner in ("top left", "bottom right", "far away"):
+
+            def drag(corner=corner):
+                p = self.model.panels["dual"]
+                x, y = p.to_pixels(self.model.n.hand)
+                self.drag.down(x, y)
+                if not self.drag.active:
+                    raise AssertionError("the drag did not find the hand")
+                x0, y0, w, h = p.rect
+                to = {"top left": (x0 + 2, y0 + 2), "bottom right": (x0 + w - 2, y0 + h - 2),
+                      "far away": (1e6, -1e6)}[corner]  # fmt: skip
+                self.drag.move(*to)
+                self.drag.up(*to)
+
+            yield Step(f"drag the hand: {corner}", drag)
+
+    def layout_states(self):
+        yield "as built"
+        for origin in ("shoulder", "elbow"):
+            self.origin.value = origin
+            for pose in self.pose.options[1:]:
+                self.pose.value = pose
+                yield f"{pose}, polar about the {origin}"
+        for deg in (0.0, 45.0, 135.0, 179.0):
+            self.phi.value = deg
+            self.curves.value = deg != 45.0
+            yield f"phi = {deg}"
 
 
 def _state_refusal(key):

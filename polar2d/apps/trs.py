@@ -20,9 +20,11 @@ import numpy as np
 from ..controls import matrix_html
 from ..presets import TRS_PRESETS
 from ..scene.common import fmt
+from ..scene.shown import READOUT, Said, Shown, entries
 from ..scene.trs import TRSScene
 from ..style import NOTEBOOK, ROLE
 from .base import App
+from .checks import BIG, EXTREMES, SMALL, affine_of
 from .inputs import AffineInput, singular_message
 
 __all__ = ["TRSExplorer", "trs_explorer"]
@@ -54,7 +56,7 @@ class TRSExplorer(App):
 
     name = "trs"
     title = "TRS explorer"
-    lesson = 4
+    lessons = (4,)
     hint = "move t and type the keyframes"
 
     def _build(self, A=None, A0=None, t=0.0):
@@ -70,6 +72,46 @@ class TRSExplorer(App):
         self._make_t_controls(t)
         self._make_readout()
         self.model = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        f = self.model
+        t = f.A[:2, 2]
+        polar = [*f.R_polar.ravel(), np.degrees(f.theta_polar), *f.S_polar.ravel()]
+        return [
+            Shown(READOUT, "(TRS read-off) (NUM, NUM)", t),
+            Shown(READOUT, "polar decomposition (NUM, NUM)", t),
+            Shown(
+                READOUT,
+                f"R_trs = {entries(4)} R_trsᵀR_trs = {entries(4)}",
+                [*f.R_trs.ravel(), *f.gram_trs.ravel()],
+            ),  # fmt: skip
+            Said(READOUT, "read-off is a rotation", f.trs_is_rotation),
+            Shown(READOUT, "scales (NUM, NUM)", f.scales),
+            Shown(READOUT, f"R = {entries(4)} (NUM°) RᵀR = I always S = {entries(4)}", polar),
+            *f.shown(),
+        ]
+
+    def extremes(self):
+        cases = {
+            "±1e6 moved 1e6": (affine_of(EXTREMES["±1e6"], (BIG, -BIG)), ("circle ×1e6",), None),
+            "1e-6 moved 1e6": (affine_of(EXTREMES["1e-6 I"], (BIG, BIG)), (), None),
+            "mixed moved 1e-6": (affine_of(EXTREMES["mixed 1e6/1e-6"], (SMALL, 0.0)), (), ()),
+        }
+        for name, (A, notes, says) in cases.items():
+            yield from self.typed(name, self.matrix, A, notes=notes, says=says)
+            yield from self.t_steps(name)
+        yield from self.typed("A0 1e-6 I", self.start, affine_of(EXTREMES["1e-6 I"]))
+        yield from self.t_steps("A0 1e-6 I")
+        yield from self.too_large(self.matrix)
+
+    def layout_states(self):
+        yield "as built"
+        for preset, A in TRS_PRESETS.items():
+            self.matrix.set_value(A)
+            for t in (0.0, 0.5):
+                self.t.value = t
+                yield f"{preset}, t = {t}"
 
     def _keys(self):
         return {**self._t_keys(), "r": self.reset}, (

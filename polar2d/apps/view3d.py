@@ -14,12 +14,16 @@ live view agree.
 Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 """
 
+from dataclasses import replace
+
 import ipywidgets as W
 
 from ..entry import matrix_message
+from ..scene.shown import READOUT, Shown
 from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
 from .base import App
+from .checks import Step
 
 __all__ = ["PRESETS_3D", "Interp3DView", "interp3d_view", "Orbit"]
 
@@ -54,7 +58,7 @@ class Interp3DView(App):
     factory = "interp3d_view"
     css_class = "p2-view3d"
     canvas_class = "p2-view3d-canvas"
-    lesson = 7
+    lessons = (7,)
     hint = "move t, play, and turn the view"
 
     def _build(self, preset="120° about a tilted axis", t=0.0):
@@ -115,6 +119,29 @@ class Interp3DView(App):
             self.picture,
             self.hotkey_widget,
         ]
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self):
+        m = self.model
+        said = "at t = NUM: naive det = NUM , polar det = NUM"
+        return [Shown(READOUT, said, [m.t, m.det_lerp, m.det_polar]), *m.shown()]
+
+    def extremes(self):
+        for preset in self.preset.options:  # menus, and t in its range: nothing refused
+            yield Step(preset, lambda p=preset: setattr(self.preset, "value", p), None, None)
+            for step in self.t_steps(preset):
+                yield replace(step, notes=None, says=None)
+
+    def layout_states(self):
+        yield "as built"
+        for preset in PRESETS_3D:
+            self.preset.value = preset
+            for t in (0.0, 0.5, 1.0):
+                self.t.value = t
+                yield f"{preset}, t = {t}"
+        for az, el in ((90.0, 0.0), (180.0, 60.0), (-120.0, -85.0)):
+            self.orbit_to(az, el)
+            yield f"view {az}, {el}"
 
     def _on_preset(self, name):
         M0, M1, axis = PRESETS_3D[name]

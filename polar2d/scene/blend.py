@@ -17,6 +17,7 @@ from ..interpolate import lerp
 from ..style import ROLE
 from .common import BLEND_TS, GHOSTS, collapse_kind, det2, shape_items
 from .model import SceneModel, changed_fields, frozen_array
+from .shown import drawn_shape
 
 __all__ = ["BlendScene", "BlendAtT"]
 
@@ -111,6 +112,16 @@ class BlendScene(SceneModel):
 
     def set_ghosts(self, on=True):
         return self.update(ghosts=on)
+
+    def blends_shown(self, lerp_panel, polar_panel):
+        """What both blends' panels show (:mod:`polar2d.scene.shown`): the F under the
+        naive blend at t and under the polar one (a panel that is None is left out)."""
+        out = []
+        blends = ((lerp_panel, self.M_lerp, "lerp"), (polar_panel, self.M_polar, "polar"))
+        for panel, M, role in blends:
+            if panel is not None:
+                out += drawn_shape(panel, self.shape, M, ROLE[role], 0.35)
+        return out
 
     def ends_and_ghosts(self, s, ends, frames, color):
         """Both ends dashed grey and, with ghosts on (``s.ghosts``), faint frames of the

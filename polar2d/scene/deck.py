@@ -34,6 +34,7 @@ import numpy as np
 from ..style import DECK, ROLE
 from .core import Panel, PanelView, Scene, Text
 from .model import Model
+from .shown import Shown
 
 __all__ = ["DECK_SIZE", "CAPTION", "PANEL_TOP", "CUSTOM", "Question", "Slide", "DeckModel"]
 __all__ += ["SlideFrame", "DeckFrame", "SlideSpec", "Slides"]
@@ -317,6 +318,12 @@ class Slide(Model):
         self.commit(self.prepare_pair(M0, M1))
         return self
 
+    def shown(self):
+        """What the slide shows (:mod:`polar2d.scene.shown`): "k / N" in the caption, and
+        what its model's picture shows."""
+        where = Shown(self.caption, "NUM / NUM", [self.number, self.count])
+        return [where, *self.model.shown()]
+
     def says(self, step=None):
         """The caption's question or answer at ``step`` (default: the step shown), written
         from the slide as it is now."""
@@ -493,6 +500,10 @@ class DeckModel(Model):
         """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
         slide, and change the slide shown (``changes``); all or nothing."""
         return super().update(scene=scene, blank=blank, pair=pair, **changes)
+
+    def shown(self):
+        """What the screen shows: the slide's (:meth:`Slide.shown`), or nothing when blank."""
+        return [] if self.blank else self.slide.shown()
 
     def next_step(self, direction):
         """``(scene, step)`` one step on (+1) or back (-1), or None at either end.

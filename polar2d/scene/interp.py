@@ -34,6 +34,7 @@ from .common import (
 from .core import Arrow, Dots, Panel, Path, Text
 from .labels import column_label_sides, legend
 from .model import frozen_array
+from .shown import Dot, Shown
 from .ticks import ticks
 
 __all__ = [
@@ -403,6 +404,26 @@ class InterpScene(BlendScene):
             b.live.append(
                 Text(*tip, name, ROLE["ref"], st.label, ha=ha, va="bottom", offset=(dx, 6))
             )
+
+    def shown(self):
+        """What the picture shows (:mod:`polar2d.scene.shown`): both blends' F at t, the
+        dots of the areas shown against t, and the readout lines (t, both areas when
+        shown, theta_t and det S_t)."""
+        out = self.blends_shown(self.p_lerp, self.p_polar)
+        shown = ((self.show_lerp, self.det_lerp), (self.show_polar, self.det_polar))
+        if self.p_det is not None:
+            out += [Dot(self.p_det, (self.t, v)) for on, v in shown if on]
+        if "readout" in self.layout:
+            box = self.p_det or self.p_polar or self.p_lerp
+            rows = [
+                ("t = NUM", self.t),
+                ("lerp det = NUM", self.det_lerp if self.show_lerp else None),
+                ("polar det = NUM", self.det_polar if self.show_polar else None),
+                ("θₜ = NUM°", np.degrees(self.theta_t)),
+                ("det Sₜ = NUM", self.det_S_t),
+            ][: self.layout.get("readout_rows")]
+            out += [Shown(box, text, [v]) for text, v in rows if v is not None]
+        return out
 
     def handle_at(self, px, py, radius=40.0):
         """The column (0 or 1) of M1 whose arrow tip is within ``radius`` pixels, or None."""

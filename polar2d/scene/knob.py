@@ -35,6 +35,7 @@ from .common import (
 from .core import Arrow, Dots, Panel, Path, Text
 from .labels import column_label_sides, label_extent, label_side, legend, legend_row
 from .model import SceneModel, changed_fields, frozen_array
+from .shown import Dot, Shown, drawn_shape
 from .ticks import ticks
 
 __all__ = [
@@ -397,6 +398,24 @@ class KnobScene(SceneModel):
     def verdict_text(self):
         """``(text, colour)`` of the verdict, as the picture and the readout say it."""
         return verdict_text(self.frame.numbers)
+
+    def shown(self):
+        """What the picture shows (:mod:`polar2d.scene.shown`): the F under M and under
+        R(theta); in the residual panel theta, r(theta), theta* (when it is shown) and the
+        dot at the current theta."""
+        out = drawn_shape(self.p_shape, self.shape, self.M, ROLE["M"], 0.35)
+        R = self.ref_scale * rotation(self.theta)  # drawn at the F's scale
+        out += drawn_shape(self.p_shape, self.shape, R, ROLE["rot"])
+        if self.p_res is not None:
+            deg = wrap_degrees(np.degrees(self.theta))
+            out += [
+                Shown(self.p_res, "θ = NUM°", [deg]),
+                Shown(self.p_res, "r(θ) = NUM", [self.residual]),
+                Dot(self.p_res, (deg, self.residual)),
+            ]
+            if self.show_answer and not self.degenerate:
+                out.append(Shown(self.p_res, "θ* = NUM°", [np.degrees(self.theta_star)]))
+        return out
 
     # -- handles
     def handle_at(self, px, py, radius=40.0):

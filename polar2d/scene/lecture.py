@@ -8,12 +8,15 @@ painted at this fixed size and scaled by the browser to fill the window.
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from ..style import ROLE, SLIDE
 from .common import matrix_text
 from .core import Panel, PanelView, Scene, Text
 from .interp import InterpScene
 from .knob import KnobScene
 from .model import Frame, Model
+from .shown import Shown
 
 __all__ = ["LectureScene", "LectureFrame", "SLIDE_SIZE"]
 
@@ -111,6 +114,14 @@ class LectureScene(Model):
 
     def set_show_answer(self, on):
         return self.update(show_answer=on)
+
+    def shown(self):
+        """What the slide shows (:mod:`polar2d.scene.shown`): both halves' own, and the
+        entries of R(theta)^T M and (when theta* is shown) of S, in that order."""
+        k = self.knob
+        values = [*np.ravel(k.A), *(np.ravel(k.S) if k.show_answer else ())]
+        return [Shown(self.p_mats, "NUM", values, every=True), *self.interp.shown(),
+                *k.shown()]  # fmt: skip
 
     def _matrices(self, knob):
         """``R(theta)^T M`` and S as numbers, for the knob's frame ``knob``."""

@@ -88,6 +88,12 @@ class Model:
     def commit(self, frame) -> None:  # pragma: no cover - every model has its own
         raise NotImplementedError
 
+    def shown(self) -> list:
+        """What the picture shows, declared (:mod:`polar2d.scene.shown`): the numbers
+        its texts show, the shapes it draws. The test suite reads the picture back and
+        compares. A model of a picture overrides this; by default it declares nothing."""
+        return []
+
     def at(self, frame):
         """The model as it would be with ``frame`` shown, to read numbers from (a text
         panel filled before the frame is shown). Its panels are the model's own."""

@@ -36,6 +36,7 @@ from .core import Panel, Path, Text
 from .interp import ellipse_items
 from .labels import legend
 from .model import SceneModel, changed_fields, frozen_array
+from .shown import Shown, drawn_shape
 
 __all__ = ["ReflectionScene", "ReflectionState", "ReflectionNumbers", "REFLECTION_LAYOUT"]
 
@@ -238,6 +239,36 @@ class ReflectionScene(SceneModel):
         else:
             self._long_rows(rot_host, refl_host, rot, refl, n, flip)
         refl.title = "M = Q P, Q a reflection" if flip and show else "M = Q P, Q orthogonal"
+
+    def shown(self):
+        """What the picture shows (:mod:`polar2d.scene.shown`): the F under M in both
+        panels, under R and (when it is shown) under Q; each form's numbers."""
+        k, show = self.ref_scale, self.show_factors
+        out = []
+        for panel, U in ((self.p_rot, self.R), (self.p_refl, self.Q if show else None)):
+            out += drawn_shape(panel, self.shape, self.M, ROLE["M"], 0.35)
+            if U is not None:
+                out += drawn_shape(panel, self.shape, k * U, ROLE["rot"])
+        rot, refl = self.p_S or self.p_rot, self.p_P or self.p_refl
+        if self.layout.get("short"):
+            out.append(Shown(rot, "det R = NUM, a rotation", [self.det_R]))
+            if show:
+                out += [
+                    Shown(rot, "S: λ = NUM, NUM", self.eig_S),
+                    Shown(refl, "det Q = NUM,", [self.det_Q]),
+                    Shown(refl, "P: λ = NUM, NUM", self.eig_P),
+                ]
+            return out
+        out += [
+            Shown(rot, "det R = NUM", [self.det_R]),
+            Shown(rot, "rotation by NUM°", [self.theta_R]),
+            Shown(rot, "eigenvalues of S: NUM, NUM", self.eig_S),
+            Shown(refl, "det Q = NUM", [self.det_Q]),
+            Shown(refl, "eigenvalues of P: NUM, NUM", self.eig_P),
+        ]
+        if self.mirror_deg is not None:
+            out.append(Shown(refl, "mirror line: NUM°", [self.mirror_deg]))
+        return out
 
     def _short_rows(self, rot_host, refl_host, s, n):
         """Two lines per form: the orthogonal factor's det, the symmetric one's eigenvalues."""

@@ -26,6 +26,7 @@ from .common import fmt, frame_of
 from .core import Dots, Panel, Path, Poly, Text
 from .labels import legend, legend_row
 from .model import SceneModel, changed_fields
+from .shown import Dot, Drawn, Shown
 
 __all__ = ["SKIN_LAYOUT", "BLENDS", "SkinNumbers", "SkinScene", "SkinState", "ORIGINS"]
 
@@ -408,6 +409,23 @@ class SkinScene(SceneModel):
         for name, (color, _) in BLENDS.items():
             items.append(Dots([[deg, now[name]]], color, 0.8 * st.dot))
         return items
+
+    def shown(self):
+        """What the picture shows (:mod:`polar2d.scene.shown`): each blend's skin outlined,
+        its numbers under it (when they are shown), its dots on the curves (when shown)."""
+        s, n = self.s, self.n
+        deg, out = float(np.degrees(s.phi)), []
+        for name, p in self.panels.items():
+            P = n.skin[name]
+            out.append(Drawn(p, BLENDS[name][0], np.concatenate([P[0], P[-1, ::-1]])))
+            if s.numbers:
+                numbers = [n.det_elbow[name], n.area[name], n.length[name], n.moved[name]]
+                text = "elbow det = NUM elbow area = NUM length = NUM elbow moved NUM"
+                out.append(Shown(p, text, numbers))
+            for curve, now in ((self.p_area, n.area), (self.p_length, n.length)):
+                if s.curves and curve is not None:
+                    out.append(Dot(curve, (deg, now[name])))
+        return out
 
     # -- the drag
     def hand_at(self, px, py, radius=40.0):

@@ -68,6 +68,9 @@ class EntryKnob(Model):
         self.knob.commit(frame.knob)
         self.family, self.x = frame.family, frame.x
 
+    def shown(self):
+        return self.knob.shown()
+
     def at(self, frame):
         other = EntryKnob.__new__(EntryKnob)
         other.family, other.x, other.scene = frame.family, frame.x, self.scene
@@ -244,6 +247,9 @@ class MirrorScene(Model):
     def commit(self, frame):
         self.forms.commit(frame.forms)
         self.area.commit(frame.area)
+
+    def shown(self):
+        return [*self.forms.shown(), *self.area.shown()]
 
     def at(self, frame):
         other = MirrorScene.__new__(MirrorScene)

@@ -28,6 +28,7 @@ from ..shapes3d import block_f
 from ..style import NOTEBOOK, ROLE
 from .core import Panel, Path, Poly, Scene, Text
 from .model import SceneModel, frozen_array
+from .shown import Shown
 
 __all__ = ["PRESETS_3D", "WIDTH", "HEIGHT", "AZIMUTH", "ELEVATION", "LAYOUT_3D"]
 __all__ += ["Interp3DScene", "Solid3DState", "Solid3DNumbers", "build_scene", "view_rotation"]
@@ -355,6 +356,15 @@ class Interp3DScene(SceneModel):
                 frame=True,
             )
             P[name].live[:] = [*under, *faces, *over, label]
+
+    def shown(self):
+        """What the picture shows (:mod:`polar2d.scene.shown`): t, and the area of each
+        blend under its solid (naive, then polar)."""
+        return [
+            Shown(self.p_frame, "t = NUM", [self.t]),
+            Shown((self.p_lerp, self.p_polar), "det = NUM", [self.det_lerp, self.det_polar],
+                  every=True),
+        ]  # fmt: skip
 
 
 def _blends(M0, M1, t):

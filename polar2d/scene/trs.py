@@ -30,6 +30,7 @@ from .core import Arrow, Dots, Panel, Path, Text
 from .interp import ellipse_items
 from .labels import legend
 from .model import frozen_array
+from .shown import Dot, Shown, entries
 
 __all__ = ["TRSScene", "TRSState", "TRSNumbers", "TRS_LAYOUT"]
 
@@ -245,6 +246,27 @@ class TRSScene(BlendScene):
         if "trs_stretch" in P:
             items, _ = ellipse_items(n.S_t, ROLE["stretch"], 0.7 * st.lw)
             P["trs_stretch"].live[:] = items
+
+    def shown(self):
+        """What the picture shows (:mod:`polar2d.scene.shown`): both blends' F at t, the dot
+        at T_t, and the parts at t with both areas (and the read-off of A1's columns, when
+        it is shown)."""
+        p = self.p_parts
+        out = self.blends_shown(self.p_lerp, self.p_trs) + [Dot(self.p_trs, self.T_t)]
+        out += [
+            Shown(p, "t = NUM", [self.t]),
+            Shown(p, "Tₜ = (NUM, NUM)", self.T_t),
+            Shown(p, "θₜ = NUM°", [np.degrees(self.theta_t)]),
+            Shown(p, f"Sₜ = {entries(4)}", self.S_t),
+            Shown(p, "naive blend NUM", [self.det_lerp]),
+            Shown(p, "TRS pipeline NUM", [self.det_polar]),
+        ]
+        if self.show_readoff:
+            out += [
+                Shown(p, "NUM° apart", [self.columns_deg]),
+                Shown(p, "lengths NUM, NUM", self.scales),
+            ]
+        return out
 
     def _dial_items(self, dial, n):
         """R(theta_t): its direction on the unit circle, the arc from 0, both ends grey."""

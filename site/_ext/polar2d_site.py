@@ -6,7 +6,8 @@ the source tree (git-ignored, rewritten on every build). Each copy gets the site
 wording for a page where nothing runs (``site_text.py``: each self-check's answer
 folded under it, from ``course/solutions/self_checks.md``; a prediction's output
 folded; each "Try it" told for this page), and, right after the cell that shows the
-lesson's main app, one hidden cell. When MyST-NB executes the lesson, that cell runs
+lesson's main app, one hidden cell. Which app is a lesson's main app, the registry
+says: the app whose ``lessons`` name it (:class:`polar2d.apps.App`). When MyST-NB executes the lesson, that cell runs
 ``player_cell.py`` (its text, then one call) in the lesson's own kernel: it writes the
 app's self-contained HTML player (``app.save_html``) next to the page and shows it in
 an ``<iframe>``.
@@ -40,19 +41,6 @@ from sphinx.errors import ExtensionError
 from sphinx.util import logging
 
 logger = logging.getLogger(__name__)
-
-# lesson -> what names its main app in the lesson's kernel. The player goes after the
-# first code cell whose last line is exactly this (the cell that displays the app).
-LESSON_APPS = {
-    "01_the_problem": "explorer",
-    "02_the_knob": "knob",
-    "03_polar_interpolation": "explorer",
-    "04_affine_and_trs": "trs",
-    "05_edge_cases_and_3d": "flip",
-    "06_lecture_demo": "widgets.deck()",
-    "07_polar_in_3d": "view",
-    "08_skinning": "arm",
-}
 
 LESSONS = "lessons"  # the copies, in the source tree
 PLAYERS = "_extra"  # html_extra_path: the players land next to the lesson pages
@@ -98,26 +86,52 @@ def player_cells(lesson: str, app_expr: str, out_dir: Path, missing_dir: Path) -
     }
 
 
+def lesson_number(lesson: str) -> int | None:
+    """The number of a lesson from its name (``"02_the_knob"`` is 2), or None."""
+    m = re.match(r"(\d+)_", lesson)
+    return int(m.group(1)) if m else None
+
+
+def lesson_app(lesson: str):
+    """The app whose ``lessons`` (:class:`polar2d.apps.App`) name this lesson: its main
+    app, the one the player is made of; None for a lesson no app names."""
+    from polar2d.apps import APPS
+
+    n = lesson_number(lesson)
+    named = [cls for cls in APPS.values() if n is not None and n in cls.lessons]
+    if len(named) > 1:
+        raise ExtensionError(
+            f"{lesson}: the main lesson of {len(named)} apps ("
+            + ", ".join(cls.title for cls in named)
+            + "); one app's App.lessons may name it"
+        )
+    return named[0] if named else None
+
+
 def main_app_cell(nb: dict, lesson: str):
-    """The index of the cell that displays the lesson's main app (None: no main app)."""
-    app_expr = LESSON_APPS.get(lesson)
-    if app_expr is None:
+    """``(index, expression)`` of the first code cell that shows the lesson's main app
+    (:func:`lesson_app`), and what names the app in the lesson's kernel (the cell's last
+    line: ``explorer``, or ``widgets.deck()``); None for a lesson with no main app."""
+    app = lesson_app(lesson)
+    if app is None:
         return None
+    call = re.compile(rf"\b{re.escape(app.factory)}\(")
     for i, cell in enumerate(nb["cells"]):
         lines = _source(cell).strip().splitlines()
-        if cell["cell_type"] == "code" and lines and lines[-1].strip() == app_expr:
-            return i
+        if cell["cell_type"] == "code" and lines and call.search(_source(cell)):
+            return i, lines[-1].strip()
     raise ExtensionError(
-        f"{lesson}.ipynb: no code cell ends in {app_expr!r}, the lesson's main app; "
-        "update LESSON_APPS in site/_ext/polar2d_site.py"
+        f"{lesson}.ipynb: no code cell shows the lesson's main app ({app.factory}, as "
+        f"App.lessons of the {app.title} says); show it, or change its lessons"
     )
 
 
 def with_player(nb: dict, lesson: str, out_dir: Path, missing_dir: Path) -> dict:
     """``nb`` with the player cell after the cell that displays the lesson's main app."""
-    i = main_app_cell(nb, lesson)
-    if i is not None:
-        nb["cells"].insert(i + 1, player_cells(lesson, LESSON_APPS[lesson], out_dir, missing_dir))
+    main = main_app_cell(nb, lesson)
+    if main is not None:
+        i, app_expr = main
+        nb["cells"].insert(i + 1, player_cells(lesson, app_expr, out_dir, missing_dir))
     return nb
 
 
@@ -129,23 +143,13 @@ def is_app_cell(cell) -> bool:
     return cell["cell_type"] == "code" and bool(APP_CELL.search(_source(cell)))
 
 
-def sweep_what(cell) -> str:
-    """What the player of the app that ``cell`` shows sweeps ("t from 0 to 1")."""
-    from polar2d.apps import APPS
-
-    m = APP_CELL.search(_source(cell))
-    for app in APPS.values():
-        if m and app.factory == m.group(1):
-            return app.sweep_what
-    return "its frames"
-
-
 def for_the_site(nb: dict, lesson: str, sections) -> dict:
     """The site's copy of a lesson (before its player cell goes in): see site_text."""
     main = main_app_cell(nb, lesson)
-    what = sweep_what(nb["cells"][main]) if main is not None else ""
+    what = lesson_app(lesson).sweep_what if main is not None else ""
+    index = main[0] if main is not None else None
     try:
-        return site_text.for_the_site(nb, lesson, main, what, is_app_cell, sections)
+        return site_text.for_the_site(nb, lesson, index, what, is_app_cell, sections)
     except site_text.SiteTextError as err:
         raise ExtensionError(str(err)) from None
 
@@ -309,8 +313,8 @@ def report_players(app, exception) -> None:
     if exception is not None:
         return
     missing = Path(app.srcdir) / MISSING
-    for lesson in LESSON_APPS:
-        note = missing / lesson
+    for note in sorted(missing.glob("*")):
+        lesson = note.name
         if note.is_file():
             logger.info(f"polar2d: {lesson} has no player: {note.read_text().strip()}")
 

@@ -31,8 +31,9 @@ from .test_lab import assert_clean, run_notebook
 
 pytestmark = pytest.mark.browser
 
-#: the apps that sit in a notebook column (the lecture slide and the deck fill the window)
-COLUMN_APPS = sorted(set(APPS) - {"lecture", "deck"})
+#: the apps that sit in a notebook column (the lecture slide and the deck fill the
+#: window: App.full_window)
+COLUMN_APPS = sorted(name for name, cls in APPS.items() if not cls.full_window)
 #: name -> (the cell that shows it, what to do first in the browser, or None)
 CASES = {name: (f"APPS[{name!r}].factory_function()()", None) for name in COLUMN_APPS}
 # lesson 2's exercise, where "M =" wrapped after Snap
