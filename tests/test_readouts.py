@@ -11,6 +11,7 @@ against a second computation (:data:`IDENTITIES`, by the kind of numbers a scene
 model holds: an app that reuses a scene gets them).
 """
 
+import dataclasses
 import html
 import re
 
@@ -274,7 +275,9 @@ def test_a_number_shown_from_elsewhere_is_caught(name, attr):
     """A model number that the readout or the picture does not show fails the check."""
     app = APPS[name]()
     check(app)
-    setattr(app.model, attr, getattr(app.model, attr) + 1.0)
+    frame = app.model.frame  # its numbers, off by one (the picture and readout as they were)
+    wrong = dataclasses.replace(frame.numbers, **{attr: getattr(frame.numbers, attr) + 1.0})
+    app.model.frame = dataclasses.replace(frame, numbers=wrong)
     with pytest.raises(AssertionError):
         check(app)
 

@@ -108,15 +108,16 @@ class AppChecks:
         """``{what: move}``: moves of a student that change what an input shows.
 
         By default: a new number typed in the first box of the first matrix input, and
-        another entry of the first menu.
+        another entry of the first menu; with neither, the first slider moved.
         """
         out = {}
-        boxes = self.tracked("matrix")
+        boxes, menus, sliders = (self.tracked(kind) for kind in ("matrix", "menu", "slider"))
         if boxes:
             out[f"{boxes[0].description} typed"] = lambda box=boxes[0]: _type_other(box)
-        menus = self.tracked("menu")
         if menus:
             out[f"{menus[0].description or 'menu'} picked"] = lambda m=menus[0]: _pick_other(m)
+        if sliders and not out:
+            out[f"{sliders[0].description or 'slider'} moved"] = lambda s=sliders[0]: _slide(s)
         return out
 
     def extremes(self) -> Iterator[Step]:
@@ -234,6 +235,13 @@ def _type_other(box):
     """A new number in the first box of a matrix input (Enter: what a student does)."""
     entry = box.entries[0]
     entry.value = "1.25" if entry.value != "1.25" else "1.5"
+
+
+def _slide(slider):
+    """The slider to 37 % of its range (or, already there, to 63 %)."""
+    lo, hi = slider.min, slider.max
+    value = round(lo + 0.37 * (hi - lo), 3)
+    slider.value = value if slider.value != value else round(lo + 0.63 * (hi - lo), 3)
 
 
 def _pick_other(menu):

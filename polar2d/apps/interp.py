@@ -99,14 +99,14 @@ class InterpExplorer(App):
 
     # -- what the checks of every app read (polar2d.apps.checks)
     def readouts(self):
-        f = self.model
-        out = [Shown(READOUT, "det M0 = NUM, det M1 = NUM", [f.det_M0, f.det_M1])]
-        if f.show_lerp:
-            areas = [f.det_lerp, f.det_polar]
+        s, n = self.model.frame.state, self.model.frame.numbers
+        out = [Shown(READOUT, "det M0 = NUM, det M1 = NUM", [n.det_M0, n.det_M1])]
+        if s.show_lerp:
+            areas = [n.det_lerp, n.det_polar]
             out.append(Shown(READOUT, "lerp det = NUM , polar det = NUM", areas))
-        parts = [np.degrees(f.theta_t), *f.S_t.ravel()]
+        parts = [np.degrees(n.theta_t), *n.S_t.ravel()]
         out.append(Shown(READOUT, "θₜ = NUM°, Sₜ = [[NUM, NUM], [NUM, NUM]]", parts))
-        return out + f.shown()
+        return out + self.model.shown()
 
     def extremes(self):
         # no fixed-size reference in this picture: never a note of one drawn rescaled

@@ -107,7 +107,7 @@ class KnobJumpExplorer(App):
 
     # -- what the checks of every app read (polar2d.apps.checks)
     def readouts(self):
-        f = self.model
+        f = self.model.frame.numbers
         star = np.degrees(f.theta_star)
         out = [Shown(READOUT, f"θ* = NUM° R = {entries(4)} S = {entries(4)}",
                      [star, *f.R.ravel(), *f.S.ravel()])]  # fmt: skip
@@ -115,7 +115,7 @@ class KnobJumpExplorer(App):
             out.append(Shown(READOUT, f"Q = {entries(4)} (det NUM) P = {entries(4)}",
                              [*f.Q.ravel(), f.det_q, *f.P.ravel()]))  # fmt: skip
         out.append(Shown(READOUT, "polar interpolation: NUM°", [f.halfway]))
-        return out + f.shown()
+        return out + self.model.shown()
 
     def extremes(self):
         for family in self.family.options:  # the slider within its range: nothing refused

@@ -152,15 +152,15 @@ class KnobExplorer(App):
 
     # -- what the checks of every app read (polar2d.apps.checks)
     def readouts(self):
-        f = self.model
+        s, n = self.model.frame.state, self.model.frame.numbers
         out = [
-            Shown(READOUT, f"R(θ)ᵀM = {entries(4)} trace = NUM", [*f.A.ravel(), f.trace]),
-            Shown(READOUT, "r(θ) = NUM − NUM = NUM", [f.A[0, 1], f.A[1, 0], f.residual]),
+            Shown(READOUT, f"R(θ)ᵀM = {entries(4)} trace = NUM", [*n.A.ravel(), n.trace]),
+            Shown(READOUT, "r(θ) = NUM − NUM = NUM", [n.A[0, 1], n.A[1, 0], n.residual]),
         ]
-        if f.show_answer:
-            star = np.degrees(f.theta_star)
-            out.append(Shown(READOUT, "atan2(NUM, NUM) = NUM°", [f.v[1], f.v[0], star]))
-        return out + f.shown()
+        if s.show_answer:
+            star = np.degrees(n.theta_star)
+            out.append(Shown(READOUT, "atan2(NUM, NUM) = NUM°", [n.v[1], n.v[0], star]))
+        return out + self.model.shown()
 
     def extremes(self):
         notes = {

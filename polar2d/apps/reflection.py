@@ -54,10 +54,10 @@ class ReflectionExplorer(App):
 
     # -- what the checks of every app read (polar2d.apps.checks)
     def readouts(self):
-        f, four = self.model, entries(4)
+        f, four = self.model.frame.numbers, entries(4)
         factors = [*f.R.ravel(), *f.S.ravel(), *f.Q.ravel(), *f.P.ravel()]
         return [Shown(READOUT, f"R = {four} S = {four} … Q = {four} P = {four}", factors),
-                *f.shown()]  # fmt: skip
+                *self.model.shown()]  # fmt: skip
 
     def extremes(self):
         big = ("F, R F drawn ×1e6 to be seen", "F, Q F drawn ×1e6 to be seen", "circle ×1e6")

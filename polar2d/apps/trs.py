@@ -75,7 +75,7 @@ class TRSExplorer(App):
 
     # -- what the checks of every app read (polar2d.apps.checks)
     def readouts(self):
-        f = self.model
+        f = self.model.frame.numbers
         t = f.A[:2, 2]
         polar = [*f.R_polar.ravel(), np.degrees(f.theta_polar), *f.S_polar.ravel()]
         return [
@@ -89,7 +89,7 @@ class TRSExplorer(App):
             Said(READOUT, "read-off is a rotation", f.trs_is_rotation),
             Shown(READOUT, "scales (NUM, NUM)", f.scales),
             Shown(READOUT, f"R = {entries(4)} (NUM°) RᵀR = I always S = {entries(4)}", polar),
-            *f.shown(),
+            *self.model.shown(),
         ]
 
     def extremes(self):

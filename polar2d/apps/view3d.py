@@ -122,9 +122,9 @@ class Interp3DView(App):
 
     # -- what the checks of every app read (polar2d.apps.checks)
     def readouts(self):
-        m = self.model
+        s, n = self.model.frame.state, self.model.frame.numbers
         said = "at t = NUM: naive det = NUM , polar det = NUM"
-        return [Shown(READOUT, said, [m.t, m.det_lerp, m.det_polar]), *m.shown()]
+        return [Shown(READOUT, said, [s.t, n.det_lerp, n.det_polar]), *self.model.shown()]
 
     def extremes(self):
         for preset in self.preset.options:  # menus, and t in its range: nothing refused

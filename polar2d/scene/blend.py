@@ -116,8 +116,8 @@ class BlendScene(SceneModel):
     def blends_shown(self, lerp_panel, polar_panel):
         """What both blends' panels show (:mod:`polar2d.scene.shown`): the F under the
         naive blend at t and under the polar one (a panel that is None is left out)."""
-        out = []
-        blends = ((lerp_panel, self.M_lerp, "lerp"), (polar_panel, self.M_polar, "polar"))
+        n, out = self.frame.numbers, []
+        blends = ((lerp_panel, n.M_lerp, "lerp"), (polar_panel, n.M_polar, "polar"))
         for panel, M, role in blends:
             if panel is not None:
                 out += drawn_shape(panel, self.shape, M, ROLE[role], 0.35)

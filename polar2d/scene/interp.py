@@ -409,18 +409,19 @@ class InterpScene(BlendScene):
         """What the picture shows (:mod:`polar2d.scene.shown`): both blends' F at t, the
         dots of the areas shown against t, and the readout lines (t, both areas when
         shown, theta_t and det S_t)."""
+        s, n = self.frame.state, self.frame.numbers
         out = self.blends_shown(self.p_lerp, self.p_polar)
-        shown = ((self.show_lerp, self.det_lerp), (self.show_polar, self.det_polar))
+        shown = ((s.show_lerp, n.det_lerp), (s.show_polar, n.det_polar))
         if self.p_det is not None:
-            out += [Dot(self.p_det, (self.t, v)) for on, v in shown if on]
+            out += [Dot(self.p_det, (s.t, v)) for on, v in shown if on]
         if "readout" in self.layout:
             box = self.p_det or self.p_polar or self.p_lerp
             rows = [
-                ("t = NUM", self.t),
-                ("lerp det = NUM", self.det_lerp if self.show_lerp else None),
-                ("polar det = NUM", self.det_polar if self.show_polar else None),
-                ("θₜ = NUM°", np.degrees(self.theta_t)),
-                ("det Sₜ = NUM", self.det_S_t),
+                ("t = NUM", s.t),
+                ("lerp det = NUM", n.det_lerp if s.show_lerp else None),
+                ("polar det = NUM", n.det_polar if s.show_polar else None),
+                ("θₜ = NUM°", np.degrees(n.theta_t)),
+                ("det Sₜ = NUM", n.det_S_t),
             ][: self.layout.get("readout_rows")]
             out += [Shown(box, text, [v]) for text, v in rows if v is not None]
         return out

@@ -403,18 +403,19 @@ class KnobScene(SceneModel):
         """What the picture shows (:mod:`polar2d.scene.shown`): the F under M and under
         R(theta); in the residual panel theta, r(theta), theta* (when it is shown) and the
         dot at the current theta."""
-        out = drawn_shape(self.p_shape, self.shape, self.M, ROLE["M"], 0.35)
-        R = self.ref_scale * rotation(self.theta)  # drawn at the F's scale
+        s, n = self.frame.state, self.frame.numbers
+        out = drawn_shape(self.p_shape, self.shape, s.M, ROLE["M"], 0.35)
+        R = n.ref_scale * rotation(s.theta)  # drawn at the F's scale
         out += drawn_shape(self.p_shape, self.shape, R, ROLE["rot"])
         if self.p_res is not None:
-            deg = wrap_degrees(np.degrees(self.theta))
+            deg = wrap_degrees(np.degrees(s.theta))
             out += [
                 Shown(self.p_res, "θ = NUM°", [deg]),
-                Shown(self.p_res, "r(θ) = NUM", [self.residual]),
-                Dot(self.p_res, (deg, self.residual)),
+                Shown(self.p_res, "r(θ) = NUM", [n.residual]),
+                Dot(self.p_res, (deg, n.residual)),
             ]
-            if self.show_answer and not self.degenerate:
-                out.append(Shown(self.p_res, "θ* = NUM°", [np.degrees(self.theta_star)]))
+            if s.show_answer and not n.degenerate:
+                out.append(Shown(self.p_res, "θ* = NUM°", [np.degrees(n.theta_star)]))
         return out
 
     # -- handles

@@ -119,7 +119,8 @@ class LectureScene(Model):
         """What the slide shows (:mod:`polar2d.scene.shown`): both halves' own, and the
         entries of R(theta)^T M and (when theta* is shown) of S, in that order."""
         k = self.knob
-        values = [*np.ravel(k.A), *(np.ravel(k.S) if k.show_answer else ())]
+        n = k.frame.numbers
+        values = [*np.ravel(n.A), *(np.ravel(n.S) if k.frame.state.show_answer else ())]
         return [Shown(self.p_mats, "NUM", values, every=True), *self.interp.shown(),
                 *k.shown()]  # fmt: skip
 

@@ -243,31 +243,32 @@ class ReflectionScene(SceneModel):
     def shown(self):
         """What the picture shows (:mod:`polar2d.scene.shown`): the F under M in both
         panels, under R and (when it is shown) under Q; each form's numbers."""
-        k, show = self.ref_scale, self.show_factors
+        s, n = self.frame.state, self.frame.numbers
+        show = s.show_factors
         out = []
-        for panel, U in ((self.p_rot, self.R), (self.p_refl, self.Q if show else None)):
-            out += drawn_shape(panel, self.shape, self.M, ROLE["M"], 0.35)
+        for panel, U in ((self.p_rot, n.R), (self.p_refl, n.Q if show else None)):
+            out += drawn_shape(panel, self.shape, s.M, ROLE["M"], 0.35)
             if U is not None:
-                out += drawn_shape(panel, self.shape, k * U, ROLE["rot"])
+                out += drawn_shape(panel, self.shape, n.ref_scale * U, ROLE["rot"])
         rot, refl = self.p_S or self.p_rot, self.p_P or self.p_refl
         if self.layout.get("short"):
-            out.append(Shown(rot, "det R = NUM, a rotation", [self.det_R]))
+            out.append(Shown(rot, "det R = NUM, a rotation", [n.det_R]))
             if show:
                 out += [
-                    Shown(rot, "S: λ = NUM, NUM", self.eig_S),
-                    Shown(refl, "det Q = NUM,", [self.det_Q]),
-                    Shown(refl, "P: λ = NUM, NUM", self.eig_P),
+                    Shown(rot, "S: λ = NUM, NUM", n.eig_S),
+                    Shown(refl, "det Q = NUM,", [n.det_Q]),
+                    Shown(refl, "P: λ = NUM, NUM", n.eig_P),
                 ]
             return out
         out += [
-            Shown(rot, "det R = NUM", [self.det_R]),
-            Shown(rot, "rotation by NUM°", [self.theta_R]),
-            Shown(rot, "eigenvalues of S: NUM, NUM", self.eig_S),
-            Shown(refl, "det Q = NUM", [self.det_Q]),
-            Shown(refl, "eigenvalues of P: NUM, NUM", self.eig_P),
+            Shown(rot, "det R = NUM", [n.det_R]),
+            Shown(rot, "rotation by NUM°", [n.theta_R]),
+            Shown(rot, "eigenvalues of S: NUM, NUM", n.eig_S),
+            Shown(refl, "det Q = NUM", [n.det_Q]),
+            Shown(refl, "eigenvalues of P: NUM, NUM", n.eig_P),
         ]
-        if self.mirror_deg is not None:
-            out.append(Shown(refl, "mirror line: NUM°", [self.mirror_deg]))
+        if n.mirror_deg is not None:
+            out.append(Shown(refl, "mirror line: NUM°", [n.mirror_deg]))
         return out
 
     def _short_rows(self, rot_host, refl_host, s, n):

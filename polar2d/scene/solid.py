@@ -360,11 +360,12 @@ class Interp3DScene(SceneModel):
     def shown(self):
         """What the picture shows (:mod:`polar2d.scene.shown`): t, and the area of each
         blend under its solid (naive, then polar)."""
+        s, n = self.frame.state, self.frame.numbers
+        dets = [n.det_lerp, n.det_polar]
         return [
-            Shown(self.p_frame, "t = NUM", [self.t]),
-            Shown((self.p_lerp, self.p_polar), "det = NUM", [self.det_lerp, self.det_polar],
-                  every=True),
-        ]  # fmt: skip
+            Shown(self.p_frame, "t = NUM", [s.t]),
+            Shown((self.p_lerp, self.p_polar), "det = NUM", dets, every=True),
+        ]
 
 
 def _blends(M0, M1, t):

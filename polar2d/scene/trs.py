@@ -251,20 +251,20 @@ class TRSScene(BlendScene):
         """What the picture shows (:mod:`polar2d.scene.shown`): both blends' F at t, the dot
         at T_t, and the parts at t with both areas (and the read-off of A1's columns, when
         it is shown)."""
-        p = self.p_parts
-        out = self.blends_shown(self.p_lerp, self.p_trs) + [Dot(self.p_trs, self.T_t)]
+        p, s, n = self.p_parts, self.frame.state, self.frame.numbers
+        out = self.blends_shown(self.p_lerp, self.p_trs) + [Dot(self.p_trs, n.T_t)]
         out += [
-            Shown(p, "t = NUM", [self.t]),
-            Shown(p, "Tₜ = (NUM, NUM)", self.T_t),
-            Shown(p, "θₜ = NUM°", [np.degrees(self.theta_t)]),
-            Shown(p, f"Sₜ = {entries(4)}", self.S_t),
-            Shown(p, "naive blend NUM", [self.det_lerp]),
-            Shown(p, "TRS pipeline NUM", [self.det_polar]),
+            Shown(p, "t = NUM", [s.t]),
+            Shown(p, "Tₜ = (NUM, NUM)", n.T_t),
+            Shown(p, "θₜ = NUM°", [np.degrees(n.theta_t)]),
+            Shown(p, f"Sₜ = {entries(4)}", n.S_t),
+            Shown(p, "naive blend NUM", [n.det_lerp]),
+            Shown(p, "TRS pipeline NUM", [n.det_polar]),
         ]
-        if self.show_readoff:
+        if s.show_readoff:
             out += [
-                Shown(p, "NUM° apart", [self.columns_deg]),
-                Shown(p, "lengths NUM, NUM", self.scales),
+                Shown(p, "NUM° apart", [n.columns_deg]),
+                Shown(p, "lengths NUM, NUM", n.scales),
             ]
         return out
 
