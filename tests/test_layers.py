@@ -1,9 +1,10 @@
-"""The layer rules of DESIGN.md, checked on the source (AST) rather than promised.
+"""The layers of ``docs/architecture.md``, checked on the source (AST) rather than promised.
 
 maths < scene < paint < apps < widgets and the command line, with ``style`` (the
 palette) beside the maths, ``controls`` and ``export`` between paint and the apps,
 ``exercises`` on the maths alone, and ``handin`` (the hand-in's grader) on nothing
-else. A module may import its own layer and the layers its rule names, nothing above:
+else. The document's table of the layers is read here and must say what these rules
+say. A module may import its own layer and the layers its rule names, nothing above:
 every ``import`` counts, also one inside a function. The maths modules import numpy and
 the standard library only, the scenes nothing that draws. A top-level module that no
 rule names fails the test until it is given a layer here. And ``import polar2d`` loads
@@ -19,6 +20,7 @@ from pathlib import Path
 import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "polar2d"
+DESIGN = PKG.parent / "docs" / "architecture.md"
 
 # top-level modules by layer; subpackages go by their name (see layer_of)
 MATHS = {
@@ -137,6 +139,39 @@ def imports(name):
             target = target.split(".")[0]
         out.append((line, target))
     return out
+
+
+def _names(cell):
+    return {x.strip() for x in cell.split(",")}
+
+
+def design_table(text):
+    """``{layer: (may import, third-party or None for any)}`` from the design document's
+    table of the layers."""
+    section = text.split("## The layers", 1)[1].split("\n## ", 1)[0]
+    rows = [r for r in section.splitlines() if r.startswith("| ") and not r.startswith("| layer")]
+    table = {}
+    for row in rows:
+        layer, _, may, third = (c.strip() for c in row.strip("|").split("|"))
+        may = set() if may == "nothing else" else _names(may)
+        third = None if third == "any" else set() if third == "none" else _names(third)
+        table[layer] = (may, third)
+    return table
+
+
+def test_the_design_document_states_these_rules():
+    table = design_table(DESIGN.read_text(encoding="utf-8"))
+    assert {layer: may for layer, (may, _) in table.items()} == MAY_IMPORT
+    assert {layer: t for layer, (_, t) in table.items() if t is not None} == THIRD_PARTY
+
+
+def test_a_table_that_says_otherwise_is_read_as_it_says():
+    text = DESIGN.read_text(encoding="utf-8")
+    row = "as data | maths, style | numpy |"  # the scene's row
+    assert text.count(row) == 1
+    wrong = design_table(text.replace(row, "as data | maths, style, paint | numpy, matplotlib |"))
+    assert wrong["scene"] == ({"maths", "style", "paint"}, {"numpy", "matplotlib"})
+    assert wrong["scene"][0] != MAY_IMPORT["scene"]
 
 
 def test_every_module_has_a_layer():

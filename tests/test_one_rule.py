@@ -243,6 +243,7 @@ def test_one_validator_of_matrices():
 # literal tolerances in the views, each a drawing epsilon: a rule (singular, a rotation,
 # a verdict) lives in the maths layer and the views ask it
 EPSILONS = {
+    ("apps/checks.py", "1e-06"): "not a tolerance: the smallest entry an app's extremes type",
     ("apps/deck.py", "1e-09"): "the theta slider's echo, to rounding",
     ("apps/knob.py", "1e-09"): "a page's frame already at a zero of the residual",
     ("apps/inputs.py", "1e-12"): "an entry box shows 0, not -0 or 1e-17",

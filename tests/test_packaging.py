@@ -94,6 +94,7 @@ MUST_SHIP = [
     "tests/conftest.py", "tests/__init__.py", "tests/lazy.py", "tests/reference.py",
     "tests/painters.py", "tests/notebook_outputs.json", "tests/browser/harness.py",
     "tests/browser/conftest.py", "docs/adding-an-app.md", "docs/jupyterlite.md",
+    "docs/architecture.md",
     "course/README.md", "course/nbgrader_config.py", "site/conf.py",
     "site/_ext/polar2d_site.py", "lite/build.py", "etc/voila.json", "etc/overrides.d/polar2d.json",
     "environment.yml", "postBuild", "Makefile", ".ci/run", "notebooks/01_the_problem.ipynb",

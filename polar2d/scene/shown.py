@@ -50,7 +50,7 @@ class Shown:
 
     where: Any
     pattern: str
-    values: tuple[float, ...] = ()
+    values: Any = ()  # numbers (array_like), kept as a tuple of floats
     every: bool = False
 
     def __post_init__(self) -> None:

@@ -6,9 +6,10 @@ the source tree (git-ignored, rewritten on every build). Each copy gets the site
 wording for a page where nothing runs (``site_text.py``: each self-check's answer
 folded under it, from ``course/solutions/self_checks.md``; a prediction's output
 folded; each "Try it" told for this page), and, right after the cell that shows the
-lesson's main app, one hidden cell. Which app is a lesson's main app, the registry
-says: the app whose ``lessons`` name it (:class:`polar2d.apps.App`). When MyST-NB executes the lesson, that cell runs
-``player_cell.py`` (its text, then one call) in the lesson's own kernel: it writes the
+lesson's main app, one hidden cell (the registry says which app that is: the one
+whose ``lessons`` name it, :class:`polar2d.apps.App`). When MyST-NB executes the
+lesson, that cell runs ``player_cell.py`` (its text, then one call) in the lesson's
+own kernel: it writes the
 app's self-contained HTML player (``app.save_html``) next to the page and shows it in
 an ``<iframe>``.
 
