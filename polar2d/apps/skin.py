@@ -13,7 +13,8 @@ or hides the curves, R resets. Read it with ``polar2d.apps.skin??``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from dataclasses import replace
 from typing import Any
 
 import ipywidgets as W
@@ -22,9 +23,11 @@ import numpy.typing as npt
 
 from ..controls import Player, steady_slider
 from ..scene.common import fmt
+from ..scene.shown import READOUT, Declared, Shown
 from ..scene.skin import BLENDS, ORIGINS, WIDTH_RANGE, SkinScene, SkinState
 from ..style import NOTEBOOK
 from .base import App
+from .checks import Step, setting
 from .drag import PointDrag
 
 __all__ = ["SkinExplorer", "skin_explorer", "POSES"]
@@ -77,9 +80,10 @@ class SkinExplorer(App):
     """
 
     model: SkinScene
+    drag: PointDrag
     name = "skin"
     title = "Skinning explorer"
-    lesson = 8
+    lessons = (8,)
     sweep = ("phi", 0.0, np.pi)
     sweep_what = "φ from 0° to 180°"
     hint = "bend the elbow"
@@ -202,6 +206,60 @@ class SkinExplorer(App):
 
     def summary(self) -> str:
         return f"φ = {np.degrees(self.model.s.phi):.1f}°"
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        s, n = self.model.s, self.model.n
+        out = [Shown(READOUT, "φ = NUM°, falloff width NUM", [np.degrees(s.phi), s.width])]
+        for name in BLENDS:
+            numbers = [n.det_elbow[name], n.area[name], n.length[name], n.moved[name]]
+            said = f"{name} : elbow det = NUM , elbow area = NUM, length = NUM, elbow moved NUM"
+            out.append(Shown(READOUT, said, numbers))
+        return out + self.model.shown()
+
+    def extremes(self) -> Iterator[Step]:
+        # sliders within their ranges, menus: no refusal; no fixed-size reference: no note
+        return (replace(step, notes=None, says=None) for step in self._extreme_steps())
+
+    def _extreme_steps(self) -> Iterator[Step]:
+        for pose in self.pose.options[1:]:
+            yield Step(pose, setting(self.pose, pose))
+        for width in (self.width.min, self.width.max):
+            for deg in (self.phi.min, self.phi.max, 179.5):
+
+                def bend(w: float = width, d: float = deg) -> None:
+                    self.width.value, self.phi.value = w, d
+
+                yield Step(f"width {width:g}, phi {deg:g}", bend)
+        yield Step("origin: elbow", lambda: setattr(self.origin, "value", "elbow"))
+        yield Step("curves off", lambda: setattr(self.curves, "value", False))
+        for corner in ("top left", "bottom right", "far away"):
+
+            def drag(corner: str = corner) -> None:
+                p = self.model.panels["dual"]
+                x, y = p.to_pixels(self.model.n.hand)
+                self.drag.down(x, y)
+                if not self.drag.active:
+                    raise AssertionError("the drag did not find the hand")
+                x0, y0, w, h = p.rect
+                to = {"top left": (x0 + 2, y0 + 2), "bottom right": (x0 + w - 2, y0 + h - 2),
+                      "far away": (1e6, -1e6)}[corner]  # fmt: skip
+                self.drag.move(*to)
+                self.drag.up(*to)
+
+            yield Step(f"drag the hand: {corner}", drag)
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for origin in ("shoulder", "elbow"):
+            self.origin.value = origin
+            for pose in self.pose.options[1:]:
+                self.pose.value = pose
+                yield f"{pose}, polar about the {origin}"
+        for deg in (0.0, 45.0, 135.0, 179.0):
+            self.phi.value = deg
+            self.curves.value = deg != 45.0
+            yield f"phi = {deg}"
 
 
 def _state_refusal(key: str) -> Callable[[Any], str | None]:

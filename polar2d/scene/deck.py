@@ -37,6 +37,7 @@ import numpy.typing as npt
 from ..style import DECK, ROLE
 from .core import Item, Panel, PanelView, Rect, Scene, Text
 from .model import Model
+from .shown import Declared, Shown
 
 _DeckModelT = TypeVar("_DeckModelT", bound="DeckModel")
 _SlideT = TypeVar("_SlideT", bound="Slide")
@@ -380,6 +381,12 @@ class Slide(Model[SlideFrame]):
         self.commit(self.prepare_pair(M0, M1))
         return self
 
+    def shown(self) -> list[Declared]:
+        """What the slide shows (:mod:`polar2d.scene.shown`): "k / N" in the caption, and
+        what its model's picture shows."""
+        where = Shown(self.caption, "NUM / NUM", [self.number, self.count])
+        return [where, *self.model.shown()]
+
     def says(self, step: int | None = None) -> str:
         """The caption's question or answer at ``step`` (default: the step shown), written
         from the slide as it is now."""
@@ -586,6 +593,10 @@ class DeckModel(Model[DeckFrame]):
         """Show slide ``scene``, blank the screen, carry a pair ``(M0, M1)`` to every pair
         slide, and change the slide shown (``changes``); all or nothing."""
         return super().update(scene=scene, blank=blank, pair=pair, **changes)
+
+    def shown(self) -> list[Declared]:
+        """What the screen shows: the slide's (:meth:`Slide.shown`), or nothing when blank."""
+        return [] if self.blank else self.slide.shown()
 
     def next_step(self, direction: int) -> tuple[int, int | None] | None:
         """``(scene, step)`` one step on (+1) or back (-1), or None at either end.

@@ -39,6 +39,7 @@ from .common import (
 from .core import Arrow, Dots, Layout, Panel, Path, Rect, Scene, Text
 from .labels import column_label_sides, legend
 from .model import frozen_array
+from .shown import Declared, Dot, Shown
 from .ticks import ticks
 
 if TYPE_CHECKING:
@@ -476,6 +477,27 @@ class InterpScene(BlendScene[InterpState, InterpNumbers, InterpFit]):
                 Text(tip[0], tip[1], name, ROLE["ref"], st.label, ha=ha, va="bottom",
                      offset=(dx, 6))
             )  # fmt: skip
+
+    def shown(self) -> list[Declared]:
+        """What the picture shows (:mod:`polar2d.scene.shown`): both blends' F at t, the
+        dots of the areas shown against t, and the readout lines (t, both areas when
+        shown, theta_t and det S_t)."""
+        s, n = self.frame.state, self.frame.numbers
+        out = self.blends_shown(self.p_lerp, self.p_polar)
+        shown = ((s.show_lerp, n.det_lerp), (s.show_polar, n.det_polar))
+        if self.p_det is not None:
+            out += [Dot(self.p_det, (s.t, v)) for on, v in shown if on]
+        if self.layout.readout is not None:
+            box = self.p_det or self.p_polar or self.p_lerp
+            rows = [
+                ("t = NUM", s.t),
+                ("lerp det = NUM", n.det_lerp if s.show_lerp else None),
+                ("polar det = NUM", n.det_polar if s.show_polar else None),
+                ("θₜ = NUM°", np.degrees(n.theta_t)),
+                ("det Sₜ = NUM", n.det_S_t),
+            ][: self.layout.readout_rows]
+            out += [Shown(box, text, [v]) for text, v in rows if v is not None]
+        return out
 
     def handle_at(self, px: float, py: float, radius: float = 40.0) -> int | None:
         """The column (0 or 1) of M1 whose arrow tip is within ``radius`` pixels, or None."""

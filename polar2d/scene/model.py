@@ -42,6 +42,7 @@ from .core import Layout, Panel, PanelView, Scene
 
 if TYPE_CHECKING:
     from ..style import Style
+    from .shown import Declared
 
 _ModelT = TypeVar("_ModelT", bound="Model")
 _SceneModelT = TypeVar("_SceneModelT", bound="SceneModel")
@@ -113,6 +114,12 @@ class Model(Generic[FrameT]):
 
     def commit(self, frame: FrameT) -> None:  # pragma: no cover - every model has its own
         raise NotImplementedError
+
+    def shown(self) -> list[Declared]:
+        """What the picture shows, declared (:mod:`polar2d.scene.shown`): the numbers
+        its texts show, the shapes it draws. The test suite reads the picture back and
+        compares. A model of a picture overrides this; by default it declares nothing."""
+        return []
 
     def state(self) -> dict[str, Any]:  # pragma: no cover - every model has its own
         raise NotImplementedError

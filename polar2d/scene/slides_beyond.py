@@ -36,6 +36,7 @@ from .jump import JumpScene
 from .knob import KnobLayout
 from .model import Frame, Model
 from .reflection import ReflectionLayout, ReflectionScene
+from .shown import Declared
 from .solid import Interp3DScene, Layout3D, TextSizes3D
 from .trs import TRSLayout, TRSScene
 
@@ -87,6 +88,9 @@ class EntryKnob(Model[EntryFrame]):
     def commit(self, frame: EntryFrame) -> None:
         self.knob.commit(frame.knob)
         self.family, self.x = frame.family, frame.x
+
+    def shown(self) -> list[Declared]:
+        return self.knob.shown()
 
     def at(self, frame: EntryFrame) -> EntryKnob:
         other = EntryKnob.__new__(EntryKnob)
@@ -279,6 +283,9 @@ class MirrorScene(Model[MirrorFrame]):
     def commit(self, frame: MirrorFrame) -> None:
         self.forms.commit(frame.forms)
         self.area.commit(frame.area)
+
+    def shown(self) -> list[Declared]:
+        return [*self.forms.shown(), *self.area.shown()]
 
     def at(self, frame: MirrorFrame) -> MirrorScene:
         other = MirrorScene.__new__(MirrorScene)

@@ -32,6 +32,7 @@ from ..shapes3d import Solid, block_f
 from ..style import NOTEBOOK, ROLE
 from .core import Item, Layout, Panel, Path, Poly, Rect, Scene, Text
 from .model import Frame, SceneModel, frozen_array
+from .shown import Declared, Shown
 
 if TYPE_CHECKING:
     from ..style import Style
@@ -438,6 +439,16 @@ class Interp3DScene(SceneModel[Solid3DState, Solid3DNumbers, Shows3D]):
                 frame=True,
             )
             P[name].live[:] = [*under, *faces, *over, label]
+
+    def shown(self) -> list[Declared]:
+        """What the picture shows (:mod:`polar2d.scene.shown`): t, and the area of each
+        blend under its solid (naive, then polar)."""
+        s, n = self.frame.state, self.frame.numbers
+        dets = [n.det_lerp, n.det_polar]
+        return [
+            Shown(self.p_frame, "t = NUM", [s.t]),
+            Shown((self.p_lerp, self.p_polar), "det = NUM", dets, every=True),
+        ]
 
 
 def _blends(M0: np.ndarray, M1: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
