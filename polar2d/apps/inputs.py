@@ -54,7 +54,7 @@ def matrix_refusal(
     None.
 
     >>> check = matrix_refusal("M")
-    >>> check(np.eye(2)) is None, check([[1e7, 0], [0, 1]])[:37]
+    >>> check(np.eye(2)) is None, check([[1e7, 0], [0, 1]])[:36]
     (True, 'M has an entry of 1e+07, larger than')
     """
 
