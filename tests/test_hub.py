@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -294,7 +295,8 @@ def jupyter_config(name: str, env: dict[str, str]):
 
     c = Config()
     with pytest.MonkeyPatch.context() as mp:
-        for var in ("POLAR2D_ROLE", "JUPYTERHUB_USER", "POLAR2D_EXCHANGE"):
+        # JUPYTER_PATH too: the server's config adds the page template's folder to it
+        for var in ("POLAR2D_ROLE", "JUPYTERHUB_USER", "POLAR2D_EXCHANGE", "JUPYTER_PATH"):
             mp.delenv(var, raising=False)
         for k, v in env.items():
             mp.setenv(k, v)
@@ -329,6 +331,9 @@ def test_the_course_id_is_the_courses_own():
 
 def test_a_students_server_has_no_formgrader_and_the_deck_gets_make_demos_settings():
     voila = json.loads((ROOT / "etc" / "voila.json").read_text())["VoilaConfiguration"]
+    # and the page template make demo serves (etc/voila.py names it)
+    demo = (ROOT / "etc" / "voila.py").read_text(encoding="utf-8")
+    voila["template"] = re.search(r'^c\.VoilaConfiguration\.template = "(.+)"$', demo, re.M)[1]
     student = jupyter_config("jupyter_server_config.py", {"POLAR2D_ROLE": "student"})
     lecturer = jupyter_config("jupyter_server_config.py", {"POLAR2D_ROLE": "lecturer"})
     for c in (student, lecturer):
