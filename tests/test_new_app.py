@@ -9,7 +9,8 @@ and that one file more. In a child process with a time limit, the new file is li
 tests that read the registry of apps run on the copy, the other apps' own cases left
 out (the new file does not change them): its doctest, the contract, the readouts, the
 refusals, the rollback of every move, the extremes' declarations, the pages, the
-benchmarks' controls.
+benchmarks' controls; and the typing checks (``tests/test_typing.py``: a public
+function of an app says its types), which read every module of the package.
 """
 
 from __future__ import annotations
@@ -113,7 +114,7 @@ def test_the_documents_app_passes_make_checks_tests_untouched(tmp_path):
     report = tmp_path / "report.xml"
     args = [sys.executable, "-m", "pytest", "-q", "-p", "no:nbval", "-p", "no:cacheprovider",
             "-m", MARKERS, "-k", f"shear or not ({others})", f"--junitxml={report}",
-            *registry_tests(copy), NEW]  # fmt: skip
+            *registry_tests(copy), "tests/test_typing.py", NEW]  # fmt: skip
     done = run(args, copy, TIMEOUT)
     assert done.returncode == 0, done.stdout[-6000:] + done.stderr[-3000:]
     cases = ET.parse(report).getroot().iter("testcase")
