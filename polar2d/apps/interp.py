@@ -9,16 +9,23 @@ polar angle theta_t and the blended stretch S_t at the current t, and says when 
 naive blend collapses the F.
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Callable, Iterator
+from dataclasses import replace
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..presets import PRESETS
-from ..scene.common import fmt
+from ..scene.common import ShapeLike, fmt
 from ..scene.interp import InterpScene
+from ..scene.shown import READOUT, Declared, Shown
 from ..style import NOTEBOOK, ROLE
 from .base import App
+from .checks import EXTREMES, FINE_STRETCH, Step
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["InterpExplorer", "interp_explorer"]
@@ -53,12 +60,20 @@ class InterpExplorer(App):
         painted live on ``live.widget`` (class ``p2-interp-figure``).
     """
 
+    model: InterpScene
     name = "interp"
     title = "Interpolation explorer"
-    lesson = 3
+    lessons = (1, 3, 5)
     hint = "move t and play"
 
-    def _build(self, M0=None, M1=None, t=0.0, shape=None, show_area=True):
+    def _build(
+        self,
+        M0: npt.ArrayLike | None = None,
+        M1: npt.ArrayLike | None = None,
+        t: float = 0.0,
+        shape: ShapeLike | None = None,
+        show_area: bool = True,
+    ) -> None:
         M0 = np.eye(2) if M0 is None else M0
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
@@ -66,25 +81,30 @@ class InterpExplorer(App):
         self._make_t_controls(t, "24em")
         self.area = self._make_box("area against t", "p2-show-area", show_area)
         self._make_readout()
-        shown = dict(show_lerp=bool(show_area), show_polar=bool(show_area))
         self.model = InterpScene(
-            self.start.value, self.end.value, t, NOTEBOOK, shape=shape, **shown
+            self.start.value,
+            self.end.value,
+            t,
+            NOTEBOOK,
+            shape=shape,
+            show_lerp=bool(show_area),
+            show_polar=bool(show_area),
         )
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset · "
             "drag the tips of M1e₁, M1e₂ to change M1"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_change(self.area, lambda on: self.apply(show_lerp=on, show_polar=on))
         self.on_matrix(self.start, "M0")
         self.on_matrix(self.end, "M1")
         self._drag_input("p_polar", self.end)
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
             self._t_row(self.ghosts, self.area, gap="14px"),
@@ -94,17 +114,62 @@ class InterpExplorer(App):
             self.hotkey_widget,
         ]
 
-    def _refresh(self):
-        f = self.model
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        s, n = self.model.frame.state, self.model.frame.numbers
+        out = [Shown(READOUT, "det M0 = NUM, det M1 = NUM", [n.det_M0, n.det_M1])]
+        if s.show_lerp:
+            areas = [n.det_lerp, n.det_polar]
+            out.append(Shown(READOUT, "lerp det = NUM , polar det = NUM", areas))
+        parts = [np.degrees(n.theta_t), *n.S_t.ravel()]
+        out.append(Shown(READOUT, "θₜ = NUM°, Sₜ = [[NUM, NUM], [NUM, NUM]]", parts))
+        return out + self.model.shown()
+
+    def extremes(self) -> Iterator[Step]:
+        # no fixed-size reference in this picture: never a note of one drawn rescaled
+        return (replace(step, notes=None) for step in self._extreme_steps())
+
+    def _extreme_steps(self) -> Iterator[Step]:
+        end = self.end.entries
+        yield Step("1000: M1.m11 = 1000", lambda: setattr(end[0], "value", "1000"))
+        yield Step("1000: M1.m22 = 1000", lambda: setattr(end[3], "value", "1000"))
+        yield from self.t_steps("1000")
+        for name, M in EXTREMES.items():
+            yield Step(f"{name}: M1", functools.partial(self.end.set_value, M), says=None)
+            yield from self.t_steps(name)
+        yield from self.typed("M0 1e-6 I", self.start, EXTREMES["1e-6 I"])
+        yield Step("M0 1e-6 I: M1 ±1e6", lambda: self.end.set_value(EXTREMES["±1e6"]))
+        yield from self.t_steps("M0 1e-6 I")
+        yield Step("identity", lambda: self.start.set_value(np.eye(2)))
+        yield Step("fine stretch: M1", lambda: self.end.set_value(FINE_STRETCH), says=None)
+        yield from self.t_steps("fine stretch")
+        yield from self.too_large(self.end)
+        yield from self.drag_series(
+            lambda: setattr(self.end.preset, "value", "rotation 90°"),
+            lambda: self.end.set_value(5e5 * np.eye(2)),
+            lambda: self.model.p_polar,
+            lambda: self.model.frame.state.M1,
+        )
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for preset, M in PRESETS.items():
+            if self.end.set_value(M):
+                for t in (0.0, 0.5, 1.0):
+                    self.t.value = t
+                    yield f"{preset}, t = {t}"
+
+    def _refresh(self) -> None:
+        s, f = self.model.frame.state, self.model.frame.numbers
         S = f.S_t
-        if self.area.value != f.show_lerp:  # a reset or a rollback moved it
-            self.quietly(self.area, f.show_lerp)
-        lerp_det = fmt(f.det_lerp, 3) if f.show_lerp else "?"
-        polar_det = fmt(f.det_polar, 3) if f.show_polar else "?"
+        if self.area.value != s.show_lerp:  # a reset or a rollback moved it
+            self.quietly(self.area, s.show_lerp)
+        lerp_det = fmt(f.det_lerp, 3) if s.show_lerp else "?"
+        polar_det = fmt(f.det_polar, 3) if s.show_polar else "?"
         self.readout.value = (
             "<div style='line-height:1.6'>"
             f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
-            f"at t = {f.t:.2f}: "
+            f"at t = {s.t:.2f}: "
             f"<span style='color:{ROLE['lerp']}'>lerp det = "
             f"<b class='p2-det-lerp'>{lerp_det}</b></span>, "
             f"<span style='color:{ROLE['polar']}'>polar det = "
@@ -120,7 +185,9 @@ class InterpExplorer(App):
         )
 
 
-def interp_explorer(M0=None, M1=None, show_area=True):
+def interp_explorer(
+    M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None, show_area: bool = True
+) -> InterpExplorer:
     """The interpolation explorer: t slider, Play, ghosts, both ends editable.
 
     Returns a :class:`InterpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

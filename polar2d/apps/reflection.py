@@ -6,13 +6,21 @@ the classical form ``M = Q P`` (``polar(M, allow_reflection=True)``): Q is a
 reflection and P a pure stretch. Type M or choose a preset; R resets (key).
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Iterator
+
+import ipywidgets as W
+import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..presets import PRESETS
 from ..scene.reflection import ReflectionScene
+from ..scene.shown import READOUT, Declared, Shown, entries
 from ..style import NOTEBOOK
 from .base import App
+from .checks import BIG, EXTREMES, SMALL, Step
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["ReflectionExplorer", "reflection_explorer"]
@@ -31,31 +39,53 @@ class ReflectionExplorer(App):
         Painted live on ``live.widget`` (class ``p2-reflection-figure``).
     """
 
+    model: ReflectionScene
     name = "reflection"
     title = "Reflection explorer"
-    lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
     sweep_what = "nothing (one matrix)"
     hint = "type a matrix"
 
-    def _build(self, M=None):
+    def _build(self, M: npt.ArrayLike | None = None) -> None:
         M = PRESETS["reflection"] if M is None else M
         self.matrix = MatrixInput(M, "M", validate=functools.partial(singular_message, name="M"))
         self.message = self.matrix.message
         self._make_readout()
         self.model = ReflectionScene(self.matrix.value, NOTEBOOK)
 
-    def _wire(self):
+    def _wire(self) -> None:
         self.on_matrix(self.matrix, "M")
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [self.matrix, self.picture, self.hotkey_widget, self.readout]
 
-    def summary(self):
-        return f"det M = {self.model.det_M:.2f}"
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        f, four = self.model.frame.numbers, entries(4)
+        factors = [*f.R.ravel(), *f.S.ravel(), *f.Q.ravel(), *f.P.ravel()]
+        return [Shown(READOUT, f"R = {four} S = {four} … Q = {four} P = {four}", factors),
+                *self.model.shown()]  # fmt: skip
 
-    def _refresh(self):
-        f = self.model
+    def extremes(self) -> Iterator[Step]:
+        big = ("F, R F drawn ×1e6 to be seen", "F, Q F drawn ×1e6 to be seen", "circle ×1e6")
+        notes = {"±1e6": big, "1e-6 I": ("F, R F drawn ×1e-6 to fit",)}
+        for name, M in [*EXTREMES.items(), ("flip 1e6", [[BIG, 0.0], [0.0, -BIG]])]:
+            typed = functools.partial(self.matrix.set_value, M)
+            yield Step(name, typed, notes=notes.get(name, ()), says=None)
+        yield from self.typed("typed 1e-6", self.matrix, [[-SMALL, SMALL], [SMALL, SMALL]])
+        yield from self.too_large(self.matrix)
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for preset, M in PRESETS.items():
+            if self.matrix.set_value(M):
+                yield preset
+
+    def summary(self) -> str:
+        return f"det M = {self.model.frame.numbers.det_M:.2f}"
+
+    def _refresh(self) -> None:
+        f = self.model.frame.numbers
         td = "<td style='padding:4px 14px;vertical-align:middle'>"
         self.readout.value = (
             "<table class='p2-reflection-table' style='border-collapse:collapse'><tr>"
@@ -66,7 +96,7 @@ class ReflectionExplorer(App):
         )
 
 
-def reflection_explorer(M=None):
+def reflection_explorer(M: npt.ArrayLike | None = None) -> ReflectionExplorer:
     """A matrix with det < 0 as ``R S`` (R a rotation) and as ``Q P`` (Q a reflection).
 
     Returns a :class:`ReflectionExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

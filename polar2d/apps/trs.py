@@ -12,17 +12,23 @@ rotation only when ``A1`` really is ``T R diag(s)``) and the polar decomposition
 (always a rotation).
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Callable, Iterator
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..presets import TRS_PRESETS
 from ..scene.common import fmt
+from ..scene.shown import READOUT, Declared, Said, Shown, entries
 from ..scene.trs import TRSScene
 from ..style import NOTEBOOK, ROLE
 from .base import App
+from .checks import BIG, EXTREMES, SMALL, Step, affine_of
 from .inputs import AffineInput, singular_message
 
 __all__ = ["TRSExplorer", "trs_explorer"]
@@ -52,12 +58,15 @@ class TRSExplorer(App):
         live on ``live.widget`` (class ``p2-trs-figure``).
     """
 
+    model: TRSScene
     name = "trs"
     title = "TRS explorer"
-    lesson = 4
+    lessons = (4,)
     hint = "move t and type the keyframes"
 
-    def _build(self, A=None, A0=None, t=0.0):
+    def _build(
+        self, A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None, t: float = 0.0
+    ) -> None:
         A = TRS_PRESETS["shear + translation"] if A is None else A
         A0 = np.eye(3) if A0 is None else A0
         self.matrix = AffineInput(
@@ -71,17 +80,57 @@ class TRSExplorer(App):
         self._make_readout()
         self.model = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
 
-    def _keys(self):
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        f = self.model.frame.numbers
+        t = f.A[:2, 2]
+        polar = [*f.R_polar.ravel(), np.degrees(f.theta_polar), *f.S_polar.ravel()]
+        return [
+            Shown(READOUT, "(TRS read-off) (NUM, NUM)", t),
+            Shown(READOUT, "polar decomposition (NUM, NUM)", t),
+            Shown(
+                READOUT,
+                f"R_trs = {entries(4)} R_trsᵀR_trs = {entries(4)}",
+                [*f.R_trs.ravel(), *f.gram_trs.ravel()],
+            ),  # fmt: skip
+            Said(READOUT, "read-off is a rotation", f.trs_is_rotation),
+            Shown(READOUT, "scales (NUM, NUM)", f.scales),
+            Shown(READOUT, f"R = {entries(4)} (NUM°) RᵀR = I always S = {entries(4)}", polar),
+            *self.model.shown(),
+        ]
+
+    def extremes(self) -> Iterator[Step]:
+        cases = {
+            "±1e6 moved 1e6": (affine_of(EXTREMES["±1e6"], (BIG, -BIG)), ("circle ×1e6",), None),
+            "1e-6 moved 1e6": (affine_of(EXTREMES["1e-6 I"], (BIG, BIG)), (), None),
+            "mixed moved 1e-6": (affine_of(EXTREMES["mixed 1e6/1e-6"], (SMALL, 0.0)), (), ()),
+        }
+        for name, (A, notes, says) in cases.items():
+            yield from self.typed(name, self.matrix, A, notes=notes, says=says)
+            yield from self.t_steps(name)
+        yield from self.typed("A0 1e-6 I", self.start, affine_of(EXTREMES["1e-6 I"]))
+        yield from self.t_steps("A0 1e-6 I")
+        yield from self.too_large(self.matrix)
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for preset, A in TRS_PRESETS.items():
+            self.matrix.set_value(A)
+            for t in (0.0, 0.5):
+                self.t.value = t
+                yield f"{preset}, t = {t}"
+
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_matrix(self.matrix, "A1")
         self.on_matrix(self.start, "A0")
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         # start and end side by side, in the order of t: A0, then A1
         return [
             W.HBox(
@@ -94,7 +143,7 @@ class TRSExplorer(App):
             self.readout,
         ]
 
-    def _css(self):
+    def _css(self) -> str:
         # lower entry rows and no empty message lines: the whole app fits one screen
         return super()._css() + (
             "<style>"
@@ -110,9 +159,9 @@ class TRSExplorer(App):
         )
 
     # -- text
-    def _refresh(self):
+    def _refresh(self) -> None:
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
-        f = self.model
+        f = self.model.frame.numbers
         bad = not f.trs_is_rotation  # the picture's verdict too: one rule
         if not bad:
             verdict = "= I: here the read-off is a rotation"
@@ -142,7 +191,7 @@ class TRSExplorer(App):
         )
 
 
-def trs_explorer(A=None, A0=None):
+def trs_explorer(A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None) -> TRSExplorer:
     """Lesson 4: decompose T, R, S, interpolate each part, compose -- animated.
 
     Returns a :class:`TRSExplorer`, an ``ipywidgets.VBox``: display it last in a cell.
