@@ -48,6 +48,7 @@ bar plays and pauses.</p>
 "use strict";
 const P2_TIMES = {times};
 const P2_LABELS = {labels};
+const P2_ALTS = {alts};
 const P2_STEP_MS = {step_ms};
 const P2_HOLD_MS = {hold_ms};
 const P2_FRAMES = ["""
@@ -65,6 +66,7 @@ _TAIL = """
   function show(i) {
     i = Math.max(0, Math.min(last, i));
     img.src = P2_FRAMES[i];
+    img.alt = P2_ALTS[i];
     slider.value = String(i);
     label.textContent = P2_LABELS[i];
   }
@@ -106,13 +108,14 @@ def html_page(
     size=(800, 360),
     labels=None,
     what: str = "t from 0 to 1",
-    alt: str = "frame of the animation: naive lerp (left) and polar interpolation (right)",
+    alt="frame of the animation: naive lerp (left) and polar interpolation (right)",
 ):
     """The text before and after the frame list of an HTML export.
 
     ``labels`` are the texts shown beside the slider, one per frame (default
     ``"t = 0.000"`` from ``times``); ``what`` names what the slider scrubs, ``alt``
-    describes the picture.
+    describes the picture: one text for every frame, or a list of one per frame (the
+    picture's ``alt`` follows the slider).
 
     Examples
     --------
@@ -129,6 +132,9 @@ def html_page(
     labels = [str(x) for x in labels]
     if len(labels) != len(times):
         raise ValueError(f"labels: {len(labels)} for {len(times)} frames")
+    alts = [str(alt)] * len(times) if isinstance(alt, str) else [str(a) for a in alt]
+    if len(alts) != len(times):
+        raise ValueError(f"alt: {len(alts)} for {len(times)} frames")
     head = _HEAD.format(
         title=html.escape(title),
         caption=html.escape(caption),
@@ -139,7 +145,8 @@ def html_page(
         labels=json.dumps(labels, ensure_ascii=False).replace("</", "<\\/"),
         first=html.escape(labels[0]),
         what=html.escape(what),
-        alt=html.escape(alt),
+        alt=html.escape(alts[0]),
+        alts=json.dumps(alts, ensure_ascii=False).replace("</", "<\\/"),
         step_ms=round(1000.0 / fps, 3),
         hold_ms=round(1000.0 * hold, 3),
         ink=ROLE["ink"],

@@ -19,7 +19,7 @@ import ipywidgets as W
 import numpy as np
 
 from .scene.common import fmt
-from .style import ROLE
+from .style import DARK, LIGHT, ROLE
 
 __all__ = [
     "APP_CSS",
@@ -31,6 +31,7 @@ __all__ = [
     "Player",
     "SteadySlider",
     "message_line",
+    "ink",
     "matrix_html",
     "highlighted",
     "highlight_style",
@@ -55,6 +56,8 @@ APP_CSS = f"""
 body[data-jp-theme-light="false"] .p2-app .p2-message,
 body[data-jp-theme-light="false"] .p2-app .p2-message * {{
   color: {ROLE["message_dark"]} !important; }}
+.p2-app .p2-ink {{ color: var(--p2-ink); }}
+body[data-jp-theme-light="false"] .p2-app .p2-ink {{ color: var(--p2-ink-dark); }}
 </style>
 """
 
@@ -254,6 +257,23 @@ def message_line():
 
 def say(widget, text):
     widget.value = html.escape(text, quote=False)
+
+
+def ink(colour, cls=""):
+    """The attributes of an HTML element whose text is in ``colour`` (a :data:`ROLE` hue).
+
+    The hue stays; the shade is the one the painters write text in
+    (:meth:`polar2d.style.Palette.text`): 4.5:1 or more on white, and another that
+    reaches it on Lab's dark theme, which :data:`APP_CSS` picks when the page is dark.
+
+    >>> ink(ROLE["lerp"], "p2-verdict")
+    "class='p2-ink p2-verdict' style='--p2-ink:#C35600;--p2-ink-dark:#D55E00'"
+    """
+    classes = f"p2-ink {cls}".strip()
+    return (
+        f"class='{classes}' style='--p2-ink:{LIGHT.text(colour)};"
+        f"--p2-ink-dark:{DARK.text(colour)}'"
+    )
 
 
 def highlight_style(bg):

@@ -273,6 +273,7 @@ def write_app_html(app, path, frames: int = 41, fps: float = 20.0, hold: float =
     _check_bounds(max(int(frames), 2), fps, 100.0, hold)
     plan = app.sweep_frames(frames)
     labels = [label for label, _ in plan]
+    alts = list(_app_states(app, [changes for _, changes in plan], app.describe))
     images = _app_frames(app, [changes for _, changes in plan])
     try:
         with _replacing(output, "w") as fp:
@@ -282,14 +283,14 @@ def write_app_html(app, path, frames: int = 41, fps: float = 20.0, hold: float =
                 if n == 0:
                     head, tail = html_page(
                         app.title,
-                        app.describe().split(":")[0] + ".",
+                        app.title + ".",
                         np.linspace(0.0, 1.0, len(plan)),
                         fps,
                         hold,
                         size=im.size,
                         labels=labels,
                         what=app.sweep_what,
-                        alt=f"{app.title}: the picture at each step of the slider",
+                        alt=alts,
                     )
                     fp.write(head)
                 fp.write(f'{"," if n else ""}\n"{_png_data_url(im, fast=True)}"')
@@ -306,12 +307,19 @@ def _app_frames(app, steps, scale=APP_PAGE_SCALE):
 
     from polar2d.paint import mpl
 
+    painter = mpl.FramePainter(app.model.scene, scale)
+    for _ in _app_states(app, steps):
+        yield Image.fromarray(painter.frame(), "RGB")
+
+
+def _app_states(app, steps, read=lambda: None):
+    """Yield ``read()`` with ``app``'s model moved by each change in ``steps``; then put
+    the model back as it was (the frames' pictures, and what each frame says: its alt)."""
     model, good = app.model, app.model.state()
-    painter = mpl.FramePainter(model.scene, scale)
     try:
         for changes in steps:
             model.update(**changes)
-            yield Image.fromarray(painter.frame(), "RGB")
+            yield read()
     finally:
         model.update(**good)
 

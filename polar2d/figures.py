@@ -51,10 +51,12 @@ class Picture:
         self._png = None
 
     def png(self):
-        """The picture as PNG bytes (painted on the first call)."""
+        """The picture as PNG bytes (painted on the first call); its ``Description``
+        text chunk says what it shows, as the ``alt`` of the display bundle does."""
         if self._png is None:
             buf = io.BytesIO()
-            mpl.savefig(self.scene, buf, format="png")
+            text = {"Description": self.view.describe(), "Software": "polar2d (matplotlib)"}
+            mpl.savefig(self.scene, buf, format="png", metadata=text)
             self._png = buf.getvalue()
         return self._png
 
@@ -67,7 +69,7 @@ class Picture:
             "image/png": base64.b64encode(self.png()).decode("ascii"),
             "text/plain": self.view.describe(),
         }
-        return data, {"image/png": size}
+        return data, {"image/png": {**size, "alt": self.view.describe()}}
 
     def __repr__(self):
         return f"<Picture: {self.view.describe()}>"

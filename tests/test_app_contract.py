@@ -4,6 +4,7 @@ The apps come from :data:`polar2d.apps.APPS`, the one registry: an app added lat
 checked here without touching this file.
 """
 
+import base64
 import io
 import re
 
@@ -98,9 +99,9 @@ def _descendants(w):
 @pytest.mark.parametrize("name", NAMES)
 def test_display_bundle_has_a_picture_and_a_line_of_text(name):
     app = make(name)
-    bundle = app._repr_mimebundle_()
+    bundle, metadata = app._repr_mimebundle_()
     assert "application/vnd.jupyter.widget-view+json" in bundle
-    png = bundle["image/png"]
+    png = base64.b64decode(bundle["image/png"])
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     from PIL import Image
 
@@ -108,7 +109,9 @@ def test_display_bundle_has_a_picture_and_a_line_of_text(name):
     assert im.size == (app.model.scene.width, app.model.scene.height)
     text = bundle["text/plain"]
     assert "\n" not in text and "children=" not in text
-    assert text.startswith(app.title) and "JupyterLab" in text
+    assert text.startswith(app.title) and "JupyterLab" not in text  # true of every front-end
+    assert metadata["image/png"]["alt"] == text  # nbconvert's and Lab's alt
+    assert im.text["Description"] == text  # the PNG says it too
     assert app.hotkey_widget.label == text  # the canvas's aria-label says the same
 
 

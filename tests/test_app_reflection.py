@@ -8,8 +8,8 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from polar2d.apps.reflection import ReflectionExplorer, reflection_explorer  # noqa: E402
+from polar2d.paint.palette import themed  # noqa: E402
 from polar2d.presets import PRESETS  # noqa: E402
-from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.reflection import ReflectionScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 
@@ -106,7 +106,7 @@ def test_savefig_writes_a_png(app, tmp_path):
 def test_both_painters_paint_the_same_scene(app, monkeypatch):
     _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.model.scene)
     assert_same_primitives(file_live, canvas_live)
-    assert_same_primitives(canvas_live, primitives(app.model.scene, "live"))
+    assert_same_primitives(canvas_live, themed(app.model.scene, "live"))
 
 
 def test_a_failing_matrix_keeps_the_picture(app, monkeypatch):

@@ -10,8 +10,8 @@ import pytest  # noqa: E402
 import polar2d as p2  # noqa: E402
 from polar2d import shapes  # noqa: E402
 from polar2d.apps.trs import TRSExplorer, trs_explorer  # noqa: E402
+from polar2d.paint.palette import themed  # noqa: E402
 from polar2d.presets import TRS_PRESETS  # noqa: E402
-from polar2d.scene.primitives import primitives  # noqa: E402
 from polar2d.scene.trs import TRS_LAYOUT, TRSScene  # noqa: E402
 from polar2d.style import NOTEBOOK  # noqa: E402
 
@@ -200,7 +200,7 @@ def test_both_painters_paint_the_same_scene(app, monkeypatch):
     app.t.value = 0.35
     _, file_live, canvas_live, _ = paint_both_ways(monkeypatch, app.model.scene)
     assert_same_primitives(file_live, canvas_live)
-    assert_same_primitives(canvas_live, primitives(app.model.scene, "live"))
+    assert_same_primitives(canvas_live, themed(app.model.scene, "live"))
 
 
 def test_a_failing_end_keeps_the_picture(app, monkeypatch):

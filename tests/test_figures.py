@@ -16,9 +16,9 @@ import polar2d as p2
 from polar2d import figures
 from polar2d.newton import newton_errors
 from polar2d.paint import mpl
+from polar2d.paint.palette import themed
 from polar2d.scene.core import Dots, Path, Text
 from polar2d.scene.figures import ChordArcScene, NewtonScene, StretchEllipseScene
-from polar2d.scene.primitives import primitives
 from polar2d.style import NOTEBOOK, ROLE
 
 from .painters import assert_same_primitives, paint_both_ways
@@ -140,7 +140,7 @@ def test_both_painters_paint_the_same_still_picture(monkeypatch, which):
     file_static, file_live, canvas_live, background = paint_both_ways(monkeypatch, view.scene)
     assert len(file_static) > 5 and file_live == [] and canvas_live == []
     assert_same_primitives(background, file_static)
-    assert_same_primitives(file_static, primitives(view.scene, "static"))
+    assert_same_primitives(file_static, themed(view.scene, "static"))
 
 
 def _views():
@@ -212,7 +212,8 @@ def test_picture_shows_as_a_png_with_a_one_line_description(tmp_path):
     # the PNG is the scene as matplotlib paints it
     assert_allclose(img, mpl.rgba(pic.scene), atol=2)
     # shown at half its painted size: sharp on HiDPI screens
-    assert meta["image/png"] == {"width": pic.scene.width // 2, "height": pic.scene.height // 2}
+    half = {"width": pic.scene.width // 2, "height": pic.scene.height // 2}
+    assert meta["image/png"] == {**half, "alt": data["text/plain"]}  # its alt says what it is
     # the ellipse is drawn where S takes e1: the pixel there has the stretch colour
     x, y = np.round(pic.scene["S"].to_pixels([2.0, 1.0])).astype(int)
     want = np.array([int(ROLE["stretch"][i : i + 2], 16) for i in (1, 3, 5)])

@@ -18,6 +18,7 @@ import pytest
 from polar2d.apps import APPS
 from polar2d.paint import canvas as canvas_paint
 from polar2d.paint import mpl
+from polar2d.paint.palette import themed
 from polar2d.scene.core import Arrow, Dots, Panel, Path, Poly, Scene, Text
 from polar2d.scene.primitives import primitives
 from polar2d.style import NOTEBOOK
@@ -97,7 +98,7 @@ def test_a_whole_paint_makes_the_marks_of_its_primitives(state):
     scene = scene_of(state)
     one_by_one = []
     c = ipc.Canvas(width=scene.width, height=scene.height)
-    for p in primitives(scene, "live"):
+    for p in themed(scene, "live"):  # what the live canvas paints (the light palette)
         with record() as messages:
             canvas_paint.paint_primitives(c, [p])
         (drawn,) = canvas_marks(commands(messages)).values()

@@ -7,6 +7,7 @@ from numpy.testing import assert_allclose
 import polar2d as p2
 from polar2d.paint import canvas as canvas_paint
 from polar2d.paint import mpl
+from polar2d.paint.palette import themed
 from polar2d.presets import PRESETS
 from polar2d.scene.core import Arrow, Dots, Panel, Path, Poly, Scene, Text
 from polar2d.scene.interp import InterpScene, collapse_kind
@@ -71,7 +72,7 @@ def test_both_painters_get_the_same_scene(monkeypatch, name):
     assert len(canvas_live) > 10
     assert_same_primitives(file_live, canvas_live)
     assert_same_primitives(background, file_static)
-    assert_same_primitives(canvas_live, primitives(scene, "live"))
+    assert_same_primitives(canvas_live, themed(scene, "live"))
 
 
 class _Recorder:

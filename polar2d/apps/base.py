@@ -21,7 +21,11 @@ state.
 Every app shows itself three ways from its one scene: live on the canvas; as a PNG in
 its display bundle, beside a one-line ``text/plain`` (GitHub, nbconvert, a book, a
 screen reader: :meth:`App._repr_mimebundle_`); and as a self-contained HTML page over
-its own sweep (:meth:`App.save_html`).
+its own sweep (:meth:`App.save_html`). One description says what the picture shows in
+its state (:meth:`App.describe`: the matrices, the numbers, the verdict, read from the
+model as the readouts are): it is the PNG's ``alt`` (in the bundle's metadata and in
+the PNG itself), the ``text/plain``, the canvas's accessible name and each frame's
+``alt`` on the HTML page.
 
 The controls that several apps share (the t row, the theta keys, dragging a matrix)
 are methods of every app too, from :mod:`polar2d.apps.pieces`.
@@ -30,6 +34,7 @@ Each subclass with a ``name`` is registered in :data:`APPS` when its module is
 imported (:mod:`polar2d.apps` imports them all).
 """
 
+import base64
 import io
 import sys
 
@@ -40,10 +45,11 @@ from ..controls import APP_CSS, PICTURE_MIN_WIDTH, message_line, say
 from ..hotkeys import Hotkeys
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
+from ..scene.common import fmt
 from .drag import MatrixDrag
 from .pieces import AppPieces
 
-__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
+__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH", "matrix_words", "png_text"]
 
 #: name -> App subclass, in the order the modules register them
 APPS = {}
@@ -69,7 +75,7 @@ class App(AppPieces, W.VBox):
         What its HTML page sweeps: a state key of the model and its range
         (:meth:`sweep_frames`); ``sweep_what`` says it in words.
     hint : str
-        What a live front-end lets the student do (``"turn θ"``).
+        What the student does with it (``"turn θ"``).
     press : (selector, keys)
         Where a person presses keys to move the app along its sweep: a CSS selector
         inside the app and the two keys that step it forth and back, or ``None`` for a
@@ -153,7 +159,8 @@ class App(AppPieces, W.VBox):
             report=self._say,
         )
         self._wire()
-        self.children = [W.HTML(self._css()), *self._layout()]
+        # the page's theme reaches the canvas through an invisible widget of its own
+        self.children = [W.HTML(self._css()), *self._layout(), self.live.theme]
         self._refresh()
         self._good = self._start = self._snapshot()
         self.repaint()
@@ -176,11 +183,17 @@ class App(AppPieces, W.VBox):
         """Write the readouts from ``self.model`` (no maths here: read the model)."""
 
     def summary(self):
-        """The state in a few words, for the text line (``"θ = 0°"``): by default the
-        value of the ``sweep`` key, as the HTML page labels it (:meth:`sweep_label`)."""
+        """The state in a few words (``"θ = 0°"``): by default the value of the
+        ``sweep`` key, as the HTML page labels it (:meth:`sweep_label`)."""
         if self.sweep is None:
             return ""
         return self.sweep_label(self.state()[self.sweep[0]])
+
+    def _describe(self):
+        """What the picture shows in this state, in words: the sentences after the
+        title in :meth:`describe`. Read from ``self.model`` as :meth:`_refresh` reads
+        the readouts (no maths here); what the picture hides stays hidden."""
+        return self.summary()
 
     def reset(self):
         """Back to the state the app started with, playing stopped."""
@@ -300,22 +313,38 @@ class App(AppPieces, W.VBox):
         self.hotkey_widget.label = self.describe()
 
     def describe(self):
-        """One line: what the app is, its state, and how to make it live."""
-        where = f", {self.summary()}" if self.summary() else ""
-        return f"{self.title}{where}: run the notebook in JupyterLab to {self.hint}."
+        """What the picture shows now, in one line: the app's title, then its state in
+        words (``"Knob explorer: M = [[1.00, ...]], θ = 0.0°: ... not symmetric yet."``).
+
+        The same line is the picture's ``alt`` wherever it goes (the PNG of the display
+        bundle, the HTML page's frames), the ``text/plain`` beside it and the live
+        canvas's accessible name.
+        """
+        what = " ".join(self._describe().split())  # one line
+        return f"{self.title}: {what}" if what else f"{self.title}."
 
     def png(self):
-        """The picture as it is now, as PNG bytes (the matplotlib painter)."""
+        """The picture as it is now, as PNG bytes (the matplotlib painter, light).
+
+        The PNG carries :meth:`describe` as its ``Description`` (a PNG text chunk), so
+        a picture saved on its own, or a page built from it, still says what it shows.
+        """
         buf = io.BytesIO()
-        mpl.savefig(self.model.scene, buf, format="png")
+        mpl.savefig(self.model.scene, buf, format="png", metadata=png_text(self.describe()))
         return buf.getvalue()
 
     def _repr_mimebundle_(self, **kwargs):
-        """The live widget, and beside it a PNG and a line of text for any other front-end."""
+        """The live widget, and beside it a PNG and a line of text for any other front-end.
+
+        Returns ``(data, metadata)``: the PNG's ``alt`` is :meth:`describe` (nbconvert
+        and JupyterLab read it from ``metadata["image/png"]["alt"]``).
+        """
         bundle = super()._repr_mimebundle_(**kwargs)
-        bundle["text/plain"] = self.describe()
-        bundle["image/png"] = self.png()
-        return bundle
+        data = bundle[0] if isinstance(bundle, tuple) else bundle
+        text = self.describe()
+        data["text/plain"] = text
+        data["image/png"] = base64.b64encode(self.png()).decode("ascii")
+        return data, {"image/png": {"alt": text}}
 
     def savefig(self, path, **kwargs):
         """Write the picture as it is now (the same scene, painted by matplotlib)."""
@@ -346,3 +375,20 @@ class App(AppPieces, W.VBox):
         from ..export import write_app_html
 
         return write_app_html(self, path, frames=frames, fps=fps)
+
+
+def matrix_words(A, digits=3):
+    """A matrix as the readouts write its numbers (:func:`polar2d.controls.matrix_html`),
+    in one line: ``[[1.000, 0.000], ...]``.
+
+    >>> matrix_words([[1.0, -0.5], [0.0, 2.0]])
+    '[[1.000, -0.500], [0.000, 2.000]]'
+    """
+    rows = (", ".join(fmt(x, digits) for x in row) for row in np.asarray(A, dtype=float))
+    return "[" + ", ".join(f"[{r}]" for r in rows) + "]"
+
+
+def png_text(description):
+    """The PNG text chunks of a picture that ``description`` describes (``savefig``'s
+    ``metadata``): matplotlib's own, and ``Description``."""
+    return {"Description": description, "Software": "polar2d (matplotlib)"}

@@ -176,6 +176,21 @@ class Deck(App):
             what += f", θ = {np.degrees(state['theta']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
+    def _describe(self):
+        """The scene, its step, its question or answer, and every word and number the
+        slide shows (read off the slide's text, which its models wrote: nothing that is
+        hidden is said)."""
+        if self.model.blank:
+            return f"The screen is blank ({self.summary()}); B shows the scene again."
+        s = self.model.slide
+        q, shown = s.steps[s.step]
+        said = f"Answer: {q.answer}" if shown else f"Question: {q.ask}"
+        panels = [
+            words for key, panel in s.scene.panels.items()
+            if key != "deck_caption" and (words := slide_words(panel))
+        ]  # fmt: skip
+        return f"{self.summary()}. {said} On the slide: {' · '.join(panels)}."
+
     # -- the picture: the scene shown now
     def repaint(self):
         self.live.scene = self.model.scene
@@ -332,6 +347,52 @@ class Deck(App):
             text = f"θ = {np.degrees(v):.1f}°" if key == "theta" else label[key].format(v)
             out.append((text, {key: float(v)}))
         return out
+
+
+#: marks of a legend's sample (a filled square, a dashed line ...): the words say it
+_MARKS = ("■", "□", "●", "◆", "◇", "◠", "- -", "—")
+
+
+def slide_words(panel):
+    """The words a panel of a slide shows, in one line: its title, then its texts; the
+    numbers between brackets (a matrix, row by row) read as ``[[a, b], [c, d]]``.
+
+    >>> from polar2d.scene.core import Panel, Text
+    >>> p = Panel((0, 0, 100, 100), title="knob")
+    >>> p.live += [Text(0, 0, t, "black", 10) for t in ("M =", "[", "2", "-1", "]",
+    ...            "[", "0.5", "1", "]", "■ M F")]
+    >>> slide_words(p)
+    'knob: M = [[2, -1], [0.5, 1]], M F'
+    """
+    parts, row, rows = [], None, []
+    for it in [*panel.static, *panel.live]:
+        text = getattr(it, "text", None)
+        if text is None:
+            continue
+        text = " ".join(text.split())
+        if text == "[":
+            row = []
+        elif text == "]" and row is not None:
+            rows.append("[" + ", ".join(row) + "]")
+            row = None
+        elif row is not None:
+            row.append(text)
+        else:
+            if rows:  # the matrix before this text ends
+                parts[-1] = f"{parts[-1]} [{', '.join(rows)}]" if parts else f"[{', '.join(rows)}]"
+                rows = []
+            for mark in _MARKS:
+                text = text.removeprefix(mark).strip()
+            if text:
+                parts.append(text)
+    if rows:
+        parts[-1] = f"{parts[-1]} [{', '.join(rows)}]" if parts else f"[{', '.join(rows)}]"
+    body = ""
+    for part in parts:  # "halfway from R(90°):" runs on into its number
+        body += part if not body else (" " if body.endswith((":", "=")) else ", ") + part
+    if panel.title and body:
+        return f"{panel.title}: {body}"
+    return panel.title or body
 
 
 def deck(M0=None, M1=None, keys="auto"):

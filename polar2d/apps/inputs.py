@@ -11,7 +11,7 @@ import html
 import ipywidgets as W
 import numpy as np
 
-from ..controls import font
+from ..controls import font, ink
 from ..entry import parse_entry
 from ..export import MAX_ENTRY, entry_message
 from ..linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
@@ -357,11 +357,11 @@ class AffineInput(MatrixInput):
         cells = []
         for _ in range(3):
             c = W.HTML(
-                f"<span style='color:{ROLE['muted']}'>0</span>",
+                f"<span {ink(ROLE['muted'])}>0</span>",
                 layout=W.Layout(width=width, justify_content="center"),
             )
             cells.append(c)
-        cells[-1].value = f"<span style='color:{ROLE['muted']}'>1</span>"
+        cells[-1].value = f"<span {ink(ROLE['muted'])}>1</span>"
         return cells
 
     def __init__(self, value=None, description="A", validate=None, presets=None, **kwargs):

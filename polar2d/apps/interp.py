@@ -14,14 +14,15 @@ import functools
 import ipywidgets as W
 import numpy as np
 
+from ..controls import ink
 from ..presets import PRESETS
 from ..scene.common import fmt
 from ..scene.interp import InterpScene
 from ..style import NOTEBOOK, ROLE
-from .base import App
+from .base import App, matrix_words
 from .inputs import MatrixInput, singular_message
 
-__all__ = ["InterpExplorer", "interp_explorer"]
+__all__ = ["InterpExplorer", "interp_explorer", "interp_words"]
 
 COLLAPSED = {
     "point": "the naive blend collapsed the F to a point",
@@ -94,6 +95,9 @@ class InterpExplorer(App):
             self.hotkey_widget,
         ]
 
+    def _describe(self):
+        return interp_words(self.model)
+
     def _refresh(self):
         f = self.model
         S = f.S_t
@@ -105,9 +109,9 @@ class InterpExplorer(App):
             "<div style='line-height:1.6'>"
             f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
             f"at t = {f.t:.2f}: "
-            f"<span style='color:{ROLE['lerp']}'>lerp det = "
+            f"<span {ink(ROLE['lerp'])}>lerp det = "
             f"<b class='p2-det-lerp'>{lerp_det}</b></span>, "
-            f"<span style='color:{ROLE['polar']}'>polar det = "
+            f"<span {ink(ROLE['polar'])}>polar det = "
             f"<b class='p2-det-polar'>{polar_det}</b></span> &nbsp;|&nbsp; "
             f"θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = [[{fmt(S[0, 0])}, {fmt(S[0, 1])}], "
             f"[{fmt(S[1, 0])}, {fmt(S[1, 1])}]]"
@@ -118,6 +122,21 @@ class InterpExplorer(App):
             )
             + "</div>"
         )
+
+
+def interp_words(f):
+    """What an interpolation scene ``f`` shows, in words (the explorer's and the
+    slides' :meth:`~polar2d.apps.base.App.describe`): both ends, the areas at t unless
+    they are hidden, θₜ and Sₜ, and a collapse."""
+    lerp = f"lerp det = {fmt(f.det_lerp, 3)}" if f.show_lerp else "lerp det = ? (hidden)"
+    polar = f"polar det = {fmt(f.det_polar, 3)}" if f.show_polar else "polar det = ? (hidden)"
+    collapsed = f" {COLLAPSED[f.collapsed].capitalize()}." if f.collapsed else ""
+    return (
+        f"M0 = {matrix_words(f.M0, 2)} (det {fmt(f.det_M0)}), "
+        f"M1 = {matrix_words(f.M1, 2)} (det {fmt(f.det_M1)}); at t = {f.t:.2f}: {lerp}, "
+        f"{polar}; θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = {matrix_words(f.S_t, 2)}."
+        f"{collapsed}"
+    )
 
 
 def interp_explorer(M0=None, M1=None, show_area=True):

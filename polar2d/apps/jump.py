@@ -20,7 +20,7 @@ import numpy as np
 from ..controls import matrix_html
 from ..scene.jump import JumpScene
 from ..style import NOTEBOOK
-from .base import App
+from .base import App, matrix_words
 
 __all__ = ["KnobJumpExplorer", "knob_jump_explorer", "FAMILIES"]
 
@@ -101,6 +101,20 @@ class KnobJumpExplorer(App):
 
     def summary(self):
         return f"{self.entry.description} = {self.entry.value:.3f}"
+
+    def _describe(self):
+        f = self.model
+        q = (
+            f"Q = {matrix_words(f.Q)} (det {f.det_q:+.0f}), P = {matrix_words(f.P)}"
+            if f.q_unique
+            else "Q is not unique (det M = 0)"
+        )
+        return (
+            f"{self.family.value.split(':')[0]}: M = {matrix_words(f.M, 3)}, "
+            f"θ* = {np.degrees(f.theta_star):.1f}°, R = {matrix_words(f.R)}, "
+            f"S = {matrix_words(f.S)}; reflection form: {q}; halfway from R(90°) by polar "
+            f"interpolation: {f.halfway:.1f}°."
+        )
 
     @property
     def M(self):

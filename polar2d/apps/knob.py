@@ -14,16 +14,16 @@ that tells the two zeros apart: only at ``theta*``, where ``trace(R^T M) >= 0``,
 import ipywidgets as W
 import numpy as np
 
-from ..controls import HIGHLIGHT, highlighted, matrix_html, theta_slider
+from ..controls import HIGHLIGHT, highlighted, ink, matrix_html, theta_slider
 from ..presets import PRESETS
 from ..rotation import wrap_angle
 from ..scene.common import fmt
 from ..scene.knob import KnobScene
 from ..style import NOTEBOOK
-from .base import App
+from .base import App, matrix_words
 from .inputs import MatrixInput
 
-__all__ = ["KnobExplorer", "knob_explorer"]
+__all__ = ["KnobExplorer", "knob_explorer", "knob_words"]
 
 
 class KnobExplorer(App):
@@ -148,6 +148,9 @@ class KnobExplorer(App):
         return super().apply(**changes)
 
     # -- text
+    def _describe(self):
+        return knob_words(self.model)
+
     def _refresh(self):
         f = self.model
         if self.curve.value != f.show_curve:  # Snap or a new matrix moved it
@@ -167,7 +170,7 @@ class KnobExplorer(App):
             f"r(θ) = {highlighted(fmt(A[0, 1], 3), HIGHLIGHT[0, 1])} − "
             f"{highlighted(fmt(A[1, 0], 3), HIGHLIGHT[1, 0])} = "
             f"<b class='p2-residual'>{fmt(f.residual, 3)}</b> &nbsp; "
-            f"<b class='p2-verdict' style='color:{color}'>{text}</b><br>"
+            f"<b {ink(color, 'p2-verdict')}>{text}</b><br>"
             f"{answer}</div>"
         )
         if f.degenerate:
@@ -184,6 +187,29 @@ class KnobExplorer(App):
             )
         else:
             self.note.value = ""
+
+
+def knob_words(f):
+    """What a knob scene ``f`` shows, in words (the explorer's and the slide's
+    :meth:`~polar2d.apps.base.App.describe`): M, θ, R(θ)ᵀM, r(θ), the verdict, and θ*
+    unless it is hidden."""
+    text, _ = f.verdict_text
+    verdict = text.replace("\n", " ")
+    (x, y) = f.v
+    if f.show_answer:
+        star = (
+            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(y)}, {fmt(x)}) = "
+            f"{np.degrees(f.theta_star):.1f}°; the other zero is θ* ± 180°."
+        )
+    else:
+        star = "θ* is hidden until Snap."
+    curve = (" The residual curve over a full turn is shown." if f.show_curve
+             else " The residual curve is hidden: only the dot at the current θ.")  # fmt: skip
+    return (
+        f"M = {matrix_words(f.M, 2)}, θ = {np.degrees(f.theta):.1f}°. "
+        f"R(θ)ᵀM = {matrix_words(f.A)}, trace {fmt(f.trace, 3)}; "
+        f"r(θ) = {fmt(f.residual, 3)}: {verdict}. {star}{curve}"
+    )
 
 
 def knob_explorer(M=None, show_answer=True):

@@ -22,6 +22,8 @@ from ..scene.lecture import SLIDE_SIZE, LectureScene
 from ..style import ROLE
 from .base import App, MatrixDrag
 from .inputs import singular_message
+from .interp import interp_words
+from .knob import knob_words
 
 __all__ = ["LectureDemo", "lecture_demo", "parse_matrix"]
 
@@ -176,6 +178,13 @@ class LectureDemo(App):
 
     def summary(self):
         return f"t = {self.model.interp.t:.2f}, θ = {np.degrees(self.model.knob.theta):.1f}°"
+
+    def _describe(self):
+        m = self.model
+        return (
+            f"{self.summary()}. Interpolation: {interp_words(m.interp)} "
+            f"The knob of M1: {knob_words(m.knob)}"
+        )
 
     # -- state
     @property

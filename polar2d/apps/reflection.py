@@ -10,9 +10,10 @@ import functools
 
 from ..controls import matrix_html
 from ..presets import PRESETS
+from ..scene.common import fmt
 from ..scene.reflection import ReflectionScene
 from ..style import NOTEBOOK
-from .base import App
+from .base import App, matrix_words
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["ReflectionExplorer", "reflection_explorer"]
@@ -53,6 +54,22 @@ class ReflectionExplorer(App):
 
     def summary(self):
         return f"det M = {self.model.det_M:.2f}"
+
+    def _describe(self):
+        f = self.model
+        if f.show_factors:
+            eig_S = f"eigenvalues of S {fmt(f.eig_S[0], 3)} and {fmt(f.eig_S[1], 3)}"
+            eig_P = f"eigenvalues of P {fmt(f.eig_P[0], 3)} and {fmt(f.eig_P[1], 3)}"
+        else:
+            eig_S = eig_P = "eigenvalues hidden (?)"
+        mirror = f", mirror line at {f.mirror_deg:.1f}°" if f.mirror_deg is not None else ""
+        return (
+            f"M = {matrix_words(f.M)}, det M = {f.det_M:.2f}. Rotation form M = R S: "
+            f"R = {matrix_words(f.R)}, a rotation by {f.theta_R:.1f}° (det "
+            f"{fmt(f.det_R, 3)}), S = {matrix_words(f.S)}, {eig_S}. Classical form "
+            f"M = Q P: Q = {matrix_words(f.Q)} (det {fmt(f.det_Q, 3)}{mirror}), "
+            f"P = {matrix_words(f.P)}, {eig_P}."
+        )
 
     def _refresh(self):
         f = self.model

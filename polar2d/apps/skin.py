@@ -14,7 +14,7 @@ or hides the curves, R resets. Read it with ``polar2d.apps.skin??``.
 import ipywidgets as W
 import numpy as np
 
-from ..controls import Player, steady_slider
+from ..controls import Player, ink, steady_slider
 from ..scene.common import fmt
 from ..scene.skin import BLENDS, ORIGINS, WIDTH_RANGE, SkinScene
 from ..style import NOTEBOOK
@@ -173,7 +173,7 @@ class SkinExplorer(App):
         rows = []
         for name, (color, _) in BLENDS.items():
             rows.append(
-                f"<span style='color:{color}'><b>{name}</b></span>: elbow det = "
+                f"<span {ink(color)}><b>{name}</b></span>: elbow det = "
                 f"<b class='p2-det-{name}'>{fmt(n.det_elbow[name], 3)}</b>, "
                 f"elbow area = {fmt(n.area[name], 3)}, length = {fmt(n.length[name], 3)}, "
                 f"elbow moved {fmt(n.moved[name], 2)}"
@@ -191,6 +191,24 @@ class SkinExplorer(App):
 
     def summary(self):
         return f"φ = {np.degrees(self.model.s.phi):.1f}°"
+
+    def _describe(self):
+        s, n = self.model.s, self.model.n
+        head = (
+            f"φ = {np.degrees(s.phi):.1f}°, falloff width {s.width:.2f}, polar blend about "
+            f"the {s.origin}; the arm skinned by the {', '.join(BLENDS)} blends."
+        )
+        if not s.numbers:
+            return head + " Their numbers are hidden (?)."
+        rows = "; ".join(
+            f"{name}: elbow det {fmt(n.det_elbow[name], 3)}, elbow area "
+            f"{fmt(n.area[name], 3)}, length {fmt(n.length[name], 3)}, elbow moved "
+            f"{fmt(n.moved[name], 2)}"
+            for name in BLENDS
+        )
+        collapsed = " The linear blend collapsed the elbow to a point." if n.collapsed else ""
+        curves = "" if s.curves else " The curves against φ are hidden."
+        return f"{head} {rows}.{collapsed}{curves}"
 
 
 def skin_explorer(phi=90.0, width=0.8, origin="shoulder", curves=True):

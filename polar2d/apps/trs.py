@@ -22,7 +22,7 @@ from ..presets import TRS_PRESETS
 from ..scene.common import fmt
 from ..scene.trs import TRSScene
 from ..style import NOTEBOOK, ROLE
-from .base import App
+from .base import App, matrix_words
 from .inputs import AffineInput, singular_message
 
 __all__ = ["TRSExplorer", "trs_explorer"]
@@ -110,6 +110,23 @@ class TRSExplorer(App):
         )
 
     # -- text
+    def _describe(self):
+        f = self.model
+        verdict = (
+            "not a rotation (its columns are not perpendicular)"
+            if not f.trs_is_rotation
+            else "a rotation"
+        )
+        return (
+            f"A0 = {matrix_words(f.A0, 2)}, A1 = {matrix_words(f.A, 2)}, t = {f.t:.2f}: "
+            f"lerp det = {fmt(f.det_lerp, 3)}, TRS det = {fmt(f.det_polar, 3)}. "
+            f"A1 read off by column norms: R_trs = {matrix_words(f.R_trs)}, "
+            f"R_trsᵀR_trs = {matrix_words(f.gram_trs)}, {verdict}, "
+            f"scales ({fmt(f.scales[0], 3)}, {fmt(f.scales[1], 3)}). By the polar "
+            f"decomposition: R = {matrix_words(f.R_polar)} "
+            f"({np.degrees(f.theta_polar):.1f}°), S = {matrix_words(f.S_polar)}."
+        )
+
     def _refresh(self):
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
         f = self.model

@@ -16,6 +16,7 @@ Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 
 import ipywidgets as W
 
+from ..controls import ink
 from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
 from .base import App
@@ -117,13 +118,21 @@ class Interp3DView(App):
         M0, M1, axis = PRESETS_3D[name]
         self.apply(M0=M0, M1=M1, axis=axis)
 
+    def _describe(self):
+        m = self.model
+        return (
+            f"key frames {self.preset.value}, t = {m.t:.2f}, seen from azimuth "
+            f"{m.azimuth:.0f}°, elevation {m.elevation:.0f}°: naive det = "
+            f"{m.det_lerp + 0.0:.3f}, polar det = {m.det_polar + 0.0:.3f}."
+        )
+
     def _refresh(self):
         m = self.model
         self.readout.value = (
             f"at t = {m.t:.2f}: "
-            f"<span style='color:{ROLE['lerp']}'>naive det = "
+            f"<span {ink(ROLE['lerp'])}>naive det = "
             f"<b class='p2-det-lerp'>{m.det_lerp + 0.0:.3f}</b></span>, "
-            f"<span style='color:{ROLE['polar']}'>polar det = "
+            f"<span {ink(ROLE['polar'])}>polar det = "
             f"<b class='p2-det-polar'>{m.det_polar + 0.0:.3f}</b></span>"
         )
 

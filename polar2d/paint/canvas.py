@@ -13,6 +13,10 @@ picture pixel instead (the deck: one canvas pixel per device pixel, measured in 
 browser). A browser view that appears later (a second tab, Voila's page) starts blank,
 so everything is painted again from ``on_client_ready``.
 
+The canvas follows the theme of the JupyterLab page that shows it: its
+:class:`ThemeWatch` (shown beside it, invisible) tells the kernel "light" or "dark",
+and both layers are painted again in that palette (:mod:`polar2d.paint.palette`).
+
 The static pictures are kept, one ``ipywidgets.Image`` (a PNG) per scene, static key
 and resolution (the last few), so a canvas that shows several scenes in turn (the deck)
 switches between them without painting a picture again or sending it again:
@@ -27,16 +31,18 @@ import sys
 import warnings
 from collections import OrderedDict
 
+import anywidget
 import ipycanvas.canvas as _ipycanvas
 import ipywidgets as W
 import numpy as np
+import traitlets
 from ipycanvas import Canvas, MultiCanvas, hold_canvas
 
-from ..scene.primitives import primitives
-from ..style import FONT_FAMILY
+from ..style import FONT_FAMILY, LIGHT, PALETTES
 from . import mpl
+from .palette import themed
 
-__all__ = ["LiveCanvas", "paint_primitives", "fast_styles", "KNOWN_IPYCANVAS"]
+__all__ = ["LiveCanvas", "ThemeWatch", "paint_primitives", "fast_styles", "KNOWN_IPYCANVAS"]
 
 
 class LiveCanvas:
@@ -54,6 +60,11 @@ class LiveCanvas:
     widget : ipycanvas.MultiCanvas
     resolution : float
         Canvas pixels per picture pixel (1 unless :meth:`set_resolution` changed it).
+    palette : polar2d.style.Palette
+        The colours it paints in (:data:`~polar2d.style.LIGHT` until the page says
+        otherwise: :meth:`set_palette`).
+    theme : ThemeWatch
+        Reports the page's theme; a layout shows it next to ``widget``.
     paints : dict
         How often each layer was painted (tests and benchmarks read it).
     rendered : int
@@ -68,6 +79,7 @@ class LiveCanvas:
     def __init__(self, scene, css_class="p2-canvas"):
         self.scene = scene
         self.resolution = 1.0
+        self.palette = LIGHT
         self.widget = MultiCanvas(
             2,
             width=scene.width,
@@ -84,6 +96,8 @@ class LiveCanvas:
         self.paints = {"static": 0, "live": 0}
         self.rendered = 0
         self.widget.on_client_ready(self._on_client_ready)
+        self.theme = ThemeWatch()
+        self.theme.observe(lambda change: self.set_palette(change["new"]), names="theme")
 
     # -- painting
     def paint(self):
@@ -107,8 +121,18 @@ class LiveCanvas:
         self.paint()
         return True
 
+    def set_palette(self, palette):
+        """Paint in ``palette`` (a :class:`~polar2d.style.Palette` or its name) from now on."""
+        palette = PALETTES[palette] if isinstance(palette, str) else palette
+        if palette is self.palette:
+            return False
+        self.palette = palette
+        self._static_key = None
+        self.paint()
+        return True
+
     def _key(self):
-        return (id(self.scene), self.scene.static_key(), self.resolution)
+        return (id(self.scene), self.scene.static_key(), self.resolution, self.palette.name)
 
     def _on_client_ready(self):
         with hold_canvas():
@@ -118,10 +142,10 @@ class LiveCanvas:
     def _image(self, scene, decoded=False):
         """The static picture of ``scene`` now, at this resolution: kept, or painted;
         with ``decoded``, a canvas that holds it decoded."""
-        key = (id(scene), scene.static_key(), self.resolution)
+        key = (id(scene), scene.static_key(), self.resolution, self.palette.name)
         image = self._images.get(key)
         if image is None:
-            png = mpl.background_png(scene, scale=self.resolution)
+            png = mpl.background_png(scene, scale=self.resolution, palette=self.palette)
             image = self._images[key] = W.Image(value=png, format="png")
             self.rendered += 1
             while len(self._images) > self.KEEP:
@@ -158,7 +182,7 @@ class LiveCanvas:
         layer.clear()
         if k != 1.0:
             layer.set_transform(k, 0, 0, k, 0, 0)
-        paint_primitives(layer, primitives(self.scene, "live"))
+        paint_primitives(layer, themed(self.scene, "live", self.palette))
         self.paints["live"] += 1
 
     def keep(self, scene, decoded=False):
@@ -204,6 +228,47 @@ class LiveCanvas:
         if up is not None:
             self.widget.on_mouse_up(picture(up))
             self.widget.on_mouse_out(picture(up))
+
+
+_THEME_ESM = r"""
+function render({ model, el }) {
+  el.classList.add("p2-theme-watch");
+  el.style.display = "none";
+  // JupyterLab marks its theme on the body; a page without one (Voila, a book) is light
+  const read = () => document.body.getAttribute("data-jp-theme-light") === "false"
+      ? "dark" : "light";
+  const send = () => {
+    const now = read();
+    if (model.get("theme") !== now) { model.set("theme", now); model.save_changes(); }
+  };
+  send();
+  const watch = new MutationObserver(send);
+  watch.observe(document.body, { attributes: true, attributeFilter: ["data-jp-theme-light"] });
+  return () => watch.disconnect();
+}
+export default { render };
+"""
+
+
+class ThemeWatch(anywidget.AnyWidget):
+    """Tells the kernel the theme of the page that shows it: ``theme`` is ``"light"`` or
+    ``"dark"`` (JupyterLab's ``data-jp-theme-light`` on the page's body; a page with no
+    theme, Voila's or a book's, is light). It shows nothing.
+
+    A :class:`LiveCanvas` paints in :data:`polar2d.style.PALETTES` ``[theme]``. When two
+    pages show one app in two themes, the one that changed last is painted.
+    """
+
+    _esm = _THEME_ESM
+    theme = traitlets.Unicode("light").tag(sync=True)
+
+    @traitlets.validate("theme")
+    def _known(self, proposal):
+        if proposal["value"] not in PALETTES:
+            raise traitlets.TraitError(
+                f"theme must be one of {list(PALETTES)}, got {proposal['value']!r}"
+            )
+        return proposal["value"]
 
 
 def _font(size, bold):

@@ -8,7 +8,8 @@ the ones it added before, so a GIF can reuse one figure for all its frames).
 Everything is placed in picture pixels, through the scene's own transform, on an
 overlay axes that covers the whole figure: the figure is ``width / dpi`` inches at
 ``dpi``, so one picture pixel is one figure pixel and the canvas painter, which
-reads the same primitives, agrees with it.
+reads the same primitives, agrees with it. Every function paints in a palette
+(:mod:`polar2d.paint.palette`; :data:`~polar2d.style.LIGHT` unless told).
 """
 
 import dataclasses
@@ -23,9 +24,9 @@ from matplotlib.figure import Figure
 from matplotlib.markers import MarkerStyle
 from matplotlib.patches import Polygon, Rectangle
 
-from ..scene.primitives import primitives
 from ..scene.ticks import tick_labels
-from ..style import ROLE
+from ..style import LIGHT
+from .palette import axes_colours, themed
 
 __all__ = ["figure", "paint_live", "background_png", "savefig", "rgba", "FramePainter", "DPI"]
 
@@ -53,7 +54,7 @@ class _Canvas(FigureCanvasAgg):
 _UNHINTED = {"text.hinting": "no_hinting"}
 
 
-def _axes_for(fig, scene, panel):
+def _axes_for(fig, scene, panel, palette):
     W, H = scene.width, scene.height
     x, y, w, h = panel.rect
     ax = fig.add_axes([x / W, 1.0 - (y + h) / H, w / W, h / H])
@@ -62,6 +63,7 @@ def _axes_for(fig, scene, panel):
     ax.set_autoscale_on(False)
     ax.set_aspect("auto")
     st = scene.style
+    ink = axes_colours(palette)
     if not panel.frame:
         ax.set_axis_off()
     else:
@@ -69,19 +71,22 @@ def _axes_for(fig, scene, panel):
         ax.set_yticks(panel.yticks)
         ax.set_xticklabels(tick_labels(panel.xticks, panel.tick_format))
         ax.set_yticklabels(tick_labels(panel.yticks, panel.ytick_format))
-        ax.tick_params(labelsize=st.tick * _PT, width=1.5, length=6, pad=4)
+        ax.tick_params(labelsize=st.tick * _PT, width=1.5, length=6, pad=4,
+                       color=ink["frame"], labelcolor=ink["text"])  # fmt: skip
+        ax.set_facecolor(palette.backdrop(scene.background))
         for spine in ax.spines.values():
             spine.set_linewidth(1.5)
-        ax.grid(True, color=ROLE["grid"], lw=1.2)
+            spine.set_edgecolor(ink["frame"])
+        ax.grid(True, color=ink["grid"], lw=1.2)
         ax.set_axisbelow(True)
         if panel.zero_line:
-            ax.axhline(0.0, color="black", lw=1.5, zorder=1)
+            ax.axhline(0.0, color=ink["frame"], lw=1.5, zorder=1)
         if panel.xlabel:
-            ax.set_xlabel(panel.xlabel, fontsize=st.label * _PT, labelpad=2)
+            ax.set_xlabel(panel.xlabel, fontsize=st.label * _PT, labelpad=2, color=ink["text"])
         if panel.ylabel:
-            ax.set_ylabel(panel.ylabel, fontsize=st.label * _PT, labelpad=2)
+            ax.set_ylabel(panel.ylabel, fontsize=st.label * _PT, labelpad=2, color=ink["text"])
     if panel.title:
-        ax.set_title(panel.title, fontsize=st.title * _PT, pad=8)
+        ax.set_title(panel.title, fontsize=st.title * _PT, pad=8, color=ink["text"])
     return ax
 
 
@@ -94,16 +99,18 @@ def figsize(scene):
     return tuple(float(np.nextafter(n / DPI, np.inf)) for n in (scene.width, scene.height))
 
 
-def figure(scene, live=False):
+def figure(scene, live=False, palette=LIGHT):
     """A new figure (Agg canvas, outside pyplot) with the axes and the static items.
 
     With ``live=True`` the live items are painted too (the whole current picture).
+    ``palette`` colours it (:mod:`polar2d.paint.palette`); the figure keeps it for
+    :func:`paint_live`.
     """
     fig = Figure(figsize=figsize(scene), dpi=DPI)
     _Canvas(fig)
-    fig.patch.set_facecolor(scene.background)
+    fig.patch.set_facecolor(palette.backdrop(scene.background))
     for panel in scene.panels.values():
-        _axes_for(fig, scene, panel)
+        _axes_for(fig, scene, panel, palette)
     ov = fig.add_axes([0, 0, 1, 1], zorder=10)
     ov.set_xlim(0, scene.width)
     ov.set_ylim(scene.height, 0)
@@ -111,7 +118,8 @@ def figure(scene, live=False):
     ov.patch.set_alpha(0.0)
     fig._p2_overlay = ov
     fig._p2_live = []
-    _paint(ov, primitives(scene, "static"), [])
+    fig._p2_palette = palette
+    _paint(ov, themed(scene, "static", palette), [])
     if live:
         paint_live(fig, scene)
     return fig
@@ -122,7 +130,7 @@ def paint_live(fig, scene):
     for art in fig._p2_live:
         art.remove()
     fig._p2_live = []
-    _paint(fig._p2_overlay, primitives(scene, "live"), fig._p2_live)
+    _paint(fig._p2_overlay, themed(scene, "live", fig._p2_palette), fig._p2_live)
     return fig
 
 
@@ -223,17 +231,17 @@ def _paint(ov, prims, keep):
             keep.append(art)
 
 
-def background_png(scene, scale=1.0):
+def background_png(scene, scale=1.0, palette=LIGHT):
     """The static picture of ``scene`` as PNG bytes (axes, ticks, static items).
 
     ``scale`` sizes it: ``scale`` image pixels per picture pixel. Pictures are kept by
     what they show (:func:`static_digest`), a few dozen of them: an app built again, or
     a scene that goes back to axes it had, is not drawn again.
     """
-    key = (static_digest(scene), float(scale))
+    key = (static_digest(scene, palette), float(scale))
     png = _BACKGROUNDS.pop(key, None)
     if png is None:
-        fig = figure(scene)
+        fig = figure(scene, palette=palette)
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=DPI * float(scale), facecolor=fig.get_facecolor())
         png = buf.getvalue()
@@ -247,15 +255,17 @@ _BACKGROUNDS = {}  # (static_digest, scale) -> PNG bytes, oldest first
 _KEEP = 48
 
 
-def static_digest(scene):
-    """A digest of everything the static picture shows: size, style, axes, static items."""
+def static_digest(scene, palette=LIGHT):
+    """A digest of everything the static picture shows: size, style, palette, axes,
+    static items."""
     h = hashlib.sha1()
     st = scene.style
     h.update(repr((scene.width, scene.height, scene.background, vars(st))).encode())
+    h.update(palette.name.encode())
     for p in scene.panels.values():
         h.update(repr((p.axes_key(), p.xlabel, p.ylabel, p.frame, p.zero_line)).encode())
         h.update(repr((p.tick_format, p.ytick_format)).encode())
-    for prim in primitives(scene, "static"):
+    for prim in themed(scene, "static", palette):
         h.update(type(prim).__name__.encode())
         for f in dataclasses.fields(prim):
             v = getattr(prim, f.name)
@@ -268,18 +278,18 @@ def static_digest(scene):
     return h.hexdigest()
 
 
-def savefig(scene, path, **kwargs):
+def savefig(scene, path, palette=LIGHT, **kwargs):
     """Write the whole current picture of ``scene`` (static and live) to ``path``."""
-    fig = figure(scene, live=True)
+    fig = figure(scene, live=True, palette=palette)
     kwargs.setdefault("dpi", DPI)
     kwargs.setdefault("facecolor", fig.get_facecolor())
     fig.savefig(path, **kwargs)
     return path
 
 
-def rgba(scene):
+def rgba(scene, palette=LIGHT):
     """The whole current picture as an ``(H, W, 4)`` uint8 array (tests, GIF frames)."""
-    fig = figure(scene, live=True)
+    fig = figure(scene, live=True, palette=palette)
     fig.canvas.draw()
     return np.asarray(fig.canvas.buffer_rgba()).copy()
 
@@ -291,11 +301,11 @@ class FramePainter:
     HTML frames): the axes, ticks and static items are drawn only when the scene's
     :meth:`~polar2d.scene.core.Scene.static_key` changes; each :meth:`frame` draws
     the live items on a transparent layer and lays it over them. ``scale`` sizes the
-    picture (0.5: half the scene's pixels).
+    picture (0.5: half the scene's pixels); ``palette`` colours it.
     """
 
-    def __init__(self, scene, scale=1.0):
-        self.scene, self.dpi = scene, DPI * float(scale)
+    def __init__(self, scene, scale=1.0, palette=LIGHT):
+        self.scene, self.dpi, self.palette = scene, DPI * float(scale), palette
         self._key = self._background = None
         self._live = Figure(figsize=figsize(scene), dpi=self.dpi)
         _Canvas(self._live)
@@ -306,12 +316,13 @@ class FramePainter:
         ov.set_axis_off()
         ov.patch.set_alpha(0.0)
         self._live._p2_overlay, self._live._p2_live = ov, []
+        self._live._p2_palette = palette
 
     def frame(self):
         """The whole picture as it is now: an ``(H, W, 3)`` uint8 array."""
         if self.scene.static_key() != self._key:
             self._key = self.scene.static_key()
-            fig = figure(self.scene)
+            fig = figure(self.scene, palette=self.palette)
             fig.set_dpi(self.dpi)
             fig.canvas.draw()
             self._background = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(np.float32)
