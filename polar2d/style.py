@@ -90,7 +90,7 @@ class Style:
 
 
 #: lesson explorers: painted 1800 px wide, shown at the notebook's width
-NOTEBOOK = Style(tick=22, label=24, title=27, readout=26, lw=5, lw_ref=3.5, dot=10)
+NOTEBOOK = Style(tick=24, label=26, title=27, readout=26, lw=5, lw_ref=3.5, dot=10)
 #: the lecture slide: painted 2560 px wide, shown at the window's size
 SLIDE = Style(tick=30, label=32, title=36, readout=36, lw=7, lw_ref=4.5, dot=14)
 #: the deck's scenes: 1920 x 1000 pictures for the back of a hall, every text at least

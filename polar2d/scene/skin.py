@@ -47,7 +47,7 @@ CURVE_DEG = np.arange(0.0, 181.0, 2.0)
 #: of the numbers under each arm (pixels below the panels' top)
 SKIN_LAYOUT = {
     "size": (1800, 660),
-    "linear": (60, 60, 360, 330),
+    "linear": (64, 60, 360, 330),
     "polar": (480, 60, 360, 330),
     "dual": (900, 60, 360, 330),
     "area": (1370, 60, 390, 170),
