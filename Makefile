@@ -29,10 +29,16 @@ $(VENV)/.installed: pyproject.toml $(SETTINGS) | $(BIN)/python
 	$(SETTLE)
 	touch $@
 
-# The tests start JupyterLab and Voila, so they get the lab extra too.
-$(VENV)/.installed-test: pyproject.toml $(SETTINGS) | $(BIN)/python
+# The tests start JupyterLab and Voila, so they get the lab extra too. The browser tests
+# inject axe-core (an accessibility checker, from npm) into the pages they open: it goes
+# into tests/browser/node_modules, pinned by tests/browser/package-lock.json.
+AXE := tests/browser/node_modules/axe-core/axe.min.js
+$(VENV)/.installed-test: pyproject.toml $(SETTINGS) tests/browser/package-lock.json | $(BIN)/python
 	$(BIN)/python -m pip install -e ".[test,lab,site]"
 	$(SETTLE)
+	@if command -v npm >/dev/null; then \
+		echo "npm ci --prefix tests/browser"; npm ci --prefix tests/browser --no-audit --no-fund; \
+	else echo "npm is missing: the accessibility checks (axe-core) of the browser tests skip"; fi
 	touch $(VENV)/.installed $@
 
 # The benchmarks also measure the one-line ipympl floor.

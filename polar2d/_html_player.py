@@ -33,6 +33,7 @@ _HEAD = """<!DOCTYPE html>
 </style>
 </head>
 <body>
+<main>
 <h1>{title}</h1>
 <p class="caption">{caption}</p>
 <img id="p2-frame" alt="{alt}" width="{width}" height="{height}">
@@ -44,6 +45,7 @@ _HEAD = """<!DOCTYPE html>
 </div>
 <p>Drag the slider (or use the arrow keys on it) to scrub {what}; the space
 bar plays and pauses.</p>
+</main>
 <script>
 "use strict";
 const P2_TIMES = {times};

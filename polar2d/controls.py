@@ -8,6 +8,8 @@
   holds for a moment at t = 0 and t = 1, so a loop does not jump.
 - :class:`SteadySlider` -- the slider of theta and t: its value stays what the kernel
   set although the browser echoes it back rounded, and late.
+- :class:`AccessibleNames` -- names the parts of an app a screen reader finds
+  unnamed: entry boxes, slider handles, Play's buttons, menus with no label.
 The apps' keys are :class:`polar2d.hotkeys.Hotkeys`.
 """
 
@@ -15,8 +17,10 @@ import functools
 import html
 import time
 
+import anywidget
 import ipywidgets as W
 import numpy as np
+import traitlets
 
 from .scene.common import fmt
 from .style import DARK, LIGHT, ROLE
@@ -36,6 +40,7 @@ __all__ = [
     "highlighted",
     "highlight_style",
     "font",
+    "AccessibleNames",
 ]
 
 
@@ -320,3 +325,63 @@ def matrix_html(A, highlight=None, cls="p2-table"):
 
 
 HIGHLIGHT = {(0, 1): ROLE["highlight0"], (1, 0): ROLE["highlight1"]}
+
+
+_NAMES_ESM = r"""
+function render({ model, el }) {
+  el.classList.add("p2-names");
+  el.style.display = "none";
+  const ICONS = { "fa-play": "Play", "fa-pause": "Pause", "fa-stop": "Stop",
+                  "fa-retweet": "Repeat", "fa-repeat": "Repeat" };
+  const name = (e, text) => {
+    if (text && e.getAttribute("aria-label") !== text) e.setAttribute("aria-label", text);
+  };
+  function apply(host) {
+    // what the app names itself: [selector, name]
+    for (const [sel, text] of model.get("names"))
+      for (const e of host.querySelectorAll(sel)) name(e, text);
+    // an entry box or a menu that only a tooltip names: the tooltip's words
+    for (const e of host.querySelectorAll("input[title], select[title], textarea[title]"))
+      if (!e.getAttribute("aria-label")) name(e, e.getAttribute("title"));
+    // a slider's handle: the slider's label ("θ (degrees)")
+    for (const s of host.querySelectorAll(".widget-slider")) {
+      const label = s.querySelector(".widget-label");
+      const text = label && label.textContent.trim();
+      for (const h of s.querySelectorAll("[role=slider]")) name(h, text || "slider");
+    }
+    // Play's icon buttons: what each one does
+    for (const b of host.querySelectorAll(".widget-play button")) {
+      const icon = b.querySelector("i");
+      const what = icon && Object.keys(ICONS).find((k) => icon.classList.contains(k));
+      if (what) name(b, ICONS[what]);
+    }
+  }
+  let watch = null, tries = 0;
+  function attach() {
+    const host = el.closest(".p2-app");
+    if (!host) { if (tries++ < 100) requestAnimationFrame(attach); return; }
+    apply(host);
+    // widgets render late, and again (a menu's options, a shown row): name them then too
+    watch = new MutationObserver(() => apply(host));
+    watch.observe(host, { childList: true, subtree: true });
+    model.on("change:names", () => apply(host));
+  }
+  requestAnimationFrame(attach);
+  return () => watch && watch.disconnect();
+}
+export default { render };
+"""
+
+
+class AccessibleNames(anywidget.AnyWidget):
+    """Names, for a screen reader, the parts of an app that ipywidgets leaves unnamed.
+
+    It shows nothing. In the app around it (class ``p2-app``) it gives an
+    ``aria-label`` to: an entry box or a menu named only by its tooltip (the
+    tooltip's words, ``"M: m12"``); a slider's handle (the slider's label,
+    ``"θ (degrees)"``); Play's icon buttons ("Play", "Stop", "Repeat"); and what the app
+    names itself, ``names``: ``[(CSS selector, name), ...]`` (a menu with no label).
+    """
+
+    _esm = _NAMES_ESM
+    names = traitlets.List().tag(sync=True)

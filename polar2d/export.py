@@ -283,7 +283,9 @@ def write_app_html(app, path, frames: int = 41, fps: float = 20.0, hold: float =
                 if n == 0:
                     head, tail = html_page(
                         app.title,
-                        app.title + ".",
+                        f"{app.title}: the picture at each step of {app.sweep_what}."
+                        if len(plan) > 1
+                        else f"{app.title}: its picture.",
                         np.linspace(0.0, 1.0, len(plan)),
                         fps,
                         hold,

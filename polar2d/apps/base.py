@@ -41,7 +41,7 @@ import sys
 import ipywidgets as W
 import numpy as np
 
-from ..controls import APP_CSS, PICTURE_MIN_WIDTH, message_line, say
+from ..controls import APP_CSS, PICTURE_MIN_WIDTH, AccessibleNames, message_line, say
 from ..hotkeys import Hotkeys
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
@@ -98,6 +98,9 @@ class App(AppPieces, W.VBox):
         The message line (class ``p2-message``).
     hotkey_widget : polar2d.hotkeys.Hotkeys
         The hotkeys, their legend, and the canvas's accessible name.
+    accessible_names : polar2d.controls.AccessibleNames
+        Names what ipywidgets leaves unnamed (entry boxes, slider handles, Play's
+        buttons, the menus of :meth:`_names`).
     """
 
     name = ""
@@ -159,8 +162,14 @@ class App(AppPieces, W.VBox):
             report=self._say,
         )
         self._wire()
-        # the page's theme reaches the canvas through an invisible widget of its own
-        self.children = [W.HTML(self._css()), *self._layout(), self.live.theme]
+        # invisible helpers: the page's theme reaches the canvas; every control is named
+        self.accessible_names = AccessibleNames(names=[list(n) for n in self._names()])
+        self.children = [
+            W.HTML(self._css()),
+            *self._layout(),
+            self.live.theme,
+            self.accessible_names,
+        ]
         self._refresh()
         self._good = self._start = self._snapshot()
         self.repaint()
@@ -178,6 +187,12 @@ class App(AppPieces, W.VBox):
 
     def _layout(self):  # pragma: no cover - every app has its own
         raise NotImplementedError
+
+    def _names(self):
+        """``[(CSS selector, name), ...]``: what a screen reader calls the controls that
+        have no label of their own (a menu with no description); see
+        :class:`~polar2d.controls.AccessibleNames`, which names the rest."""
+        return []
 
     def _refresh(self):
         """Write the readouts from ``self.model`` (no maths here: read the model)."""

@@ -176,6 +176,9 @@ class Deck(App):
             what += f", θ = {np.degrees(state['theta']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
+    def _names(self):
+        return [(".p2-scene select", "scene"), (".p2-preset select", "preset of the scene")]
+
     def _describe(self):
         """The scene, its step, its question or answer, and every word and number the
         slide shows (read off the slide's text, which its models wrote: nothing that is

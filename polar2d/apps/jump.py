@@ -102,6 +102,9 @@ class KnobJumpExplorer(App):
     def summary(self):
         return f"{self.entry.description} = {self.entry.value:.3f}"
 
+    def _names(self):
+        return [(".p2-family select", "family of keyframes")]
+
     def _describe(self):
         f = self.model
         q = (

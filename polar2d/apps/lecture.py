@@ -179,6 +179,9 @@ class LectureDemo(App):
     def summary(self):
         return f"t = {self.model.interp.t:.2f}, θ = {np.degrees(self.model.knob.theta):.1f}°"
 
+    def _names(self):
+        return [(".p2-preset select", "the end matrix M1: a preset, or custom")]
+
     def _describe(self):
         m = self.model
         return (

@@ -202,6 +202,68 @@ def report_players(app, exception) -> None:
             logger.info(f"polar2d: {lesson} has no player: {note.read_text().strip()}")
 
 
+def describe_pictures(app, doctree) -> None:
+    """Give each picture of a page the description it carries as its ``alt``.
+
+    MyST-NB writes an output's PNG to a file and leaves the image's ``alt`` empty (the
+    HTML then says the file's path). The apps and the lessons' figures write what the
+    picture shows into the PNG itself (its ``Description`` text chunk, the same line
+    as their ``text/plain``), so the page reads it from there.
+    """
+    from docutils import nodes
+    from PIL import Image
+
+    src = Path(app.srcdir)
+    here = Path(app.env.doc2path(app.env.docname)).parent
+    for node in doctree.findall(nodes.image):
+        uri = node.get("uri", "")
+        if node.get("alt") or not uri.lower().endswith(".png"):
+            continue
+        # Sphinx has made the uri relative to the source folder by now; MyST-NB wrote
+        # it from there with a leading "/"
+        places = [src / uri.lstrip("/"), here / uri]
+        path = next((p for p in places if p.is_file()), None)
+        if path is None:
+            continue
+        with Image.open(path) as im:
+            text = getattr(im, "text", {}).get("Description")
+        if text:
+            node["alt"] = text
+
+
+#: what the built pages get so that a keyboard and a screen reader can use them: markup
+#: of the theme and of MyST-NB that axe-core finds critical or serious, and its fix
+#: (tests/browser/test_site.py runs axe-core on the pages)
+ACCESSIBLE = [
+    # Furo's sidebar captions are headings with no level (axe: aria-required-attr)
+    (re.compile(r'<p class="caption" role="heading">'), '<p class="caption" role="heading" '
+     'aria-level="2">'),
+    # a code block wider than the column scrolls: it takes the focus, so the arrow keys
+    # scroll it (axe: scrollable-region-focusable)
+    (re.compile(r'<div class="highlight"><pre>'), '<div class="highlight"><pre tabindex="0">'),
+    # MyST-NB names a folded output "Toggle hidden content" over its visible "Show code
+    # cell output": the name a speech user says must be the one they see (axe:
+    # label-content-name-mismatch)
+    (re.compile(r'<summary aria-label="Toggle hidden content">'), "<summary>"),
+]  # fmt: skip
+
+
+def accessible_pages(app, exception) -> None:
+    """Apply :data:`ACCESSIBLE` to every page of the built site."""
+    if exception is not None or app.builder.format != "html":
+        return
+    fixed = 0
+    for path in Path(app.outdir).rglob("*.html"):
+        text = path.read_text(encoding="utf-8")
+        new = text
+        for pattern, repl in ACCESSIBLE:
+            new = pattern.sub(repl, new)
+        if new != text:
+            path.write_text(new, encoding="utf-8")
+            fixed += 1
+    logger.info(f"polar2d: {fixed} pages made keyboard and screen reader friendly")
+
+
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 
 
@@ -220,7 +282,9 @@ def drop_widget_state(app, env) -> None:
 
 def setup(app):
     app.connect("config-inited", copy_lessons)
+    app.connect("doctree-read", describe_pictures)
     app.connect("env-updated", drop_widget_state)
     app.connect("build-finished", copy_mathjax)
+    app.connect("build-finished", accessible_pages)
     app.connect("build-finished", report_players)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -1132,3 +1132,70 @@ def wait_until(read, ok, timeout: float = 60.0, quiet: float = 3.0):
         elif time.monotonic() > half and time.monotonic() - still > quiet:
             return value
     return value
+
+
+# -- accessibility: axe-core, injected into the page ---------------------------------------
+
+#: axe-core from npm (``make .venv/.installed-test`` runs ``npm ci --prefix tests/browser``)
+AXE_JS = REPO / "tests" / "browser" / "node_modules" / "axe-core" / "axe.min.js"
+#: the impacts that fail a check: a person using a screen reader or the keyboard is stuck
+AXE_BLOCKING = ("critical", "serious")
+
+_AXE_RUN_JS = """async ([include, exclude]) => {
+  const context = include ? { include, exclude } : { exclude };
+  const r = await axe.run(context, { resultTypes: ["violations"] });
+  return r.violations.map(v => ({
+    id: v.id, impact: v.impact, help: v.help,
+    nodes: v.nodes.map(n => ({ target: n.target.join(" "), html: n.html.slice(0, 160),
+                               why: (n.failureSummary || "").slice(0, 300) })) }));
+}"""
+
+
+def axe_problem() -> str | None:
+    """Why axe-core cannot run here, or None."""
+    if not AXE_JS.is_file():
+        return (
+            f"axe-core is not installed ({AXE_JS} is missing): run "
+            "`npm ci --prefix tests/browser` (make .venv/.installed-test does)"
+        )
+    return None
+
+
+def axe_violations(page, include=None, exclude=()) -> list[dict]:
+    """axe-core's violations on ``page`` (in ``include``, a list of CSS selectors, or
+    the whole page; ``exclude`` leaves selectors out): ``[{id, impact, help, nodes}]``,
+    each node ``{target, html, why}``."""
+    if not page.evaluate("() => typeof window.axe === 'object'"):
+        page.add_script_tag(content=AXE_JS.read_text(encoding="utf-8"))
+    inc = [[s] for s in include] if include else None
+    return page.evaluate(_AXE_RUN_JS, [inc, [[s] for s in exclude]])
+
+
+def blocking(violations, theirs=None) -> tuple[list[dict], list[dict]]:
+    """``(ours, theirs)``: the critical and serious violations, split by ``theirs``
+    (``violation, node -> reason or None``: a node that is another project's, with the
+    reason why it is not fixed here). A violation keeps only the nodes of its side."""
+    ours, known = [], []
+    for v in violations:
+        if v["impact"] not in AXE_BLOCKING:
+            continue
+        mine, other = [], []
+        for n in v["nodes"]:
+            reason = theirs(v, n) if theirs else None
+            (other if reason else mine).append({**n, "reason": reason} if reason else n)
+        if mine:
+            ours.append({**v, "nodes": mine})
+        if other:
+            known.append({**v, "nodes": other})
+    return ours, known
+
+
+def axe_report(violations) -> str:
+    """The violations as lines a person reads: rule, impact, count, the first nodes."""
+    lines = []
+    for v in violations:
+        lines.append(f"{v['impact']} {v['id']} ({len(v['nodes'])}): {v['help']}")
+        for n in v["nodes"][:4]:
+            why = n.get("reason") or n["why"].replace("\n", " ")
+            lines.append(f"    {n['target']}: {n['html'][:100]!r} -- {why[:160]}")
+    return "\n".join(lines)
