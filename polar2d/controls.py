@@ -44,20 +44,29 @@ __all__ = [
 ]
 
 
-#: the picture never narrower than this (CSS px): at 200 % zoom, or in a narrow
-#: column, it keeps its text size and its box scrolls sideways instead
+#: an app reflows to its column (a narrow window, 200 % zoom, the file browser open):
+#: the picture scales down with its aspect, the rows of controls wrap and a wide table
+#: scrolls in its own box; in a column narrower than this (CSS px) a readout goes under
+#: its matrix and the key legend wraps
 PICTURE_MIN_WIDTH = 720
 
 #: the style sheet every app carries (its first child)
 APP_CSS = f"""
 <style>
-.p2-app .p2-canvas {{ max-width: 100%; }}
-.p2-app .p2-picture {{ width: 100%; overflow-x: auto; overflow-y: hidden; }}
-.p2-app .p2-picture > .p2-canvas {{ min-width: {PICTURE_MIN_WIDTH}px; flex: 0 0 auto; }}
+.p2-app {{ container-type: inline-size; }}
+.p2-app .p2-picture {{ width: 100%; }}
+.p2-app .p2-picture > .p2-canvas {{ flex: 1 1 auto; width: 100%; min-width: 0; max-width: 100%; }}
 .p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
+.p2-app .widget-hbox {{ flex-wrap: wrap; }}
+.p2-app .widget-hbox > *, .p2-app .widget-vbox > * {{ max-width: 100%; }}
 .p2-app .widget-hbox > .p2-matrix-input {{ flex: 0 0 auto; }}
 .p2-app .widget-hbox > .p2-readout {{ flex: 1 1 0; min-width: 16em; }}
+.p2-app .p2-readout {{ overflow-x: auto; }}
 .p2-app .p2-matrix-label, .p2-app .p2-matrix-label * {{ white-space: nowrap; }}
+@container (max-width: {PICTURE_MIN_WIDTH}px) {{
+  .p2-app .widget-hbox > .p2-readout {{ flex-basis: 100%; min-width: 0; }}
+  .p2-app .p2-keys-legend {{ white-space: normal; }}
+}}
 body[data-jp-theme-light="false"] .p2-app .p2-message,
 body[data-jp-theme-light="false"] .p2-app .p2-message * {{
   color: {ROLE["message_dark"]} !important; }}

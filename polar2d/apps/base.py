@@ -91,9 +91,8 @@ class App(AppPieces, W.VBox):
     live : polar2d.paint.canvas.LiveCanvas
         ``live.widget`` is ``self.canvas``.
     picture : ipywidgets.Box
-        The canvas in a box (class ``p2-picture``) that a layout shows: the canvas
-        keeps a width of at least :data:`PICTURE_MIN_WIDTH` CSS px, and the box
-        scrolls sideways when the column is narrower (200 % zoom).
+        The canvas in a box (class ``p2-picture``) that a layout shows: the canvas is
+        as wide as the column and keeps its aspect, also in a narrow one (200 % zoom).
     message : ipywidgets.HTML
         The message line (class ``p2-message``).
     hotkey_widget : polar2d.hotkeys.Hotkeys

@@ -65,7 +65,7 @@ class KnobExplorer(App):
         self.theta = theta_slider(theta, "26em")
         self.snap = W.Button(
             description="Snap to atan2",
-            button_style="info",
+            button_style="primary",  # white on Lab's brand blue: 4.5:1 ("info" is 3.5:1)
             tooltip="θ = atan2(m21 − m12, m11 + m22)",
             layout=W.Layout(width="auto"),
         )

@@ -120,7 +120,7 @@ class LectureDemo(App):
         self._make_t_controls(0.0, "20em", repeat=True, ghosts=False)
         self.theta = theta_slider(0.0, "23em")
         self.theta.description = "θ (°)"
-        self.snap = W.Button(description="Snap θ", button_style="info")
+        self.snap = W.Button(description="Snap θ", button_style="primary")  # 4.5:1
         self.snap.add_class("p2-snap")
         self.reset_button = W.Button(description="Reset")
         self.reset_button.add_class("p2-reset")

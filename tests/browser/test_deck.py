@@ -201,3 +201,28 @@ def test_every_scene_on_a_small_screen_and_from_the_back(browser, server, steps,
         assert not d.console_problems(), d.console_problems()
     finally:
         d.close()
+
+
+def test_axe_finds_nothing_critical_or_serious_on_the_deck(hd):
+    """Every control of the deck has a name (the menus, Play's buttons, the sliders'
+    handles); axe-core finds nothing critical or serious on the Voilà page, on the
+    first scene and with the pair-of-your-own row open."""
+    from .conftest import skip_or_fail
+
+    problem = harness.axe_problem()
+    if problem:
+        skip_or_fail(problem)
+    page = hd.page
+    select = page.locator(".p2-preset select").first
+    preset = select.evaluate("s => s.options[s.selectedIndex].text")
+    try:
+        for when in ("the scene shown", "the pair-of-your-own row open"):
+            if when != "the scene shown":
+                select.select_option(label="custom…")
+                page.locator(".p2-custom-m0 input").first.wait_for(state="visible")
+            found = harness.axe_violations(page)
+            ours, _ = harness.blocking(found)
+            print(f"[{hd.name}] {when}: {sorted({v['impact'] + ' ' + v['id'] for v in found})}")
+            assert not ours, f"the deck ({when}):\n" + harness.axe_report(ours)
+    finally:
+        select.select_option(label=preset)  # the deck as the other tests left it

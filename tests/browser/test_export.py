@@ -209,3 +209,33 @@ def test_every_app_page_scrubs_and_plays_offline(offline_page, app_pages, shots,
     page.screenshot(path=str(shots / f"page_{name}.png"))
     assert page.outside == [], f"the page asked the network for {page.outside}"
     assert page.console.errors == [], page.console.errors
+
+
+@pytest.mark.parametrize("name", ["knob", "interp", "skin", "reflection", "deck"])
+def test_an_app_page_is_described_frame_by_frame_and_named_for_axe(offline_page, app_pages, name):
+    """The page's picture says what each frame shows (its alt follows the slider), and
+    axe-core finds nothing critical or serious on it."""
+    from .conftest import skip_or_fail
+    from .harness import axe_problem, axe_report, axe_violations, blocking
+
+    page = offline_page
+    page.goto(app_pages[name].resolve().as_uri())
+    page.wait_for_function("() => document.getElementById('p2-frame').complete")
+    img, slider = page.locator("#p2-frame"), page.locator("#p2-t")
+    first = img.get_attribute("alt")
+    assert first.startswith(name_title(name)) and len(first) > 40, first
+    last = int(slider.get_attribute("max"))
+    if last > 0:
+        slider.evaluate(f"(s) => {{ s.value = '{last}'; s.dispatchEvent(new Event('input')); }}")
+        assert img.get_attribute("alt") not in (first, "", None)
+    problem = axe_problem()
+    if problem:
+        skip_or_fail(problem)
+    ours, _ = blocking(axe_violations(page))
+    assert not ours, f"{name}'s page:\n" + axe_report(ours)
+
+
+def name_title(name):
+    from polar2d.apps import APPS
+
+    return APPS[name].title

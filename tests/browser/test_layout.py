@@ -9,12 +9,18 @@ layout (file browser open):
   visible height (it can be seen whole, without scrolling);
 - no two sibling controls overlap; no label wraps ("M =" on one line); no entry box,
   menu or key legend clips its text;
-- in Lab's dark theme the highlighted matrix entries, the key legend and the message
-  line reach a contrast of 4.5:1 (WCAG), computed from the browser's computed styles;
+- the picture's tick labels are at least 11 CSS px (they were 10.4);
+- every text of the app (readouts, labels, entries, menus, the key legend, the message
+  line) reaches a contrast of 4.5:1 (WCAG) in Lab's light and dark theme, computed
+  from the browser's computed styles; in the dark theme the canvas is dark too (its
+  background is the dark palette's), and light again in the light theme;
+- axe-core finds no critical or serious violation in the app, in either theme (every
+  control named: entry boxes, slider handles, Play's buttons, menus);
 - Tab and Shift+Tab move the focus out of a focused canvas;
 - at 200 % zoom (a 640x400 CSS window at device scale 2, which is what Chromium's
-  zoom does to a 1280x800 window) the canvas is at least as wide in device pixels as
-  at 100 %, so the picture's text does not shrink.
+  zoom does to a 1280x800 window) with the file browser open, the app reflows to its
+  column: nothing of it is wider than the column (the picture scales down with its
+  aspect, the rows of controls wrap; a wide table scrolls inside its own box).
 
 Screenshots of every app in the light and the dark theme go to
 ``artifacts/screenshots/layout-*.png``.
@@ -25,8 +31,10 @@ from __future__ import annotations
 import pytest
 
 from polar2d.apps import APPS
+from polar2d.style import DARK, rgb
 
 from . import harness
+from .conftest import skip_or_fail
 from .test_lab import assert_clean, run_notebook
 
 pytestmark = pytest.mark.browser
@@ -42,6 +50,8 @@ CASES["knob-lesson2"] = (
 )
 WINDOW = {"width": 1280, "height": 800}
 MIN_CONTRAST = 4.5
+#: the least size of the picture's tick labels on a 1280 px window, CSS px
+MIN_TICK_CSS = 11.0
 
 # -- what the page measures ---------------------------------------------------------------
 
@@ -137,7 +147,8 @@ GEOMETRY_JS = r"""app => {
   return out;
 }"""
 
-CONTRAST_JS = r"""app => {
+# colours as the browser computes them: over what they are painted on, and WCAG's ratio
+_COLOUR_JS = r"""
   const rgba = s => { const m = s.match(/[\d.]+/g).map(Number);
       return [m[0], m[1], m[2], m.length > 3 ? m[3] : 1]; };
   const over = (top, bottom) => top.slice(0, 3).map((c, i) =>
@@ -158,17 +169,66 @@ CONTRAST_JS = r"""app => {
       return 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2]; };
   const ratio = (a, b) => { const [x, y] = [lum(a), lum(b)].sort((p, q) => q - p);
       return (x + 0.05) / (y + 0.05); };
-  const out = [];
-  for (const e of app.querySelectorAll('.p2-highlight, .p2-keys-legend, .p2-message')) {
-    const bg = background(e);
-    const fg = over(rgba(getComputedStyle(e).color), bg);
-    out.push({ what: e.classList.contains('p2-highlight') ? 'highlighted entry'
-                   : e.classList.contains('p2-keys-legend') ? 'key legend' : 'message line',
-               text: e.textContent.trim().slice(0, 40), ratio: ratio(fg, bg),
-               fg: getComputedStyle(e).color, bg: `rgb(${bg.slice(0, 3).map(Math.round)})` });
-  }
-  return out;
+  const measure = (e, what) => { const bg = background(e);
+      const fg = over(rgba(getComputedStyle(e).color), bg);
+      return { what, text: (e.value || e.textContent).trim().slice(0, 40), ratio: ratio(fg, bg),
+               fg: getComputedStyle(e).color, bg: `rgb(${bg.slice(0, 3).map(Math.round)})` }; };
+"""
+
+# the highlighted matrix entries, the key legend and the message line
+CONTRAST_JS = (
+    "app => {"
+    + _COLOUR_JS
+    + r"""
+  return [...app.querySelectorAll('.p2-highlight, .p2-keys-legend, .p2-message')].map(e =>
+      measure(e, e.classList.contains('p2-highlight') ? 'highlighted entry'
+                 : e.classList.contains('p2-keys-legend') ? 'key legend' : 'message line'));
 }"""
+)
+
+# every element that shows text of its own (a text node, an entry's value, a menu's
+# choice), its colour over its background
+TEXT_CONTRAST_JS = (
+    "app => {"
+    + _COLOUR_JS
+    + r"""
+  const own = e => [...e.childNodes].some(n => n.nodeType === 3 && n.textContent.trim())
+      || (/^(INPUT|SELECT|TEXTAREA)$/.test(e.tagName) && (e.value || '').trim());
+  const seen = e => { const r = e.getBoundingClientRect(), s = getComputedStyle(e);
+      return r.width > 0 && r.height > 0 && s.visibility !== 'hidden' && s.opacity !== '0'; };
+  const name = e => e.tagName.toLowerCase() + '.' + (String(e.className).split(' ')
+      .filter(c => c.startsWith('p2-') || c.startsWith('widget-'))[0] || '');
+  return [...app.querySelectorAll('*')]
+      .filter(e => own(e) && seen(e) && !e.closest('canvas, style, script'))
+      .map(e => measure(e, name(e)));
+}"""
+)
+
+# the colour of the canvas's corner (its background), as the browser shows it
+CANVAS_CORNER_JS = """a => { const c = a.querySelector('canvas.p2-canvas');
+  const small = document.createElement('canvas'); small.width = 4; small.height = 4;
+  const ctx = small.getContext('2d');
+  ctx.drawImage(c, 0, 0, 4, 4, 0, 0, 4, 4);
+  return [...ctx.getImageData(1, 1, 1, 1).data].slice(0, 3); }"""
+
+
+def text_contrast(app):
+    """``(measured, low)``: every text of the app with its contrast, and those < 4.5:1."""
+    found = app.evaluate(TEXT_CONTRAST_JS)
+    return found, [f for f in found if f["ratio"] < MIN_CONTRAST]
+
+
+def axe_in(page, app, case, theme):
+    """axe-core's critical and serious violations inside the app."""
+    problem = harness.axe_problem()
+    if problem:
+        skip_or_fail(problem)
+    app.evaluate("a => a.setAttribute('data-p2-axe', '1')")
+    found = harness.axe_violations(page, include=["[data-p2-axe]"])
+    ours, _ = harness.blocking(found)
+    print(f"{case} {theme}: axe-core, {len(found)} rules violated, "
+          f"{sum(len(v['nodes']) for v in ours)} critical or serious nodes")  # fmt: skip
+    return ours
 
 
 # -- the pages ---------------------------------------------------------------------------
@@ -275,6 +335,16 @@ def test_app_fits_and_reads_at_1280x800(window_page, lab_server, shots, case):
     )
     shoot(page, shots, case, "light")
     assert not g["problems"], f"{case}:\n  " + "\n  ".join(g["problems"])
+    scene = APPS[case.split("-")[0]].factory_function()().model.scene
+    tick = scene.style.tick * g["canvas_css"] / scene.width
+    print(f"{case}: tick labels {tick:.1f} CSS px")
+    assert tick >= MIN_TICK_CSS, f"{case}: tick labels are {tick:.1f} CSS px"
+    found, low = text_contrast(app)
+    print(f"{case} light: {len(found)} texts, the least contrast "
+          f"{min(f['ratio'] for f in found):.2f}:1")  # fmt: skip
+    assert not low, f"{case}: contrast below {MIN_CONTRAST}:1 in the light theme: {low}"
+    ours = axe_in(page, app, case, "light")
+    assert not ours, f"{case} (light):\n" + harness.axe_report(ours)
 
     # Tab and Shift+Tab leave a focused canvas, forwards and backwards
     went = focus_leaves_canvas(page, app, "Tab")
@@ -299,54 +369,101 @@ def test_app_fits_and_reads_at_1280x800(window_page, lab_server, shots, case):
             assert any(f["what"] == "highlighted entry" for f in found), found
         low = [f for f in found if f["ratio"] < MIN_CONTRAST]
         assert not low, f"{case}: contrast below {MIN_CONTRAST}:1 in the dark theme: {low}"
+        # every text of the app, not only those, and the canvas itself: dark
+        found, low = text_contrast(app)
+        print(f"{case} dark: {len(found)} texts, the least contrast "
+              f"{min(f['ratio'] for f in found):.2f}:1")  # fmt: skip
+        assert not low, f"{case}: contrast below {MIN_CONTRAST}:1 in the dark theme: {low}"
+        corner = harness.wait_until(
+            lambda: app.evaluate(CANVAS_CORNER_JS),
+            lambda c: c == list(rgb(DARK.background)),
+            timeout=15,
+        )
+        assert corner == list(rgb(DARK.background)), f"{case}: the canvas is {corner} in the dark"
+        ours = axe_in(page, app, case, "dark")
+        assert not ours, f"{case} (dark):\n" + harness.axe_report(ours)
     finally:
         set_theme(page, "JupyterLab Light")
+    corner = harness.wait_until(
+        lambda: app.evaluate(CANVAS_CORNER_JS), lambda c: c == [255] * 3, timeout=15
+    )
+    assert corner == [255, 255, 255], f"{case}: the canvas stayed {corner} in the light theme"
     assert_clean(page, case)
 
 
-ZOOM_JS = """a => { const c = a.querySelector('canvas.p2-canvas');
-    const b = a.querySelector('.p2-picture');
-    return { css: c.getBoundingClientRect().width, dpr: window.devicePixelRatio,
-             column: a.closest('.jp-OutputArea-output').clientWidth,
-             scrolls: !!b && b.scrollWidth > b.clientWidth }; }"""
+# what of the app lies outside its column: every element's box, unless it is inside a box
+# that scrolls sideways and that box itself fits (a wide table in its readout)
+REFLOW_JS = r"""a => {
+  const col = a.closest('.jp-OutputArea-output').getBoundingClientRect();
+  const wide = [], scrolled = [];
+  const tag = e => e.tagName.toLowerCase() + '.' + String(e.className).split(' ')
+      .filter(c => c.startsWith('p2-') || c.startsWith('widget-')).slice(0, 2).join('.');
+  const scroller = e => { for (let p = e.parentElement; p && p !== a; p = p.parentElement)
+      if (/(auto|scroll)/.test(getComputedStyle(p).overflowX)) return p; return null; };
+  for (const e of [a, ...a.querySelectorAll('*')]) {
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) continue;
+    if (r.left >= col.left - 1 && r.right <= col.right + 1) continue;
+    const box = scroller(e);
+    if (box) { const q = box.getBoundingClientRect();
+      if (q.left >= col.left - 1 && q.right <= col.right + 1) {
+        if (!scrolled.includes(tag(box))) scrolled.push(tag(box)); continue; } }
+    wide.push(`${tag(e)} ${r.left.toFixed(0)}..${r.right.toFixed(0)}`);
+  }
+  const c = a.querySelector('canvas.p2-canvas').getBoundingClientRect();
+  const cv = a.querySelector('canvas.p2-canvas');
+  return { column: [col.left, col.right], wide, scrolled, canvas: [c.width, c.height],
+           aspect: cv.width / cv.height, dpr: window.devicePixelRatio,
+           browser_open: !!document.querySelector('.jp-FileBrowser:not(.lm-mod-hidden)') };
+}"""
 
 
-@pytest.mark.parametrize("case", ["knob", "trs", "view3d"])
-def test_picture_text_does_not_shrink_at_200_percent_zoom(window_page, lab_server, case):
+@pytest.mark.parametrize("case", COLUMN_APPS)
+def test_the_app_reflows_at_200_percent_zoom_with_the_file_browser_open(
+    window_page, lab_server, shots, case
+):
     """Chromium's 200 % zoom of a 1280x800 window: 640x400 CSS px at device scale 2.
 
     The notebook runs at 100 %; then the page is zoomed (the Chrome DevTools Protocol's
     device metrics, which is what browser zoom does to the CSS window and the
-    device-pixel ratio) and Lab lays itself out again.
+    device-pixel ratio) and Lab lays itself out again, the file browser still open.
+    Nothing of the app may then be wider than its column (about 270 CSS px): the picture
+    scales down to the column and keeps its aspect, the controls wrap.
     """
     page = window_page()
-    app = open_case(page, lab_server, case)
+    app = open_case(page, lab_server, case, tag="_zoom")
     cdp = page.context.new_cdp_session(page)
-    widths = {}
-    for zoom in (1, 2):
-        if zoom > 1:
-            cdp.send(
-                "Emulation.setDeviceMetricsOverride",
-                {
-                    "width": WINDOW["width"] // zoom,
-                    "height": WINDOW["height"] // zoom,
-                    "deviceScaleFactor": zoom,
-                    "mobile": False,
-                },
-            )
-            page.wait_for_function(f"() => window.devicePixelRatio === {zoom}")
-            page.wait_for_timeout(1500)  # Lab lays out again
-        g = app.evaluate(ZOOM_JS)
-        widths[zoom] = g["css"] * g["dpr"]
-        print(
-            f"{case} at {100 * zoom} %: output column {g['column']} CSS px, canvas "
-            f"{g['css']:.0f} CSS px x {g['dpr']} = {widths[zoom]:.0f} device px"
-            + (", its box scrolls sideways" if g["scrolls"] else "")
-        )
-    assert widths[2] >= widths[1], (
-        f"{case}: at 200 % the canvas is {widths[2]:.0f} device px wide, at 100 % "
-        f"{widths[1]:.0f}: its text shrinks"
+    cdp.send(
+        "Emulation.setDeviceMetricsOverride",
+        {"width": WINDOW["width"] // 2, "height": WINDOW["height"] // 2,
+         "deviceScaleFactor": 2, "mobile": False},
+    )  # fmt: skip
+    page.wait_for_function("() => window.devicePixelRatio === 2")
+    page.wait_for_timeout(1500)  # Lab lays out again
+    g = app.evaluate(REFLOW_JS)
+    left, right = g["column"]
+    w, h = g["canvas"]
+    print(
+        f"{case} at 200 %: column {right - left:.0f} CSS px (file browser open: "
+        f"{g['browser_open']}), canvas {w:.0f}x{h:.0f} CSS px"
+        + (f", scrolling inside their own box: {g['scrolled']}" if g["scrolled"] else "")
     )
+    app.evaluate("a => a.scrollIntoView({block: 'start'})")
+    page.wait_for_timeout(300)
+    import base64
+
+    shot = cdp.send("Page.captureScreenshot", {"format": "png"})
+    (shots / f"layout-{case}-zoom200.png").write_bytes(base64.b64decode(shot["data"]))
+    assert g["browser_open"], "the file browser is not open"
+    assert right - left < 400, f"{case}: the column is {right - left:.0f} CSS px: no zoom?"
+    assert not g["wide"], f"{case}: wider than its column at 200 %:\n  " + "\n  ".join(
+        g["wide"][:12]
+    )
+    assert w <= right - left + 1 and abs(w / h - g["aspect"]) < 0.02, (
+        f"{case}: the picture is {w:.0f}x{h:.0f} CSS px in a {right - left:.0f} px column "
+        f"(its aspect is {g['aspect']:.3f})"
+    )
+    assert_clean(page, f"{case} at 200 %")
 
 
 def test_orbit_the_3d_view_in_lab(window_page, lab_server, shots):

@@ -354,3 +354,49 @@ def test_the_knob_player_stops_at_both_zeros(offline_page, site):
         slider.evaluate(f"(s) => {{ s.value = '{k}'; s.dispatchEvent(new Event('input')); }}")
         seen.append(label.inner_text())
     assert [s for s in seen if "θ*" in s] == ["θ = -153.4° = θ* ± 180°", "θ = 26.6° = θ*"]
+
+
+# -- what a screen reader gets: pictures that say what they show, named controls --------
+
+
+@pytest.mark.parametrize("lesson", LESSONS)
+def test_every_picture_of_a_lesson_says_what_it_shows(offline_page, site, lesson):
+    """Each picture's alt is the description its app (or figure) gave, never its file's
+    path: read from the PNG by the site's build (MyST-NB writes no alt)."""
+    apps = apps_in(site["executed"] / "lessons" / f"{lesson}.ipynb")
+    said = {"".join(d["text/plain"]) for d in apps}
+    open_page(offline_page, site["html"] / "lessons" / f"{lesson}.html")
+    alts = offline_page.evaluate(
+        "() => [...document.querySelectorAll('.cell_output img')].map(i => i.alt)"
+    )
+    assert alts, f"{lesson} shows no picture"
+    paths = [a for a in alts if a.endswith(".png") or "_images/" in a]
+    assert not paths, f"{lesson}: pictures described by their file: {paths}"
+    assert all(len(a) > 30 for a in alts), alts
+    assert said <= set(alts), f"{lesson}: apps whose description is no alt: {said - set(alts)}"
+
+
+#: pages of the site that axe-core checks: the front page, the page on running the
+#: lessons, lessons with a lot of code and folded outputs, and a lesson's player
+AXE_PAGES = ["index", "live", "lessons/02_the_knob", "lessons/05_edge_cases_and_3d",
+             "lessons/08_skinning", "lessons/03_polar_interpolation-player"]  # fmt: skip
+
+
+@pytest.mark.parametrize("width", [1400, 480])
+@pytest.mark.parametrize("name", AXE_PAGES)
+def test_axe_finds_nothing_critical_or_serious_on_the_site(offline_page, site, name, width):
+    """No critical or serious violation, at a desktop's width and a phone's. What the
+    theme (Furo) and MyST-NB get wrong is fixed by the site's build
+    (``polar2d_site.ACCESSIBLE``): this test fails when one of those fixes stops working."""
+    problem = harness.axe_problem()
+    if problem:
+        skip_or_fail(problem)
+    page = offline_page
+    open_page(page, site["html"] / f"{name}.html")
+    page.set_viewport_size({"width": width, "height": 1000})
+    found = harness.axe_violations(page)
+    ours, _ = harness.blocking(found)
+    others = sorted({f"{v['impact']} {v['id']}" for v in found})
+    print(f"{name} at {width}px: {others or 'no violation'}")
+    assert not ours, f"{name} at {width}px:\n" + harness.axe_report(ours)
+    assert page.outside == [], page.outside
