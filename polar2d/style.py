@@ -193,6 +193,7 @@ class Palette:
         self.name, self.background = str(name), background
         self.neutrals = {_hex(rgb(k)): v for k, v in neutrals.items()}
         self.line_contrast = line_contrast
+        self._lines, self._texts = {}, {}  # colour -> colour, as painted (a paint asks often)
 
     def __repr__(self):
         return f"Palette({self.name!r}, background={self.background!r})"
@@ -203,14 +204,20 @@ class Palette:
 
     def line(self, c):
         """The colour of a line, a fill or a marker drawn in ``c``."""
-        c = self._neutral(c)
-        if self.line_contrast is None or c == self.background:
-            return c
-        return shade(c, self.background, self.line_contrast)
+        out = self._lines.get(c)
+        if out is None:
+            out = self._neutral(c)
+            if self.line_contrast is not None and out != self.background:
+                out = shade(out, self.background, self.line_contrast)
+            self._lines[c] = out
+        return out
 
     def text(self, c):
         """The colour of text written in ``c``: at least 4.5:1 on the background."""
-        return shade(self._neutral(c), self.background, TEXT_CONTRAST)
+        out = self._texts.get(c)
+        if out is None:
+            out = self._texts[c] = shade(self._neutral(c), self.background, TEXT_CONTRAST)
+        return out
 
     def backdrop(self, c):
         """The scene's background ``c``: white becomes this palette's background."""
