@@ -74,8 +74,6 @@ class App(AppPieces, W.VBox):
     sweep : (key, start, stop) or None
         What its HTML page sweeps: a state key of the model and its range
         (:meth:`sweep_frames`); ``sweep_what`` says it in words.
-    hint : str
-        What the student does with it (``"turn θ"``).
     press : (selector, keys)
         Where a person presses keys to move the app along its sweep: a CSS selector
         inside the app and the two keys that step it forth and back, or ``None`` for a
@@ -110,7 +108,6 @@ class App(AppPieces, W.VBox):
     lesson = 0
     sweep = ("t", 0.0, 1.0)
     sweep_what = "t from 0 to 1"
-    hint = "move its controls"
     key_scope = "app"
     press = None  # read off the sweep: the slider of class p2-KEY, or a typed entry
 

@@ -86,7 +86,6 @@ class Deck(App):
     factory = "deck"
     css_class = "p2-deck"
     canvas_class = "p2-deck-figure"
-    hint = "step through the scenes with PageDown"
     sweep_what = "the scene's own slider"
 
     def _build(self, M0=None, M1=None, keys="auto"):

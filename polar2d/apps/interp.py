@@ -57,7 +57,6 @@ class InterpExplorer(App):
     name = "interp"
     title = "Interpolation explorer"
     lesson = 3
-    hint = "move t and play"
 
     def _build(self, M0=None, M1=None, t=0.0, shape=None, show_area=True):
         M0 = np.eye(2) if M0 is None else M0

@@ -61,7 +61,6 @@ class KnobJumpExplorer(App):
     lesson = 5
     press = (".p2-entry-slider .noUi-handle", ("ArrowRight", "ArrowLeft"))
     sweep_what = "the entry across its range"
-    hint = "slide the entry across the jump"
 
     def _build(self, family=None, value=None):
         family = family or next(iter(FAMILIES))

@@ -55,7 +55,6 @@ class KnobExplorer(App):
     lesson = 2
     sweep = ("theta", -np.pi, np.pi)
     sweep_what = "θ from −180° to 180°"
-    hint = "turn θ"
 
     def _build(self, M=None, theta=0.0, show_answer=True):
         M = PRESETS["rotation + stretch"] if M is None else M

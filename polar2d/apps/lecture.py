@@ -100,7 +100,6 @@ class LectureDemo(App):
     title = "Lecture slide"
     factory = "lecture_demo"
     css_class = "p2-lecture"
-    hint = "play t and turn θ"
     sweep_what = "t from 0 to 1 (θ stays where it is)"
 
     def _build(self, preset="rotation 180°", M0=None, M1=None, keys="auto"):

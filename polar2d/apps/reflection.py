@@ -37,7 +37,6 @@ class ReflectionExplorer(App):
     lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
     sweep_what = "nothing (one matrix)"
-    hint = "type a matrix"
 
     def _build(self, M=None):
         M = PRESETS["reflection"] if M is None else M

@@ -75,7 +75,6 @@ class SkinExplorer(App):
     lesson = 8
     sweep = ("phi", 0.0, np.pi)
     sweep_what = "φ from 0° to 180°"
-    hint = "bend the elbow"
 
     def _build(self, phi=90.0, width=0.8, origin="shoulder", curves=True):
         # phi keeps the value the kernel sets (Play, keys, the drag), as theta does

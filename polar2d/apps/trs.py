@@ -55,7 +55,6 @@ class TRSExplorer(App):
     name = "trs"
     title = "TRS explorer"
     lesson = 4
-    hint = "move t and type the keyframes"
 
     def _build(self, A=None, A0=None, t=0.0):
         A = TRS_PRESETS["shear + translation"] if A is None else A

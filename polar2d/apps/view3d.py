@@ -55,7 +55,6 @@ class Interp3DView(App):
     css_class = "p2-view3d"
     canvas_class = "p2-view3d-canvas"
     lesson = 7
-    hint = "move t, play, and turn the view"
 
     def _build(self, preset="120° about a tilted axis", t=0.0):
         if preset not in PRESETS_3D:
