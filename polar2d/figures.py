@@ -17,6 +17,7 @@ Read the source with ``p2.figures.stretch_ellipse??`` in a notebook.
 """
 
 import base64
+import html
 import io
 
 from .paint import mpl
@@ -24,10 +25,50 @@ from .scene.figures import ChordArcScene, NewtonScene, StretchEllipseScene
 from .style import NOTEBOOK
 
 __all__ = ["Picture", "chord_and_arc", "stretch_ellipse", "newton_convergence"]
+__all__ += ["described_picture", "png_text"]
 
 #: CSS pixels per picture pixel in a notebook: pictures are painted at twice the size
 #: they are shown, so they stay sharp on a HiDPI screen and on a projector
 DISPLAY_SCALE = 0.5
+
+
+def png_text(description):
+    """The PNG text chunks of a picture that ``description`` describes (``savefig``'s
+    ``metadata``): its ``Description``, and what made it."""
+    return {"Description": description, "Software": "polar2d (matplotlib)"}
+
+
+def described_picture(png, description, size=None):
+    """``(data, metadata)`` of a display bundle that shows ``png`` (bytes) with its
+    description, wherever the bundle goes.
+
+    - ``image/png``, its ``alt`` in the metadata (IPython's convention: nbconvert's
+      classic template, nbsphinx, JupyterLab read it), and the one-line ``text/plain``;
+    - ``text/html``: the same picture as an ``<img>`` with that ``alt``. nbconvert's
+      default template (lab) shows an output's HTML before its PNG and reads no alt
+      from the metadata, so without it plain ``jupyter nbconvert --to html`` writes "No
+      description has been provided for this image".
+
+    ``size`` is ``{"width": w, "height": h}`` in CSS px to show it at (default: its own).
+
+    >>> data, meta = described_picture(b"\\x89PNG", "A <b>test</b>", {"width": 10, "height": 5})
+    >>> sorted(data), meta["image/png"]["alt"]
+    (['image/png', 'text/html', 'text/plain'], 'A <b>test</b>')
+    >>> 'alt="A &lt;b&gt;test&lt;/b&gt;"' in data["text/html"]
+    True
+    """
+    b64 = base64.b64encode(png).decode("ascii")
+    size = dict(size or {})
+    attrs = "".join(f' {k}="{int(v)}"' for k, v in size.items())
+    data = {
+        "image/png": b64,
+        "text/html": (
+            f'<img src="data:image/png;base64,{b64}" alt="{html.escape(description)}"'
+            f'{attrs} style="max-width: 100%; height: auto">'
+        ),
+        "text/plain": description,
+    }
+    return data, {"image/png": {**size, "alt": description}}
 
 
 class Picture:
@@ -55,8 +96,7 @@ class Picture:
         text chunk says what it shows, as the ``alt`` of the display bundle does."""
         if self._png is None:
             buf = io.BytesIO()
-            text = {"Description": self.view.describe(), "Software": "polar2d (matplotlib)"}
-            mpl.savefig(self.scene, buf, format="png", metadata=text)
+            mpl.savefig(self.scene, buf, format="png", metadata=png_text(self.view.describe()))
             self._png = buf.getvalue()
         return self._png
 
@@ -65,11 +105,7 @@ class Picture:
             "width": round(self.scene.width * DISPLAY_SCALE),
             "height": round(self.scene.height * DISPLAY_SCALE),
         }
-        data = {
-            "image/png": base64.b64encode(self.png()).decode("ascii"),
-            "text/plain": self.view.describe(),
-        }
-        return data, {"image/png": {**size, "alt": self.view.describe()}}
+        return described_picture(self.png(), self.view.describe(), size)
 
     def __repr__(self):
         return f"<Picture: {self.view.describe()}>"

@@ -32,7 +32,13 @@ nb_merge_streams = True
 # An app's bundle holds a widget view, an image/png of its scene and a text/plain line:
 # the page shows the picture. (A widget view ranks just below image/png, so a widget
 # without a picture stays an empty view rather than its repr.)
-nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", 55)]
+# An app's bundle also holds its picture as an <img> in text/html (with its alt, for
+# nbconvert's default template): the site shows the PNG, as a file of its own (the
+# build reads its alt from the PNG: polar2d_site.describe_pictures).
+nb_mime_priority_overrides = [
+    ("html", "application/vnd.jupyter.widget-view+json", 55),
+    ("html", "image/png", 25),
+]
 nb_ipywidgets_js = {}  # no widget manager, no require.js: nothing from a CDN
 
 myst_enable_extensions = ["dollarmath", "amsmath"]

@@ -205,7 +205,7 @@ def _decode(b64):
 def test_picture_shows_as_a_png_with_a_one_line_description(tmp_path):
     pic = figures.stretch_ellipse([[2.0, 1.0], [1.0, 2.0]])
     data, meta = pic._repr_mimebundle_()
-    assert set(data) == {"image/png", "text/plain"}
+    assert set(data) == {"image/png", "text/html", "text/plain"}  # the <img> has the alt
     assert "\n" not in data["text/plain"] and "3.00" in data["text/plain"]
     img = _decode(data["image/png"])
     assert img.shape == (pic.scene.height, pic.scene.width, 4)

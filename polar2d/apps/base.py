@@ -34,7 +34,6 @@ Each subclass with a ``name`` is registered in :data:`APPS` when its module is
 imported (:mod:`polar2d.apps` imports them all).
 """
 
-import base64
 import io
 import sys
 
@@ -42,6 +41,7 @@ import ipywidgets as W
 import numpy as np
 
 from ..controls import APP_CSS, PICTURE_MIN_WIDTH, AccessibleNames, message_line, say
+from ..figures import described_picture, png_text
 from ..hotkeys import Hotkeys
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
@@ -49,7 +49,7 @@ from ..scene.common import fmt
 from .drag import MatrixDrag
 from .pieces import AppPieces
 
-__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH", "matrix_words", "png_text"]
+__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH", "matrix_words"]
 
 #: name -> App subclass, in the order the modules register them
 APPS = {}
@@ -345,17 +345,15 @@ class App(AppPieces, W.VBox):
         return buf.getvalue()
 
     def _repr_mimebundle_(self, **kwargs):
-        """The live widget, and beside it a PNG and a line of text for any other front-end.
-
-        Returns ``(data, metadata)``: the PNG's ``alt`` is :meth:`describe` (nbconvert
-        and JupyterLab read it from ``metadata["image/png"]["alt"]``).
-        """
+        """The live widget, and beside it the picture and a line of text for any other
+        front-end: ``(data, metadata)`` of
+        :func:`~polar2d.figures.described_picture` (the PNG with :meth:`describe` as its
+        ``alt``, the same as an ``<img>`` in ``text/html``, and as ``text/plain``), with
+        the widget view."""
         bundle = super()._repr_mimebundle_(**kwargs)
-        data = bundle[0] if isinstance(bundle, tuple) else bundle
-        text = self.describe()
-        data["text/plain"] = text
-        data["image/png"] = base64.b64encode(self.png()).decode("ascii")
-        return data, {"image/png": {"alt": text}}
+        widget = bundle[0] if isinstance(bundle, tuple) else bundle
+        data, metadata = described_picture(self.png(), self.describe())
+        return {**widget, **data}, metadata
 
     def savefig(self, path, **kwargs):
         """Write the picture as it is now (the same scene, painted by matplotlib)."""
@@ -397,9 +395,3 @@ def matrix_words(A, digits=3):
     """
     rows = (", ".join(fmt(x, digits) for x in row) for row in np.asarray(A, dtype=float))
     return "[" + ", ".join(f"[{r}]" for r in rows) + "]"
-
-
-def png_text(description):
-    """The PNG text chunks of a picture that ``description`` describes (``savefig``'s
-    ``metadata``): matplotlib's own, and ``Description``."""
-    return {"Description": description, "Software": "polar2d (matplotlib)"}
