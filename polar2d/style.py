@@ -108,17 +108,17 @@ LINE_CONTRAST = 3.0
 _NAMED = {"black": "#000000", "white": "#FFFFFF"}
 
 
-def rgb(c):
+def rgb(c: str) -> tuple[int, int, int]:
     """``"#rrggbb"``, ``"#rgb"``, ``"black"`` or ``"white"`` as three values 0..255."""
     h = _NAMED.get(c, c).lstrip("#")
     if len(h) == 3:
         h = "".join(ch * 2 for ch in h)
     if len(h) != 6:
         raise ValueError(f"a colour must be '#rrggbb', '#rgb', 'black' or 'white', got {c!r}")
-    return tuple(int(h[k : k + 2], 16) for k in (0, 2, 4))
+    return int(h[0:2], 16), int(h[2:4], 16), int(h[4:6], 16)
 
 
-def luminance(c):
+def luminance(c: str) -> float:
     """WCAG 2's relative luminance of a colour, 0 (black) to 1 (white).
 
     >>> luminance("white"), luminance("#000")
@@ -129,7 +129,7 @@ def luminance(c):
     return 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2]
 
 
-def contrast(a, b):
+def contrast(a: str, b: str) -> float:
     """WCAG 2's contrast ratio of two colours, 1 to 21.
 
     >>> round(contrast("black", "white"), 1), round(contrast(COLORS["orange"], "white"), 2)
@@ -139,12 +139,12 @@ def contrast(a, b):
     return (la + 0.05) / (lb + 0.05)
 
 
-def _hex(values):
+def _hex(values) -> str:
     return "#" + "".join(f"{round(min(max(v, 0.0), 255.0)):02X}" for v in values)
 
 
 @lru_cache(maxsize=512)
-def shade(c, background, ratio):
+def shade(c: str, background: str, ratio: float) -> str:
     """``c`` mixed with black (on a light background) or white (on a dark one), as
     little as it takes to reach ``ratio`` against ``background``; ``c`` itself (as
     ``#RRGGBB``) when it already does. The hue stays.
@@ -189,20 +189,24 @@ class Palette:
         The least contrast of a line against the background (None: lines as given).
     """
 
-    def __init__(self, name, background, neutrals, line_contrast=None):
+    def __init__(
+        self, name: str, background: str, neutrals: dict, line_contrast: float | None = None
+    ):
         self.name, self.background = str(name), background
         self.neutrals = {_hex(rgb(k)): v for k, v in neutrals.items()}
         self.line_contrast = line_contrast
-        self._lines, self._texts = {}, {}  # colour -> colour, as painted (a paint asks often)
+        # colour -> colour, as painted (a paint asks often)
+        self._lines: dict[str, str] = {}
+        self._texts: dict[str, str] = {}
 
     def __repr__(self):
         return f"Palette({self.name!r}, background={self.background!r})"
 
-    def _neutral(self, c):
+    def _neutral(self, c: str) -> str:
         key = _hex(rgb(c))
         return self.neutrals.get(key, c)
 
-    def line(self, c):
+    def line(self, c: str) -> str:
         """The colour of a line, a fill or a marker drawn in ``c``."""
         out = self._lines.get(c)
         if out is None:
@@ -212,14 +216,14 @@ class Palette:
             self._lines[c] = out
         return out
 
-    def text(self, c):
+    def text(self, c: str) -> str:
         """The colour of text written in ``c``: at least 4.5:1 on the background."""
         out = self._texts.get(c)
         if out is None:
             out = self._texts[c] = shade(self._neutral(c), self.background, TEXT_CONTRAST)
         return out
 
-    def backdrop(self, c):
+    def backdrop(self, c: str) -> str:
         """The scene's background ``c``: white becomes this palette's background."""
         return self.background if _hex(rgb(c)) == "#FFFFFF" else c
 

@@ -15,7 +15,7 @@ the JupyterLab page that shows it (:class:`polar2d.paint.canvas.ThemeWatch`).
 import dataclasses
 
 from ..scene.primitives import primitives
-from ..style import DARK, LIGHT, PALETTES, ROLE
+from ..style import DARK, LIGHT, PALETTES, ROLE, Palette
 
 __all__ = ["themed", "axes_colours", "LIGHT", "DARK", "PALETTES"]
 
@@ -23,7 +23,7 @@ __all__ = ["themed", "axes_colours", "LIGHT", "DARK", "PALETTES"]
 _FIELDS = {"poly": ("face", "edge"), "path": ("color",), "dots": ("face", "edge")}
 
 
-def themed(scene, layer, palette=LIGHT):
+def themed(scene, layer: str, palette: Palette = LIGHT) -> list:
     """The primitives of ``scene``'s ``layer`` with their colours in ``palette``.
 
     >>> from polar2d.scene.core import Panel, Scene, Text
@@ -45,7 +45,7 @@ def themed(scene, layer, palette=LIGHT):
     return out
 
 
-def axes_colours(palette=LIGHT):
+def axes_colours(palette: Palette = LIGHT) -> dict[str, str]:
     """The colours of a panel's frame in ``palette``: ``text`` (ticks, labels,
     titles), ``frame`` (spines, ticks, the zero line) and ``grid``."""
     return {
