@@ -32,7 +32,7 @@ from .skinning import (
 )
 from .space import interp_polar3, polar3
 
-__version__ = "0.1.0"
+__version__ = "0.4.0.dev0"  # CHANGELOG.md: what each version changed
 
 __all__ = [
     "HALF_TURN_TOL",

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import errno
+import functools
 import signal
 import sys
 import textwrap
@@ -35,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from polar2d import export
+from polar2d import __version__, export
 from polar2d.affine import to_homogeneous
 from polar2d.cli import (
     MATRIX_FORMAT,
@@ -44,7 +45,6 @@ from polar2d.cli import (
     Interrupted,
     add_command,
     add_force_option,
-    add_lessons_command,
     check_output,
     frame_count,
     join_negative_matrices,
@@ -54,7 +54,9 @@ from polar2d.cli import (
     presets,
     resolve_preset,
     shown,
+    terminal_safe_output,
 )
+from polar2d.cli_lessons import add_lessons_command
 from polar2d.cli_page import add_page_command
 
 __all__ = ["PRESET_ALIASES", "build_parser", "main", "parse_matrix", "resolve_preset"]
@@ -126,6 +128,12 @@ def build_parser() -> argparse.ArgumentParser:
         ),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    parser.add_argument(
+        "--version",
+        action="version",
+        version=f"polar2d {__version__}",
+        help="print the version of polar2d and stop",
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     try:
         preset_lines = "\n".join(
@@ -169,14 +177,14 @@ def build_parser() -> argparse.ArgumentParser:
     ends.add_argument(
         "--to",
         dest="M1",
-        type=parse_matrix,
+        type=functools.partial(parse_matrix, name="M1"),
         metavar="MATRIX",
         help='end matrix M1, e.g. "0,-1;1,0" (2x2) or "0,-1,2;1,0,0;0,0,1" (3x3 affine)',
     )
     animate.add_argument(
         "--from",
         dest="M0",
-        type=parse_matrix,
+        type=functools.partial(parse_matrix, name="M0"),
         metavar="MATRIX",
         help='start matrix M0, used with --to (default: the identity), e.g. "1,0;0,1"',
     )
@@ -338,13 +346,14 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError:  # not the main thread: leave the signals alone
         pass
     try:
-        parser = build_parser()
-        argv = sys.argv[1:] if argv is None else list(argv)
-        args = parser.parse_args(join_negative_matrices(argv))
-        if args.command is None:
-            parser.print_help(sys.stderr)
-            return 2
-        return args.handler(args)
+        with terminal_safe_output():  # no UnicodeEncodeError on a terminal that is not UTF-8
+            parser = build_parser()
+            argv = sys.argv[1:] if argv is None else list(argv)
+            args = parser.parse_args(join_negative_matrices(argv))
+            if args.command is None:
+                parser.print_help(sys.stderr)
+                return 2
+            return args.handler(args)
     except (Interrupted, KeyboardInterrupt) as exc:
         signum = getattr(exc, "signum", signal.SIGINT)
         print(

@@ -12,6 +12,7 @@ import numpy.typing as npt
 
 from ._validate import as_affine, as_float, check_tolerance
 from .affine import _embed
+from .rotation import _angle
 
 __all__ = [
     "RIGID_ATOL",
@@ -69,10 +70,9 @@ def check_rigid(A: np.ndarray, name: str, why: str, atol: float = RIGID_ATOL) ->
 
 
 def angle_of(A: np.ndarray) -> np.ndarray:
-    """The angle in (-pi, pi] of rigid ``(..., 3, 3)`` (or 2x2) `A`: of its first column."""
-    # atan2 gives -pi for (-1, -0.0); a half turn is +pi, as wrap_angle says
-    theta = np.arctan2(A[..., 1, 0], A[..., 0, 0])
-    return np.where(theta == -np.pi, np.pi, theta)
+    """The angle in (-pi, pi] of rigid ``(..., 3, 3)`` (or 2x2) `A`: of its first column
+    (:func:`polar2d.rotation.angle` of its linear part)."""
+    return _angle(A[..., :2, :2])
 
 
 def _dual_complex(A: np.ndarray, theta: np.ndarray) -> np.ndarray:

@@ -102,9 +102,10 @@ def test_the_deck_says_its_question_then_its_answer():
     deck = make("deck")
     s = deck.model.slide
     q, _ = s.steps[0]
-    assert f"Question: {q.ask}" in deck.describe() and q.answer not in deck.describe()
+    ask, answer = q.says(s, False), q.says(s, True)
+    assert f"Question: {ask}" in deck.describe() and answer not in deck.describe()
     deck.step(+1)
-    assert f"Answer: {q.answer}" in deck.describe()
+    assert f"Answer: {answer}" in deck.describe()
     deck.toggle_blank()
     assert "blank" in deck.describe()
 

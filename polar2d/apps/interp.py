@@ -9,15 +9,20 @@ polar angle theta_t and the blended stretch S_t at the current t, and says when 
 naive blend collapses the F.
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Callable
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import ink
 from ..presets import PRESETS
-from ..scene.common import fmt
-from ..scene.interp import InterpScene
+from ..scene.common import ShapeLike, fmt
+from ..scene.interp import InterpFit, InterpNumbers, InterpScene, InterpState
+from ..scene.model import Frame
 from ..style import NOTEBOOK, ROLE
 from .base import App, matrix_words
 from .inputs import MatrixInput, singular_message
@@ -54,11 +59,19 @@ class InterpExplorer(App):
         painted live on ``live.widget`` (class ``p2-interp-figure``).
     """
 
+    model: InterpScene
     name = "interp"
     title = "Interpolation explorer"
     lesson = 3
 
-    def _build(self, M0=None, M1=None, t=0.0, shape=None, show_area=True):
+    def _build(
+        self,
+        M0: npt.ArrayLike | None = None,
+        M1: npt.ArrayLike | None = None,
+        t: float = 0.0,
+        shape: ShapeLike | None = None,
+        show_area: bool = True,
+    ) -> None:
         M0 = np.eye(2) if M0 is None else M0
         M1 = PRESETS["rotation 90°"] if M1 is None else M1
         self.start = MatrixInput(M0, "M0", validate=functools.partial(singular_message, name="M0"))
@@ -66,25 +79,30 @@ class InterpExplorer(App):
         self._make_t_controls(t, "24em")
         self.area = self._make_box("area against t", "p2-show-area", show_area)
         self._make_readout()
-        shown = dict(show_lerp=bool(show_area), show_polar=bool(show_area))
         self.model = InterpScene(
-            self.start.value, self.end.value, t, NOTEBOOK, shape=shape, **shown
+            self.start.value,
+            self.end.value,
+            t,
+            NOTEBOOK,
+            shape=shape,
+            show_lerp=bool(show_area),
+            show_polar=bool(show_area),
         )
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t ∓0.05 · R reset · "
             "drag the tips of M1e₁, M1e₂ to change M1"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_change(self.area, lambda on: self.apply(show_lerp=on, show_polar=on))
         self.on_matrix(self.start, "M0")
         self.on_matrix(self.end, "M1")
         self._drag_input("p_polar", self.end)
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         return [
             W.HBox([self.start, self.end], layout=W.Layout(grid_gap="28px")),
             self._t_row(self.ghosts, self.area, gap="14px"),
@@ -94,20 +112,20 @@ class InterpExplorer(App):
             self.hotkey_widget,
         ]
 
-    def _describe(self):
-        return interp_words(self.model)
+    def _describe(self) -> str:
+        return interp_words(self.model.frame)
 
-    def _refresh(self):
-        f = self.model
+    def _refresh(self) -> None:
+        s, f = self.model.frame.state, self.model.frame.numbers
         S = f.S_t
-        if self.area.value != f.show_lerp:  # a reset or a rollback moved it
-            self.quietly(self.area, f.show_lerp)
-        lerp_det = fmt(f.det_lerp, 3) if f.show_lerp else "?"
-        polar_det = fmt(f.det_polar, 3) if f.show_polar else "?"
+        if self.area.value != s.show_lerp:  # a reset or a rollback moved it
+            self.quietly(self.area, s.show_lerp)
+        lerp_det = fmt(f.det_lerp, 3) if s.show_lerp else "?"
+        polar_det = fmt(f.det_polar, 3) if s.show_polar else "?"
         self.readout.value = (
             "<div style='line-height:1.6'>"
             f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
-            f"at t = {f.t:.2f}: "
+            f"at t = {s.t:.2f}: "
             f"<span {ink(ROLE['lerp'])}>lerp det = "
             f"<b class='p2-det-lerp'>{lerp_det}</b></span>, "
             f"<span {ink(ROLE['polar'])}>polar det = "
@@ -123,22 +141,25 @@ class InterpExplorer(App):
         )
 
 
-def interp_words(f):
-    """What an interpolation scene ``f`` shows, in words (the explorer's and the
-    slides' :meth:`~polar2d.apps.base.App.describe`): both ends, the areas at t unless
-    they are hidden, θₜ and Sₜ, and a collapse."""
-    lerp = f"lerp det = {fmt(f.det_lerp, 3)}" if f.show_lerp else "lerp det = ? (hidden)"
-    polar = f"polar det = {fmt(f.det_polar, 3)}" if f.show_polar else "polar det = ? (hidden)"
+def interp_words(frame: Frame[InterpState, InterpNumbers, InterpFit]) -> str:
+    """What an interpolation frame shows, in words (the explorer's and the slides'
+    :meth:`~polar2d.apps.base.App.describe`): both ends, the areas at t unless they are
+    hidden, θₜ and Sₜ, and a collapse."""
+    s, f = frame.state, frame.numbers
+    lerp = f"lerp det = {fmt(f.det_lerp, 3)}" if s.show_lerp else "lerp det = ? (hidden)"
+    polar = f"polar det = {fmt(f.det_polar, 3)}" if s.show_polar else "polar det = ? (hidden)"
     collapsed = f" {COLLAPSED[f.collapsed].capitalize()}." if f.collapsed else ""
     return (
-        f"M0 = {matrix_words(f.M0, 2)} (det {fmt(f.det_M0)}), "
-        f"M1 = {matrix_words(f.M1, 2)} (det {fmt(f.det_M1)}); at t = {f.t:.2f}: {lerp}, "
+        f"M0 = {matrix_words(s.M0, 2)} (det {fmt(f.det_M0)}), "
+        f"M1 = {matrix_words(s.M1, 2)} (det {fmt(f.det_M1)}); at t = {s.t:.2f}: {lerp}, "
         f"{polar}; θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = {matrix_words(f.S_t, 2)}."
         f"{collapsed}"
     )
 
 
-def interp_explorer(M0=None, M1=None, show_area=True):
+def interp_explorer(
+    M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None, show_area: bool = True
+) -> InterpExplorer:
     """The interpolation explorer: t slider, Play, ghosts, both ends editable.
 
     Returns a :class:`InterpExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

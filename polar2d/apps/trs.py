@@ -12,10 +12,14 @@ rotation only when ``A1`` really is ``T R diag(s)``) and the polar decomposition
 (always a rotation).
 """
 
+from __future__ import annotations
+
 import functools
+from collections.abc import Callable
 
 import ipywidgets as W
 import numpy as np
+import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..presets import TRS_PRESETS
@@ -52,11 +56,14 @@ class TRSExplorer(App):
         live on ``live.widget`` (class ``p2-trs-figure``).
     """
 
+    model: TRSScene
     name = "trs"
     title = "TRS explorer"
     lesson = 4
 
-    def _build(self, A=None, A0=None, t=0.0):
+    def _build(
+        self, A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None, t: float = 0.0
+    ) -> None:
         A = TRS_PRESETS["shear + translation"] if A is None else A
         A0 = np.eye(3) if A0 is None else A0
         self.matrix = AffineInput(
@@ -70,17 +77,17 @@ class TRSExplorer(App):
         self._make_readout()
         self.model = TRSScene(self.start.value, self.matrix.value, float(t), NOTEBOOK)
 
-    def _keys(self):
+    def _keys(self) -> tuple[dict[str, Callable[[], object]], str]:
         return {**self._t_keys(), "r": self.reset}, (
             "keys (pointer over the app): Space play/pause · ←/→ t by 0.05 · R reset"
         )
 
-    def _wire(self):
+    def _wire(self) -> None:
         self._wire_t()
         self.on_matrix(self.matrix, "A1")
         self.on_matrix(self.start, "A0")
 
-    def _layout(self):
+    def _layout(self) -> list[W.Widget]:
         # start and end side by side, in the order of t: A0, then A1
         return [
             W.HBox(
@@ -93,7 +100,7 @@ class TRSExplorer(App):
             self.readout,
         ]
 
-    def _css(self):
+    def _css(self) -> str:
         # lower entry rows and no empty message lines: the whole app fits one screen
         return super()._css() + (
             "<style>"
@@ -109,15 +116,16 @@ class TRSExplorer(App):
         )
 
     # -- text
-    def _describe(self):
-        f = self.model
-        verdict = (
-            "not a rotation (its columns are not perpendicular)"
-            if not f.trs_is_rotation
-            else "a rotation"
-        )
+    def _describe(self) -> str:
+        s, f = self.model.frame.state, self.model.frame.numbers
+        if f.trs_is_rotation:
+            verdict = "a rotation"
+        elif f.trs_mirror:
+            verdict = "not a rotation (det R_trs < 0: a mirror)"
+        else:
+            verdict = "not a rotation (its columns are not perpendicular)"
         return (
-            f"A0 = {matrix_words(f.A0, 2)}, A1 = {matrix_words(f.A, 2)}, t = {f.t:.2f}: "
+            f"A0 = {matrix_words(s.A0, 2)}, A1 = {matrix_words(f.A, 2)}, t = {s.t:.2f}: "
             f"lerp det = {fmt(f.det_lerp, 3)}, TRS det = {fmt(f.det_polar, 3)}. "
             f"A1 read off by column norms: R_trs = {matrix_words(f.R_trs)}, "
             f"R_trsᵀR_trs = {matrix_words(f.gram_trs)}, {verdict}, "
@@ -126,15 +134,16 @@ class TRSExplorer(App):
             f"({np.degrees(f.theta_polar):.1f}°), S = {matrix_words(f.S_polar)}."
         )
 
-    def _refresh(self):
+    def _refresh(self) -> None:
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
-        f = self.model
-        bad = not f.trs_is_rotation
-        verdict = (
-            "≠ I: <b>not</b> a rotation<br>(the columns are not perpendicular)"
-            if bad
-            else "= I: here the read-off is a rotation"
-        )
+        f = self.model.frame.numbers
+        bad = not f.trs_is_rotation  # the picture's verdict too: one rule
+        if not bad:
+            verdict = "= I: here the read-off is a rotation"
+        elif f.trs_mirror:
+            verdict = "<b>not</b> a rotation<br>(det R_trs &lt; 0: a mirror)"
+        else:
+            verdict = "≠ I: <b>not</b> a rotation<br>(the columns are not perpendicular)"
         t = f"({fmt(f.A[0, 2])}, {fmt(f.A[1, 2])})"
         td = "<td style='vertical-align:middle'>"
         deg = np.degrees(f.theta_polar)
@@ -157,7 +166,7 @@ class TRSExplorer(App):
         )
 
 
-def trs_explorer(A=None, A0=None):
+def trs_explorer(A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None) -> TRSExplorer:
     """Lesson 4: decompose T, R, S, interpolate each part, compose -- animated.
 
     Returns a :class:`TRSExplorer`, an ``ipywidgets.VBox``: display it last in a cell.

@@ -12,10 +12,16 @@ paint what :func:`themed` returns, so a file and the live view agree in every pa
 the JupyterLab page that shows it (:class:`polar2d.paint.canvas.ThemeWatch`).
 """
 
-import dataclasses
+from __future__ import annotations
 
-from ..scene.primitives import primitives
+import dataclasses
+from typing import TYPE_CHECKING, Any
+
+from ..scene.primitives import Label, Primitive, primitives
 from ..style import DARK, LIGHT, PALETTES, ROLE, Palette
+
+if TYPE_CHECKING:
+    from ..scene.core import Scene
 
 __all__ = ["themed", "axes_colours", "LIGHT", "DARK", "PALETTES"]
 
@@ -23,7 +29,7 @@ __all__ = ["themed", "axes_colours", "LIGHT", "DARK", "PALETTES"]
 _FIELDS = {"poly": ("face", "edge"), "path": ("color",), "dots": ("face", "edge")}
 
 
-def themed(scene, layer: str, palette: Palette = LIGHT) -> list:
+def themed(scene: Scene, layer: str, palette: Palette = LIGHT) -> list[Primitive]:
     """The primitives of ``scene``'s ``layer`` with their colours in ``palette``.
 
     >>> from polar2d.scene.core import Panel, Scene, Text
@@ -33,9 +39,10 @@ def themed(scene, layer: str, palette: Palette = LIGHT) -> list:
     >>> themed(s, "live")[0].color, themed(s, "live", DARK)[0].color  # orange text
     ('#9E6D00', '#E69F00')
     """
-    out = []
+    out: list[Primitive] = []
     for p in primitives(scene, layer):
-        if p.kind == "text":
+        changes: dict[str, Any]
+        if isinstance(p, Label):
             changes = {"color": palette.text(p.color)}
         else:
             changes = {f: palette.line(getattr(p, f)) for f in _FIELDS[p.kind]

@@ -1,21 +1,31 @@
 """Pieces that several scenes use: shapes as items, limits, number formats.
 
 Legends and labels are in :mod:`polar2d.scene.labels` (``legend`` and
-``column_label_sides`` are imported here too).
+``column_label_sides`` are imported here too). The scene models' base is in
+:mod:`polar2d.scene.model`, the blends' in :mod:`polar2d.scene.blend`.
 """
 
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, Union
+
 import numpy as np
+import numpy.typing as npt
 
 from .. import shapes
-from ..interpolate import lerp
+from ..entry import checked_matrix
 from ..knob import knob_vector
 from ..linalg2 import det2 as _det2
 from ..linalg2 import singular_kind
 from ..rotation import wrap_angle
 from ..style import ROLE
-from .core import Panel, Path, Poly, Scene, Text
+from .core import Panel, Path, Poly, Text
 from .labels import column_label_sides, legend
 from .ticks import nice_limit, reference_scale, rescaled_text, short_number, tick_step
+
+if TYPE_CHECKING:
+    from ..style import Style
 
 __all__ = [
     "as_shape",
@@ -32,10 +42,15 @@ __all__ = [
     "collapse_kind",
     "knob_vector",
     "UNIT_CIRCLE",
-    "SceneModel",
-    "BlendScene",
     "matrix_text",
+    "Shape",
+    "ShapeLike",
 ]
+
+#: a shape as :func:`as_shape` gives it: ``("polygon", (N, 2))`` or ``("lines", [(k, 2), ...])``
+Shape = tuple[str, Union[np.ndarray, list[np.ndarray]]]
+#: what :func:`as_shape` takes: a name, points ``(N, 2)`` or a list of polylines
+ShapeLike = Union[str, npt.ArrayLike]
 
 #: the unit circle as a closed (97, 2) path
 UNIT_CIRCLE = shapes.circle(97)
@@ -44,12 +59,12 @@ BLEND_TS = np.linspace(0.0, 1.0, 101)
 GHOSTS = (0.25, 0.5, 0.75)
 
 
-def det2(M):
+def det2(M: npt.ArrayLike) -> np.ndarray:
     """Determinant of the linear part of ``(..., 2, 2)`` or ``(..., 3, 3)`` matrices."""
     return _det2(np.asarray(M, dtype=float)[..., :2, :2])
 
 
-def collapse_kind(L, size=1.0):
+def collapse_kind(L: npt.ArrayLike, size: float = 1.0) -> str | None:
     """``"point"``, ``"line"`` or None: what a 2x2 map squashes the plane to.
 
     The maths layer's one notion of singular (:func:`polar2d.linalg2.singular_kind`):
@@ -57,24 +72,22 @@ def collapse_kind(L, size=1.0):
     ``sigma1`` is that small against `size`, the size of the shape drawn (the F is
     about 1 across).
     """
-    kind = singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size)
+    kind = str(singular_kind(np.asarray(L, dtype=float)[:2, :2], size=size))
     return {"zero": "point", "singular": "line"}.get(kind)
 
 
-def finite_2x2(M):
-    """``M`` as a new float array; a ValueError unless it is a finite 2x2 matrix."""
-    M = np.array(M, dtype=float)
-    if M.shape != (2, 2) or not np.isfinite(M).all():
-        raise ValueError(f"M must be a finite 2x2 matrix, got {M!r}")
-    return M
+def finite_2x2(M: npt.ArrayLike, name: str = "M") -> np.ndarray:
+    """``M`` as a new float array; a ValueError unless it is a finite 2x2 matrix
+    (:func:`polar2d.entry.matrix_message`, any size of entry)."""
+    return checked_matrix(M, name, [(2, 2)], max_entry=None)
 
 
-def wrap_degrees(deg):
+def wrap_degrees(deg: float) -> float:
     """An angle in degrees to (-180, 180], as :func:`polar2d.wrap_angle` does radians."""
     return float(np.degrees(wrap_angle(np.radians(float(deg)))))
 
 
-def as_shape(shape):
+def as_shape(shape: ShapeLike | None) -> Shape:
     """A shape argument as ``("polygon", (N, 2))`` or ``("lines", [(k, 2), ...])``."""
     if shape is None:
         shape = "letter"
@@ -95,39 +108,47 @@ def as_shape(shape):
     return "polygon", P
 
 
-def shape_items(shape, A, color, lw, fill_alpha=None, dash=None):
+def shape_items(
+    shape: Shape,
+    A: npt.ArrayLike,
+    color: str,
+    lw: float,
+    fill_alpha: float | None = None,
+    dash: tuple[float, ...] | None = None,
+) -> list[Poly | Path]:
     """The items that draw ``shape`` (from :func:`as_shape`) mapped by ``A``.
 
     ``fill_alpha`` fills a polygon shape (None: outline only).
     """
     kind, base = shape
-    if kind == "polygon":
+    if isinstance(base, np.ndarray):  # a polygon
         P = shapes.transform(A, base)
         face = None if fill_alpha is None else color
         return [Poly(P, face=face, edge=color, alpha=fill_alpha or 1.0, lw=lw, dash=dash)]
     return [Path(shapes.transform(A, p), color, lw, dash=dash) for p in base]
 
 
-def circle_reference(size, style):
+def circle_reference(size: float, style: Style) -> tuple[list[Path | Text], float]:
     """The grey unit circle behind an ellipse of radius ``size``, and its scale.
 
     Where the ellipse is more than 100 times larger or smaller, the circle is drawn
     rescaled by a power of ten, and a note says so. Returns ``(items, scale)``.
     """
     k = reference_scale(size)
-    items = [Path(k * UNIT_CIRCLE, ROLE["grid"], style.lw_ref)]
+    items: list[Path | Text] = [Path(k * UNIT_CIRCLE, ROLE["grid"], style.lw_ref)]
     if k != 1.0:
         items.append(rescaled_note("circle", k, style, why=False))
     return items, k
 
 
-def shape_extent(shape, A):
+def shape_extent(shape: Shape, A: npt.ArrayLike) -> float:
+    """How far ``shape`` mapped by ``A`` reaches from the origin (the largest |coordinate|)."""
     kind, base = shape
-    pts = base if kind == "polygon" else np.vstack(base)
+    pts = base if isinstance(base, np.ndarray) else np.vstack(base)
     return float(np.abs(shapes.transform(A, pts)).max(initial=0.0))
 
 
-def shape_reference(shape, M):
+def shape_reference(shape: Shape, M: npt.ArrayLike) -> tuple[float, float, float]:
     """``(size, ref, k)``: how far ``shape`` reaches under ``M`` and on its own, and the
     power of ten ``k`` that the shape itself (and its turned copies) are drawn at beside
     M's image (:func:`~polar2d.scene.ticks.reference_scale`)."""
@@ -135,19 +156,28 @@ def shape_reference(shape, M):
     return size, ref, reference_scale(size, ref)
 
 
-def factor_items(shape, M, U, k, name, style):
+def factor_items(
+    shape: Shape,
+    M: npt.ArrayLike,
+    U: npt.ArrayLike | None,
+    k: float,
+    name: str,
+    style: Style,
+) -> list[Poly | Path | Text]:
     """The shape three ways: itself (grey), under ``M`` (filled) and under the orthogonal
     factor ``U`` (outlined); the first and the last at ``k`` times their size, and then a
-    note says so (``name`` is U's image: ``"R F"``)."""
-    items = shape_items(shape, k * np.eye(2), ROLE["ref"], style.lw_ref, fill_alpha=0.15)
+    note says so (``name`` is U's image: ``"R F"``). ``U=None`` leaves the outline out."""
+    items: list[Poly | Path | Text] = []
+    items += shape_items(shape, k * np.eye(2), ROLE["ref"], style.lw_ref, fill_alpha=0.15)
     items += shape_items(shape, M, ROLE["M"], style.lw, fill_alpha=0.35)
-    items += shape_items(shape, k * U, ROLE["rot"], style.lw)
+    if U is not None:
+        items += shape_items(shape, k * np.asarray(U, dtype=float), ROLE["rot"], style.lw)
     if k != 1.0:
-        items.append(rescaled_note(f"F, {name}", k, style))
+        items.append(rescaled_note("F" if U is None else f"F, {name}", k, style))
     return items
 
 
-def fmt(x, digits=2):
+def fmt(x: float, digits: int = 2) -> str:
     """A readout number: fixed digits, no ``-0.00``; from 10000 on as ``1.235e6``.
 
     >>> fmt(-0.001), fmt(2.5, 3), fmt(1234567.0, 3), fmt(-25000.0)
@@ -161,7 +191,7 @@ def fmt(x, digits=2):
     return f"{x:.{digits}f}"
 
 
-def rescaled_note(what, factor, style, why=True):
+def rescaled_note(what: str, factor: float, style: Style, why: bool = True) -> Text:
     """The panel's note that a reference (``what``) is drawn ``factor`` times its size.
 
     Bottom right, inside the panel; see :func:`polar2d.scene.ticks.reference_scale`.
@@ -179,22 +209,17 @@ def rescaled_note(what, factor, style, why=True):
     )
 
 
-def grey_text(x, y, text, size, **kw):
+def grey_text(x: float, y: float, text: str, size: float, **kw: Any) -> Text:
     return Text(x, y, text, ROLE["ref"], size, **kw)
 
 
-def frame_of(panel, px, py):
+def frame_of(panel: Panel, px: float, py: float) -> tuple[float, float]:
     """Picture pixels as fractions of ``panel`` (for text placed outside it)."""
     x, y, w, h = panel.rect
     return (px - x) / w, 1.0 - (py - y) / h
 
 
-def titled_panel(scene, name, layout, key, title, **kw):
-    """Add panel ``name`` at ``layout[key]``, titled ``layout["title_" + key]`` or ``title``."""
-    return scene.add(name, Panel(layout[key], title=layout.get("title_" + key, title), **kw))
-
-
-def collapsed_text(x, y, kind, style):
+def collapsed_text(x: float, y: float, kind: str, style: Style) -> Text:
     """The bold label over where a blend squashed the F (``kind`` "point" or "line")."""
     word = "collapsed to a point" if kind == "point" else "collapsed onto a line"
     return Text(
@@ -210,134 +235,16 @@ def collapsed_text(x, y, kind, style):
     )
 
 
-class SceneModel:
-    """What every scene model shares: where it draws, its state, and how it changes.
-
-    :meth:`_start` keeps the style, the layout and the shape, and makes the scene (or
-    takes the caller's). The state is the attributes named by ``STATE`` and the on/off
-    flags named by ``FLAGS``. An ``update`` computes first and commits last: every new
-    number goes into a dict, and only then :meth:`_commit` keeps it with the flags,
-    fits the axes and builds the live items (a subclass's ``_fit_axes()`` and
-    ``_build_live()``, both from the kept attributes). When a computation fails,
-    nothing has been kept: the scene is as it was.
-    """
-
-    STATE = ("M",)
-    FLAGS = ()
-    hold_limits = False  # True while a drag changes a matrix: the axes stay put
-
-    def _start(self, style, layout, shape=None, scene=None):
-        """Keep ``style``, ``layout`` and ``shape``; the scene is ``scene`` or a new one."""
-        self.style, self.layout = style, layout
-        self.scene = scene if scene is not None else Scene(*layout["size"], style)
-        self.shape = as_shape(shape)
-        return self.scene
-
-    def state(self):
-        """What the picture shows: a dict that :meth:`update` takes back."""
-        state = {k: getattr(self, k) for k in (*self.STATE, *self.FLAGS)}
-        return {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in state.items()}
-
-    def _commit(self, new, flags, fit=True):
-        """Keep the computed attributes ``new`` and the ``flags`` that are not None,
-        then fit the axes (``fit``) and build the live items."""
-        self.__dict__.update(new)
-        for f, on in flags.items():
-            if on is not None:
-                setattr(self, f, bool(on))
-        if fit:
-            self._fit_axes()
-        self._build_live()
-        return self
-
-    def release_limits(self):
-        """After a drag: fit the axes to the matrices again."""
-        self.hold_limits = False
-        self._fit_axes()
-        self._build_live()
-
-
-class BlendScene(SceneModel):
-    """What the two blend scenes (interpolation, TRS) share: the state and ``update``.
-
-    The state is the two ends (named by ``END_NAMES``), ``t`` and the on/off flags
-    named by ``FLAGS`` (``ghosts``, and what a scene can hide until it is revealed).
-    An update computes first and commits last: a subclass gives ``_as_end(E)`` and
-    ``_compute_ends(E0, E1)`` (a dict of new attributes, with ``keys``: the ends
-    factored once by :func:`polar2d.interpolate.polar_keys`), ``_fit_axes()`` and
-    ``_build_live()`` (both from the kept attributes); :meth:`_compute_t` reads the
-    blends at t off ``keys``.
-    When a computation fails, the scene is as it was.
-    """
-
-    END_NAMES = ("M0", "M1")
-    STATE = (*END_NAMES, "t")
-    FLAGS = ("ghosts",)
-
-    def update(self, t=None, **changes):
-        """Move to new ends, ``t`` or flags (``ghosts``...); None keeps what is there."""
-        flags = {f: changes.pop(f) for f in self.FLAGS if f in changes}
-        ends = changes
-        unknown = set(ends) - set(self.END_NAMES)
-        if unknown:
-            raise TypeError(
-                f"unknown end {sorted(unknown)}; the ends are {self.END_NAMES} "
-                f"and the flags {self.FLAGS}"
-            )
-        n0, n1 = self.END_NAMES
-        first = getattr(self, n0, None) is None
-        changed = first or any(ends.get(n) is not None for n in self.END_NAMES)
-        E0, E1 = (
-            self._as_end(ends[n]) if ends.get(n) is not None else getattr(self, n)
-            for n in self.END_NAMES
-        )
-        t = self.t if t is None else min(max(float(t), 0.0), 1.0)
-        new = self._compute_ends(E0, E1) if changed else {}
-        new.update(self._compute_t({**self.__dict__, **new}, E0, E1, t))
-        new.update({n0: E0, n1: E1, "t": t})
-        return self._commit(new, flags, fit=changed)
-
-    def _compute_t(self, attrs, E0, E1, t):
-        """The blends at ``t`` (``attrs`` holds the end quantities, new or kept)."""
-        keys = attrs["keys"]
-        M_lerp = lerp(E0, E1, t)
-        T_t, theta_t, S_t = keys.at(t)  # the parts the readouts show ...
-        M_polar = keys.matrix(t)  # ... composed: the matrix the picture draws
-        return dict(
-            M_lerp=M_lerp,
-            M_polar=M_polar,
-            det_lerp=float(det2(M_lerp)),
-            det_polar=float(det2(M_polar)),
-            T_t=T_t,
-            theta_t=float(theta_t),
-            S_t=S_t,
-            det_S_t=float(det2(S_t)),
-            collapsed=collapse_kind(M_lerp),
-        )
-
-    def set_ends(self, E0=None, E1=None):
-        n0, n1 = self.END_NAMES
-        return self.update(**{n0: E0, n1: E1})
-
-    def set_t(self, t):
-        return self.update(t=t)
-
-    def set_ghosts(self, on=True):
-        return self.update(ghosts=on)
-
-    def ends_and_ghosts(self, ends, frames, color):
-        """Both ends dashed grey and, with ghosts on, faint frames of the blend."""
-        st, items = self.style, []
-        for A in ends:
-            items += shape_items(self.shape, A, ROLE["ref"], st.lw_ref, dash=(14, 9))
-        if self.ghosts:
-            for g in GHOSTS:
-                A = frames[int(round(g * (len(BLEND_TS) - 1)))]
-                items += shape_items(self.shape, A, color, 0.5 * st.lw, fill_alpha=0.06)
-        return items
-
-
-def matrix_text(panel, fx, fy, label, A, st, colors, color="black"):
+def matrix_text(
+    panel: Panel,
+    fx: float,
+    fy: float,
+    label: str,
+    A: np.ndarray,
+    st: Style,
+    colors: Mapping[tuple[int, int], str],
+    color: str = "black",
+) -> None:
     """A labelled 2x2 matrix as live text of ``panel``, from the fraction ``(fx, fy)``:
     the label on one line, two rows of entries below; ``colors`` maps (i, j) to the
     colour of an entry to pick out (bold)."""

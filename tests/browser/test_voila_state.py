@@ -21,28 +21,21 @@ CELLS = [
     "import numpy as np\nfrom polar2d.apps.lecture import lecture_demo",
     "demo = lecture_demo('shear')\n"
     "knob, build = demo.model.knob, demo.model.knob._build_live\n\n"
-    "def failing():\n"
-    "    if np.allclose(knob.M, [[3, 0], [0, 3]]):\n"
+    "def failing(state, numbers, fit, panels):\n"
+    "    if np.allclose(state.M, [[3, 0], [0, 3]]):\n"
     "        raise MemoryError('injected: Unable to allocate 33.4 GiB')\n"
-    "    return build()\n\n"
+    "    return build(state, numbers, fit, panels)\n\n"
     "knob._build_live = failing\ndemo",
 ]
 
 
 @pytest.fixture
 def demo(browser):
-    server = harness.Server(
-        "voila", harness.notebooks_dir(), notebook=NOTEBOOK, extra={NOTEBOOK: CELLS}
+    opened = harness.voila_page(
+        NOTEBOOK, lambda server: Demo(browser, server, "1080p"), extra={NOTEBOOK: CELLS}
     )
-    try:
-        server.start()
-        d = Demo(browser, server, "1080p")
-        try:
-            yield d
-        finally:
-            d.close()
-    finally:
-        server.cleanup()
+    with opened as d:
+        yield d
 
 
 def test_a_refused_custom_m1_changes_nothing_but_the_message(demo):
