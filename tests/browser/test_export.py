@@ -229,8 +229,8 @@ def test_an_app_page_is_described_frame_by_frame_and_named_for_axe(offline_page,
     img, slider = page.locator("#p2-frame"), page.locator("#p2-t")
     first = img.get_attribute("alt")
     assert first.startswith(name_title(name)) and len(first) > 40, first
-    last = int(slider.get_attribute("max"))
-    if last > 0:
+    if slider.count():  # a page of one frame has no slider: its one alt is checked above
+        last = int(slider.get_attribute("max"))
         slider.evaluate(f"(s) => {{ s.value = '{last}'; s.dispatchEvent(new Event('input')); }}")
         assert img.get_attribute("alt") not in (first, "", None)
     problem = axe_problem()
