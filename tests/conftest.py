@@ -35,4 +35,4 @@ def quick_backgrounds(monkeypatch):
     from polar2d.style import DECK
 
     png = mpl.background_png(Scene(64, 32, DECK), scale=1.0)
-    monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0: png)
+    monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0, palette=None: png)

@@ -5,6 +5,8 @@ with matplotlib, so these checks hold for what the canvas paints too (both paint
 paint the same primitives: tests/test_scene.py).
 """
 
+import base64
+
 import numpy as np
 import pytest
 from matplotlib.text import Text as MplText
@@ -286,12 +288,13 @@ def test_a_voila_page_gets_the_widget_without_a_png(monkeypatch):
     the first paint); elsewhere (nbconvert, GitHub) the bundle keeps its picture."""
     d = deck()
     view = "application/vnd.jupyter.widget-view+json"
-    bundle = d._repr_mimebundle_()
-    assert bundle["image/png"].startswith(b"\x89PNG") and view in bundle
+    bundle, metadata = d._repr_mimebundle_()
+    assert base64.b64decode(bundle["image/png"])[:4] == b"\x89PNG" and view in bundle
+    assert metadata["image/png"]["alt"] == d.describe()
     monkeypatch.setenv("VOILA_KERNEL_ID", "b5f1")
-    bundle = d._repr_mimebundle_()
-    assert "image/png" not in bundle and view in bundle
-    assert bundle["text/plain"].startswith("Lecture deck, scene 1/8")
+    bundle, metadata = d._repr_mimebundle_()
+    assert "image/png" not in bundle and "text/html" not in bundle and view in bundle
+    assert bundle["text/plain"].startswith("Lecture deck: scene 1/8")
 
 
 def test_switching_back_paints_no_picture_again():

@@ -76,7 +76,8 @@ def check_agrees(d, log, what):
     check_caption(d)
     scene, static_key, items = log[-1]
     assert scene is d.model.scene, what
-    assert static_key == (id(scene), scene.static_key(), d.live.resolution), what
+    shown = (id(scene), scene.static_key(), d.live.resolution, d.live.palette.name)
+    assert static_key == shown, what
     assert items == primitives(scene, "live"), (what, "the picture painted last is stale")
     if d.preset.value != CUSTOM and not d._editing:
         assert d.custom.layout.display == "none", what

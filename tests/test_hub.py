@@ -336,8 +336,8 @@ def test_a_students_server_has_no_formgrader_and_the_deck_gets_make_demos_settin
     voila["template"] = re.search(r'^c\.VoilaConfiguration\.template = "(.+)"$', demo, re.M)[1]
     student = jupyter_config("jupyter_server_config.py", {"POLAR2D_ROLE": "student"})
     lecturer = jupyter_config("jupyter_server_config.py", {"POLAR2D_ROLE": "lecturer"})
-    for c in (student, lecturer):
-        assert dict(c.VoilaConfiguration) == voila
+    for c in (student, lecturer):  # etc/voila.json, and etc/voila.py's page template
+        assert dict(c.VoilaConfiguration) == {**voila, "template": "polar2d"}
         assert "-l" not in c.ServerApp.terminado_settings["shell_command"]
     assert student.ServerApp.jpserver_extensions == {
         "jupyter_lsp": False,

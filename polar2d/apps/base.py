@@ -21,7 +21,11 @@ numbers and the inputs always describe one state.
 Every app shows itself three ways from its one scene: live on the canvas; as a PNG in
 its display bundle, beside a one-line ``text/plain`` (GitHub, nbconvert, a book, a
 screen reader: :meth:`App._repr_mimebundle_`); and as a self-contained HTML page over
-its own sweep (:meth:`App.save_html`).
+its own sweep (:meth:`App.save_html`). One description says what the picture shows in
+its state (:meth:`App.describe`: the matrices, the numbers, the verdict, read from the
+model as the readouts are): it is the PNG's ``alt`` (in the bundle's metadata and in
+the PNG itself), the ``text/plain``, the canvas's accessible name and each frame's
+``alt`` on the HTML page.
 
 The controls that several apps share (the t row, the theta keys, dragging a matrix)
 are methods of every app too, from :mod:`polar2d.apps.pieces`.
@@ -40,11 +44,14 @@ from typing import IO, TYPE_CHECKING, Any
 
 import ipywidgets as W
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ..controls import APP_CSS, PICTURE_MIN_WIDTH, message_line, say
+from ..controls import APP_CSS, PICTURE_MIN_WIDTH, AccessibleNames, message_line, say
+from ..figures import described_picture, png_text
 from ..hotkeys import Hotkeys
 from ..paint import mpl
 from ..paint.canvas import LiveCanvas
+from ..scene.common import fmt
 from .checks import AppChecks
 from .drag import MatrixDrag
 from .inputs import matrix_refusal
@@ -55,7 +62,7 @@ if TYPE_CHECKING:
 
     from .inputs import MatrixInput
 
-__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH"]
+__all__ = ["APPS", "App", "MatrixDrag", "PICTURE_MIN_WIDTH", "matrix_words"]
 
 #: name -> App subclass, in the order the modules register them
 APPS: dict[str, type[App]] = {}
@@ -84,8 +91,6 @@ class App(AppPieces, AppChecks, W.VBox):
     sweep : (key, start, stop) or None
         What its HTML page sweeps: a state key of the model and its range
         (:meth:`sweep_frames`); ``sweep_what`` says it in words.
-    hint : str
-        What a live front-end lets the student do (``"turn θ"``).
     press : (selector, keys)
         Where a person presses keys to move the app along its sweep: a CSS selector
         inside the app and the two keys that step it forth and back, or ``None`` for a
@@ -101,13 +106,15 @@ class App(AppPieces, AppChecks, W.VBox):
     live : polar2d.paint.canvas.LiveCanvas
         ``live.widget`` is ``self.canvas``.
     picture : ipywidgets.Box
-        The canvas in a box (class ``p2-picture``) that a layout shows: the canvas
-        keeps a width of at least :data:`PICTURE_MIN_WIDTH` CSS px, and the box
-        scrolls sideways when the column is narrower (200 % zoom).
+        The canvas in a box (class ``p2-picture``) that a layout shows: the canvas is
+        as wide as the column and keeps its aspect, also in a narrow one (200 % zoom).
     message : ipywidgets.HTML
         The message line (class ``p2-message``).
     hotkey_widget : polar2d.hotkeys.Hotkeys
         The hotkeys, their legend, and the canvas's accessible name.
+    accessible_names : polar2d.controls.AccessibleNames
+        Names what ipywidgets leaves unnamed (entry boxes, slider handles, Play's
+        buttons, the menus of :meth:`_names`).
     """
 
     model: Any  # the scene model: each app declares its own (KnobScene ...)
@@ -119,7 +126,6 @@ class App(AppPieces, AppChecks, W.VBox):
     lessons: tuple[int, ...] = ()
     sweep: tuple[str, float, float] | None = ("t", 0.0, 1.0)
     sweep_what = "t from 0 to 1"
-    hint = "move its controls"
     key_scope = "app"
     # read off the sweep: the slider of class p2-KEY, or a typed entry
     press: tuple[str, tuple[str, str] | None] | None = None
@@ -175,7 +181,14 @@ class App(AppPieces, AppChecks, W.VBox):
         )
         self._wire()
         self._refuse_bad_matrices()
-        self.children = [W.HTML(self._css()), *self._layout()]
+        # invisible helpers: the page's theme reaches the canvas; every control is named
+        self.accessible_names = AccessibleNames(names=[list(n) for n in self._names()])
+        self.children = [
+            W.HTML(self._css()),
+            *self._layout(),
+            self.live.theme,
+            self.accessible_names,
+        ]
         self._refresh()
         self._good = self._start = self._snapshot()
         self.repaint()
@@ -194,15 +207,27 @@ class App(AppPieces, AppChecks, W.VBox):
     def _layout(self) -> list[W.Widget]:  # pragma: no cover - every app has its own
         raise NotImplementedError
 
+    def _names(self) -> list[tuple[str, str]]:
+        """``[(CSS selector, name), ...]``: what a screen reader calls the controls that
+        have no label of their own (a menu with no description); see
+        :class:`~polar2d.controls.AccessibleNames`, which names the rest."""
+        return []
+
     def _refresh(self) -> None:
         """Write the readouts from ``self.model`` (no maths here: read the model)."""
 
     def summary(self) -> str:
-        """The state in a few words, for the text line (``"θ = 0°"``): by default the
-        value of the ``sweep`` key, as the HTML page labels it (:meth:`sweep_label`)."""
+        """The state in a few words (``"θ = 0°"``): by default the value of the
+        ``sweep`` key, as the HTML page labels it (:meth:`sweep_label`)."""
         if self.sweep is None:
             return ""
         return self.sweep_label(self.state()[self.sweep[0]])
+
+    def _describe(self) -> str:
+        """What the picture shows in this state, in words: the sentences after the
+        title in :meth:`describe`. Read from ``self.model`` as :meth:`_refresh` reads
+        the readouts (no maths here); what the picture hides stays hidden."""
+        return self.summary()
 
     def reset(self) -> None:
         """Back to the state the app started with, playing stopped."""
@@ -369,22 +394,36 @@ class App(AppPieces, AppChecks, W.VBox):
         self.hotkey_widget.label = self.describe()
 
     def describe(self) -> str:
-        """One line: what the app is, its state, and how to make it live."""
-        where = f", {self.summary()}" if self.summary() else ""
-        return f"{self.title}{where}: run the notebook in JupyterLab to {self.hint}."
+        """What the picture shows now, in one line: the app's title, then its state in
+        words (``"Knob explorer: M = [[1.00, ...]], θ = 0.0°: ... not symmetric yet."``).
+
+        The same line is the picture's ``alt`` wherever it goes (the PNG of the display
+        bundle, the HTML page's frames), the ``text/plain`` beside it and the live
+        canvas's accessible name.
+        """
+        what = " ".join(self._describe().split())  # one line
+        return f"{self.title}: {what}" if what else f"{self.title}."
 
     def png(self) -> bytes:
-        """The picture as it is now, as PNG bytes (the matplotlib painter)."""
+        """The picture as it is now, as PNG bytes (the matplotlib painter, light).
+
+        The PNG carries :meth:`describe` as its ``Description`` (a PNG text chunk), so
+        a picture saved on its own, or a page built from it, still says what it shows.
+        """
         buf = io.BytesIO()
-        mpl.savefig(self.model.scene, buf, format="png")
+        mpl.savefig(self.model.scene, buf, format="png", metadata=png_text(self.describe()))
         return buf.getvalue()
 
-    def _repr_mimebundle_(self, **kwargs: Any) -> dict[str, Any]:
-        """The live widget, and beside it a PNG and a line of text for any other front-end."""
+    def _repr_mimebundle_(self, **kwargs: Any) -> tuple[dict[str, Any], dict[str, Any]]:
+        """The live widget, and beside it the picture and a line of text for any other
+        front-end: ``(data, metadata)`` of
+        :func:`~polar2d.figures.described_picture` (the PNG with :meth:`describe` as its
+        ``alt``, the same as an ``<img>`` in ``text/html``, and as ``text/plain``), with
+        the widget view."""
         bundle = super()._repr_mimebundle_(**kwargs)
-        bundle["text/plain"] = self.describe()
-        bundle["image/png"] = self.png()
-        return bundle
+        widget = bundle[0] if isinstance(bundle, tuple) else bundle
+        data, metadata = described_picture(self.png(), self.describe())
+        return {**widget, **data}, metadata
 
     def savefig(
         self, path: str | os.PathLike[str] | IO[Any], **kwargs: Any
@@ -418,3 +457,14 @@ class App(AppPieces, AppChecks, W.VBox):
         from ..export import write_app_html
 
         return write_app_html(self, path, frames=frames, fps=fps)
+
+
+def matrix_words(A: ArrayLike, digits: int = 3) -> str:
+    """A matrix as the readouts write its numbers (:func:`polar2d.controls.matrix_html`),
+    in one line: ``[[1.000, 0.000], ...]``.
+
+    >>> matrix_words([[1.0, -0.5], [0.0, 2.0]])
+    '[[1.000, -0.500], [0.000, 2.000]]'
+    """
+    rows = (", ".join(fmt(x, digits) for x in row) for row in np.asarray(A, dtype=float))
+    return "[" + ", ".join(f"[{r}]" for r in rows) + "]"

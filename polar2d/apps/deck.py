@@ -35,6 +35,7 @@ from ..controls import theta_slider
 from ..entry import matrix_message
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
+from ..scene.core import Panel
 from ..scene.deck import CUSTOM, DECK_SIZE, DeckModel, Slide
 from ..scene.slides import deck_slides
 from .base import App
@@ -105,7 +106,6 @@ class Deck(App):
     lessons = (6,)
     css_class = "p2-deck"
     canvas_class = "p2-deck-figure"
-    hint = "step through the scenes with PageDown"
     sweep_what = "the scene's own slider"
 
     def _build(
@@ -206,14 +206,36 @@ class Deck(App):
             what += f", θ = {np.degrees(state['theta']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
-    def _repr_mimebundle_(self, **kwargs: Any) -> dict[str, Any]:
+    def _names(self) -> list[tuple[str, str]]:
+        return [(".p2-scene select", "scene"), (".p2-preset select", "preset of the scene")]
+
+    def _describe(self) -> str:
+        """The scene, its step, its question or answer, and every word and number the
+        slide shows (read off the slide's text, which its models wrote: nothing that is
+        hidden is said)."""
+        if self.model.blank:
+            return f"The screen is blank ({self.summary()}); B shows the scene again."
+        s = self.model.slide
+        _, shown = s.steps[s.step]
+        # the caption's line as the slide wrote it ("? ..." or "✓ ..."): read, not
+        # written again (a question may compute its numbers, and a description does no maths)
+        caption = s.scene.panels["deck_caption"]
+        line = [t for it in [*caption.static, *caption.live] if (t := getattr(it, "text", ""))]
+        said = f"{'Answer' if shown else 'Question'}: {line[-1][2:] if line else ''}"
+        panels = [
+            words for key, panel in s.scene.panels.items()
+            if key != "deck_caption" and (words := slide_words(panel))
+        ]  # fmt: skip
+        return f"{self.summary()}. {said} On the slide: {' · '.join(panels)}."
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> tuple[dict[str, Any], dict[str, Any]]:
         """The widget and a line of text; beside them a PNG, except in a page that Voila
         serves: there the widget is what shows, and painting a PNG no one sees (a whole
         picture in matplotlib) would only hold back the deck's first paint."""
         if _served_by_voila():
             bundle: dict[str, Any] = W.VBox._repr_mimebundle_(self, **kwargs)
             bundle["text/plain"] = self.describe()
-            return bundle
+            return bundle, {}
         return super()._repr_mimebundle_(**kwargs)
 
     # -- what the checks of every app read (polar2d.apps.checks)
@@ -430,6 +452,54 @@ class Deck(App):
             text = f"θ = {np.degrees(v):.1f}°" if key == "theta" else label[key].format(v)
             out.append((text, {key: float(v)}))
         return out
+
+
+#: marks of a legend's sample (a filled square, a dashed line ...): the words say it
+_MARKS = ("■", "□", "●", "◆", "◇", "◠", "- -", "—")
+
+
+def slide_words(panel: Panel) -> str:
+    """The words a panel of a slide shows, in one line: its title, then its texts; the
+    numbers between brackets (a matrix, row by row) read as ``[[a, b], [c, d]]``.
+
+    >>> from polar2d.scene.core import Panel, Text
+    >>> p = Panel((0, 0, 100, 100), title="knob")
+    >>> p.live += [Text(0, 0, t, "black", 10) for t in ("M =", "[", "2", "-1", "]",
+    ...            "[", "0.5", "1", "]", "■ M F")]
+    >>> slide_words(p)
+    'knob: M = [[2, -1], [0.5, 1]], M F'
+    """
+    parts: list[str] = []
+    rows: list[str] = []
+    row: list[str] | None = None
+    for it in [*panel.static, *panel.live]:
+        text = getattr(it, "text", None)
+        if text is None:
+            continue
+        text = " ".join(text.split())
+        if text == "[":
+            row = []
+        elif text == "]" and row is not None:
+            rows.append("[" + ", ".join(row) + "]")
+            row = None
+        elif row is not None:
+            row.append(text)
+        else:
+            if rows:  # the matrix before this text ends
+                parts[-1] = f"{parts[-1]} [{', '.join(rows)}]" if parts else f"[{', '.join(rows)}]"
+                rows = []
+            for mark in _MARKS:
+                text = text.removeprefix(mark).strip()
+            if text:
+                parts.append(text)
+    if rows:
+        parts[-1] = f"{parts[-1]} [{', '.join(rows)}]" if parts else f"[{', '.join(rows)}]"
+    body = ""
+    for part in parts:  # "halfway from R(90°):" runs on into its number
+        body += part if not body else (" " if body.endswith((":", "=")) else ", ") + part
+    if panel.title and body:
+        return f"{panel.title}: {body}"
+    return panel.title or body
 
 
 def _served_by_voila() -> bool:

@@ -19,16 +19,18 @@ import ipywidgets as W
 import numpy as np
 import numpy.typing as npt
 
+from ..controls import ink
 from ..presets import PRESETS
 from ..scene.common import ShapeLike, fmt
-from ..scene.interp import InterpScene
+from ..scene.interp import InterpFit, InterpNumbers, InterpScene, InterpState
+from ..scene.model import Frame
 from ..scene.shown import READOUT, Declared, Shown
 from ..style import NOTEBOOK, ROLE
-from .base import App
+from .base import App, matrix_words
 from .checks import EXTREMES, FINE_STRETCH, Step
 from .inputs import MatrixInput, singular_message
 
-__all__ = ["InterpExplorer", "interp_explorer"]
+__all__ = ["InterpExplorer", "interp_explorer", "interp_words"]
 
 COLLAPSED = {
     "point": "the naive blend collapsed the F to a point",
@@ -64,7 +66,6 @@ class InterpExplorer(App):
     name = "interp"
     title = "Interpolation explorer"
     lessons = (1, 3, 5)
-    hint = "move t and play"
 
     def _build(
         self,
@@ -159,6 +160,9 @@ class InterpExplorer(App):
                     self.t.value = t
                     yield f"{preset}, t = {t}"
 
+    def _describe(self) -> str:
+        return interp_words(self.model.frame)
+
     def _refresh(self) -> None:
         s, f = self.model.frame.state, self.model.frame.numbers
         S = f.S_t
@@ -170,9 +174,9 @@ class InterpExplorer(App):
             "<div style='line-height:1.6'>"
             f"det M0 = {fmt(f.det_M0)}, det M1 = {fmt(f.det_M1)} &nbsp;|&nbsp; "
             f"at t = {s.t:.2f}: "
-            f"<span style='color:{ROLE['lerp']}'>lerp det = "
+            f"<span {ink(ROLE['lerp'])}>lerp det = "
             f"<b class='p2-det-lerp'>{lerp_det}</b></span>, "
-            f"<span style='color:{ROLE['polar']}'>polar det = "
+            f"<span {ink(ROLE['polar'])}>polar det = "
             f"<b class='p2-det-polar'>{polar_det}</b></span> &nbsp;|&nbsp; "
             f"θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = [[{fmt(S[0, 0])}, {fmt(S[0, 1])}], "
             f"[{fmt(S[1, 0])}, {fmt(S[1, 1])}]]"
@@ -183,6 +187,22 @@ class InterpExplorer(App):
             )
             + "</div>"
         )
+
+
+def interp_words(frame: Frame[InterpState, InterpNumbers, InterpFit]) -> str:
+    """What an interpolation frame shows, in words (the explorer's and the slides'
+    :meth:`~polar2d.apps.base.App.describe`): both ends, the areas at t unless they are
+    hidden, θₜ and Sₜ, and a collapse."""
+    s, f = frame.state, frame.numbers
+    lerp = f"lerp det = {fmt(f.det_lerp, 3)}" if s.show_lerp else "lerp det = ? (hidden)"
+    polar = f"polar det = {fmt(f.det_polar, 3)}" if s.show_polar else "polar det = ? (hidden)"
+    collapsed = f" {COLLAPSED[f.collapsed].capitalize()}." if f.collapsed else ""
+    return (
+        f"M0 = {matrix_words(s.M0, 2)} (det {fmt(f.det_M0)}), "
+        f"M1 = {matrix_words(s.M1, 2)} (det {fmt(f.det_M1)}); at t = {s.t:.2f}: {lerp}, "
+        f"{polar}; θₜ = {np.degrees(f.theta_t):.1f}°, Sₜ = {matrix_words(f.S_t, 2)}."
+        f"{collapsed}"
+    )
 
 
 def interp_explorer(

@@ -26,7 +26,7 @@ from ..controls import matrix_html
 from ..scene.jump import JumpScene
 from ..scene.shown import READOUT, Declared, Shown, entries
 from ..style import NOTEBOOK
-from .base import App
+from .base import App, matrix_words
 from .checks import Step, setting, to_end
 
 __all__ = ["KnobJumpExplorer", "knob_jump_explorer", "FAMILIES"]
@@ -68,7 +68,6 @@ class KnobJumpExplorer(App):
     factory = "knob_jump_explorer"
     press = (".p2-entry-slider .noUi-handle", ("ArrowRight", "ArrowLeft"))
     sweep_what = "the entry across its range"
-    hint = "slide the entry across the jump"
 
     def _build(self, family: str | None = None, value: float | None = None) -> None:
         family = family or next(iter(FAMILIES))
@@ -142,6 +141,23 @@ class KnobJumpExplorer(App):
             for x in (lo, 0.5 * (lo + hi), hi):
                 self.entry.value = x
                 yield f"{family}: {x}"
+
+    def _names(self) -> list[tuple[str, str]]:
+        return [(".p2-family select", "family of keyframes")]
+
+    def _describe(self) -> str:
+        s, f = self.model.frame.state, self.model.frame.numbers
+        q = (
+            f"Q = {matrix_words(f.Q)} (det {f.det_q:+.0f}), P = {matrix_words(f.P)}"
+            if f.q_unique
+            else "Q is not unique (det M = 0)"
+        )
+        return (
+            f"{self.family.value.split(':')[0]}: M = {matrix_words(s.M, 3)}, "
+            f"θ* = {np.degrees(f.theta_star):.1f}°, R = {matrix_words(f.R)}, "
+            f"S = {matrix_words(f.S)}; reflection form: {q}; halfway from R(90°) by polar "
+            f"interpolation: {f.halfway:.1f}°."
+        )
 
     @property
     def M(self) -> np.ndarray:

@@ -21,7 +21,7 @@ import ipywidgets as W
 import numpy as np
 import numpy.typing as npt
 
-from ..controls import Player, steady_slider
+from ..controls import Player, ink, steady_slider
 from ..scene.common import fmt
 from ..scene.shown import READOUT, Declared, Shown
 from ..scene.skin import BLENDS, ORIGINS, WIDTH_RANGE, SkinScene, SkinState
@@ -86,7 +86,6 @@ class SkinExplorer(App):
     lessons = (8,)
     sweep = ("phi", 0.0, np.pi)
     sweep_what = "φ from 0° to 180°"
-    hint = "bend the elbow"
 
     def _build(
         self, phi: float = 90.0, width: float = 0.8, origin: str = "shoulder", curves: bool = True
@@ -188,7 +187,7 @@ class SkinExplorer(App):
         rows = []
         for name, (color, _) in BLENDS.items():
             rows.append(
-                f"<span style='color:{color}'><b>{name}</b></span>: elbow det = "
+                f"<span {ink(color)}><b>{name}</b></span>: elbow det = "
                 f"<b class='p2-det-{name}'>{fmt(n.det_elbow[name], 3)}</b>, "
                 f"elbow area = {fmt(n.area[name], 3)}, length = {fmt(n.length[name], 3)}, "
                 f"elbow moved {fmt(n.moved[name], 2)}"
@@ -260,6 +259,24 @@ class SkinExplorer(App):
             self.phi.value = deg
             self.curves.value = deg != 45.0
             yield f"phi = {deg}"
+
+    def _describe(self) -> str:
+        s, n = self.model.s, self.model.n
+        head = (
+            f"φ = {np.degrees(s.phi):.1f}°, falloff width {s.width:.2f}, polar blend about "
+            f"the {s.origin}; the arm skinned by the {', '.join(BLENDS)} blends."
+        )
+        if not s.numbers:
+            return head + " Their numbers are hidden (?)."
+        rows = "; ".join(
+            f"{name}: elbow det {fmt(n.det_elbow[name], 3)}, elbow area "
+            f"{fmt(n.area[name], 3)}, length {fmt(n.length[name], 3)}, elbow moved "
+            f"{fmt(n.moved[name], 2)}"
+            for name in BLENDS
+        )
+        collapsed = " The linear blend collapsed the elbow to a point." if n.collapsed else ""
+        curves = "" if s.curves else " The curves against φ are hidden."
+        return f"{head} {rows}.{collapsed}{curves}"
 
 
 def _state_refusal(key: str) -> Callable[[Any], str | None]:

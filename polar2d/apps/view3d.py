@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 import ipywidgets as W
 import numpy.typing as npt
 
+from ..controls import ink
 from ..entry import matrix_message
 from ..scene.shown import READOUT, Declared, Shown
 from ..scene.solid import PRESETS_3D, Interp3DScene
@@ -68,7 +69,6 @@ class Interp3DView(App):
     css_class = "p2-view3d"
     canvas_class = "p2-view3d-canvas"
     lessons = (7,)
-    hint = "move t, play, and turn the view"
 
     def _build(self, preset: str = "120° about a tilted axis", t: float = 0.0) -> None:
         if preset not in PRESETS_3D:
@@ -157,13 +157,21 @@ class Interp3DView(App):
         M0, M1, axis = PRESETS_3D[name]
         self.apply(M0=M0, M1=M1, axis=axis)
 
+    def _describe(self) -> str:
+        s, m = self.model.frame.state, self.model.frame.numbers
+        return (
+            f"key frames {self.preset.value}, t = {s.t:.2f}, seen from azimuth "
+            f"{s.azimuth:.0f}°, elevation {s.elevation:.0f}°: naive det = "
+            f"{m.det_lerp + 0.0:.3f}, polar det = {m.det_polar + 0.0:.3f}."
+        )
+
     def _refresh(self) -> None:
         s, m = self.model.frame.state, self.model.frame.numbers
         self.readout.value = (
             f"at t = {s.t:.2f}: "
-            f"<span style='color:{ROLE['lerp']}'>naive det = "
+            f"<span {ink(ROLE['lerp'])}>naive det = "
             f"<b class='p2-det-lerp'>{m.det_lerp + 0.0:.3f}</b></span>, "
-            f"<span style='color:{ROLE['polar']}'>polar det = "
+            f"<span {ink(ROLE['polar'])}>polar det = "
             f"<b class='p2-det-polar'>{m.det_polar + 0.0:.3f}</b></span>"
         )
 

@@ -80,7 +80,7 @@ class SkinLayout(Layout):
 #: panel rectangles (pixels) of the explorer, 1800 x 660
 SKIN_LAYOUT = SkinLayout(
     size=(1800, 660),
-    linear=(60, 60, 360, 330),
+    linear=(64, 60, 360, 330),
     polar=(480, 60, 360, 330),
     dual=(900, 60, 360, 330),
     area=(1370, 60, 390, 170),
