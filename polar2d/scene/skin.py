@@ -5,7 +5,10 @@ the dual blend (:mod:`polar2d.skinning`), with its bones, the rest pose, the elb
 vertex and the centre its blend turns about; two more show, against phi from 0 to 180
 degrees, the area of the elbow (the square of skin around the joint) and the length of
 the centreline, both as fractions of the rest pose. The curves can be hidden until
-they are revealed (``curves``).
+they are revealed (``curves``), and so can the linear blend (``show_linear``: its arm,
+its numbers and its curves), while a question asks what it does. A layout may leave out
+any of the five panels (the deck's scene shows two arms and one curve): a curve panel
+draws the blends whose arms are shown.
 
 The scene is a :class:`~polar2d.scene.model.SceneModel`: its state is a frozen
 :class:`SkinState`, and an update builds the next frame from it -- the numbers
@@ -70,6 +73,14 @@ class SkinLayout(Layout):
     length: Rect | None = None
     text: float = 445
     legend: float | None = None
+    #: the numbers under each arm, in order: of "det", "area", "length", "moved"
+    readouts: tuple[str, ...] = ("det", "area", "length", "moved")
+    title_area: str = "area of the elbow ÷ rest"
+    title_length: str = "centreline length ÷ rest"
+    #: the ticks of the curves' axis of phi (degrees)
+    phi_ticks: tuple[float, ...] = (0, 45, 90, 135, 180)
+    #: what a curve panel says while its curves are hidden
+    hidden_curves: str = "? tick “curves” to show"
 
     def arm(self, name: str) -> Rect | None:
         """The rectangle of the arm panel of blend ``name`` ("linear", "polar", "dual")."""
@@ -96,6 +107,19 @@ _POINTS = _STRIP.reshape(-1, 2)
 _BAND = np.abs(_STRIP[0, :, 0] - JOINT[0]) <= THICKNESS / 2 + 1e-12
 _REST_AREA = float(strip_area(_STRIP[:, _BAND]))
 _RUNGS = range(0, _COLS, 8)
+#: where a label over the elbow sits (data y): above the skin of the arm folded flat
+_ABOVE = THICKNESS / 2 + 0.05
+
+
+#: the numbers under an arm: key -> (what it says before the number, its decimals), and
+#: the field of :class:`SkinNumbers` that holds it
+_READOUTS = {
+    "det": ("elbow det = ", 3),
+    "area": ("elbow area = ", 3),
+    "length": ("length = ", 3),
+    "moved": ("elbow moved ", 2),
+}
+_NUMBER_OF = {"det": "det_elbow", "area": "area", "length": "length", "moved": "moved"}
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -115,6 +139,9 @@ class SkinState:
     numbers : bool
         Show the numbers under the arms and the collapse's label (False: "?", while a
         question about them is asked).
+    show_linear : bool
+        Show the linear blend: its skin, its numbers, the collapse's label and its
+        curves (False: its panel keeps the bones and says "?").
     """
 
     phi: float = np.pi / 2
@@ -122,6 +149,7 @@ class SkinState:
     origin: str = "shoulder"
     curves: bool = True
     numbers: bool = True
+    show_linear: bool = True
 
     def checked(self) -> SkinState:
         """This state with its numbers as floats in range, or a ValueError that says why."""
@@ -137,6 +165,7 @@ class SkinState:
             width=min(max(width, lo), hi),
             curves=bool(self.curves),
             numbers=bool(self.numbers),
+            show_linear=bool(self.show_linear),
         )
 
 
@@ -286,15 +315,13 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
             rect = layout.arm(name)
             if rect is not None:
                 self.panels[name] = self._arm_panel(name, rect, title)
-        self.p_area = self._curve_panel(
-            "area", layout.area, "area of the elbow ÷ rest", (-0.05, 1.12)
-        )
-        self.p_length = self._curve_panel(
-            "length", layout.length, "centreline length ÷ rest", (0.9, 2.1)
-        )
-        if self.p_length is not None:
-            entries = [(f"— {name}", color) for name, (color, _) in BLENDS.items()]
-            legend(self.p_length, entries, style.label, y=-0.46)
+        self.p_area = self._curve_panel("area", layout.area, layout.title_area, (-0.05, 1.12))
+        self.p_length = self._curve_panel("length", layout.length, layout.title_length, (0.9, 2.1))
+        last = self.p_length if self.p_length is not None else self.p_area
+        if last is not None:  # under the last curve panel: the blends it draws
+            entries = [(f"— {name}", BLENDS[name][0]) for name in self.curve_blends]
+            below = 1.7 * (style.tick + style.label)  # under the ticks and the axis label
+            legend(last, entries, style.label, y=-below / last.rect[3])
         if layout.legend is not None:
             self._picture_legend(layout.legend)
         first = self._next(SkinState(), state)
@@ -309,6 +336,11 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
     def n(self) -> SkinNumbers:
         """The numbers of the state shown now."""
         return self.frame.numbers
+
+    @property
+    def curve_blends(self) -> list[str]:
+        """The blends the curve panels draw: those whose arms are shown."""
+        return list(self.panels)
 
     # -- the panels
     def _arm_panel(self, name: str, rect: Rect, title: str) -> Panel:
@@ -333,7 +365,7 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
                 ylim=ylim,
                 title=title,
                 xlabel="φ (degrees)",
-                xticks=(0, 45, 90, 135, 180),
+                xticks=self.layout.phi_ticks,
                 yticks=(0, 0.5, 1) if key == "area" else (1, 1.5, 2),
             ),
         )
@@ -391,13 +423,15 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
                                  ("length", n.curve_length, n.length)):  # fmt: skip
             d = P.get(f"skin_{key}")
             if d is not None:
-                d.live[:] = self._curve_items(d, values, now, deg, s.curves)
+                d.live[:] = self._curve_items(d, values, now, deg, s)
 
     def set_phi(self: _SkinSceneT, phi: float) -> _SkinSceneT:
         return self.update(phi=phi)
 
     # -- items
     def _arm_items(self, name: str, p: Panel, s: SkinState, n: SkinNumbers) -> list[Item]:
+        if name == "linear" and not s.show_linear:
+            return self._hidden_arm_items(p, n)
         st = self.style
         color = BLENDS[name][0]
         P = n.skin[name]
@@ -413,12 +447,7 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
         items.append(Poly(ring, edge=ROLE["ink"], lw=0.3 * st.lw, dash=(5, 4)))
         items += [Path(P[:, j], color, 0.3 * st.lw) for j in _RUNGS]
         items.append(Path(P[_MID], ROLE["ink"], 0.35 * st.lw, dash=(6, 5)))
-        # the bones: the upper arm still, the forearm turned about the elbow
-        items.append(Path(np.array([[0.0, 0.0], JOINT, n.hand]), ROLE["ink"], 0.9 * st.lw))
-        items.append(
-            Dots(np.array([[0.0, 0.0], JOINT]), "white", 0.7 * st.dot, edge=ROLE["ink"], lw=2.5)
-        )
-        items.append(Dots([n.hand], "white", st.dot, edge=ROLE["ref"], lw=3.0))
+        items += self._bone_items(n)
         # across the elbow: the column of vertices at the joint (a point when collapsed)
         items.append(Path(P[:, _ELBOW], ROLE["text"], 0.8 * st.lw))
         c = n.centre[name]
@@ -433,25 +462,40 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
             items.append(Text(o[0] - 0.1, -THICKNESS / 2 - 0.1, f"+ origin: {s.origin}",
                               ROLE["text"], st.tick, ha="left", va="top"))  # fmt: skip
         if name == "linear" and n.collapsed and s.numbers:
-            items.append(Text(JOINT[0], JOINT[1], "collapsed to a point", ROLE["lerp"],
-                              st.readout, ha="center", va="bottom", bold=True,
-                              offset=(0, 26)))  # fmt: skip
+            items.append(Text(JOINT[0], _ABOVE, "collapsed to a point", ROLE["lerp"],
+                              st.readout, ha="center", va="bottom", bold=True))  # fmt: skip
 
-        def shown(value: float, digits: int) -> str:
-            return fmt(value, digits) if s.numbers else "?"
+        return items + self._readout_items(p, name, n if s.numbers else None)
 
-        lines = [
-            f"elbow det = {shown(n.det_elbow[name], 3)}",
-            f"elbow area = {shown(n.area[name], 3)}",
-            f"length = {shown(n.length[name], 3)}",
-            f"elbow moved {shown(n.moved[name], 2)}",
-        ]
-        x0 = p.rect[0]
-        for k, text in enumerate(lines):
+    def _hidden_arm_items(self, p: Panel, n: SkinNumbers) -> list[Item]:
+        """The linear blend's panel while it is hidden: the bones, and "?"."""
+        st = self.style
+        items = self._bone_items(n)
+        items.append(Text(JOINT[0], _ABOVE, "?", ROLE["lerp"], 2 * st.readout, ha="center",
+                          va="bottom", bold=True))  # fmt: skip
+        return items + self._readout_items(p, "linear", None)
+
+    def _readout_items(self, p: Panel, name: str, n: SkinNumbers | None) -> list[Item]:
+        """The numbers under the arm of blend ``name`` (None: each a "?")."""
+        st = self.style
+        items: list[Item] = []
+        x0, color = p.rect[0], BLENDS[name][0]
+        for k, key in enumerate(self.layout.readouts):
+            label, digits = _READOUTS[key]
+            value = "?" if n is None else fmt(getattr(n, _NUMBER_OF[key])[name], digits)
             fx, fy = frame_of(p, x0, self.layout.text + k * 1.4 * st.readout)
-            items.append(Text(fx, fy, text, color if k == 0 else ROLE["text"], st.readout,
-                              va="top", bold=k == 0, frame=True))  # fmt: skip
+            items.append(Text(fx, fy, label + value, color if k == 0 else ROLE["text"],
+                              st.readout, va="top", bold=k == 0, frame=True))  # fmt: skip
         return items
+
+    def _bone_items(self, n: SkinNumbers) -> list[Item]:
+        """The bones: the upper arm still, the forearm turned about the elbow."""
+        st = self.style
+        return [
+            Path(np.array([[0.0, 0.0], JOINT, n.hand]), ROLE["ink"], 0.9 * st.lw),
+            Dots(np.array([[0.0, 0.0], JOINT]), "white", 0.7 * st.dot, edge=ROLE["ink"], lw=2.5),
+            Dots([n.hand], "white", st.dot, edge=ROLE["ref"], lw=3.0),
+        ]
 
     def _curve_items(
         self,
@@ -459,19 +503,21 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
         values: Mapping[str, np.ndarray],
         now: Mapping[str, float],
         deg: float,
-        shown: bool,
+        s: SkinState,
     ) -> list[Item]:
         st = self.style
         lo, hi = p.ylim
         items: list[Item] = [Path([[deg, lo], [deg, hi]], ROLE["ref"], 0.5 * st.lw)]
-        if not shown:
-            items.append(Text(0.5, 0.5, "? tick “curves” to show", ROLE["ink"], st.label,
+        if not s.curves:
+            items.append(Text(0.5, 0.5, self.layout.hidden_curves, ROLE["ink"], st.label,
                               ha="center", frame=True))  # fmt: skip
             return items
-        for name, (color, _) in BLENDS.items():
-            items.append(Path(np.column_stack([CURVE_DEG, values[name]]), color, 0.7 * st.lw))
-        for name, (color, _) in BLENDS.items():
-            items.append(Dots([[deg, now[name]]], color, 0.8 * st.dot))
+        drawn = [b for b in self.curve_blends if s.show_linear or b != "linear"]
+        for name in drawn:
+            items.append(Path(np.column_stack([CURVE_DEG, values[name]]), BLENDS[name][0],
+                              0.7 * st.lw))  # fmt: skip
+        for name in drawn:
+            items.append(Dots([[deg, now[name]]], BLENDS[name][0], 0.8 * st.dot))
         return items
 
     # -- the drag
