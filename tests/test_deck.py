@@ -1,4 +1,4 @@
-"""The deck for the hall (issue 18, items 1-6): its scenes, their steps, its keys.
+"""The deck for the hall: its scenes, their steps, its keys.
 
 Every scene at every step is read as data (its Text items, its panels) and painted
 with matplotlib, so these checks hold for what the canvas paints too (both painters
@@ -18,7 +18,7 @@ from polar2d.scene.core import Path, Text
 from polar2d.scene.deck import CUSTOM, DECK_SIZE
 from polar2d.style import ROLE
 
-# the scenes of issue 18, item 1, in its order (course/lecture_plan.md names them so)
+# the scenes in the order of the lectures (course/lecture_plan.md names them so)
 SCENES = [
     "The shrink",
     "The knob",
@@ -28,7 +28,9 @@ SCENES = [
     "det < 0: M = R S against M = Q P",
     "Where the factors jump",
     "3D: slerp and S against the naive 3×3 blend",
+    "Skinning: the elbow under linear and dual blends",
 ]
+LAST = len(SCENES) - 1
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +46,7 @@ def every_step(app):
             yield slide, step
 
 
-def test_eight_scenes_in_the_order_of_the_notes(app):
+def test_nine_scenes_in_the_order_of_the_notes(app):
     from polar2d.apps import APPS
 
     assert [s.name for s in app.model.slides] == SCENES
@@ -103,7 +105,7 @@ def test_no_text_leaves_the_picture(app):
 def test_the_caption_says_the_name_k_of_n_and_the_question(app):
     app.apply(scene=1, step=0)
     texts = [it.text for it in app.model.scene["deck_caption"].live]
-    assert "The knob" in texts and "2 / 8" in texts
+    assert "The knob" in texts and "2 / 9" in texts
     assert any(t.startswith("? ") and "how many" in t for t in texts)
     app.hotkey_widget.press("PageDown")  # the reveal
     texts = [it.text for it in app.model.scene["deck_caption"].live]
@@ -153,10 +155,10 @@ def test_page_down_and_up_walk_every_step_of_every_scene_and_back():
     for _ in range(total - 1):
         keys.press("PageDown")
         seen.append((d.model.index, d.model.slide.step))
-    assert seen[-1] == (7, len(d.model.slides[7].steps) - 1)
+    assert seen[-1] == (LAST, len(d.model.slides[LAST].steps) - 1)
     assert len(set(seen)) == total - 1
     keys.press("PageDown")  # past the end: stays, and says so
-    assert d.model.index == 7 and "last scene" in d.message.value
+    assert d.model.index == LAST and "last scene" in d.message.value
     for _ in range(total - 1):
         keys.press("PageUp")
     assert (d.model.index, d.model.slide.step) == (0, 0)
@@ -168,17 +170,23 @@ def test_each_scene_keeps_its_state_when_left():
     keys.press("ArrowRight")
     keys.press("2")  # the half turn
     before = d.state()
-    keys.press("End")
-    keys.press("ArrowRight")  # t of the 3D scene
+    d.scene_menu.value = 7  # the 3D scene
+    keys.press("ArrowRight")  # its t
     keys.press("ArrowUp")  # its camera
     three_d = d.state()
+    keys.press("End")  # the skinning scene
+    keys.press("ArrowLeft")  # the elbow unbends by 5 degrees
+    skin = d.state()
     keys.press("Home")
     after = d.state()
     assert after["t"] == before["t"] == 0.05 and after["preset"] == "rotation 180°"
     assert_allclose(after["M1"], before["M1"])
-    keys.press("End")
+    d.scene_menu.value = 7
     assert d.state()["t"] == three_d["t"] == 0.05
     assert d.state()["azimuth"] == three_d["azimuth"] == -13.0
+    keys.press("End")
+    assert d.state()["phi"] == skin["phi"] == pytest.approx(np.radians(175.0))
+    assert d.phi.value == pytest.approx(175.0)
 
 
 def test_blank_home_end_and_the_presets():
@@ -190,11 +198,12 @@ def test_blank_home_end_and_the_presets():
     keys.press("b")
     assert not d.model.blank and d.model.scene is d.model.slides[0].scene
     keys.press("End")
-    assert d.model.index == 7
+    assert d.model.index == LAST
     keys.press("2")
-    assert d.model.slide.preset == "180° about the vertical axis"
+    assert d.model.slide.preset == "right angle (90°)"
+    assert d.model.slide.model.s.phi == pytest.approx(np.pi / 2)
     keys.press("9")  # no ninth preset: nothing happens
-    assert d.model.slide.preset == "180° about the vertical axis"
+    assert d.model.slide.preset == "right angle (90°)"
     keys.press("Home")
     assert d.model.index == 0
 
@@ -217,6 +226,36 @@ def test_the_scenes_own_keys():
     assert d.t.layout.display == "none" and d.theta.layout.display == "none"
     d.apply(scene=0)
     assert d.t.layout.display is None
+    assert d.phi.layout.display == d.phi_play.layout.display == "none"
+
+
+def test_the_skinning_scenes_keys_and_slider_bend_the_elbow():
+    """Left / Right bend it by 5 degrees (within 0 to 180), the phi slider (shown on this
+    scene alone) bends it too and follows the keys, Space plays the bend, R resets."""
+    d = deck()
+    keys = d.hotkey_widget
+    keys.press("End")
+    m = d.model.slide.model
+    assert d.phi.layout.display is None and d.phi_play.layout.display is None
+    assert d.t.layout.display == "none" and d.theta.layout.display == "none"
+    assert m.s.phi == pytest.approx(np.pi) and d.phi.value == pytest.approx(180.0)
+    keys.press("ArrowRight")  # already folded: stays at 180
+    assert m.s.phi == pytest.approx(np.pi)
+    keys.press("ArrowLeft")
+    keys.press("ArrowLeft")
+    assert m.s.phi == pytest.approx(np.radians(170.0)) and d.phi.value == pytest.approx(170.0)
+    assert "φ = 170.0°" in d.summary()
+    d.phi.value = 120.0  # the slider
+    assert m.s.phi == pytest.approx(np.radians(120.0))
+    keys.press("Space")
+    assert d.phi_play.playing and not d.play.playing
+    keys.press("Space")
+    assert not d.phi_play.playing
+    keys.press("r")
+    assert m.s.phi == pytest.approx(np.pi) and d.phi.value == pytest.approx(180.0)
+    assert not m.s.show_linear  # back at the first question, the linear blend hidden
+    frames = d.sweep_frames(5)
+    assert [label for label, _ in frames] == [f"φ = {v:.1f}°" for v in (0, 45, 90, 135, 180)]
 
 
 def test_the_custom_pair_carries_across_the_pair_scenes():
@@ -265,12 +304,12 @@ def test_the_first_scene_paints_before_the_others_are_built():
     """deck() builds scene 1 alone; a key, the menu or a pair builds the one it needs,
     and every scene is what it would have been built first (its caption's k / N)."""
     d = deck()
-    built = lambda: [d.model.slides.built(k) for k in range(8)]  # noqa: E731
-    assert built() == [True] + [False] * 7 and d.live.paints["live"] == 1
-    assert [label for label, _ in d.scene_menu.options][7].endswith("naive 3×3 blend")
+    built = lambda: [d.model.slides.built(k) for k in range(len(SCENES))]  # noqa: E731
+    assert built() == [True] + [False] * LAST and d.live.paints["live"] == 1
+    assert [label for label, _ in d.scene_menu.options][LAST].endswith("linear and dual blends")
     d.hotkey_widget.press("End")
-    assert built()[7] and not any(built()[1:7])
-    assert "8 / 8" in [it.text for it in d.model.scene["deck_caption"].live]
+    assert built()[LAST] and not any(built()[1:LAST])
+    assert "9 / 9" in [it.text for it in d.model.scene["deck_caption"].live]
     d.scene_menu.value = 4
     assert d.model.slide.name == SCENES[4] and built()[4]
     d.custom_m1.value = "0, -2; 2, 0"  # a pair builds the pair scenes it goes to
@@ -291,7 +330,7 @@ def test_a_voila_page_gets_the_widget_without_a_png(monkeypatch):
     monkeypatch.setenv("VOILA_KERNEL_ID", "b5f1")
     bundle = d._repr_mimebundle_()
     assert "image/png" not in bundle and view in bundle
-    assert bundle["text/plain"].startswith("Lecture deck, scene 1/8")
+    assert bundle["text/plain"].startswith("Lecture deck, scene 1/9")
 
 
 def test_switching_back_paints_no_picture_again():
@@ -299,7 +338,7 @@ def test_switching_back_paints_no_picture_again():
     for k in range(len(d.model.slides)):
         d.go(k)
     rendered = d.live.rendered
-    for k in (3, 0, 7, 1):
+    for k in (3, 0, 8, 7, 1):
         d.go(k)
     assert d.live.rendered == rendered
 

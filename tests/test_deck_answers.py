@@ -191,6 +191,41 @@ def solid_truths(slide, q, shown, text):
     return [naive, kept], [phi / 2]
 
 
+def _shoelace(ring):
+    x, y = ring[:, 0], ring[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+
+def skin_truths(slide, q, shown, text):
+    """The arm on screen skinned here by ``polar2d.skin_linear`` and ``skin_dual``: the
+    det of the elbow's middle (weights 1/2, 1/2) and the area of the skin within half
+    the arm's thickness of the elbow, over its area at rest."""
+    s = slide.model.s
+    deg = float(np.degrees(s.phi))
+    if not shown:
+        return [deg], [0.5] if q == 1 else []
+    strip = p2.arm_strip(2.0, 0.4, columns=81, rows=5)
+    P = strip.reshape(-1, 2)
+    bones = p2.elbow_bones(s.phi)
+    middle = 0.5 * bones[0, :2, :2] + 0.5 * bones[1, :2, :2]  # linear blend of the bones
+    det = float(np.linalg.det(middle))
+    assert np.isclose(det, np.cos(s.phi / 2) ** 2)  # what the answer says it is
+    band = np.abs(strip[0, :, 0] - 1.0) <= 0.2 + 1e-12
+    weights = p2.falloff_weights(P[:, 0], 1.0, s.width)
+
+    def kept(skin):
+        posed = skin.reshape(strip.shape)[:, band]
+        rest = strip[:, band]
+        ring = lambda Q: np.concatenate([Q[0], Q[-1, ::-1]])  # noqa: E731
+        return _shoelace(ring(posed)) / _shoelace(ring(rest))
+
+    area_linear = kept(p2.skin_linear(P, weights, bones))
+    area_dual = kept(p2.skin_dual(P, weights, bones))
+    if q == 0:
+        return [deg / 2, det, area_linear, area_dual], []
+    return [deg / 2, det, 1.0], [1.0]  # the dual blend keeps det 1; "scene 1"
+
+
 TRUTHS = [
     shrink_truths,
     knob_truths,
@@ -200,6 +235,7 @@ TRUTHS = [
     mirror_truths,
     jump_truths,
     solid_truths,
+    skin_truths,
 ]
 
 

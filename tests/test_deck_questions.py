@@ -49,6 +49,12 @@ def _shrink(m, s):
     return not drawn(m.p_det, ROLE["lerp"])
 
 
+def _no_linear_skin(m, s):
+    """The skinning scene: no skin of the linear blend, and no curve of it."""
+    skin = [it for it in m.panels["linear"].live if isinstance(it, Poly)]
+    return not skin and not drawn(m.p_area, ROLE["lerp"], (Path, Dots))
+
+
 HIDDEN = {
     (0, 0): [_shrink, the_text("lerp det = ?")],
     (0, 1): [_shrink, the_text("lerp det = ?")],
@@ -82,6 +88,8 @@ HIDDEN = {
     (6, 1): [lambda m, s: m.x == -0.001],
     (7, 0): [lambda m, s: m.t == 0.0],
     (7, 1): [lambda m, s: m.t == 0.0],
+    (8, 0): [_no_linear_skin, the_text("elbow det = ?"), no_text("collapsed")],
+    (8, 1): [_no_linear_skin, the_text("elbow det = ?")],
 }
 
 

@@ -2,10 +2,12 @@
 
 A seeded stream of what a lecturer (or a clicker with a stuck key) does: every key of
 the deck, picks in both menus (the preset menu's "custom…" too), good and bad text in
-the custom boxes and the Show button. After every action:
+the custom boxes, the Show button and the skinning scene's bend slider. After every
+action:
 
 - the scene menu shows the scene, and the preset menu the preset, the picture shows;
-- the scene's matrices are that preset's (or the last good pair of your own);
+- the scene's matrices are that preset's (or the last good pair of your own), and the
+  bend slider shows the elbow's bend;
 - the caption's numbers are the maths layer's for those matrices
   (:func:`tests.test_deck_answers.check_caption`);
 - the picture painted last is the scene as it is now (its live items, its static key).
@@ -47,7 +49,7 @@ def painted_by(d):
 def actions(d, rng):
     """An endless seeded stream of ``(what, do)``."""
     while True:
-        kind = rng.choice(["key"] * 6 + ["scene", "preset", "box", "show"])
+        kind = rng.choice(["key"] * 6 + ["scene", "preset", "box", "show", "phi"])
         if kind == "key":
             key = str(rng.choice(KEYS))
             yield key, lambda k=key: d.hotkey_widget.press(k)
@@ -61,6 +63,11 @@ def actions(d, rng):
             box = [d.custom_m0, d.custom_m1][int(rng.integers(2))]
             text = str(rng.choice(GOOD if rng.random() < 0.5 else BAD))
             yield f"{box.description} {text!r}", lambda b=box, t=text: setattr(b, "value", t)
+        elif kind == "phi":  # the bend slider, while it is shown (the skinning scene)
+            if d.phi.layout.display == "none":
+                continue
+            deg = float(rng.choice([0.0, 42.5, 90.0, 157.0, 180.0]))
+            yield f"phi slider {deg}", lambda v=deg: setattr(d.phi, "value", v)
         else:
             yield "Show", lambda: d.apply_button.click()
 
@@ -73,6 +80,8 @@ def check_agrees(d, log, what):
     for key, value in slide.presets[slide.preset].items():
         if key in MATRICES:
             assert np.allclose(state[key], value), (what, slide.preset, key)
+    if "bend" in slide.keys:
+        assert np.isclose(np.radians(d.phi.value), state["phi"]), (what, d.phi.value)
     check_caption(d)
     scene, static_key, items = log[-1]
     assert scene is d.model.scene, what
@@ -94,7 +103,9 @@ def test_caption_menus_and_picture_agree_after_every_random_action(seed):
         done.append(what)
         check_agrees(d, log, done[-8:])
     kinds = {w.split()[0] for w in done}
-    assert {"PageDown", "scene", "preset", "M0", "M1", "Show"} <= kinds, kinds
+    assert {"PageDown", "scene", "preset", "M0", "M1", "Show", "phi"} <= kinds, kinds
+    skinning = len(d.model.slides) - 1
+    assert any(w.startswith(f"scene menu {skinning}") for w in done), "never on the skinning scene"
 
 
 def test_bad_text_then_custom_keeps_the_menu_on_the_preset_shown():

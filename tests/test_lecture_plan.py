@@ -125,7 +125,7 @@ def _table(text, heading):
 
 @pytest.mark.parametrize(
     "heading, scenes",
-    [("### Class 1", [1, 2, 3, 4]), ("### Class 2", [5, 6, 7, 8])],
+    [("### Class 1", [1, 2, 3, 4]), ("### Class 2", [5, 6, 7, 8, 9])],
     ids=["class 1", "class 2"],
 )
 def test_each_class_fits_50_minutes_with_the_decks_questions(heading, scenes):

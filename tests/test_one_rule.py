@@ -243,7 +243,7 @@ def test_one_validator_of_matrices():
 # literal tolerances in the views, each a drawing epsilon: a rule (singular, a rotation,
 # a verdict) lives in the maths layer and the views ask it
 EPSILONS = {
-    ("apps/deck.py", "1e-09"): "the theta slider's echo, to rounding",
+    ("apps/deck.py", "1e-09"): "the theta and phi sliders' echo, to rounding",
     ("apps/knob.py", "1e-09"): "a page's frame already at a zero of the residual",
     ("apps/inputs.py", "1e-12"): "an entry box shows 0, not -0 or 1e-17",
     ("paint/canvas.py", "1e-06"): "the canvas resolution did not change",

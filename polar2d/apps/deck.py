@@ -1,14 +1,15 @@
-"""The deck for the hall: eight scenes of the apps on one canvas, driven by a clicker.
+"""The deck for the hall: nine scenes of the apps on one canvas, driven by a clicker.
 
 The scenes (:mod:`polar2d.scene.slides`) are the apps' own scene models on a
 1920 x 1000 picture: the shrink, the knob, the normalised vector, polar interpolation,
-T·R·S, det < 0, where the factors jump, 3D. Each asks its questions before it shows
-the answer. The keys, with nothing focused in a Voila page (while the pointer is over
+T·R·S, det < 0, where the factors jump, 3D, skinning. Each asks its questions before
+it shows the answer. The keys, with nothing focused in a Voila page (while the pointer is over
 the deck in JupyterLab):
 
 PageDown / PageUp the next / previous step (the answer), then the next / previous
 scene · B blanks the screen · Home / End the first / last scene · 1, 2, 3 a preset of
-the scene · Space plays t · Left / Right move t (or turn theta, or slide the entry) ·
+the scene · Space plays t (or bends the elbow) · Left / Right move t (or turn theta, slide
+the entry, bend the elbow by 5 degrees) ·
 Up / Down turn theta (or the camera) · S snaps theta to theta* · R resets the scene.
 
 Each scene keeps its state (t, theta, preset, step) when you leave it. A pair of your
@@ -31,7 +32,7 @@ import ipywidgets as W
 import numpy as np
 import numpy.typing as npt
 
-from ..controls import theta_slider
+from ..controls import Player, steady_slider, theta_slider
 from ..entry import matrix_message
 from ..knob import knob_angle
 from ..scene.common import wrap_degrees
@@ -48,7 +49,7 @@ __all__ = ["Deck", "deck", "CanvasSize"]
 
 LEGEND = (
     "keys: PageDown/PageUp step · B blank · Home/End · 1–3 presets · Space play · "
-    "←/→ t, θ or entry · ↑/↓ θ or camera · S snap · R reset the scene"
+    "←/→ t, θ, entry or φ · ↑/↓ θ or camera · S snap · R reset the scene"
 )
 _ASPECT = DECK_SIZE[0] / DECK_SIZE[1]
 _CHROME = "5.4rem"  # the controls, the message and the legend under the canvas
@@ -85,12 +86,14 @@ class Deck(App):
     Attributes
     ----------
     model : polar2d.scene.deck.DeckModel
-        ``model.slides`` the eight scenes (:class:`~polar2d.scene.deck.Slides`, each
+        ``model.slides`` the nine scenes (:class:`~polar2d.scene.deck.Slides`, each
         built when first asked for); ``model.slide`` the one shown.
     scene_menu, preset : ipywidgets.Dropdown
         The scene (class ``p2-scene``) and its preset (class ``p2-preset``).
     t, play, theta : the t slider and its Play, the theta slider (classes ``p2-t``,
         ``p2-play``, ``p2-theta``), shown on the scenes that have them.
+    phi, phi_play : the elbow's bend in degrees and its Play (classes ``p2-phi``,
+        ``p2-phi-play``), shown on the skinning scene.
     custom_m0, custom_m1 : ipywidgets.Text
         The pair of your own (classes ``p2-custom-m0``, ``p2-custom-m1``).
     view_size : CanvasSize
@@ -128,6 +131,10 @@ class Deck(App):
         self._make_t_controls(0.0, "18em", ghosts=False)
         self.theta = theta_slider(0.0, "20em")
         self.theta.description = "θ (°)"
+        self.phi = steady_slider(180.0, 0.0, 180.0, 0.5, "φ (°)", ".1f", "p2-phi", "20em")
+        self.phi_player = Player(self.phi, self._say, steps=90, span=(0.0, 180.0))
+        self.phi_play = self.phi_player.widget
+        self.phi_play.add_class("p2-phi-play")
         pair = pair or (np.eye(2), np.array([[0.0, -1.0], [1.0, 0.0]]))
         self.custom_m0 = W.Text(_text(pair[0]), description="M0 =", layout=W.Layout(width="14em"))
         self.custom_m1 = W.Text(_text(pair[1]), description="M1 =", layout=W.Layout(width="14em"))
@@ -173,6 +180,7 @@ class Deck(App):
             self.refuse(key, functools.partial(self._matrix_refusal, key))
         self._wire_t()
         self._wire_theta()
+        self.on_change(self.phi, lambda d: self.apply(phi=np.radians(d)))
         self.on_change(self.scene_menu, self.go)
         self.on_change(self.preset, self._on_preset)
         self.on_change(self.custom_m0, lambda _v: self.show_custom())
@@ -183,7 +191,15 @@ class Deck(App):
 
     def _layout(self) -> list[W.Widget]:
         controls = W.HBox(
-            [self.scene_menu, self.preset, self.play, self.t, self.theta],
+            [
+                self.scene_menu,
+                self.preset,
+                self.play,
+                self.t,
+                self.theta,
+                self.phi_play,
+                self.phi,
+            ],  # fmt: skip
             layout=W.Layout(align_items="center", grid_gap="8px"),
         )
         controls.add_class("p2-controls")
@@ -202,6 +218,8 @@ class Deck(App):
             what += f", t = {state['t']:.2f}"
         if "theta" in s.keys:
             what += f", θ = {np.degrees(state['theta']):.1f}°"
+        if "bend" in s.keys:
+            what += f", φ = {np.degrees(state['phi']):.1f}°"
         return what + (", blank" if self.model.blank else "")
 
     def _repr_mimebundle_(self, **kwargs: Any) -> dict[str, Any]:
@@ -263,12 +281,16 @@ class Deck(App):
             self.preset.value = s.preset
             if "t" in state:
                 self.t.value = state["t"]
-            if "theta" in state and abs(np.radians(self.theta.value) - state["theta"]) > 1e-9:
+            if "theta" in state and _echoes(self.theta, state["theta"]):
                 self.theta.value = wrap_degrees(np.degrees(state["theta"]))
+            if "bend" in s.keys and _echoes(self.phi, state["phi"]):
+                self.phi.value = float(np.degrees(state["phi"]))
         finally:
             self._quiet -= 1
+        bend = "bend" in s.keys
         for widget, on in ((self.t, "t" in s.keys), (self.play, "t" in s.keys),
-                           (self.theta, "theta" in s.keys)):  # fmt: skip
+                           (self.theta, "theta" in s.keys), (self.phi, bend),
+                           (self.phi_play, bend)):  # fmt: skip
             widget.layout.display = None if on else "none"
         editing = self.preset.value == CUSTOM or (self._editing and s.pair)
         self.custom.layout.display = "flex" if editing else "none"
@@ -283,13 +305,18 @@ class Deck(App):
             return
         index, step = where
         if index != self.model.index:
-            self.play.playing = False
+            self._stop()
         self.apply(scene=index, step=step, blank=False)
+
+    def _stop(self) -> None:
+        """Stop both Plays (t's and the bend's): the scene shown changes, or resets."""
+        self.play.playing = False
+        self.phi_play.playing = False
 
     def go(self, index: int) -> None:
         """Show scene ``index`` (0-based) as it was left."""
         if index != self.model.index:
-            self.play.playing = False
+            self._stop()
         self.apply(scene=int(index), blank=False)
 
     def toggle_blank(self) -> None:
@@ -304,11 +331,16 @@ class Deck(App):
             self._refresh()
 
     def play_pause(self) -> None:
-        if "t" in self.model.slide.keys:
+        """Space: play or pause t, or the bend of the elbow."""
+        keys = self.model.slide.keys
+        if "t" in keys:
             self.player.toggle()
+        elif "bend" in keys:
+            self.phi_player.toggle()
 
     def nudge(self, direction: int) -> None:
-        """Left / Right: t by 0.05, theta by 5 degrees, or the sliding entry by a step."""
+        """Left / Right: t by 0.05, theta by 5 degrees, the sliding entry by a step, or the
+        elbow's bend by 5 degrees (0 to 180)."""
         s = self.model.slide
         state = s.model.state()
         if "t" in s.keys:
@@ -317,6 +349,9 @@ class Deck(App):
             self.turn(5.0 * direction)
         elif "entry" in s.keys:
             self.apply(x=round(state["x"] + s.entry_step * direction, 9))
+        elif "bend" in s.keys:
+            bend = np.clip(round(np.degrees(state["phi"]) + 5.0 * direction, 6), 0.0, 180.0)
+            self.apply(phi=np.radians(float(bend)))
 
     def lift(self, direction: int) -> None:
         """Up / Down: theta by 5 degrees, or the camera by 15 degrees about the vertical."""
@@ -338,7 +373,7 @@ class Deck(App):
 
     def reset(self) -> None:
         """R: the scene shown back to how it started (the deck stays on it)."""
-        self.play.playing = False
+        self._stop()
         self.apply(scene=self.model.index, blank=False, **self.model.slide.start)
 
     # -- what apply refuses
@@ -398,15 +433,26 @@ class Deck(App):
 
     # -- the page of the scene shown
     def sweep_frames(self, frames: int = 41) -> list[tuple[str, dict[str, Any]]]:
-        """The scene's own sweep: t from 0 to 1, theta over a full turn, the entry."""
+        """The scene's own sweep: t from 0 to 1, theta over a full turn, the entry, the
+        elbow's bend from 0 to 180 degrees."""
         key, lo, hi = self.model.slide.sweep
         n = int(frames) + (int(frames) % 2 == 0)
         label = {"t": "t = {:.2f}", "x": "entry = {:.3f}"}
+        angle = {"theta": "θ", "phi": "φ"}
         out = []
         for v in np.linspace(lo, hi, n):
-            text = f"θ = {np.degrees(v):.1f}°" if key == "theta" else label[key].format(v)
+            if key in angle:
+                text = f"{angle[key]} = {np.degrees(v):.1f}°"
+            else:
+                text = label[key].format(v)
             out.append((text, {key: float(v)}))
         return out
+
+
+def _echoes(slider: W.FloatSlider, radians: float) -> bool:
+    """Whether a slider of degrees must be set to show ``radians`` (it shows another
+    angle; not merely the same one, rounded)."""
+    return bool(abs(np.radians(slider.value) - radians) > 1e-9)
 
 
 def _served_by_voila() -> bool:
@@ -419,7 +465,7 @@ def deck(
     M1: npt.ArrayLike | str | None = None,
     keys: str = "auto",
 ) -> Deck:
-    """The lecture deck: eight scenes for the hall, driven by PageDown/PageUp.
+    """The lecture deck: nine scenes for the hall, driven by PageDown/PageUp.
 
     Returns a :class:`Deck`, an ``ipywidgets.VBox``: display it last in a cell.
 
@@ -440,7 +486,7 @@ def deck(
     >>> d.hotkey_widget.press("PageDown"); d.model.slide.model.show_lerp
     True
     >>> d.hotkey_widget.press("End"); d.model.slide.name
-    '3D: slerp and S against the naive 3×3 blend'
+    'Skinning: the elbow under linear and dual blends'
     >>> deck(M1="0, -2; 2, 0").model.slide.preset
     'custom…'
     """

@@ -16,10 +16,10 @@ A strip along the top of every slide (the panel ``deck_caption``) says the scene
 black picture for a blank screen. Its state is the index of the slide shown and that
 slide's state. Every update computes the next frame of each slide it changes before it
 shows any (:meth:`Slide.prepare`, :meth:`DeckModel.prepare`), so an update that fails
-changes nothing, and going back is showing an earlier frame (``commit``). The eight
+changes nothing, and going back is showing an earlier frame (``commit``). The nine
 slides of the lecture are in :mod:`polar2d.scene.slides`. The deck holds them as
 :class:`Slides`: each is built the first time it is shown (or painted ahead), so the
-first one paints without waiting for the other seven; the scene menu needs only their
+first one paints without waiting for the other eight; the scene menu needs only their
 names (:class:`SlideSpec`).
 """
 

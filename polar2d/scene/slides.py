@@ -1,4 +1,4 @@
-"""The eight slides of the lecture, in the order of the notes and the lessons.
+"""The nine slides of the lecture, in the order of the notes and the lessons.
 
 Each is an app's scene model with a layout for a 1920 x 1000 slide
 (:mod:`polar2d.scene.deck`), its presets (number keys) and its questions, as the
@@ -11,14 +11,15 @@ lecture plan (``course/lecture_plan.md``) asks them:
 5. the T R S pipeline against the naive affine blend;
 6. det < 0 (M = R S against M = Q P);
 7. where the factors jump;
-8. 3D (the naive 3x3 blend against slerp and S, the camera orbits).
+8. 3D (the naive 3x3 blend against slerp and S, the camera orbits);
+9. skinning (an elbow under the linear blend, which collapses, and the dual one).
 
 Slides 2 and 3 are in :mod:`polar2d.scene.slides_knob`, slides 5 to 8 in
-:mod:`polar2d.scene.slides_beyond`. Every number a slide shows
-comes from its model (the maths layer); the text panels only write those numbers down,
-and so do the captions: a question's answer is written from the matrices the slide
-shows when it is revealed (:mod:`polar2d.scene.deck_text`), a preset's or a pair of
-the lecturer's own.
+:mod:`polar2d.scene.slides_beyond`, slide 9 in :mod:`polar2d.scene.slides_skin`. Every
+number a slide shows comes from its model (the maths layer); the text panels only write
+those numbers down, and so do the captions: a question's answer is written from the
+matrices the slide shows when it is revealed (:mod:`polar2d.scene.deck_text`), a
+preset's or a pair of the lecturer's own.
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ from .deck_text import blend_least, blend_zeros, matrix_name, num, turn_of
 from .interp import InterpLayout, InterpScene
 from .slides_beyond import jump, mirror, solid, trs
 from .slides_knob import LESSON2_M, knob, vector
+from .slides_skin import skinning
 
 __all__ = ["build_slides", "deck_slides", "SPECS", "LESSON2_M", "shrink", "knob", "vector"]
 __all__ += ["polar_blend"]
@@ -262,7 +264,7 @@ def _pair_slide(
     return slide
 
 
-#: the eight slides in order: each is built when it is first shown (the names are the
+#: the nine slides in order: each is built when it is first shown (the names are the
 #: scene menu's before that)
 SPECS = (
     SlideSpec("The shrink", shrink, pair=True),
@@ -273,6 +275,7 @@ SPECS = (
     SlideSpec("det < 0: M = R S against M = Q P", mirror),
     SlideSpec("Where the factors jump", jump),
     SlideSpec("3D: slerp and S against the naive 3×3 blend", solid),
+    SlideSpec("Skinning: the elbow under linear and dual blends", skinning),
 )
 
 
@@ -283,13 +286,13 @@ def _pair_of(
 
 
 def deck_slides(M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None) -> Slides:
-    """The eight slides as :class:`~polar2d.scene.deck.Slides`, none built yet; ``M0, M1``
+    """The nine slides as :class:`~polar2d.scene.deck.Slides`, none built yet; ``M0, M1``
     (2x2) start the pair slides on that pair."""
     return Slides(SPECS, pair=_pair_of(M0, M1))
 
 
 def build_slides(M0: npt.ArrayLike | None = None, M1: npt.ArrayLike | None = None) -> list[Slide]:
-    """The eight slides, in order, all built now (see :func:`deck_slides`)."""
+    """The nine slides, in order, all built now (see :func:`deck_slides`)."""
     pair = _pair_of(M0, M1)
     return [_build(spec, pair) for spec in SPECS]
 

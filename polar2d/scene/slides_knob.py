@@ -1,6 +1,6 @@
 """Slides 2 and 3 of the lecture: the knob, and the normalised vector.
 
-See :mod:`polar2d.scene.slides` (the order of all eight, and the pair slides 1 and 4).
+See :mod:`polar2d.scene.slides` (the order of all nine, and the pair slides 1 and 4).
 """
 
 import numpy as np

@@ -1,6 +1,6 @@
-"""The deck served by Voilà, as ``make demo`` serves it (issue 18, "Done when").
+"""The deck served by Voilà, as ``make demo`` serves it.
 
-At 1920x1080 with nothing focused, PageDown steps through every step of the eight
+At 1920x1080 with nothing focused, PageDown steps through every step of the nine
 scenes and PageUp goes back; B blanks the canvas; Home returns to the first scene as it
 was left. The canvas paints one canvas pixel per device pixel at 720p, 1080p and at
 device scale 2. Screenshots of every scene at 1280x720, and at quarter size (the back
@@ -136,7 +136,7 @@ def test_one_canvas_pixel_per_device_pixel_at_1080p(hd):
     assert not hd.console_problems(), hd.console_problems()
 
 
-def test_page_down_steps_through_eight_scenes_and_page_up_goes_back(hd, steps, shots):
+def test_page_down_steps_through_nine_scenes_and_page_up_goes_back(hd, steps, shots):
     assert hd.scene() == 0
     seen = {(0, 0): hd.digest()}  # (scene, step) -> pixels
     first = {0: seen[(0, 0)]}  # scene -> pixels when it first appears
@@ -150,16 +150,18 @@ def test_page_down_steps_through_eight_scenes_and_page_up_goes_back(hd, steps, s
                 first[index] = pixels
     distinct = set(first.values())
     print(f"[{hd.name}] {len(seen)} steps, {len(distinct)} distinct scenes")
-    assert len(first) == 8 and len(distinct) == 8, "the scenes do not all look different"
+    assert len(first) == len(steps) == 9, "a scene never came"
+    assert len(distinct) == len(steps), "the scenes do not all look different"
     assert len(set(seen.values())) == len(seen), "two steps look the same"
     hd.shoot(shots, "last-step")
     # PageUp goes back a step, then into the scene before, at the step it was left on
-    last = (7, steps[7] - 1)
-    for back in [(7, k) for k in range(steps[7] - 2, -1, -1)] + [(6, steps[6] - 1)]:
+    k = len(steps) - 1
+    last = (k, steps[k] - 1)
+    for back in [(k, j) for j in range(steps[k] - 2, -1, -1)] + [(k - 1, steps[k - 1] - 1)]:
         pixels = hd.key("PageUp")
         assert pixels == seen[back], f"PageUp from {last} did not show {back} again"
         last = back
-    assert hd.scene() == 6
+    assert hd.scene() == k - 1
     assert not hd.console_problems(), hd.console_problems()
 
 
