@@ -81,6 +81,10 @@ class SkinLayout(Layout):
     phi_ticks: tuple[float, ...] = (0, 45, 90, 135, 180)
     #: what a curve panel says while its curves are hidden
     hidden_curves: str = "? tick “curves” to show"
+    #: what an arm panel shows, ``(centre x, centre y, half)`` in data units, ``half``
+    #: that of the panel's shorter side (None: the whole arm straight or bent, a margin
+    #: round it); a closer view cuts the straight forearm off at the panel's edge
+    arm_view: tuple[float, float, float] | None = None
 
     def arm(self, name: str) -> Rect | None:
         """The rectangle of the arm panel of blend ``name`` ("linear", "polar", "dual")."""
@@ -283,6 +287,12 @@ def skin_numbers(state: SkinState, before: SkinNumbers | None = None) -> SkinNum
     )
 
 
+def _label_x(p: Panel) -> float:
+    """Where a label over the elbow is centred (data x): over the joint, or nearer the
+    panel's middle when the joint is right of it (a close view), to stay in the panel."""
+    return min(float(JOINT[0]), 0.5 * (p.xlim[0] + p.xlim[1]))
+
+
 class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
     """The arm skinned three ways at the bend ``phi``, and the curves against phi.
 
@@ -346,8 +356,10 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
     def _arm_panel(self, name: str, rect: Rect, title: str) -> Panel:
         p = self._add(f"skin_{name}", Panel(rect, title=title))
         x, y, w, h = p.rect
-        half = 0.5 * (LENGTH + 0.7) * h / w  # the arm and a margin across, equal scale
-        p.square(half, center=(LENGTH / 2, 0.5), step=0.5)
+        view = self.layout.arm_view
+        if view is None:  # the arm and a margin across, equal scale
+            view = (LENGTH / 2, 0.5, 0.5 * (LENGTH + 0.7) * h / w)
+        p.square(view[2], center=view[:2], step=0.5)
         rest = np.concatenate([_STRIP[0], _STRIP[-1, ::-1]])
         p.static.append(Poly(rest, edge=ROLE["ref"], lw=self.style.lw_ref, dash=(10, 8)))
         return p
@@ -462,7 +474,7 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
             items.append(Text(o[0] - 0.1, -THICKNESS / 2 - 0.1, f"+ origin: {s.origin}",
                               ROLE["text"], st.tick, ha="left", va="top"))  # fmt: skip
         if name == "linear" and n.collapsed and s.numbers:
-            items.append(Text(JOINT[0], _ABOVE, "collapsed to a point", ROLE["lerp"],
+            items.append(Text(_label_x(p), _ABOVE, "collapsed to a point", ROLE["lerp"],
                               st.readout, ha="center", va="bottom", bold=True))  # fmt: skip
 
         return items + self._readout_items(p, name, n if s.numbers else None)

@@ -35,6 +35,7 @@ _LAYOUT = SkinLayout(
     area=deck_rect(1530, 350, 400),
     text=770,
     readouts=("det", "area", "length"),
+    arm_view=(0.72, 0.33, 0.78),  # the elbow close up: from the shoulder to a bent hand
     title_area="elbow area ÷ rest",
     phi_ticks=(0, 90, 180),
 )
