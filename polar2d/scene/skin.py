@@ -483,8 +483,9 @@ class SkinScene(SceneModel[SkinState, SkinNumbers, None]):
         """The linear blend's panel while it is hidden: the bones, and "?"."""
         st = self.style
         items = self._bone_items(n)
-        items.append(Text(JOINT[0], _ABOVE, "?", ROLE["lerp"], 2 * st.readout, ha="center",
-                          va="bottom", bold=True))  # fmt: skip
+        # right of the elbow and above it: clear of the bones at the bends the deck asks
+        items.append(Text(JOINT[0] + 1.5 * _ABOVE, 2 * _ABOVE, "?", ROLE["lerp"],
+                          2 * st.readout, ha="left", va="bottom", bold=True))  # fmt: skip
         return items + self._readout_items(p, "linear", None)
 
     def _readout_items(self, p: Panel, name: str, n: SkinNumbers | None) -> list[Item]:
