@@ -12,7 +12,8 @@ naive blend collapses the F.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from dataclasses import replace
 
 import ipywidgets as W
 import numpy as np
@@ -21,8 +22,10 @@ import numpy.typing as npt
 from ..presets import PRESETS
 from ..scene.common import ShapeLike, fmt
 from ..scene.interp import InterpScene
+from ..scene.shown import READOUT, Declared, Shown
 from ..style import NOTEBOOK, ROLE
 from .base import App
+from .checks import EXTREMES, FINE_STRETCH, Step
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["InterpExplorer", "interp_explorer"]
@@ -60,7 +63,7 @@ class InterpExplorer(App):
     model: InterpScene
     name = "interp"
     title = "Interpolation explorer"
-    lesson = 3
+    lessons = (1, 3, 5)
     hint = "move t and play"
 
     def _build(
@@ -110,6 +113,51 @@ class InterpExplorer(App):
             self.picture,
             self.hotkey_widget,
         ]
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        s, n = self.model.frame.state, self.model.frame.numbers
+        out = [Shown(READOUT, "det M0 = NUM, det M1 = NUM", [n.det_M0, n.det_M1])]
+        if s.show_lerp:
+            areas = [n.det_lerp, n.det_polar]
+            out.append(Shown(READOUT, "lerp det = NUM , polar det = NUM", areas))
+        parts = [np.degrees(n.theta_t), *n.S_t.ravel()]
+        out.append(Shown(READOUT, "θₜ = NUM°, Sₜ = [[NUM, NUM], [NUM, NUM]]", parts))
+        return out + self.model.shown()
+
+    def extremes(self) -> Iterator[Step]:
+        # no fixed-size reference in this picture: never a note of one drawn rescaled
+        return (replace(step, notes=None) for step in self._extreme_steps())
+
+    def _extreme_steps(self) -> Iterator[Step]:
+        end = self.end.entries
+        yield Step("1000: M1.m11 = 1000", lambda: setattr(end[0], "value", "1000"))
+        yield Step("1000: M1.m22 = 1000", lambda: setattr(end[3], "value", "1000"))
+        yield from self.t_steps("1000")
+        for name, M in EXTREMES.items():
+            yield Step(f"{name}: M1", functools.partial(self.end.set_value, M), says=None)
+            yield from self.t_steps(name)
+        yield from self.typed("M0 1e-6 I", self.start, EXTREMES["1e-6 I"])
+        yield Step("M0 1e-6 I: M1 ±1e6", lambda: self.end.set_value(EXTREMES["±1e6"]))
+        yield from self.t_steps("M0 1e-6 I")
+        yield Step("identity", lambda: self.start.set_value(np.eye(2)))
+        yield Step("fine stretch: M1", lambda: self.end.set_value(FINE_STRETCH), says=None)
+        yield from self.t_steps("fine stretch")
+        yield from self.too_large(self.end)
+        yield from self.drag_series(
+            lambda: setattr(self.end.preset, "value", "rotation 90°"),
+            lambda: self.end.set_value(5e5 * np.eye(2)),
+            lambda: self.model.p_polar,
+            lambda: self.model.frame.state.M1,
+        )
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for preset, M in PRESETS.items():
+            if self.end.set_value(M):
+                for t in (0.0, 0.5, 1.0):
+                    self.t.value = t
+                    yield f"{preset}, t = {t}"
 
     def _refresh(self) -> None:
         s, f = self.model.frame.state, self.model.frame.numbers

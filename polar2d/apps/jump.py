@@ -16,19 +16,18 @@ R(90 degrees). Read it with ``polar2d.apps.jump??``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import ipywidgets as W
 import numpy as np
-import numpy.typing as npt
 
 from ..controls import matrix_html
-from ..entry import matrix_message
 from ..scene.jump import JumpScene
+from ..scene.shown import READOUT, Declared, Shown, entries
 from ..style import NOTEBOOK
 from .base import App
-from .inputs import KEEPS
+from .checks import Step, setting, to_end
 
 __all__ = ["KnobJumpExplorer", "knob_jump_explorer", "FAMILIES"]
 
@@ -67,7 +66,6 @@ class KnobJumpExplorer(App):
     name = "jump"
     title = "Jump explorer"
     factory = "knob_jump_explorer"
-    lesson = 5
     press = (".p2-entry-slider .noUi-handle", ("ArrowRight", "ArrowLeft"))
     sweep_what = "the entry across its range"
     hint = "slide the entry across the jump"
@@ -100,7 +98,6 @@ class KnobJumpExplorer(App):
         self.on_change(self.family, self._on_family)
         # going back puts the slider's range and label back too, after the family
         self._track(self.entry, self._entry, self._set_entry)
-        self.refuse("M", _matrix_refusal)  # the slider makes none, and apply takes none
 
     def _layout(self) -> list[W.Widget]:
         return [
@@ -113,6 +110,38 @@ class KnobJumpExplorer(App):
 
     def summary(self) -> str:
         return f"{self.entry.description} = {self.entry.value:.3f}"
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        f = self.model.frame.numbers
+        star = np.degrees(f.theta_star)
+        out = [Shown(READOUT, f"θ* = NUM° R = {entries(4)} S = {entries(4)}",
+                     [star, *f.R.ravel(), *f.S.ravel()])]  # fmt: skip
+        if f.q_unique:
+            out.append(Shown(READOUT, f"Q = {entries(4)} (det NUM) P = {entries(4)}",
+                             [*f.Q.ravel(), f.det_q, *f.P.ravel()]))  # fmt: skip
+        out.append(Shown(READOUT, "polar interpolation: NUM°", [f.halfway]))
+        return out + self.model.shown()
+
+    def extremes(self) -> Iterator[Step]:
+        for family in self.family.options:  # the slider within its range: nothing refused
+            name = family.split(":")[0]
+            yield Step(name, setting(self.family, family), None, None)
+            for end in ("min", "max"):
+                yield Step(
+                    f"{name}: entry at its {end}",
+                    to_end(self.entry, end),
+                    None,
+                    None,
+                )
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for family, (_, (lo, hi), _) in FAMILIES.items():
+            self.family.value = family
+            for x in (lo, 0.5 * (lo + hi), hi):
+                self.entry.value = x
+                yield f"{family}: {x}"
 
     @property
     def M(self) -> np.ndarray:
@@ -170,13 +199,6 @@ class KnobJumpExplorer(App):
             "halfway from R(90°) by polar interpolation: "
             f"<b class='p2-halfway'>{f.halfway:.1f}°</b></div>"
         )
-
-
-def _matrix_refusal(M: npt.ArrayLike) -> str | None:
-    """What the explorer refuses of a keyframe given to ``apply(M=...)``: what the
-    matrix inputs of the other apps refuse (2x2, entries up to 1e6)."""
-    msg = matrix_message(M, "M", [(2, 2)])
-    return None if msg is None else f"{msg} {KEEPS}"
 
 
 def _middle(lo: float, hi: float) -> float:

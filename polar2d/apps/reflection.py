@@ -9,6 +9,7 @@ reflection and P a pure stretch. Type M or choose a preset; R resets (key).
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterator
 
 import ipywidgets as W
 import numpy.typing as npt
@@ -16,8 +17,10 @@ import numpy.typing as npt
 from ..controls import matrix_html
 from ..presets import PRESETS
 from ..scene.reflection import ReflectionScene
+from ..scene.shown import READOUT, Declared, Shown, entries
 from ..style import NOTEBOOK
 from .base import App
+from .checks import BIG, EXTREMES, SMALL, Step
 from .inputs import MatrixInput, singular_message
 
 __all__ = ["ReflectionExplorer", "reflection_explorer"]
@@ -39,7 +42,6 @@ class ReflectionExplorer(App):
     model: ReflectionScene
     name = "reflection"
     title = "Reflection explorer"
-    lesson = 5
     sweep = None  # one matrix, nothing to sweep: its page is the picture
     sweep_what = "nothing (one matrix)"
     hint = "type a matrix"
@@ -56,6 +58,28 @@ class ReflectionExplorer(App):
 
     def _layout(self) -> list[W.Widget]:
         return [self.matrix, self.picture, self.hotkey_widget, self.readout]
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        f, four = self.model.frame.numbers, entries(4)
+        factors = [*f.R.ravel(), *f.S.ravel(), *f.Q.ravel(), *f.P.ravel()]
+        return [Shown(READOUT, f"R = {four} S = {four} … Q = {four} P = {four}", factors),
+                *self.model.shown()]  # fmt: skip
+
+    def extremes(self) -> Iterator[Step]:
+        big = ("F, R F drawn ×1e6 to be seen", "F, Q F drawn ×1e6 to be seen", "circle ×1e6")
+        notes = {"±1e6": big, "1e-6 I": ("F, R F drawn ×1e-6 to fit",)}
+        for name, M in [*EXTREMES.items(), ("flip 1e6", [[BIG, 0.0], [0.0, -BIG]])]:
+            typed = functools.partial(self.matrix.set_value, M)
+            yield Step(name, typed, notes=notes.get(name, ()), says=None)
+        yield from self.typed("typed 1e-6", self.matrix, [[-SMALL, SMALL], [SMALL, SMALL]])
+        yield from self.too_large(self.matrix)
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for preset, M in PRESETS.items():
+            if self.matrix.set_value(M):
+                yield preset
 
     def summary(self) -> str:
         return f"det M = {self.model.frame.numbers.det_M:.2f}"

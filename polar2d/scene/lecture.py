@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, TypeVar
 
+import numpy as np
 import numpy.typing as npt
 
 from ..style import ROLE, SLIDE
@@ -19,6 +20,7 @@ from .core import Panel, PanelView, Scene, Text
 from .interp import InterpFit, InterpLayout, InterpNumbers, InterpScene, InterpState
 from .knob import KnobFit, KnobLayout, KnobNumbers, KnobScene, KnobState
 from .model import Frame, Model
+from .shown import Declared, Shown
 
 _LectureSceneT = TypeVar("_LectureSceneT", bound="LectureScene")
 
@@ -138,6 +140,15 @@ class LectureScene(Model[LectureFrame]):
 
     def set_show_answer(self: _LectureSceneT, on: bool) -> _LectureSceneT:
         return self.update(show_answer=on)
+
+    def shown(self) -> list[Declared]:
+        """What the slide shows (:mod:`polar2d.scene.shown`): both halves' own, and the
+        entries of R(theta)^T M and (when theta* is shown) of S, in that order."""
+        k = self.knob
+        n = k.frame.numbers
+        values = [*np.ravel(n.A), *(np.ravel(n.S) if k.frame.state.show_answer else ())]
+        return [Shown(self.p_mats, "NUM", values, every=True), *self.interp.shown(),
+                *k.shown()]  # fmt: skip
 
     def _matrices(self, knob: Frame[KnobState, KnobNumbers, KnobFit]) -> PanelView:
         """``R(theta)^T M`` and S as numbers, for the knob's frame ``knob``."""

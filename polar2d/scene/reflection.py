@@ -41,6 +41,7 @@ from .core import Layout, Panel, Path, Rect, Scene, Text
 from .interp import ellipse_items
 from .labels import legend
 from .model import Frame, SceneModel, changed_fields, frozen_array
+from .shown import Declared, Shown, drawn_shape
 
 if TYPE_CHECKING:
     from ..style import Style
@@ -287,6 +288,37 @@ class ReflectionScene(SceneModel[ReflectionState, ReflectionNumbers, ReflectionF
         else:
             self._long_rows(rot_host, refl_host, rot, refl, n, flip)
         refl.title = "M = Q P, Q a reflection" if flip and show else "M = Q P, Q orthogonal"
+
+    def shown(self) -> list[Declared]:
+        """What the picture shows (:mod:`polar2d.scene.shown`): the F under M in both
+        panels, under R and (when it is shown) under Q; each form's numbers."""
+        s, n = self.frame.state, self.frame.numbers
+        show = s.show_factors
+        out = []
+        for panel, U in ((self.p_rot, n.R), (self.p_refl, n.Q if show else None)):
+            out += drawn_shape(panel, self.shape, s.M, ROLE["M"], 0.35)
+            if U is not None:
+                out += drawn_shape(panel, self.shape, n.ref_scale * U, ROLE["rot"])
+        rot, refl = self.p_S or self.p_rot, self.p_P or self.p_refl
+        if self.layout.short:
+            out.append(Shown(rot, "det R = NUM, a rotation", [n.det_R]))
+            if show:
+                out += [
+                    Shown(rot, "S: λ = NUM, NUM", n.eig_S),
+                    Shown(refl, "det Q = NUM,", [n.det_Q]),
+                    Shown(refl, "P: λ = NUM, NUM", n.eig_P),
+                ]
+            return out
+        out += [
+            Shown(rot, "det R = NUM", [n.det_R]),
+            Shown(rot, "rotation by NUM°", [n.theta_R]),
+            Shown(rot, "eigenvalues of S: NUM, NUM", n.eig_S),
+            Shown(refl, "det Q = NUM", [n.det_Q]),
+            Shown(refl, "eigenvalues of P: NUM, NUM", n.eig_P),
+        ]
+        if n.mirror_deg is not None:
+            out.append(Shown(refl, "mirror line: NUM°", [n.mirror_deg]))
+        return out
 
     def _short_rows(
         self, rot_host: Panel, refl_host: Panel, s: ReflectionState, n: ReflectionNumbers

@@ -34,6 +34,7 @@ from .core import Arrow, Dots, Item, Layout, Panel, Path, Rect, Scene, Text
 from .interp import ellipse_items
 from .labels import legend
 from .model import frozen_array
+from .shown import Declared, Dot, Shown, entries
 
 if TYPE_CHECKING:
     from ..style import Style
@@ -297,6 +298,27 @@ class TRSScene(BlendScene[TRSState, TRSNumbers, TRSFit]):
         if "trs_stretch" in P:
             items, _ = ellipse_items(n.S_t, ROLE["stretch"], 0.7 * st.lw)
             P["trs_stretch"].live[:] = items
+
+    def shown(self) -> list[Declared]:
+        """What the picture shows (:mod:`polar2d.scene.shown`): both blends' F at t, the dot
+        at T_t, and the parts at t with both areas (and the read-off of A1's columns, when
+        it is shown)."""
+        p, s, n = self.p_parts, self.frame.state, self.frame.numbers
+        out = self.blends_shown(self.p_lerp, self.p_trs) + [Dot(self.p_trs, n.T_t)]
+        out += [
+            Shown(p, "t = NUM", [s.t]),
+            Shown(p, "Tₜ = (NUM, NUM)", n.T_t),
+            Shown(p, "θₜ = NUM°", [np.degrees(n.theta_t)]),
+            Shown(p, f"Sₜ = {entries(4)}", n.S_t),
+            Shown(p, "naive blend NUM", [n.det_lerp]),
+            Shown(p, "TRS pipeline NUM", [n.det_polar]),
+        ]
+        if s.show_readoff:
+            out += [
+                Shown(p, "NUM° apart", [n.columns_deg]),
+                Shown(p, "lengths NUM, NUM", n.scales),
+            ]
+        return out
 
     def _dial_items(self, dial: Panel, n: TRSNumbers) -> None:
         """R(theta_t): its direction on the unit circle, the arc from 0, both ends grey."""
