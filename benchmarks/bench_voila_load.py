@@ -33,6 +33,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import os
+import re
 import statistics
 import sys
 import time
@@ -52,7 +53,8 @@ VIEWERS = (1, 5, 10, 20)
 POOLS = (0, 5, 20)  # 0: cold
 CULL = ("--MappingKernelManager.cull_idle_timeout=10", "--MappingKernelManager.cull_interval=5")
 PAINT_TIMEOUT_S = 300.0
-READY_MB = 120.0  # a kernel that has run the slide's notebook holds about 140 MB
+#: what Voila logs when every kernel of its pool has rendered the notebook
+POOL_FILLED = re.compile(r"Kernel pool of .+ is filled with \d+ kernel")
 INKED = f"""sel => {{ const c = document.querySelector(sel);
     return !!c && ({harness.CANVAS_INK_JS})(c) > 0; }}"""
 
@@ -127,12 +129,16 @@ def cpu_seconds(pid: int) -> float:
 
 
 def wait_pool(server, pool: int, timeout: float = 900.0) -> float:
-    """Seconds until ``pool`` kernels have run the notebook: each holds the slide's
-    imports (over ``READY_MB``), and none has used CPU for 2 s."""
+    """Seconds until the pool has run the notebook: Voila's log says the pool "is
+    filled" (each of its kernels has rendered the notebook), and then none of the
+    ``pool`` kernels has used CPU for 2 s. NaN after ``timeout``.
+
+    (The size of a kernel is no sign of it: since the deck builds its scenes when they
+    are shown, a preheated kernel holds about 115 MB, no longer the 140 MB of old.)"""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
         pids = kernels(server)
-        if len(pids) >= pool and all(rss_mb(p) > READY_MB for p in pids):
+        if len(pids) >= pool and POOL_FILLED.search(server.log_path.read_text(errors="replace")):
             before = [cpu_seconds(p) for p in pids]
             time.sleep(2.0)
             if all(cpu_seconds(p) - c < 0.1 for p, c in zip(pids, before, strict=True)):
@@ -247,13 +253,15 @@ def run(
 
 
 def problems(rows: list[dict]) -> list[str]:
-    """What is not a measurement: a round in which a viewer's canvas never painted, or a
-    key storm that never settled."""
+    """What is not a measurement: a round in which a viewer's canvas never painted or
+    the pool never filled, or a key storm that never settled."""
     out = []
     for r in rows:
         if "viewers" in r:
             if r.get("painted") != r["viewers"] or not r.get("p50_s", 0) > 0:
                 out.append(f"{r['way']}, {r['viewers']} viewers: {r.get('painted')} painted")
+            if not r.get("pool_ready_s", 0.0) >= 0:  # NaN: the pool never filled
+                out.append(f"{r['way']}, {r['viewers']} viewers: the pool never filled")
         elif "presses" in r and not r.get("settled_after_s", float("nan")) >= 0:
             out.append(f"key storm: settled after {r.get('settled_after_s')}")
     return out or ([] if rows else ["no rounds ran"])

@@ -108,7 +108,7 @@ SECTIONS = {
         "The demo in Voila: 1-20 viewers at once, cold and preheated; a key storm",
         {},
         {"viewers": (1, 5), "pools": (0, 5)},
-        {"viewers": (1,), "pools": (0,), "timeout_s": 120.0},
+        {"viewers": (1,), "pools": (0, 1), "timeout_s": 120.0},
     ),
     "hub": (
         "bench_hub",

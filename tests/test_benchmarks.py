@@ -161,6 +161,8 @@ def test_each_sections_problems_refuse_what_is_not_a_measurement():
     row = {"way": "cold", "viewers": 2, "painted": 1, "p50_s": 4.0}
     assert bench_voila_load.problems([row]) == ["cold, 2 viewers: 1 painted"]
     assert bench_voila_load.problems([]) == ["no rounds ran"]
+    never = {**row, "painted": 2, "way": "preheat 1", "pool_ready_s": float("nan")}
+    assert bench_voila_load.problems([never]) == ["preheat 1, 2 viewers: the pool never filled"]
     # a failed notebook, a failed step, a missing way
     assert bench_notebooks.problems([{"notebook": "a", "seconds": float("nan"), "note": "FAILED"}])
     assert bench_memory.problems([{"app": "knob", "steps": 30, "failed_steps": 2}])
