@@ -53,8 +53,10 @@ VIEWERS = (1, 5, 10, 20)
 POOLS = (0, 5, 20)  # 0: cold
 CULL = ("--MappingKernelManager.cull_idle_timeout=10", "--MappingKernelManager.cull_interval=5")
 PAINT_TIMEOUT_S = 300.0
-#: what Voila logs when every kernel of its pool has rendered the notebook
+#: what Voila logs when every kernel of its pool has started on the notebook
 POOL_FILLED = re.compile(r"Kernel pool of .+ is filled with \d+ kernel")
+#: a kernel that has run the deck's imports holds about 115 MB; a bare one about 60
+READY_MB = 95.0
 INKED = f"""sel => {{ const c = document.querySelector(sel);
     return !!c && ({harness.CANVAS_INK_JS})(c) > 0; }}"""
 
@@ -130,15 +132,19 @@ def cpu_seconds(pid: int) -> float:
 
 def wait_pool(server, pool: int, timeout: float = 900.0) -> float:
     """Seconds until the pool has run the notebook: Voila's log says the pool "is
-    filled" (each of its kernels has rendered the notebook), and then none of the
-    ``pool`` kernels has used CPU for 2 s. NaN after ``timeout``.
+    filled" (it logs that when each kernel has started and its notebook's run has
+    begun), each kernel holds more than a bare kernel (``READY_MB``: it has imported
+    what the notebook imports), and then none of them has used CPU for 2 s. NaN after
+    ``timeout``.
 
-    (The size of a kernel is no sign of it: since the deck builds its scenes when they
-    are shown, a preheated kernel holds about 115 MB, no longer the 140 MB of old.)"""
+    (Since the deck builds its scenes when they are shown, a preheated kernel holds
+    about 115 MB, no longer the 140 MB this wait once required, which it never reached.)
+    """
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
         pids = kernels(server)
-        if len(pids) >= pool and POOL_FILLED.search(server.log_path.read_text(errors="replace")):
+        filled = POOL_FILLED.search(server.log_path.read_text(errors="replace"))
+        if filled and len(pids) >= pool and all(rss_mb(p) > READY_MB for p in pids):
             before = [cpu_seconds(p) for p in pids]
             time.sleep(2.0)
             if all(cpu_seconds(p) - c < 0.1 for p, c in zip(pids, before, strict=True)):
