@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 # JupyterLab refuses to run as root without --allow-root (CI and containers run as root).
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test check demo bench lint clean site lite hub hub-proxy hub-settings
+.PHONY: lab test check demo bench lint clean site lite hub hub-proxy hub-settings outputs
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -130,6 +130,12 @@ hub: hub-settings $(VENV)/.installed-hub $(HUB_PROXY)
 
 bench: $(VENV)/.installed-bench
 	MPLBACKEND=Agg $(BIN)/python benchmarks/run_all.py
+
+# The lessons' committed outputs (pictures and text, no widget view: what GitHub and
+# nbconvert show) and what their checked cells print, from a fresh run of each lesson.
+# After a change to what a lesson shows; tests/test_travel.py fails until it is run.
+outputs: $(VENV)/.installed-test
+	MPLBACKEND=Agg $(BIN)/python tests/test_notebooks_clean.py notebooks/*.ipynb
 
 lint: $(VENV)/.installed-test
 	$(LINT)

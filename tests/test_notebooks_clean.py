@@ -2,10 +2,23 @@
 
 Outputs
 -------
-Notebooks are committed without any outputs and without execution counts: a student
-opens a pristine lesson. The *checked* cells print deterministic text, and what they
-must print is kept beside the tests, in ``tests/notebook_outputs.json`` (notebook name
--> cell id -> expected stdout).
+Notebooks are committed with their outputs as pictures and text: every app's output
+holds the picture it painted (``image/png``, its description as the ``alt`` in the
+output's metadata and in an ``<img>`` of ``text/html``) and a line of ``text/plain``,
+and no widget view or widget state. So GitHub, nbviewer and plain ``jupyter nbconvert``
+show a lesson's pictures before anybody runs it; running it in JupyterLab replaces each
+with the live app. Outputs are written by one command, which runs every lesson in a
+fresh kernel (in a temporary folder) and writes it back in that form::
+
+    make outputs        # .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb
+
+``tests/test_travel.py`` runs the lessons again and fails when a committed output is not
+what the code shows now (its text, its description, its picture): after a change that
+shows differently, run the command.
+
+The *checked* cells print deterministic text, and what they must print is kept beside
+the tests, in ``tests/notebook_outputs.json`` (notebook name -> cell id -> expected
+stdout), which the same command refreshes.
 
 A checked cell carries the cell tag ``nbval-check-output`` in its metadata
 (``"metadata": {"tags": ["nbval-check-output"]}``; in JupyterLab: the property
@@ -14,24 +27,18 @@ inspector, "Cell Tags"). nbval 0.11 reads it like the ``# NBVAL_CHECK_OUTPUT`` c
 turns ``_`` into ``-``), but a student never sees it in the code; the comment form is
 refused below.
 
-Why not store it in the notebooks: ``pytest --nbval-lax`` compares a checked cell's new
-output with the output stored in the notebook, but only if the stored cell counts as
-*run*. nbval 0.11 (``IPyNbCell.runtest`` in ``nbval/plugin.py``) sets
-``unrun = self.cell.execution_count is None`` and compares only when ``not unrun``, so
-in a clean notebook the tag would be a promise never kept
-(:func:`test_checked_cells_are_really_compared` shows both halves of this).
-``tests/test_notebooks.py`` therefore runs nbval on temporary copies into which the
-expected outputs are put back, and the tests below keep the expected outputs honest:
+``pytest --nbval-lax`` compares a checked cell's new output with the output stored in
+the notebook, but only if the stored cell counts as *run*: nbval 0.11
+(``IPyNbCell.runtest`` in ``nbval/plugin.py``) sets ``unrun = self.cell.execution_count
+is None`` and compares only when ``not unrun`` (:func:`test_checked_cells_are_really_compared`
+shows both halves of this). ``tests/test_notebooks.py`` runs nbval on temporary copies
+into which the expected outputs are put back, so the comparison never rests on what a
+notebook happened to be saved with; the tests below keep the expected outputs honest:
 text on stdout only, one entry for every checked cell and none for any other.
 
 Checked cells print deterministic text only, with ``np.set_printoptions(precision=6,
 suppress=True)`` set in the first checked cell of each notebook and explicit f-string
 formats elsewhere, so their output is the same on every platform.
-
-After editing a checked cell, refresh the expected outputs from a fresh kernel (this
-also strips any outputs a notebook was saved with)::
-
-    .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb
 
 Lesson structure
 ----------------
@@ -122,6 +129,29 @@ def _code_cells(nb):
     return [c for c in nb.cells if c.cell_type == "code"]
 
 
+#: a code cell that shows an app: it calls a factory of polar2d.widgets
+APP_CALL = re.compile(r"\bwidgets\.\w+\(")
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+def committed_outputs(outputs, where=""):
+    """A cell's outputs as they are committed: each display without its widget view
+    (the picture, its ``<img>`` and its line of text stay); a display that was nothing
+    but a widget view goes. An error is refused: a lesson is committed as it runs."""
+    out = []
+    for o in outputs:
+        if o.output_type == "error":
+            raise ValueError(f"{where}: {o.ename}: {o.evalue}")
+        if o.output_type in ("display_data", "execute_result"):
+            data = {k: v for k, v in o.data.items() if k != WIDGET_VIEW}
+            if not data or set(data) == {"text/plain"} and WIDGET_VIEW in o.data:
+                continue  # a widget with no picture: its repr says nothing useful
+            meta = {k: v for k, v in o.get("metadata", {}).items() if k in data}
+            o = nbformat.from_dict({**o, "data": data, "metadata": meta})
+        out.append(o)
+    return out
+
+
 def test_the_lessons_are_there():
     assert sorted(p.name for p in NB_DIR.glob("*.ipynb")) == ALL
     assert ALL[:6] == [*LESSONS, DEMO]
@@ -141,17 +171,53 @@ def load_expected():
 
 
 @pytest.mark.parametrize("name", ALL)
-def test_committed_without_outputs(name):
-    for i, cell in enumerate(_code_cells(_read(name))):
+def test_committed_with_pictures_and_text_only(name):
+    """What GitHub and nbconvert show: no widget view or state (they would show a dead
+    box), no error, no timing; each cell counted in order, as a run from the top."""
+    nb = _read(name)
+    assert "widgets" not in nb.metadata
+    for i, cell in enumerate(_code_cells(nb), start=1):
         where = f"{name}, code cell {i}: {cell.source[:40]!r}"
-        assert cell.outputs == [], f"{where}: committed with outputs"
-        assert cell.execution_count is None, f"{where}: committed with an execution count"
+        assert cell.execution_count == i, f"{where}: not run in order (make outputs)"
         assert not cell.metadata.get("execution"), f"{where}: timing metadata"
+        assert cell.outputs == committed_outputs(cell.outputs, where), where
         if COMMENT_MARKER in cell.source:
             pytest.fail(
                 f"{where}: a student would see the # {COMMENT_MARKER} comment; "
                 f'remove it and tag the cell "{TAG}" instead'
             )
+    pictures = [o for c in _code_cells(nb) for o in c.outputs if "image/png" in o.get("data", {})]
+    apps = [c for c in _code_cells(nb) if APP_CALL.search(c.source)]
+    assert len(pictures) >= len(apps) > 0, f"{name}: {len(apps)} apps, {len(pictures)} pictures"
+    for out in pictures:
+        alt = out.metadata["image/png"]["alt"]
+        assert len(alt) > 40 and alt in "".join(out.data["text/html"]), alt
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_checked_cells_are_committed_with_their_expected_text(name):
+    expected = load_expected().get(name, {})
+    for cell in _code_cells(_read(name)):
+        if _is_checked(cell):
+            text = "".join(o.text for o in cell.outputs if o.output_type == "stream")
+            assert text == expected[cell.id], f"{name} {cell.id}: run make outputs"
+
+
+def test_plain_nbconvert_shows_every_apps_picture_with_its_description():
+    """``jupyter nbconvert --to html`` with no configuration of ours, as nbviewer does:
+    an ``<img>`` with the picture's own description for every app a lesson shows."""
+    from nbconvert import HTMLExporter
+
+    for name in ALL:
+        nb = _read(name)
+        body, _ = HTMLExporter().from_notebook_node(nb)
+        alts = re.findall(r'<img[^>]+src="data:image/png;base64,[^"]+"[^>]*alt="([^"]*)"', body)
+        alts += re.findall(r'<img[^>]+alt="([^"]*)"[^>]*src="data:image/png;base64,', body)
+        apps = [c for c in _code_cells(nb) if APP_CALL.search(c.source)]
+        assert len(alts) >= len(apps) > 0, f"{name}: {len(alts)} pictures for {len(apps)} apps"
+        assert "No description has been provided" not in body, name
+        for alt in alts:
+            assert len(alt) > 40 and "run the notebook" not in alt.lower(), alt
 
 
 @pytest.mark.parametrize("name", ALL)
@@ -336,25 +402,38 @@ def test_checked_cells_are_really_compared(tmp_path):
 # --------------------------------------------------------------------------- refresh
 
 
-def refresh_expected_outputs(paths, timeout=120):
-    """Run each notebook in a fresh kernel; store the checked cells' stdout in
-    ``tests/notebook_outputs.json`` and write the notebook back without any outputs."""
+def run_lesson(path, timeout=300):
+    """``path`` run top to bottom in a fresh kernel, in a temporary folder (what a
+    lesson writes stays out of the repository); its cells in the committed form."""
+    import tempfile
+
     from nbclient import NotebookClient
 
+    nb = nbformat.read(path, as_version=4)
+    with tempfile.TemporaryDirectory(prefix="polar2d-outputs-") as work:
+        NotebookClient(
+            nb, timeout=timeout, kernel_name="python3", resources={"metadata": {"path": work}}
+        ).execute()
+    count = 0
+    for cell in nb.cells:
+        cell.metadata.pop("execution", None)
+        if cell.cell_type == "code":
+            count += 1
+            cell.execution_count = count
+            cell.outputs = committed_outputs(cell.outputs, f"{Path(path).name}, cell {count}")
+    nb.metadata.pop("widgets", None)
+    nb.metadata["language_info"] = {"name": "python"}
+    return nb
+
+
+def refresh_expected_outputs(paths, timeout=300):
+    """Run each notebook in a fresh kernel; write it back with its outputs in the
+    committed form, and store its checked cells' stdout in ``tests/notebook_outputs.json``."""
     expected = load_expected() if EXPECTED.exists() else {}
     for path in map(Path, paths):
-        nb = nbformat.read(path, as_version=4)
-        NotebookClient(
-            nb,
-            timeout=timeout,
-            kernel_name="python3",
-            resources={"metadata": {"path": str(path.parent)}},
-        ).execute()
+        nb = run_lesson(path, timeout)
         texts = {}
-        for cell in nb.cells:
-            cell.metadata.pop("execution", None)
-            if cell.cell_type != "code":
-                continue
+        for cell in _code_cells(nb):
             if _is_checked(cell):
                 others = [
                     o
@@ -367,14 +446,10 @@ def refresh_expected_outputs(paths, timeout=120):
                         f"{others[0].output_type}\n{cell.source}"
                     )
                 texts[cell.id] = "".join(o.text for o in cell.outputs)
-            cell.outputs = []
-            cell.execution_count = None
-        nb.metadata.pop("widgets", None)
-        nb.metadata["language_info"] = {"name": "python"}
         nbformat.validate(nb)
         nbformat.write(nb, path)
         expected[path.name] = texts
-        print("stored expected outputs:", path.name, f"({len(texts)} cells)")
+        print(f"{path.name}: outputs written ({len(texts)} checked cells)")
     text = json.dumps(expected, indent=1, ensure_ascii=False, sort_keys=True)
     EXPECTED.write_text(text + "\n", encoding="utf-8")
 

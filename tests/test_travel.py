@@ -7,6 +7,10 @@ what it is and how to make it live. Then nbconvert's HTML of the executed lesson
 with the configuration that ``make lab`` installs (``etc/jupyter_nbconvert_config.json``:
 pictures before widget views, no widget state), shows an ``<img>`` for every app and
 loads no widget manager (nbconvert's own template still links require.js and MathJax).
+
+The lessons are committed with their outputs in that form (pictures and text, no
+widget view): the same run says whether each committed output is still what the code
+shows (:func:`test_the_committed_outputs_are_what_the_lessons_show_now`).
 """
 
 import base64
@@ -17,7 +21,7 @@ from pathlib import Path
 import pytest
 
 from .lazy import lazy_import
-from .test_notebooks_clean import ALL, NB_DIR
+from .test_notebooks_clean import ALL, NB_DIR, committed_outputs
 
 nbformat = lazy_import("nbformat")
 nbclient = lazy_import("nbclient")
@@ -91,3 +95,74 @@ def test_nbconvert_html_shows_a_figure_for_every_app(executed, name):
     assert len(images) == pictures >= len(app_outputs(nb))
     assert f'type="{WIDGET_VIEW}"' not in body  # no dead widget view in place of a picture
     assert "html-manager" not in body and "widget-state+json" not in body
+
+
+def _png_pixels(b64):
+    """A PNG (base64) as grey levels in [0, 1], a little smaller (4 x 4 blocks averaged):
+    the same picture painted by another build of the same fonts compares equal."""
+    import io
+
+    import matplotlib.image as mpimg
+
+    img = mpimg.imread(io.BytesIO(base64.b64decode(b64)), format="png")
+    grey = img[..., :3].mean(axis=2) if img.ndim == 3 else img
+    h, w = (grey.shape[0] // 4) * 4, (grey.shape[1] // 4) * 4
+    return grey[:h, :w].reshape(h // 4, 4, w // 4, 4).mean(axis=(1, 3))
+
+
+#: how far (mean of |grey level difference|, of 1) a committed picture may be from a new
+#: painting of it: far below what any change of state, colour or layout does
+PICTURE_TOLERANCE = 0.004
+
+
+def output_differences(committed, fresh, where):
+    """What differs between the outputs committed for a cell and a new run's."""
+    import numpy as np
+
+    if len(committed) != len(fresh):
+        return [f"{where}: {len(committed)} outputs committed, {len(fresh)} now"]
+    out = []
+    for k, (old, new) in enumerate(zip(committed, fresh, strict=True)):
+        at = f"{where}, output {k}"
+        if old.output_type != new.output_type:
+            out.append(f"{at}: {old.output_type} committed, {new.output_type} now")
+            continue
+        if old.output_type == "stream":
+            if old.text != new.text:
+                out.append(f"{at}: printed {new.text[:80]!r}, committed {old.text[:80]!r}")
+            continue
+        if set(old.data) != set(new.data):
+            out.append(f"{at}: {sorted(old.data)} committed, {sorted(new.data)} now")
+            continue
+        for mime in old.data:
+            a, b = "".join(old.data[mime]), "".join(new.data[mime])
+            if mime == "image/png":
+                pa, pb = _png_pixels(a), _png_pixels(b)
+                if pa.shape != pb.shape:
+                    out.append(f"{at}: picture {pa.shape} committed, {pb.shape} now")
+                elif (d := float(np.abs(pa - pb).mean())) > PICTURE_TOLERANCE:
+                    out.append(f"{at}: the picture changed (mean difference {d:.4f})")
+            elif mime == "text/html":  # the <img> of the same picture: its words only
+                strip = lambda h: re.sub(r"base64,[^\"]+", "base64,", h)  # noqa: E731
+                if strip(a) != strip(b):
+                    out.append(f"{at}: text/html {strip(b)[:100]!r} now")
+            elif a != b:
+                out.append(f"{at}: {mime} {b[:100]!r} now, committed {a[:100]!r}")
+        alt = lambda o: o.get("metadata", {}).get("image/png", {}).get("alt")  # noqa: E731
+        if alt(old) != alt(new):
+            out.append(f"{at}: described as {alt(new)!r} now, committed {alt(old)!r}")
+    return out
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_the_committed_outputs_are_what_the_lessons_show_now(executed, name):
+    """A lesson whose committed pictures or text are stale fails: ``make outputs``."""
+    committed = nbformat.read(NB_DIR / name, as_version=4)
+    fresh = [c for c in executed[name].cells if c.cell_type == "code"]
+    cells = [c for c in committed.cells if c.cell_type == "code"]
+    assert [c.source for c in cells] == [c.source for c in fresh]
+    problems = []
+    for i, (old, new) in enumerate(zip(cells, fresh, strict=True), start=1):
+        where = f"{name}, code cell {i}"
+        problems += output_differences(old.outputs, committed_outputs(new.outputs, where), where)
+    assert not problems, "stale outputs (run `make outputs`):\n" + "\n".join(problems[:12])
