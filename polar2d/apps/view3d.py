@@ -16,16 +16,19 @@ Read the source with ``polar2d.view3d.Interp3DView??`` in a notebook.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import ipywidgets as W
 import numpy.typing as npt
 
 from ..entry import matrix_message
+from ..scene.shown import READOUT, Declared, Shown
 from ..scene.solid import PRESETS_3D, Interp3DScene
 from ..style import ROLE
 from .base import App
+from .checks import Step, setting
 
 if TYPE_CHECKING:
     from ..paint.canvas import LiveCanvas
@@ -64,7 +67,7 @@ class Interp3DView(App):
     factory = "interp3d_view"
     css_class = "p2-view3d"
     canvas_class = "p2-view3d-canvas"
-    lesson = 7
+    lessons = (7,)
     hint = "move t, play, and turn the view"
 
     def _build(self, preset: str = "120° about a tilted axis", t: float = 0.0) -> None:
@@ -126,6 +129,29 @@ class Interp3DView(App):
             self.picture,
             self.hotkey_widget,
         ]
+
+    # -- what the checks of every app read (polar2d.apps.checks)
+    def readouts(self) -> list[Declared]:
+        s, n = self.model.frame.state, self.model.frame.numbers
+        said = "at t = NUM: naive det = NUM , polar det = NUM"
+        return [Shown(READOUT, said, [s.t, n.det_lerp, n.det_polar]), *self.model.shown()]
+
+    def extremes(self) -> Iterator[Step]:
+        for preset in self.preset.options:  # menus, and t in its range: nothing refused
+            yield Step(preset, setting(self.preset, preset), None, None)
+            for step in self.t_steps(preset):
+                yield replace(step, notes=None, says=None)
+
+    def layout_states(self) -> Iterator[str]:
+        yield "as built"
+        for preset in PRESETS_3D:
+            self.preset.value = preset
+            for t in (0.0, 0.5, 1.0):
+                self.t.value = t
+                yield f"{preset}, t = {t}"
+        for az, el in ((90.0, 0.0), (180.0, 60.0), (-120.0, -85.0)):
+            self.orbit_to(az, el)
+            yield f"view {az}, {el}"
 
     def _on_preset(self, name: str) -> None:
         M0, M1, axis = PRESETS_3D[name]

@@ -19,8 +19,9 @@ import numpy.typing as npt
 from ..interpolate import PolarKeys, lerp
 from ..style import ROLE
 from .common import BLEND_TS, GHOSTS, collapse_kind, det2, shape_items
-from .core import Path, Poly
+from .core import Panel, Path, Poly
 from .model import Frame, SceneModel, changed_fields, frozen_array
+from .shown import Declared, drawn_shape
 
 _BlendSceneT = TypeVar("_BlendSceneT", bound="BlendScene")
 
@@ -154,6 +155,16 @@ class BlendScene(SceneModel[BS, BN, BF]):
 
     def set_ghosts(self: _BlendSceneT, on: bool = True) -> _BlendSceneT:
         return self.update(ghosts=on)
+
+    def blends_shown(self, lerp_panel: Panel | None, polar_panel: Panel | None) -> list[Declared]:
+        """What both blends' panels show (:mod:`polar2d.scene.shown`): the F under the
+        naive blend at t and under the polar one (a panel that is None is left out)."""
+        n, out = self.frame.numbers, []
+        blends = ((lerp_panel, n.M_lerp, "lerp"), (polar_panel, n.M_polar, "polar"))
+        for panel, M, role in blends:
+            if panel is not None:
+                out += drawn_shape(panel, self.shape, M, ROLE[role], 0.35)
+        return out
 
     def ends_and_ghosts(
         self, s: BS, ends: Sequence[np.ndarray], frames: np.ndarray, color: str

@@ -40,6 +40,7 @@ from .common import (
 from .core import Arrow, Dots, Layout, Panel, Path, Rect, Scene, Text
 from .labels import column_label_sides, label_extent, label_side, legend, legend_row
 from .model import Frame, SceneModel, changed_fields, frozen_array
+from .shown import Declared, Dot, Shown, drawn_shape
 from .ticks import ticks
 
 if TYPE_CHECKING:
@@ -459,6 +460,25 @@ class KnobScene(SceneModel[KnobState, KnobNumbers, KnobFit]):
     def verdict_text(self) -> tuple[str, str]:
         """``(text, colour)`` of the verdict, as the picture and the readout say it."""
         return verdict_text(self.frame.numbers)
+
+    def shown(self) -> list[Declared]:
+        """What the picture shows (:mod:`polar2d.scene.shown`): the F under M and under
+        R(theta); in the residual panel theta, r(theta), theta* (when it is shown) and the
+        dot at the current theta."""
+        s, n = self.frame.state, self.frame.numbers
+        out = drawn_shape(self.p_shape, self.shape, s.M, ROLE["M"], 0.35)
+        R = n.ref_scale * rotation(s.theta)  # drawn at the F's scale
+        out += drawn_shape(self.p_shape, self.shape, R, ROLE["rot"])
+        if self.p_res is not None:
+            deg = wrap_degrees(np.degrees(s.theta))
+            out += [
+                Shown(self.p_res, "θ = NUM°", [deg]),
+                Shown(self.p_res, "r(θ) = NUM", [n.residual]),
+                Dot(self.p_res, (deg, n.residual)),
+            ]
+            if s.show_answer and not n.degenerate:
+                out.append(Shown(self.p_res, "θ* = NUM°", [np.degrees(n.theta_star)]))
+        return out
 
     # -- handles
     def handle_at(self, px: float, py: float, radius: float = 40.0) -> int | None:
