@@ -32,10 +32,15 @@ $(VENV)/.installed: pyproject.toml $(SETTINGS) | $(BIN)/python
 	touch $@
 
 # The tests start JupyterLab, Voila and the class hub, so they get the lab and hub extras
-# (and build the course site and the JupyterLite site).
-$(VENV)/.installed-test: pyproject.toml $(SETTINGS) | $(BIN)/python
+# (and build the course site and the JupyterLite site). The browser tests inject axe-core
+# (an accessibility checker, from npm) into the pages they open: it goes into
+# tests/browser/node_modules, pinned by tests/browser/package-lock.json.
+$(VENV)/.installed-test: pyproject.toml $(SETTINGS) tests/browser/package-lock.json | $(BIN)/python
 	$(BIN)/python -m pip install -e ".[test,lab,site,lite,hub]"
 	$(SETTLE)
+	@if command -v npm >/dev/null; then \
+		echo "npm ci --prefix tests/browser"; npm ci --prefix tests/browser --no-audit --no-fund; \
+	else echo "npm is missing: the accessibility checks (axe-core) of the browser tests skip"; fi
 	touch $(VENV)/.installed $(VENV)/.installed-lite $(VENV)/.installed-hub $@
 
 # The class hub: the lab extra and the hub extra (JupyterHub, its idle culler, nbgrader).

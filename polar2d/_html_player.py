@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import html
 import json
+from collections.abc import Sequence
 
 from polar2d.style import ROLE
 
@@ -33,13 +34,16 @@ _HEAD = """<!DOCTYPE html>
 </style>
 </head>
 <body>
+<main>
 <h1>{title}</h1>
 <p class="caption">{caption}</p>
 <img id="p2-frame" alt="{alt}" width="{width}" height="{height}">
-{controls}<script>
+{controls}</main>
+<script>
 "use strict";
 const P2_TIMES = {times};
 const P2_LABELS = {labels};
+const P2_ALTS = {alts};
 const P2_STEP_MS = {step_ms};
 const P2_HOLD_MS = {hold_ms};
 const P2_FRAMES = ["""
@@ -77,6 +81,7 @@ _TAIL = """
   function show(i) {
     i = Math.max(0, Math.min(last, i));
     img.src = P2_FRAMES[i];
+    img.alt = P2_ALTS[i];
     slider.value = String(i);
     label.textContent = P2_LABELS[i];
   }
@@ -118,14 +123,17 @@ def html_page(
     size=(800, 360),
     labels=None,
     what: str = "t from 0 to 1",
-    alt: str = "frame of the animation: naive lerp (left) and polar interpolation (right)",
+    alt: str | Sequence[str] = (
+        "frame of the animation: naive lerp (left) and polar interpolation (right)"
+    ),
 ):
     """The text before and after the frame list of an HTML export.
 
     ``labels`` are the texts shown beside the slider, one per frame (default
     ``"t = 0.000"`` from ``times``); ``what`` names what the slider scrubs, ``alt``
-    describes the picture. A page of one frame has no slider and no Play: there is
-    nothing for them to do.
+    describes the picture: one text for every frame, or a list of one per frame (the
+    picture's ``alt`` follows the slider). A page of one frame has no slider and no
+    Play: there is nothing for them to do.
 
     Examples
     --------
@@ -144,6 +152,9 @@ def html_page(
     labels = [str(x) for x in labels]
     if len(labels) != len(times):
         raise ValueError(f"labels: {len(labels)} for {len(times)} frames")
+    alts = [str(alt)] * len(times) if isinstance(alt, str) else [str(a) for a in alt]
+    if len(alts) != len(times):
+        raise ValueError(f"alt: {len(alts)} for {len(times)} frames")
     controls = _CONTROLS.format(
         last=len(times) - 1, what=html.escape(what), first=html.escape(labels[0])
     )
@@ -155,7 +166,8 @@ def html_page(
         controls=controls if len(times) > 1 else "",
         times=json.dumps([round(float(t), 6) for t in times]),
         labels=json.dumps(labels, ensure_ascii=False).replace("</", "<\\/"),
-        alt=html.escape(alt),
+        alt=html.escape(alts[0]),
+        alts=json.dumps(alts, ensure_ascii=False).replace("</", "<\\/"),
         step_ms=round(1000.0 / fps, 3),
         hold_ms=round(1000.0 * hold, 3),
         ink=ROLE["ink"],

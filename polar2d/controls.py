@@ -8,6 +8,8 @@
   holds for a moment at t = 0 and t = 1, so a loop does not jump.
 - :class:`SteadySlider` -- the slider of theta and t: its value stays what the kernel
   set although the browser echoes it back rounded, and late.
+- :class:`AccessibleNames` -- names the parts of an app a screen reader finds
+  unnamed: entry boxes, slider handles, Play's buttons, menus with no label.
 The apps' keys are :class:`polar2d.hotkeys.Hotkeys`.
 """
 
@@ -15,11 +17,13 @@ import functools
 import html
 import time
 
+import anywidget
 import ipywidgets as W
 import numpy as np
+import traitlets
 
 from .scene.common import fmt
-from .style import ROLE
+from .style import DARK, LIGHT, ROLE
 
 __all__ = [
     "APP_CSS",
@@ -31,30 +35,43 @@ __all__ = [
     "Player",
     "SteadySlider",
     "message_line",
+    "ink",
     "matrix_html",
     "highlighted",
     "highlight_style",
     "font",
+    "AccessibleNames",
 ]
 
 
-#: the picture never narrower than this (CSS px): at 200 % zoom, or in a narrow
-#: column, it keeps its text size and its box scrolls sideways instead
+#: an app reflows to its column (a narrow window, 200 % zoom, the file browser open):
+#: the picture scales down with its aspect, the rows of controls wrap and a wide table
+#: scrolls in its own box; in a column narrower than this (CSS px) a readout goes under
+#: its matrix and the key legend wraps
 PICTURE_MIN_WIDTH = 720
 
 #: the style sheet every app carries (its first child)
 APP_CSS = f"""
 <style>
-.p2-app .p2-canvas {{ max-width: 100%; }}
-.p2-app .p2-picture {{ width: 100%; overflow-x: auto; overflow-y: hidden; }}
-.p2-app .p2-picture > .p2-canvas {{ min-width: {PICTURE_MIN_WIDTH}px; flex: 0 0 auto; }}
+.p2-app {{ container-type: inline-size; }}
+.p2-app .p2-picture {{ width: 100%; }}
+.p2-app .p2-picture > .p2-canvas {{ flex: 1 1 auto; width: 100%; min-width: 0; max-width: 100%; }}
 .p2-app:focus {{ outline: 2px solid {ROLE["focus"]}; outline-offset: 2px; }}
+.p2-app .widget-hbox {{ flex-wrap: wrap; }}
+.p2-app .widget-hbox > *, .p2-app .widget-vbox > * {{ max-width: 100%; }}
 .p2-app .widget-hbox > .p2-matrix-input {{ flex: 0 0 auto; }}
 .p2-app .widget-hbox > .p2-readout {{ flex: 1 1 0; min-width: 16em; }}
+.p2-app .p2-readout {{ overflow-x: auto; }}
 .p2-app .p2-matrix-label, .p2-app .p2-matrix-label * {{ white-space: nowrap; }}
+@container (max-width: {PICTURE_MIN_WIDTH}px) {{
+  .p2-app .widget-hbox > .p2-readout {{ flex-basis: 100%; min-width: 0; }}
+  .p2-app .p2-keys-legend {{ white-space: normal; }}
+}}
 body[data-jp-theme-light="false"] .p2-app .p2-message,
 body[data-jp-theme-light="false"] .p2-app .p2-message * {{
   color: {ROLE["message_dark"]} !important; }}
+.p2-app .p2-ink {{ color: var(--p2-ink); }}
+body[data-jp-theme-light="false"] .p2-app .p2-ink {{ color: var(--p2-ink-dark); }}
 </style>
 """
 
@@ -259,6 +276,23 @@ def say(widget, text):
     widget.value = html.escape(text, quote=False)
 
 
+def ink(colour, cls=""):
+    """The attributes of an HTML element whose text is in ``colour`` (a :data:`ROLE` hue).
+
+    The hue stays; the shade is the one the painters write text in
+    (:meth:`polar2d.style.Palette.text`): 4.5:1 or more on white, and another that
+    reaches it on Lab's dark theme, which :data:`APP_CSS` picks when the page is dark.
+
+    >>> ink(ROLE["lerp"], "p2-verdict")
+    "class='p2-ink p2-verdict' style='--p2-ink:#C35600;--p2-ink-dark:#D55E00'"
+    """
+    classes = f"p2-ink {cls}".strip()
+    return (
+        f"class='{classes}' style='--p2-ink:{LIGHT.text(colour)};"
+        f"--p2-ink-dark:{DARK.text(colour)}'"
+    )
+
+
 def highlight_style(bg):
     """CSS of a highlighted number: a light background with its own dark text.
 
@@ -303,3 +337,63 @@ def matrix_html(A, highlight=None, cls="p2-table"):
 
 
 HIGHLIGHT = {(0, 1): ROLE["highlight0"], (1, 0): ROLE["highlight1"]}
+
+
+_NAMES_ESM = r"""
+function render({ model, el }) {
+  el.classList.add("p2-names");
+  el.style.display = "none";
+  const ICONS = { "fa-play": "Play", "fa-pause": "Pause", "fa-stop": "Stop",
+                  "fa-retweet": "Repeat", "fa-repeat": "Repeat" };
+  const name = (e, text) => {
+    if (text && e.getAttribute("aria-label") !== text) e.setAttribute("aria-label", text);
+  };
+  function apply(host) {
+    // what the app names itself: [selector, name]
+    for (const [sel, text] of model.get("names"))
+      for (const e of host.querySelectorAll(sel)) name(e, text);
+    // an entry box or a menu that only a tooltip names: the tooltip's words
+    for (const e of host.querySelectorAll("input[title], select[title], textarea[title]"))
+      if (!e.getAttribute("aria-label")) name(e, e.getAttribute("title"));
+    // a slider's handle: the slider's label ("θ (degrees)")
+    for (const s of host.querySelectorAll(".widget-slider")) {
+      const label = s.querySelector(".widget-label");
+      const text = label && label.textContent.trim();
+      for (const h of s.querySelectorAll("[role=slider]")) name(h, text || "slider");
+    }
+    // Play's icon buttons: what each one does
+    for (const b of host.querySelectorAll(".widget-play button")) {
+      const icon = b.querySelector("i");
+      const what = icon && Object.keys(ICONS).find((k) => icon.classList.contains(k));
+      if (what) name(b, ICONS[what]);
+    }
+  }
+  let watch = null, tries = 0;
+  function attach() {
+    const host = el.closest(".p2-app");
+    if (!host) { if (tries++ < 100) requestAnimationFrame(attach); return; }
+    apply(host);
+    // widgets render late, and again (a menu's options, a shown row): name them then too
+    watch = new MutationObserver(() => apply(host));
+    watch.observe(host, { childList: true, subtree: true });
+    model.on("change:names", () => apply(host));
+  }
+  requestAnimationFrame(attach);
+  return () => watch && watch.disconnect();
+}
+export default { render };
+"""
+
+
+class AccessibleNames(anywidget.AnyWidget):
+    """Names, for a screen reader, the parts of an app that ipywidgets leaves unnamed.
+
+    It shows nothing. In the app around it (class ``p2-app``) it gives an
+    ``aria-label`` to: an entry box or a menu named only by its tooltip (the
+    tooltip's words, ``"M: m12"``); a slider's handle (the slider's label,
+    ``"θ (degrees)"``); Play's icon buttons ("Play", "Stop", "Repeat"); and what the app
+    names itself, ``names``: ``[(CSS selector, name), ...]`` (a menu with no label).
+    """
+
+    _esm = _NAMES_ESM
+    names = traitlets.List(traitlets.List(traitlets.Unicode())).tag(sync=True)

@@ -8,6 +8,8 @@ and changes nothing, and the app can still show itself (its display bundle and i
 HTML page), which it could not when the refused state had been saved.
 """
 
+import base64
+
 import numpy as np
 import pytest
 
@@ -85,7 +87,7 @@ def test_the_slide_still_shows_itself_after_a_refused_end():
     app = APPS["lecture"]()
     assert app.apply(M1=1e300 * np.eye(2)) is False
     assert "last good" in app.message.value
-    assert app._repr_mimebundle_()["image/png"][:4] == b"\x89PNG"
+    assert base64.b64decode(app._repr_mimebundle_()[0]["image/png"])[:4] == b"\x89PNG"
     app.hotkey_widget.press("ArrowRight")  # and a key still moves it, without a message
     assert app.state()["t"] == 0.05 and "going back failed" not in app.message.value
 

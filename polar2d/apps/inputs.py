@@ -19,7 +19,7 @@ import ipywidgets as W
 import numpy as np
 import numpy.typing as npt
 
-from ..controls import font
+from ..controls import font, ink
 from ..entry import entry_message, matrix_message, parse_entry
 from ..linalg2 import SINGULAR_RTOL, det2, singular_kind, singular_ratio
 from ..presets import PRESETS, TRS_PRESETS
@@ -383,11 +383,11 @@ class AffineInput(MatrixInput):
         cells = []
         for _ in range(3):
             c = W.HTML(
-                f"<span style='color:{ROLE['muted']}'>0</span>",
+                f"<span {ink(ROLE['muted'])}>0</span>",
                 layout=W.Layout(width=width, justify_content="center"),
             )
             cells.append(c)
-        cells[-1].value = f"<span style='color:{ROLE['muted']}'>1</span>"
+        cells[-1].value = f"<span {ink(ROLE['muted'])}>1</span>"
         return cells
 
     def __init__(

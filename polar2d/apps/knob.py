@@ -20,19 +20,20 @@ import ipywidgets as W
 import numpy as np
 import numpy.typing as npt
 
-from ..controls import HIGHLIGHT, highlighted, matrix_html, theta_slider
+from ..controls import HIGHLIGHT, highlighted, ink, matrix_html, theta_slider
 from ..knob import knob_angle
 from ..presets import PRESETS
 from ..rotation import wrap_angle
 from ..scene.common import fmt
-from ..scene.knob import KnobScene
+from ..scene.knob import KnobFit, KnobNumbers, KnobScene, KnobState, verdict_text
+from ..scene.model import Frame
 from ..scene.shown import READOUT, Declared, Shown, entries
 from ..style import NOTEBOOK
-from .base import App
+from .base import App, matrix_words
 from .checks import BIG, EXTREMES, Step
 from .inputs import MatrixInput
 
-__all__ = ["KnobExplorer", "knob_explorer"]
+__all__ = ["KnobExplorer", "knob_explorer", "knob_words"]
 
 
 class KnobExplorer(App):
@@ -65,7 +66,6 @@ class KnobExplorer(App):
     lessons = (2,)
     sweep = ("theta", -np.pi, np.pi)
     sweep_what = "θ from −180° to 180°"
-    hint = "turn θ"
 
     def _build(
         self, M: npt.ArrayLike | None = None, theta: float = 0.0, show_answer: bool = True
@@ -77,7 +77,7 @@ class KnobExplorer(App):
         self.theta = theta_slider(theta, "26em")
         self.snap = W.Button(
             description="Snap to atan2",
-            button_style="info",
+            button_style="primary",  # white on Lab's brand blue: 4.5:1 ("info" is 3.5:1)
             tooltip="θ = atan2(m21 − m12, m11 + m22)",
             layout=W.Layout(width="auto"),
         )
@@ -206,6 +206,9 @@ class KnobExplorer(App):
             yield f"{preset}, the other zero"
 
     # -- text
+    def _describe(self) -> str:
+        return knob_words(self.model.frame)
+
     def _refresh(self) -> None:
         s, f = self.model.frame.state, self.model.frame.numbers
         if self.curve.value != s.show_curve:  # Snap or a new matrix moved it
@@ -225,7 +228,7 @@ class KnobExplorer(App):
             f"r(θ) = {highlighted(fmt(A[0, 1], 3), HIGHLIGHT[0, 1])} − "
             f"{highlighted(fmt(A[1, 0], 3), HIGHLIGHT[1, 0])} = "
             f"<b class='p2-residual'>{fmt(f.residual, 3)}</b> &nbsp; "
-            f"<b class='p2-verdict' style='color:{color}'>{text}</b><br>"
+            f"<b {ink(color, 'p2-verdict')}>{text}</b><br>"
             f"{answer}</div>"
         )
         if f.degenerate:
@@ -242,6 +245,30 @@ class KnobExplorer(App):
             )
         else:
             self.note.value = ""
+
+
+def knob_words(frame: Frame[KnobState, KnobNumbers, KnobFit]) -> str:
+    """What a knob frame shows, in words (the explorer's and the slide's
+    :meth:`~polar2d.apps.base.App.describe`): M, θ, R(θ)ᵀM, r(θ), the verdict, and θ*
+    unless it is hidden."""
+    s, f = frame.state, frame.numbers
+    text, _ = verdict_text(f)
+    verdict = text.replace("\n", " ")
+    (x, y) = f.v
+    if s.show_answer:
+        star = (
+            f"θ* = atan2(m21 − m12, m11 + m22) = atan2({fmt(y)}, {fmt(x)}) = "
+            f"{np.degrees(f.theta_star):.1f}°; the other zero is θ* ± 180°."
+        )
+    else:
+        star = "θ* is hidden until Snap."
+    curve = (" The residual curve over a full turn is shown." if s.show_curve
+             else " The residual curve is hidden: only the dot at the current θ.")  # fmt: skip
+    return (
+        f"M = {matrix_words(s.M, 2)}, θ = {np.degrees(s.theta):.1f}°. "
+        f"R(θ)ᵀM = {matrix_words(f.A)}, trace {fmt(f.trace, 3)}; "
+        f"r(θ) = {fmt(f.residual, 3)}: {verdict}. {star}{curve}"
+    )
 
 
 def knob_explorer(M: npt.ArrayLike | None = None, show_answer: bool = True) -> KnobExplorer:

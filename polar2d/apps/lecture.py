@@ -33,6 +33,8 @@ from ..style import ROLE
 from .base import App, MatrixDrag
 from .checks import Step
 from .inputs import singular_message
+from .interp import interp_words
+from .knob import knob_words
 
 __all__ = ["LectureDemo", "lecture_demo", "parse_matrix"]
 
@@ -124,7 +126,6 @@ class LectureDemo(App):
     title = "Lecture slide"
     factory = "lecture_demo"
     css_class = "p2-lecture"
-    hint = "play t and turn θ"
     sweep_what = "t from 0 to 1 (θ stays where it is)"
 
     def _build(
@@ -150,7 +151,7 @@ class LectureDemo(App):
         self._make_t_controls(0.0, "20em", repeat=True, ghosts=False)
         self.theta = theta_slider(0.0, "23em")
         self.theta.description = "θ (°)"
-        self.snap = W.Button(description="Snap θ", button_style="info")
+        self.snap = W.Button(description="Snap θ", button_style="primary")  # 4.5:1
         self.snap.add_class("p2-snap")
         self.reset_button = W.Button(description="Reset")
         self.reset_button.add_class("p2-reset")
@@ -248,6 +249,16 @@ class LectureDemo(App):
         """What a lecturer does: types M0, then M1 and Enter (the slide shows the pair)."""
         self.quietly(self.custom_m0, m0)
         self.custom_m1.value = m1
+
+    def _names(self) -> list[tuple[str, str]]:
+        return [(".p2-preset select", "the end matrix M1: a preset, or custom")]
+
+    def _describe(self) -> str:
+        m = self.model
+        return (
+            f"{self.summary()}. Interpolation: {interp_words(m.interp.frame)} "
+            f"The knob of M1: {knob_words(m.knob.frame)}"
+        )
 
     # -- state
     @property

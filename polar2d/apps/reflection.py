@@ -16,10 +16,11 @@ import numpy.typing as npt
 
 from ..controls import matrix_html
 from ..presets import PRESETS
+from ..scene.common import fmt
 from ..scene.reflection import ReflectionScene
 from ..scene.shown import READOUT, Declared, Shown, entries
 from ..style import NOTEBOOK
-from .base import App
+from .base import App, matrix_words
 from .checks import BIG, EXTREMES, SMALL, Step
 from .inputs import MatrixInput, singular_message
 
@@ -44,7 +45,6 @@ class ReflectionExplorer(App):
     title = "Reflection explorer"
     sweep = None  # one matrix, nothing to sweep: its page is the picture
     sweep_what = "nothing (one matrix)"
-    hint = "type a matrix"
 
     def _build(self, M: npt.ArrayLike | None = None) -> None:
         M = PRESETS["reflection"] if M is None else M
@@ -83,6 +83,22 @@ class ReflectionExplorer(App):
 
     def summary(self) -> str:
         return f"det M = {self.model.frame.numbers.det_M:.2f}"
+
+    def _describe(self) -> str:
+        s, f = self.model.frame.state, self.model.frame.numbers
+        if s.show_factors:
+            eig_S = f"eigenvalues of S {fmt(f.eig_S[0], 3)} and {fmt(f.eig_S[1], 3)}"
+            eig_P = f"eigenvalues of P {fmt(f.eig_P[0], 3)} and {fmt(f.eig_P[1], 3)}"
+        else:
+            eig_S = eig_P = "eigenvalues hidden (?)"
+        mirror = f", mirror line at {f.mirror_deg:.1f}°" if f.mirror_deg is not None else ""
+        return (
+            f"M = {matrix_words(s.M)}, det M = {f.det_M:.2f}. Rotation form M = R S: "
+            f"R = {matrix_words(f.R)}, a rotation by {f.theta_R:.1f}° (det "
+            f"{fmt(f.det_R, 3)}), S = {matrix_words(f.S)}, {eig_S}. Classical form "
+            f"M = Q P: Q = {matrix_words(f.Q)} (det {fmt(f.det_Q, 3)}{mirror}), "
+            f"P = {matrix_words(f.P)}, {eig_P}."
+        )
 
     def _refresh(self) -> None:
         f = self.model.frame.numbers

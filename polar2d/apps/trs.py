@@ -27,7 +27,7 @@ from ..scene.common import fmt
 from ..scene.shown import READOUT, Declared, Said, Shown, entries
 from ..scene.trs import TRSScene
 from ..style import NOTEBOOK, ROLE
-from .base import App
+from .base import App, matrix_words
 from .checks import BIG, EXTREMES, SMALL, Step, affine_of
 from .inputs import AffineInput, singular_message
 
@@ -62,7 +62,6 @@ class TRSExplorer(App):
     name = "trs"
     title = "TRS explorer"
     lessons = (4,)
-    hint = "move t and type the keyframes"
 
     def _build(
         self, A: npt.ArrayLike | None = None, A0: npt.ArrayLike | None = None, t: float = 0.0
@@ -159,6 +158,24 @@ class TRSExplorer(App):
         )
 
     # -- text
+    def _describe(self) -> str:
+        s, f = self.model.frame.state, self.model.frame.numbers
+        if f.trs_is_rotation:
+            verdict = "a rotation"
+        elif f.trs_mirror:
+            verdict = "not a rotation (det R_trs < 0: a mirror)"
+        else:
+            verdict = "not a rotation (its columns are not perpendicular)"
+        return (
+            f"A0 = {matrix_words(s.A0, 2)}, A1 = {matrix_words(f.A, 2)}, t = {s.t:.2f}: "
+            f"lerp det = {fmt(f.det_lerp, 3)}, TRS det = {fmt(f.det_polar, 3)}. "
+            f"A1 read off by column norms: R_trs = {matrix_words(f.R_trs)}, "
+            f"R_trsᵀR_trs = {matrix_words(f.gram_trs)}, {verdict}, "
+            f"scales ({fmt(f.scales[0], 3)}, {fmt(f.scales[1], 3)}). By the polar "
+            f"decomposition: R = {matrix_words(f.R_polar)} "
+            f"({np.degrees(f.theta_polar):.1f}°), S = {matrix_words(f.S_polar)}."
+        )
+
     def _refresh(self) -> None:
         """The read-off table: one row per way of reading T, R and S off ``A1``."""
         f = self.model.frame.numbers

@@ -1,6 +1,6 @@
-"""The deck served by Voilà, as ``make demo`` serves it (issue 18, "Done when").
+"""The deck served by Voilà, as ``make demo`` serves it.
 
-At 1920x1080 with nothing focused, PageDown steps through every step of the eight
+At 1920x1080 with nothing focused, PageDown steps through every step of the nine
 scenes and PageUp goes back; B blanks the canvas; Home returns to the first scene as it
 was left. The canvas paints one canvas pixel per device pixel at 720p, 1080p and at
 device scale 2. Screenshots of every scene at 1280x720, and at quarter size (the back
@@ -136,7 +136,7 @@ def test_one_canvas_pixel_per_device_pixel_at_1080p(hd):
     assert not hd.console_problems(), hd.console_problems()
 
 
-def test_page_down_steps_through_eight_scenes_and_page_up_goes_back(hd, steps, shots):
+def test_page_down_steps_through_nine_scenes_and_page_up_goes_back(hd, steps, shots):
     assert hd.scene() == 0
     seen = {(0, 0): hd.digest()}  # (scene, step) -> pixels
     first = {0: seen[(0, 0)]}  # scene -> pixels when it first appears
@@ -150,16 +150,18 @@ def test_page_down_steps_through_eight_scenes_and_page_up_goes_back(hd, steps, s
                 first[index] = pixels
     distinct = set(first.values())
     print(f"[{hd.name}] {len(seen)} steps, {len(distinct)} distinct scenes")
-    assert len(first) == 8 and len(distinct) == 8, "the scenes do not all look different"
+    assert len(first) == len(steps) == 9, "a scene never came"
+    assert len(distinct) == len(steps), "the scenes do not all look different"
     assert len(set(seen.values())) == len(seen), "two steps look the same"
     hd.shoot(shots, "last-step")
     # PageUp goes back a step, then into the scene before, at the step it was left on
-    last = (7, steps[7] - 1)
-    for back in [(7, k) for k in range(steps[7] - 2, -1, -1)] + [(6, steps[6] - 1)]:
+    k = len(steps) - 1
+    last = (k, steps[k] - 1)
+    for back in [(k, j) for j in range(steps[k] - 2, -1, -1)] + [(k - 1, steps[k - 1] - 1)]:
         pixels = hd.key("PageUp")
         assert pixels == seen[back], f"PageUp from {last} did not show {back} again"
         last = back
-    assert hd.scene() == 6
+    assert hd.scene() == k - 1
     assert not hd.console_problems(), hd.console_problems()
 
 
@@ -200,3 +202,28 @@ def test_every_scene_on_a_small_screen_and_from_the_back(browser, server, steps,
         assert not d.console_problems(), d.console_problems()
     finally:
         d.close()
+
+
+def test_axe_finds_nothing_critical_or_serious_on_the_deck(hd):
+    """Every control of the deck has a name (the menus, Play's buttons, the sliders'
+    handles); axe-core finds nothing critical or serious on the Voilà page, on the
+    first scene and with the pair-of-your-own row open."""
+    from .conftest import skip_or_fail
+
+    problem = harness.axe_problem()
+    if problem:
+        skip_or_fail(problem)
+    page = hd.page
+    select = page.locator(".p2-preset select").first
+    preset = select.evaluate("s => s.options[s.selectedIndex].text")
+    try:
+        for when in ("the scene shown", "the pair-of-your-own row open"):
+            if when != "the scene shown":
+                select.select_option(label="custom…")
+                page.locator(".p2-custom-m0 input").first.wait_for(state="visible")
+            found = harness.axe_violations(page)
+            ours, _ = harness.blocking(found)
+            print(f"[{hd.name}] {when}: {sorted({v['impact'] + ' ' + v['id'] for v in found})}")
+            assert not ours, f"the deck ({when}):\n" + harness.axe_report(ours)
+    finally:
+        select.select_option(label=preset)  # the deck as the other tests left it
