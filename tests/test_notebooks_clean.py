@@ -52,6 +52,7 @@ lecture demo, also served by Voila with code hidden: a title, one short markdown
 (with a "Try it") and the app cell -- no self-check and no summary, on purpose.
 """
 
+import html
 import json
 import os
 import re
@@ -191,7 +192,7 @@ def test_committed_with_pictures_and_text_only(name):
     assert len(pictures) >= len(apps) > 0, f"{name}: {len(apps)} apps, {len(pictures)} pictures"
     for out in pictures:
         alt = out.metadata["image/png"]["alt"]
-        assert len(alt) > 40 and alt in "".join(out.data["text/html"]), alt
+        assert len(alt) > 40 and html.escape(alt) in "".join(out.data["text/html"]), alt
 
 
 @pytest.mark.parametrize("name", ALL)
