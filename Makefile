@@ -140,7 +140,7 @@ bench: $(VENV)/.installed-bench
 # nbconvert show) and what their checked cells print, from a fresh run of each lesson.
 # After a change to what a lesson shows; tests/test_travel.py fails until it is run.
 outputs: $(VENV)/.installed-test
-	MPLBACKEND=Agg $(BIN)/python tests/test_notebooks_clean.py notebooks/*.ipynb
+	MPLBACKEND=Agg $(BIN)/python -m tests.test_notebooks_clean notebooks/*.ipynb
 
 lint: $(VENV)/.installed-test
 	$(LINT)

@@ -10,7 +10,7 @@ show a lesson's pictures before anybody runs it; running it in JupyterLab replac
 with the live app. Outputs are written by one command, which runs every lesson in a
 fresh kernel (in a temporary folder) and writes it back in that form::
 
-    make outputs        # .venv/bin/python tests/test_notebooks_clean.py notebooks/*.ipynb
+    make outputs        # .venv/bin/python -m tests.test_notebooks_clean notebooks/*.ipynb
 
 ``tests/test_travel.py`` runs the lessons again and fails when a committed output is not
 what the code shows now (its text, its description, its picture): after a change that
@@ -457,7 +457,7 @@ def refresh_expected_outputs(paths, timeout=300):
 
 if __name__ == "__main__":
     if len(sys.argv) < 2:
-        sys.exit("usage: python tests/test_notebooks_clean.py notebooks/*.ipynb")
+        sys.exit("usage: python -m tests.test_notebooks_clean notebooks/*.ipynb  (make outputs)")
     refresh_expected_outputs(sys.argv[1:])
 
 
