@@ -72,8 +72,10 @@ PREFETCH_MS = 12_000  # the deck paints every scene's static picture ahead of ti
 DECK_MOVES = 10  # per scene
 SWITCH_TARGET_MS = 100.0
 # the deck's own keys, by what a scene's arrows move (polar2d.scene.deck.Slide.keys)
+# each scene's keys, the first one a move from where the scene starts (the bend: 180°)
 SCENE_KEYS = (("theta", ("ArrowUp", "ArrowDown")), ("t", ("ArrowRight", "ArrowLeft")),
-              ("entry", ("ArrowRight", "ArrowLeft")))  # fmt: skip
+              ("entry", ("ArrowRight", "ArrowLeft")),
+              ("bend", ("ArrowLeft", "ArrowRight")))  # fmt: skip
 
 FIT_JS = """([appSel, canvasSel]) => {
   const app = document.querySelector(appSel);
@@ -174,7 +176,10 @@ def _deck_moves(p_deck, p_floor, handle, res: dict, n_moves: int, target: str) -
             _keep(res, "floor", B.one_move_split(p_floor, B.FLOOR_TARGET, lambda: handle.press(k)))
 
     for k, slide in enumerate(slides, start=1):  # each scene is at its first step here
-        keys = next(ks for word, ks in SCENE_KEYS if word in slide.keys)
+        keys = next((ks for word, ks in SCENE_KEYS if word in slide.keys), None)
+        if keys is None:
+            raise LookupError(f"scene {k} ({slide.name}): none of its keys "
+                              f"{sorted(slide.keys)} is in SCENE_KEYS")  # fmt: skip
         for i in range(n_moves):
             move(f"deck {k}", keys[i % 2])
         if k == len(slides):
@@ -193,7 +198,7 @@ def measure(
     prefetch_ms: int = PREFETCH_MS,
 ) -> dict:
     """``{(w, h, scale): {"fit": {...}, "deck_fit": {...}, "t": [...], "theta": [...],
-    "deck 1" ... "deck 8", "step", "switch": [...], "floor": [...], "timeouts": {...},
+    "deck 1" ... "deck N" (one per scene), "step", "switch": [...], "floor": [...], "timeouts": {...},
     "errors": [...]}}``."""
     problem = harness.chromium_problem()
     if problem:

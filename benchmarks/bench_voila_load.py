@@ -55,7 +55,7 @@ CULL = ("--MappingKernelManager.cull_idle_timeout=10", "--MappingKernelManager.c
 PAINT_TIMEOUT_S = 300.0
 #: what Voila logs when every kernel of its pool has started on the notebook
 POOL_FILLED = re.compile(r"Kernel pool of .+ is filled with \d+ kernel")
-#: a kernel that has run the deck's imports holds about 115 MB; a bare one about 60
+#: a kernel that has run the deck's imports holds about 115 MB; a bare one about 51
 READY_MB = 95.0
 INKED = f"""sel => {{ const c = document.querySelector(sel);
     return !!c && ({harness.CANVAS_INK_JS})(c) > 0; }}"""
