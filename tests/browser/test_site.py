@@ -276,7 +276,11 @@ class StandIn:
         export_animation(np.eye(2), p2.rotation(np.pi), path, frames=9, dpi=60)
 
 
-knob = StandIn()
+def knob_explorer():  # the site finds the lesson's main app by its factory's name
+    return StandIn()
+
+
+knob = knob_explorer()
 knob
 """
 
