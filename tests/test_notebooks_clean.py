@@ -207,8 +207,11 @@ def test_checked_cells_are_committed_with_their_expected_text(name):
 def test_plain_nbconvert_shows_every_apps_picture_with_its_description():
     """``jupyter nbconvert --to html`` with no configuration of ours, as nbviewer does:
     an ``<img>`` with the picture's own description for every app a lesson shows."""
+    from jupyter_core.paths import jupyter_path
     from nbconvert import HTMLExporter
 
+    if not any(Path(d, "lab").is_dir() for d in jupyter_path("nbconvert", "templates")):
+        pytest.skip("nbconvert's templates are not installed here (a venv that borrows it)")
     for name in ALL:
         nb = _read(name)
         body, _ = HTMLExporter().from_notebook_node(nb)
