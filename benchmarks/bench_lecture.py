@@ -198,8 +198,8 @@ def measure(
     prefetch_ms: int = PREFETCH_MS,
 ) -> dict:
     """``{(w, h, scale): {"fit": {...}, "deck_fit": {...}, "t": [...], "theta": [...],
-    "deck 1" ... "deck N" (one per scene), "step", "switch": [...], "floor": [...], "timeouts": {...},
-    "errors": [...]}}``."""
+    "deck 1" ... "deck N" (one per scene), "step", "switch": [...], "floor": [...],
+    "timeouts": {...}, "errors": [...]}}``."""
     problem = harness.chromium_problem()
     if problem:
         raise RuntimeError(problem)
