@@ -138,11 +138,20 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 def committed_outputs(outputs, where=""):
     """A cell's outputs as they are committed: each display without its widget view
     (the picture, its ``<img>`` and its line of text stay); a display that was nothing
-    but a widget view goes. An error is refused: a lesson is committed as it runs."""
+    but a widget view goes; the text a cell prints in a row is one output. An error is
+    refused: a lesson is committed as it runs."""
     out = []
     for o in outputs:
         if o.output_type == "error":
             raise ValueError(f"{where}: {o.ename}: {o.evalue}")
+        if (
+            o.output_type == "stream"
+            and out
+            and out[-1].output_type == "stream"
+            and (out[-1].name == o.name)
+        ):  # one cell's prints may come in one message or several, as the kernel flushes
+            out[-1] = nbformat.from_dict({**out[-1], "text": out[-1].text + o.text})
+            continue
         if o.output_type in ("display_data", "execute_result"):
             data = {k: v for k, v in o.data.items() if k != WIDGET_VIEW}
             if not data or set(data) == {"text/plain"} and WIDGET_VIEW in o.data:
