@@ -135,6 +135,15 @@ APP_CALL = re.compile(r"\bwidgets\.\w+\(")
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
 
+NO_DESCRIPTION = "No description has been provided for this image"
+
+
+def app_images(body):
+    """``[(alt or None), ...]`` of every PNG ``<img>`` in nbconvert's HTML."""
+    tags = re.findall(r'<img[^>]+src="data:image/png;base64,[^>]*>', body)
+    return [m.group(1) if (m := re.search(r'alt="([^"]*)"', tag)) else None for tag in tags]
+
+
 def committed_outputs(outputs, where=""):
     """A cell's outputs as they are committed: each display without its widget view
     (the picture, its ``<img>`` and its line of text stay); a display that was nothing
@@ -224,13 +233,12 @@ def test_plain_nbconvert_shows_every_apps_picture_with_its_description():
     for name in ALL:
         nb = _read(name)
         body, _ = HTMLExporter().from_notebook_node(nb)
-        alts = re.findall(r'<img[^>]+src="data:image/png;base64,[^"]+"[^>]*alt="([^"]*)"', body)
-        alts += re.findall(r'<img[^>]+alt="([^"]*)"[^>]*src="data:image/png;base64,', body)
+        alts = app_images(body)
         apps = [c for c in _code_cells(nb) if APP_CALL.search(c.source)]
         assert len(alts) >= len(apps) > 0, f"{name}: {len(alts)} pictures for {len(apps)} apps"
-        assert "No description has been provided" not in body, name
+        assert NO_DESCRIPTION not in body, name
         for alt in alts:
-            assert len(alt) > 40 and "run the notebook" not in alt.lower(), alt
+            assert alt is not None and len(alt) > 40 and "run the notebook" not in alt.lower(), alt
 
 
 @pytest.mark.parametrize("name", ALL)

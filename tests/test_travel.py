@@ -24,14 +24,20 @@ from pathlib import Path
 import pytest
 
 from .lazy import lazy_import
-from .test_notebooks_clean import ALL, NB_DIR, committed_outputs
+from .test_notebooks_clean import (
+    ALL,
+    NB_DIR,
+    NO_DESCRIPTION,
+    WIDGET_VIEW,
+    app_images,
+    committed_outputs,
+)
 
 nbformat = lazy_import("nbformat")
 nbclient = lazy_import("nbclient")
 
 
 ROOT = Path(__file__).resolve().parents[1]
-WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
 pytestmark = pytest.mark.notebook
 
@@ -170,15 +176,6 @@ def test_the_committed_outputs_are_what_the_lessons_show_now(executed, name):
         where = f"{name}, code cell {i}"
         problems += output_differences(old.outputs, committed_outputs(new.outputs, where), where)
     assert not problems, "stale outputs (run `make outputs`):\n" + "\n".join(problems[:12])
-
-
-NO_DESCRIPTION = "No description has been provided for this image"
-
-
-def app_images(body):
-    """``[(alt or None), ...]`` of every PNG ``<img>`` in nbconvert's HTML."""
-    tags = re.findall(r'<img[^>]+src="data:image/png;base64,[^>]*>', body)
-    return [m.group(1) if (m := re.search(r'alt="([^"]*)"', tag)) else None for tag in tags]
 
 
 def descriptions(nb):
