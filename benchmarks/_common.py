@@ -8,6 +8,7 @@ floats are printed with three significant digits.
 from __future__ import annotations
 
 import math
+import os
 import statistics
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -121,3 +122,8 @@ def missing_rows(
             note = "; ".join(str(r["note"]) for r in mine if r.get("note"))
             out.append(f"{where}{name}: no {measure}" + (f" ({note})" if note else ""))
     return out
+
+
+def load() -> str:
+    """The load average (1, 5, 15 min) as a row writes it: ``"0.6, 2.5, 6.0"``."""
+    return ", ".join(f"{x:.1f}" for x in os.getloadavg())

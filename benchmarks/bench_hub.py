@@ -48,6 +48,8 @@ for p in (str(HERE), str(REPO)):
     if p not in sys.path:
         sys.path.insert(0, p)
 
+from _common import load  # noqa: E402
+
 from tests.browser import harness, hub_harness  # noqa: E402
 
 STUDENTS = (1, 5, 10, 20)
@@ -56,10 +58,6 @@ STEP_TIMEOUT_S = 1200.0
 PENDING_S = 60.0  # "your server is starting" this long after the hub says it is up
 INKED_JS = f"""() => [...document.querySelectorAll('canvas.p2-canvas')]
     .some(c => ({harness.CANVAS_INK_JS})(c) > 0)"""
-
-
-def load() -> str:
-    return ", ".join(f"{x:.1f}" for x in os.getloadavg())
 
 
 def _status_kb(pid: int, field: str) -> int:

@@ -46,6 +46,7 @@ for p in (str(HERE), str(REPO)):
         sys.path.insert(0, p)
 
 import _product as P  # noqa: E402
+from _common import load  # noqa: E402
 
 from tests.browser import harness  # noqa: E402
 
@@ -59,10 +60,6 @@ POOL_FILLED = re.compile(r"Kernel pool of .+ is filled with \d+ kernel")
 READY_MB = 95.0
 INKED = f"""sel => {{ const c = document.querySelector(sel);
     return !!c && ({harness.CANVAS_INK_JS})(c) > 0; }}"""
-
-
-def load() -> str:
-    return ", ".join(f"{x:.1f}" for x in os.getloadavg())
 
 
 def rss_mb(pid: int) -> float:
