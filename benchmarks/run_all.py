@@ -58,7 +58,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from _common import format_table  # noqa: E402
+from _common import format_table, load  # noqa: E402
 
 SECTIONS = {
     # name: (module, title, kwargs for run(), with --quick, with --smoke)
@@ -193,12 +193,12 @@ def machine() -> str:
         for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
         if k in os.environ
     )
-    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    load_now = load()
     return (
         f"{os.cpu_count()} CPUs, {cpu}; Python {platform.python_version()}, "
         f"numpy {numpy.__version__}, matplotlib {matplotlib.__version__}"
         + (f"; {blas}" if blas else "")
-        + f"; load average {load} at start"
+        + f"; load average {load_now} at start"
     )
 
 
