@@ -8,13 +8,13 @@ repos:
     hooks:
       - id: ruff-check
         name: ruff check
-        entry: .venv/bin/ruff check polar2d tests benchmarks site lite setup.py hub
+        entry: .venv/bin/ruff check polar2d tests benchmarks site lite setup.py conftest.py hub
         language: system
         pass_filenames: false
         types_or: [python, jupyter]
       - id: ruff-format
         name: ruff format --check
-        entry: .venv/bin/ruff format --check polar2d tests benchmarks site lite setup.py hub
+        entry: .venv/bin/ruff format --check polar2d tests benchmarks site lite setup.py conftest.py hub
         language: system
         pass_filenames: false
         types_or: [python, jupyter]

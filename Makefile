@@ -74,7 +74,7 @@ lab: $(VENV)/.installed
 
 # Lint and format are checked first, so CI fails on either; then mypy type-checks the
 # whole package ([tool.mypy] in pyproject.toml).
-RUFF_PATHS := polar2d tests benchmarks site lite setup.py hub
+RUFF_PATHS := polar2d tests benchmarks site lite setup.py conftest.py hub
 define LINT
 	$(BIN)/ruff check $(RUFF_PATHS)
 	$(BIN)/ruff format --check $(RUFF_PATHS)

@@ -36,3 +36,29 @@ def quick_backgrounds(monkeypatch):
 
     png = mpl.background_png(Scene(64, 32, DECK), scale=1.0)
     monkeypatch.setattr(mpl, "background_png", lambda scene, scale=1.0, palette=None: png)
+
+
+@pytest.fixture(scope="module", autouse=True)
+def close_the_modules_widgets():
+    """Close the widgets a test module made, once it is done with them.
+
+    ipywidgets keeps every open widget in a registry until it is closed, so without
+    this every app of every test stays alive to the end of the run: the heap grows to
+    about 900,000 objects, and each of Python's full garbage collections (two dozen in
+    a worker) walks all of them -- 9 s of a worker's 50 in the last measurement.
+    """
+    from ipywidgets.widgets.widget import _instances
+
+    before = set(_instances)
+    yield
+    for key in [k for k in _instances if k not in before]:
+        widget = _instances.get(key)
+        if widget is not None:
+            widget.close()
+
+
+def pytest_collection_finish(session):
+    import gc
+
+    gc.collect()
+    gc.freeze()

@@ -32,6 +32,10 @@ from polar2d.style import NOTEBOOK
 
 from .faults import Faults, Injected, assert_same_state, assert_unchanged, snapshot
 
+# what is compared is the models' items and the inputs, never the pixels: the static
+# pictures are one small stand-in (matplotlib would paint every axis of every try)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
+
 I2 = np.eye(2)
 R90 = PRESETS["rotation 90°"]
 TILTED, HALF = PRESETS_3D["120° about a tilted axis"], PRESETS_3D["180° about the vertical axis"]

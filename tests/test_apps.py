@@ -10,6 +10,10 @@ from polar2d.apps.jump import FAMILIES
 from polar2d.scene.core import Dots, Path, Poly, Text
 from polar2d.style import ROLE
 
+# these tests read scene items, widgets and paint counts, never the pixels of the
+# static picture: it is one small stand-in (matplotlib would paint every axis)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
+
 PRESET_NAMES = [
     "rotation 90°",
     "rotation 180°",

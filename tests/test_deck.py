@@ -20,6 +20,10 @@ from polar2d.scene.core import Path, Text
 from polar2d.scene.deck import CUSTOM, DECK_SIZE
 from polar2d.style import ROLE
 
+# these tests read scene items, widgets and paint counts, never the pixels of the
+# static picture: it is one small stand-in (matplotlib would paint every axis)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
+
 # the scenes in the order of the lectures (course/lecture_plan.md names them so)
 SCENES = [
     "The shrink",

@@ -91,7 +91,7 @@ def test_editable_installs_copy_the_same_file_to_the_same_place():
 
 # what the tests read besides the package: the sdist must carry it
 MUST_SHIP = [
-    "tests/conftest.py", "tests/__init__.py", "tests/lazy.py", "tests/reference.py",
+    "conftest.py", "tests/conftest.py", "tests/__init__.py", "tests/lazy.py", "tests/reference.py",
     "tests/painters.py", "tests/notebook_outputs.json", "tests/browser/harness.py",
     "tests/browser/conftest.py", "docs/adding-an-app.md", "docs/jupyterlite.md",
     "docs/architecture.md",

@@ -24,6 +24,10 @@ from polar2d.scene.interp import ARC_RADIUS, det_limits, polar_bulge
 from polar2d.scene.knob import THETA_ARROW, label_extent, label_side
 from polar2d.style import ROLE
 
+# the texts are measured on figures made here (text_boxes); the apps' canvases need
+# no real static picture: one small stand-in (matplotlib would paint every axis)
+pytestmark = pytest.mark.usefixtures("quick_backgrounds")
+
 #: the apps whose picture sits in a notebook column (not the slide and the deck, which
 #: fill a window: App.full_window)
 NOTEBOOK_APPS = sorted(name for name, cls in APPS.items() if not cls.full_window)
