@@ -39,26 +39,26 @@ def quick_backgrounds(monkeypatch):
 
 
 @pytest.fixture(scope="module", autouse=True)
-def close_the_modules_widgets():
-    """Close the widgets a test module made, once it is done with them.
+def one_module_at_a_time():
+    """Keep Python's full garbage collections to what the running test module made.
 
-    ipywidgets keeps every open widget in a registry until it is closed, so without
-    this every app of every test stays alive to the end of the run: the heap grows to
-    about 900,000 objects, and each of Python's full garbage collections (two dozen in
-    a worker) walks all of them -- 9 s of a worker's 50 in the last measurement.
+    ipywidgets keeps every widget in a registry until it is closed, so every app of
+    every test stayed alive to the end of the run (about 900,000 objects in a worker),
+    and each full collection -- two or three dozen in a worker -- walked all of them:
+    8.5-9.9 s of garbage collection in each of the two workers. The widgets a module
+    made are closed when it ends; when the next one starts, what is left is collected
+    and the survivors (imported modules, caches) are frozen out of later collections.
+    Measured with the same run: 2.8-3.6 s of collection a worker.
     """
+    import gc
+
     from ipywidgets.widgets.widget import _instances
 
+    gc.collect()
+    gc.freeze()
     before = set(_instances)
     yield
     for key in [k for k in _instances if k not in before]:
         widget = _instances.get(key)
         if widget is not None:
             widget.close()
-
-
-def pytest_collection_finish(session):
-    import gc
-
-    gc.collect()
-    gc.freeze()
