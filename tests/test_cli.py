@@ -346,6 +346,48 @@ def test_unwritable_folder_is_one_line(cli, tmp_path):
         locked.chmod(0o755)
 
 
+# the child starts with the signals as a terminal gives them, whatever the test run
+# inherited: under `nohup make test` SIGHUP arrives ignored, and the CLI (rightly)
+# leaves an ignored signal ignored
+_DEFAULT_SIGNALS = (
+    "import runpy, signal, sys\n"
+    "for name in ('SIGTERM', 'SIGHUP'):\n"
+    "    if hasattr(signal, name):\n"
+    "        signal.signal(getattr(signal, name), signal.SIG_DFL)\n"
+    "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+    "sys.argv[0] = 'polar2d'\n"
+    "runpy.run_module('polar2d', run_name='__main__', alter_sys=True)\n"
+)
+
+
+def signalled_while_writing(tmp_path, out, sig, frames, ignore=()):
+    """Run ``animate -o out`` in a child, send it ``sig`` once it is writing, and
+    return ``(proc, stderr)`` when it ends. ``ignore``: signals the child starts with
+    ignored (as under nohup)."""
+    env = dict(os.environ, MPLBACKEND="Agg")
+    ignored = "".join(f"signal.signal({int(s)}, signal.SIG_IGN)\n" for s in ignore)
+    code = _DEFAULT_SIGNALS.replace("sys.argv[0]", ignored + "sys.argv[0]")
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "animate", "--frames", str(frames), "--force",
+         "-o", out.name],
+        cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        # wait until it writes: the temporary file is there and has its first frame
+        deadline = time.monotonic() + 120
+        while not any(p.stat().st_size > 0 for p in tmp_path.glob(".polar2d-*")):
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "the CLI never started writing"
+            time.sleep(0.05)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    return proc, err
+
+
 @pytest.mark.slow  # a process to interrupt
 @pytest.mark.parametrize("suffix", [".gif", ".html"])
 @pytest.mark.parametrize(
@@ -358,30 +400,28 @@ def test_signal_while_writing_leaves_no_file_behind(tmp_path, sig, suffix):
         pytest.skip("no SIGHUP here")
     out = tmp_path / f"slide{suffix}"
     out.write_bytes(b"the old slide")
-    env = dict(os.environ, MPLBACKEND="Agg")
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "polar2d", "animate", "--frames", "600", "--force",
-         "-o", out.name],
-        cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )  # fmt: skip
-    try:
-        # wait until it writes: the temporary file is there and has its first frame
-        deadline = time.monotonic() + 120
-        while not any(p.stat().st_size > 0 for p in tmp_path.glob(".polar2d-*")):
-            assert proc.poll() is None, proc.communicate()
-            assert time.monotonic() < deadline, "the CLI never started writing"
-            time.sleep(0.05)
-        proc.send_signal(sig)
-        _, err = proc.communicate(timeout=60)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.communicate()
+    proc, err = signalled_while_writing(tmp_path, out, sig, frames=600)
     assert proc.returncode == 128 + sig, err  # 130 Ctrl-C, 143 SIGTERM, 129 SIGHUP
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     assert "interrupted" in err and signal.Signals(sig).name in err
     assert [p.name for p in tmp_path.iterdir()] == [out.name]  # no temporary file
     assert out.read_bytes() == b"the old slide"  # and the old file untouched
+
+
+@pytest.mark.slow  # a process to hang up
+@pytest.mark.skipif(not hasattr(signal, "SIGHUP"), reason="no SIGHUP here")
+def test_a_hangup_under_nohup_lets_the_file_be_written(tmp_path):
+    """Started with SIGHUP ignored (``nohup``), the CLI keeps it ignored: a hangup
+    while it writes changes nothing, and the new file replaces the old one."""
+    out = tmp_path / "slide.gif"
+    out.write_bytes(b"the old slide")
+    proc, err = signalled_while_writing(
+        tmp_path, out, signal.SIGHUP, frames=40, ignore=[signal.SIGHUP]
+    )
+    assert proc.returncode == 0, err
+    assert [p.name for p in tmp_path.iterdir()] == [out.name]  # no temporary file
+    with PIL_Image.open(out) as im:
+        assert im.format == "GIF" and im.n_frames > 1
 
 
 # ---------------------------------------------------------------- GIF: t = 0.5 and the hold
