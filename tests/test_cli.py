@@ -355,8 +355,9 @@ _DEFAULT_SIGNALS = (
     "    if hasattr(signal, name):\n"
     "        signal.signal(getattr(signal, name), signal.SIG_DFL)\n"
     "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
-    "sys.argv[0] = 'polar2d'\n"
-    "runpy.run_module('polar2d', run_name='__main__', alter_sys=True)\n"
+)
+_RUN_POLAR2D = (
+    "sys.argv[0] = 'polar2d'\nrunpy.run_module('polar2d', run_name='__main__', alter_sys=True)\n"
 )
 
 
@@ -366,7 +367,7 @@ def signalled_while_writing(tmp_path, out, sig, frames, ignore=()):
     ignored (as under nohup)."""
     env = dict(os.environ, MPLBACKEND="Agg")
     ignored = "".join(f"signal.signal({int(s)}, signal.SIG_IGN)\n" for s in ignore)
-    code = _DEFAULT_SIGNALS.replace("sys.argv[0]", ignored + "sys.argv[0]")
+    code = _DEFAULT_SIGNALS + ignored + _RUN_POLAR2D
     proc = subprocess.Popen(
         [sys.executable, "-c", code, "animate", "--frames", str(frames), "--force",
          "-o", out.name],

@@ -157,7 +157,7 @@ def committed_outputs(outputs, where=""):
             o.output_type == "stream"
             and out
             and out[-1].output_type == "stream"
-            and (out[-1].name == o.name)
+            and out[-1].name == o.name
         ):  # one cell's prints may come in one message or several, as the kernel flushes
             out[-1] = nbformat.from_dict({**out[-1], "text": out[-1].text + o.text})
             continue
